@@ -1,0 +1,324 @@
+#include "esdirk.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define G_ 0.43586652150845899941601945 /* 1767732205903/4055673282236 */
+
+static const esdirk_table table = {
+    .gamma = G_,
+    .A = {
+        { 0, 0, 0, 0 },
+        { G_, G_, 0, 0 },
+        { 2746238789719.0 / 10658868560708.0, -640167445237.0 / 6845629431997.0, G_, 0 },
+        { 1471266399579.0 / 7840856788654.0, -4482444167858.0 / 7529755066697.0,
+          11266239266428.0 / 11593286722821.0, G_ },
+    },
+    .b = { 1471266399579.0 / 7840856788654.0, -4482444167858.0 / 7529755066697.0,
+           11266239266428.0 / 11593286722821.0, G_ },
+    .bhat = { 2756255671327.0 / 12835298489170.0, -10771552573575.0 / 22201958757719.0,
+              9247589265047.0 / 10645013368117.0, 2193209047091.0 / 5459859503100.0 },
+    .c = { 0, 1767732205903.0 / 2027836641118.0, 0.6, 1.0 },
+};
+
+const esdirk_table *esdirk_table_get(void) { return &table; }
+
+enum {
+    NEWTON_MAXIT = 6,
+    JAC_MAX_AGE = 20,   /* steps before a stale Jacobian is refreshed anyway */
+};
+static const double NEWTON_KAPPA = 0.05; /* Newton stops at this fraction of the tolerance */
+static const double GDT_SLACK = 0.3;     /* refactor when gamma dt moved by more than this */
+
+static double *vec(int n) { return calloc((size_t)n, sizeof(double)); }
+
+gel_status ode_init(ode_integrator *it, const ode_problem *p, const ode_opts *o, gel_stats *stats,
+                    gel_error *err)
+{
+    memset(it, 0, sizeof *it);
+    it->prob = *p;
+    it->opts = *o;
+    it->stats = stats;
+    int n = p->n, ok = 1;
+    double **all[] = { &it->y, &it->z, &it->Y, &it->delta, &it->resid, &it->err,
+                       &it->y_old, &it->f_old, &it->k[0], &it->k[1], &it->k[2], &it->k[3] };
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
+        ok &= (*all[i] = vec(n)) != NULL;
+    it->contrib = calloc((size_t)(p->pattern->n_emit > 0 ? p->pattern->n_emit : 1), sizeof(double));
+    if (!ok || !it->contrib) {
+        ode_free(it);
+        return gel_fail(err, GEL_ENOMEM, NAN, "integrator: out of memory");
+    }
+    gel_status st = sp_solver_init(&it->lin, p->pattern, err);
+    if (st != GEL_OK)
+        ode_free(it);
+    return st;
+}
+
+void ode_free(ode_integrator *it)
+{
+    double **all[] = { &it->y, &it->z, &it->Y, &it->delta, &it->resid, &it->err,
+                       &it->y_old, &it->f_old, &it->k[0], &it->k[1], &it->k[2], &it->k[3],
+                       &it->contrib };
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) {
+        free(*all[i]);
+        *all[i] = NULL;
+    }
+    sp_solver_free(&it->lin);
+}
+
+static void rhs(ode_integrator *it, const double *y, double *f)
+{
+    it->prob.rhs(it->prob.ctx, y, f);
+    it->stats->rhs_evals++;
+}
+
+/* Weighted RMS norm with weights from the larger of two states. */
+static double wrms(const ode_integrator *it, const double *v, const double *y1, const double *y2)
+{
+    double s = 0;
+    for (int i = 0; i < it->prob.n; i++) {
+        double ymax = fmax(fabs(y1[i]), fabs(y2[i]));
+        double w = v[i] / (it->opts.atol + it->opts.rtol * ymax);
+        s += w * w;
+    }
+    return sqrt(s / it->prob.n);
+}
+
+static double initial_step(ode_integrator *it)
+{
+    if (it->opts.dt_init > 0)
+        return it->opts.dt_init;
+    double d0 = wrms(it, it->y, it->y, it->y), d1 = wrms(it, it->k[0], it->y, it->y);
+    double dt = (d0 > 1e-5 && d1 > 1e-5) ? 0.01 * d0 / d1 : 1e-6;
+    return fmin(dt, 1e-3); /* no error history yet: a small first step costs little */
+}
+
+void ode_restart(ode_integrator *it, const double *y, double t)
+{
+    memcpy(it->y, y, sizeof(double) * (size_t)it->prob.n);
+    it->t = it->t_old = t;
+    memcpy(it->y_old, y, sizeof(double) * (size_t)it->prob.n);
+    it->fsal = 0;
+    it->have_jac = 0;
+    it->gdt_factored = 0;
+    it->eta = 1.0;
+    rhs(it, it->y, it->k[0]);
+    it->fsal = 1;
+    it->dt = initial_step(it);
+    memcpy(it->f_old, it->k[0], sizeof(double) * (size_t)it->prob.n);
+}
+
+void ode_set_opts(ode_integrator *it, const ode_opts *o) { it->opts = *o; }
+
+static gel_status factor_matrix(ode_integrator *it, double gdt, gel_error *err)
+{
+    const sp_pattern *p = it->prob.pattern;
+    double *Ax = it->lin.Ax;
+    memset(Ax, 0, sizeof(double) * (size_t)p->nnz);
+    for (int k = 0; k < p->n_emit; k++)
+        Ax[p->slot[k]] -= gdt * it->contrib[k];
+    for (int i = 0; i < p->n; i++)
+        Ax[p->diag[i]] += 1.0;
+    int full = 0;
+    gel_status st = sp_solver_factor(&it->lin, &full, err);
+    if (st != GEL_OK)
+        return st;
+    if (full)
+        it->stats->factorizations++;
+    else
+        it->stats->refactorizations++;
+    it->gdt_factored = gdt;
+    return GEL_OK;
+}
+
+static void eval_jacobian(ode_integrator *it)
+{
+    it->prob.jac(it->prob.ctx, it->y, it->contrib);
+    it->stats->jac_evals++;
+    it->have_jac = 1;
+    it->jac_age = 0;
+    it->gdt_factored = 0; /* the factorization no longer matches J */
+}
+
+/* Makes sure M = I - gdt J is factored for this step; refreshes J when asked or too old. */
+static gel_status prepare_matrix(ode_integrator *it, double gdt, int fresh_jac, gel_error *err)
+{
+    if ((fresh_jac && it->jac_age > 0) || !it->have_jac || it->jac_age >= JAC_MAX_AGE)
+        eval_jacobian(it);
+    if (it->gdt_factored > 0 && fabs(gdt / it->gdt_factored - 1.0) <= GDT_SLACK)
+        return GEL_OK;
+    return factor_matrix(it, gdt, err);
+}
+
+/* Simplified Newton for Y - z - gdt f(Y) = 0, starting from it->Y. Returns 1 on convergence.
+ * The matrix is M = I - gdt_factored J, which may lag gdt by up to GDT_SLACK. */
+static int newton_stage(ode_integrator *it, double gdt, gel_error *err, gel_status *st)
+{
+    int n = it->prob.n;
+    double prev = 0, eta = fmax(it->eta, 1e-10);
+    eta = pow(eta, 0.8);
+    for (int m = 0; m < NEWTON_MAXIT; m++) {
+        rhs(it, it->Y, it->resid);
+        for (int i = 0; i < n; i++)
+            it->delta[i] = -(it->Y[i] - it->z[i] - gdt * it->resid[i]);
+        if ((*st = sp_solver_solve(&it->lin, it->delta, err)) != GEL_OK)
+            return 0;
+        it->stats->solves++;
+        it->stats->newton_iters++;
+        for (int i = 0; i < n; i++)
+            it->Y[i] += it->delta[i];
+        double dn = wrms(it, it->delta, it->Y, it->y);
+        if (!isfinite(dn))
+            return 0;
+        if (m > 0) {
+            double theta = dn / prev;
+            if (theta >= 0.9)
+                return 0;
+            eta = theta / (1.0 - theta);
+        }
+        if (eta * dn <= NEWTON_KAPPA || dn == 0.0) {
+            it->eta = eta;
+            return 1;
+        }
+        prev = dn;
+    }
+    return 0;
+}
+
+/* Runs the implicit stages of a step of size dt. Returns 1 if every stage converged. */
+static int run_stages(ode_integrator *it, double dt, gel_error *err, gel_status *st)
+{
+    int n = it->prob.n;
+    double gdt = table.gamma * dt;
+    for (int s = 1; s < ESDIRK_STAGES; s++) {
+        for (int i = 0; i < n; i++) {
+            double acc = 0;
+            for (int j = 0; j < s; j++)
+                acc += table.A[s][j] * it->k[j][i];
+            it->z[i] = it->y[i] + dt * acc;
+            it->Y[i] = it->z[i] + gdt * it->k[s - 1][i]; /* predictor */
+        }
+        if (!newton_stage(it, gdt, err, st))
+            return 0;
+        /* The stage derivative from the converged Y, not f(Y): f would amplify the Newton
+         * residual by the stiff eigenvalues (~1e7 here). */
+        for (int i = 0; i < n; i++)
+            it->k[s][i] = (it->Y[i] - it->z[i]) / gdt;
+    }
+    return 1;
+}
+
+static double error_norm(ode_integrator *it, double dt)
+{
+    int n = it->prob.n;
+    for (int i = 0; i < n; i++) {
+        double e = 0;
+        for (int j = 0; j < ESDIRK_STAGES; j++)
+            e += (table.b[j] - table.bhat[j]) * it->k[j][i];
+        it->err[i] = dt * e;
+    }
+    return wrms(it, it->err, it->y, it->Y);
+}
+
+static void accept(ode_integrator *it, double dt)
+{
+    int n = it->prob.n;
+    it->t_old = it->t;
+    memcpy(it->y_old, it->y, sizeof(double) * (size_t)n);
+    memcpy(it->f_old, it->k[0], sizeof(double) * (size_t)n);
+    it->t += dt;
+    memcpy(it->y, it->Y, sizeof(double) * (size_t)n); /* stiffly accurate: y_new = last stage */
+    memcpy(it->k[0], it->k[ESDIRK_STAGES - 1], sizeof(double) * (size_t)n); /* FSAL */
+    it->fsal = 1;
+    it->jac_age++;
+    it->stats->steps++;
+    it->stats->dt = dt;
+}
+
+static double clamp_step(const ode_integrator *it, double dt)
+{
+    return it->opts.dt_max > 0 ? fmin(dt, it->opts.dt_max) : dt;
+}
+
+/* Why the last attempt failed, for the message when the step size collapses. */
+typedef enum { FAIL_NONE, FAIL_ERROR_TEST, FAIL_NEWTON, FAIL_NAN } fail_reason;
+
+static gel_status collapsed(const ode_integrator *it, double dt, fail_reason why, gel_error *err)
+{
+    if (why == FAIL_NAN)
+        return gel_fail(err, GEL_ENAN, it->t, "non-finite values in the state (step %.3g)", dt);
+    if (why == FAIL_NEWTON)
+        return gel_fail(err, GEL_ENEWTON, it->t,
+                        "Newton iteration diverged with a fresh Jacobian down to step %.3g", dt);
+    return gel_fail(err, GEL_ESTEP, it->t, "step size collapsed to %.3g (floor %.3g)", dt,
+                    it->opts.dt_min);
+}
+
+gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err)
+{
+    gel_status st = GEL_OK;
+    int fresh_jac = 0;
+    fail_reason why = FAIL_NONE;
+    if (!it->fsal) {
+        rhs(it, it->y, it->k[0]);
+        it->fsal = 1;
+    }
+    for (;;) {
+        double dt = clamp_step(it, it->dt), left = t_stop - it->t;
+        int clipped = dt >= left;
+        if (clipped)
+            dt = left;
+        if (dt < it->opts.dt_min && (!clipped || why != FAIL_NONE))
+            return collapsed(it, dt, why, err);
+        if ((st = prepare_matrix(it, table.gamma * dt, fresh_jac, err)) != GEL_OK)
+            return st;
+        if (!run_stages(it, dt, err, &st)) {
+            if (st != GEL_OK)
+                return st;
+            it->stats->newton_fails++;
+            if (!fresh_jac && it->jac_age > 0) {
+                fresh_jac = 1; /* first blame the stale Jacobian, then the step size */
+                continue;
+            }
+            why = FAIL_NEWTON;
+            it->dt = dt * 0.25;
+            continue;
+        }
+        double e = it->fixed_step ? 0.0 : error_norm(it, dt);
+        if (!isfinite(e)) {
+            why = FAIL_NAN;
+            it->dt = dt * 0.25;
+            continue;
+        }
+        if (e > 1.0) {
+            why = FAIL_ERROR_TEST;
+            it->stats->rejected++;
+            it->dt = dt * fmax(0.2, 0.9 * pow(e, -1.0 / 3.0));
+            continue;
+        }
+        accept(it, dt);
+        if (!it->fixed_step) {
+            double grow = fmin(why == FAIL_NONE ? 5.0 : 1.0,
+                               fmax(0.2, 0.9 * pow(fmax(e, 1e-10), -1.0 / 3.0)));
+            /* A step clipped to t_stop says nothing about the size the error allows. */
+            it->dt = clipped ? fmax(it->dt, dt * grow) : dt * grow;
+        }
+        return GEL_OK;
+    }
+}
+
+void ode_interpolate(const ode_integrator *it, double t_out, double *y_out)
+{
+    int n = it->prob.n;
+    double h = it->t - it->t_old;
+    if (h <= 0 || t_out >= it->t) {
+        memcpy(y_out, it->y, sizeof(double) * (size_t)n);
+        return;
+    }
+    double s = (t_out - it->t_old) / h, s2 = s * s, s3 = s2 * s;
+    double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+    for (int i = 0; i < n; i++)
+        y_out[i] = h00 * it->y_old[i] + h10 * h * it->f_old[i] + h01 * it->y[i] + h11 * h * it->k[0][i];
+}

@@ -1,0 +1,74 @@
+/* Adaptive implicit Runge-Kutta integration of dy/dt = f(y) for stiff systems.
+ *
+ * Method: ESDIRK3(2)4L[2]SA (Kennedy & Carpenter, the implicit part of ARK3(2)4L[2]SA):
+ * third order, L-stable, stiffly accurate, with an embedded second-order error estimate and
+ * one diagonal coefficient, so every stage solves with the same matrix M = I - gamma dt J.
+ * Each stage is solved by a simplified Newton iteration. J is the caller's analytic sparse
+ * Jacobian; M is factored with KLU (symbolic analysis once) and reused across stages and
+ * steps while gamma dt stays within 30 % and Newton converges: refactoring only when the
+ * step size moved or convergence slowed is what keeps the cost low on this problem.
+ * Dense output is cubic Hermite on each step, third order like the method.
+ *
+ * Why not BDF: a one-step method restarts cleanly at events and parameter changes with no
+ * history to rebuild, and this one reaches the accuracy we need in ~100-200 steps. */
+#ifndef ESDIRK_H
+#define ESDIRK_H
+
+#include "gel_stats.h"
+#include "gel_error.h"
+#include "sparse.h"
+
+typedef struct {
+    int n;
+    void *ctx;
+    void (*rhs)(void *ctx, const double *y, double *f);
+    /* Writes the Jacobian's contributions, in the order the pattern was built from. */
+    void (*jac)(void *ctx, const double *y, double *contrib);
+    const sp_pattern *pattern;
+} ode_problem;
+
+typedef struct {
+    double rtol, atol, dt_init, dt_max, dt_min;
+} ode_opts;
+
+/* Butcher table, exposed for the order-condition test. */
+enum { ESDIRK_STAGES = 4 };
+typedef struct {
+    double gamma;
+    double A[ESDIRK_STAGES][ESDIRK_STAGES];
+    double b[ESDIRK_STAGES], bhat[ESDIRK_STAGES], c[ESDIRK_STAGES];
+} esdirk_table;
+const esdirk_table *esdirk_table_get(void);
+
+typedef struct {
+    ode_problem prob;
+    ode_opts opts;
+    gel_stats *stats;
+    double t, dt;         /* current time and the next step to try */
+    double *y;            /* state at t */
+    double *k[ESDIRK_STAGES];
+    double *z, *Y, *delta, *resid, *err;
+    double *contrib;      /* Jacobian contributions at the last evaluation */
+    double t_old, *y_old, *f_old; /* start of the last step, for dense output */
+    int fsal;             /* k[0] holds f(y) */
+    int have_jac, jac_age;
+    double gdt_factored;  /* gamma dt of the current factorization, 0: none */
+    double eta;           /* Newton convergence rate memory */
+    int fixed_step;       /* tests: take exactly dt every step, no error control */
+    sp_solver lin;
+} ode_integrator;
+
+gel_status ode_init(ode_integrator *it, const ode_problem *p, const ode_opts *o, gel_stats *stats,
+                    gel_error *err);
+void ode_free(ode_integrator *it);
+
+/* Sets the state and restarts at time t: step size, Jacobian and stage history are reset. */
+void ode_restart(ode_integrator *it, const double *y, double t);
+/* Changes tolerances and limits; the next step continues from the current state. */
+void ode_set_opts(ode_integrator *it, const ode_opts *o);
+/* One accepted step that does not pass t_stop (it lands on t_stop exactly if it would). */
+gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err);
+/* State at t_out in [t_old, t] from the last step. */
+void ode_interpolate(const ode_integrator *it, double t_out, double *y_out);
+
+#endif

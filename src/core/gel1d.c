@@ -1,0 +1,499 @@
+/* The uniaxial column (model.md "1D").
+ *
+ * Discretization. The column is cut into finite volumes: gel cells on 0 < z < 1 and
+ * supernatant cells up to the lid. c and a are cell averages on the whole column (one field,
+ * piecewise diffusivity); b and beta live in gel cells. Fluxes between cells use the
+ * harmonic transmissibility 1/(dL/xiL + dR/xiR), exact for piecewise-linear profiles, which
+ * gives continuity of value and flux at z = 1 with different diffusivities on each side.
+ * Sums of volume times value therefore change only through reactions that cancel pairwise:
+ * copper and acid are conserved to round-off.
+ *
+ * The displacement u lives on the gel's cell faces ("nodes", u(0) = 0). Its equation is a
+ * conservation law, du/dt = dS/dz with S = du/dz + gamma b + chi beta - nu c = p + K phi_p^2/2
+ * (from sigma_zz = 0 and q = 0), integrated over dual cells between cell centres; S is
+ * evaluated at cell centres, where the cell averages b, beta, c sit, so it is second order.
+ * The top dual cell is half a cell with the flux S(1) = -nu c(1) from the traction-free top,
+ * p(1) = -nu c(1) - K phi_p^2/2. h = 1 + u at the top node, with no extrapolation.
+ *
+ * 1D has q = 0 and V = 0, so there is no advection and no supernatant flow (model.md). */
+#include "gel1d.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "esdirk.h"
+#include "sparse.h"
+
+struct gel1d {
+    gel_config cfg;
+    gel_grid1d grid;
+    int ng, ns, n;        /* gel cells, supernatant cells, unknowns */
+    double *Tc, *Ta;      /* transmissibilities of the n_cells - 1 inner faces */
+    double *Wu;           /* dual-cell widths of the gel nodes 1..ng (index node - 1) */
+    double wL, wR;        /* c(1) = wL c_gel_top + wR c_sup_bottom */
+    sp_pattern pattern;
+    ode_integrator integ;
+    gel_stats stats;
+    double t_out;         /* current output time */
+    double *y_out;        /* state at t_out */
+    int event_pending;
+};
+
+/* ---- state layout: gel cell i holds [c, a, b, beta, u at its top node]; each supernatant
+ * cell holds [c, a]. Interleaving keeps the Jacobian banded. */
+static int ic(const gel1d *s, int cell) { return cell < s->ng ? 5 * cell : 5 * s->ng + 2 * (cell - s->ng); }
+static int ia(const gel1d *s, int cell) { return ic(s, cell) + 1; }
+static int ib(int i) { return 5 * i + 2; }
+static int ibeta(int i) { return 5 * i + 3; }
+static int iu(int node) { return 5 * (node - 1) + 4; } /* node >= 1 */
+
+/* ---- one assembly routine serves the pattern (rows/cols recorded) and the Jacobian
+ * (values written), so the two can never disagree. */
+typedef struct {
+    int k;
+    int *rows, *cols;
+    double *vals;
+} sink;
+
+static void emit(sink *sk, int row, int col, double v)
+{
+    if (sk->rows) {
+        sk->rows[sk->k] = row;
+        sk->cols[sk->k] = col;
+    } else {
+        sk->vals[sk->k] = v;
+    }
+    sk->k++;
+}
+
+static double xi_of(const gel1d *s, int cell, int acid)
+{
+    const gel_model *m = &s->cfg.model;
+    if (cell < s->ng)
+        return acid ? m->xi_a : m->xi_c;
+    return acid ? m->xi_a_sup : m->xi_c_sup;
+}
+
+static void build_coefficients(gel1d *s)
+{
+    const double *w = s->grid.width;
+    int nc = s->grid.n;
+    for (int j = 0; j + 1 < nc; j++) {
+        double dl = 0.5 * w[j], dr = 0.5 * w[j + 1];
+        s->Tc[j] = 1.0 / (dl / xi_of(s, j, 0) + dr / xi_of(s, j + 1, 0));
+        s->Ta[j] = 1.0 / (dl / xi_of(s, j, 1) + dr / xi_of(s, j + 1, 1));
+    }
+    for (int node = 1; node < s->ng; node++)
+        s->Wu[node - 1] = 0.5 * (w[node - 1] + w[node]);
+    s->Wu[s->ng - 1] = 0.5 * w[s->ng - 1];
+    double gl = xi_of(s, s->ng - 1, 0) / (0.5 * w[s->ng - 1]);
+    double gr = xi_of(s, s->ng, 0) / (0.5 * w[s->ng]);
+    s->wL = gl / (gl + gr);
+    s->wR = gr / (gl + gr);
+}
+
+/* ---- right-hand side */
+
+static void rhs_diffusion(const gel1d *s, const double *y, double *f)
+{
+    const double *w = s->grid.width;
+    for (int j = 0; j + 1 < s->grid.n; j++) {
+        double fc = s->Tc[j] * (y[ic(s, j + 1)] - y[ic(s, j)]);
+        double fa = s->Ta[j] * (y[ia(s, j + 1)] - y[ia(s, j)]);
+        f[ic(s, j)] += fc / w[j];
+        f[ic(s, j + 1)] -= fc / w[j + 1];
+        f[ia(s, j)] += fa / w[j];
+        f[ia(s, j + 1)] -= fa / w[j + 1];
+    }
+}
+
+static void rhs_reactions(const gel1d *s, const double *y, double *f)
+{
+    const gel_model *m = &s->cfg.model;
+    for (int i = 0; i < s->ng; i++) {
+        double c = y[ic(s, i)], a = y[ia(s, i)], b = y[ib(i)], be = y[ibeta(i)];
+        double Rcu = m->r * (a * b - c * (m->phi_star - 2 * b - be));
+        double Ra = m->r * a * (m->phi_star - be);
+        f[ic(s, i)] += Rcu;
+        f[ib(i)] -= Rcu;
+        f[ia(s, i)] -= Ra;
+        f[ibeta(i)] += Ra;
+    }
+}
+
+static double flux_S(const gel1d *s, const double *y, int i)
+{
+    const gel_model *m = &s->cfg.model;
+    double u_top = y[iu(i + 1)], u_bot = i > 0 ? y[iu(i)] : 0.0;
+    return (u_top - u_bot) / s->grid.width[i] + m->gamma * y[ib(i)] + m->chi * y[ibeta(i)] -
+           m->nu * y[ic(s, i)];
+}
+
+static double c_interface(const gel1d *s, const double *y)
+{
+    return s->wL * y[ic(s, s->ng - 1)] + s->wR * y[ic(s, s->ng)];
+}
+
+static void rhs_displacement(const gel1d *s, const double *y, double *f)
+{
+    for (int i = 0; i < s->ng; i++) {
+        double S = flux_S(s, y, i);
+        f[iu(i + 1)] -= S / s->Wu[i];
+        if (i > 0)
+            f[iu(i)] += S / s->Wu[i - 1];
+    }
+    f[iu(s->ng)] += -s->cfg.model.nu * c_interface(s, y) / s->Wu[s->ng - 1];
+}
+
+static void rhs(void *ctx, const double *y, double *f)
+{
+    const gel1d *s = ctx;
+    memset(f, 0, sizeof(double) * (size_t)s->n);
+    rhs_diffusion(s, y, f);
+    rhs_reactions(s, y, f);
+    rhs_displacement(s, y, f);
+}
+
+/* ---- Jacobian, same term order as the right-hand side */
+
+static void jac_diffusion(const gel1d *s, sink *sk)
+{
+    const double *w = s->grid.width;
+    for (int j = 0; j + 1 < s->grid.n; j++) {
+        int l[2] = { ic(s, j), ia(s, j) }, r[2] = { ic(s, j + 1), ia(s, j + 1) };
+        double T[2] = { s->Tc[j], s->Ta[j] };
+        for (int q = 0; q < 2; q++) {
+            emit(sk, l[q], l[q], -T[q] / w[j]);
+            emit(sk, l[q], r[q], T[q] / w[j]);
+            emit(sk, r[q], r[q], -T[q] / w[j + 1]);
+            emit(sk, r[q], l[q], T[q] / w[j + 1]);
+        }
+    }
+}
+
+static void jac_reactions(const gel1d *s, const double *y, sink *sk)
+{
+    const gel_model *m = &s->cfg.model;
+    double r = m->r;
+    for (int i = 0; i < s->ng; i++) {
+        int C = ic(s, i), A = ia(s, i), B = ib(i), E = ibeta(i);
+        double c = y ? y[C] : 0, a = y ? y[A] : 0, b = y ? y[B] : 0, be = y ? y[E] : 0;
+        int cols[4] = { C, A, B, E };
+        double dR[4] = { -r * (m->phi_star - 2 * b - be), r * b, r * (a + 2 * c), r * c };
+        for (int q = 0; q < 4; q++) {
+            emit(sk, C, cols[q], dR[q]);
+            emit(sk, B, cols[q], -dR[q]);
+        }
+        double dRa_a = r * (m->phi_star - be), dRa_be = -r * a;
+        emit(sk, A, A, -dRa_a);
+        emit(sk, A, E, -dRa_be);
+        emit(sk, E, A, dRa_a);
+        emit(sk, E, E, dRa_be);
+    }
+}
+
+/* Derivatives of S_i, sent to the rows of the nodes whose dual cells it bounds. */
+static void jac_flux_S(const gel1d *s, int i, int row, double scale, sink *sk)
+{
+    const gel_model *m = &s->cfg.model;
+    double inv = 1.0 / s->grid.width[i];
+    emit(sk, row, iu(i + 1), scale * inv);
+    if (i > 0)
+        emit(sk, row, iu(i), -scale * inv);
+    emit(sk, row, ib(i), scale * m->gamma);
+    emit(sk, row, ibeta(i), scale * m->chi);
+    emit(sk, row, ic(s, i), -scale * m->nu);
+}
+
+static void jac_displacement(const gel1d *s, sink *sk)
+{
+    for (int i = 0; i < s->ng; i++) {
+        jac_flux_S(s, i, iu(i + 1), -1.0 / s->Wu[i], sk);
+        if (i > 0)
+            jac_flux_S(s, i, iu(i), 1.0 / s->Wu[i - 1], sk);
+    }
+    double k = -s->cfg.model.nu / s->Wu[s->ng - 1];
+    emit(sk, iu(s->ng), ic(s, s->ng - 1), k * s->wL);
+    emit(sk, iu(s->ng), ic(s, s->ng), k * s->wR);
+}
+
+static void assemble(const gel1d *s, const double *y, sink *sk)
+{
+    jac_diffusion(s, sk);
+    jac_reactions(s, y, sk);
+    jac_displacement(s, sk);
+}
+
+static void jac(void *ctx, const double *y, double *contrib)
+{
+    sink sk = { .vals = contrib };
+    assemble(ctx, y, &sk);
+}
+
+static gel_status build_pattern(gel1d *s, gel_error *err)
+{
+    sink count = { .vals = NULL };
+    /* An upper bound of the contributions; assemble() counts the exact number. */
+    int n_emit = 4 * 2 * (s->grid.n - 1) + 12 * s->ng + 10 * s->ng + 2;
+    count.rows = malloc(sizeof(int) * (size_t)n_emit);
+    count.cols = malloc(sizeof(int) * (size_t)n_emit);
+    if (!count.rows || !count.cols) {
+        free(count.rows);
+        free(count.cols);
+        return gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
+    }
+    assemble(s, NULL, &count);
+    gel_status st = sp_pattern_build(&s->pattern, s->n, count.k, count.rows, count.cols, err);
+    free(count.rows);
+    free(count.cols);
+    return st;
+}
+
+/* ---- initial state (model.md "Initial conditions") */
+
+static double log_cosh(double x)
+{
+    double ax = fabs(x);
+    return ax + log1p(exp(-2.0 * ax)) - 0.69314718055994530942; /* ln 2 */
+}
+
+/* Cell average of (phi_i/2)(1 + tanh(Gamma (zeta - z0))) over [zl, zr], exact. */
+static double front_average(const gel_config *cfg, double phi_i, double zl, double zr)
+{
+    const gel_acid_front *f = &cfg->front;
+    double alpha = cfg->model.alpha;
+    double xl = f->Gamma * (1.0 + (zl - 1.0) / alpha - f->z0);
+    double xr = f->Gamma * (1.0 + (zr - 1.0) / alpha - f->z0);
+    double mean_tanh = fabs(xr - xl) < 1e-8 ? tanh(0.5 * (xl + xr))
+                                             : (log_cosh(xr) - log_cosh(xl)) / (xr - xl);
+    return 0.5 * phi_i * (1.0 + mean_tanh);
+}
+
+static void set_supernatant_acid(const gel1d *s, double phi_i, double *y)
+{
+    for (int j = s->ng; j < s->grid.n; j++)
+        y[ia(s, j)] = front_average(&s->cfg, phi_i, s->grid.face[j], s->grid.face[j + 1]);
+}
+
+static void initial_state(const gel1d *s, double *y)
+{
+    const gel_model *m = &s->cfg.model;
+    double b0 = 0.5 * m->phi_star;
+    memset(y, 0, sizeof(double) * (size_t)s->n);
+    for (int i = 0; i < s->ng; i++) {
+        y[ib(i)] = b0;
+        y[iu(i + 1)] = -m->gamma * b0 * s->grid.face[i + 1];
+    }
+    set_supernatant_acid(s, s->cfg.front.phi_i, y);
+}
+
+/* ---- life cycle */
+
+static ode_opts integrator_opts(const gel_solver_opts *o)
+{
+    return (ode_opts){ .rtol = o->rtol, .atol = o->atol, .dt_init = o->dt_init,
+                       .dt_max = o->dt_max, .dt_min = o->dt_min };
+}
+
+static gel_status alloc_arrays(gel1d *s, gel_error *err)
+{
+    int nc = s->grid.n;
+    s->Tc = malloc(sizeof(double) * (size_t)nc);
+    s->Ta = malloc(sizeof(double) * (size_t)nc);
+    s->Wu = malloc(sizeof(double) * (size_t)s->ng);
+    s->y_out = malloc(sizeof(double) * (size_t)s->n);
+    if (!s->Tc || !s->Ta || !s->Wu || !s->y_out)
+        return gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
+    return GEL_OK;
+}
+
+gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err)
+{
+    *out = NULL;
+    if (cfg->dimension != 1)
+        return gel_fail(err, GEL_EINVAL, NAN, "gel1d: scene.dimension is %d, not 1", cfg->dimension);
+    gel1d *s = calloc(1, sizeof *s);
+    if (!s)
+        return gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
+    s->cfg = *cfg;
+    gel_status st = gel_grid1d_build(&cfg->grid, cfg->model.alpha, &s->grid, err);
+    if (st == GEL_OK) {
+        s->ng = s->grid.n_gel;
+        s->ns = s->grid.n_sup;
+        s->n = 5 * s->ng + 2 * s->ns;
+        st = alloc_arrays(s, err);
+    }
+    if (st == GEL_OK) {
+        build_coefficients(s);
+        st = build_pattern(s, err);
+    }
+    if (st == GEL_OK) {
+        ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .jac = jac, .pattern = &s->pattern };
+        ode_opts o = integrator_opts(&cfg->solver);
+        st = ode_init(&s->integ, &p, &o, &s->stats, err);
+    }
+    if (st != GEL_OK) {
+        gel1d_free(&s);
+        return st;
+    }
+    initial_state(s, s->y_out);
+    s->event_pending = !isnan(cfg->event.time);
+    ode_restart(&s->integ, s->y_out, 0.0);
+    *out = s;
+    return GEL_OK;
+}
+
+void gel1d_free(gel1d **ps)
+{
+    gel1d *s = *ps;
+    if (!s)
+        return;
+    ode_free(&s->integ);
+    sp_pattern_free(&s->pattern);
+    gel_grid1d_free(&s->grid);
+    free(s->Tc);
+    free(s->Ta);
+    free(s->Wu);
+    free(s->y_out);
+    free(s);
+    *ps = NULL;
+}
+
+/* ---- time stepping */
+
+static gel_status step_to(gel1d *s, double t_target, double t_stop, gel_error *err)
+{
+    while (s->integ.t < t_target) {
+        gel_status st = ode_step(&s->integ, t_stop, err);
+        if (st != GEL_OK)
+            return st;
+    }
+    return GEL_OK;
+}
+
+/* The acid replacement of model.md: the supernatant acid takes the front profile with the
+ * event's phi_i; the gel and everything else carry on. The integrator restarts there. */
+static void apply_event(gel1d *s)
+{
+    double *y = s->integ.y;
+    set_supernatant_acid(s, s->cfg.event.phi_i, y);
+    memcpy(s->y_out, y, sizeof(double) * (size_t)s->n);
+    ode_restart(&s->integ, s->y_out, s->cfg.event.time);
+    s->event_pending = 0;
+}
+
+gel_status gel1d_advance(gel1d *s, double t_out, gel_error *err)
+{
+    if (!(t_out >= s->t_out))
+        return gel_fail(err, GEL_EINVAL, s->t_out, "gel1d_advance: t_out = %g is before t = %g",
+                        t_out, s->t_out);
+    if (s->event_pending && t_out >= s->cfg.event.time) {
+        gel_status st = step_to(s, s->cfg.event.time, s->cfg.event.time, err);
+        if (st != GEL_OK)
+            return st;
+        apply_event(s);
+    }
+    double t_stop = s->event_pending ? s->cfg.event.time : INFINITY;
+    gel_status st = step_to(s, t_out, t_stop, err);
+    if (st != GEL_OK)
+        return st;
+    ode_interpolate(&s->integ, t_out, s->y_out);
+    s->t_out = t_out;
+    return GEL_OK;
+}
+
+/* ---- outputs */
+
+double gel1d_time(const gel1d *s) { return s->t_out; }
+const gel_stats *gel1d_stats(const gel1d *s) { return &s->stats; }
+const gel_config *gel1d_config(const gel1d *s) { return &s->cfg; }
+const gel_grid1d *gel1d_grid(const gel1d *s) { return &s->grid; }
+
+static double pressure_offset(const gel_model *m) { return 0.5 * m->K * m->phi_p * m->phi_p; }
+
+void gel1d_outputs_get(const gel1d *s, gel1d_outputs *o)
+{
+    const double *y = s->y_out, *w = s->grid.width;
+    const gel_model *m = &s->cfg.model;
+    *o = (gel1d_outputs){ .t = s->t_out, .h = 1.0 + y[iu(s->ng)], .c_interface = c_interface(s, y) };
+    for (int i = 0; i < s->ng; i++) {
+        o->bound_cu += w[i] * y[ib(i)];
+        o->bound_acid += w[i] * y[ibeta(i)];
+        o->p_avg += w[i] * (flux_S(s, y, i) - pressure_offset(m));
+    }
+    double free_cu = 0, free_acid = 0;
+    for (int j = 0; j < s->grid.n; j++) {
+        free_cu += w[j] * y[ic(s, j)];
+        free_acid += w[j] * y[ia(s, j)];
+    }
+    o->cu_total = o->bound_cu + free_cu;
+    o->acid_total = o->bound_acid + free_acid;
+}
+
+size_t gel1d_field_size(const gel1d *s, gel_field f)
+{
+    return (f == GEL_FIELD_C || f == GEL_FIELD_A) ? (size_t)s->grid.n : (size_t)s->ng;
+}
+
+/* Index of value k of a field in the state vector (P is derived, not stored). */
+static int field_index(const gel1d *s, gel_field f, int k)
+{
+    switch (f) {
+    case GEL_FIELD_U: return iu(k + 1);
+    case GEL_FIELD_C: return ic(s, k);
+    case GEL_FIELD_A: return ia(s, k);
+    case GEL_FIELD_B: return ib(k);
+    case GEL_FIELD_BETA: return ibeta(k);
+    case GEL_FIELD_P: break;
+    }
+    return -1;
+}
+
+void gel1d_field_get(const gel1d *s, gel_field f, double *v)
+{
+    int n = (int)gel1d_field_size(s, f);
+    for (int k = 0; k < n; k++)
+        v[k] = f == GEL_FIELD_P ? flux_S(s, s->y_out, k) - pressure_offset(&s->cfg.model)
+                                : s->y_out[field_index(s, f, k)];
+}
+
+gel_status gel1d_field_set(gel1d *s, gel_field f, const double *v, gel_error *err)
+{
+    if (f == GEL_FIELD_P)
+        return gel_fail(err, GEL_EINVAL, s->t_out, "the pressure is derived and cannot be set");
+    int n = (int)gel1d_field_size(s, f);
+    for (int k = 0; k < n; k++)
+        s->y_out[field_index(s, f, k)] = v[k];
+    ode_restart(&s->integ, s->y_out, s->t_out);
+    return GEL_OK;
+}
+
+static int restart_params_equal(const gel_config *a, const gel_config *b, const char **key)
+{
+    size_t n;
+    const gel_param_desc *t = gel_param_table(&n);
+    for (size_t i = 0; i < n; i++) {
+        if (t[i].apply != GEL_APPLY_RESTART)
+            continue;
+        double va = gel_param_get(a, &t[i]), vb = gel_param_get(b, &t[i]);
+        if (!(va == vb || (isnan(va) && isnan(vb)))) {
+            *key = t[i].key;
+            return 0;
+        }
+    }
+    return 1;
+}
+
+gel_status gel1d_reconfigure(gel1d *s, const gel_config *cfg, gel_error *err)
+{
+    const char *key = NULL;
+    if (!restart_params_equal(&s->cfg, cfg, &key))
+        return gel_fail(err, GEL_EINVAL, s->t_out, "%s changes the initial state or grid: restart needed", key);
+    s->cfg = *cfg;
+    build_coefficients(s);
+    ode_opts o = integrator_opts(&cfg->solver);
+    ode_set_opts(&s->integ, &o);
+    ode_restart(&s->integ, s->y_out, s->t_out);
+    return GEL_OK;
+}

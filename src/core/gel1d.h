@@ -1,0 +1,65 @@
+/* The uniaxial (1D) gel-supernatant column, model.md "1D" (paper Eqs. 13-14, S1-S5).
+ *
+ * The caller owns the run loop: gel1d_advance() integrates to a requested output time and
+ * returns; between calls the caller may read outputs and profiles, or change the state.
+ * Internally the integrator takes adaptive steps that may end past the output time; outputs
+ * are interpolated (dense output), so output intervals do not limit the step size. */
+#ifndef GEL1D_H
+#define GEL1D_H
+
+#include <stddef.h>
+
+#include "gel_config.h"
+#include "gel_error.h"
+#include "gel_stats.h"
+#include "grid1d.h"
+
+typedef struct gel1d gel1d;
+
+/* Scalar outputs at the current output time (model.md "Outputs"). */
+typedef struct {
+    double t;
+    double h;           /* gel height 1 + u(1) */
+    double bound_cu;    /* integral of b over the gel */
+    double bound_acid;  /* integral of beta over the gel */
+    double cu_total;    /* integral of c + b over the column (conserved) */
+    double acid_total;  /* integral of a + beta over the column (conserved between events) */
+    double p_avg;       /* integral of the gel pore pressure p over the gel */
+    double c_interface; /* free copper at z = 1 */
+} gel1d_outputs;
+
+
+typedef enum {
+    GEL_FIELD_U,     /* displacement at the gel nodes z_1..z_N (u(0) = 0 not stored) */
+    GEL_FIELD_C,     /* free copper, every cell of the column */
+    GEL_FIELD_A,     /* free acid, every cell of the column */
+    GEL_FIELD_B,     /* bound copper, gel cells */
+    GEL_FIELD_BETA,  /* bound acid, gel cells */
+    GEL_FIELD_P      /* pore pressure, gel cells */
+} gel_field;
+
+/* Builds the grid and the initial state of cfg (model.md "Initial conditions") at t = 0. */
+gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err);
+void gel1d_free(gel1d **s);
+
+/* Integrates to t_out >= the current output time, applying events on the way.
+ * On failure the last good output state stays readable and err says when and why. */
+gel_status gel1d_advance(gel1d *s, double t_out, gel_error *err);
+
+double gel1d_time(const gel1d *s);
+void gel1d_outputs_get(const gel1d *s, gel1d_outputs *out);
+const gel_stats *gel1d_stats(const gel1d *s);
+const gel_config *gel1d_config(const gel1d *s);
+const gel_grid1d *gel1d_grid(const gel1d *s);
+
+/* Number of values of a field, and a copy of them at the current output time. */
+size_t gel1d_field_size(const gel1d *s, gel_field f);
+void gel1d_field_get(const gel1d *s, gel_field f, double *values);
+/* Replaces a field (not P) at the current output time and restarts the integrator there. */
+gel_status gel1d_field_set(gel1d *s, gel_field f, const double *values, gel_error *err);
+
+/* Changes parameters that may apply mid-run (GEL_APPLY_LIVE in the table): the integrator
+ * restarts at the current output time with a fresh Jacobian. Restart-class changes are refused. */
+gel_status gel1d_reconfigure(gel1d *s, const gel_config *cfg, gel_error *err);
+
+#endif

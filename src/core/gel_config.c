@@ -1,0 +1,139 @@
+#include "gel_config.h"
+
+#include <math.h>
+#include <string.h>
+
+void gel_config_defaults(gel_config *cfg)
+{
+    memset(cfg, 0, sizeof *cfg);
+    cfg->dimension = 1;
+    cfg->model = (gel_model){
+        .gamma = 5.2389, .chi = 2.6194, .nu = 225.0, .K = 1000.0, .phi_p = 0.04,
+        .phi_star = 0.036, .r = 1.25e4, .xi_c = 15.0, .xi_a = 750.0,
+        .xi_c_sup = 25.0, .xi_a_sup = 750.0, .alpha = 770.0, .Lambda = 2500.0,
+        .poisson = 0.25,
+    };
+    cfg->front = (gel_acid_front){ .phi_i = 0.006, .Gamma = 125.0, .z0 = 1.04 };
+    cfg->event = (gel_event){ .time = NAN, .phi_i = 3e-4 };
+    cfg->grid = (gel_grid_opts){
+        .gel_cells = 50, .gel_ratio = 1.0, .sup_cells = 60, .sup_first = 0.02,
+    };
+    cfg->solver = (gel_solver_opts){
+        .rtol = 1e-5, .atol = 1e-9, .dt_init = 0.0, .dt_max = 0.0, .dt_min = 1e-12,
+    };
+    cfg->run = (gel_run_opts){ .t_end = 12.0, .output_dt = 0.01 };
+}
+
+#define OFF(f) offsetof(gel_config, f)
+#define D GEL_PARAM_DOUBLE
+#define I GEL_PARAM_INT
+#define LIVE GEL_APPLY_LIVE
+#define RESTART GEL_APPLY_RESTART
+
+static const gel_param_desc table[] = {
+    { "scene.dimension", "-", "1: uniaxial column, 2: periodic film", I, OFF(dimension), 1, 2, 0, RESTART, 0 },
+
+    { "model.gamma", "pbar", "bound-copper stress modulus", D, OFF(model.gamma), 0, 1e3, 0, LIVE, 1 },
+    { "model.chi", "pbar", "bound-acid (COOH) stress modulus", D, OFF(model.chi), 0, 1e3, 0, LIVE, 1 },
+    { "model.nu", "pbar", "diffusio-phoretic mobility K*eta_DP", D, OFF(model.nu), 0, 1e6, 0, LIVE, 1 },
+    { "model.K", "pbar", "k_B T / (v_c pbar)", D, OFF(model.K), 0, 1e9, 1, LIVE, 1 },
+    { "model.phi_p", "volume fraction", "polymer volume fraction", D, OFF(model.phi_p), 0, 1, 0, LIVE, 1 },
+    { "model.phi_star", "volume fraction", "COO- sites; initial bound copper is half of it", D, OFF(model.phi_star), 0, 1, 1, RESTART, 1 },
+    { "model.r", "1/(tau * volume fraction)", "reaction rate constant", D, OFF(model.r), 0, 1e9, 0, LIVE, 1 },
+    { "model.xi_c", "D", "copper diffusivity in the gel", D, OFF(model.xi_c), 0, 1e6, 1, LIVE, 1 },
+    { "model.xi_a", "D", "acid diffusivity in the gel", D, OFF(model.xi_a), 0, 1e6, 1, LIVE, 1 },
+    { "model.xi_c_sup", "D", "copper diffusivity in the supernatant", D, OFF(model.xi_c_sup), 0, 1e6, 1, LIVE, 1 },
+    { "model.xi_a_sup", "D", "acid diffusivity in the supernatant", D, OFF(model.xi_a_sup), 0, 1e6, 1, LIVE, 1 },
+    { "model.alpha", "H", "supernatant height", D, OFF(model.alpha), 0, 1e6, 1, RESTART, 1 },
+    { "model.Lambda", "H", "periodic length (2D only)", D, OFF(model.Lambda), 0, 1e7, 1, RESTART, 1 },
+    { "model.poisson", "-", "Poisson ratio of the gel (2D only)", D, OFF(model.poisson), 0, 0.499, 0, LIVE, 1 },
+
+    { "acid.phi_i", "volume fraction", "acid far from the gel at t = 0 (1 M = 0.006)", D, OFF(front.phi_i), 0, 1, 0, RESTART, 1 },
+    { "acid.Gamma", "1/zeta", "steepness of the initial tanh front", D, OFF(front.Gamma), 0, 1e7, 1, RESTART, 0 },
+    { "acid.z0", "zeta", "initial front position, zeta = 1 + (z-1)/alpha", D, OFF(front.z0), 1, 2, 0, RESTART, 0 },
+
+    { "event.time", "tau", "supernatant acid replaced at this time", D, OFF(event.time), 0, 1e6, 0, RESTART, 0 },
+    { "event.phi_i", "volume fraction", "acid of the replacement front", D, OFF(event.phi_i), 0, 1, 0, LIVE, 0 },
+
+    { "grid.gel_cells", "-", "finite volumes in the gel", I, OFF(grid.gel_cells), 4, 100000, 0, RESTART, 0 },
+    { "grid.gel_ratio", "-", "bottom over top gel cell size (1 = uniform)", D, OFF(grid.gel_ratio), 0.01, 100, 0, RESTART, 0 },
+    { "grid.sup_cells", "-", "finite volumes in the supernatant", I, OFF(grid.sup_cells), 4, 100000, 0, RESTART, 0 },
+    { "grid.sup_first", "H", "height of the supernatant cell at the gel", D, OFF(grid.sup_first), 0, 1e6, 1, RESTART, 0 },
+
+    { "solver.rtol", "-", "relative local error tolerance", D, OFF(solver.rtol), 0, 0.1, 1, LIVE, 0 },
+    { "solver.atol", "volume fraction, H", "absolute local error tolerance", D, OFF(solver.atol), 0, 1, 1, LIVE, 0 },
+    { "solver.dt_init", "tau", "first step (0: automatic)", D, OFF(solver.dt_init), 0, 1e3, 0, LIVE, 0 },
+    { "solver.dt_max", "tau", "largest step (0: unlimited)", D, OFF(solver.dt_max), 0, 1e6, 0, LIVE, 0 },
+    { "solver.dt_min", "tau", "step floor: a smaller step is a failure", D, OFF(solver.dt_min), 0, 1, 1, LIVE, 0 },
+
+    { "run.t_end", "tau", "end of the run", D, OFF(run.t_end), 0, 1e6, 1, LIVE, 0 },
+    { "run.output_dt", "tau", "interval between output rows", D, OFF(run.output_dt), 0, 1e6, 1, LIVE, 0 },
+};
+
+const gel_param_desc *gel_param_table(size_t *count)
+{
+    *count = sizeof table / sizeof table[0];
+    return table;
+}
+
+const gel_param_desc *gel_param_find(const char *key)
+{
+    for (size_t i = 0; i < sizeof table / sizeof table[0]; i++)
+        if (strcmp(table[i].key, key) == 0)
+            return &table[i];
+    return NULL;
+}
+
+double gel_param_get(const gel_config *cfg, const gel_param_desc *d)
+{
+    const char *base = (const char *)cfg + d->offset;
+    if (d->type == GEL_PARAM_INT)
+        return *(const int *)(const void *)base;
+    return *(const double *)(const void *)base;
+}
+
+gel_status gel_param_set(gel_config *cfg, const gel_param_desc *d, double v, gel_error *err)
+{
+    if (!isfinite(v))
+        return gel_fail(err, GEL_EINVAL, NAN, "%s must be a finite number", d->key);
+    int below = d->min_exclusive ? v <= d->min : v < d->min;
+    if (below || v > d->max)
+        return gel_fail(err, GEL_EINVAL, NAN, "%s = %g is out of range %s%g, %g]", d->key, v,
+                        d->min_exclusive ? "(" : "[", d->min, d->max);
+    char *base = (char *)cfg + d->offset;
+    if (d->type == GEL_PARAM_INT) {
+        if (v != floor(v))
+            return gel_fail(err, GEL_EINVAL, NAN, "%s must be an integer, not %g", d->key, v);
+        *(int *)(void *)base = (int)v;
+    } else {
+        *(double *)(void *)base = v;
+    }
+    return GEL_OK;
+}
+
+gel_status gel_config_check(const gel_config *cfg, const char **bad_key, gel_error *err)
+{
+    const char *key = NULL;
+    gel_status st = GEL_OK;
+    if (!isnan(cfg->event.time) && cfg->event.time > cfg->run.t_end) {
+        key = "event.time";
+        st = gel_fail(err, GEL_EINVAL, NAN, "event.time = %g is beyond run.t_end = %g",
+                      cfg->event.time, cfg->run.t_end);
+    } else if (cfg->run.output_dt > cfg->run.t_end) {
+        key = "run.output_dt";
+        st = gel_fail(err, GEL_EINVAL, NAN, "run.output_dt = %g exceeds run.t_end = %g",
+                      cfg->run.output_dt, cfg->run.t_end);
+    } else if (cfg->grid.sup_first * cfg->grid.sup_cells > cfg->model.alpha) {
+        key = "grid.sup_first";
+        st = gel_fail(err, GEL_EINVAL, NAN,
+                      "grid.sup_first = %g times grid.sup_cells = %d exceeds model.alpha = %g",
+                      cfg->grid.sup_first, cfg->grid.sup_cells, cfg->model.alpha);
+    } else if (cfg->solver.dt_max > 0 && cfg->solver.dt_min >= cfg->solver.dt_max) {
+        key = "solver.dt_min";
+        st = gel_fail(err, GEL_EINVAL, NAN, "solver.dt_min = %g is not below solver.dt_max = %g",
+                      cfg->solver.dt_min, cfg->solver.dt_max);
+    }
+    if (bad_key)
+        *bad_key = key;
+    return st;
+}

@@ -1,0 +1,106 @@
+/* Everything that defines a run: the model's parameters (model.md, Table S1), the initial
+ * acid profile, the optional acid-replacement event, the grid, the integrator's tolerances
+ * and the driver's run settings. Plain data with defaults; no globals.
+ *
+ * Every settable field is described once in a table (key, unit, range, whether a change can
+ * apply mid-run), which the preset reader, the preset writer, --set and the control panel
+ * all use: one source of truth for names, units and limits. */
+#ifndef GEL_CONFIG_H
+#define GEL_CONFIG_H
+
+#include <stddef.h>
+
+#include "gel_error.h"
+
+typedef struct {
+    double gamma;     /* bound-copper stress modulus */
+    double chi;       /* bound-acid (COOH) stress modulus */
+    double nu;        /* diffusio-phoretic mobility nu_DP = K eta_DP */
+    double K;         /* k_B T / (v_c pbar) */
+    double phi_p;     /* polymer volume fraction */
+    double phi_star;  /* COO- site volume fraction; initial b = phi_star/2 */
+    double r;         /* reaction rate constant */
+    double xi_c, xi_a;         /* gel diffusivities of copper and acid (units of D) */
+    double xi_c_sup, xi_a_sup; /* supernatant diffusivities */
+    double alpha;     /* supernatant height / H */
+    double Lambda;    /* periodic length / H (2D only) */
+    double poisson;   /* Poisson ratio of the gel (2D only) */
+} gel_model;
+
+typedef struct {
+    double phi_i;  /* acid volume fraction far from the gel */
+    double Gamma;  /* steepness of the tanh front, in zeta = 1 + (z-1)/alpha */
+    double z0;     /* front position in zeta */
+} gel_acid_front;
+
+typedef struct {
+    double time;   /* NaN: no event. At this time the supernatant acid is replaced */
+    double phi_i;  /* by the front profile with this phi_i (same Gamma, z0) */
+} gel_event;
+
+typedef struct {
+    int gel_cells;     /* finite volumes in the gel, 0 < z < 1 */
+    double gel_ratio;  /* size of the bottom gel cell over the top one (1 = uniform) */
+    int sup_cells;     /* finite volumes in the supernatant, 1 < z < 1 + alpha */
+    double sup_first;  /* height of the supernatant cell touching the gel; the rest grow
+                          geometrically to the lid */
+} gel_grid_opts;
+
+typedef struct {
+    double rtol, atol;  /* local error tolerances of the adaptive integrator */
+    double dt_init;     /* first step (0: chosen by the integrator) */
+    double dt_max;      /* largest step (0: unlimited) */
+    double dt_min;      /* floor below which the step counts as collapsed */
+} gel_solver_opts;
+
+typedef struct {
+    double t_end;      /* end of the run, in tau */
+    double output_dt;  /* interval between output rows, in tau */
+} gel_run_opts;
+
+typedef struct {
+    int dimension;     /* 1: the uniaxial column; 2: the periodic film */
+    gel_model model;
+    gel_acid_front front;
+    gel_event event;
+    gel_grid_opts grid;
+    gel_solver_opts solver;
+    gel_run_opts run;
+} gel_config;
+
+/* The paper's strong-acid 1D scene at the default resolution. */
+void gel_config_defaults(gel_config *cfg);
+
+typedef enum { GEL_PARAM_DOUBLE, GEL_PARAM_INT } gel_param_type;
+
+/* How a change mid-run takes effect (for the control panel). */
+typedef enum {
+    GEL_APPLY_LIVE,     /* from now on: the solver rebuilds what depends on it and continues */
+    GEL_APPLY_RESTART   /* changes the initial state or the grid: needs a restart from t = 0 */
+} gel_param_apply;
+
+typedef struct {
+    const char *key;     /* "section.name", as in presets */
+    const char *unit;    /* unit, for comments and the panel */
+    const char *help;    /* one line: what it is */
+    gel_param_type type;
+    size_t offset;       /* into gel_config */
+    double min, max;     /* allowed closed range ... */
+    int min_exclusive;   /* ... unless the lower bound itself is excluded */
+    gel_param_apply apply;
+    int physical;        /* 1 for model parameters shown in the panel's parameter list */
+} gel_param_desc;
+
+const gel_param_desc *gel_param_table(size_t *count);
+const gel_param_desc *gel_param_find(const char *key);
+
+double gel_param_get(const gel_config *cfg, const gel_param_desc *d);
+/* Range-checks v (and integrality for INT) before storing it; on error cfg is unchanged and
+ * err->msg says what is wrong without naming a file. */
+gel_status gel_param_set(gel_config *cfg, const gel_param_desc *d, double v, gel_error *err);
+
+/* Checks that span several keys (the event inside the run, the grid fitting the supernatant).
+ * On error, *bad_key (if non-NULL) names the key to blame. */
+gel_status gel_config_check(const gel_config *cfg, const char **bad_key, gel_error *err);
+
+#endif

@@ -1,0 +1,30 @@
+/* Status codes and error reports of the solver core.
+ * Core functions return a gel_status (0 on success, negative on error) and, on error,
+ * fill a caller-provided gel_error with the code, the simulated time and a message.
+ * The core never prints and never exits. */
+#ifndef GEL_ERROR_H
+#define GEL_ERROR_H
+
+typedef enum {
+    GEL_OK = 0,
+    GEL_EINVAL = -1,   /* a parameter or argument is out of range */
+    GEL_ENOMEM = -2,   /* allocation failed */
+    GEL_ESOLVE = -3,   /* the sparse direct solver failed (singular matrix) */
+    GEL_ENEWTON = -4,  /* Newton's method did not converge even with a fresh Jacobian */
+    GEL_ESTEP = -5,    /* the step size collapsed below its floor */
+    GEL_ENAN = -6      /* a non-finite value appeared in the state */
+} gel_status;
+
+typedef struct {
+    gel_status code;
+    double t;        /* simulated time at which the error occurred (NaN if none) */
+    char msg[256];
+} gel_error;
+
+/* Fill *err (if non-NULL) and return code. printf-style message. */
+gel_status gel_fail(gel_error *err, gel_status code, double t, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+
+const char *gel_status_name(gel_status code);
+
+#endif

@@ -1,0 +1,18 @@
+#ifndef GEL_STATS_H
+#define GEL_STATS_H
+
+/* Work counters since creation. */
+typedef struct {
+    long steps;            /* accepted steps */
+    long rejected;         /* steps rejected by the error test */
+    long newton_iters;     /* Newton iterations, all stages */
+    long newton_fails;     /* stage solves that did not converge (step retried) */
+    long jac_evals;        /* analytic Jacobian evaluations */
+    long factorizations;   /* full numeric factorizations (klu_factor) */
+    long refactorizations; /* numeric refactorizations with the old pivots (klu_refactor) */
+    long rhs_evals;        /* right-hand side evaluations */
+    long solves;           /* triangular solves */
+    double dt;             /* last accepted step */
+} gel_stats;
+
+#endif

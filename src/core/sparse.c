@@ -1,0 +1,133 @@
+#include "sparse.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    int col, row, k;
+} entry;
+
+static int entry_cmp(const void *pa, const void *pb)
+{
+    const entry *a = pa, *b = pb;
+    if (a->col != b->col)
+        return a->col < b->col ? -1 : 1;
+    if (a->row != b->row)
+        return a->row < b->row ? -1 : 1;
+    return (a->k > b->k) - (a->k < b->k);
+}
+
+static gel_status pattern_alloc(sp_pattern *p, int n, int n_emit, int max_nnz)
+{
+    p->Ap = malloc(sizeof(int) * (size_t)(n + 1));
+    p->Ai = malloc(sizeof(int) * (size_t)max_nnz);
+    p->slot = malloc(sizeof(int) * (size_t)(n_emit > 0 ? n_emit : 1));
+    p->diag = malloc(sizeof(int) * (size_t)n);
+    return (p->Ap && p->Ai && p->slot && p->diag) ? GEL_OK : GEL_ENOMEM;
+}
+
+gel_status sp_pattern_build(sp_pattern *p, int n, int n_emit, const int *rows, const int *cols,
+                            gel_error *err)
+{
+    int total = n_emit + n; /* contributions plus one explicit diagonal per row */
+    entry *e = malloc(sizeof(entry) * (size_t)total);
+    *p = (sp_pattern){ .n = n, .n_emit = n_emit };
+    if (!e || pattern_alloc(p, n, n_emit, total) != GEL_OK) {
+        free(e);
+        sp_pattern_free(p);
+        return gel_fail(err, GEL_ENOMEM, NAN, "sparse pattern: out of memory");
+    }
+    for (int k = 0; k < n_emit; k++)
+        e[k] = (entry){ cols[k], rows[k], k };
+    for (int i = 0; i < n; i++)
+        e[n_emit + i] = (entry){ i, i, n_emit + i };
+    qsort(e, (size_t)total, sizeof *e, entry_cmp);
+    int nnz = 0;
+    memset(p->Ap, 0, sizeof(int) * (size_t)(n + 1));
+    for (int j = 0; j < total; j++) {
+        int fresh = j == 0 || e[j].col != e[j - 1].col || e[j].row != e[j - 1].row;
+        if (fresh) {
+            p->Ai[nnz] = e[j].row;
+            p->Ap[e[j].col + 1]++;
+            nnz++;
+        }
+        if (e[j].k < n_emit)
+            p->slot[e[j].k] = nnz - 1;
+        else
+            p->diag[e[j].row] = nnz - 1;
+    }
+    for (int c = 0; c < n; c++)
+        p->Ap[c + 1] += p->Ap[c];
+    p->nnz = nnz;
+    free(e);
+    return GEL_OK;
+}
+
+void sp_pattern_free(sp_pattern *p)
+{
+    free(p->Ap);
+    free(p->Ai);
+    free(p->slot);
+    free(p->diag);
+    p->Ap = p->Ai = p->slot = p->diag = NULL;
+}
+
+gel_status sp_solver_init(sp_solver *s, const sp_pattern *pat, gel_error *err)
+{
+    memset(s, 0, sizeof *s);
+    s->pat = pat;
+    klu_defaults(&s->common);
+    s->Ax = calloc((size_t)pat->nnz, sizeof(double));
+    if (!s->Ax)
+        return gel_fail(err, GEL_ENOMEM, NAN, "sparse solver: out of memory");
+    s->symbolic = klu_analyze(pat->n, pat->Ap, pat->Ai, &s->common);
+    if (!s->symbolic)
+        return gel_fail(err, GEL_ESOLVE, NAN, "klu_analyze failed (status %d)", s->common.status);
+    return GEL_OK;
+}
+
+/* Pivots of an earlier factorization can go bad as values change; a tiny reciprocal
+ * condition estimate (cheap: from U's diagonal) triggers a fresh factorization. */
+static int pivots_still_good(sp_solver *s)
+{
+    if (!klu_rcond(s->symbolic, s->numeric, &s->common))
+        return 0;
+    return s->common.rcond > 1e-13;
+}
+
+gel_status sp_solver_factor(sp_solver *s, int *full, gel_error *err)
+{
+    const sp_pattern *p = s->pat;
+    if (s->numeric) {
+        if (klu_refactor(p->Ap, p->Ai, s->Ax, s->symbolic, s->numeric, &s->common) &&
+            pivots_still_good(s)) {
+            *full = 0;
+            return GEL_OK;
+        }
+        klu_free_numeric(&s->numeric, &s->common);
+    }
+    *full = 1;
+    s->numeric = klu_factor(p->Ap, p->Ai, s->Ax, s->symbolic, &s->common);
+    if (!s->numeric || s->common.status == KLU_SINGULAR)
+        return gel_fail(err, GEL_ESOLVE, NAN, "klu_factor failed: matrix singular (status %d)",
+                        s->common.status);
+    return GEL_OK;
+}
+
+gel_status sp_solver_solve(sp_solver *s, double *b, gel_error *err)
+{
+    if (!klu_solve(s->symbolic, s->numeric, s->pat->n, 1, b, &s->common))
+        return gel_fail(err, GEL_ESOLVE, NAN, "klu_solve failed (status %d)", s->common.status);
+    return GEL_OK;
+}
+
+void sp_solver_free(sp_solver *s)
+{
+    if (s->numeric)
+        klu_free_numeric(&s->numeric, &s->common);
+    if (s->symbolic)
+        klu_free_symbolic(&s->symbolic, &s->common);
+    free(s->Ax);
+    s->Ax = NULL;
+}

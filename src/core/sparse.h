@@ -1,0 +1,43 @@
+/* Sparse matrices with a fixed pattern, and their direct solution with KLU.
+ *
+ * A Jacobian is assembled as a stream of (row, col, value) contributions in a fixed order.
+ * The pattern is built once from that stream; afterwards each contribution k is added into
+ * value slot[k] (duplicates accumulate), so assembly needs no search. KLU analyses the
+ * pattern once; numeric factors are recomputed only when the caller asks for it, reusing
+ * the pivot order (klu_refactor) when the values change smoothly. */
+#ifndef SPARSE_H
+#define SPARSE_H
+
+#include <suitesparse/klu.h>
+
+#include "gel_error.h"
+
+typedef struct {
+    int n, nnz, n_emit;
+    int *Ap, *Ai;  /* compressed sparse column pattern, rows sorted */
+    int *slot;     /* contribution k -> index into the value array */
+    int *diag;     /* index of (i, i), always present */
+} sp_pattern;
+
+/* rows[k], cols[k] for k < n_emit; the diagonal is added if missing. */
+gel_status sp_pattern_build(sp_pattern *p, int n, int n_emit, const int *rows, const int *cols,
+                            gel_error *err);
+void sp_pattern_free(sp_pattern *p);
+
+typedef struct {
+    const sp_pattern *pat;
+    klu_common common;
+    klu_symbolic *symbolic;
+    klu_numeric *numeric;
+    double *Ax;   /* values of the matrix to factor, in the pattern's order */
+} sp_solver;
+
+gel_status sp_solver_init(sp_solver *s, const sp_pattern *pat, gel_error *err);
+/* Factors the current Ax. *full is set to 1 when a full factorization (new pivots) was
+ * needed, 0 when the old pivot order was reused. */
+gel_status sp_solver_factor(sp_solver *s, int *full, gel_error *err);
+/* Solves M x = b in place. */
+gel_status sp_solver_solve(sp_solver *s, double *b, gel_error *err);
+void sp_solver_free(sp_solver *s);
+
+#endif
