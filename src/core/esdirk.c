@@ -28,7 +28,7 @@ enum {
     NEWTON_MAXIT = 6,
     JAC_MAX_AGE = 20,   /* steps before a stale Jacobian is refreshed anyway */
 };
-static const double NEWTON_KAPPA = 0.05; /* Newton stops at this fraction of the tolerance */
+static const double NEWTON_KAPPA = 0.1; /* Newton stops at this fraction of the tolerance */
 static const double GDT_SLACK = 0.3;     /* refactor when gamma dt moved by more than this */
 
 static double *vec(int n) { return calloc((size_t)n, sizeof(double)); }
@@ -88,6 +88,8 @@ static double wrms(const ode_integrator *it, const double *v, const double *y1, 
 
 static double initial_step(ode_integrator *it)
 {
+    if (it->opts.fixed_dt > 0)
+        return it->opts.fixed_dt;
     if (it->opts.dt_init > 0)
         return it->opts.dt_init;
     double d0 = wrms(it, it->y, it->y, it->y), d1 = wrms(it, it->k[0], it->y, it->y);
@@ -110,7 +112,12 @@ void ode_restart(ode_integrator *it, const double *y, double t)
     memcpy(it->f_old, it->k[0], sizeof(double) * (size_t)it->prob.n);
 }
 
-void ode_set_opts(ode_integrator *it, const ode_opts *o) { it->opts = *o; }
+void ode_set_opts(ode_integrator *it, const ode_opts *o)
+{
+    it->opts = *o;
+    if (o->fixed_dt > 0)
+        it->dt = o->fixed_dt;
+}
 
 static gel_status factor_matrix(ode_integrator *it, double gdt, gel_error *err)
 {
@@ -283,23 +290,27 @@ gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err)
                 continue;
             }
             why = FAIL_NEWTON;
+            if (it->opts.fixed_dt > 0)
+                return collapsed(it, dt, why, err);
             it->dt = dt * 0.25;
             continue;
         }
-        double e = it->fixed_step ? 0.0 : error_norm(it, dt);
+        double e = error_norm(it, dt); /* also the finiteness check with fixed steps */
         if (!isfinite(e)) {
             why = FAIL_NAN;
+            if (it->opts.fixed_dt > 0)
+                return collapsed(it, dt, why, err);
             it->dt = dt * 0.25;
             continue;
         }
-        if (e > 1.0) {
+        if (e > 1.0 && !(it->opts.fixed_dt > 0)) {
             why = FAIL_ERROR_TEST;
             it->stats->rejected++;
             it->dt = dt * fmax(0.2, 0.9 * pow(e, -1.0 / 3.0));
             continue;
         }
         accept(it, dt);
-        if (!it->fixed_step) {
+        if (!(it->opts.fixed_dt > 0)) {
             double grow = fmin(why == FAIL_NONE ? 5.0 : 1.0,
                                fmax(0.2, 0.9 * pow(fmax(e, 1e-10), -1.0 / 3.0)));
             /* A step clipped to t_stop says nothing about the size the error allows. */

@@ -29,6 +29,7 @@ typedef struct {
 
 typedef struct {
     double rtol, atol, dt_init, dt_max, dt_min;
+    double fixed_dt; /* > 0: every step has this size and no error control */
 } ode_opts;
 
 /* Butcher table, exposed for the order-condition test. */
@@ -54,7 +55,6 @@ typedef struct {
     int have_jac, jac_age;
     double gdt_factored;  /* gamma dt of the current factorization, 0: none */
     double eta;           /* Newton convergence rate memory */
-    int fixed_step;       /* tests: take exactly dt every step, no error control */
     sp_solver lin;
 } ode_integrator;
 

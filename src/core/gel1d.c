@@ -293,7 +293,8 @@ static void initial_state(const gel1d *s, double *y)
 static ode_opts integrator_opts(const gel_solver_opts *o)
 {
     return (ode_opts){ .rtol = o->rtol, .atol = o->atol, .dt_init = o->dt_init,
-                       .dt_max = o->dt_max, .dt_min = o->dt_min };
+                       .dt_max = o->dt_max, .dt_min = o->dt_min,
+                       .fixed_dt = o->fixed_dt };
 }
 
 static gel_status alloc_arrays(gel1d *s, gel_error *err)
@@ -496,4 +497,60 @@ gel_status gel1d_reconfigure(gel1d *s, const gel_config *cfg, gel_error *err)
     ode_set_opts(&s->integ, &o);
     ode_restart(&s->integ, s->y_out, s->t_out);
     return GEL_OK;
+}
+
+/* ---- diagnostics */
+
+size_t gel1d_state_size(const gel1d *s) { return (size_t)s->n; }
+void gel1d_state_get(const gel1d *s, double *y) { memcpy(y, s->y_out, sizeof(double) * (size_t)s->n); }
+void gel1d_rhs(const gel1d *s, const double *y, double *f) { rhs((void *)s, y, f); }
+
+static double column_mismatch(const gel1d *s, const double *Ax, const double *rowmax, double *y,
+                              int j, double *fp, double *fm)
+{
+    const sp_pattern *p = &s->pattern;
+    double y0 = y[j], h = 1e-6 * fmax(fabs(y0), 1e-3);
+    y[j] = y0 + h;
+    rhs((void *)s, y, fp);
+    y[j] = y0 - h;
+    rhs((void *)s, y, fm);
+    y[j] = y0;
+    for (int i = 0; i < s->n; i++)
+        fp[i] = (fp[i] - fm[i]) / (2 * h);
+    for (int q = p->Ap[j]; q < p->Ap[j + 1]; q++)
+        fp[p->Ai[q]] -= Ax[q];
+    double worst = 0;
+    for (int i = 0; i < s->n; i++)
+        worst = fmax(worst, fabs(fp[i]) / fmax(rowmax[i], 1.0)); /* rows may be all zero */
+    return worst;
+}
+
+double gel1d_jacobian_check(const gel1d *s)
+{
+    const sp_pattern *p = &s->pattern;
+    size_t n = (size_t)s->n;
+    double *Ax = calloc((size_t)p->nnz, sizeof(double));
+    double *contrib = calloc((size_t)p->n_emit, sizeof(double));
+    double *rowmax = calloc(n, sizeof(double)), *y = malloc(sizeof(double) * n);
+    double *fp = malloc(sizeof(double) * n), *fm = malloc(sizeof(double) * n);
+    double worst = -1;
+    if (Ax && contrib && rowmax && y && fp && fm) {
+        memcpy(y, s->y_out, sizeof(double) * n);
+        jac((void *)s, y, contrib);
+        for (int k = 0; k < p->n_emit; k++)
+            Ax[p->slot[k]] += contrib[k];
+        for (int j = 0; j < s->n; j++)
+            for (int q = p->Ap[j]; q < p->Ap[j + 1]; q++)
+                rowmax[p->Ai[q]] = fmax(rowmax[p->Ai[q]], fabs(Ax[q]));
+        worst = 0;
+        for (int j = 0; j < s->n; j++)
+            worst = fmax(worst, column_mismatch(s, Ax, rowmax, y, j, fp, fm));
+    }
+    free(Ax);
+    free(contrib);
+    free(rowmax);
+    free(y);
+    free(fp);
+    free(fm);
+    return worst;
 }

@@ -62,4 +62,16 @@ gel_status gel1d_field_set(gel1d *s, gel_field f, const double *values, gel_erro
  * restarts at the current output time with a fresh Jacobian. Restart-class changes are refused. */
 gel_status gel1d_reconfigure(gel1d *s, const gel_config *cfg, gel_error *err);
 
+/* Compares the analytic Jacobian with centred differences of the right-hand side at the
+ * current output state, column by column (entries outside the pattern count too).
+ * Returns the largest difference relative to the largest Jacobian entry of its row, or a
+ * negative value if memory ran out. A diagnostic for tests. */
+double gel1d_jacobian_check(const gel1d *s);
+
+/* The semi-discrete system itself, for tests of other integrators (e.g. where explicit ones
+ * fail): the size of the state vector, a copy of it at the output time, and f(y). */
+size_t gel1d_state_size(const gel1d *s);
+void gel1d_state_get(const gel1d *s, double *y);
+void gel1d_rhs(const gel1d *s, const double *y, double *f);
+
 #endif

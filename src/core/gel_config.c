@@ -16,10 +16,11 @@ void gel_config_defaults(gel_config *cfg)
     cfg->front = (gel_acid_front){ .phi_i = 0.006, .Gamma = 125.0, .z0 = 1.04 };
     cfg->event = (gel_event){ .time = NAN, .phi_i = 3e-4 };
     cfg->grid = (gel_grid_opts){
-        .gel_cells = 50, .gel_ratio = 1.0, .sup_cells = 60, .sup_first = 0.02,
+        .gel_cells = 36, .gel_ratio = 1.0, .sup_cells = 90, .sup_first = 0.2,
     };
     cfg->solver = (gel_solver_opts){
-        .rtol = 1e-5, .atol = 1e-9, .dt_init = 0.0, .dt_max = 0.0, .dt_min = 1e-12,
+        .rtol = 1e-4, .atol = 1e-8, .dt_init = 0.0, .dt_max = 0.0, .dt_min = 1e-12,
+        .fixed_dt = 0.0,
     };
     cfg->run = (gel_run_opts){ .t_end = 12.0, .output_dt = 0.01 };
 }
@@ -65,6 +66,8 @@ static const gel_param_desc table[] = {
     { "solver.dt_init", "tau", "first step (0: automatic)", D, OFF(solver.dt_init), 0, 1e3, 0, LIVE, 0 },
     { "solver.dt_max", "tau", "largest step (0: unlimited)", D, OFF(solver.dt_max), 0, 1e6, 0, LIVE, 0 },
     { "solver.dt_min", "tau", "step floor: a smaller step is a failure", D, OFF(solver.dt_min), 0, 1, 1, LIVE, 0 },
+
+    { "solver.fixed_dt", "tau", "constant step without error control (0: adaptive)", D, OFF(solver.fixed_dt), 0, 1e3, 0, LIVE, 0 },
 
     { "run.t_end", "tau", "end of the run", D, OFF(run.t_end), 0, 1e6, 1, LIVE, 0 },
     { "run.output_dt", "tau", "interval between output rows", D, OFF(run.output_dt), 0, 1e6, 1, LIVE, 0 },

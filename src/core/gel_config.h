@@ -51,6 +51,8 @@ typedef struct {
     double dt_init;     /* first step (0: chosen by the integrator) */
     double dt_max;      /* largest step (0: unlimited) */
     double dt_min;      /* floor below which the step counts as collapsed */
+    double fixed_dt;    /* > 0: constant steps with no error control (for order and
+                           stability studies); 0: adaptive */
 } gel_solver_opts;
 
 typedef struct {

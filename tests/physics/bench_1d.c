@@ -1,0 +1,175 @@
+/* Benchmark of the 1D solver (not a pass/fail test): the strong-acid preset to t = 12 at its
+ * own resolution. Prints the median wall time of 5 runs in-process and of 5 whole gelview
+ * processes, the work counters, the error max |h - h_fine| against a run on a 4x refined grid
+ * with 1000x tighter tolerances, and a work-precision table over tolerances and grids.
+ * usage: bench_1d PRESET [GELVIEW] */
+#include <math.h>
+#include <spawn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+#include <time.h>
+
+#include "gel1d.h"
+#include "preset.h"
+
+extern char **environ;
+
+enum { RUNS = 5 };
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* One run to t_end with outputs every output_dt; h per output row into h (may be NULL). */
+static double run(const gel_config *cfg, double *h, gel_stats *stats)
+{
+    gel1d *s;
+    gel_error err;
+    int rows = (int)llround(cfg->run.t_end / cfg->run.output_dt);
+    double t0 = now();
+    if (gel1d_create(cfg, &s, &err) != GEL_OK) {
+        fprintf(stderr, "bench: %s\n", err.msg);
+        exit(1);
+    }
+    for (int k = 0; k <= rows; k++) {
+        gel1d_outputs o;
+        if (gel1d_advance(s, k * cfg->run.output_dt, &err) != GEL_OK) {
+            fprintf(stderr, "bench: failed at t = %g: %s\n", err.t, err.msg);
+            exit(1);
+        }
+        gel1d_outputs_get(s, &o);
+        if (h)
+            h[k] = o.h;
+    }
+    double wall = now() - t0;
+    if (stats)
+        *stats = *gel1d_stats(s);
+    gel1d_free(&s);
+    return wall;
+}
+
+static double max_diff(const double *a, const double *b, int n)
+{
+    double m = 0;
+    for (int k = 0; k < n; k++)
+        m = fmax(m, fabs(a[k] - b[k]));
+    return m;
+}
+
+static gel_config refined(const gel_config *cfg)
+{
+    gel_config f = *cfg;
+    f.grid.gel_cells *= 4;
+    f.grid.sup_cells *= 4;
+    f.grid.sup_first /= 4;
+    f.solver.rtol *= 1e-3;
+    f.solver.atol *= 1e-3;
+    return f;
+}
+
+static double process_median(const char *gelview, const char *preset_path)
+{
+    double w[RUNS];
+    char *argv[] = { (char *)gelview, "--headless", (char *)preset_path, "--csv", "/dev/null", NULL };
+    for (int r = 0; r < RUNS; r++) {
+        pid_t pid;
+        int status;
+        double t0 = now();
+        if (posix_spawn(&pid, gelview, NULL, NULL, argv, environ) != 0 ||
+            waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+            return NAN;
+        w[r] = now() - t0;
+    }
+    return median(w, RUNS);
+}
+
+/* Work-precision: wall time against error for tolerances and grids around the preset's. */
+static void work_precision(const gel_config *cfg, const double *h_fine, int rows)
+{
+    static const double tols[] = { 1e-3, 1e-4, 1e-5, 1e-6 };
+    static const int scale[] = { 1, 2, 4 }; /* grid size over half the preset's */
+    double *h = malloc(sizeof *h * (size_t)(rows + 1));
+    printf("\nwork-precision (median of %d; error against the same fine run)\n", RUNS);
+    printf("  %-10s %-8s %10s %8s %10s\n", "cells", "rtol", "ms", "steps", "max|dh|");
+    for (size_t g = 0; h && g < sizeof scale / sizeof scale[0]; g++) {
+        for (size_t t = 0; t < sizeof tols / sizeof tols[0]; t++) {
+            gel_config c = *cfg;
+            c.grid.gel_cells = cfg->grid.gel_cells * scale[g] / 2;
+            c.grid.sup_cells = cfg->grid.sup_cells * scale[g] / 2;
+            c.grid.sup_first = cfg->grid.sup_first * 2 / scale[g];
+            c.solver.rtol = tols[t];
+            c.solver.atol = tols[t] * 1e-4;
+            double w[RUNS];
+            gel_stats st;
+            for (int r = 0; r < RUNS; r++)
+                w[r] = run(&c, h, &st);
+            printf("  %3d+%-6d %-8.0e %10.2f %8ld %10.2e\n", c.grid.gel_cells, c.grid.sup_cells,
+                   tols[t], 1e3 * median(w, RUNS), st.steps, max_diff(h, h_fine, rows + 1));
+        }
+    }
+    free(h);
+}
+
+static void load_or_die(const char *path, gel_config *cfg)
+{
+    preset p;
+    preset_error err;
+    if (preset_init(&p, &err) != 0 || preset_load(&p, path, &err) != 0 || preset_check(&p, &err) != 0) {
+        fprintf(stderr, "%s\n", err.msg);
+        exit(2);
+    }
+    *cfg = p.cfg;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fprintf(stderr, "usage: bench_1d PRESET [GELVIEW]\n");
+        return 2;
+    }
+    gel_config cfg;
+    load_or_die(argv[1], &cfg);
+    cfg.run.t_end = 12.0;
+    int rows = (int)llround(cfg.run.t_end / cfg.run.output_dt);
+    double *h = malloc(sizeof *h * (size_t)(rows + 1)), *hf = malloc(sizeof *hf * (size_t)(rows + 1));
+    if (!h || !hf)
+        return 1;
+    gel_config fine = refined(&cfg);
+    run(&fine, hf, NULL);
+    double w[RUNS];
+    gel_stats st;
+    for (int r = 0; r < RUNS; r++)
+        w[r] = run(&cfg, h, &st);
+    printf("strong acid 1D, %d+%d cells, rtol %g, atol %g, to t = %g with %d output rows\n",
+           cfg.grid.gel_cells, cfg.grid.sup_cells, cfg.solver.rtol, cfg.solver.atol, cfg.run.t_end, rows + 1);
+    printf("  median wall time in-process : %.2f ms (%d runs)\n", 1e3 * median(w, RUNS), RUNS);
+    if (argc > 2)
+        printf("  median whole gelview process: %.2f ms (%d runs, CSV to /dev/null)\n",
+               1e3 * process_median(argv[2], argv[1]), RUNS);
+    printf("  steps %ld (rejected %ld), Newton iterations %ld (failed stage solves %ld)\n", st.steps,
+           st.rejected, st.newton_iters, st.newton_fails);
+    printf("  Jacobians %ld, factorizations %ld full + %ld refactor, solves %ld, f evals %ld\n",
+           st.jac_evals, st.factorizations, st.refactorizations, st.solves, st.rhs_evals);
+    printf("  max |h - h_fine| = %.2e (fine: %d+%d cells, rtol %g)\n", max_diff(h, hf, rows + 1),
+           fine.grid.gel_cells, fine.grid.sup_cells, fine.solver.rtol);
+    work_precision(&cfg, hf, rows);
+    free(h);
+    free(hf);
+    return 0;
+}

@@ -1,0 +1,23 @@
+# Physics tests: each links only the solver core and compares with an exact solution, a
+# conservation law, a convergence order or the paper's numbers (model.md).
+support = static_library('physics_support', 'support.c', dependencies : [core_dep])
+support_dep = declare_dependency(link_with : support, dependencies : [core_dep])
+
+physics_tests = {
+  'strong_acid_1d' : 'test_strong_acid.c',
+  'weak_acid_1d' : 'test_weak_acid.c',
+  'exact_diffusion' : 'test_exact_diffusion.c',
+  'grid_convergence_1d' : 'test_grid_convergence.c',
+  'esdirk_table' : 'test_esdirk.c',
+  'stability_1d' : 'test_stability.c',
+}
+foreach name, src : physics_tests
+  exe = executable('test_' + name, src, dependencies : [support_dep])
+  test(name, exe, suite : 'physics', timeout : 300)
+endforeach
+
+# Benchmark (not a pass/fail test): meson test -C build --benchmark -v
+bench_1d = executable('bench_1d', 'bench_1d.c', dependencies : [io_dep])
+benchmark('bench_1d', bench_1d,
+  args : [meson.project_source_root() / 'presets' / 'strong_acid_1d', gelview],
+  timeout : 600)

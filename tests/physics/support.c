@@ -1,0 +1,56 @@
+#include "support.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static int failures;
+
+void run_series(const gel_config *cfg, double t_end, double dt, series *out)
+{
+    gel1d *s;
+    gel_error err;
+    if (gel1d_create(cfg, &s, &err) != GEL_OK) {
+        fprintf(stderr, "gel1d_create: %s\n", err.msg);
+        exit(1);
+    }
+    out->n = (int)llround(t_end / dt) + 1;
+    out->dt = dt;
+    out->row = calloc((size_t)out->n, sizeof *out->row);
+    if (!out->row)
+        exit(1);
+    for (int k = 0; k < out->n; k++) {
+        if (gel1d_advance(s, k * dt, &err) != GEL_OK) {
+            fprintf(stderr, "run failed at t = %g: %s\n", err.t, err.msg);
+            exit(1);
+        }
+        gel1d_outputs_get(s, &out->row[k]);
+    }
+    out->stats = *gel1d_stats(s);
+    gel1d_free(&s);
+}
+
+void series_free(series *s)
+{
+    free(s->row);
+    s->row = NULL;
+}
+
+double series_max_dh(const series *a, const series *b)
+{
+    double m = 0;
+    int n = a->n < b->n ? a->n : b->n;
+    for (int k = 0; k < n; k++)
+        m = fmax(m, fabs(a->row[k].h - b->row[k].h));
+    return m;
+}
+
+int check(int ok, const char *what, double got, const char *bound)
+{
+    printf("%-4s %s = %.6g (want %s)\n", ok ? "ok" : "FAIL", what, got, bound);
+    if (!ok)
+        failures++;
+    return ok;
+}
+
+int checks_result(void) { return failures ? 1 : 0; }

@@ -1,0 +1,25 @@
+/* Shared helpers of the physics tests: run the 1D column on a fixed output grid and check. */
+#ifndef TEST_SUPPORT_H
+#define TEST_SUPPORT_H
+
+#include "gel1d.h"
+
+typedef struct {
+    int n;              /* rows, t = k * dt for k < n */
+    double dt;
+    gel1d_outputs *row;
+    gel_stats stats;
+} series;
+
+/* Runs cfg from 0 to t_end with outputs every dt; exits the test with a message on failure. */
+void run_series(const gel_config *cfg, double t_end, double dt, series *out);
+void series_free(series *s);
+/* Largest |h_a - h_b| over the common rows (same dt). */
+double series_max_dh(const series *a, const series *b);
+
+/* Records a failed check (printing what, got and the bound); returns the condition. */
+int check(int ok, const char *what, double got, const char *bound);
+/* Exit status for main: 0 when every check passed. */
+int checks_result(void);
+
+#endif
