@@ -27,6 +27,9 @@ const esdirk_table *esdirk_table_get(void) { return &table; }
 enum {
     NEWTON_MAXIT = 6,
     JAC_MAX_AGE = 20,   /* steps before a stale Jacobian is refreshed anyway */
+    SLOW_ITERS = 2,     /* a stage needing more Newton iterations asks for a fresh J: with
+                           fast reactions J drifts within a few steps, and an analytic J plus a
+                           refactorization costs about one extra iteration (measured) */
 };
 static const double NEWTON_KAPPA = 0.1; /* Newton stops at this fraction of the tolerance */
 static const double GDT_SLACK = 0.3;     /* refactor when gamma dt moved by more than this */
@@ -152,7 +155,8 @@ static void eval_jacobian(ode_integrator *it)
 /* Makes sure M = I - gdt J is factored for this step; refreshes J when asked or too old. */
 static gel_status prepare_matrix(ode_integrator *it, double gdt, int fresh_jac, gel_error *err)
 {
-    if ((fresh_jac && it->jac_age > 0) || !it->have_jac || it->jac_age >= JAC_MAX_AGE)
+    int stale = it->jac_age >= JAC_MAX_AGE || (it->jac_age > 0 && it->max_iters > SLOW_ITERS);
+    if ((fresh_jac && it->jac_age > 0) || !it->have_jac || stale)
         eval_jacobian(it);
     if (it->gdt_factored > 0 && fabs(gdt / it->gdt_factored - 1.0) <= GDT_SLACK)
         return GEL_OK;
@@ -187,6 +191,8 @@ static int newton_stage(ode_integrator *it, double gdt, gel_error *err, gel_stat
         }
         if (eta * dn <= NEWTON_KAPPA || dn == 0.0) {
             it->eta = eta;
+            if (m + 1 > it->max_iters)
+                it->max_iters = m + 1;
             return 1;
         }
         prev = dn;
@@ -281,6 +287,7 @@ gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err)
             return collapsed(it, dt, why, err);
         if ((st = prepare_matrix(it, table.gamma * dt, fresh_jac, err)) != GEL_OK)
             return st;
+        it->max_iters = 0;
         if (!run_stages(it, dt, err, &st)) {
             if (st != GEL_OK)
                 return st;
@@ -320,16 +327,32 @@ gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err)
     }
 }
 
-void ode_interpolate(const ode_integrator *it, double t_out, double *y_out)
+void ode_hermite_weights(const ode_integrator *it, double t_out, double w[4])
 {
-    int n = it->prob.n;
     double h = it->t - it->t_old;
     if (h <= 0 || t_out >= it->t) {
-        memcpy(y_out, it->y, sizeof(double) * (size_t)n);
+        w[0] = w[1] = w[3] = 0;
+        w[2] = 1;
         return;
     }
     double s = (t_out - it->t_old) / h, s2 = s * s, s3 = s2 * s;
-    double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-    for (int i = 0; i < n; i++)
-        y_out[i] = h00 * it->y_old[i] + h10 * h * it->f_old[i] + h01 * it->y[i] + h11 * h * it->k[0][i];
+    w[0] = 2 * s3 - 3 * s2 + 1;
+    w[1] = h * (s3 - 2 * s2 + s);
+    w[2] = -2 * s3 + 3 * s2;
+    w[3] = h * (s3 - s2);
+}
+
+void ode_interpolate(const ode_integrator *it, double t_out, double *y_out)
+{
+    double w[4];
+    ode_hermite_weights(it, t_out, w);
+    for (int i = 0; i < it->prob.n; i++)
+        y_out[i] = w[0] * it->y_old[i] + w[1] * it->f_old[i] + w[2] * it->y[i] + w[3] * it->k[0][i];
+}
+
+double ode_interpolate_component(const ode_integrator *it, double t_out, int i)
+{
+    double w[4];
+    ode_hermite_weights(it, t_out, w);
+    return w[0] * it->y_old[i] + w[1] * it->f_old[i] + w[2] * it->y[i] + w[3] * it->k[0][i];
 }

@@ -55,6 +55,7 @@ typedef struct {
     int have_jac, jac_age;
     double gdt_factored;  /* gamma dt of the current factorization, 0: none */
     double eta;           /* Newton convergence rate memory */
+    int max_iters;        /* most Newton iterations of a stage in the last attempt */
     sp_solver lin;
 } ode_integrator;
 
@@ -68,7 +69,11 @@ void ode_restart(ode_integrator *it, const double *y, double t);
 void ode_set_opts(ode_integrator *it, const ode_opts *o);
 /* One accepted step that does not pass t_stop (it lands on t_stop exactly if it would). */
 gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err);
-/* State at t_out in [t_old, t] from the last step. */
+/* State at t_out in [t_old, t] from the last step, whole or one component. */
 void ode_interpolate(const ode_integrator *it, double t_out, double *y_out);
+double ode_interpolate_component(const ode_integrator *it, double t_out, int i);
+/* Weights w with y(t_out) = w0 y_old + w1 f_old + w2 y + w3 f (f: derivatives), so that
+ * linear functionals of the state can be interpolated without forming it. */
+void ode_hermite_weights(const ode_integrator *it, double t_out, double w[4]);
 
 #endif

@@ -25,6 +25,9 @@
 #include "esdirk.h"
 #include "sparse.h"
 
+/* Linear functionals of the state that make up the outputs. */
+enum { F_U_TOP, F_BOUND_CU, F_BOUND_ACID, F_FREE_CU, F_FREE_ACID, F_P_INT, F_C_IF, GEL1D_N_FUN };
+
 struct gel1d {
     gel_config cfg;
     gel_grid1d grid;
@@ -36,7 +39,16 @@ struct gel1d {
     ode_integrator integ;
     gel_stats stats;
     double t_out;         /* current output time */
-    double *y_out;        /* state at t_out */
+    gel1d_outputs out;    /* outputs at t_out */
+    /* The state at t_out is interpolated lazily: outputs are linear functionals of the
+     * state, so they are interpolated from the functionals of the step's end points (once
+     * per step, not once per output row); the whole state is formed only when asked for
+     * or before the integrator leaves the step that holds t_out. */
+    double *y_out;        /* state at t_out when y_out_fresh */
+    int y_out_fresh;
+    double *y_work;       /* scratch state for restarts */
+    double fun[4][GEL1D_N_FUN]; /* functionals of y_old, f_old, y, f of the current step */
+    int fun_fresh;
     int event_pending;
 };
 
@@ -290,6 +302,20 @@ static void initial_state(const gel1d *s, double *y)
 
 /* ---- life cycle */
 
+static void update_outputs(gel1d *s);
+
+/* Restarts the integrator at (y, t), which becomes the output state. */
+static void restart(gel1d *s, const double *y, double t)
+{
+    ode_restart(&s->integ, y, t);
+    if (y != s->y_out)
+        memcpy(s->y_out, y, sizeof(double) * (size_t)s->n);
+    s->t_out = t;
+    s->y_out_fresh = 1;
+    s->fun_fresh = 0;
+    update_outputs(s);
+}
+
 static ode_opts integrator_opts(const gel_solver_opts *o)
 {
     return (ode_opts){ .rtol = o->rtol, .atol = o->atol, .dt_init = o->dt_init,
@@ -304,7 +330,8 @@ static gel_status alloc_arrays(gel1d *s, gel_error *err)
     s->Ta = malloc(sizeof(double) * (size_t)nc);
     s->Wu = malloc(sizeof(double) * (size_t)s->ng);
     s->y_out = malloc(sizeof(double) * (size_t)s->n);
-    if (!s->Tc || !s->Ta || !s->Wu || !s->y_out)
+    s->y_work = malloc(sizeof(double) * (size_t)s->n);
+    if (!s->Tc || !s->Ta || !s->Wu || !s->y_out || !s->y_work)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
     return GEL_OK;
 }
@@ -340,7 +367,7 @@ gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err)
     }
     initial_state(s, s->y_out);
     s->event_pending = !isnan(cfg->event.time);
-    ode_restart(&s->integ, s->y_out, 0.0);
+    restart(s, s->y_out, 0.0);
     *out = s;
     return GEL_OK;
 }
@@ -357,18 +384,30 @@ void gel1d_free(gel1d **ps)
     free(s->Ta);
     free(s->Wu);
     free(s->y_out);
+    free(s->y_work);
     free(s);
     *ps = NULL;
 }
 
 /* ---- time stepping */
 
+/* Forms the state at t_out before the integrator leaves the step that holds it. */
+static void keep_output_state(gel1d *s)
+{
+    if (!s->y_out_fresh) {
+        ode_interpolate(&s->integ, s->t_out, s->y_out);
+        s->y_out_fresh = 1;
+    }
+}
+
 static gel_status step_to(gel1d *s, double t_target, double t_stop, gel_error *err)
 {
     while (s->integ.t < t_target) {
+        keep_output_state(s);
         gel_status st = ode_step(&s->integ, t_stop, err);
         if (st != GEL_OK)
             return st;
+        s->fun_fresh = 0;
     }
     return GEL_OK;
 }
@@ -377,10 +416,9 @@ static gel_status step_to(gel1d *s, double t_target, double t_stop, gel_error *e
  * event's phi_i; the gel and everything else carry on. The integrator restarts there. */
 static void apply_event(gel1d *s)
 {
-    double *y = s->integ.y;
-    set_supernatant_acid(s, s->cfg.event.phi_i, y);
-    memcpy(s->y_out, y, sizeof(double) * (size_t)s->n);
-    ode_restart(&s->integ, s->y_out, s->cfg.event.time);
+    memcpy(s->y_work, s->integ.y, sizeof(double) * (size_t)s->n);
+    set_supernatant_acid(s, s->cfg.event.phi_i, s->y_work);
+    restart(s, s->y_work, s->cfg.event.time);
     s->event_pending = 0;
 }
 
@@ -399,8 +437,11 @@ gel_status gel1d_advance(gel1d *s, double t_out, gel_error *err)
     gel_status st = step_to(s, t_out, t_stop, err);
     if (st != GEL_OK)
         return st;
-    ode_interpolate(&s->integ, t_out, s->y_out);
-    s->t_out = t_out;
+    if (t_out != s->t_out) {
+        s->t_out = t_out;
+        s->y_out_fresh = 0;
+    }
+    update_outputs(s);
     return GEL_OK;
 }
 
@@ -413,24 +454,49 @@ const gel_grid1d *gel1d_grid(const gel1d *s) { return &s->grid; }
 
 static double pressure_offset(const gel_model *m) { return 0.5 * m->K * m->phi_p * m->phi_p; }
 
-void gel1d_outputs_get(const gel1d *s, gel1d_outputs *o)
+/* The linear parts of the outputs (constants such as h = 1 + u and the pressure offset are
+ * added when the outputs are assembled). Also valid for derivatives of the state. */
+static void functionals(const gel1d *s, const double *y, double *F)
 {
-    const double *y = s->y_out, *w = s->grid.width;
-    const gel_model *m = &s->cfg.model;
-    *o = (gel1d_outputs){ .t = s->t_out, .h = 1.0 + y[iu(s->ng)], .c_interface = c_interface(s, y) };
+    const double *w = s->grid.width;
+    for (int q = 0; q < GEL1D_N_FUN; q++)
+        F[q] = 0;
+    F[F_U_TOP] = y[iu(s->ng)];
+    F[F_C_IF] = c_interface(s, y);
     for (int i = 0; i < s->ng; i++) {
-        o->bound_cu += w[i] * y[ib(i)];
-        o->bound_acid += w[i] * y[ibeta(i)];
-        o->p_avg += w[i] * (flux_S(s, y, i) - pressure_offset(m));
+        F[F_BOUND_CU] += w[i] * y[ib(i)];
+        F[F_BOUND_ACID] += w[i] * y[ibeta(i)];
+        F[F_P_INT] += w[i] * flux_S(s, y, i);
     }
-    double free_cu = 0, free_acid = 0;
     for (int j = 0; j < s->grid.n; j++) {
-        free_cu += w[j] * y[ic(s, j)];
-        free_acid += w[j] * y[ia(s, j)];
+        F[F_FREE_CU] += w[j] * y[ic(s, j)];
+        F[F_FREE_ACID] += w[j] * y[ia(s, j)];
     }
-    o->cu_total = o->bound_cu + free_cu;
-    o->acid_total = o->bound_acid + free_acid;
 }
+
+static void update_outputs(gel1d *s)
+{
+    const ode_integrator *it = &s->integ;
+    if (!s->fun_fresh) {
+        const double *v[4] = { it->y_old, it->f_old, it->y, it->k[0] };
+        for (int q = 0; q < 4; q++)
+            functionals(s, v[q], s->fun[q]);
+        s->fun_fresh = 1;
+    }
+    double w[4], F[GEL1D_N_FUN];
+    ode_hermite_weights(it, s->t_out, w);
+    for (int q = 0; q < GEL1D_N_FUN; q++)
+        F[q] = w[0] * s->fun[0][q] + w[1] * s->fun[1][q] + w[2] * s->fun[2][q] + w[3] * s->fun[3][q];
+    s->out = (gel1d_outputs){
+        .t = s->t_out, .h = 1.0 + F[F_U_TOP], .bound_cu = F[F_BOUND_CU],
+        .bound_acid = F[F_BOUND_ACID], .cu_total = F[F_BOUND_CU] + F[F_FREE_CU],
+        .acid_total = F[F_BOUND_ACID] + F[F_FREE_ACID],
+        .p_avg = F[F_P_INT] - pressure_offset(&s->cfg.model), /* gel depth 1 */
+        .c_interface = F[F_C_IF],
+    };
+}
+
+void gel1d_outputs_get(const gel1d *s, gel1d_outputs *o) { *o = s->out; }
 
 size_t gel1d_field_size(const gel1d *s, gel_field f)
 {
@@ -451,22 +517,35 @@ static int field_index(const gel1d *s, gel_field f, int k)
     return -1;
 }
 
+static double state_value(const gel1d *s, int i)
+{
+    return s->y_out_fresh ? s->y_out[i] : ode_interpolate_component(&s->integ, s->t_out, i);
+}
+
+static double pressure_at(const gel1d *s, int i)
+{
+    const gel_model *m = &s->cfg.model;
+    double u_top = state_value(s, iu(i + 1)), u_bot = i > 0 ? state_value(s, iu(i)) : 0.0;
+    return (u_top - u_bot) / s->grid.width[i] + m->gamma * state_value(s, ib(i)) +
+           m->chi * state_value(s, ibeta(i)) - m->nu * state_value(s, ic(s, i)) - pressure_offset(m);
+}
+
 void gel1d_field_get(const gel1d *s, gel_field f, double *v)
 {
     int n = (int)gel1d_field_size(s, f);
     for (int k = 0; k < n; k++)
-        v[k] = f == GEL_FIELD_P ? flux_S(s, s->y_out, k) - pressure_offset(&s->cfg.model)
-                                : s->y_out[field_index(s, f, k)];
+        v[k] = f == GEL_FIELD_P ? pressure_at(s, k) : state_value(s, field_index(s, f, k));
 }
 
 gel_status gel1d_field_set(gel1d *s, gel_field f, const double *v, gel_error *err)
 {
     if (f == GEL_FIELD_P)
         return gel_fail(err, GEL_EINVAL, s->t_out, "the pressure is derived and cannot be set");
+    keep_output_state(s);
     int n = (int)gel1d_field_size(s, f);
     for (int k = 0; k < n; k++)
         s->y_out[field_index(s, f, k)] = v[k];
-    ode_restart(&s->integ, s->y_out, s->t_out);
+    restart(s, s->y_out, s->t_out);
     return GEL_OK;
 }
 
@@ -495,14 +574,21 @@ gel_status gel1d_reconfigure(gel1d *s, const gel_config *cfg, gel_error *err)
     build_coefficients(s);
     ode_opts o = integrator_opts(&cfg->solver);
     ode_set_opts(&s->integ, &o);
-    ode_restart(&s->integ, s->y_out, s->t_out);
+    keep_output_state(s);
+    restart(s, s->y_out, s->t_out);
     return GEL_OK;
 }
 
 /* ---- diagnostics */
 
 size_t gel1d_state_size(const gel1d *s) { return (size_t)s->n; }
-void gel1d_state_get(const gel1d *s, double *y) { memcpy(y, s->y_out, sizeof(double) * (size_t)s->n); }
+void gel1d_state_get(const gel1d *s, double *y)
+{
+    if (s->y_out_fresh)
+        memcpy(y, s->y_out, sizeof(double) * (size_t)s->n);
+    else
+        ode_interpolate(&s->integ, s->t_out, y);
+}
 void gel1d_rhs(const gel1d *s, const double *y, double *f) { rhs((void *)s, y, f); }
 
 static double column_mismatch(const gel1d *s, const double *Ax, const double *rowmax, double *y,
@@ -535,7 +621,7 @@ double gel1d_jacobian_check(const gel1d *s)
     double *fp = malloc(sizeof(double) * n), *fm = malloc(sizeof(double) * n);
     double worst = -1;
     if (Ax && contrib && rowmax && y && fp && fm) {
-        memcpy(y, s->y_out, sizeof(double) * n);
+        gel1d_state_get(s, y);
         jac((void *)s, y, contrib);
         for (int k = 0; k < p->n_emit; k++)
             Ax[p->slot[k]] += contrib[k];
