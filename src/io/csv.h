@@ -1,0 +1,18 @@
+/* CSV time series of a run: one header line, then one row per output time.
+ * Every row is flushed as it is written, so a run that fails or is killed leaves every row
+ * up to that point on disk. */
+#ifndef CSV_H
+#define CSV_H
+
+#include <stdio.h>
+
+#include "gel1d.h"
+
+/* The column names, comma-separated; the first six are fixed by the project's contract. */
+extern const char csv_header[];
+
+/* Write the header line / one row, then fflush. Return 0, or -1 on a write error (errno set). */
+int csv_write_header(FILE *f);
+int csv_write_row(FILE *f, const gel1d_outputs *o, const gel_stats *st);
+
+#endif

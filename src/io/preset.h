@@ -1,0 +1,81 @@
+/* Presets: INI files that set keys of the parameter table (gel_config.h) over the defaults.
+ *
+ *     ; comment
+ *     [model]
+ *     gamma = 5.2389   ; pbar: bound-copper stress modulus
+ *
+ * Key "gamma" in section [model] is the table key "model.gamma". Every error (syntax, unknown
+ * section or key, malformed or out-of-range number, duplicate key, unreadable file, a check
+ * across keys) is reported as one line "ORIGIN: message" in a preset_error, where ORIGIN is
+ * "FILE:LINE" for a preset line ("FILE:0" means the file as a whole) or the command-line
+ * argument that set the key ("--set key=value"). The library never prints and never exits.
+ *
+ * Numbers are read with strtod in the C locale: a program that calls setlocale() must keep
+ * LC_NUMERIC as "C". */
+#ifndef PRESET_H
+#define PRESET_H
+
+#include <stdio.h>
+
+#include "gel_config.h"
+
+enum {
+    PRESET_MAX_KEYS = 64,     /* room for the parameter table (checked at run time) */
+    PRESET_ORIGIN_MAX = 256,  /* "FILE:LINE" or "--set key=value", truncated if longer */
+    PRESET_MSG_MAX = 640
+};
+
+typedef struct {
+    char msg[PRESET_MSG_MAX];  /* one line, no trailing newline: "ORIGIN: message" */
+} preset_error;
+
+/* The parsed configuration and where each table key was set, indexed like gel_param_table(). */
+typedef struct {
+    gel_config cfg;
+    int line[PRESET_MAX_KEYS];      /* preset line that set the key; 0: not set by the file */
+    int seq[PRESET_MAX_KEYS];       /* order of setting (0: default); later settings are larger */
+    int by_arg[PRESET_MAX_KEYS];    /* 1 if last set by a command-line argument */
+    char origin[PRESET_MAX_KEYS][PRESET_ORIGIN_MAX]; /* "" while the key has its default */
+    char file[PRESET_ORIGIN_MAX];   /* name of the last preset file loaded ("" if none) */
+    int next_seq;
+} preset;
+
+/* Defaults (gel_config_defaults), no key set. Returns 0, or -1 if the table outgrew
+ * PRESET_MAX_KEYS (a build problem, reported in err). */
+int preset_init(preset *p, preset_error *err);
+
+/* Reads a preset file over p (normally fresh from preset_init). Returns 0, or -1 with the
+ * first error by line in err; on error p may be partly updated. Cross-key checks are left to
+ * preset_check(), so that command-line overrides can still be applied. */
+int preset_load(preset *p, const char *path, preset_error *err);
+/* The same from an open stream; name is used in messages. */
+int preset_load_stream(preset *p, FILE *f, const char *name, preset_error *err);
+
+/* Sets one table key from its text; origin ("FILE:LINE", "--until 5") prefixes any error
+ * message and is remembered for blame. Returns 0 or -1. */
+int preset_set(preset *p, const char *key, const char *value, const char *origin,
+               preset_error *err);
+
+/* "key=value" from the command line's --set; errors read "--set key=value: message". */
+int preset_apply_override(preset *p, const char *assignment, preset_error *err);
+
+/* gel_config_check() on p->cfg; an error blames the place that set the offending key. */
+int preset_check(const preset *p, preset_error *err);
+
+/* Formats msg as "ORIGIN: msg" for the place most likely responsible: a key named in msg
+ * that was set on the command line, else bad_key where it was set, else any key named in msg
+ * that was set, else the file as a whole. For errors found after loading (for instance when
+ * the solver refuses the configuration). */
+void preset_blame(const preset *p, const char *bad_key, const char *msg, preset_error *err);
+
+/* Strict number parsing: the whole text must be a finite number. Returns 0, or -1 with a
+ * message (without origin) in err. */
+int preset_parse_number(const char *text, double *v, preset_error *err);
+
+/* Writes cfg as a preset that preset_load() reads back to the same values: every key, with
+ * its unit and help as a comment; an unset event.time is written commented out. title
+ * becomes the header comment (may be NULL). Returns 0, or -1 on a write error (errno set).
+ * Write to a temporary name and rename it into place in the caller. */
+int preset_write(FILE *f, const gel_config *cfg, const char *title);
+
+#endif

@@ -1,0 +1,413 @@
+/* The command line: reads a preset, applies --set/--until, runs the 1D column and writes the
+ * CSV time series. The only file that sees every layer; the only function that exits is main.
+ *
+ * Exit status: 0 the run finished; 1 the run failed (the CSV keeps every row produced);
+ * 2 bad usage or bad input (nothing written, not even an empty CSV file). */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "csv.h"
+#include "gel1d.h"
+#include "preset.h"
+
+#ifndef GELVIEW_VERSION
+#define GELVIEW_VERSION "unknown"
+#endif
+
+enum { EXIT_RUN_FAILED = 1, EXIT_BAD_INPUT = 2 };
+static const double MAX_ROWS = 1e8;  /* more output rows than this is surely a typo */
+
+typedef struct {
+    int headless, quiet, help, version;
+    const char *preset;
+    const char *csv;        /* NULL: no CSV; "-": standard output */
+    const char *until;
+    const char **sets;      /* the --set arguments in order */
+    int n_sets;
+} options;
+
+/* ---- usage ---- */
+
+static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static int usage_error(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("gelview: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    fputs(" (see gelview --help)\n", stderr);
+    va_end(ap);
+    return EXIT_BAD_INPUT;
+}
+
+static void print_range(FILE *f, const gel_param_desc *d)
+{
+    char buf[64];
+    if (d->type == GEL_PARAM_INT)
+        snprintf(buf, sizeof buf, "integer %g..%g", d->min, d->max);
+    else
+        snprintf(buf, sizeof buf, "%s%g, %g]", d->min_exclusive ? "(" : "[", d->min, d->max);
+    fprintf(f, "%-20s", buf);
+}
+
+static void print_keys(FILE *f)
+{
+    size_t count;
+    const gel_param_desc *t = gel_param_table(&count);
+    gel_config def;
+    gel_config_defaults(&def);
+    fprintf(f, "%-18s %-26s %-20s %-10s %s\n", "KEY", "UNIT", "RANGE", "DEFAULT", "MEANING");
+    for (size_t i = 0; i < count; i++) {
+        fprintf(f, "%-18s %-26s ", t[i].key, t[i].unit);
+        print_range(f, &t[i]);
+        double v = gel_param_get(&def, &t[i]);
+        if (isnan(v))
+            fprintf(f, " %-10s %s\n", "unset", t[i].help);
+        else
+            fprintf(f, " %-10g %s\n", v, t[i].help);
+    }
+}
+
+static void print_help(FILE *f)
+{
+    fputs("Usage: gelview --headless PRESET [--until T] [--csv FILE] [--set KEY=VALUE]... [--quiet]\n"
+          "       gelview PRESET            (on a terminal; the control panel comes later)\n"
+          "       gelview --help | --version\n"
+          "\n"
+          "Simulates the swelling of a copper-loaded polyacrylate gel under acid (1D column).\n"
+          "\n"
+          "Options:\n"
+          "  --headless       run without the control panel (required when not on a terminal)\n"
+          "  --until T        end the run at time T (tau), overriding run.t_end\n"
+          "  --csv FILE       write the time series to FILE ('-': standard output), one row\n"
+          "                   per run.output_dt from t = 0, flushed as it is produced; the\n"
+          "                   columns are t,h,bound_cu,cu_total,acid_total,p_avg,bound_acid,\n"
+          "                   c_interface,steps,dt\n"
+          "  --set KEY=VALUE  override a preset key (repeatable, applied in order)\n"
+          "  --quiet          print no progress and no summary (errors are still printed)\n"
+          "  --help           print this help and exit\n"
+          "  --version        print the version and exit\n"
+          "\n"
+          "Exit status: 0 done; 1 the run failed (the CSV keeps the rows so far);\n"
+          "2 bad usage or input (one line FILE:LINE: message on stderr, nothing written).\n"
+          "\n"
+          "A preset is an INI file: '[section]' headers, then 'name = value ; comment'.\n"
+          "Key 'name' in section [sec] is KEY sec.name below; absent keys keep their default.\n"
+          "Without event.time there is no acid-replacement event. Units: lengths in H (gel\n"
+          "thickness), time in tau, stresses in pbar, concentrations as volume fractions.\n"
+          "\n", f);
+    print_keys(f);
+}
+
+/* ---- arguments ---- */
+
+/* Matches "--name VALUE" and "--name=VALUE"; returns 1 and sets *value on a match,
+ * 0 if argv[*i] is another option, -1 if the value is missing. */
+static int option_value(int argc, char **argv, int *i, const char *name, const char **value)
+{
+    size_t n = strlen(name);
+    if (strncmp(argv[*i], name, n) != 0)
+        return 0;
+    if (argv[*i][n] == '=') {
+        *value = argv[*i] + n + 1;
+        return 1;
+    }
+    if (argv[*i][n] != '\0')
+        return 0;
+    if (*i + 1 >= argc)
+        return -1;
+    *value = argv[++*i];
+    return 1;
+}
+
+static int parse_flag(const char *arg, options *o)
+{
+    if (strcmp(arg, "--headless") == 0)
+        o->headless = 1;
+    else if (strcmp(arg, "--quiet") == 0)
+        o->quiet = 1;
+    else if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0)
+        o->help = 1;
+    else if (strcmp(arg, "--version") == 0)
+        o->version = 1;
+    else
+        return 0;
+    return 1;
+}
+
+/* One argument (or an option and its value); returns 0 or an exit status. */
+static int parse_one(int argc, char **argv, int *i, options *o)
+{
+    static const char *const with_value[] = { "--until", "--csv", "--set" };
+    const char *v = NULL;
+    if (parse_flag(argv[*i], o))
+        return 0;
+    for (int k = 0; k < 3; k++) {
+        int m = option_value(argc, argv, i, with_value[k], &v);
+        if (m < 0)
+            return usage_error("%s needs a value", with_value[k]);
+        if (m == 0)
+            continue;
+        if (k == 0)
+            o->until = v;
+        else if (k == 1)
+            o->csv = v;
+        else
+            o->sets[o->n_sets++] = v;
+        return 0;
+    }
+    if (argv[*i][0] == '-' && argv[*i][1] != '\0')
+        return usage_error("unknown option '%s'", argv[*i]);
+    if (o->preset)
+        return usage_error("more than one preset given ('%s' and '%s')", o->preset, argv[*i]);
+    o->preset = argv[*i];
+    return 0;
+}
+
+static int parse_args(int argc, char **argv, options *o)
+{
+    for (int i = 1; i < argc; i++) {
+        int rc = parse_one(argc, argv, &i, o);
+        if (rc)
+            return rc;
+    }
+    if (o->help || o->version)
+        return 0;
+    if (!o->preset)
+        return usage_error("no preset given");
+    return 0;
+}
+
+/* ---- the preset ---- */
+
+static int row_count_ok(const preset *p, preset_error *err)
+{
+    const gel_run_opts *r = &p->cfg.run;
+    char msg[200];
+    if (r->t_end / r->output_dt <= MAX_ROWS)
+        return 1;
+    snprintf(msg, sizeof msg, "run.t_end / run.output_dt = %g output rows is more than %g",
+             r->t_end / r->output_dt, MAX_ROWS);
+    preset_blame(p, "run.output_dt", msg, err);
+    return 0;
+}
+
+/* File, then --set in order, then --until; then the cross-key checks. */
+static int load_preset(const options *o, preset *p, preset_error *err)
+{
+    if (preset_init(p, err) || preset_load(p, o->preset, err))
+        return -1;
+    for (int i = 0; i < o->n_sets; i++)
+        if (preset_apply_override(p, o->sets[i], err))
+            return -1;
+    if (o->until) {
+        char origin[PRESET_ORIGIN_MAX];
+        snprintf(origin, sizeof origin, "--until %s", o->until);
+        if (preset_set(p, "run.t_end", o->until, origin, err))
+            return -1;
+    }
+    if (preset_check(p, err) || !row_count_ok(p, err))
+        return -1;
+    if (p->cfg.dimension != 1) {
+        preset_blame(p, "scene.dimension", "scene.dimension = 2 (the periodic film) is not "
+                     "available yet: the 2D solver comes in a later version", err);
+        return -1;
+    }
+    return 0;
+}
+
+/* ---- the run ---- */
+
+typedef struct {
+    const options *o;
+    gel1d *s;
+    FILE *csv;
+    FILE *report;         /* where the progress and the summary go (NULL: nowhere) */
+    double peak_h, peak_t, h0, last_h;
+    long rows;
+    double wall0, last_progress;
+} job;
+
+static double wall_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Output time k: k * output_dt (no accumulated drift), the last one exactly t_end.
+ * Returns 0 when there are no more. */
+static int output_time(const gel_run_opts *r, long k, double *t)
+{
+    const double slack = 1e-9;  /* relative to output_dt: a multiple this close is t_end */
+    long n = (long)floor(r->t_end / r->output_dt + slack);  /* whole intervals */
+    long last = fabs(n * r->output_dt - r->t_end) <= slack * r->output_dt ? n : n + 1;
+    if (k > last)
+        return 0;
+    *t = k == last ? r->t_end : k * r->output_dt;
+    return 1;
+}
+
+static int write_row(job *j)
+{
+    gel1d_outputs out;
+    gel1d_outputs_get(j->s, &out);
+    if (j->rows == 0 || out.h > j->peak_h) {
+        j->peak_h = out.h;
+        j->peak_t = out.t;
+    }
+    if (j->rows++ == 0)
+        j->h0 = out.h;
+    j->last_h = out.h;
+    if (j->csv && csv_write_row(j->csv, &out, gel1d_stats(j->s))) {
+        fprintf(stderr, "gelview: cannot write %s: %s\n", j->o->csv, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+/* A one-line progress display, redrawn at most twice a second on a terminal. */
+static void show_progress(job *j, double t, double t_end, int last)
+{
+    if (!j->report || !isatty(fileno(j->report)))
+        return;
+    double now = wall_seconds();
+    if (!last && now - j->last_progress < 0.5)
+        return;
+    j->last_progress = now;
+    fprintf(j->report, "\rt = %-10.4g of %g  h = %.6f  steps = %ld%s", t, t_end,
+            j->last_h, gel1d_stats(j->s)->steps,
+            last ? "\n" : "");
+    fflush(j->report);
+}
+
+static void print_summary(const job *j)
+{
+    const gel_stats *st = gel1d_stats(j->s);
+    if (!j->report)
+        return;
+    fprintf(j->report, "gelview: %s: t = %g reached, %ld output rows, %ld steps (%ld rejected), "
+            "%.2f s wall\n", j->o->preset, gel1d_time(j->s), j->rows, st->steps, st->rejected,
+            wall_seconds() - j->wall0);
+    fprintf(j->report, "  h(0) = %.6f   final h = %.6f   peak h = %.6f at t = %g\n", j->h0,
+            j->last_h, j->peak_h, j->peak_t);
+}
+
+/* Rows at every output time; returns 0, or an exit status after saying what went wrong. */
+static int run_loop(job *j)
+{
+    const gel_run_opts *r = &gel1d_config(j->s)->run;
+    double t;
+    if (write_row(j))
+        return EXIT_RUN_FAILED;
+    for (long k = 1; output_time(r, k, &t); k++) {
+        gel_error gerr;
+        if (gel1d_advance(j->s, t, &gerr) != GEL_OK) {
+            show_progress(j, gel1d_time(j->s), r->t_end, 1);
+            double when = isnan(gerr.t) ? gel1d_time(j->s) : gerr.t;
+            fprintf(stderr, "gelview: run failed at t = %.9g: %s\n", when,
+                    gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
+            return EXIT_RUN_FAILED;
+        }
+        if (write_row(j))
+            return EXIT_RUN_FAILED;
+        show_progress(j, t, r->t_end, 0);
+    }
+    show_progress(j, gel1d_time(j->s), r->t_end, 1);
+    print_summary(j);
+    return 0;
+}
+
+/* Opens the CSV ("-": standard output) and writes its header; NULL after saying why. */
+static FILE *open_csv(const char *path)
+{
+    FILE *f = strcmp(path, "-") == 0 ? stdout : fopen(path, "w");
+    if (!f) {
+        fprintf(stderr, "gelview: cannot create %s: %s\n", path, strerror(errno));
+        return NULL;
+    }
+    if (csv_write_header(f)) {
+        fprintf(stderr, "gelview: cannot write %s: %s\n", path, strerror(errno));
+        if (f != stdout)
+            fclose(f);
+        return NULL;
+    }
+    return f;
+}
+
+static int close_csv(const options *o, FILE *f)
+{
+    if (!f || f == stdout)
+        return 0;
+    if (fclose(f) == 0)
+        return 0;
+    fprintf(stderr, "gelview: cannot write %s: %s\n", o->csv, strerror(errno));
+    return EXIT_RUN_FAILED;
+}
+
+/* The solver is built before the CSV is opened, so that a configuration it refuses leaves
+ * no file behind. */
+static int run_job(const options *o, const preset *p)
+{
+    job j = { .o = o, .wall0 = wall_seconds() };
+    gel_error gerr;
+    if (gel1d_create(&p->cfg, &j.s, &gerr) != GEL_OK) {
+        preset_error perr;
+        preset_blame(p, NULL, gerr.msg, &perr);
+        if (gerr.code == GEL_EINVAL) {
+            fprintf(stderr, "%s\n", perr.msg);
+            return EXIT_BAD_INPUT;
+        }
+        fprintf(stderr, "gelview: run failed at t = 0: %s\n",
+                gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
+        return EXIT_RUN_FAILED;
+    }
+    int rc = 0;
+    if (o->csv && !(j.csv = open_csv(o->csv)))
+        rc = EXIT_BAD_INPUT;
+    j.report = o->quiet ? NULL : j.csv == stdout ? stderr : stdout;
+    if (rc == 0)
+        rc = run_loop(&j);
+    int crc = close_csv(o, j.csv);
+    gel1d_free(&j.s);
+    return rc ? rc : crc;
+}
+
+/* Without --headless gelview wants a terminal (for the control panel, in a later version;
+ * until then it runs the job and prints a summary there). */
+static int needs_headless(const options *o)
+{
+    if (o->headless || (isatty(STDIN_FILENO) && isatty(STDOUT_FILENO)))
+        return 0;
+    fprintf(stderr, "gelview: not on a terminal: use gelview --headless %s [--csv FILE]\n",
+            o->preset);
+    return 1;
+}
+
+int main(int argc, char **argv)
+{
+    options o = { .sets = calloc((size_t)argc, sizeof(const char *)) };
+    preset *p = malloc(sizeof *p);
+    preset_error err;
+    int rc = (!o.sets || !p) ? EXIT_RUN_FAILED : parse_args(argc, argv, &o);
+    if (rc == 0 && o.help)
+        print_help(stdout);
+    else if (rc == 0 && o.version)
+        printf("gelview %s\n", GELVIEW_VERSION);
+    else if (rc == 0 && needs_headless(&o))
+        rc = EXIT_BAD_INPUT;
+    else if (rc == 0 && load_preset(&o, p, &err)) {
+        fprintf(stderr, "%s\n", err.msg);
+        rc = EXIT_BAD_INPUT;
+    } else if (rc == 0)
+        rc = run_job(&o, p);
+    free(p);
+    free(o.sets);
+    return rc;
+}

@@ -1,0 +1,137 @@
+#!/bin/bash
+# The gelview command line, end to end. Usage: cli.sh GELVIEW PRESETS_DIR
+# Each check prints FAIL with what it saw; the script exits 1 if any check failed.
+set -u
+gelview=$1 presets=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0 checks=0
+
+check() {  # check DESCRIPTION COMMAND...: the command must succeed
+    local what=$1
+    shift
+    checks=$((checks + 1))
+    if ! "$@"; then
+        echo "FAIL: $what"
+        failures=$((failures + 1))
+    fi
+}
+
+# run ARGS...: runs gelview (stdin not a terminal), keeping status, stdout and stderr.
+run() {
+    "$gelview" "$@" <"$work/null" >"$work/out" 2>"$work/err"
+    status=$?
+}
+: >"$work/null"
+
+lines() { wc -l <"$1"; }
+has() { grep -q -- "$1" "$2"; }
+status_is() { [ "$status" -eq "$1" ] || { echo "  exit status $status, want $1; stderr:"; cat "$work/err"; false; }; }
+one_line_matching() {  # stderr is exactly one line and matches the extended regex $1
+    [ "$(lines "$work/err")" -eq 1 ] && grep -Eq -- "$1" "$work/err" ||
+        { echo "  stderr, want one line matching $1:"; cat "$work/err"; false; }
+}
+absent() { [ ! -e "$1" ] || { echo "  $1 exists"; false; }; }
+
+# ---- bad input: exit 2, one line FILE:LINE: message, no CSV file ----
+printf '; a bad preset\n[model]\ngamma = 1\nnot_a_key = 3\n' >"$work/bad.ini"
+run --headless "$work/bad.ini" --csv "$work/bad.csv"
+check "unknown key: exit 2" status_is 2
+check "unknown key: one line FILE:4:" one_line_matching "^$work/bad.ini:4: .*not_a_key"
+check "unknown key: no CSV created" absent "$work/bad.csv"
+
+printf '[model]\ngamma = 1.0abc\n' >"$work/num.ini"
+run --headless "$work/num.ini" --csv "$work/num.csv"
+check "malformed number: exit 2" status_is 2
+check "malformed number: one line FILE:2:" one_line_matching "^$work/num.ini:2: .*1\.0abc"
+check "malformed number: no CSV created" absent "$work/num.csv"
+
+run --headless "$work/missing.ini" --csv "$work/missing.csv"
+check "missing preset: exit 2" status_is 2
+check "missing preset: one line FILE:0:" one_line_matching "^$work/missing.ini:0: cannot open"
+check "missing preset: no CSV created" absent "$work/missing.csv"
+
+run --headless "$presets/strong_acid_1d" --set model.xi_a=-1 --csv "$work/set.csv"
+check "bad --set: exit 2" status_is 2
+check "bad --set: one line naming it" one_line_matching "^--set model.xi_a=-1: .*out of range"
+check "bad --set: no CSV created" absent "$work/set.csv"
+
+run --headless "$presets/weak_acid_1d" --until 5 --csv "$work/until.csv"
+check "--until before the event: exit 2" status_is 2
+check "--until before the event: blamed" one_line_matching "^--until 5: event.time = 8.4"
+check "--until before the event: no CSV created" absent "$work/until.csv"
+
+printf '[scene]\n\ndimension = 2\n' >"$work/2d.ini"
+run --headless "$work/2d.ini" --csv "$work/2d.csv"
+check "2D scene: exit 2" status_is 2
+check "2D scene: one line FILE:3: naming the 2D solver" one_line_matching "^$work/2d.ini:3: .*2D"
+check "2D scene: no CSV created" absent "$work/2d.csv"
+
+run --headless "$presets/strong_acid_1d" --frobnicate
+check "unknown option: exit 2" status_is 2
+check "unknown option: one line" one_line_matching "unknown option '--frobnicate'"
+
+run --headless
+check "no preset: exit 2" status_is 2
+
+# ---- help and version ----
+run --help
+check "--help: exit 0" status_is 0
+for word in --headless --csv --set --until --quiet --version model.gamma run.output_dt event.time; do
+    check "--help mentions $word" has "$word" "$work/out"
+done
+check "--help lists units and ranges" grep -Eq '^model\.xi_a +D +\(0, 1e\+06\]' "$work/out"
+run --version
+check "--version: exit 0 and a version" eval '[ "$status" -eq 0 ] && grep -Eq "^gelview [0-9]" "$work/out"'
+
+# ---- without --headless and without a terminal: a hint, exit 2, nothing written ----
+run "$presets/strong_acid_1d" --csv "$work/tty.csv"
+check "no terminal: exit 2" status_is 2
+check "no terminal: one line hinting at --headless" one_line_matching "--headless"
+check "no terminal: no CSV created" absent "$work/tty.csv"
+
+# ---- a short run: the CSV ----
+run --headless "$presets/strong_acid_1d" --until 0.1 --csv "$work/a.csv"
+csv=$work/a.csv
+check "run: exit 0" status_is 0
+check "run: header" grep -q '^t,h,bound_cu,cu_total,acid_total,p_avg,' <(head -1 "$csv")
+check "run: 11 rows for t = 0..0.1" eval '[ "$(lines "$csv")" -eq 12 ]'
+check "run: first row at t = 0" eval '[ "$(sed -n 2p "$csv" | cut -d, -f1)" = 0 ]'
+check "run: rows every 0.01 without drift" awk -F, 'NR > 1 { k = NR - 2; d = $1 - k * 0.01;
+    if (d > 1e-12 || d < -1e-12) { print "  row " NR ": t = " $1; bad = 1 } } END { exit bad }' "$csv"
+check "run: 10 columns in every row" awk -F, 'NF != 10 { bad = 1 } END { exit bad }' "$csv"
+check "run: h(0) = 1 - gamma phi*/2" awk -F, 'NR == 2 { d = $2 - 0.9057; exit !(d < 1e-3 && d > -1e-3) }' "$csv"
+check "run: summary with peak h on stdout" has "peak h" "$work/out"
+
+run --headless "$presets/strong_acid_1d" --until 0.105 --quiet --csv "$work/b.csv"
+check "odd end time: exit 0" status_is 0
+check "odd end time: last row at t = 0.105" eval '[ "$(tail -1 "$work/b.csv" | cut -d, -f1)" = 0.105 ]'
+check "odd end time: 12 rows" eval '[ "$(lines "$work/b.csv")" -eq 13 ]'
+check "--quiet: nothing on stdout" eval '[ ! -s "$work/out" ]'
+
+run --headless "$presets/strong_acid_1d" --until 0.02 --quiet --csv -
+check "--csv -: header and 3 rows on stdout" eval '[ "$status" -eq 0 ] && [ "$(lines "$work/out")" -eq 4 ] && head -1 "$work/out" | grep -q "^t,h,"'
+
+# ---- a failing run: exit 1, when and why on stderr, the rows before the failure kept ----
+# The step floor is raised above what the integrator needs; which values make it collapse
+# depends on the solver, so each case first checks that it did fail.
+fail_case() {  # fail_case NAME MIN_ROWS PRESET ARGS...
+    local name=$1 min_rows=$2 preset=$3
+    shift 3
+    run --headless "$presets/$preset" --csv "$work/$name.csv" --quiet "$@"
+    local f=$work/$name.csv
+    check "$name: exit 1" status_is 1
+    check "$name: one line saying when and why" one_line_matching '^gelview: run failed at t = [0-9.e+-]+: .*step'
+    local t_fail
+    t_fail=$(sed -n 's/^gelview: run failed at t = \([0-9.e+-]*\):.*/\1/p' "$work/err")
+    check "$name: CSV header kept" grep -q '^t,h,bound_cu,' <(head -1 "$f")
+    check "$name: at least $min_rows rows kept" eval '[ "$(($(lines "$f") - 1))" -ge '"$min_rows"' ]'
+    check "$name: failure time on stderr" [ -n "$t_fail" ]
+    check "$name: rows up to the failure time ${t_fail:-?}" awk -F, -v tf="${t_fail:-0}" \
+        'NR > 1 { last = $1; if ($1 > tf + 1e-9) bad = 1 } END { exit bad || last < tf - 0.01 - 1e-9 }' "$f"
+}
+fail_case collapse_at_start 1 strong_acid_1d --set solver.dt_min=0.5 --set solver.rtol=1e-9
+fail_case collapse_at_event 800 weak_acid_1d --set solver.dt_min=1e-3
+
+echo "$failures of $checks checks failed"
+[ "$failures" -eq 0 ]

@@ -1,0 +1,32 @@
+# Tests: one executable (or script) per concern. Suites: 'io' (presets, CSV), 'cli' (the
+# gelview command), 'fuzz' (clang builds only), and the physics suites below.
+presets_dir = meson.project_source_root() / 'presets'
+bash = find_program('bash')
+
+# ---- io and command line --------------------------------------------------------------
+
+test_preset = executable('test_preset', 'test_preset.c',
+  dependencies : [io_dep],
+  c_args : ['-DPRESET_DIR="' + presets_dir + '"'])
+test('preset', test_preset, suite : 'io')
+
+test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
+
+# The fuzz target needs clang's libFuzzer. Its parser sources are compiled into it (rather
+# than linked from io_lib) so that -fsanitize=fuzzer instruments them for coverage; it needs
+# no solver code, only the parameter table.
+if cc.get_id() == 'clang'
+  fuzz_preset = executable('fuzz_preset',
+    'fuzz_preset.c',
+    files('..' / 'src' / 'io' / 'preset.c', '..' / 'src' / 'core' / 'gel_config.c',
+          '..' / 'src' / 'core' / 'gel_error.c'),
+    include_directories : [inc_core, inc_io],
+    dependencies : [inih_dep, m_dep],
+    c_args : ['-fsanitize=fuzzer'],
+    link_args : ['-fsanitize=fuzzer'])
+  test('fuzz_preset', bash, args : [files('fuzz.sh'), fuzz_preset, presets_dir, '60'],
+    suite : 'fuzz', timeout : 150)
+endif
+
+# ---- physics (solver core; these link only core_dep) -----------------------------------
+subdir('physics')
