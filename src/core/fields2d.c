@@ -1,0 +1,52 @@
+#include "fields2d.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static double *copy_of(const double *v, int n)
+{
+    double *c = malloc(sizeof(double) * (size_t)n);
+    if (c)
+        memcpy(c, v, sizeof(double) * (size_t)n);
+    return c;
+}
+
+gel_status gel_fields2d_alloc(gel_fields2d *f, int nx, double Lambda, const gel_grid1d *z,
+                              gel_error *err)
+{
+    memset(f, 0, sizeof *f);
+    f->nx = nx;
+    f->Lambda = Lambda;
+    f->z = (gel_grid1d){ .n_gel = z->n_gel, .n_sup = z->n_sup, .n = z->n };
+    f->z.face = copy_of(z->face, z->n + 1);
+    f->z.center = copy_of(z->center, z->n);
+    f->z.width = copy_of(z->width, z->n);
+    size_t all = (size_t)z->n * (size_t)nx, gel = (size_t)z->n_gel * (size_t)nx;
+    size_t nodes = (size_t)(z->n_gel + 1) * (size_t)nx;
+    f->ux = calloc(nodes, sizeof(double));
+    f->uz = calloc(nodes, sizeof(double));
+    f->vx = calloc(all, sizeof(double));
+    f->vz = calloc(all, sizeof(double));
+    f->c = calloc(all, sizeof(double));
+    f->a = calloc(all, sizeof(double));
+    f->b = calloc(gel, sizeof(double));
+    f->beta = calloc(gel, sizeof(double));
+    f->p = calloc(gel, sizeof(double));
+    if (!f->z.face || !f->z.center || !f->z.width || !f->ux || !f->uz || !f->vx || !f->vz ||
+        !f->c || !f->a || !f->b || !f->beta || !f->p) {
+        gel_fields2d_free(f);
+        return gel_fail(err, GEL_ENOMEM, NAN, "fields2d: out of memory");
+    }
+    return GEL_OK;
+}
+
+void gel_fields2d_free(gel_fields2d *f)
+{
+    double **all[] = { &f->ux, &f->uz, &f->vx, &f->vz, &f->c, &f->a, &f->b, &f->beta, &f->p };
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) {
+        free(*all[i]);
+        *all[i] = NULL;
+    }
+    gel_grid1d_free(&f->z);
+}
