@@ -54,6 +54,7 @@ core_lib = static_library('gelcore',
   'src/core/esdirk.c',
   'src/core/gel1d.c',
   'src/core/fields2d.c',
+  'src/core/sim.c',
   include_directories : inc_core,
   dependencies : [m_dep, suitesparse_dep])
 core_dep = declare_dependency(link_with : core_lib, include_directories : inc_core,

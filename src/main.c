@@ -13,7 +13,7 @@
 #include <unistd.h>
 
 #include "csv.h"
-#include "gel1d.h"
+#include "sim.h"
 #include "preset.h"
 
 #ifndef GELVIEW_VERSION
@@ -214,11 +214,6 @@ static int load_preset(const options *o, preset *p, preset_error *err)
     }
     if (preset_check(p, err) || !row_count_ok(p, err))
         return -1;
-    if (p->cfg.dimension != 1) {
-        preset_blame(p, "scene.dimension", "scene.dimension = 2 (the periodic film) is not "
-                     "available yet: the 2D solver comes in a later version", err);
-        return -1;
-    }
     return 0;
 }
 
@@ -226,7 +221,7 @@ static int load_preset(const options *o, preset *p, preset_error *err)
 
 typedef struct {
     const options *o;
-    gel1d *s;
+    gel_sim *s;
     FILE *csv;
     FILE *report;         /* where the progress and the summary go (NULL: nowhere) */
     double peak_h, peak_t, h0, last_h;
@@ -256,8 +251,8 @@ static int output_time(const gel_run_opts *r, long k, double *t)
 
 static int write_row(job *j)
 {
-    gel1d_outputs out;
-    gel1d_outputs_get(j->s, &out);
+    gel_outputs out;
+    gel_sim_outputs(j->s, &out);
     if (j->rows == 0 || out.h > j->peak_h) {
         j->peak_h = out.h;
         j->peak_t = out.t;
@@ -265,7 +260,7 @@ static int write_row(job *j)
     if (j->rows++ == 0)
         j->h0 = out.h;
     j->last_h = out.h;
-    if (j->csv && csv_write_row(j->csv, &out, gel1d_stats(j->s))) {
+    if (j->csv && csv_write_row(j->csv, &out, gel_sim_stats(j->s))) {
         fprintf(stderr, "gelview: cannot write %s: %s\n", j->o->csv, strerror(errno));
         return -1;
     }
@@ -282,18 +277,18 @@ static void show_progress(job *j, double t, double t_end, int last)
         return;
     j->last_progress = now;
     fprintf(j->report, "\rt = %-10.4g of %g  h = %.6f  steps = %ld%s", t, t_end,
-            j->last_h, gel1d_stats(j->s)->steps,
+            j->last_h, gel_sim_stats(j->s)->steps,
             last ? "\n" : "");
     fflush(j->report);
 }
 
 static void print_summary(const job *j)
 {
-    const gel_stats *st = gel1d_stats(j->s);
+    const gel_stats *st = gel_sim_stats(j->s);
     if (!j->report)
         return;
     fprintf(j->report, "gelview: %s: t = %g reached, %ld output rows, %ld steps (%ld rejected), "
-            "%.2f s wall\n", j->o->preset, gel1d_time(j->s), j->rows, st->steps, st->rejected,
+            "%.2f s wall\n", j->o->preset, gel_sim_time(j->s), j->rows, st->steps, st->rejected,
             wall_seconds() - j->wall0);
     fprintf(j->report, "  h(0) = %.6f   final h = %.6f   peak h = %.6f at t = %g\n", j->h0,
             j->last_h, j->peak_h, j->peak_t);
@@ -302,15 +297,15 @@ static void print_summary(const job *j)
 /* Rows at every output time; returns 0, or an exit status after saying what went wrong. */
 static int run_loop(job *j)
 {
-    const gel_run_opts *r = &gel1d_config(j->s)->run;
+    const gel_run_opts *r = &gel_sim_config(j->s)->run;
     double t;
     if (write_row(j))
         return EXIT_RUN_FAILED;
     for (long k = 1; output_time(r, k, &t); k++) {
         gel_error gerr;
-        if (gel1d_advance(j->s, t, &gerr) != GEL_OK) {
-            show_progress(j, gel1d_time(j->s), r->t_end, 1);
-            double when = isnan(gerr.t) ? gel1d_time(j->s) : gerr.t;
+        if (gel_sim_advance(j->s, t, &gerr) != GEL_OK) {
+            show_progress(j, gel_sim_time(j->s), r->t_end, 1);
+            double when = isnan(gerr.t) ? gel_sim_time(j->s) : gerr.t;
             fprintf(stderr, "gelview: run failed at t = %.9g: %s\n", when,
                     gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
             return EXIT_RUN_FAILED;
@@ -319,7 +314,7 @@ static int run_loop(job *j)
             return EXIT_RUN_FAILED;
         show_progress(j, t, r->t_end, 0);
     }
-    show_progress(j, gel1d_time(j->s), r->t_end, 1);
+    show_progress(j, gel_sim_time(j->s), r->t_end, 1);
     print_summary(j);
     return 0;
 }
@@ -357,7 +352,7 @@ static int run_job(const options *o, const preset *p)
 {
     job j = { .o = o, .wall0 = wall_seconds() };
     gel_error gerr;
-    if (gel1d_create(&p->cfg, &j.s, &gerr) != GEL_OK) {
+    if (gel_sim_create(&p->cfg, &j.s, &gerr) != GEL_OK) {
         preset_error perr;
         preset_blame(p, NULL, gerr.msg, &perr);
         if (gerr.code == GEL_EINVAL) {
@@ -375,7 +370,7 @@ static int run_job(const options *o, const preset *p)
     if (rc == 0)
         rc = run_loop(&j);
     int crc = close_csv(o, j.csv);
-    gel1d_free(&j.s);
+    gel_sim_free(&j.s);
     return rc ? rc : crc;
 }
 

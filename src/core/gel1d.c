@@ -39,7 +39,7 @@ struct gel1d {
     ode_integrator integ;
     gel_stats stats;
     double t_out;         /* current output time */
-    gel1d_outputs out;    /* outputs at t_out */
+    gel_outputs out;    /* outputs at t_out */
     /* The state at t_out is interpolated lazily: outputs are linear functionals of the
      * state, so they are interpolated from the functionals of the step's end points (once
      * per step, not once per output row); the whole state is formed only when asked for
@@ -487,7 +487,7 @@ static void update_outputs(gel1d *s)
     ode_hermite_weights(it, s->t_out, w);
     for (int q = 0; q < GEL1D_N_FUN; q++)
         F[q] = w[0] * s->fun[0][q] + w[1] * s->fun[1][q] + w[2] * s->fun[2][q] + w[3] * s->fun[3][q];
-    s->out = (gel1d_outputs){
+    s->out = (gel_outputs){
         .t = s->t_out, .h = 1.0 + F[F_U_TOP], .bound_cu = F[F_BOUND_CU],
         .bound_acid = F[F_BOUND_ACID], .cu_total = F[F_BOUND_CU] + F[F_FREE_CU],
         .acid_total = F[F_BOUND_ACID] + F[F_FREE_ACID],
@@ -496,7 +496,7 @@ static void update_outputs(gel1d *s)
     };
 }
 
-void gel1d_outputs_get(const gel1d *s, gel1d_outputs *o) { *o = s->out; }
+void gel1d_outputs_get(const gel1d *s, gel_outputs *o) { *o = s->out; }
 
 size_t gel1d_field_size(const gel1d *s, gel_field f)
 {

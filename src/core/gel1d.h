@@ -26,7 +26,7 @@ typedef struct {
     double acid_total;  /* integral of a + beta over the column (conserved between events) */
     double p_avg;       /* integral of the gel pore pressure p over the gel */
     double c_interface; /* free copper at z = 1 */
-} gel1d_outputs;
+} gel_outputs;
 
 
 typedef enum {
@@ -47,7 +47,7 @@ void gel1d_free(gel1d **s);
 gel_status gel1d_advance(gel1d *s, double t_out, gel_error *err);
 
 double gel1d_time(const gel1d *s);
-void gel1d_outputs_get(const gel1d *s, gel1d_outputs *out);
+void gel1d_outputs_get(const gel1d *s, gel_outputs *out);
 const gel_stats *gel1d_stats(const gel1d *s);
 const gel_config *gel1d_config(const gel1d *s);
 const gel_grid1d *gel1d_grid(const gel1d *s);

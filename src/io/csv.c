@@ -16,7 +16,7 @@ int csv_write_header(FILE *f)
 
 /* %.12g keeps h and the profiles' integrals well past their accuracy; the conserved totals
  * get %.12e so that drifts of 1e-10 relative stay visible in every row. */
-int csv_write_row(FILE *f, const gel1d_outputs *o, const gel_stats *st)
+int csv_write_row(FILE *f, const gel_outputs *o, const gel_stats *st)
 {
     fprintf(f, "%.12g,%.12g,%.12g,%.12e,%.12e,%.12g,%.12g,%.12g,%ld,%.6e\n",
             o->t, o->h, o->bound_cu, o->cu_total, o->acid_total, o->p_avg, o->bound_acid,

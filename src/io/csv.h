@@ -13,6 +13,6 @@ extern const char csv_header[];
 
 /* Write the header line / one row, then fflush. Return 0, or -1 on a write error (errno set). */
 int csv_write_header(FILE *f);
-int csv_write_row(FILE *f, const gel1d_outputs *o, const gel_stats *st);
+int csv_write_row(FILE *f, const gel_outputs *o, const gel_stats *st);
 
 #endif

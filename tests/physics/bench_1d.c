@@ -48,7 +48,7 @@ static double run(const gel_config *cfg, double *h, gel_stats *stats)
         exit(1);
     }
     for (int k = 0; k <= rows; k++) {
-        gel1d_outputs o;
+        gel_outputs o;
         if (gel1d_advance(s, k * cfg->run.output_dt, &err) != GEL_OK) {
             fprintf(stderr, "bench: failed at t = %g: %s\n", err.t, err.msg);
             exit(1);

@@ -7,7 +7,7 @@
 typedef struct {
     int n;              /* rows, t = k * dt for k < n */
     double dt;
-    gel1d_outputs *row;
+    gel_outputs *row;
     gel_stats stats;
 } series;
 

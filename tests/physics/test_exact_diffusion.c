@@ -83,7 +83,7 @@ static double time_error(double dt)
         u[j] = c0 * g->face[j + 1] + A * sin(k * g->face[j + 1]);
     if (!u || gel1d_field_set(s, GEL_FIELD_U, u, &err) != GEL_OK || gel1d_advance(s, t, &err) != GEL_OK)
         exit(1);
-    gel1d_outputs o;
+    gel_outputs o;
     gel1d_outputs_get(s, &o);
     free(u);
     gel1d_free(&s);

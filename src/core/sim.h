@@ -1,0 +1,36 @@
+/* A running simulation of either scene, as the drivers (command line, control panel,
+ * renderer) see it: the 1D column or the 2D film behind one interface, chosen by
+ * scene.dimension. The caller owns the run loop: advance to an output time, read, repeat;
+ * parameters that apply live may be changed between calls. */
+#ifndef SIM_H
+#define SIM_H
+
+#include "fields2d.h"
+#include "gel1d.h"
+#include "gel_config.h"
+#include "gel_error.h"
+#include "gel_stats.h"
+
+typedef struct gel_sim gel_sim;
+
+gel_status gel_sim_create(const gel_config *cfg, gel_sim **out, gel_error *err);
+void gel_sim_free(gel_sim **s);
+
+gel_status gel_sim_advance(gel_sim *s, double t_out, gel_error *err);
+double gel_sim_time(const gel_sim *s);
+void gel_sim_outputs(const gel_sim *s, gel_outputs *out);
+const gel_stats *gel_sim_stats(const gel_sim *s);
+const gel_config *gel_sim_config(const gel_sim *s);
+int gel_sim_dimension(const gel_sim *s);
+
+/* Applies the GEL_APPLY_LIVE parameters of cfg from the current time on; refuses changes to
+ * GEL_APPLY_RESTART parameters (recreate the simulation for those). */
+gel_status gel_sim_reconfigure(gel_sim *s, const gel_config *cfg, gel_error *err);
+
+/* The 1D column, for views of its profiles; NULL for a 2D simulation. */
+const gel1d *gel_sim_column(const gel_sim *s);
+/* The 2D fields at the current time into f (allocated by the callee; free with
+ * gel_fields2d_free). GEL_EINVAL for a 1D simulation. */
+gel_status gel_sim_fields2d(const gel_sim *s, gel_fields2d *f, gel_error *err);
+
+#endif
