@@ -86,7 +86,8 @@ static gel_config refined(const gel_config *cfg)
 static double process_median(const char *gelview, const char *preset_path)
 {
     double w[RUNS];
-    char *argv[] = { (char *)gelview, "--headless", (char *)preset_path, "--csv", "/dev/null", NULL };
+    char *argv[] = { (char *)gelview, "--headless", (char *)preset_path, "--csv", "/dev/null",
+                     "--quiet", NULL };
     for (int r = 0; r < RUNS; r++) {
         pid_t pid;
         int status;
