@@ -44,31 +44,25 @@ gel_status ode_init(ode_integrator *it, const ode_problem *p, const ode_opts *o,
     it->opts = *o;
     it->stats = stats;
     int n = p->n, ok = 1;
-    double **all[] = { &it->y, &it->z, &it->Y, &it->delta, &it->resid, &it->err,
+    double **all[] = { &it->y, &it->z, &it->Y, &it->delta, &it->resid, &it->err, &it->mz,
                        &it->y_old, &it->f_old, &it->k[0], &it->k[1], &it->k[2], &it->k[3] };
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
         ok &= (*all[i] = vec(n)) != NULL;
-    it->contrib = calloc((size_t)(p->pattern->n_emit > 0 ? p->pattern->n_emit : 1), sizeof(double));
-    if (!ok || !it->contrib) {
+    if (!ok) {
         ode_free(it);
         return gel_fail(err, GEL_ENOMEM, NAN, "integrator: out of memory");
     }
-    gel_status st = sp_solver_init(&it->lin, p->pattern, err);
-    if (st != GEL_OK)
-        ode_free(it);
-    return st;
+    return GEL_OK;
 }
 
 void ode_free(ode_integrator *it)
 {
-    double **all[] = { &it->y, &it->z, &it->Y, &it->delta, &it->resid, &it->err,
-                       &it->y_old, &it->f_old, &it->k[0], &it->k[1], &it->k[2], &it->k[3],
-                       &it->contrib };
+    double **all[] = { &it->y, &it->z, &it->Y, &it->delta, &it->resid, &it->err, &it->mz,
+                       &it->y_old, &it->f_old, &it->k[0], &it->k[1], &it->k[2], &it->k[3] };
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) {
         free(*all[i]);
         *all[i] = NULL;
     }
-    sp_solver_free(&it->lin);
 }
 
 static void rhs(ode_integrator *it, const double *y, double *f)
@@ -81,7 +75,10 @@ static void rhs(ode_integrator *it, const double *y, double *f)
 static double wrms(const ode_integrator *it, const double *v, const double *y1, const double *y2)
 {
     double s = 0;
+    const unsigned char *mask = it->prob.norm_mask;
     for (int i = 0; i < it->prob.n; i++) {
+        if (mask && !mask[i])
+            continue;
         double ymax = fmax(fabs(y1[i]), fabs(y2[i]));
         double w = v[i] / (it->opts.atol + it->opts.rtol * ymax);
         s += w * w;
@@ -122,49 +119,35 @@ void ode_set_opts(ode_integrator *it, const ode_opts *o)
         it->dt = o->fixed_dt;
 }
 
-static gel_status factor_matrix(ode_integrator *it, double gdt, gel_error *err)
+/* Makes sure M - gdt J is ready for this step; refreshes J when asked, slow or too old. */
+static gel_status prepare_matrix(ode_integrator *it, double gdt, int fresh_jac, gel_error *err)
 {
-    const sp_pattern *p = it->prob.pattern;
-    double *Ax = it->lin.Ax;
-    memset(Ax, 0, sizeof(double) * (size_t)p->nnz);
-    for (int k = 0; k < p->n_emit; k++)
-        Ax[p->slot[k]] -= gdt * it->contrib[k];
-    for (int i = 0; i < p->n; i++)
-        Ax[p->diag[i]] += 1.0;
-    int full = 0;
-    gel_status st = sp_solver_factor(&it->lin, &full, err);
+    int stale = it->jac_age >= JAC_MAX_AGE || (it->jac_age > 0 && it->max_iters > SLOW_ITERS);
+    int new_jac = (fresh_jac && it->jac_age > 0) || !it->have_jac || stale;
+    if (!new_jac && it->gdt_factored > 0 && fabs(gdt / it->gdt_factored - 1.0) <= GDT_SLACK)
+        return GEL_OK;
+    gel_status st = it->prob.lin.setup(it->prob.lin.ctx, it->y, new_jac, gdt, it->stats, err);
     if (st != GEL_OK)
         return st;
-    if (full)
-        it->stats->factorizations++;
-    else
-        it->stats->refactorizations++;
+    if (new_jac) {
+        it->have_jac = 1;
+        it->jac_age = 0;
+    }
     it->gdt_factored = gdt;
     return GEL_OK;
 }
 
-static void eval_jacobian(ode_integrator *it)
+/* M x into out (a copy when M = I). */
+static void apply_mass(const ode_integrator *it, const double *x, double *out)
 {
-    it->prob.jac(it->prob.ctx, it->y, it->contrib);
-    it->stats->jac_evals++;
-    it->have_jac = 1;
-    it->jac_age = 0;
-    it->gdt_factored = 0; /* the factorization no longer matches J */
+    if (it->prob.mass)
+        it->prob.mass(it->prob.ctx, x, out);
+    else
+        memcpy(out, x, sizeof(double) * (size_t)it->prob.n);
 }
 
-/* Makes sure M = I - gdt J is factored for this step; refreshes J when asked or too old. */
-static gel_status prepare_matrix(ode_integrator *it, double gdt, int fresh_jac, gel_error *err)
-{
-    int stale = it->jac_age >= JAC_MAX_AGE || (it->jac_age > 0 && it->max_iters > SLOW_ITERS);
-    if ((fresh_jac && it->jac_age > 0) || !it->have_jac || stale)
-        eval_jacobian(it);
-    if (it->gdt_factored > 0 && fabs(gdt / it->gdt_factored - 1.0) <= GDT_SLACK)
-        return GEL_OK;
-    return factor_matrix(it, gdt, err);
-}
-
-/* Simplified Newton for Y - z - gdt f(Y) = 0, starting from it->Y. Returns 1 on convergence.
- * The matrix is M = I - gdt_factored J, which may lag gdt by up to GDT_SLACK. */
+/* Simplified Newton for M (Y - z) - gdt f(Y) = 0, starting from it->Y. Returns 1 on
+ * convergence. The matrix M - gdt_factored J may lag gdt by up to GDT_SLACK. */
 static int newton_stage(ode_integrator *it, double gdt, gel_error *err, gel_status *st)
 {
     int n = it->prob.n;
@@ -173,10 +156,13 @@ static int newton_stage(ode_integrator *it, double gdt, gel_error *err, gel_stat
     for (int m = 0; m < NEWTON_MAXIT; m++) {
         rhs(it, it->Y, it->resid);
         for (int i = 0; i < n; i++)
-            it->delta[i] = -(it->Y[i] - it->z[i] - gdt * it->resid[i]);
-        if ((*st = sp_solver_solve(&it->lin, it->delta, err)) != GEL_OK)
+            it->delta[i] = it->Y[i] - it->z[i];
+        apply_mass(it, it->delta, it->mz);
+        for (int i = 0; i < n; i++)
+            it->delta[i] = -(it->mz[i] - gdt * it->resid[i]);
+        *st = it->prob.lin.solve(it->prob.lin.ctx, it->Y, gdt, it->delta, it->stats, err);
+        if (*st != GEL_OK)
             return 0;
-        it->stats->solves++;
         it->stats->newton_iters++;
         for (int i = 0; i < n; i++)
             it->Y[i] += it->delta[i];

@@ -1,12 +1,15 @@
-/* Adaptive implicit Runge-Kutta integration of dy/dt = f(y) for stiff systems.
+/* Adaptive implicit Runge-Kutta integration of M dy/dt = f(y) for stiff systems, where the
+ * mass matrix M is the identity (ODEs) or singular (index-1 DAEs such as quasi-static
+ * poroelasticity, whose momentum balance has no time derivative).
  *
  * Method: ESDIRK3(2)4L[2]SA (Kennedy & Carpenter, the implicit part of ARK3(2)4L[2]SA):
  * third order, L-stable, stiffly accurate, with an embedded second-order error estimate and
- * one diagonal coefficient, so every stage solves with the same matrix M = I - gamma dt J.
- * Each stage is solved by a simplified Newton iteration. J is the caller's analytic sparse
- * Jacobian; M is factored with KLU (symbolic analysis once) and reused across stages and
- * steps while gamma dt stays within 30 % and Newton converges: refactoring only when the
- * step size moved or convergence slowed is what keeps the cost low on this problem.
+ * one diagonal coefficient, so every stage solves with the same matrix M - gamma dt J.
+ * Each stage is solved by a simplified Newton iteration through a linear-system object
+ * (ode_linsys): a KLU factorization of an analytic sparse Jacobian (linsys_klu.h), or a
+ * preconditioned Krylov solver. The integrator decides when the matrix is rebuilt: when
+ * gamma dt moved by more than 30 %, when Newton slowed down, or when J is old; refactoring
+ * only then is what keeps the cost low on this problem.
  * Dense output is cubic Hermite on each step, third order like the method.
  *
  * Why not BDF: a one-step method restarts cleanly at events and parameter changes with no
@@ -16,15 +19,29 @@
 
 #include "gel_stats.h"
 #include "gel_error.h"
-#include "sparse.h"
+
+/* The stage matrix M - gdt J, J = df/dy, as the integrator needs it. */
+typedef struct {
+    void *ctx;
+    /* Prepares solves with M - gdt J; re-evaluates J at y first when new_jac is set. */
+    gel_status (*setup)(void *ctx, const double *y, int new_jac, double gdt, gel_stats *st,
+                        gel_error *err);
+    /* Solves (M - gdt J) x = b in place, b on entry, x on return. Y is the current Newton
+     * iterate (for matrix-free products); gdt may differ from setup's by up to 30 %. */
+    gel_status (*solve)(void *ctx, const double *Y, double gdt, double *b, gel_stats *st,
+                        gel_error *err);
+} ode_linsys;
 
 typedef struct {
     int n;
     void *ctx;
     void (*rhs)(void *ctx, const double *y, double *f);
-    /* Writes the Jacobian's contributions, in the order the pattern was built from. */
-    void (*jac)(void *ctx, const double *y, double *contrib);
-    const sp_pattern *pattern;
+    /* Mx for the mass matrix; NULL: M = I. */
+    void (*mass)(void *ctx, const double *x, double *Mx);
+    /* Per component: 1 if it enters the error and convergence norms, 0 for algebraic
+     * components whose local error the method does not estimate; NULL: all enter. */
+    const unsigned char *norm_mask;
+    ode_linsys lin;
 } ode_problem;
 
 typedef struct {
@@ -48,15 +65,13 @@ typedef struct {
     double t, dt;         /* current time and the next step to try */
     double *y;            /* state at t */
     double *k[ESDIRK_STAGES];
-    double *z, *Y, *delta, *resid, *err;
-    double *contrib;      /* Jacobian contributions at the last evaluation */
+    double *z, *Y, *delta, *resid, *err, *mz;
     double t_old, *y_old, *f_old; /* start of the last step, for dense output */
     int fsal;             /* k[0] holds f(y) */
     int have_jac, jac_age;
     double gdt_factored;  /* gamma dt of the current factorization, 0: none */
     double eta;           /* Newton convergence rate memory */
     int max_iters;        /* most Newton iterations of a stage in the last attempt */
-    sp_solver lin;
 } ode_integrator;
 
 gel_status ode_init(ode_integrator *it, const ode_problem *p, const ode_opts *o, gel_stats *stats,

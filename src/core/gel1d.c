@@ -23,6 +23,7 @@
 #include <string.h>
 
 #include "esdirk.h"
+#include "linsys_klu.h"
 #include "sparse.h"
 
 /* Linear functionals of the state that make up the outputs. */
@@ -36,6 +37,7 @@ struct gel1d {
     double *Wu;           /* dual-cell widths of the gel nodes 1..ng (index node - 1) */
     double wL, wR;        /* c(1) = wL c_gel_top + wR c_sup_bottom */
     sp_pattern pattern;
+    linsys_klu lin;
     ode_integrator integ;
     gel_stats stats;
     double t_out;         /* current output time */
@@ -357,7 +359,10 @@ gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err)
         st = build_pattern(s, err);
     }
     if (st == GEL_OK) {
-        ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .jac = jac, .pattern = &s->pattern };
+        st = linsys_klu_init(&s->lin, &s->pattern, s, jac, err);
+    }
+    if (st == GEL_OK) {
+        ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .lin = linsys_klu_view(&s->lin) };
         ode_opts o = integrator_opts(&cfg->solver);
         st = ode_init(&s->integ, &p, &o, &s->stats, err);
     }
@@ -378,6 +383,7 @@ void gel1d_free(gel1d **ps)
     if (!s)
         return;
     ode_free(&s->integ);
+    linsys_klu_free(&s->lin);
     sp_pattern_free(&s->pattern);
     gel_grid1d_free(&s->grid);
     free(s->Tc);

@@ -1,0 +1,64 @@
+#include "linsys_klu.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+gel_status linsys_klu_init(linsys_klu *ls, const sp_pattern *pattern, void *ctx,
+                           void (*jac)(void *, const double *, double *), gel_error *err)
+{
+    memset(ls, 0, sizeof *ls);
+    ls->pattern = pattern;
+    ls->ctx = ctx;
+    ls->jac = jac;
+    ls->contrib = calloc((size_t)(pattern->n_emit > 0 ? pattern->n_emit : 1), sizeof(double));
+    if (!ls->contrib)
+        return gel_fail(err, GEL_ENOMEM, NAN, "linear solver: out of memory");
+    return sp_solver_init(&ls->lin, pattern, err);
+}
+
+void linsys_klu_free(linsys_klu *ls)
+{
+    free(ls->contrib);
+    ls->contrib = NULL;
+    sp_solver_free(&ls->lin);
+}
+
+static gel_status setup(void *ctx, const double *y, int new_jac, double gdt, gel_stats *st,
+                        gel_error *err)
+{
+    linsys_klu *ls = ctx;
+    const sp_pattern *p = ls->pattern;
+    if (new_jac) {
+        ls->jac(ls->ctx, y, ls->contrib);
+        st->jac_evals++;
+    }
+    double *Ax = ls->lin.Ax;
+    memset(Ax, 0, sizeof(double) * (size_t)p->nnz);
+    for (int k = 0; k < p->n_emit; k++)
+        Ax[p->slot[k]] -= gdt * ls->contrib[k];
+    for (int i = 0; i < p->n; i++)
+        Ax[p->diag[i]] += 1.0;
+    int full = 0;
+    gel_status s = sp_solver_factor(&ls->lin, &full, err);
+    if (s == GEL_OK && full)
+        st->factorizations++;
+    else if (s == GEL_OK)
+        st->refactorizations++;
+    return s;
+}
+
+static gel_status solve(void *ctx, const double *Y, double gdt, double *b, gel_stats *st,
+                        gel_error *err)
+{
+    (void)Y;
+    (void)gdt;
+    linsys_klu *ls = ctx;
+    st->solves++;
+    return sp_solver_solve(&ls->lin, b, err);
+}
+
+ode_linsys linsys_klu_view(linsys_klu *ls)
+{
+    return (ode_linsys){ .ctx = ls, .setup = setup, .solve = solve };
+}

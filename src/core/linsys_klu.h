@@ -1,0 +1,24 @@
+/* The stage matrix I - gdt J of an ODE with an analytic sparse Jacobian, factored with KLU:
+ * the pattern is analysed once; each setup refactors with the old pivots when it can. */
+#ifndef LINSYS_KLU_H
+#define LINSYS_KLU_H
+
+#include "esdirk.h"
+#include "sparse.h"
+
+typedef struct {
+    const sp_pattern *pattern;
+    void *ctx;
+    /* Writes the Jacobian's contributions, in the order the pattern was built from. */
+    void (*jac)(void *ctx, const double *y, double *contrib);
+    double *contrib;   /* contributions at the last evaluation */
+    sp_solver lin;
+} linsys_klu;
+
+gel_status linsys_klu_init(linsys_klu *ls, const sp_pattern *pattern, void *ctx,
+                           void (*jac)(void *, const double *, double *), gel_error *err);
+void linsys_klu_free(linsys_klu *ls);
+/* The ode_linsys view of it, for ode_problem.lin. */
+ode_linsys linsys_klu_view(linsys_klu *ls);
+
+#endif
