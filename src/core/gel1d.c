@@ -22,6 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "column.h"
 #include "esdirk.h"
 #include "linsys_klu.h"
 #include "sparse.h"
@@ -33,9 +34,7 @@ struct gel1d {
     gel_config cfg;
     gel_grid1d grid;
     int ng, ns, n;        /* gel cells, supernatant cells, unknowns */
-    double *Tc, *Ta;      /* transmissibilities of the n_cells - 1 inner faces */
-    double *Wu;           /* dual-cell widths of the gel nodes 1..ng (index node - 1) */
-    double wL, wR;        /* c(1) = wL c_gel_top + wR c_sup_bottom */
+    gel_column col;       /* transmissibilities, dual widths, interface weights */
     sp_pattern pattern;
     linsys_klu lin;
     ode_integrator integ;
@@ -81,40 +80,14 @@ static void emit(sink *sk, int row, int col, double v)
     sk->k++;
 }
 
-static double xi_of(const gel1d *s, int cell, int acid)
-{
-    const gel_model *m = &s->cfg.model;
-    if (cell < s->ng)
-        return acid ? m->xi_a : m->xi_c;
-    return acid ? m->xi_a_sup : m->xi_c_sup;
-}
-
-static void build_coefficients(gel1d *s)
-{
-    const double *w = s->grid.width;
-    int nc = s->grid.n;
-    for (int j = 0; j + 1 < nc; j++) {
-        double dl = 0.5 * w[j], dr = 0.5 * w[j + 1];
-        s->Tc[j] = 1.0 / (dl / xi_of(s, j, 0) + dr / xi_of(s, j + 1, 0));
-        s->Ta[j] = 1.0 / (dl / xi_of(s, j, 1) + dr / xi_of(s, j + 1, 1));
-    }
-    for (int node = 1; node < s->ng; node++)
-        s->Wu[node - 1] = 0.5 * (w[node - 1] + w[node]);
-    s->Wu[s->ng - 1] = 0.5 * w[s->ng - 1];
-    double gl = xi_of(s, s->ng - 1, 0) / (0.5 * w[s->ng - 1]);
-    double gr = xi_of(s, s->ng, 0) / (0.5 * w[s->ng]);
-    s->wL = gl / (gl + gr);
-    s->wR = gr / (gl + gr);
-}
-
 /* ---- right-hand side */
 
 static void rhs_diffusion(const gel1d *s, const double *y, double *f)
 {
     const double *w = s->grid.width;
     for (int j = 0; j + 1 < s->grid.n; j++) {
-        double fc = s->Tc[j] * (y[ic(s, j + 1)] - y[ic(s, j)]);
-        double fa = s->Ta[j] * (y[ia(s, j + 1)] - y[ia(s, j)]);
+        double fc = s->col.Tc[j] * (y[ic(s, j + 1)] - y[ic(s, j)]);
+        double fa = s->col.Ta[j] * (y[ia(s, j + 1)] - y[ia(s, j)]);
         f[ic(s, j)] += fc / w[j];
         f[ic(s, j + 1)] -= fc / w[j + 1];
         f[ia(s, j)] += fa / w[j];
@@ -146,18 +119,18 @@ static double flux_S(const gel1d *s, const double *y, int i)
 
 static double c_interface(const gel1d *s, const double *y)
 {
-    return s->wL * y[ic(s, s->ng - 1)] + s->wR * y[ic(s, s->ng)];
+    return s->col.wL * y[ic(s, s->ng - 1)] + s->col.wR * y[ic(s, s->ng)];
 }
 
 static void rhs_displacement(const gel1d *s, const double *y, double *f)
 {
     for (int i = 0; i < s->ng; i++) {
         double S = flux_S(s, y, i);
-        f[iu(i + 1)] -= S / s->Wu[i];
+        f[iu(i + 1)] -= S / s->col.W[i];
         if (i > 0)
-            f[iu(i)] += S / s->Wu[i - 1];
+            f[iu(i)] += S / s->col.W[i - 1];
     }
-    f[iu(s->ng)] += -s->cfg.model.nu * c_interface(s, y) / s->Wu[s->ng - 1];
+    f[iu(s->ng)] += -s->cfg.model.nu * c_interface(s, y) / s->col.W[s->ng - 1];
 }
 
 static void rhs(void *ctx, const double *y, double *f)
@@ -176,7 +149,7 @@ static void jac_diffusion(const gel1d *s, sink *sk)
     const double *w = s->grid.width;
     for (int j = 0; j + 1 < s->grid.n; j++) {
         int l[2] = { ic(s, j), ia(s, j) }, r[2] = { ic(s, j + 1), ia(s, j + 1) };
-        double T[2] = { s->Tc[j], s->Ta[j] };
+        double T[2] = { s->col.Tc[j], s->col.Ta[j] };
         for (int q = 0; q < 2; q++) {
             emit(sk, l[q], l[q], -T[q] / w[j]);
             emit(sk, l[q], r[q], T[q] / w[j]);
@@ -223,13 +196,13 @@ static void jac_flux_S(const gel1d *s, int i, int row, double scale, sink *sk)
 static void jac_displacement(const gel1d *s, sink *sk)
 {
     for (int i = 0; i < s->ng; i++) {
-        jac_flux_S(s, i, iu(i + 1), -1.0 / s->Wu[i], sk);
+        jac_flux_S(s, i, iu(i + 1), -1.0 / s->col.W[i], sk);
         if (i > 0)
-            jac_flux_S(s, i, iu(i), 1.0 / s->Wu[i - 1], sk);
+            jac_flux_S(s, i, iu(i), 1.0 / s->col.W[i - 1], sk);
     }
-    double k = -s->cfg.model.nu / s->Wu[s->ng - 1];
-    emit(sk, iu(s->ng), ic(s, s->ng - 1), k * s->wL);
-    emit(sk, iu(s->ng), ic(s, s->ng), k * s->wR);
+    double k = -s->cfg.model.nu / s->col.W[s->ng - 1];
+    emit(sk, iu(s->ng), ic(s, s->ng - 1), k * s->col.wL);
+    emit(sk, iu(s->ng), ic(s, s->ng), k * s->col.wR);
 }
 
 static void assemble(const gel1d *s, const double *y, sink *sk)
@@ -327,15 +300,11 @@ static ode_opts integrator_opts(const gel_solver_opts *o)
 
 static gel_status alloc_arrays(gel1d *s, gel_error *err)
 {
-    int nc = s->grid.n;
-    s->Tc = malloc(sizeof(double) * (size_t)nc);
-    s->Ta = malloc(sizeof(double) * (size_t)nc);
-    s->Wu = malloc(sizeof(double) * (size_t)s->ng);
     s->y_out = malloc(sizeof(double) * (size_t)s->n);
     s->y_work = malloc(sizeof(double) * (size_t)s->n);
-    if (!s->Tc || !s->Ta || !s->Wu || !s->y_out || !s->y_work)
+    if (!s->y_out || !s->y_work)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
-    return GEL_OK;
+    return gel_column_alloc(&s->col, &s->grid, err);
 }
 
 gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err)
@@ -355,7 +324,7 @@ gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err)
         st = alloc_arrays(s, err);
     }
     if (st == GEL_OK) {
-        build_coefficients(s);
+        gel_column_build(&s->col, &s->grid, &s->cfg.model);
         st = build_pattern(s, err);
     }
     if (st == GEL_OK) {
@@ -386,9 +355,7 @@ void gel1d_free(gel1d **ps)
     linsys_klu_free(&s->lin);
     sp_pattern_free(&s->pattern);
     gel_grid1d_free(&s->grid);
-    free(s->Tc);
-    free(s->Ta);
-    free(s->Wu);
+    gel_column_free(&s->col);
     free(s->y_out);
     free(s->y_work);
     free(s);
@@ -577,7 +544,7 @@ gel_status gel1d_reconfigure(gel1d *s, const gel_config *cfg, gel_error *err)
     if (!restart_params_equal(&s->cfg, cfg, &key))
         return gel_fail(err, GEL_EINVAL, s->t_out, "%s changes the initial state or grid: restart needed", key);
     s->cfg = *cfg;
-    build_coefficients(s);
+    gel_column_build(&s->col, &s->grid, &s->cfg.model);
     ode_opts o = integrator_opts(&cfg->solver);
     ode_set_opts(&s->integ, &o);
     keep_output_state(s);

@@ -1,0 +1,24 @@
+/* Coefficients of the finite-volume operators on one column (grid1d.h), shared by the 1D
+ * solver and by every Fourier mode of the 2D solver. */
+#ifndef COLUMN_H
+#define COLUMN_H
+
+#include "gel_config.h"
+#include "gel_error.h"
+#include "grid1d.h"
+
+typedef struct {
+    double *Tc, *Ta;   /* harmonic transmissibilities of the n - 1 inner faces, copper and acid:
+                          1/(dL/xiL + dR/xiR), exact for piecewise-linear profiles, so value
+                          and flux are continuous at z = 1 across the diffusivity jump */
+    double *W;         /* dual-cell widths of the gel nodes 1..n_gel (index node - 1): from
+                          cell centre to cell centre, half a cell at the top */
+    double wL, wR;     /* c(1) = wL c[n_gel - 1] + wR c[n_gel], flux-continuous interpolation */
+} gel_column;
+
+gel_status gel_column_alloc(gel_column *c, const gel_grid1d *g, gel_error *err);
+/* Fills the coefficients for the model's diffusivities (again after they change). */
+void gel_column_build(gel_column *c, const gel_grid1d *g, const gel_model *m);
+void gel_column_free(gel_column *c);
+
+#endif
