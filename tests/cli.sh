@@ -61,11 +61,11 @@ check "--until before the event: exit 2" status_is 2
 check "--until before the event: blamed" one_line_matching "^--until 5: event.time = 8.4"
 check "--until before the event: no CSV created" absent "$work/until.csv"
 
-printf '[scene]\n\ndimension = 2\n' >"$work/2d.ini"
+printf '[scene]\n\ndimension = 2\n[grid]\nnx = 30\n' >"$work/2d.ini"
 run --headless "$work/2d.ini" --csv "$work/2d.csv"
-check "2D scene: exit 2" status_is 2
-check "2D scene: one line FILE:3: naming the 2D solver" one_line_matching "^$work/2d.ini:3: .*2D"
-check "2D scene: no CSV created" absent "$work/2d.csv"
+check "2D grid.nx not a multiple of 4: exit 2" status_is 2
+check "2D grid.nx: one line FILE:5: naming grid.nx" one_line_matching "^$work/2d.ini:5: .*grid.nx"
+check "2D grid.nx: no CSV created" absent "$work/2d.csv"
 
 run --headless "$presets/strong_acid_1d" --frobnicate
 check "unknown option: exit 2" status_is 2

@@ -199,7 +199,8 @@ static void load_shipped(const char *name, preset *p)
     size_t count;
     const gel_param_desc *t = gel_param_table(&count);
     for (size_t i = 0; i < count; i++) {
-        int unset_event = strcmp(name, "strong_acid_1d") == 0 && strcmp(t[i].key, "event.time") == 0;
+        int strong = strcmp(name, "strong_acid_1d") == 0 || strcmp(name, "strong_acid") == 0;
+        int unset_event = strong && strcmp(t[i].key, "event.time") == 0; /* no event */
         check(unset_event || p->line[i] > 0, "%s does not set %s", name, t[i].key);
     }
 }
@@ -240,7 +241,24 @@ static void test_shipped_presets(void)
     want.event.time = 8.4;
     want.event.phi_i = 3e-4;
     want.run.t_end = 24;
+    want.render.frame_every = 0.1; /* Movie S2's frame interval */
     compare_configs(&p.cfg, &want, "weak_acid_1d");
+
+    gel_config_defaults(&want); /* the 2D scenes: model.md's Gaussian front */
+    want.dimension = 2;
+    want.front.Gamma = 8000;
+    want.front.z0 = 1.04158;
+    want.front.dip_depth = 0.03158;
+    want.front.dip_width = 0.02;
+    load_shipped("strong_acid", &p);
+    compare_configs(&p.cfg, &want, "strong_acid");
+    load_shipped("weak_acid", &p);
+    want.front.phi_i = 6e-5;
+    want.event.time = 8.4;
+    want.event.phi_i = 3e-4;
+    want.run.t_end = 24;
+    want.render.frame_every = 0.1;
+    compare_configs(&p.cfg, &want, "weak_acid");
 }
 
 /* preset_write, then preset_load, gives back every value; lines fit inih's buffer. */

@@ -47,3 +47,18 @@ void gel_column_free(gel_column *c)
     free(c->W);
     c->Tc = c->Ta = c->W = NULL;
 }
+
+static double log_cosh(double x)
+{
+    double ax = fabs(x);
+    return ax + log1p(exp(-2.0 * ax)) - 0.69314718055994530942; /* ln 2 */
+}
+
+double gel_front_average(const gel_config *cfg, double phi_i, double z0, double zl, double zr)
+{
+    double alpha = cfg->model.alpha, G = cfg->front.Gamma;
+    double xl = G * (1.0 + (zl - 1.0) / alpha - z0), xr = G * (1.0 + (zr - 1.0) / alpha - z0);
+    double mean_tanh = fabs(xr - xl) < 1e-8 ? tanh(0.5 * (xl + xr))
+                                             : (log_cosh(xr) - log_cosh(xl)) / (xr - xl);
+    return 0.5 * phi_i * (1.0 + mean_tanh);
+}

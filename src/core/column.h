@@ -21,4 +21,8 @@ gel_status gel_column_alloc(gel_column *c, const gel_grid1d *g, gel_error *err);
 void gel_column_build(gel_column *c, const gel_grid1d *g, const gel_model *m);
 void gel_column_free(gel_column *c);
 
+/* Average over the cell [zl, zr] of the initial acid (phi_i/2)(1 + tanh(Gamma (zeta - z0))),
+ * zeta = 1 + (z - 1)/alpha: exact, so the discrete total is the profile's. */
+double gel_front_average(const gel_config *cfg, double phi_i, double z0, double zl, double zr);
+
 #endif

@@ -72,18 +72,31 @@ static void rhs(ode_integrator *it, const double *y, double *f)
 }
 
 /* Weighted RMS norm with weights from the larger of two states. */
-static double wrms(const ode_integrator *it, const double *v, const double *y1, const double *y2)
+/* Weighted RMS norm over one block of components, weights from the larger of two states. */
+static double block_wrms(const ode_integrator *it, int lo, int hi, const double *v,
+                         const double *y1, const double *y2)
 {
     double s = 0;
     const unsigned char *mask = it->prob.norm_mask;
-    for (int i = 0; i < it->prob.n; i++) {
+    for (int i = lo; i < hi; i++) {
         if (mask && !mask[i])
             continue;
         double ymax = fmax(fabs(y1[i]), fabs(y2[i]));
         double w = v[i] / (it->opts.atol + it->opts.rtol * ymax);
         s += w * w;
     }
-    return sqrt(s / it->prob.n);
+    return sqrt(s / (hi - lo));
+}
+
+/* The largest block norm: blocks (Fourier modes) that are nearly zero must not dilute the
+ * error of the ones that carry the solution. */
+static double wrms(const ode_integrator *it, const double *v, const double *y1, const double *y2)
+{
+    int blocks = it->prob.norm_blocks > 1 ? it->prob.norm_blocks : 1, size = it->prob.n / blocks;
+    double worst = 0;
+    for (int b = 0; b < blocks; b++)
+        worst = fmax(worst, block_wrms(it, b * size, (b + 1) * size, v, y1, y2));
+    return worst;
 }
 
 static double initial_step(ode_integrator *it)
@@ -341,4 +354,19 @@ double ode_interpolate_component(const ode_integrator *it, double t_out, int i)
     double w[4];
     ode_hermite_weights(it, t_out, w);
     return w[0] * it->y_old[i] + w[1] * it->f_old[i] + w[2] * it->y[i] + w[3] * it->k[0][i];
+}
+
+void ode_interpolate_derivative(const ode_integrator *it, double t_out, double *dy)
+{
+    double h = it->t - it->t_old;
+    int n = it->prob.n;
+    if (h <= 0) {
+        memcpy(dy, it->k[0], sizeof(double) * (size_t)n);
+        return;
+    }
+    double s = fmin(fmax((t_out - it->t_old) / h, 0.0), 1.0);
+    double d00 = (6 * s * s - 6 * s) / h, d10 = 3 * s * s - 4 * s + 1;
+    double d01 = -d00, d11 = 3 * s * s - 2 * s;
+    for (int i = 0; i < n; i++)
+        dy[i] = d00 * it->y_old[i] + d10 * it->f_old[i] + d01 * it->y[i] + d11 * it->k[0][i];
 }

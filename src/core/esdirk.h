@@ -41,6 +41,8 @@ typedef struct {
     /* Per component: 1 if it enters the error and convergence norms, 0 for algebraic
      * components whose local error the method does not estimate; NULL: all enter. */
     const unsigned char *norm_mask;
+    /* Norms are the largest over this many equal blocks of components (0 or 1: one). */
+    int norm_blocks;
     ode_linsys lin;
 } ode_problem;
 
@@ -87,6 +89,8 @@ gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err);
 /* State at t_out in [t_old, t] from the last step, whole or one component. */
 void ode_interpolate(const ode_integrator *it, double t_out, double *y_out);
 double ode_interpolate_component(const ode_integrator *it, double t_out, int i);
+/* dy/dt at t_out from the same cubic (just after a restart: the stored derivative). */
+void ode_interpolate_derivative(const ode_integrator *it, double t_out, double *dy);
 /* Weights w with y(t_out) = w0 y_old + w1 f_old + w2 y + w3 f (f: derivatives), so that
  * linear functionals of the state can be interpolated without forming it. */
 void ode_hermite_weights(const ode_integrator *it, double t_out, double w[4]);

@@ -239,28 +239,11 @@ static gel_status build_pattern(gel1d *s, gel_error *err)
 
 /* ---- initial state (model.md "Initial conditions") */
 
-static double log_cosh(double x)
-{
-    double ax = fabs(x);
-    return ax + log1p(exp(-2.0 * ax)) - 0.69314718055994530942; /* ln 2 */
-}
-
-/* Cell average of (phi_i/2)(1 + tanh(Gamma (zeta - z0))) over [zl, zr], exact. */
-static double front_average(const gel_config *cfg, double phi_i, double zl, double zr)
-{
-    const gel_acid_front *f = &cfg->front;
-    double alpha = cfg->model.alpha;
-    double xl = f->Gamma * (1.0 + (zl - 1.0) / alpha - f->z0);
-    double xr = f->Gamma * (1.0 + (zr - 1.0) / alpha - f->z0);
-    double mean_tanh = fabs(xr - xl) < 1e-8 ? tanh(0.5 * (xl + xr))
-                                             : (log_cosh(xr) - log_cosh(xl)) / (xr - xl);
-    return 0.5 * phi_i * (1.0 + mean_tanh);
-}
-
 static void set_supernatant_acid(const gel1d *s, double phi_i, double *y)
 {
     for (int j = s->ng; j < s->grid.n; j++)
-        y[ia(s, j)] = front_average(&s->cfg, phi_i, s->grid.face[j], s->grid.face[j + 1]);
+        y[ia(s, j)] = gel_front_average(&s->cfg, phi_i, s->cfg.front.z0, s->grid.face[j],
+                                        s->grid.face[j + 1]);
 }
 
 static void initial_state(const gel1d *s, double *y)

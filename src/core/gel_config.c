@@ -13,16 +13,23 @@ void gel_config_defaults(gel_config *cfg)
         .xi_c_sup = 25.0, .xi_a_sup = 750.0, .alpha = 770.0, .Lambda = 2500.0,
         .poisson = 0.25,
     };
-    cfg->front = (gel_acid_front){ .phi_i = 0.006, .Gamma = 125.0, .z0 = 1.04 };
+    cfg->front = (gel_acid_front){ .phi_i = 0.006, .Gamma = 125.0, .z0 = 1.04,
+                                   .dip_depth = 0.0, .dip_width = 0.02 };
     cfg->event = (gel_event){ .time = NAN, .phi_i = 3e-4 };
     cfg->grid = (gel_grid_opts){
         .gel_cells = 36, .gel_ratio = 1.0, .sup_cells = 90, .sup_first = 0.2,
+        .nx = 128,
     };
     cfg->solver = (gel_solver_opts){
         .rtol = 1e-4, .atol = 1e-8, .dt_init = 0.0, .dt_max = 0.0, .dt_min = 1e-12,
         .fixed_dt = 0.0,
     };
     cfg->run = (gel_run_opts){ .t_end = 12.0, .output_dt = 0.01 };
+    cfg->render = (gel_render_opts){
+        .width = 1280, .height = 512, .frame_every = 0.05, .exaggerate = 1.0,
+        .gel_field = GEL_RFIELD_B, .sup_field = GEL_RFIELD_SPEED,
+        .speed_min = 1e-4, .speed_max = 0.1, .streamline_spacing = 0.05, .supersample = 2,
+    };
 }
 
 #define OFF(f) offsetof(gel_config, f)
@@ -53,6 +60,9 @@ static const gel_param_desc table[] = {
     { "acid.Gamma", "1/zeta", "steepness of the initial tanh front", D, OFF(front.Gamma), 0, 1e7, 1, RESTART, 0 },
     { "acid.z0", "zeta", "initial front position, zeta = 1 + (z-1)/alpha", D, OFF(front.z0), 1, 2, 0, RESTART, 0 },
 
+    { "acid.dip_depth", "zeta", "2D: how much nearer the gel the front is over the centre", D, OFF(front.dip_depth), 0, 1, 0, RESTART, 0 },
+    { "acid.dip_width", "Lambda", "2D: standard deviation of the front's Gaussian dip", D, OFF(front.dip_width), 0, 1, 1, RESTART, 0 },
+
     { "event.time", "tau", "supernatant acid replaced at this time", D, OFF(event.time), 0, 1e6, 0, RESTART, 0 },
     { "event.phi_i", "volume fraction", "acid of the replacement front", D, OFF(event.phi_i), 0, 1, 0, LIVE, 0 },
 
@@ -60,6 +70,8 @@ static const gel_param_desc table[] = {
     { "grid.gel_ratio", "-", "bottom over top gel cell size (1 = uniform)", D, OFF(grid.gel_ratio), 0.01, 100, 0, RESTART, 0 },
     { "grid.sup_cells", "-", "finite volumes in the supernatant", I, OFF(grid.sup_cells), 4, 100000, 0, RESTART, 0 },
     { "grid.sup_first", "H", "height of the supernatant cell at the gel", D, OFF(grid.sup_first), 0, 1e6, 1, RESTART, 0 },
+
+    { "grid.nx", "-", "2D: points in x, a multiple of 4 (nx/2 Fourier modes)", I, OFF(grid.nx), 8, 65536, 0, RESTART, 0 },
 
     { "solver.rtol", "-", "relative local error tolerance", D, OFF(solver.rtol), 0, 0.1, 1, LIVE, 0 },
     { "solver.atol", "volume fraction, H", "absolute local error tolerance", D, OFF(solver.atol), 0, 1, 1, LIVE, 0 },
@@ -71,6 +83,17 @@ static const gel_param_desc table[] = {
 
     { "run.t_end", "tau", "end of the run", D, OFF(run.t_end), 0, 1e6, 1, LIVE, 0 },
     { "run.output_dt", "tau", "interval between output rows", D, OFF(run.output_dt), 0, 1e6, 1, LIVE, 0 },
+
+    { "render.width", "pixel", "frame width", I, OFF(render.width), 16, 8192, 0, LIVE, 0 },
+    { "render.height", "pixel", "frame height", I, OFF(render.height), 16, 8192, 0, LIVE, 0 },
+    { "render.frame_every", "tau", "interval between frames", D, OFF(render.frame_every), 0, 1e6, 1, LIVE, 0 },
+    { "render.exaggerate", "-", "factor on the displacement u of the drawn mesh", D, OFF(render.exaggerate), 0, 1e6, 0, LIVE, 0 },
+    { "render.gel_field", "-", "colours the gel: 0 b, 1 c, 2 a, 3 speed, 4 pressure", I, OFF(render.gel_field), 0, 4, 0, LIVE, 0 },
+    { "render.sup_field", "-", "colours the supernatant: 0 b, 1 c, 2 a, 3 speed, 4 pressure", I, OFF(render.sup_field), 0, 4, 0, LIVE, 0 },
+    { "render.speed_min", "U0", "low end of the logarithmic speed scale", D, OFF(render.speed_min), 0, 1e6, 1, LIVE, 0 },
+    { "render.speed_max", "U0", "high end of the logarithmic speed scale", D, OFF(render.speed_max), 0, 1e6, 1, LIVE, 0 },
+    { "render.streamline_spacing", "frame height", "distance between streamlines", D, OFF(render.streamline_spacing), 0.005, 1, 0, LIVE, 0 },
+    { "render.supersample", "-", "samples per pixel along each axis (anti-aliasing)", I, OFF(render.supersample), 1, 4, 0, LIVE, 0 },
 };
 
 const gel_param_desc *gel_param_table(size_t *count)

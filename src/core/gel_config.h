@@ -30,7 +30,9 @@ typedef struct {
 typedef struct {
     double phi_i;  /* acid volume fraction far from the gel */
     double Gamma;  /* steepness of the tanh front, in zeta = 1 + (z-1)/alpha */
-    double z0;     /* front position in zeta */
+    double z0;     /* front position in zeta (2D: far from the dip) */
+    double dip_depth;  /* 2D: the front is nearer the gel by this (in zeta) over x = Lambda/2 */
+    double dip_width;  /* 2D: standard deviation of the Gaussian dip, as a fraction of Lambda */
 } gel_acid_front;
 
 typedef struct {
@@ -44,6 +46,7 @@ typedef struct {
     int sup_cells;     /* finite volumes in the supernatant, 1 < z < 1 + alpha */
     double sup_first;  /* height of the supernatant cell touching the gel; the rest grow
                           geometrically to the lid */
+    int nx;            /* 2D: points in x (a multiple of 4); nx/2 Fourier modes are kept */
 } gel_grid_opts;
 
 typedef struct {
@@ -60,6 +63,24 @@ typedef struct {
     double output_dt;  /* interval between output rows, in tau */
 } gel_run_opts;
 
+/* Field codes for render.gel_field and render.sup_field. */
+typedef enum {
+    GEL_RFIELD_B, GEL_RFIELD_C, GEL_RFIELD_A, GEL_RFIELD_SPEED, GEL_RFIELD_PRESSURE,
+    GEL_RFIELD_COUNT
+} gel_render_field;
+
+/* Off-screen frames (driver settings, like run): see src/render/. */
+typedef struct {
+    int width, height;     /* frame size in pixels */
+    double frame_every;    /* interval between frames, in tau */
+    double exaggerate;     /* factor on the displacement u when drawing the mesh */
+    int gel_field;         /* gel_render_field colouring the gel */
+    int sup_field;         /* gel_render_field colouring the supernatant */
+    double speed_min, speed_max;  /* range of the logarithmic speed scale, in U0 */
+    double streamline_spacing;    /* between streamlines, as a fraction of the frame height */
+    int supersample;       /* samples per pixel along each axis (anti-aliasing) */
+} gel_render_opts;
+
 typedef struct {
     int dimension;     /* 1: the uniaxial column; 2: the periodic film */
     gel_model model;
@@ -68,6 +89,7 @@ typedef struct {
     gel_grid_opts grid;
     gel_solver_opts solver;
     gel_run_opts run;
+    gel_render_opts render;
 } gel_config;
 
 /* The paper's strong-acid 1D scene at the default resolution. */

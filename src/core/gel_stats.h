@@ -11,7 +11,8 @@ typedef struct {
     long factorizations;   /* full numeric factorizations (klu_factor) */
     long refactorizations; /* numeric refactorizations with the old pivots (klu_refactor) */
     long rhs_evals;        /* right-hand side evaluations */
-    long solves;           /* triangular solves */
+    long solves;           /* solves with the factored (preconditioning) matrices */
+    long krylov_iters;     /* GMRES iterations (2D) */
     double dt;             /* last accepted step */
 } gel_stats;
 

@@ -3,22 +3,22 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "gel2d.h"
+
+/* One of the two solvers; every call dispatches on which. */
 struct gel_sim {
-    int dimension;
     gel1d *column;   /* dimension 1 */
+    gel2d *film;     /* dimension 2 */
 };
 
 gel_status gel_sim_create(const gel_config *cfg, gel_sim **out, gel_error *err)
 {
     *out = NULL;
-    if (cfg->dimension != 1)
-        return gel_fail(err, GEL_EINVAL, NAN, "scene.dimension = %d: the 2D film solver is not "
-                        "available yet", cfg->dimension);
     gel_sim *s = calloc(1, sizeof *s);
     if (!s)
         return gel_fail(err, GEL_ENOMEM, NAN, "sim: out of memory");
-    s->dimension = cfg->dimension;
-    gel_status st = gel1d_create(cfg, &s->column, err);
+    gel_status st = cfg->dimension == 2 ? gel2d_create(cfg, &s->film, err)
+                                        : gel1d_create(cfg, &s->column, err);
     if (st != GEL_OK) {
         free(s);
         return st;
@@ -32,30 +32,48 @@ void gel_sim_free(gel_sim **ps)
     if (!*ps)
         return;
     gel1d_free(&(*ps)->column);
+    gel2d_free(&(*ps)->film);
     free(*ps);
     *ps = NULL;
 }
 
 gel_status gel_sim_advance(gel_sim *s, double t_out, gel_error *err)
 {
-    return gel1d_advance(s->column, t_out, err);
+    return s->film ? gel2d_advance(s->film, t_out, err) : gel1d_advance(s->column, t_out, err);
 }
 
-double gel_sim_time(const gel_sim *s) { return gel1d_time(s->column); }
-void gel_sim_outputs(const gel_sim *s, gel_outputs *out) { gel1d_outputs_get(s->column, out); }
-const gel_stats *gel_sim_stats(const gel_sim *s) { return gel1d_stats(s->column); }
-const gel_config *gel_sim_config(const gel_sim *s) { return gel1d_config(s->column); }
-int gel_sim_dimension(const gel_sim *s) { return s->dimension; }
+double gel_sim_time(const gel_sim *s) { return s->film ? gel2d_time(s->film) : gel1d_time(s->column); }
+
+void gel_sim_outputs(const gel_sim *s, gel_outputs *out)
+{
+    if (s->film)
+        gel2d_outputs_get(s->film, out);
+    else
+        gel1d_outputs_get(s->column, out);
+}
+
+const gel_stats *gel_sim_stats(const gel_sim *s)
+{
+    return s->film ? gel2d_stats(s->film) : gel1d_stats(s->column);
+}
+
+const gel_config *gel_sim_config(const gel_sim *s)
+{
+    return s->film ? gel2d_config(s->film) : gel1d_config(s->column);
+}
+
+int gel_sim_dimension(const gel_sim *s) { return s->film ? 2 : 1; }
 
 gel_status gel_sim_reconfigure(gel_sim *s, const gel_config *cfg, gel_error *err)
 {
-    return gel1d_reconfigure(s->column, cfg, err);
+    return s->film ? gel2d_reconfigure(s->film, cfg, err) : gel1d_reconfigure(s->column, cfg, err);
 }
 
 const gel1d *gel_sim_column(const gel_sim *s) { return s->column; }
 
 gel_status gel_sim_fields2d(const gel_sim *s, gel_fields2d *f, gel_error *err)
 {
-    (void)f;
-    return gel_fail(err, GEL_EINVAL, gel_sim_time(s), "a 1D column has no 2D fields");
+    if (!s->film)
+        return gel_fail(err, GEL_EINVAL, gel_sim_time(s), "a 1D column has no 2D fields");
+    return gel2d_fields(s->film, f, err);
 }

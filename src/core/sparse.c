@@ -117,7 +117,12 @@ gel_status sp_solver_factor(sp_solver *s, int *full, gel_error *err)
 
 gel_status sp_solver_solve(sp_solver *s, double *b, gel_error *err)
 {
-    if (!klu_solve(s->symbolic, s->numeric, s->pat->n, 1, b, &s->common))
+    return sp_solver_solve_many(s, b, 1, err);
+}
+
+gel_status sp_solver_solve_many(sp_solver *s, double *b, int nrhs, gel_error *err)
+{
+    if (!klu_solve(s->symbolic, s->numeric, s->pat->n, nrhs, b, &s->common))
         return gel_fail(err, GEL_ESOLVE, NAN, "klu_solve failed (status %d)", s->common.status);
     return GEL_OK;
 }

@@ -38,6 +38,8 @@ gel_status sp_solver_init(sp_solver *s, const sp_pattern *pat, gel_error *err);
 gel_status sp_solver_factor(sp_solver *s, int *full, gel_error *err);
 /* Solves M x = b in place. */
 gel_status sp_solver_solve(sp_solver *s, double *b, gel_error *err);
+/* The same for nrhs right-hand sides stored one after the other. */
+gel_status sp_solver_solve_many(sp_solver *s, double *b, int nrhs, gel_error *err);
 void sp_solver_free(sp_solver *s);
 
 #endif

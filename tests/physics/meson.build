@@ -1,6 +1,7 @@
 # Physics tests: each links only the solver core and compares with an exact solution, a
 # conservation law, a convergence order or the paper's numbers (model.md).
-support = static_library('physics_support', 'support.c', dependencies : [core_dep])
+support = static_library('physics_support', 'support.c', 'film_support.c',
+  dependencies : [core_dep])
 support_dep = declare_dependency(link_with : support, dependencies : [core_dep])
 
 physics_tests = {
@@ -10,10 +11,15 @@ physics_tests = {
   'grid_convergence_1d' : 'test_grid_convergence.c',
   'esdirk_table' : 'test_esdirk.c',
   'stability_1d' : 'test_stability.c',
+  'film_2d' : 'test_film.c',
+  'stokes_mode' : 'test_stokes.c',
+  'film_convergence' : 'test_film_convergence.c',
 }
 foreach name, src : physics_tests
   exe = executable('test_' + name, src, dependencies : [support_dep])
-  test(name, exe, suite : 'physics', timeout : 300)
+  # One thread each: meson runs tests side by side, and OpenMP threads spinning on a
+  # shared core slow everything down many times over.
+  test(name, exe, suite : 'physics', timeout : 300, env : ['OMP_NUM_THREADS=1'])
 endforeach
 
 # Benchmark (not a pass/fail test): meson test -C build --benchmark -v
@@ -21,3 +27,8 @@ bench_1d = executable('bench_1d', 'bench_1d.c', dependencies : [io_dep])
 benchmark('bench_1d', bench_1d,
   args : [meson.project_source_root() / 'presets' / 'strong_acid_1d', gelview],
   timeout : 600)
+
+bench_2d = executable('bench_2d', 'bench_2d.c', dependencies : [io_dep])
+benchmark('bench_2d', bench_2d,
+  args : [meson.project_source_root() / 'presets' / 'strong_acid'],
+  timeout : 1200)

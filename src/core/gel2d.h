@@ -1,0 +1,48 @@
+/* The periodic 2D film (model.md): gel 0 < z < 1 under the supernatant, periodic in x with
+ * period Lambda. Fourier in x (nx/2 modes, products de-aliased with the 3/2 rule), the 1D
+ * column's finite volumes in z for every mode, the full linear Biot problem for the gel
+ * (u_x, u_z, p), reactions in physical space.
+ *
+ * Like gel1d, the caller owns the run loop: advance to an output time, read, repeat. */
+#ifndef GEL2D_H
+#define GEL2D_H
+
+#include <stddef.h>
+
+#include "fields2d.h"
+#include "gel1d.h"
+#include "gel_config.h"
+#include "gel_error.h"
+#include "gel_stats.h"
+#include "grid1d.h"
+
+typedef struct gel2d gel2d;
+
+gel_status gel2d_create(const gel_config *cfg, gel2d **out, gel_error *err);
+void gel2d_free(gel2d **s);
+
+gel_status gel2d_advance(gel2d *s, double t_out, gel_error *err);
+double gel2d_time(const gel2d *s);
+/* h, bound_cu, p_avg and c_interface in the centre band x/Lambda = 0.5 +- 1e-4; the totals
+ * over the whole film per unit length (comparable with the 1D column's). */
+void gel2d_outputs_get(const gel2d *s, gel_outputs *out);
+const gel_stats *gel2d_stats(const gel2d *s);
+const gel_config *gel2d_config(const gel2d *s);
+const gel_grid1d *gel2d_grid(const gel2d *s);
+gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err);
+
+/* Where the wall time goes (seconds since creation), for the benchmark. */
+typedef struct {
+    double transforms;  /* FFTs and the gathering/scattering around them */
+    double linear;      /* per-mode factorizations and preconditioner solves */
+    double reactions;   /* the pointwise reaction terms and their Jacobian products */
+} gel2d_timing;
+const gel2d_timing *gel2d_timing_get(const gel2d *s);
+
+/* All fields on the nx physical points at the current output time (fields2d.h). */
+gel_status gel2d_fields(const gel2d *s, gel_fields2d *f, gel_error *err);
+
+/* Gel height 1 + u_z(x, 1) at nx points, for tests and the panel. */
+void gel2d_height_profile(const gel2d *s, double *h);
+
+#endif
