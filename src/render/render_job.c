@@ -1,0 +1,175 @@
+#include "render_job.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "renderer.h"
+#include "sink.h"
+
+enum { MOVIE_FPS = 20 };  /* Movie S1: 241 frames, 12 s */
+
+struct render_job {
+    gv_renderer *r;
+    gv_sink *sink;
+    gv_film_style film;
+    double frame_every;
+    long next_frame;            /* index of the next frame to render */
+    double *ht, *hh;            /* the 1D view's h(t) history */
+    int nh, caph;
+};
+
+gel_status render_job_check(const gel_config *cfg, const char **bad_key, gel_error *err)
+{
+    *bad_key = NULL;
+    if (cfg->render.speed_min < cfg->render.speed_max)
+        return GEL_OK;
+    *bad_key = "render.speed_min";
+    return gel_fail(err, GEL_EINVAL, NAN, "render.speed_min = %g is not below render.speed_max"
+                    " = %g", cfg->render.speed_min, cfg->render.speed_max);
+}
+
+static int push_h(render_job *j, const gel_sim *s)
+{
+    if (gel_sim_dimension(s) != 1)
+        return 0;
+    if (j->nh == j->caph) {
+        int cap = j->caph ? 2 * j->caph : 1024;
+        double *t = realloc(j->ht, sizeof(double) * (size_t)cap);
+        if (t)
+            j->ht = t;
+        double *h = realloc(j->hh, sizeof(double) * (size_t)cap);
+        if (h)
+            j->hh = h;
+        if (!t || !h)
+            return -1;
+        j->caph = cap;
+    }
+    gel_outputs out;
+    gel_sim_outputs(s, &out);
+    j->ht[j->nh] = out.t;
+    j->hh[j->nh++] = out.h;
+    return 0;
+}
+
+gel_status render_job_open(const render_job_opts *o, const gel_sim *s, render_job **out,
+                           gel_error *err)
+{
+    const gel_config *cfg = gel_sim_config(s);
+    const gel_render_opts *ro = &cfg->render;
+    *out = NULL;
+    render_job *j = calloc(1, sizeof *j);
+    if (!j)
+        return gel_fail(err, GEL_ENOMEM, NAN, "render: out of memory");
+    j->frame_every = ro->frame_every;
+    j->next_frame = (long)ceil(gel_sim_time(s) / ro->frame_every - 1e-9);
+    gv_film_style_from_config(cfg, &j->film);
+    gv_setup setup = { .width = ro->width, .height = ro->height,
+                       .supersample = ro->supersample };
+    gv_sink_opts so = { .dir = o->frames_dir, .movie = o->movie, .width = ro->width,
+                        .height = ro->height, .fps = MOVIE_FPS, .preset = o->preset,
+                        .version = o->version };
+    if (gv_renderer_create(&setup, &j->r, err) || gv_sink_open(&so, &j->sink, err) ||
+        (push_h(j, s) && gel_fail(err, GEL_ENOMEM, NAN, "render: out of memory"))) {
+        gel_error ignored;
+        gel_status st = err->code;
+        render_job_close(&j, &ignored);
+        return st;
+    }
+    *out = j;
+    return GEL_OK;
+}
+
+/* The 1D column view of the current state. */
+static gel_status render_column(render_job *j, const gel_sim *s, unsigned char *rgb,
+                                gel_error *err)
+{
+    const gel1d *g = gel_sim_column(s);
+    const gel_grid1d *z = gel1d_grid(g);
+    const gel_config *cfg = gel_sim_config(s);
+    size_t nc = gel1d_field_size(g, GEL_FIELD_C);
+    size_t ng = (size_t)z->n_gel;
+    double *buf = malloc(sizeof(double) * (ng * 3 + nc * 2));
+    if (!buf)
+        return gel_fail(err, GEL_ENOMEM, gel_sim_time(s), "render: out of memory");
+    double *u = buf, *b = u + ng, *beta = b + ng, *c = beta + ng, *a = c + nc;
+    gel1d_field_get(g, GEL_FIELD_U, u);
+    gel1d_field_get(g, GEL_FIELD_B, b);
+    gel1d_field_get(g, GEL_FIELD_BETA, beta);
+    gel1d_field_get(g, GEL_FIELD_C, c);
+    gel1d_field_get(g, GEL_FIELD_A, a);
+    gv_column col = { .z = z, .u = u, .b = b, .beta = beta, .c = c, .a = a,
+                      .t = gel_sim_time(s), .t_end = cfg->run.t_end, .ht = j->ht, .hh = j->hh,
+                      .nh = j->nh, .phi_star = cfg->model.phi_star,
+                      .b_scale = j->film.scale[GEL_RFIELD_B] };
+    gel_status st = gv_render_column(j->r, &col, rgb, err);
+    free(buf);
+    return st;
+}
+
+static gel_status render_film(render_job *j, const gel_sim *s, unsigned char *rgb,
+                              gel_error *err)
+{
+    gel_fields2d f;
+    if (gel_sim_fields2d(s, &f, err))
+        return err->code;
+    gel_status st = gv_render_film(j->r, &f, &j->film, rgb, err);
+    gel_fields2d_free(&f);
+    return st;
+}
+
+static gel_status render_now(render_job *j, const gel_sim *s, gel_error *err)
+{
+    unsigned char *rgb = gv_sink_buffer(j->sink);
+    gel_status st = gel_sim_dimension(s) == 1 ? render_column(j, s, rgb, err)
+                                               : render_film(j, s, rgb, err);
+    if (st == GEL_OK)
+        st = gv_sink_submit(j->sink, gel_sim_time(s), err);
+    return st;
+}
+
+static gel_status step_to(render_job *j, gel_sim *s, double t, gel_error *err)
+{
+    if (gel_sim_advance(s, t, err))
+        return err->code;
+    if (push_h(j, s))
+        return gel_fail(err, GEL_ENOMEM, t, "render: out of memory");
+    return GEL_OK;
+}
+
+gel_status render_job_advance(render_job *j, gel_sim *s, double t_out, gel_error *err)
+{
+    const double slack = 1e-9 * j->frame_every;  /* a frame time this close to t_out is it */
+    for (;;) {
+        double tf = j->next_frame * j->frame_every;
+        if (tf > t_out + slack)
+            break;
+        if (tf > gel_sim_time(s) && step_to(j, s, fmin(tf, t_out), err))
+            return err->code;
+        if (render_now(j, s, err))
+            return err->code;
+        j->next_frame++;
+    }
+    if (t_out > gel_sim_time(s) && step_to(j, s, t_out, err))
+        return err->code;
+    return GEL_OK;
+}
+
+gel_status render_job_close(render_job **pj, gel_error *err)
+{
+    render_job *j = *pj;
+    if (!j)
+        return GEL_OK;
+    gel_status st = gv_sink_close(&j->sink, err);
+    gv_renderer_free(&j->r);
+    free(j->ht);
+    free(j->hh);
+    free(j);
+    *pj = NULL;
+    return st;
+}
+
+long render_job_frames(const render_job *j)
+{
+    return gv_sink_frames(j->sink);
+}

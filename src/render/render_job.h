@@ -1,0 +1,34 @@
+/* Frames of a run, for the command line: `gelview --headless PRESET --frames DIR
+ * [--size WxH] [--movie FILE.mp4]`. The driver owns the run loop and calls
+ * render_job_advance() instead of gel_sim_advance(); the job stops at every multiple of
+ * render.frame_every on the way, renders the scene there (the 2D film, or the 1D column
+ * view for a 1D run) and hands the frame to the writer thread (sink.h). */
+#ifndef RENDER_JOB_H
+#define RENDER_JOB_H
+
+#include "sim.h"
+
+typedef struct {
+    const char *frames_dir;   /* NULL: no PNG frames */
+    const char *movie;        /* NULL: no movie */
+    const char *preset;       /* for the PNG metadata */
+    const char *version;
+} render_job_opts;
+
+typedef struct render_job render_job;
+
+/* The render.* keys' checks across keys (speed_min < speed_max); on error *bad_key names
+ * the key to blame. For the driver's bad-input path, before anything is written. */
+gel_status render_job_check(const gel_config *cfg, const char **bad_key, gel_error *err);
+
+/* Sets up the renderer and the outputs for the simulation s at its current time. Fails
+ * with a message naming what is missing (shader, font, ffmpeg) or cannot be created. */
+gel_status render_job_open(const render_job_opts *o, const gel_sim *s, render_job **out,
+                           gel_error *err);
+/* Advances s to t_out, rendering every frame time up to and including t_out. */
+gel_status render_job_advance(render_job *j, gel_sim *s, double t_out, gel_error *err);
+/* Waits for the last frames to be written and the movie to be finished. */
+gel_status render_job_close(render_job **j, gel_error *err);
+long render_job_frames(const render_job *j);
+
+#endif

@@ -1,0 +1,275 @@
+#include "sink.h"
+
+#include <errno.h>
+#include <math.h>
+#include <pthread.h>
+#include <spawn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "png_out.h"
+
+extern char **environ;
+
+struct gv_sink {
+    gv_sink_opts o;
+    unsigned char *buf[2];
+    int cur;                  /* the buffer the renderer fills next */
+    int in_use[2];            /* handed to the writer and not yet written */
+    int pending;              /* buffer waiting for the writer, -1 if none */
+    double pending_t;
+    long next_index, written; /* the writer's counts (under lock) */
+    long submitted;           /* the renderer's count (its thread only) */
+    int closing, thread_started;
+    gel_error first_err;      /* the writer's first error (code GEL_OK if none) */
+    pthread_t thread;
+    pthread_mutex_t lock;
+    pthread_cond_t cond;
+    int movie_fd;             /* our end of ffmpeg's standard input, -1 if none */
+    pid_t ffmpeg;
+};
+
+int gv_find_ffmpeg(char *path, size_t size)
+{
+    const char *p = getenv("PATH");
+    if (!p)
+        p = "/usr/bin:/bin";
+    while (*p) {
+        size_t n = strcspn(p, ":");
+        snprintf(path, size, "%.*s/ffmpeg", (int)n, n ? p : ".");
+        if (access(path, X_OK) == 0)
+            return 0;
+        p += n + (p[n] == ':');
+    }
+    return -1;
+}
+
+/* ffmpeg reads raw RGB frames on its standard input: an argument vector, no shell. Its stdin
+ * is a socket rather than a pipe so that a dead ffmpeg makes our writes fail with EPIPE
+ * (send with MSG_NOSIGNAL) instead of killing gelview with SIGPIPE. */
+static gel_status start_ffmpeg(gv_sink *s, gel_error *err)
+{
+    char exe[1024], size[32], fps[32];
+    if (gv_find_ffmpeg(exe, sizeof exe))
+        return gel_fail(err, GEL_EINVAL, NAN, "--movie %s: ffmpeg is not installed (not found "
+                        "on PATH); install it (apt-get install ffmpeg) or use --frames DIR",
+                        s->o.movie);
+    snprintf(size, sizeof size, "%dx%d", s->o.width, s->o.height);
+    snprintf(fps, sizeof fps, "%g", s->o.fps);
+    char *const argv[] = {
+        exe, "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size,
+        "-r", fps, "-i", "-", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264",
+        "-pix_fmt", "yuv420p", "-crf", "18", (char *)s->o.movie, NULL,
+    };
+    int sv[2];
+    if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv))
+        return gel_fail(err, GEL_EINVAL, NAN, "--movie: socketpair: %s", strerror(errno));
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_adddup2(&fa, sv[1], STDIN_FILENO);
+    int rc = posix_spawn(&s->ffmpeg, exe, &fa, NULL, argv, environ);
+    posix_spawn_file_actions_destroy(&fa);
+    close(sv[1]);
+    if (rc) {
+        close(sv[0]);
+        return gel_fail(err, GEL_EINVAL, NAN, "--movie: cannot run %s: %s", exe, strerror(rc));
+    }
+    shutdown(sv[0], SHUT_RD);
+    s->movie_fd = sv[0];
+    return GEL_OK;
+}
+
+static int send_all(int fd, const unsigned char *p, size_t n)
+{
+    while (n > 0) {
+        ssize_t k = send(fd, p, n, MSG_NOSIGNAL);
+        if (k < 0 && errno == EINTR)
+            continue;
+        if (k <= 0)
+            return -1;
+        p += k;
+        n -= (size_t)k;
+    }
+    return 0;
+}
+
+static gel_status write_png(gv_sink *s, const unsigned char *rgb, long index, double t,
+                            gel_error *err)
+{
+    char path[1100], tbuf[32], soft[64];
+    snprintf(path, sizeof path, "%s/frame_%05ld.png", s->o.dir, index);
+    snprintf(tbuf, sizeof tbuf, "%.6g", t);
+    snprintf(soft, sizeof soft, "gelview %s", s->o.version ? s->o.version : "unknown");
+    const gv_png_text meta[] = {
+        { "Software", soft }, { "preset", s->o.preset ? s->o.preset : "" }, { "t", tbuf },
+    };
+    return gv_png_write(path, rgb, s->o.width, s->o.height, meta, 3, err);
+}
+
+static void write_frame(gv_sink *s, int b, long index, double t)
+{
+    gel_error err = { .code = GEL_OK };
+    size_t bytes = (size_t)s->o.width * (size_t)s->o.height * 3;
+    if (s->o.dir)
+        write_png(s, s->buf[b], index, t, &err);
+    if (err.code == GEL_OK && s->movie_fd >= 0 && send_all(s->movie_fd, s->buf[b], bytes))
+        gel_fail(&err, GEL_EINVAL, t, "--movie %s: ffmpeg stopped reading frames (%s)",
+                 s->o.movie, strerror(errno));
+    pthread_mutex_lock(&s->lock);
+    if (err.code != GEL_OK && s->first_err.code == GEL_OK)
+        s->first_err = err;
+    s->in_use[b] = 0;
+    s->written++;
+    pthread_cond_broadcast(&s->cond);
+    pthread_mutex_unlock(&s->lock);
+}
+
+static void *writer(void *arg)
+{
+    gv_sink *s = arg;
+    pthread_mutex_lock(&s->lock);
+    for (;;) {
+        while (s->pending < 0 && !s->closing)
+            pthread_cond_wait(&s->cond, &s->lock);
+        if (s->pending < 0)
+            break;
+        int b = s->pending;
+        long index = s->next_index++;
+        double t = s->pending_t;
+        s->pending = -1;
+        pthread_cond_broadcast(&s->cond);
+        pthread_mutex_unlock(&s->lock);
+        write_frame(s, b, index, t);
+        pthread_mutex_lock(&s->lock);
+    }
+    pthread_mutex_unlock(&s->lock);
+    return NULL;
+}
+
+static gel_status make_dir(const char *dir, gel_error *err)
+{
+    struct stat st;
+    if (mkdir(dir, 0777) == 0 || (errno == EEXIST && stat(dir, &st) == 0 && S_ISDIR(st.st_mode)))
+        return GEL_OK;
+    return gel_fail(err, GEL_EINVAL, NAN, "--frames %s: cannot create the directory: %s", dir,
+                    errno == EEXIST ? "a file of that name exists" : strerror(errno));
+}
+
+gel_status gv_sink_open(const gv_sink_opts *o, gv_sink **out, gel_error *err)
+{
+    *out = NULL;
+    gv_sink *s = calloc(1, sizeof *s);
+    size_t bytes = (size_t)o->width * (size_t)o->height * 3;
+    if (!s)
+        return gel_fail(err, GEL_ENOMEM, NAN, "frames: out of memory");
+    *s = (gv_sink){ .o = *o, .pending = -1, .movie_fd = -1, .ffmpeg = -1,
+                    .first_err = { .code = GEL_OK } };
+    s->buf[0] = malloc(bytes);
+    s->buf[1] = malloc(bytes);
+    pthread_mutex_init(&s->lock, NULL);
+    pthread_cond_init(&s->cond, NULL);
+    gel_status st = !s->buf[0] || !s->buf[1]
+                  ? gel_fail(err, GEL_ENOMEM, NAN, "frames: out of memory") : GEL_OK;
+    if (st == GEL_OK && o->dir)
+        st = make_dir(o->dir, err);
+    if (st == GEL_OK && o->movie)
+        st = start_ffmpeg(s, err);
+    if (st == GEL_OK && pthread_create(&s->thread, NULL, writer, s) != 0)
+        st = gel_fail(err, GEL_ENOMEM, NAN, "frames: cannot start the writer thread");
+    s->thread_started = st == GEL_OK;
+    if (st != GEL_OK) {
+        gel_error ignored;
+        gv_sink_close(&s, &ignored);
+        return st;
+    }
+    *out = s;
+    return GEL_OK;
+}
+
+unsigned char *gv_sink_buffer(gv_sink *s)
+{
+    pthread_mutex_lock(&s->lock);
+    while (s->in_use[s->cur])
+        pthread_cond_wait(&s->cond, &s->lock);
+    pthread_mutex_unlock(&s->lock);
+    return s->buf[s->cur];
+}
+
+gel_status gv_sink_submit(gv_sink *s, double t, gel_error *err)
+{
+    pthread_mutex_lock(&s->lock);
+    while (s->pending >= 0)
+        pthread_cond_wait(&s->cond, &s->lock);
+    gel_error e = s->first_err;
+    if (e.code == GEL_OK) {
+        s->pending = s->cur;
+        s->pending_t = t;
+        s->in_use[s->cur] = 1;
+        s->cur ^= 1;
+        s->submitted++;
+        pthread_cond_broadcast(&s->cond);
+    }
+    pthread_mutex_unlock(&s->lock);
+    if (e.code != GEL_OK && err)
+        *err = e;
+    return e.code;
+}
+
+/* Closes ffmpeg's input and waits for it; its exit status decides. */
+static gel_status finish_ffmpeg(gv_sink *s, gel_error *err)
+{
+    int status = 0;
+    if (s->movie_fd >= 0)
+        close(s->movie_fd);
+    s->movie_fd = -1;
+    if (s->ffmpeg <= 0)
+        return GEL_OK;
+    while (waitpid(s->ffmpeg, &status, 0) < 0 && errno == EINTR)
+        continue;
+    s->ffmpeg = -1;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        return GEL_OK;
+    return gel_fail(err, GEL_EINVAL, NAN, "--movie %s: ffmpeg failed (%s %d)", s->o.movie,
+                    WIFEXITED(status) ? "exit status" : "signal",
+                    WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status));
+}
+
+gel_status gv_sink_close(gv_sink **ps, gel_error *err)
+{
+    gv_sink *s = *ps;
+    if (!s)
+        return GEL_OK;
+    if (s->thread_started) {
+        pthread_mutex_lock(&s->lock);
+        s->closing = 1;
+        pthread_cond_broadcast(&s->cond);
+        pthread_mutex_unlock(&s->lock);
+        pthread_join(s->thread, NULL);
+    }
+    gel_status st = s->first_err.code;
+    if (st != GEL_OK && err)
+        *err = s->first_err;
+    gel_error ferr;
+    if (finish_ffmpeg(s, &ferr) != GEL_OK && st == GEL_OK) {
+        st = ferr.code;
+        if (err)
+            *err = ferr;
+    }
+    pthread_cond_destroy(&s->cond);
+    pthread_mutex_destroy(&s->lock);
+    free(s->buf[0]);
+    free(s->buf[1]);
+    free(s);
+    *ps = NULL;
+    return st;
+}
+
+long gv_sink_frames(const gv_sink *s)
+{
+    return s->submitted;
+}

@@ -1,0 +1,19 @@
+# The renderer (suite 'render'): headless on small frames, against synthetic 2D fields and
+# the real 1D solver; the streamline integration alone; the --frames/--movie command line.
+synth = files('synth.c')
+render_env = ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'lsan.supp']
+
+test_streamline = executable('test_streamline', 'test_streamline.c',
+  dependencies : [render_dep])
+test('streamline', test_streamline, suite : 'render')
+
+test_render = executable('test_render', 'test_render.c', synth,
+  dependencies : [render_dep])
+test('render', test_render, suite : 'render', timeout : 60, env : render_env)
+
+test('render_cli', bash, args : [files('render_cli.sh'), gelview, presets_dir],
+  suite : 'render', timeout : 60, env : render_env)
+
+bench_render = executable('bench_render', 'bench_render.c', synth,
+  dependencies : [render_dep])
+benchmark('render_1280x512', bench_render, timeout : 120, env : render_env)

@@ -1,0 +1,50 @@
+#!/bin/bash
+# gelview --frames / --size / --movie, end to end on small frames. Usage:
+# render_cli.sh GELVIEW PRESETS_DIR. Prints FAIL lines; exits 1 if any check failed.
+set -u
+gelview=$1 presets=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+run() { "$gelview" "$@" </dev/null >"$work/out" 2>"$work/err"; status=$?; }
+
+# Frames of the 1D column view: one per render.frame_every from t = 0, PNG, 320x128.
+run --headless "$presets/strong_acid_1d" --frames "$work/f" --size 320x128 --until 0.5 --quiet
+[ "$status" -eq 0 ] || fail "frames: exit $status: $(cat "$work/err")"
+n=$(ls "$work/f" | grep -c '^frame_[0-9]\{5\}\.png$')
+[ "$n" -eq 11 ] || fail "frames: $n frames for t = 0..0.5 every 0.05, want 11"
+[ -z "$(ls -A "$work/f" | grep -v '^frame_[0-9]\{5\}\.png$')" ] || fail "frames: stray files: $(ls -A "$work/f")"
+sig=$(head -c 8 "$work/f/frame_00000.png" | od -An -tx1 | tr -d ' \n')
+[ "$sig" = "89504e470d0a1a0a" ] || fail "frames: frame_00000.png is not a PNG ($sig)"
+ihdr=$(head -c 24 "$work/f/frame_00010.png" | tail -c 8 | od -An -tx1 | tr -d ' \n')
+[ "$ihdr" = "0000014000000080" ] || fail "frames: frame_00010.png is not 320x128 ($ihdr)"
+grep -aq "gelview" "$work/f/frame_00003.png" && grep -aq "strong_acid_1d" "$work/f/frame_00003.png" ||
+    fail "frames: no tEXt metadata (Software, preset)"
+
+# --movie without ffmpeg on PATH: a clear message, exit 1, nothing written.
+PATH=/nonexistent run --headless "$presets/strong_acid_1d" --movie "$work/m.mp4" --until 0.1
+[ "$status" -eq 1 ] || fail "no ffmpeg: exit $status, want 1"
+grep -q "ffmpeg is not installed" "$work/err" || fail "no ffmpeg: stderr: $(cat "$work/err")"
+
+# --movie with a stand-in ffmpeg: the raw frames arrive on its standard input.
+mkdir "$work/bin"
+printf '#!/bin/sh\nfor a; do out=$a; done\ncat > "$out"\n' >"$work/bin/ffmpeg"
+chmod +x "$work/bin/ffmpeg"
+PATH="$work/bin:$PATH" run --headless "$presets/strong_acid_1d" --movie "$work/m.raw" \
+    --size 64x32 --until 0.2 --quiet
+[ "$status" -eq 0 ] || fail "movie: exit $status: $(cat "$work/err")"
+bytes=$(stat -c %s "$work/m.raw" 2>/dev/null || echo 0)
+[ "$bytes" -eq $((5 * 64 * 32 * 3)) ] || fail "movie: $bytes bytes, want 5 raw 64x32 frames"
+
+# Bad sizes and ranges are bad input (exit 2, one line naming the origin).
+run --headless "$presets/strong_acid_1d" --frames "$work/g" --size 320by128
+[ "$status" -eq 2 ] && grep -q "^--size 320by128: " "$work/err" || fail "bad --size: $status $(cat "$work/err")"
+run --headless "$presets/strong_acid_1d" --frames "$work/g" --size 8x8
+[ "$status" -eq 2 ] && grep -q "render.width" "$work/err" || fail "tiny --size: $status $(cat "$work/err")"
+run --headless "$presets/strong_acid_1d" --frames "$work/g" --set render.speed_min=1
+[ "$status" -eq 2 ] && grep -q "render.speed_min" "$work/err" || fail "speed range: $status $(cat "$work/err")"
+[ ! -e "$work/g" ] || fail "bad input created the frame directory"
+
+[ "$failures" -eq 0 ] && echo "render_cli: all checks passed"
+exit $((failures != 0))

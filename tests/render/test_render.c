@@ -1,0 +1,210 @@
+/* The renderer, headless, on small frames (320x128): frames render at the right size; the
+ * gel is blue at t = 0 and pale once the copper is released (synthetic 2D fields, and the
+ * real 1D solver's column view); red streamlines show above the gel where the fluid flows;
+ * the same state renders to the same bytes; a missing shader or font fails with a message
+ * naming the paths tried. */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "png_out.h"
+#include "renderer.h"
+#include "sim.h"
+#include "synth.h"
+
+enum { W = 320, H = 128 };
+static int failures;
+
+static void check(int ok, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void check(int ok, const char *fmt, ...)
+{
+    if (ok)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("FAIL: ", stdout);
+    vprintf(fmt, ap);
+    putchar('\n');
+    va_end(ap);
+    failures++;
+}
+
+/* Mean colour over the pixel rectangle [x0, x1) x [y0, y1). */
+static void mean_rgb(const unsigned char *rgb, float x0, float y0, float x1, float y1, double m[3])
+{
+    long n = 0;
+    m[0] = m[1] = m[2] = 0;
+    for (int y = (int)ceilf(y0); y < (int)y1; y++)
+        for (int x = (int)ceilf(x0); x < (int)x1; x++, n++)
+            for (int c = 0; c < 3; c++)
+                m[c] += rgb[3 * ((size_t)y * W + (size_t)x) + c];
+    for (int c = 0; c < 3 && n; c++)
+        m[c] /= (double)n;
+}
+
+static int blue_dominant(const double m[3]) { return m[2] > m[0] + 60 && m[2] > m[1] + 20; }
+static int pale(const double m[3]) { return (m[0] + m[1] + m[2]) / 3 > 200 && m[2] - m[0] < 40; }
+
+static long red_pixels(const unsigned char *rgb, float x0, float y0, float x1, float y1)
+{
+    long n = 0;
+    for (int y = (int)ceilf(y0); y < (int)y1; y++)
+        for (int x = (int)ceilf(x0); x < (int)x1; x++) {
+            const unsigned char *p = rgb + 3 * ((size_t)y * W + (size_t)x);
+            n += p[0] > 170 && p[1] < 90 && p[2] < 90;
+        }
+    return n;
+}
+
+static gv_renderer *renderer(const gv_search *shaders, const gv_search *fonts, gel_error *err)
+{
+    gv_setup s = { .width = W, .height = H, .supersample = 2, .shaders = shaders, .fonts = fonts };
+    gv_renderer *r = NULL;
+    gv_renderer_create(&s, &r, err);
+    return r;
+}
+
+static void film_at(gv_renderer *r, const gel_config *cfg, double t, unsigned char *rgb)
+{
+    gel_fields2d f;
+    gel_error err;
+    gv_film_style st;
+    gv_film_style_from_config(cfg, &st);
+    check(synth_fields(cfg, 128, t, &f, &err) == GEL_OK, "synth: %s", err.msg);
+    check(gv_render_film(r, &f, &st, rgb, &err) == GEL_OK, "film t = %g: %s", t, err.msg);
+    gel_fields2d_free(&f);
+}
+
+static void test_film(gv_renderer *r, const gel_config *cfg)
+{
+    unsigned char *a = malloc(W * H * 3), *b = malloc(W * H * 3);
+    gv_film_style st;
+    gv_film_layout l;
+    gv_film_style_from_config(cfg, &st);
+    gv_renderer_film_layout(r, &st, &l);
+    double m[3];
+    /* the lower part of the gel, under the surface wherever the bump is */
+    float gy0 = l.ymid + 0.3f * (l.plot[3] - l.ymid), gy1 = l.plot[3] - 1;
+    film_at(r, cfg, 0, a);
+    mean_rgb(a, l.plot[0] + 1, gy0, l.plot[2] - 1, gy1, m);
+    check(blue_dominant(m), "t = 0: gel not blue: mean %.0f %.0f %.0f", m[0], m[1], m[2]);
+    film_at(r, cfg, 3, a);
+    mean_rgb(a, l.plot[0] + 1, gy0, l.plot[2] - 1, gy1, m);
+    check(pale(m), "t = 3: gel not pale: mean %.0f %.0f %.0f", m[0], m[1], m[2]);
+
+    film_at(r, cfg, 0.3, a);
+    long red = red_pixels(a, l.plot[0] + 1, l.plot[1] + 1, l.plot[2] - 1, l.ymid - 1);
+    check(red > 20, "t = 0.3: %ld red streamline pixels above the gel, want > 20", red);
+    long red_gel = red_pixels(a, l.plot[0] + 1, gy0, l.plot[2] - 1, gy1);
+    check(red_gel == 0, "t = 0.3: %ld red pixels in the still gel", red_gel);
+
+    film_at(r, cfg, 0.3, b);
+    check(memcmp(a, b, W * H * 3) == 0, "the same state rendered twice differs");
+    free(a);
+    free(b);
+}
+
+/* The 1D column view of the real solver at t = 0 and t = 3. */
+static void test_column(gv_renderer *r, const gel_config *cfg)
+{
+    gel_sim *s;
+    gel_error err;
+    gel_config c = *cfg;
+    check(gel_sim_create(&c, &s, &err) == GEL_OK, "1D solver: %s", err.msg);
+    unsigned char *rgb = malloc(W * H * 3);
+    const gv_scale bs = { 0, c.model.phi_star / 2, 0 };
+    gv_column_layout l;
+    gv_renderer_column_layout(r, &bs, &l);
+    /* the lower 70 % of the column panel: gel at every time */
+    float y0 = l.col[3] - 0.7f * (l.col[3] - l.col[1]);
+    double m[3], ht[2] = { 0, 0 }, hh[2] = { 0.9057, 0.9057 };
+    for (int k = 0; k < 2; k++) {
+        if (k == 1)
+            check(gel_sim_advance(s, 3.0, &err) == GEL_OK, "advance: %s", err.msg);
+        const gel1d *g = gel_sim_column(s);
+        const gel_grid1d *z = gel1d_grid(g);
+        double *u = malloc(sizeof(double) * 6 * (size_t)z->n);
+        double *b = u + z->n, *be = b + z->n, *cc = be + z->n, *aa = cc + z->n;
+        gel1d_field_get(g, GEL_FIELD_U, u);
+        gel1d_field_get(g, GEL_FIELD_B, b);
+        gel1d_field_get(g, GEL_FIELD_BETA, be);
+        gel1d_field_get(g, GEL_FIELD_C, cc);
+        gel1d_field_get(g, GEL_FIELD_A, aa);
+        ht[1] = gel_sim_time(s);
+        gv_column col = { .z = z, .u = u, .b = b, .beta = be, .c = cc, .a = aa,
+                          .t = gel_sim_time(s), .t_end = 12, .ht = ht, .hh = hh, .nh = k + 1,
+                          .phi_star = c.model.phi_star, .b_scale = bs };
+        check(gv_render_column(r, &col, rgb, &err) == GEL_OK, "column: %s", err.msg);
+        mean_rgb(rgb, l.col[0] + 1, y0, l.col[2] - 1, l.col[3] - 1, m);
+        if (k == 0)
+            check(blue_dominant(m), "1D t = 0: column not blue: %.0f %.0f %.0f", m[0], m[1], m[2]);
+        else
+            check(pale(m), "1D t = 3: column not pale: %.0f %.0f %.0f", m[0], m[1], m[2]);
+        free(u);
+    }
+    free(rgb);
+    gel_sim_free(&s);
+}
+
+/* A frame written as PNG reads back at its size, with its metadata key. */
+static void test_png(gv_renderer *r, const gel_config *cfg)
+{
+    unsigned char *rgb = malloc(W * H * 3), *back;
+    char path[] = "/tmp/gelview_test_png_XXXXXX";
+    int fd = mkstemp(path), w = 0, h = 0;
+    gel_error err;
+    close(fd);
+    film_at(r, cfg, 0.3, rgb);
+    const gv_png_text meta[] = { { "t", "0.3" } };
+    check(gv_png_write(path, rgb, W, H, meta, 1, &err) == GEL_OK, "png: %s", err.msg);
+    check(gv_png_read(path, &back, &w, &h, &err) == GEL_OK, "png read: %s", err.msg);
+    check(w == W && h == H, "png is %dx%d, want %dx%d", w, h, W, H);
+    check(back && memcmp(back, rgb, W * H * 3) == 0, "png pixels differ from the frame");
+    remove(path);
+    free(back);
+    free(rgb);
+}
+
+static void test_missing(void)
+{
+    gel_error err;
+    char dir[] = "/tmp/gelview_test_shaders_XXXXXX";
+    check(mkdtemp(dir) != NULL, "mkdtemp");
+    gv_search sh = { .dir = { dir }, .n = 1 };
+    gv_renderer *r = renderer(&sh, NULL, &err);
+    check(!r, "renderer created without shaders");
+    check(strstr(err.msg, "solid.vert") && strstr(err.msg, dir), "missing shader: '%s'", err.msg);
+    gv_renderer_free(&r);
+    rmdir(dir);
+
+    gv_search fonts = { .dir = { "/nonexistent/gelview/font.ttf" }, .n = 1 };
+    r = renderer(NULL, &fonts, &err);
+    check(!r, "renderer created without a font");
+    check(strstr(err.msg, "font") && strstr(err.msg, "/nonexistent/gelview/font.ttf"),
+          "missing font: '%s'", err.msg);
+    gv_renderer_free(&r);
+}
+
+int main(void)
+{
+    gel_config cfg;
+    gel_error err;
+    gel_config_defaults(&cfg);
+    cfg.grid.gel_cells = 24;
+    cfg.grid.sup_cells = 60;
+    gv_renderer *r = renderer(NULL, NULL, &err);
+    check(r != NULL, "renderer: %s", err.msg);
+    if (r) {
+        test_film(r, &cfg);
+        test_column(r, &cfg);
+        test_png(r, &cfg);
+    }
+    gv_renderer_free(&r);
+    test_missing();
+    if (failures)
+        printf("%d check(s) failed\n", failures);
+    return failures != 0;
+}
