@@ -41,6 +41,12 @@ foreach name, package : deps_by_package
   found += {name : d}
 endforeach
 inih_dep = found['inih']
+fftw_dep = found['fftw3']
+# OpenMP spreads the 2D solver's Fourier modes over the cores (gcc: libgomp; clang: libomp).
+omp_dep = dependency('openmp', required : false)
+if not omp_dep.found()
+  error('OpenMP not found: apt-get install libomp-dev (for clang; gcc ships libgomp)')
+endif
 
 # Layers: core (physics, numerics) <- io (presets, CSV) <- main (command line).
 inc_core = include_directories('src/core')
@@ -55,12 +61,15 @@ core_lib = static_library('gelcore',
   'src/core/esdirk.c',
   'src/core/linsys_klu.c',
   'src/core/gel1d.c',
+  'src/core/gmres.c',
+  'src/core/gel2d.c',
+  'src/core/stokes.c',
   'src/core/fields2d.c',
   'src/core/sim.c',
   include_directories : inc_core,
-  dependencies : [m_dep, suitesparse_dep])
+  dependencies : [m_dep, suitesparse_dep, fftw_dep, omp_dep])
 core_dep = declare_dependency(link_with : core_lib, include_directories : inc_core,
-  dependencies : [m_dep, suitesparse_dep])
+  dependencies : [m_dep, suitesparse_dep, fftw_dep, omp_dep])
 
 io_lib = static_library('gelio',
   'src/io/preset.c',
@@ -70,8 +79,60 @@ io_lib = static_library('gelio',
 io_dep = declare_dependency(link_with : io_lib, include_directories : inc_io,
   dependencies : [core_dep, inih_dep])
 
+# The control panel (src/tui): ncursesw and a solver thread, over core and io.
+threads_dep = dependency('threads')
+inc_tui = include_directories('src/tui')
+tui_lib = static_library('geltui',
+  'src/tui/run.c',
+  'src/tui/worker.c',
+  'src/tui/keys.c',
+  'src/tui/draw.c',
+  'src/tui/plot.c',
+  'src/tui/params.c',
+  'src/tui/samples.c',
+  'src/tui/theme.c',
+  'src/tui/text.c',
+  'src/tui/files.c',
+  include_directories : [inc_tui],
+  dependencies : [io_dep, found['ncursesw'], threads_dep])
+tui_dep = declare_dependency(link_with : tui_lib, include_directories : inc_tui,
+  dependencies : [io_dep, found['ncursesw'], threads_dep])
+
+# Off-screen rendering (src/render): OSMesa, FreeType, libpng and a writer thread, over
+# core only. Shaders are files in shaders/, found at run time ($GELVIEW_SHADERS, then this
+# source tree, then the install directory).
+shader_install_dir = get_option('prefix') / get_option('datadir') / 'gelview' / 'shaders'
+install_data(files('shaders/solid.vert', 'shaders/solid.frag', 'shaders/field.vert',
+  'shaders/field.frag', 'shaders/text.vert', 'shaders/text.frag'),
+  install_dir : shader_install_dir)
+inc_render = include_directories('src/render')
+render_lib = static_library('gelrender',
+  'src/render/fb_osmesa.c',
+  'src/render/fb_common.c',
+  'src/render/findfile.c',
+  'src/render/colormap.c',
+  'src/render/geom.c',
+  'src/render/streamline.c',
+  'src/render/text.c',
+  'src/render/draw.c',
+  'src/render/canvas.c',
+  'src/render/film.c',
+  'src/render/column.c',
+  'src/render/renderer.c',
+  'src/render/png_out.c',
+  'src/render/sink.c',
+  'src/render/render_job.c',
+  include_directories : [inc_render],
+  c_args : ['-DGELVIEW_SHADER_DIR="' + meson.project_source_root() / 'shaders' + '"',
+            '-DGELVIEW_SHADER_INSTALL_DIR="' + shader_install_dir + '"'],
+  dependencies : [core_dep, found['osmesa'], found['freetype2'], found['libpng'],
+                  dependency('threads')])
+render_dep = declare_dependency(link_with : render_lib, include_directories : inc_render,
+  dependencies : [core_dep, found['osmesa'], found['freetype2'], found['libpng'],
+                  dependency('threads')])
+
 gelview = executable('gelview', 'src/main.c',
-  dependencies : [io_dep],
+  dependencies : [io_dep, tui_dep, render_dep],
   c_args : ['-DGELVIEW_VERSION="' + meson.project_version() + '"'],
   install : true)
 

@@ -15,6 +15,8 @@
 #include "csv.h"
 #include "sim.h"
 #include "preset.h"
+#include "render_job.h"
+#include "tui.h"
 
 #ifndef GELVIEW_VERSION
 #define GELVIEW_VERSION "unknown"
@@ -29,6 +31,9 @@ typedef struct {
     const char *csv;        /* NULL: no CSV; "-": standard output */
     const char *until;
     const char **sets;      /* the --set arguments in order */
+    const char *frames;     /* --frames DIR: PNG frames (NULL: none) */
+    const char *movie;      /* --movie FILE: an ffmpeg movie (NULL: none) */
+    const char *size;       /* --size WxH: overrides render.width and render.height */
     int n_sets;
 } options;
 
@@ -77,7 +82,7 @@ static void print_keys(FILE *f)
 static void print_help(FILE *f)
 {
     fputs("Usage: gelview --headless PRESET [--until T] [--csv FILE] [--set KEY=VALUE]... [--quiet]\n"
-          "       gelview PRESET            (on a terminal; the control panel comes later)\n"
+          "       gelview PRESET            (on a terminal: the control panel, ? for its keys)\n"
           "       gelview --help | --version\n"
           "\n"
           "Simulates the swelling of a copper-loaded polyacrylate gel under acid (1D column).\n"
@@ -90,6 +95,10 @@ static void print_help(FILE *f)
           "                   columns are t,h,bound_cu,cu_total,acid_total,p_avg,bound_acid,\n"
           "                   c_interface,steps,dt\n"
           "  --set KEY=VALUE  override a preset key (repeatable, applied in order)\n"
+          "  --frames DIR     render a frame every render.frame_every to DIR/frame_00000.png,\n"
+          "                   ... (a 1D preset gives its column view: profiles and h(t))\n"
+          "  --size WxH       frame size in pixels (render.width x render.height)\n"
+          "  --movie FILE     pipe the frames to ffmpeg, which writes FILE (e.g. movie.mp4)\n"
           "  --quiet          print no progress and no summary (errors are still printed)\n"
           "  --help           print this help and exit\n"
           "  --version        print the version and exit\n"
@@ -144,11 +153,12 @@ static int parse_flag(const char *arg, options *o)
 /* One argument (or an option and its value); returns 0 or an exit status. */
 static int parse_one(int argc, char **argv, int *i, options *o)
 {
-    static const char *const with_value[] = { "--until", "--csv", "--set" };
+    static const char *const with_value[] = { "--until", "--csv", "--set", "--frames",
+                                              "--movie", "--size" };
     const char *v = NULL;
     if (parse_flag(argv[*i], o))
         return 0;
-    for (int k = 0; k < 3; k++) {
+    for (int k = 0; k < 6; k++) {
         int m = option_value(argc, argv, i, with_value[k], &v);
         if (m < 0)
             return usage_error("%s needs a value", with_value[k]);
@@ -158,8 +168,14 @@ static int parse_one(int argc, char **argv, int *i, options *o)
             o->until = v;
         else if (k == 1)
             o->csv = v;
-        else
+        else if (k == 2)
             o->sets[o->n_sets++] = v;
+        else if (k == 3)
+            o->frames = v;
+        else if (k == 4)
+            o->movie = v;
+        else
+            o->size = v;
         return 0;
     }
     if (argv[*i][0] == '-' && argv[*i][1] != '\0')
@@ -198,7 +214,36 @@ static int row_count_ok(const preset *p, preset_error *err)
     return 0;
 }
 
-/* File, then --set in order, then --until; then the cross-key checks. */
+/* --size WxH as render.width and render.height, blamed on "--size WxH". */
+static int apply_size(const char *size, preset *p, preset_error *err)
+{
+    char origin[PRESET_ORIGIN_MAX], w[32];
+    snprintf(origin, sizeof origin, "--size %s", size);
+    size_t n = strcspn(size, "x");
+    if (size[n] != 'x' || n == 0 || n >= sizeof w || size[n + 1] == '\0') {
+        snprintf(err->msg, sizeof err->msg, "%s: want WIDTHxHEIGHT in pixels, e.g. 1280x512",
+                 origin);
+        return -1;
+    }
+    snprintf(w, sizeof w, "%.*s", (int)n, size);
+    if (preset_set(p, "render.width", w, origin, err) ||
+        preset_set(p, "render.height", size + n + 1, origin, err))
+        return -1;
+    return 0;
+}
+
+/* The renderer's checks across render.* keys, blamed where the key was set. */
+static int render_ok(const preset *p, preset_error *err)
+{
+    const char *bad_key;
+    gel_error gerr;
+    if (render_job_check(&p->cfg, &bad_key, &gerr) == GEL_OK)
+        return 1;
+    preset_blame(p, bad_key, gerr.msg, err);
+    return 0;
+}
+
+/* File, then --set in order, then --until and --size; then the cross-key checks. */
 static int load_preset(const options *o, preset *p, preset_error *err)
 {
     if (preset_init(p, err) || preset_load(p, o->preset, err))
@@ -212,7 +257,9 @@ static int load_preset(const options *o, preset *p, preset_error *err)
         if (preset_set(p, "run.t_end", o->until, origin, err))
             return -1;
     }
-    if (preset_check(p, err) || !row_count_ok(p, err))
+    if (o->size && apply_size(o->size, p, err))
+        return -1;
+    if (preset_check(p, err) || !row_count_ok(p, err) || !render_ok(p, err))
         return -1;
     return 0;
 }
@@ -224,6 +271,7 @@ typedef struct {
     gel_sim *s;
     FILE *csv;
     FILE *report;         /* where the progress and the summary go (NULL: nowhere) */
+    render_job *render;   /* --frames / --movie (NULL: none) */
     double peak_h, peak_t, h0, last_h;
     long rows;
     double wall0, last_progress;
@@ -294,6 +342,14 @@ static void print_summary(const job *j)
             j->last_h, j->peak_h, j->peak_t);
 }
 
+/* To the next output time; the render job stops at frame times on the way. */
+static gel_status advance(job *j, double t, gel_error *err)
+{
+    if (j->render)
+        return render_job_advance(j->render, j->s, t, err);
+    return gel_sim_advance(j->s, t, err);
+}
+
 /* Rows at every output time; returns 0, or an exit status after saying what went wrong. */
 static int run_loop(job *j)
 {
@@ -303,7 +359,7 @@ static int run_loop(job *j)
         return EXIT_RUN_FAILED;
     for (long k = 1; output_time(r, k, &t); k++) {
         gel_error gerr;
-        if (gel_sim_advance(j->s, t, &gerr) != GEL_OK) {
+        if (advance(j, t, &gerr) != GEL_OK) {
             show_progress(j, gel_sim_time(j->s), r->t_end, 1);
             double when = isnan(gerr.t) ? gel_sim_time(j->s) : gerr.t;
             fprintf(stderr, "gelview: run failed at t = %.9g: %s\n", when,
@@ -346,6 +402,37 @@ static int close_csv(const options *o, FILE *f)
     return EXIT_RUN_FAILED;
 }
 
+/* --frames / --movie: the renderer, the frame directory and ffmpeg, before any CSV. */
+static int open_render(const options *o, job *j)
+{
+    gel_error gerr;
+    render_job_opts ro = { .frames_dir = o->frames, .movie = o->movie, .preset = o->preset,
+                           .version = GELVIEW_VERSION };
+    if (!o->frames && !o->movie)
+        return 0;
+    if (render_job_open(&ro, j->s, &j->render, &gerr) == GEL_OK)
+        return 0;
+    fprintf(stderr, "gelview: cannot render: %s\n", gerr.msg);
+    return EXIT_RUN_FAILED;
+}
+
+static int close_render(job *j)
+{
+    gel_error gerr;
+    if (!j->render)
+        return 0;
+    long frames = render_job_frames(j->render);
+    if (render_job_close(&j->render, &gerr) != GEL_OK) {
+        fprintf(stderr, "gelview: %s\n", gerr.msg);
+        return EXIT_RUN_FAILED;
+    }
+    if (j->report)
+        fprintf(j->report, "  %ld frames%s%s%s%s\n", frames, j->o->frames ? " in " : "",
+                j->o->frames ? j->o->frames : "", j->o->movie ? ", movie " : "",
+                j->o->movie ? j->o->movie : "");
+    return 0;
+}
+
 /* The solver is built before the CSV is opened, so that a configuration it refuses leaves
  * no file behind. */
 static int run_job(const options *o, const preset *p)
@@ -363,19 +450,30 @@ static int run_job(const options *o, const preset *p)
                 gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
         return EXIT_RUN_FAILED;
     }
-    int rc = 0;
-    if (o->csv && !(j.csv = open_csv(o->csv)))
+    int rc = open_render(o, &j);
+    if (rc == 0 && o->csv && !(j.csv = open_csv(o->csv)))
         rc = EXIT_BAD_INPUT;
     j.report = o->quiet ? NULL : j.csv == stdout ? stderr : stdout;
     if (rc == 0)
         rc = run_loop(&j);
     int crc = close_csv(o, j.csv);
+    int rrc = close_render(&j);
     gel_sim_free(&j.s);
-    return rc ? rc : crc;
+    return rc ? rc : crc ? crc : rrc;
 }
 
-/* Without --headless gelview wants a terminal (for the control panel, in a later version;
- * until then it runs the job and prints a summary there). */
+/* On a terminal, without --headless: the control panel (src/tui), which writes no CSV. */
+static int run_panel(const options *o, const preset *p)
+{
+    /* TODO(render): pass the renderer's frame-to-PNG function here; until then 'p' in the
+     * panel says that rendering is not available yet. */
+    tui_opts t = { .render = NULL, .render_ctx = NULL };
+    if (o->csv)
+        return usage_error("--csv needs --headless (the control panel writes no CSV)");
+    return tui_run(p, &t);
+}
+
+/* Without --headless gelview wants a terminal, for the control panel. */
 static int needs_headless(const options *o)
 {
     if (o->headless || (isatty(STDIN_FILENO) && isatty(STDOUT_FILENO)))
@@ -400,7 +498,9 @@ int main(int argc, char **argv)
     else if (rc == 0 && load_preset(&o, p, &err)) {
         fprintf(stderr, "%s\n", err.msg);
         rc = EXIT_BAD_INPUT;
-    } else if (rc == 0)
+    } else if (rc == 0 && !o.headless)
+        rc = run_panel(&o, p);
+    else if (rc == 0)
         rc = run_job(&o, p);
     free(p);
     free(o.sets);

@@ -12,6 +12,28 @@ test('preset', test_preset, suite : 'io')
 
 test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
 
+# ---- the control panel, driven through tmux (suite 'tui') ----------------------------
+# One test per preset and case (tui.sh says what each checks); each has its own tmux socket,
+# so they run in parallel. TODO(2D): add 'strong_acid' with every case once the 2D film
+# runs behind gel_sim.
+tmux = find_program('tmux', required : false)
+if tmux.found()
+  tui_cases = {
+    'strong_acid_1d' : ['advance', 'pause', 'nudge', 'invalid', 'restart', 'write', 'resize',
+                        'quit', 'ctrl_c', 'p'],
+    'weak_acid_1d' : ['advance', 'pause', 'nudge', 'restart', 'write', 'quit'],
+  }
+  foreach preset_name, cases : tui_cases
+    foreach c : cases
+      test('tui_' + preset_name + '_' + c, bash,
+        args : [files('tui.sh'), gelview, presets_dir, preset_name, c],
+        suite : 'tui', timeout : 60)
+    endforeach
+  endforeach
+else
+  warning('tmux not found (apt-get install tmux): the tui suite is left out')
+endif
+
 # The fuzz target needs clang's libFuzzer. Its parser sources are compiled into it (rather
 # than linked from io_lib) so that -fsanitize=fuzzer instruments them for coverage; it needs
 # no solver code, only the parameter table.
@@ -30,3 +52,6 @@ endif
 
 # ---- physics (solver core; these link only core_dep) -----------------------------------
 subdir('physics')
+
+# ---- rendering (src/render: OSMesa, headless) ----------------------------------------
+subdir('render')

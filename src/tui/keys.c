@@ -1,0 +1,296 @@
+/* The keys: one table binds each key to its handler and its help text, so the help screen
+ * and the hint line cannot drift from what the keys do. Handlers change the panel's state
+ * or send requests to the solver thread and return TUI_* flags; they never draw. */
+#include <curses.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "app.h"
+
+enum { KEY_CTRL_U = 21, KEY_ESC = 27, KEY_DEL = 127, KEY_CTRL_H = 8 };
+
+/* Pacing ladder in tau per wall second; 0 is "max". 0.25 shows the strong-acid burst
+ * (peak near t = 0.8) over about three seconds. */
+static const double rates[] = { 0.01, 0.02, 0.05, 0.1, 0.25, 0.5, 1, 2, 5, 10, 20, 50, 100, 0 };
+enum { RATE_COUNT = sizeof rates / sizeof rates[0], RATE_DEFAULT = 4 };
+
+double tui_rate(const tui_app *a) { return rates[a->rate_index]; }
+int tui_rate_default(void) { return RATE_DEFAULT; }
+
+const char *tui_tau(const tui_app *a) { return a->utf8 ? "τ" : "tau"; }
+
+void tui_rate_label(const tui_app *a, char *buf, size_t size)
+{
+    double r = tui_rate(a);
+    if (r <= 0)
+        snprintf(buf, size, "max");
+    else
+        snprintf(buf, size, "%g %s/s", r, tui_tau(a));
+}
+
+void tui_say(tui_app *a, tui_note_level level, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(a->message, sizeof a->message, fmt, ap);
+    va_end(ap);
+    a->message_level = level;
+}
+
+static const gel_param_desc *selected(const tui_app *a) { return a->params.d[a->selected]; }
+
+static const char *unit_of(const tui_app *a, const gel_param_desc *d)
+{
+    return tui_unit_short(d->unit, a->utf8);
+}
+
+/* ---- changing a parameter ---- */
+
+static unsigned apply_live(tui_app *a, const gel_param_desc *d, const char *num)
+{
+    tui_worker_reconfigure(a->worker, &a->edit);
+    tui_say(a, TUI_NOTE_INFO, "applying %s = %s %s ...", d->key, num, unit_of(a, d));
+    return TUI_REDRAW;
+}
+
+static unsigned apply_restart(tui_app *a, const gel_param_desc *d, const char *num)
+{
+    double running = gel_param_get(&a->view.cfg, d);
+    if (gel_param_get(&a->edit, d) == running)
+        tui_say(a, TUI_NOTE_INFO, "%s = %s %s: back to the value the run uses", d->key, num,
+                unit_of(a, d));
+    else
+        tui_say(a, TUI_NOTE_WARN, "%s = %s %s needs a restart: r restarts from t = 0 with it",
+                d->key, num, unit_of(a, d));
+    return TUI_REDRAW;
+}
+
+/* Validates v against the range and the cross-key checks; refuses it with a message, or
+ * stores it in the panel's values and applies it the way the table says. */
+static unsigned apply_value(tui_app *a, const gel_param_desc *d, double v)
+{
+    gel_config next;
+    char msg[TUI_NOTE_MAX], num[32];
+    if (tui_param_try(&a->edit, d, v, &next, msg, sizeof msg)) {
+        tui_say(a, TUI_NOTE_ERROR, "refused: %s", msg);
+        return TUI_REDRAW;
+    }
+    a->edit = next;
+    tui_format_value(v, num, sizeof num);
+    unsigned f = d->apply == GEL_APPLY_LIVE ? apply_live(a, d, num) : apply_restart(a, d, num);
+    if (tui_param_2d_only(d) && a->view.dimension == 1) {
+        size_t len = strlen(a->message);
+        snprintf(a->message + len, sizeof a->message - len, " (2D only: the 1D column ignores it)");
+    }
+    return f;
+}
+
+static unsigned nudge(tui_app *a, int dir)
+{
+    const gel_param_desc *d = selected(a);
+    double v;
+    if (tui_param_nudge(d, gel_param_get(&a->edit, d), dir, &v)) {
+        tui_say(a, TUI_NOTE_WARN, "%s is at its %s limit", d->key, dir > 0 ? "upper" : "lower");
+        return TUI_REDRAW;
+    }
+    return apply_value(a, d, v);
+}
+
+/* ---- normal mode handlers ---- */
+
+static unsigned on_help(tui_app *a, int key)
+{
+    (void)key;
+    a->mode = MODE_HELP;
+    return TUI_REDRAW;
+}
+
+static unsigned on_pause(tui_app *a, int key)
+{
+    (void)key;
+    if (a->view.state == TUI_DONE || a->view.state == TUI_FAILED) {
+        tui_say(a, TUI_NOTE_WARN, "the run has %s: r restarts from t = 0",
+                a->view.state == TUI_DONE ? "ended" : "failed");
+        return TUI_REDRAW;
+    }
+    a->paused = !a->paused;
+    tui_worker_set_paused(a->worker, a->paused);
+    tui_say(a, TUI_NOTE_INFO, a->paused ? "paused (space resumes, n steps)" : "running");
+    return TUI_REDRAW;
+}
+
+static unsigned on_step(tui_app *a, int key)
+{
+    (void)key;
+    a->paused = 1;
+    tui_worker_step(a->worker);
+    tui_say(a, TUI_NOTE_INFO, "one output step (%g %s)", a->view.cfg.run.output_dt, tui_tau(a));
+    return TUI_REDRAW;
+}
+
+static unsigned on_move(tui_app *a, int key)
+{
+    int dir = key == KEY_UP || key == 'k' ? -1 : 1;
+    a->selected = (a->selected + dir + a->params.n) % a->params.n;
+    return TUI_REDRAW;
+}
+
+static unsigned on_plus(tui_app *a, int key)
+{
+    (void)key;
+    return nudge(a, 1);
+}
+
+static unsigned on_minus(tui_app *a, int key)
+{
+    (void)key;
+    return nudge(a, -1);
+}
+
+static unsigned on_enter(tui_app *a, int key)
+{
+    (void)key;
+    a->mode = MODE_EDIT;
+    a->input[0] = '\0';
+    return TUI_REDRAW;
+}
+
+static unsigned on_restart(tui_app *a, int key)
+{
+    (void)key;
+    tui_worker_restart(a->worker, &a->edit);
+    tui_say(a, TUI_NOTE_INFO, "restarting from t = 0 ...");
+    return TUI_REDRAW;
+}
+
+static unsigned on_pace(tui_app *a, int key)
+{
+    int i = a->rate_index + (key == ']' ? 1 : -1);
+    if (i < 0 || i >= RATE_COUNT) {
+        tui_say(a, TUI_NOTE_WARN, "already the %s pace", i < 0 ? "slowest" : "fastest");
+        return TUI_REDRAW;
+    }
+    a->rate_index = i;
+    tui_worker_set_rate(a->worker, tui_rate(a));
+    char label[32];
+    tui_rate_label(a, label, sizeof label);
+    tui_say(a, TUI_NOTE_INFO, "pace %s%s", label,
+            tui_rate(a) <= 0 ? ": as fast as the solver goes" : " of wall time");
+    return TUI_REDRAW;
+}
+
+static unsigned on_write(tui_app *a, int key)
+{
+    (void)key;
+    tui_write_preset(a);
+    return TUI_REDRAW;
+}
+
+static unsigned on_png(tui_app *a, int key)
+{
+    (void)key;
+    tui_render_frame(a);
+    return TUI_REDRAW;
+}
+
+static unsigned on_quit(tui_app *a, int key)
+{
+    (void)a;
+    (void)key;
+    return TUI_QUIT;
+}
+
+typedef unsigned (*key_fn)(tui_app *a, int key);
+
+/* The key table: keys (0-terminated), their help, their handler. */
+static const struct {
+    int keys[4];
+    tui_key_help help;
+    key_fn fn;
+} bindings[] = {
+    { { '?', 'h', KEY_F(1) }, { "? h F1", "?", "Help", "this help screen" }, on_help },
+    { { ' ' }, { "space", "␣", "Pause", "pause or resume the run" }, on_pause },
+    { { 'n' }, { "n", "n", "Step", "pause and advance one output step (run.output_dt)" }, on_step },
+    { { KEY_UP, 'k' }, { "↑ k", "↑↓", "Select", "select the parameter above" }, on_move },
+    { { KEY_DOWN, 'j' }, { "↓ j", NULL, NULL, "select the parameter below" }, on_move },
+    { { '+', '=' }, { "+", "+-", "Nudge", "increase the selected parameter (x 1.1)" }, on_plus },
+    { { '-', '_' }, { "-", NULL, NULL, "decrease the selected parameter (/ 1.1)" }, on_minus },
+    { { '\n', '\r', KEY_ENTER }, { "Enter", "⏎", "Edit",
+      "type a value for the selected parameter (Esc cancels)" }, on_enter },
+    { { 'r' }, { "r", "r", "Restart", "restart from t = 0 with the panel's values" }, on_restart },
+    { { '[' }, { "[", "[]", "Pace", "slower: less simulated time per second" }, on_pace },
+    { { ']' }, { "]", NULL, NULL, "faster, up to max (as fast as the solver goes)" }, on_pace },
+    { { 'w' }, { "w", "w", "Write", "write the panel's values as a new preset file" }, on_write },
+    { { 'p' }, { "p", "p", "PNG", "render the current frame to a PNG file" }, on_png },
+    { { 'q', 'Q' }, { "q", "q", "Quit", "quit (Ctrl-C too); the terminal is restored" }, on_quit },
+};
+enum { BINDING_COUNT = sizeof bindings / sizeof bindings[0] };
+
+size_t tui_key_count(void) { return BINDING_COUNT; }
+const tui_key_help *tui_key_help_at(size_t i) { return &bindings[i].help; }
+
+static unsigned normal_key(tui_app *a, int key)
+{
+    for (int i = 0; i < BINDING_COUNT; i++)
+        for (int k = 0; k < 4 && bindings[i].keys[k]; k++)
+            if (bindings[i].keys[k] == key)
+                return TUI_HANDLED | bindings[i].fn(a, key);
+    return 0;
+}
+
+/* ---- typing a value ---- */
+
+static unsigned finish_edit(tui_app *a)
+{
+    const gel_param_desc *d = selected(a);
+    double v;
+    preset_error err;
+    a->mode = MODE_NORMAL;
+    if (a->input[0] == '\0') {
+        tui_say(a, TUI_NOTE_INFO, "no value typed: %s unchanged", d->key);
+        return TUI_REDRAW;
+    }
+    if (preset_parse_number(a->input, &v, &err)) {
+        tui_say(a, TUI_NOTE_ERROR, "refused: %s = '%s': %s", d->key, a->input, err.msg);
+        return TUI_REDRAW;
+    }
+    return apply_value(a, d, v);
+}
+
+static unsigned edit_key(tui_app *a, int key)
+{
+    size_t n = strlen(a->input);
+    if (key == '\n' || key == '\r' || key == KEY_ENTER)
+        return TUI_HANDLED | finish_edit(a);
+    if (key == KEY_ESC) {
+        a->mode = MODE_NORMAL;
+        tui_say(a, TUI_NOTE_INFO, "edit cancelled");
+    } else if (key == KEY_BACKSPACE || key == KEY_DEL || key == KEY_CTRL_H) {
+        if (n > 0)
+            a->input[n - 1] = '\0';
+    } else if (key == KEY_CTRL_U) {
+        a->input[0] = '\0';
+    } else if (key >= 0x20 && key < 0x7f && n + 1 < sizeof a->input) {
+        /* Anything printable is kept, so that a typo is refused with a message, not lost. */
+        a->input[n] = (char)key;
+        a->input[n + 1] = '\0';
+    } else {
+        return 0;
+    }
+    return TUI_HANDLED | TUI_REDRAW;
+}
+
+unsigned tui_key(tui_app *a, int key)
+{
+    if (key == KEY_RESIZE)
+        return TUI_HANDLED | TUI_REDRAW;
+    if (a->mode == MODE_HELP) {
+        a->mode = MODE_NORMAL;  /* any key closes the help, as the help says */
+        return TUI_HANDLED | TUI_REDRAW;
+    }
+    if (a->mode == MODE_EDIT)
+        return edit_key(a, key);
+    return normal_key(a, key);
+}

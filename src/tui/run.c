@@ -1,0 +1,236 @@
+/* tui_run: the terminal, the signals, the solver thread and the run loop. The loop alone
+ * redraws and quits, on the flags the key handlers return; it wakes at least every frame
+ * so that keys are answered within one frame whatever the solver is doing. */
+#include <curses.h>
+#include <langinfo.h>
+#include <locale.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "app.h"
+
+enum { FRAME_MS = 33, HISTORY_MAX = 1 << 16 };
+
+/* ---- signals ---- */
+
+/* Signal handlers can reach only static storage: the request to quit (Ctrl-C, SIGTERM,
+ * SIGHUP), seen by the run loop within a frame, and the dispositions to restore. */
+static volatile sig_atomic_t quit_signal;
+static const int quit_signals[] = { SIGINT, SIGTERM, SIGHUP };
+static const int crash_signals[] = { SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL };
+enum { N_QUIT = 3, N_CRASH = 5 };
+static struct sigaction saved_quit[N_QUIT], saved_crash[N_CRASH];
+
+static void on_quit_signal(int sig) { quit_signal = sig; }
+
+/* A crash: give the terminal back (endwin is not async-signal-safe, but the process is
+ * going down and a raw terminal is worse), then let the previous handler (the default, or a
+ * sanitizer's report) deal with the signal. */
+static void on_crash_signal(int sig)
+{
+    endwin();
+    for (int i = 0; i < N_CRASH; i++)
+        if (crash_signals[i] == sig)
+            sigaction(sig, &saved_crash[i], NULL);
+    raise(sig);
+}
+
+static void install_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sigemptyset(&sa.sa_mask);
+    sa.sa_handler = on_quit_signal;
+    quit_signal = 0;
+    for (int i = 0; i < N_QUIT; i++)
+        sigaction(quit_signals[i], &sa, &saved_quit[i]);
+    sa.sa_handler = on_crash_signal;
+    sa.sa_flags = SA_NODEFER;  /* so that the re-raised signal is delivered at once */
+    for (int i = 0; i < N_CRASH; i++)
+        sigaction(crash_signals[i], &sa, &saved_crash[i]);
+}
+
+static void restore_signals(void)
+{
+    for (int i = 0; i < N_QUIT; i++)
+        sigaction(quit_signals[i], &saved_quit[i], NULL);
+    for (int i = 0; i < N_CRASH; i++)
+        sigaction(crash_signals[i], &saved_crash[i], NULL);
+}
+
+/* ---- the terminal ---- */
+
+/* UTF-8 output from the user's locale, but numbers in the C locale: the preset reader and
+ * writer use strtod/printf (preset.h). Returns 1 if the terminal's charset is UTF-8. */
+static int set_locale(void)
+{
+    setlocale(LC_ALL, "");
+    setlocale(LC_NUMERIC, "C");
+    return strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
+}
+
+static SCREEN *open_terminal(void)
+{
+    SCREEN *scr = newterm(NULL, stdout, stdin);  /* unlike initscr, returns on failure */
+    if (!scr)
+        return NULL;
+    set_term(scr);
+    cbreak();  /* Ctrl-C stays a signal, handled like q */
+    noecho();
+    nonl();
+    keypad(stdscr, TRUE);
+    curs_set(0);
+    set_escdelay(25);  /* Esc cancels an edit at once, not after a second */
+    timeout(FRAME_MS);
+    return scr;
+}
+
+static void close_terminal(SCREEN *scr)
+{
+    endwin();
+    delscreen(scr);
+}
+
+/* ---- the loop ---- */
+
+static double wall_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void measure_speed(tui_app *a)
+{
+    double now = wall_now();
+    long steps = a->view.stats.steps;
+    if (steps < a->rate_steps) {  /* a restart: counting starts again */
+        a->rate_steps = steps;
+        a->rate_wall = now;
+    }
+    if (now - a->rate_wall < 0.5)
+        return;
+    a->steps_per_s = (double)(steps - a->rate_steps) / (now - a->rate_wall);
+    a->rate_steps = steps;
+    a->rate_wall = now;
+}
+
+/* Takes the solver thread's news; returns 1 if anything visible changed. */
+static int take_news(tui_app *a)
+{
+    tui_view old = a->view;
+    tui_worker_poll(a->worker, &a->view, &a->fresh);
+    if (a->view.generation != a->generation) {  /* a restart: new history, new values */
+        a->generation = a->view.generation;
+        tui_samples_clear(&a->history);
+    }
+    if (a->view.refusals != a->refusals) {  /* show the values the run really uses */
+        a->refusals = a->view.refusals;
+        tui_params_take_live(&a->edit, &a->view.cfg);
+    }
+    if (tui_samples_append(&a->history, &a->fresh))
+        tui_say(a, TUI_NOTE_WARN, "out of memory: the plots miss samples");
+    if (a->history.n > HISTORY_MAX)
+        tui_samples_thin(&a->history);
+    if (a->view.note.seq != a->note_seq) {
+        a->note_seq = a->view.note.seq;
+        tui_say(a, a->view.note.level, "%s", a->view.note.text);
+    }
+    measure_speed(a);
+    return a->fresh.n > 0 || old.state != a->view.state || old.note.seq != a->view.note.seq ||
+           old.busy != a->view.busy || old.generation != a->view.generation;
+}
+
+static void run_loop(tui_app *a)
+{
+    unsigned flags = TUI_REDRAW;
+    double last_draw = 0;
+    while (!quit_signal) {
+        if (take_news(a))
+            flags |= TUI_REDRAW;
+        if ((flags & TUI_REDRAW) || wall_now() - last_draw > 1.0) {
+            tui_draw(a);
+            last_draw = wall_now();
+        }
+        flags = 0;
+        int key = getch();  /* waits at most a frame */
+        if (key != ERR)
+            flags = tui_key(a, key);
+        if (flags & TUI_QUIT)
+            break;
+    }
+}
+
+static void app_init(tui_app *a, const preset *p, const tui_opts *opts, int utf8)
+{
+    const char *slash = strrchr(p->file, '/');
+    a->preset = p;
+    a->opts = opts;
+    a->name = p->file[0] ? (slash ? slash + 1 : p->file) : "defaults";
+    a->edit = p->cfg;
+    a->utf8 = utf8;
+    a->rate_index = tui_rate_default();
+    tui_params_list(&a->params);
+    tui_say(a, TUI_NOTE_INFO, "? shows the keys; + and - nudge the selected parameter");
+}
+
+/* Builds the simulation before the terminal is taken, so that a refused configuration is
+ * reported like the headless run reports it. Returns 0 or an exit status. */
+static int create_sim(const preset *p, gel_sim **sim)
+{
+    gel_error gerr;
+    if (gel_sim_create(&p->cfg, sim, &gerr) == GEL_OK)
+        return 0;
+    preset_error perr;
+    preset_blame(p, NULL, gerr.msg, &perr);
+    if (gerr.code == GEL_EINVAL) {
+        fprintf(stderr, "%s\n", perr.msg);
+        return 2;
+    }
+    fprintf(stderr, "gelview: run failed at t = 0: %s\n",
+            gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
+    return 1;
+}
+
+int tui_run(const preset *p, const tui_opts *opts)
+{
+    gel_sim *sim = NULL;
+    int rc = create_sim(p, &sim);
+    if (rc)
+        return rc;
+    tui_app *a = calloc(1, sizeof *a);
+    if (!a) {
+        gel_sim_free(&sim);
+        fprintf(stderr, "gelview: out of memory\n");
+        return 1;
+    }
+    app_init(a, p, opts, set_locale());
+    install_signals();
+    SCREEN *scr = open_terminal();
+    if (scr && tui_worker_start(sim, opts, tui_rate(a), 0, a->utf8, &a->worker) == 0) {
+        tui_theme_init(&a->theme);
+        run_loop(a);
+    }
+    if (scr)
+        close_terminal(scr);
+    restore_signals();
+    if (!scr)
+        fprintf(stderr, "gelview: cannot open the terminal (TERM=%s); try --headless\n",
+                getenv("TERM") ? getenv("TERM") : "unset");
+    else if (!a->worker)
+        fprintf(stderr, "gelview: cannot start the solver thread\n");
+    rc = a->worker ? 0 : 1;
+    if (a->worker)
+        tui_worker_free(&a->worker);  /* frees sim */
+    else
+        gel_sim_free(&sim);
+    tui_samples_free(&a->history);
+    tui_samples_free(&a->fresh);
+    free(a);
+    return rc;
+}

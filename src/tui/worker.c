@@ -1,0 +1,409 @@
+#include "worker.h"
+
+#include <errno.h>
+#include <math.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "params.h"
+
+/* Behind its pacing schedule by more than this (a slow step, a restart), the thread starts
+ * the schedule afresh instead of rushing to catch up. */
+static const double MAX_LAG = 0.25;  /* wall seconds */
+
+struct tui_worker {
+    pthread_mutex_t mu;
+    pthread_cond_t wake;    /* a request arrived, or the pacing deadline moved */
+    pthread_t thread;
+    gel_sim *sim;           /* only the solver thread touches it once the thread runs */
+    tui_render_fn render;
+    void *render_ctx;
+    int utf8;
+    /* requests, written by the panel under mu */
+    int quit, paused, steps_wanted;
+    double rate;
+    int reconf_wanted, restart_wanted, render_wanted;
+    gel_config reconf_cfg, restart_cfg;
+    char render_path[TUI_PATH_MAX];
+    /* pacing, under mu: simulated time anchor_t was current at wall time anchor_wall */
+    double anchor_wall, anchor_t;
+    /* published under mu */
+    tui_view view;
+    tui_samples queue;
+};
+
+static double wall_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static const char *tau(const tui_worker *w) { return w->utf8 ? "τ" : "tau"; }
+
+static void note(tui_worker *w, tui_note_level level, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void note(tui_worker *w, tui_note_level level, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(w->view.note.text, sizeof w->view.note.text, fmt, ap);
+    va_end(ap);
+    w->view.note.level = level;
+    w->view.note.seq++;
+}
+
+static void restart_pacing(tui_worker *w)
+{
+    w->anchor_wall = wall_now();
+    w->anchor_t = w->view.out.t;
+}
+
+/* Copies the simulation's state into the view and queues a sample; under mu. */
+static void publish(tui_worker *w)
+{
+    gel_sim_outputs(w->sim, &w->view.out);
+    w->view.stats = *gel_sim_stats(w->sim);
+    w->view.cfg = *gel_sim_config(w->sim);
+    w->view.dimension = gel_sim_dimension(w->sim);
+    tui_sample x = { w->view.out.t, w->view.out.h, w->view.out.bound_cu };
+    if (tui_samples_push(&w->queue, &x))
+        note(w, TUI_NOTE_WARN, "out of memory: the plots miss a sample at t = %g", x.t);
+}
+
+/* The output time after t: the next multiple of output_dt (no accumulated drift, as in the
+ * headless run), the last one exactly t_end. Returns 0 at the end of the run. */
+static int next_output(const gel_run_opts *r, double t, double *next)
+{
+    const double slack = 1e-9;  /* relative to output_dt: a multiple this close is reached */
+    if (t >= r->t_end * (1 - 1e-15))
+        return 0;
+    double k = floor(t / r->output_dt + slack) + 1;
+    *next = fmin(k * r->output_dt, r->t_end);
+    if (r->t_end - *next <= slack * r->output_dt)
+        *next = r->t_end;
+    return 1;
+}
+
+static int can_step(const tui_worker *w)
+{
+    tui_run_state s = w->view.state;
+    return s != TUI_DONE && s != TUI_FAILED && (!w->paused || w->steps_wanted > 0);
+}
+
+static void set_state(tui_worker *w)
+{
+    if (w->view.state != TUI_DONE && w->view.state != TUI_FAILED)
+        w->view.state = w->paused ? TUI_PAUSED : TUI_RUNNING;
+}
+
+/* Sleeps until the wall time `until` (0: until a request); under mu. */
+static void wait_until(tui_worker *w, double until)
+{
+    if (until <= 0) {
+        pthread_cond_wait(&w->wake, &w->mu);
+        return;
+    }
+    struct timespec ts;
+    ts.tv_sec = (time_t)until;
+    ts.tv_nsec = (long)((until - (double)ts.tv_sec) * 1e9);
+    if (ts.tv_nsec >= 1000000000L) {
+        ts.tv_sec++;
+        ts.tv_nsec -= 1000000000L;
+    }
+    pthread_cond_timedwait(&w->wake, &w->mu, &ts);
+}
+
+/* The wall time at which simulated time t is due, or 0 if it is due now. */
+static double due_time(tui_worker *w, double t)
+{
+    if (w->rate <= 0 || w->steps_wanted > 0)
+        return 0;
+    double now = wall_now(), due = w->anchor_wall + (t - w->anchor_t) / w->rate;
+    if (now - due > MAX_LAG)
+        restart_pacing(w);
+    return due > now ? due : 0;
+}
+
+/* One output step, or a wait until it is due; under mu, released while computing. */
+static void do_step(tui_worker *w)
+{
+    double t_next;
+    if (!next_output(&gel_sim_config(w->sim)->run, w->view.out.t, &t_next)) {
+        w->view.state = TUI_DONE;
+        w->steps_wanted = 0;
+        note(w, TUI_NOTE_OK, "reached the end of the run, t = %g %s (r restarts)",
+             w->view.out.t, tau(w));
+        return;
+    }
+    double due = due_time(w, t_next);
+    if (due > 0) {
+        wait_until(w, due);
+        return;
+    }
+    if (w->steps_wanted > 0)
+        w->steps_wanted--;
+    w->view.busy = 1;
+    pthread_mutex_unlock(&w->mu);
+    gel_error err;
+    gel_status st = gel_sim_advance(w->sim, t_next, &err);
+    pthread_mutex_lock(&w->mu);
+    w->view.busy = 0;
+    publish(w);
+    if (st != GEL_OK) {
+        w->view.state = TUI_FAILED;
+        note(w, TUI_NOTE_ERROR, "run failed at t = %.6g %s: %s (r restarts)",
+             isnan(err.t) ? w->view.out.t : err.t, tau(w),
+             err.msg[0] ? err.msg : gel_status_name(err.code));
+    }
+}
+
+/* Only the live parameters of the request are taken, over the simulation's own values:
+ * a request made before a restart still applies after it. */
+static void do_reconfigure(tui_worker *w)
+{
+    gel_config cfg = *gel_sim_config(w->sim), old = cfg;
+    char what[200];
+    tui_params_take_live(&cfg, &w->reconf_cfg);
+    w->reconf_wanted = 0;
+    if (tui_params_diff(&old, &cfg, w->utf8, what, sizeof what) == 0)
+        return;
+    pthread_mutex_unlock(&w->mu);
+    gel_error err;
+    gel_status st = gel_sim_reconfigure(w->sim, &cfg, &err);
+    pthread_mutex_lock(&w->mu);
+    publish(w);
+    restart_pacing(w);
+    if (st != GEL_OK) {
+        w->view.refusals++;
+        note(w, TUI_NOTE_ERROR, "not applied: %s", err.msg);
+        return;
+    }
+    if (w->view.state == TUI_FAILED)  /* the last good state is kept: it may go on from it */
+        w->view.state = TUI_PAUSED;
+    set_state(w);
+    note(w, TUI_NOTE_OK, "%s applied from t = %.4g %s", what, w->view.out.t, tau(w));
+}
+
+static void do_restart(tui_worker *w)
+{
+    gel_config cfg = w->restart_cfg, old = *gel_sim_config(w->sim);
+    w->restart_wanted = 0;
+    w->view.busy = 1;
+    pthread_mutex_unlock(&w->mu);
+    gel_sim *fresh = NULL;
+    gel_error err;
+    gel_status st = gel_sim_create(&cfg, &fresh, &err);
+    if (st == GEL_OK)
+        gel_sim_free(&w->sim);
+    pthread_mutex_lock(&w->mu);
+    w->view.busy = 0;
+    if (st != GEL_OK) {
+        note(w, TUI_NOTE_ERROR, "restart refused: %s", err.msg);
+        return;
+    }
+    w->sim = fresh;
+    w->view.generation++;
+    tui_samples_clear(&w->queue);
+    w->view.state = TUI_PAUSED;
+    set_state(w);
+    publish(w);
+    restart_pacing(w);
+    char what[200];
+    if (tui_params_diff(&old, &cfg, w->utf8, what, sizeof what) > 0)
+        note(w, TUI_NOTE_OK, "restarted from t = 0 with %s", what);
+    else
+        note(w, TUI_NOTE_OK, "restarted from t = 0");
+}
+
+static void do_render(tui_worker *w)
+{
+    char path[TUI_PATH_MAX], msg[200];
+    snprintf(path, sizeof path, "%s", w->render_path);
+    w->render_wanted = 0;
+    w->view.busy = 1;
+    pthread_mutex_unlock(&w->mu);
+    msg[0] = '\0';
+    int rc = w->render(w->render_ctx, w->sim, path, msg, sizeof msg);
+    pthread_mutex_lock(&w->mu);
+    w->view.busy = 0;
+    if (rc == 0)
+        note(w, TUI_NOTE_OK, "frame at t = %.4g %s written to %s", w->view.out.t, tau(w), path);
+    else
+        note(w, TUI_NOTE_ERROR, "no frame written: %s", msg[0] ? msg : "the renderer failed");
+}
+
+/* Requests first, in the order that keeps them meaningful: a restart supersedes live
+ * changes; a render shows the state the panel shows; then steps. */
+static void *worker_main(void *arg)
+{
+    tui_worker *w = arg;
+    pthread_mutex_lock(&w->mu);
+    while (!w->quit) {
+        if (w->restart_wanted)
+            do_restart(w);
+        else if (w->reconf_wanted)
+            do_reconfigure(w);
+        else if (w->render_wanted)
+            do_render(w);
+        else if (can_step(w))
+            do_step(w);
+        else
+            wait_until(w, 0);
+    }
+    pthread_mutex_unlock(&w->mu);
+    return NULL;
+}
+
+static int init_sync(tui_worker *w)
+{
+    pthread_condattr_t ca;
+    if (pthread_condattr_init(&ca))
+        return -1;
+    /* Deadlines are computed on the monotonic clock: a wall-clock jump must not stall it. */
+    int rc = pthread_condattr_setclock(&ca, CLOCK_MONOTONIC) || pthread_cond_init(&w->wake, &ca);
+    pthread_condattr_destroy(&ca);
+    if (rc)
+        return -1;
+    if (pthread_mutex_init(&w->mu, NULL)) {
+        pthread_cond_destroy(&w->wake);
+        return -1;
+    }
+    return 0;
+}
+
+/* The thread blocks every asynchronous signal, so Ctrl-C and resizes reach the panel's thread. */
+static int spawn(tui_worker *w)
+{
+    sigset_t all, old;
+    sigfillset(&all);
+    pthread_sigmask(SIG_SETMASK, &all, &old);
+    int rc = pthread_create(&w->thread, NULL, worker_main, w);
+    pthread_sigmask(SIG_SETMASK, &old, NULL);
+    return rc ? -1 : 0;
+}
+
+int tui_worker_start(gel_sim *sim, const tui_opts *opts, double rate, int paused, int utf8,
+                     tui_worker **out)
+{
+    tui_worker *w = calloc(1, sizeof *w);
+    *out = NULL;
+    if (!w || init_sync(w)) {
+        free(w);
+        return -1;
+    }
+    w->sim = sim;
+    w->render = opts->render;
+    w->render_ctx = opts->render_ctx;
+    w->utf8 = utf8;
+    w->rate = rate;
+    w->paused = paused;
+    set_state(w);
+    publish(w);
+    restart_pacing(w);
+    if (spawn(w)) {
+        pthread_mutex_destroy(&w->mu);
+        pthread_cond_destroy(&w->wake);
+        tui_samples_free(&w->queue);
+        free(w);
+        return -1;
+    }
+    *out = w;
+    return 0;
+}
+
+void tui_worker_free(tui_worker **pw)
+{
+    tui_worker *w = *pw;
+    if (!w)
+        return;
+    pthread_mutex_lock(&w->mu);
+    w->quit = 1;
+    pthread_cond_signal(&w->wake);
+    pthread_mutex_unlock(&w->mu);
+    pthread_join(w->thread, NULL);
+    pthread_mutex_destroy(&w->mu);
+    pthread_cond_destroy(&w->wake);
+    gel_sim_free(&w->sim);
+    tui_samples_free(&w->queue);
+    free(w);
+    *pw = NULL;
+}
+
+/* Every request changes fields between begin() and end(), which wakes the thread. */
+static void begin(tui_worker *w) { pthread_mutex_lock(&w->mu); }
+
+static void end(tui_worker *w)
+{
+    set_state(w);
+    pthread_cond_signal(&w->wake);
+    pthread_mutex_unlock(&w->mu);
+}
+
+void tui_worker_set_paused(tui_worker *w, int paused)
+{
+    begin(w);
+    if (w->paused && !paused)
+        restart_pacing(w);
+    w->paused = paused;
+    if (paused)
+        w->steps_wanted = 0;
+    end(w);
+}
+
+void tui_worker_step(tui_worker *w)
+{
+    begin(w);
+    w->paused = 1;
+    w->steps_wanted = 1;
+    end(w);
+}
+
+void tui_worker_set_rate(tui_worker *w, double rate)
+{
+    begin(w);
+    w->rate = rate;
+    restart_pacing(w);
+    end(w);
+}
+
+void tui_worker_reconfigure(tui_worker *w, const gel_config *cfg)
+{
+    begin(w);
+    w->reconf_cfg = *cfg;
+    w->reconf_wanted = 1;
+    end(w);
+}
+
+void tui_worker_restart(tui_worker *w, const gel_config *cfg)
+{
+    begin(w);
+    w->restart_cfg = *cfg;
+    w->restart_wanted = 1;
+    w->reconf_wanted = 0;  /* cfg includes every live change asked for so far */
+    end(w);
+}
+
+void tui_worker_render(tui_worker *w, const char *path)
+{
+    begin(w);
+    snprintf(w->render_path, sizeof w->render_path, "%s", path);
+    w->render_wanted = 1;
+    end(w);
+}
+
+void tui_worker_poll(tui_worker *w, tui_view *v, tui_samples *fresh)
+{
+    pthread_mutex_lock(&w->mu);
+    *v = w->view;
+    tui_samples_clear(fresh);
+    tui_samples tmp = *fresh;
+    *fresh = w->queue;
+    w->queue = tmp;
+    pthread_mutex_unlock(&w->mu);
+}

@@ -1,0 +1,245 @@
+#!/bin/bash
+# The control panel, end to end, in a detached tmux session of 100x30 with a shell in it:
+# start gelview, send keys, read the screen with capture-pane, check what it shows.
+# Usage: tui.sh GELVIEW PRESETS_DIR PRESET CASE
+# Cases: advance, pause, nudge, invalid, restart, write, resize, quit, ctrl_c.
+# Each run has its own tmux socket and directory (tests run in parallel) and removes both.
+# Every wait polls the screen and is bounded; the run fails with the screen it last saw.
+set -u
+gelview=$(realpath "$1") presets=$(realpath "$2") preset_name=$3 case=$4
+preset=$presets/$preset_name
+sock=gelview-tui-$case-$preset_name-$$
+work=$(mktemp -d)
+export TERM=${TERM:-xterm}
+[ "$TERM" = dumb ] && export TERM=xterm
+tmx() { tmux -L "$sock" -f /dev/null "$@"; }
+trap 'tmx kill-server 2>/dev/null; rm -rf "$work"' EXIT
+failures=0
+PROMPT='tui-test$ '
+
+screen() { tmx capture-pane -p; }
+fail() {
+    echo "FAIL ($preset_name $case): $*"
+    echo "---- screen ----"
+    screen
+    echo "----------------"
+    failures=$((failures + 1))
+}
+
+# wait_for REGEX [SECONDS]: until the screen matches (extended regex); 1 on time-out.
+wait_for() {
+    local deadline=$((SECONDS + ${2:-10}))
+    while [ $SECONDS -le "$deadline" ]; do
+        screen | grep -Eq -- "$1" && return 0
+        sleep 0.05
+    done
+    return 1
+}
+expect() { wait_for "$1" "${2:-10}" || fail "no '$1' on the screen"; }
+
+# The simulated time of the status line ("t = 1.23 τ").
+sim_time() { screen | head -1 | grep -Eo 't = [0-9.]+' | head -1 | cut -d' ' -f3; }
+# wait_time_above T [SECONDS]: until the status line's time exceeds T.
+wait_time_above() {
+    local deadline=$((SECONDS + ${2:-10})) t
+    while [ $SECONDS -le "$deadline" ]; do
+        t=$(sim_time)
+        [ -n "$t" ] && awk -v a="$t" -v b="$1" 'BEGIN { exit !(a > b) }' && return 0
+        sleep 0.05
+    done
+    return 1
+}
+# The parameter panel's value of NAME (the first matching row).
+param_value() { screen | grep -E "^│..$1 " | head -1 | awk '{ print $3 }'; }
+# The peak of h in the plot title ("peak 0.98505 at t = 0.82").
+peak_h() { screen | grep -Eo 'peak [0-9.]+' | head -1 | cut -d' ' -f2; }
+keys() { tmx send-keys "$@"; }
+
+# start [ARGS...]: a shell in the session, gelview PRESET ARGS in it, until the panel shows.
+start() {
+    tmx new-session -d -x 100 -y 30 -c "$work" \
+        "env PS1='$PROMPT' LANG=C.UTF-8 LC_ALL=C.UTF-8 bash --norc --noprofile -i" || {
+        echo "FAIL: cannot start tmux"
+        exit 1
+    }
+    wait_for "tui-test" 10 || fail "no shell prompt"
+    keys "'$gelview' '$preset' $*; echo \"EXIT=\$?\"" Enter
+    wait_for 'ESDIRK3\(2\)|^EXIT=' 15 && ! screen | grep -q '^EXIT=' ||
+        { fail "the panel did not open"; exit 1; }
+}
+
+# Quits with q and checks that the shell is back: exit status 0, prompt, no panel left.
+quit_clean() {
+    keys "${1:-q}"
+    wait_for '^EXIT=[0-9]+' 10 || { fail "gelview did not exit"; return; }
+    screen | grep -q '^EXIT=0$' || fail "exit status not 0"
+    wait_for "^tui-test\\$ *\$" 5 || fail "no shell prompt after the exit"
+    ! screen | grep -Eq 'ESDIRK|parameters|⠀' || fail "panel left on the screen"
+}
+
+pace_max() {  # ']' until the status line says max
+    for _ in $(seq 20); do
+        screen | head -1 | grep -q ' max ' && return 0
+        keys ']'
+        sleep 0.05
+    done
+    fail "pace never reached max"
+}
+
+check_advance() {
+    start
+    wait_time_above 0.05 10 || fail "t does not advance"
+    local t1; t1=$(sim_time)
+    wait_time_above "$t1" 5 || fail "t stays at $t1"
+    screen | head -1 | grep -q 'running' || fail "state is not running"
+    screen | head -1 | grep -q '0.25 τ/s' || fail "pace 0.25 τ/s not shown"
+    quit_clean
+}
+
+check_pause() {
+    start
+    wait_time_above 0.02 10 || fail "t does not advance"
+    keys Space
+    expect 'paused'
+    local t1 t2; t1=$(sim_time)
+    sleep 0.5
+    t2=$(sim_time)
+    [ "$t1" = "$t2" ] || fail "t went on while paused: $t1 then $t2"
+    keys n  # one output step, still paused
+    wait_time_above "$t2" 5 || fail "n did not step"
+    screen | head -1 | grep -q 'paused' || fail "n did not stay paused"
+    keys Space
+    expect 'running'
+    wait_time_above "$(sim_time)" 5 || fail "t does not advance after resuming"
+    quit_clean
+}
+
+# A nudge of nu (the diffusio-phoretic mobility: transport only, so the initial state is the
+# same) at t = 0 shows its new value, is applied live and changes the burst: the peak of h
+# differs from the untouched run's and matches a headless run with the new value.
+check_nudge() {
+    start
+    keys Space
+    expect 'paused'
+    keys r
+    expect 'restarted from t = 0'
+    keys j j
+    expect '▸ nu '
+    local before; before=$(param_value nu)
+    keys +
+    expect 'model.nu = [0-9.]+ .* applied from t = 0 '
+    local after; after=$(param_value nu)
+    [ -n "$after" ] && [ "$after" != "$before" ] || fail "nu shows $after, was $before"
+    pace_max
+    keys Space
+    expect 'done' 20
+    local peak ref_same ref_new
+    peak=$(peak_h)
+    ref_same=$("$gelview" --headless "$preset" --quiet --csv - |
+        awk -F, 'NR > 1 && $2 > m { m = $2 } END { printf "%.5g", m }')
+    ref_new=$("$gelview" --headless "$preset" --quiet --csv - --set model.nu="$after" |
+        awk -F, 'NR > 1 && $2 > m { m = $2 } END { printf "%.5g", m }')
+    echo "nu $before -> $after: peak h $peak; untouched $ref_same; headless with it $ref_new"
+    [ -n "$peak" ] || fail "no peak shown"
+    awk -v p="$peak" -v r="$ref_same" 'BEGIN { exit !(p != r) }' ||
+        fail "peak $peak is the untouched run's $ref_same: the nudge had no effect"
+    awk -v p="$peak" -v r="$ref_new" 'BEGIN { d = p - r; exit !(d < 2e-4 && d > -2e-4) }' ||
+        fail "peak $peak, but a headless run with nu = $after peaks at $ref_new"
+    quit_clean
+}
+
+check_invalid() {
+    start
+    local before; before=$(param_value gamma)
+    keys Enter
+    expect 'model.gamma = .*Enter applies'
+    keys -l -- '-5'
+    keys Enter
+    expect 'refused: model.gamma = -5 is out of range'
+    [ "$(param_value gamma)" = "$before" ] || fail "the refused value was applied"
+    keys Enter
+    keys -l 'abc'
+    keys Enter
+    expect "refused: model.gamma = 'abc'.*not a number"
+    keys Enter
+    keys -l '1e9'
+    keys Escape
+    expect 'edit cancelled'
+    [ "$(param_value gamma)" = "$before" ] || fail "gamma changed to $(param_value gamma)"
+    quit_clean
+}
+
+# A restart-class parameter is marked pending, not applied, until r restarts with it.
+check_restart() {
+    start
+    keys k  # from the first row up to the last: acid.phi_i
+    expect '▸ phi_i'
+    keys +
+    expect 'acid.phi_i = [0-9.e-]+ φ needs a restart'
+    screen | grep -q 'phi_i .* pending' || fail "phi_i not marked pending"
+    wait_time_above 0.05 10 || fail "t does not advance"
+    keys r
+    expect 'restarted from t = 0 with acid.phi_i = '
+    ! screen | grep -q 'phi_i .* pending' || fail "phi_i still pending after the restart"
+    quit_clean
+}
+
+# w writes a new preset under a fresh name that the headless run reads back.
+check_write() {
+    start
+    keys +
+    expect 'applied from t'
+    local gamma; gamma=$(param_value gamma)
+    keys w
+    expect "wrote the panel's values to ${preset_name}-1 "
+    [ -f "$work/${preset_name}-1" ] || fail "no file ${preset_name}-1"
+    grep -q "^gamma = $gamma " "$work/${preset_name}-1" || fail "gamma = $gamma not in the file"
+    "$gelview" --headless "$work/${preset_name}-1" --quiet ||
+        fail "gelview --headless does not run the written preset"
+    ! ls -a "$work" | grep -q '\.tmp$' || fail "a temporary file was left"
+    keys w
+    expect "to ${preset_name}-2 "
+    quit_clean
+}
+
+check_resize() {
+    start
+    tmx resize-window -x 80 -y 24
+    expect '^╰─+╯╰─+╯$'
+    local width; width=$(screen | head -1 | wc -L)
+    [ "$width" -le 80 ] || fail "status line $width wide in 80 columns"
+    screen | head -1 | grep -q 'ESDIRK3(2)' || fail "status line lost the integrator"
+    screen | grep -q '▸ gamma' || fail "parameter panel lost"
+    tmx resize-window -x 100 -y 30
+    wait_for 'peak [0-9.]+ at' 10 || fail "the wide layout did not come back"
+    keys '?'
+    expect 'control panel: keys' 2
+    keys x
+    expect 'ESDIRK3\(2\)' 2
+    quit_clean
+}
+
+check_quit() {
+    start
+    wait_time_above 0.02 10 || fail "t does not advance"
+    quit_clean q
+}
+
+check_ctrl_c() {
+    start
+    quit_clean C-c
+}
+
+check_p() {
+    start
+    keys p
+    expect 'rendering|frame at t|no frame written'
+    quit_clean
+}
+
+case $case in
+advance | pause | nudge | invalid | restart | write | resize | quit | ctrl_c | p) "check_$case" ;;
+*) echo "unknown case $case"; exit 2 ;;
+esac
+[ "$failures" -eq 0 ] || exit 1
+echo "ok: $preset_name $case"
