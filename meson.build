@@ -54,6 +54,7 @@ inc_io = include_directories('src/io')
 
 core_lib = static_library('gelcore',
   'src/core/gel_error.c',
+  'src/core/gel_stats.c',
   'src/core/gel_config.c',
   'src/core/grid1d.c',
   'src/core/column.c',

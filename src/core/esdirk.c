@@ -370,3 +370,41 @@ void ode_interpolate_derivative(const ode_integrator *it, double t_out, double *
     for (int i = 0; i < n; i++)
         dy[i] = d00 * it->y_old[i] + d10 * it->f_old[i] + d01 * it->y[i] + d11 * it->k[0][i];
 }
+
+enum { SNAP_SCALARS = 6 };
+
+size_t ode_snapshot_size(const ode_integrator *it) { return SNAP_SCALARS + 4 * (size_t)it->prob.n; }
+
+void ode_snapshot_save(ode_integrator *it, double *buf)
+{
+    size_t n = (size_t)it->prob.n;
+    buf[0] = it->t;
+    buf[1] = it->dt;
+    buf[2] = it->t_old;
+    buf[3] = it->eta;
+    buf[4] = it->max_iters;
+    buf[5] = it->fsal;
+    memcpy(buf + SNAP_SCALARS, it->y, sizeof(double) * n);
+    memcpy(buf + SNAP_SCALARS + n, it->y_old, sizeof(double) * n);
+    memcpy(buf + SNAP_SCALARS + 2 * n, it->f_old, sizeof(double) * n);
+    memcpy(buf + SNAP_SCALARS + 3 * n, it->k[0], sizeof(double) * n);
+    it->have_jac = 0;
+    it->gdt_factored = 0;
+}
+
+void ode_snapshot_load(ode_integrator *it, const double *buf)
+{
+    size_t n = (size_t)it->prob.n;
+    it->t = buf[0];
+    it->dt = buf[1];
+    it->t_old = buf[2];
+    it->eta = buf[3];
+    it->max_iters = (int)buf[4];
+    it->fsal = (int)buf[5];
+    memcpy(it->y, buf + SNAP_SCALARS, sizeof(double) * n);
+    memcpy(it->y_old, buf + SNAP_SCALARS + n, sizeof(double) * n);
+    memcpy(it->f_old, buf + SNAP_SCALARS + 2 * n, sizeof(double) * n);
+    memcpy(it->k[0], buf + SNAP_SCALARS + 3 * n, sizeof(double) * n);
+    it->have_jac = 0;
+    it->gdt_factored = 0;
+}

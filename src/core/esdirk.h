@@ -18,6 +18,8 @@
 #define ESDIRK_H
 
 #include "gel_stats.h"
+#include <stddef.h>
+
 #include "gel_error.h"
 
 /* The stage matrix M - gdt J, J = df/dy, as the integrator needs it. */
@@ -89,6 +91,14 @@ gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err);
 /* State at t_out in [t_old, t] from the last step, whole or one component. */
 void ode_interpolate(const ode_integrator *it, double t_out, double *y_out);
 double ode_interpolate_component(const ode_integrator *it, double t_out, int i);
+/* Snapshots of the integrator's whole state (for checkpoints): the last step's end points
+ * and derivatives, the step size and the Newton memory, as a flat array of doubles. Saving
+ * also drops the Jacobian, which a resumed run must rebuild, so that a run that saved a
+ * snapshot continues exactly as one resumed from it. */
+size_t ode_snapshot_size(const ode_integrator *it);
+void ode_snapshot_save(ode_integrator *it, double *buf);
+void ode_snapshot_load(ode_integrator *it, const double *buf);
+
 /* dy/dt at t_out from the same cubic (just after a restart: the stored derivative). */
 void ode_interpolate_derivative(const ode_integrator *it, double t_out, double *dy);
 /* Weights w with y(t_out) = w0 y_old + w1 f_old + w2 y + w3 f (f: derivatives), so that

@@ -596,3 +596,28 @@ double gel1d_jacobian_check(const gel1d *s)
     free(fm);
     return worst;
 }
+
+/* ---- checkpoints: [t_out, event pending, counters, integrator] */
+
+enum { SNAP_HEAD = 2 + GEL_STATS_PACKED };
+
+size_t gel1d_snapshot_size(const gel1d *s) { return SNAP_HEAD + ode_snapshot_size(&s->integ); }
+
+void gel1d_snapshot_save(gel1d *s, double *buf)
+{
+    buf[0] = s->t_out;
+    buf[1] = s->event_pending;
+    gel_stats_pack(&s->stats, buf + 2);
+    ode_snapshot_save(&s->integ, buf + SNAP_HEAD);
+}
+
+void gel1d_snapshot_load(gel1d *s, const double *buf)
+{
+    s->t_out = buf[0];
+    s->event_pending = buf[1] != 0;
+    gel_stats_unpack(&s->stats, buf + 2);
+    ode_snapshot_load(&s->integ, buf + SNAP_HEAD);
+    s->y_out_fresh = 0;
+    s->fun_fresh = 0;
+    update_outputs(s);
+}

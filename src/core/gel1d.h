@@ -62,6 +62,12 @@ gel_status gel1d_field_set(gel1d *s, gel_field f, const double *values, gel_erro
  * restarts at the current output time with a fresh Jacobian. Restart-class changes are refused. */
 gel_status gel1d_reconfigure(gel1d *s, const gel_config *cfg, gel_error *err);
 
+/* Checkpoints: the whole state at the current output time as doubles. Saving makes the
+ * solver drop its Jacobian, so a run continues exactly as one restored from the snapshot. */
+size_t gel1d_snapshot_size(const gel1d *s);
+void gel1d_snapshot_save(gel1d *s, double *buf);
+void gel1d_snapshot_load(gel1d *s, const double *buf);
+
 /* Compares the analytic Jacobian with centred differences of the right-hand side at the
  * current output state, column by column (entries outside the pattern count too).
  * Returns the largest difference relative to the largest Jacobian entry of its row, or a

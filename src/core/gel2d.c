@@ -1072,3 +1072,27 @@ gel_status gel2d_fields(const gel2d *s, gel_fields2d *f, gel_error *err)
         gel_fields2d_free(f);
     return st;
 }
+
+/* ---- checkpoints: [t_out, event pending, counters, integrator] */
+
+enum { SNAP_HEAD = 2 + GEL_STATS_PACKED };
+
+size_t gel2d_snapshot_size(const gel2d *s) { return SNAP_HEAD + ode_snapshot_size(&s->integ); }
+
+void gel2d_snapshot_save(gel2d *s, double *buf)
+{
+    buf[0] = s->t_out;
+    buf[1] = s->event_pending;
+    gel_stats_pack(&s->stats, buf + 2);
+    ode_snapshot_save(&s->integ, buf + SNAP_HEAD);
+}
+
+void gel2d_snapshot_load(gel2d *s, const double *buf)
+{
+    s->t_out = buf[0];
+    s->event_pending = buf[1] != 0;
+    gel_stats_unpack(&s->stats, buf + 2);
+    ode_snapshot_load(&s->integ, buf + SNAP_HEAD);
+    ode_interpolate(&s->integ, s->t_out, s->y_out);
+    update_outputs(s);
+}

@@ -39,6 +39,11 @@ typedef struct {
 } gel2d_timing;
 const gel2d_timing *gel2d_timing_get(const gel2d *s);
 
+/* Checkpoints, as for gel1d (gel1d.h). */
+size_t gel2d_snapshot_size(const gel2d *s);
+void gel2d_snapshot_save(gel2d *s, double *buf);
+void gel2d_snapshot_load(gel2d *s, const double *buf);
+
 /* All fields on the nx physical points at the current output time (fields2d.h). */
 gel_status gel2d_fields(const gel2d *s, gel_fields2d *f, gel_error *err);
 

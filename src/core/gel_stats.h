@@ -16,4 +16,9 @@ typedef struct {
     double dt;             /* last accepted step */
 } gel_stats;
 
+/* The counters as doubles, for checkpoints. */
+enum { GEL_STATS_PACKED = 11 };
+void gel_stats_pack(const gel_stats *st, double *buf);
+void gel_stats_unpack(gel_stats *st, const double *buf);
+
 #endif

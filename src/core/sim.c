@@ -77,3 +77,24 @@ gel_status gel_sim_fields2d(const gel_sim *s, gel_fields2d *f, gel_error *err)
         return gel_fail(err, GEL_EINVAL, gel_sim_time(s), "a 1D column has no 2D fields");
     return gel2d_fields(s->film, f, err);
 }
+
+size_t gel_sim_snapshot_size(const gel_sim *s)
+{
+    return s->film ? gel2d_snapshot_size(s->film) : gel1d_snapshot_size(s->column);
+}
+
+void gel_sim_snapshot_save(gel_sim *s, double *buf)
+{
+    if (s->film)
+        gel2d_snapshot_save(s->film, buf);
+    else
+        gel1d_snapshot_save(s->column, buf);
+}
+
+void gel_sim_snapshot_load(gel_sim *s, const double *buf)
+{
+    if (s->film)
+        gel2d_snapshot_load(s->film, buf);
+    else
+        gel1d_snapshot_load(s->column, buf);
+}

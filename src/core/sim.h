@@ -27,6 +27,14 @@ int gel_sim_dimension(const gel_sim *s);
  * GEL_APPLY_RESTART parameters (recreate the simulation for those). */
 gel_status gel_sim_reconfigure(gel_sim *s, const gel_config *cfg, gel_error *err);
 
+/* Checkpoints: the whole state at the current output time as a flat array of doubles
+ * (the configuration is not in it: the caller stores and compares that). Saving makes the
+ * solver rebuild its Jacobian at the next step, so a run that saved continues exactly like
+ * one loaded from the snapshot. Loading needs a simulation created from the same config. */
+size_t gel_sim_snapshot_size(const gel_sim *s);
+void gel_sim_snapshot_save(gel_sim *s, double *buf);
+void gel_sim_snapshot_load(gel_sim *s, const double *buf);
+
 /* The 1D column, for views of its profiles; NULL for a 2D simulation. */
 const gel1d *gel_sim_column(const gel_sim *s);
 /* The 2D fields at the current time into f (allocated by the callee; free with
