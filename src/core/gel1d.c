@@ -505,26 +505,10 @@ gel_status gel1d_field_set(gel1d *s, gel_field f, const double *v, gel_error *er
     return GEL_OK;
 }
 
-static int restart_params_equal(const gel_config *a, const gel_config *b, const char **key)
-{
-    size_t n;
-    const gel_param_desc *t = gel_param_table(&n);
-    for (size_t i = 0; i < n; i++) {
-        if (t[i].apply != GEL_APPLY_RESTART)
-            continue;
-        double va = gel_param_get(a, &t[i]), vb = gel_param_get(b, &t[i]);
-        if (!(va == vb || (isnan(va) && isnan(vb)))) {
-            *key = t[i].key;
-            return 0;
-        }
-    }
-    return 1;
-}
-
 gel_status gel1d_reconfigure(gel1d *s, const gel_config *cfg, gel_error *err)
 {
     const char *key = NULL;
-    if (!restart_params_equal(&s->cfg, cfg, &key))
+    if (!gel_config_restart_equal(&s->cfg, cfg, &key))
         return gel_fail(err, GEL_EINVAL, s->t_out, "%s changes the initial state or grid: restart needed", key);
     s->cfg = *cfg;
     gel_column_build(&s->col, &s->grid, &s->cfg.model);

@@ -336,6 +336,15 @@ static int count_emissions(const gel2d *s, emitter e)
     return sk.k;
 }
 
+/* The operators' values for every mode (again after parameters changed). */
+static void fill_values(const gel2d *s, emitter e, int n, double *vals)
+{
+    for (int m = 0; m < s->nm; m++) {
+        sink v = { .vals = vals + (size_t)m * n };
+        e(s, kx(s, m), &v);
+    }
+}
+
 static gel_status record(const gel2d *s, emitter e, int *n, int **rows, int **cols, double **vals,
                          gel_error *err)
 {
@@ -347,10 +356,7 @@ static gel_status record(const gel2d *s, emitter e, int *n, int **rows, int **co
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
     sink sk = { .rows = *rows, .cols = *cols };
     e(s, 0.0, &sk);
-    for (int m = 0; m < s->nm; m++) {
-        sink v = { .vals = *vals + (size_t)m * (size_t)*n };
-        e(s, kx(s, m), &v);
-    }
+    fill_values(s, e, *n, *vals);
     return GEL_OK;
 }
 
@@ -929,10 +935,23 @@ void gel2d_free(gel2d **ps)
     *ps = NULL;
 }
 
+/* Live changes (diffusivities, mobility, moduli, rates, tolerances): the operators are
+ * rebuilt and the integrator restarts at the current output time with a fresh Jacobian.
+ * The momentum balance is re-established by the first step's stages (they enforce it). */
 gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err)
 {
-    (void)cfg;
-    return gel_fail(err, GEL_EINVAL, s->t_out, "gel2d: live parameter changes are not supported yet");
+    const char *key = NULL;
+    if (!gel_config_restart_equal(&s->cfg, cfg, &key))
+        return gel_fail(err, GEL_EINVAL, s->t_out, "%s changes the initial state or grid: restart needed", key);
+    s->cfg = *cfg;
+    elastic_moduli(s->cfg.model.poisson, &s->mu, &s->lam);
+    gel_column_build(&s->col, &s->grid, &s->cfg.model);
+    fill_values(s, emit_linear, s->nL, s->Lv);
+    fill_values(s, emit_mass, s->nM, s->Mv);
+    ode_opts o = integrator_opts(&cfg->solver);
+    ode_set_opts(&s->integ, &o);
+    restart(s, s->y_out, s->t_out);
+    return GEL_OK;
 }
 
 /* ---- fields on the physical grid */

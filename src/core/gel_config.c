@@ -163,3 +163,17 @@ gel_status gel_config_check(const gel_config *cfg, const char **bad_key, gel_err
         *bad_key = key;
     return st;
 }
+
+int gel_config_restart_equal(const gel_config *a, const gel_config *b, const char **key)
+{
+    for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
+        if (table[i].apply != GEL_APPLY_RESTART)
+            continue;
+        double va = gel_param_get(a, &table[i]), vb = gel_param_get(b, &table[i]);
+        if (!(va == vb || (isnan(va) && isnan(vb)))) {
+            *key = table[i].key;
+            return 0;
+        }
+    }
+    return 1;
+}

@@ -123,6 +123,9 @@ double gel_param_get(const gel_config *cfg, const gel_param_desc *d);
  * err->msg says what is wrong without naming a file. */
 gel_status gel_param_set(gel_config *cfg, const gel_param_desc *d, double v, gel_error *err);
 
+/* 1 if a and b agree on every GEL_APPLY_RESTART parameter; else 0 and *key names one. */
+int gel_config_restart_equal(const gel_config *a, const gel_config *b, const char **key);
+
 /* Checks that span several keys (the event inside the run, the grid fitting the supernatant).
  * On error, *bad_key (if non-NULL) names the key to blame. */
 gel_status gel_config_check(const gel_config *cfg, const char **bad_key, gel_error *err);
