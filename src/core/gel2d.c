@@ -1115,3 +1115,23 @@ void gel2d_snapshot_load(gel2d *s, const double *buf)
     ode_interpolate(&s->integ, s->t_out, s->y_out);
     update_outputs(s);
 }
+
+/* ---- diagnostics */
+
+int gel2d_block_size(const gel2d *s) { return s->nb; }
+double gel2d_wavenumber(const gel2d *s, int m) { return kx(s, m); }
+
+int gel2d_block_index(const gel2d *s, gel2d_var v, int i)
+{
+    if ((v == GEL2D_C || v == GEL2D_A) && i >= s->ng)
+        return v == GEL2D_C ? jc(s, i) : ja(s, i);
+    return jg(i, (int)v); /* the gel2d_var order is the cell layout's */
+}
+
+void gel2d_apply_linear(const gel2d *s, int m, const double *x, double *Lx)
+{
+    const double *v = s->Lv + (size_t)m * s->nL;
+    memset(Lx, 0, sizeof(double) * (size_t)s->nb);
+    for (int q = 0; q < s->nL; q++)
+        Lx[s->Lr[q]] += v[q] * x[s->Lc[q]];
+}

@@ -39,6 +39,15 @@ typedef struct {
 } gel2d_timing;
 const gel2d_timing *gel2d_timing_get(const gel2d *s);
 
+/* Diagnostics for tests of the per-mode operators: unknowns of one part of a mode, the
+ * index of a variable (cell i; for GEL2D_UX/UZ the node i + 1), the wavenumber of mode m,
+ * and the linear operator L_m of M y' = L y + reactions applied to one part. */
+typedef enum { GEL2D_C, GEL2D_A, GEL2D_B, GEL2D_BETA, GEL2D_P, GEL2D_UX, GEL2D_UZ } gel2d_var;
+int gel2d_block_size(const gel2d *s);
+int gel2d_block_index(const gel2d *s, gel2d_var v, int i);
+double gel2d_wavenumber(const gel2d *s, int m);
+void gel2d_apply_linear(const gel2d *s, int m, const double *x, double *Lx);
+
 /* Checkpoints, as for gel1d (gel1d.h). */
 size_t gel2d_snapshot_size(const gel2d *s);
 void gel2d_snapshot_save(gel2d *s, double *buf);

@@ -14,6 +14,7 @@ physics_tests = {
   'film_2d' : 'test_film.c',
   'stokes_mode' : 'test_stokes.c',
   'film_convergence' : 'test_film_convergence.c',
+  'biot_mode' : 'test_biot_mode.c',
 }
 foreach name, src : physics_tests
   exe = executable('test_' + name, src, dependencies : [support_dep])
