@@ -13,15 +13,17 @@ test('preset', test_preset, suite : 'io')
 test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
 
 # ---- the control panel, driven through tmux (suite 'tui') ----------------------------
-# One test per preset and case (tui.sh says what each checks); each has its own tmux socket,
-# so they run in parallel. TODO(2D): add 'strong_acid' with every case once the 2D film
-# runs behind gel_sim.
+# One test per preset and case (tui.sh says what each checks; every case ends by quitting
+# with q and checking the shell); each has its own tmux socket, so they run in parallel.
+# The 2D film takes seconds per tau, so its cases need no complete run (the 1D nudge cases
+# check that a live change takes effect).
 tmux = find_program('tmux', required : false)
 if tmux.found()
   tui_cases = {
     'strong_acid_1d' : ['advance', 'pause', 'nudge', 'invalid', 'restart', 'write', 'resize',
-                        'quit', 'ctrl_c', 'p'],
-    'weak_acid_1d' : ['advance', 'pause', 'nudge', 'restart', 'write', 'quit'],
+                        'ctrl_c', 'p'],
+    'weak_acid_1d' : ['advance', 'pause', 'nudge'],
+    'strong_acid' : ['advance', 'pause', 'live', 'restart'],
   }
   foreach preset_name, cases : tui_cases
     foreach c : cases

@@ -2,17 +2,17 @@
 # The control panel, end to end, in a detached tmux session of 100x30 with a shell in it:
 # start gelview, send keys, read the screen with capture-pane, check what it shows.
 # Usage: tui.sh GELVIEW PRESETS_DIR PRESET CASE
-# Cases: advance, pause, nudge, invalid, restart, write, resize, quit, ctrl_c.
-# Each run has its own tmux socket and directory (tests run in parallel) and removes both.
+# Cases: advance, pause, nudge, live, invalid, restart, write, resize, quit, ctrl_c, p.
+# Each run has its own tmux server and directory (tests run in parallel) and removes both.
 # Every wait polls the screen and is bounded; the run fails with the screen it last saw.
 set -u
 gelview=$(realpath "$1") presets=$(realpath "$2") preset_name=$3 case=$4
 preset=$presets/$preset_name
-sock=gelview-tui-$case-$preset_name-$$
 work=$(mktemp -d)
+sock=$work/tmux.sock  # a tmux server of its own, whose socket goes with the directory
 export TERM=${TERM:-xterm}
 [ "$TERM" = dumb ] && export TERM=xterm
-tmx() { tmux -L "$sock" -f /dev/null "$@"; }
+tmx() { tmux -S "$sock" -f /dev/null "$@"; }
 trap 'tmx kill-server 2>/dev/null; rm -rf "$work"' EXIT
 failures=0
 PROMPT='tui-test$ '
@@ -55,8 +55,12 @@ param_value() { screen | grep -E "^│..$1 " | head -1 | awk '{ print $3 }'; }
 peak_h() { screen | grep -Eo 'peak [0-9.]+' | head -1 | cut -d' ' -f2; }
 keys() { tmx send-keys "$@"; }
 
+# The 2D film takes seconds per tau: its runs stop early (no case needs the end of one).
+is_2d() { grep -q '^dimension = 2' "$preset"; }
+
 # start [ARGS...]: a shell in the session, gelview PRESET ARGS in it, until the panel shows.
 start() {
+    is_2d && set -- --until 1 "$@"
     tmx new-session -d -x 100 -y 30 -c "$work" \
         "env PS1='$PROMPT' LANG=C.UTF-8 LC_ALL=C.UTF-8 bash --norc --noprofile -i" || {
         echo "FAIL: cannot start tmux"
@@ -99,7 +103,14 @@ check_advance() {
 check_pause() {
     start
     wait_time_above 0.02 10 || fail "t does not advance"
+    # The key is answered at once, even while a (2D) step is computed: within a frame or two,
+    # plus the polling here.
+    local t0=$(date +%s%N) ms
     keys Space
+    expect 'paused|pausing'
+    ms=$((($(date +%s%N) - t0) / 1000000))
+    echo "space answered in $ms ms"
+    [ "$ms" -lt 1000 ] || fail "space took $ms ms to show"
     expect 'paused'
     local t1 t2; t1=$(sim_time)
     sleep 0.5
@@ -145,6 +156,24 @@ check_nudge() {
         fail "peak $peak is the untouched run's $ref_same: the nudge had no effect"
     awk -v p="$peak" -v r="$ref_new" 'BEGIN { d = p - r; exit !(d < 2e-4 && d > -2e-4) }' ||
         fail "peak $peak, but a headless run with nu = $after peaks at $ref_new"
+    quit_clean
+}
+
+# A live change mid-run is either applied from the current time (the run goes on) or refused
+# by the solver with a message (the 2D film refuses them for now); either way the panel
+# shows the value the run uses.
+check_live() {
+    start
+    wait_time_above 0.02 20 || fail "t does not advance"
+    keys j j +
+    expect 'model.nu = [0-9.]+ .* (applied from t = [0-9.]+|not applied: )' 20
+    if screen | grep -q 'not applied: '; then
+        screen | grep -Eq '^│▸ nu +225 ' || fail "nu does not show 225 after the refusal"
+    else
+        screen | grep -Eq '^│▸ nu +247.5 ' || fail "nu does not show 247.5"
+    fi
+    local t1; t1=$(sim_time)
+    wait_time_above "$t1" 20 || fail "t stays at $t1 after the change"
     quit_clean
 }
 
@@ -238,7 +267,8 @@ check_p() {
 }
 
 case $case in
-advance | pause | nudge | invalid | restart | write | resize | quit | ctrl_c | p) "check_$case" ;;
+advance | pause | nudge | live | invalid | restart | write | resize | quit | ctrl_c | p)
+    "check_$case" ;;
 *) echo "unknown case $case"; exit 2 ;;
 esac
 [ "$failures" -eq 0 ] || exit 1

@@ -32,14 +32,14 @@ typedef struct {
                                    are sent at once, restart ones wait for r */
     unsigned long refusals;     /* live changes the solver refused, as last seen */
     tui_param_list params;
-    int selected, scroll;
+    int selected;               /* row of the parameter panel */
     int rate_index;             /* into the pacing ladder */
     int paused;                 /* as last asked of the solver thread */
     tui_mode mode;
     char input[TUI_INPUT_MAX];  /* the value being typed (MODE_EDIT) */
     char message[TUI_NOTE_MAX];
     tui_note_level message_level;
-    double rate_wall;           /* steps per second: measured over about a second */
+    double rate_wall;           /* steps per second, measured every half second */
     long rate_steps;
     double steps_per_s;
     tui_theme theme;

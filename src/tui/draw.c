@@ -33,6 +33,8 @@ static const char *state_text(const tui_app *a, tui_role *role)
     static const char *const ascii[] = { "> running", "|| paused", "# done", "X failed" };
     static const tui_role roles[] = { ROLE_RUNNING, ROLE_PAUSED, ROLE_OK, ROLE_FAILED };
     *role = roles[a->view.state];
+    if (a->view.state == TUI_PAUSED && a->view.busy)  /* the step under way still ends */
+        return a->utf8 ? "⏸ pausing" : "|| pausing";
     return (a->utf8 ? utf8 : ascii)[a->view.state];
 }
 
@@ -102,6 +104,17 @@ static param_look look_of(const tui_app *a, const gel_param_desc *d)
     return l;
 }
 
+/* One column of a parameter row, then a space; the selected row is drawn in one colour. */
+static void field(const tui_app *a, int sel, tui_role r, const char *text, int width, int right)
+{
+    tui_role role = sel ? ROLE_SELECTED : r;
+    attron(tui_attr(&a->theme, role));
+    tui_put_padded(text, width, right);
+    addch(' ');
+    attroff(tui_attr(&a->theme, role));
+}
+
+/* "▸ gamma      5.2389 p̄     live   ": marker and name, value, unit, how it applies. */
 static void draw_param_row(const tui_app *a, int i, int y, int x, int w)
 {
     const gel_param_desc *d = a->params.d[i];
@@ -109,31 +122,12 @@ static void draw_param_row(const tui_app *a, int i, int y, int x, int w)
     char num[32];
     int sel = i == a->selected;
     tui_format_value(gel_param_get(&a->edit, d), num, sizeof num);
-    int name_w = w - 2 - 10 - 1 - 5 - 1 - 7 - 1;
-    if (sel)
-        attron(tui_attr(&a->theme, ROLE_SELECTED));
-    mvaddstr(y, x, sel ? (a->utf8 ? "▸ " : "> ") : "  ");
-    tui_put_padded(tui_param_name(d), name_w, 0);
-    if (!sel)
-        attron(tui_attr(&a->theme, l.value_role));
-    tui_put_padded(num, 10, 1);
-    if (!sel)
-        attroff(tui_attr(&a->theme, l.value_role));
-    addch(' ');
-    if (!sel)
-        attron(tui_attr(&a->theme, ROLE_DIM));
-    tui_put_padded(tui_unit_short(d->unit, a->utf8), 5, 0);
-    if (!sel)
-        attroff(tui_attr(&a->theme, ROLE_DIM));
-    addch(' ');
-    if (!sel)
-        attron(tui_attr(&a->theme, l.tag_role));
-    tui_put_padded(l.tag, 7, 0);
-    if (!sel)
-        attroff(tui_attr(&a->theme, l.tag_role));
-    addch(' ');
-    if (sel)
-        attroff(tui_attr(&a->theme, ROLE_SELECTED));
+    move(y, x);
+    field(a, sel, ROLE_NORMAL, sel ? (a->utf8 ? "▸" : ">") : "", 1, 0);
+    field(a, sel, ROLE_NORMAL, tui_param_name(d), w - 2 - 1 - 11 - 6 - 8, 0);
+    field(a, sel, l.value_role, num, 10, 1);
+    field(a, sel, ROLE_DIM, tui_unit_short(d->unit, a->utf8), 5, 0);
+    field(a, sel, l.tag_role, l.tag, 7, 0);
 }
 
 /* Up to `lines` lines of text wrapped at spaces into width columns (ASCII text). */

@@ -108,8 +108,9 @@ static void dot_line(canvas *c, int xa, int ya, int xb, int yb)
 }
 
 /* The data's range widened to multiples of a nice step (about four per axis), so that the
- * labels read 0.9, 0.95, 1 rather than 0.9054, 0.9443, 0.9832. Values within a millionth of
- * a step of a multiple count as on it (the copper's -1e-12 noise is zero). */
+ * labels read 0.9, 0.95, 1 rather than 0.9054, 0.9443, 0.9832. Values within 2% of a step
+ * of a multiple count as on it: the copper's round-off noise around zero reads 0, and the
+ * line may overshoot the frame by less than a dot. */
 static void y_range(const tui_samples *s, int series, double *lo, double *hi, double *step)
 {
     double a = INFINITY, b = -INFINITY;
@@ -126,8 +127,8 @@ static void y_range(const tui_samples *s, int series, double *lo, double *hi, do
     }
     double span = fmax(b - a, fmax(1e-3 * fmax(fabs(a), fabs(b)), 1e-12));
     *step = tui_nice_ceil(span / 4);
-    *lo = *step * floor(a / *step + 1e-6);
-    *hi = *step * ceil(b / *step - 1e-6);
+    *lo = *step * floor(a / *step + 0.02);
+    *hi = *step * ceil(b / *step - 0.02);
     if (*hi <= *lo)
         *hi = *lo + *step;
 }

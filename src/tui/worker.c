@@ -181,7 +181,7 @@ static void do_reconfigure(tui_worker *w)
     restart_pacing(w);
     if (st != GEL_OK) {
         w->view.refusals++;
-        note(w, TUI_NOTE_ERROR, "not applied: %s", err.msg);
+        note(w, TUI_NOTE_ERROR, "%s not applied: %s", what, err.msg);
         return;
     }
     if (w->view.state == TUI_FAILED)  /* the last good state is kept: it may go on from it */
