@@ -24,6 +24,12 @@ static const esdirk_table table = {
 
 const esdirk_table *esdirk_table_get(void) { return &table; }
 
+ode_opts ode_opts_from(const gel_solver_opts *o)
+{
+    return (ode_opts){ .rtol = o->rtol, .atol = o->atol, .dt_init = o->dt_init,
+                       .dt_max = o->dt_max, .dt_min = o->dt_min, .fixed_dt = o->fixed_dt };
+}
+
 enum {
     NEWTON_MAXIT = 6,
     JAC_MAX_AGE = 20,   /* steps before a stale Jacobian is refreshed anyway */

@@ -20,6 +20,7 @@
 #include "gel_stats.h"
 #include <stddef.h>
 
+#include "gel_config.h"
 #include "gel_error.h"
 
 /* The stage matrix M - gdt J, J = df/dy, as the integrator needs it. */
@@ -52,6 +53,9 @@ typedef struct {
     double rtol, atol, dt_init, dt_max, dt_min;
     double fixed_dt; /* > 0: every step has this size and no error control */
 } ode_opts;
+
+/* The integrator's options from a configuration's solver keys. */
+ode_opts ode_opts_from(const gel_solver_opts *o);
 
 /* Butcher table, exposed for the order-condition test. */
 enum { ESDIRK_STAGES = 4 };

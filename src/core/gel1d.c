@@ -274,12 +274,6 @@ static void restart(gel1d *s, const double *y, double t)
     update_outputs(s);
 }
 
-static ode_opts integrator_opts(const gel_solver_opts *o)
-{
-    return (ode_opts){ .rtol = o->rtol, .atol = o->atol, .dt_init = o->dt_init,
-                       .dt_max = o->dt_max, .dt_min = o->dt_min,
-                       .fixed_dt = o->fixed_dt };
-}
 
 static gel_status alloc_arrays(gel1d *s, gel_error *err)
 {
@@ -315,7 +309,7 @@ gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err)
     }
     if (st == GEL_OK) {
         ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .lin = linsys_klu_view(&s->lin) };
-        ode_opts o = integrator_opts(&cfg->solver);
+        ode_opts o = ode_opts_from(&cfg->solver);
         st = ode_init(&s->integ, &p, &o, &s->stats, err);
     }
     if (st != GEL_OK) {
@@ -512,7 +506,7 @@ gel_status gel1d_reconfigure(gel1d *s, const gel_config *cfg, gel_error *err)
         return gel_fail(err, GEL_EINVAL, s->t_out, "%s changes the initial state or grid: restart needed", key);
     s->cfg = *cfg;
     gel_column_build(&s->col, &s->grid, &s->cfg.model);
-    ode_opts o = integrator_opts(&cfg->solver);
+    ode_opts o = ode_opts_from(&cfg->solver);
     ode_set_opts(&s->integ, &o);
     keep_output_state(s);
     restart(s, s->y_out, s->t_out);

@@ -876,11 +876,6 @@ gel_status gel2d_advance(gel2d *s, double t_out, gel_error *err)
 
 /* ---- life cycle */
 
-static ode_opts integrator_opts(const gel_solver_opts *o)
-{
-    return (ode_opts){ .rtol = o->rtol, .atol = o->atol, .dt_init = o->dt_init,
-                       .dt_max = o->dt_max, .dt_min = o->dt_min, .fixed_dt = o->fixed_dt };
-}
 
 static gel_status build(gel2d *s, gel_error *err)
 {
@@ -906,7 +901,7 @@ static gel_status build(gel2d *s, gel_error *err)
     ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .mass = mass, .norm_mask = s->mask,
                       .norm_blocks = 2 * s->nm,
                       .lin = { .ctx = s, .setup = setup, .solve = solve } };
-    ode_opts o = integrator_opts(&s->cfg.solver);
+    ode_opts o = ode_opts_from(&s->cfg.solver);
     return ode_init(&s->integ, &p, &o, &s->stats, err);
 }
 
@@ -983,7 +978,7 @@ gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err)
     gel_column_build(&s->col, &s->grid, &s->cfg.model);
     fill_values(s, emit_linear, s->nL, s->Lv);
     fill_values(s, emit_mass, s->nM, s->Mv);
-    ode_opts o = integrator_opts(&cfg->solver);
+    ode_opts o = ode_opts_from(&cfg->solver);
     ode_set_opts(&s->integ, &o);
     restart(s, s->y_out, s->t_out);
     return GEL_OK;
@@ -1139,24 +1134,45 @@ gel_status gel2d_fields(const gel2d *s, gel_fields2d *f, gel_error *err)
 
 /* ---- checkpoints: [t_out, event pending, counters, integrator] */
 
-enum { SNAP_HEAD = 2 + GEL_STATS_PACKED };
+/* t_out, event_pending, adv_on, the stats; then the integrator; then the frozen flow of the
+ * advection (update_flow), which the next step uses and which the state does not give back
+ * exactly (after an event restart it is still the flow of the step before). */
+enum { SNAP_HEAD = 3 + GEL_STATS_PACKED };
 
-size_t gel2d_snapshot_size(const gel2d *s) { return SNAP_HEAD + ode_snapshot_size(&s->integ); }
+static size_t flow_size(const gel2d *s) { return (size_t)s->grid.n * (size_t)s->nxp; }
+
+size_t gel2d_snapshot_size(const gel2d *s)
+{
+    return SNAP_HEAD + ode_snapshot_size(&s->integ) + 2 * flow_size(s);
+}
 
 void gel2d_snapshot_save(gel2d *s, double *buf)
 {
+    size_t nf = flow_size(s);
+    double *flow = buf + SNAP_HEAD + ode_snapshot_size(&s->integ);
     buf[0] = s->t_out;
     buf[1] = s->event_pending;
-    gel_stats_pack(&s->stats, buf + 2);
+    buf[2] = s->adv_on;
+    gel_stats_pack(&s->stats, buf + 3);
     ode_snapshot_save(&s->integ, buf + SNAP_HEAD);
+    memset(flow, 0, sizeof(double) * 2 * nf);  /* no flow yet before the first step */
+    if (s->adv_on) {
+        memcpy(flow, s->adv_vx, sizeof(double) * nf);
+        memcpy(flow + nf, s->adv_vz, sizeof(double) * nf);
+    }
 }
 
 void gel2d_snapshot_load(gel2d *s, const double *buf)
 {
+    size_t nf = flow_size(s);
+    const double *flow = buf + SNAP_HEAD + ode_snapshot_size(&s->integ);
     s->t_out = buf[0];
     s->event_pending = buf[1] != 0;
-    gel_stats_unpack(&s->stats, buf + 2);
+    s->adv_on = buf[2] != 0;
+    gel_stats_unpack(&s->stats, buf + 3);
     ode_snapshot_load(&s->integ, buf + SNAP_HEAD);
+    memcpy(s->adv_vx, flow, sizeof(double) * nf);
+    memcpy(s->adv_vz, flow + nf, sizeof(double) * nf);
     ode_interpolate(&s->integ, s->t_out, s->y_out);
     update_outputs(s);
 }

@@ -54,3 +54,32 @@ int check(int ok, const char *what, double got, const char *bound)
 }
 
 int checks_result(void) { return failures ? 1 : 0; }
+
+void dense_solve(double *a, double *b, int n)
+{
+    for (int c = 0; c < n; c++) {
+        int p = c;
+        for (int r = c + 1; r < n; r++)
+            if (fabs(a[r * n + c]) > fabs(a[p * n + c]))
+                p = r;
+        for (int q = 0; q < n; q++) {
+            double t = a[c * n + q];
+            a[c * n + q] = a[p * n + q];
+            a[p * n + q] = t;
+        }
+        double t = b[c];
+        b[c] = b[p];
+        b[p] = t;
+        for (int r = c + 1; r < n; r++) {
+            double g = a[r * n + c] / a[c * n + c];
+            for (int q = c; q < n; q++)
+                a[r * n + q] -= g * a[c * n + q];
+            b[r] -= g * b[c];
+        }
+    }
+    for (int c = n - 1; c >= 0; c--) {
+        for (int q = c + 1; q < n; q++)
+            b[c] -= a[c * n + q] * b[q];
+        b[c] /= a[c * n + c];
+    }
+}

@@ -17,6 +17,10 @@ void series_free(series *s);
 /* Largest |h_a - h_b| over the common rows (same dt). */
 double series_max_dh(const series *a, const series *b);
 
+/* Solves a x = b in place by Gaussian elimination with partial pivoting (a: n x n,
+ * row-major, destroyed; b: the solution on return). For small reference problems. */
+void dense_solve(double *a, double *b, int n);
+
 /* Records a failed check (printing what, got and the bound); returns the condition. */
 int check(int ok, const char *what, double got, const char *bound);
 /* Exit status for main: 0 when every check passed. */

@@ -9,38 +9,6 @@
 #include "stokes.h"
 #include "support.h"
 
-/* Dense Gaussian elimination with partial pivoting, a is n x n row-major. */
-static void dense_solve(double *a, double *b, int n)
-{
-    for (int c = 0; c < n; c++) {
-        int p = c;
-        for (int r = c + 1; r < n; r++)
-            if (fabs(a[r * n + c]) > fabs(a[p * n + c]))
-                p = r;
-        for (int q = 0; q < n; q++) {
-            double t = a[c * n + q];
-            a[c * n + q] = a[p * n + q];
-            a[p * n + q] = t;
-        }
-        double t = b[c];
-        b[c] = b[p];
-        b[p] = t;
-        for (int r = c + 1; r < n; r++) {
-            double f = a[r * n + c] / a[c * n + c];
-            if (f == 0)
-                continue;
-            for (int q = c; q < n; q++)
-                a[r * n + q] -= f * a[c * n + q];
-            b[r] -= f * b[c];
-        }
-    }
-    for (int c = n - 1; c >= 0; c--) {
-        for (int q = c + 1; q < n; q++)
-            b[c] -= a[c * n + q] * b[q];
-        b[c] /= a[c * n + c];
-    }
-}
-
 /* psi on s_i = i h, i = 0..N, with ghost points for the slope conditions; returns the max
  * difference of V_z = k psi against the closed form. */
 static double fd_error(double k, double alpha, double vt0, double vz0, int N)
