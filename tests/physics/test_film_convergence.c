@@ -1,6 +1,6 @@
 /* Convergence of the strong-acid 2D scene in Fourier modes (spectral: the error must fall much
- * faster than any low order) and in z (second order), on the gel height h(x, t) at 32 common
- * points over 0 < t <= 0.6, the burst. */
+ * faster than any low order), in z (second order) and in time (the method's order), on the
+ * gel height h(x, t) at 32 common points over 0 < t <= 0.6, the burst. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -68,9 +68,31 @@ static void z_grid(void)
     check(log2(d1 / d2) > 1.7, "z refinement: observed order", log2(d1 / d2), "> 1.7");
 }
 
+/* The integrator's order on the 2D DAE (momentum algebraic): fixed steps against a run with
+ * tight tolerances, on the burst (0 < t <= 0.6) at a coarse nx. */
+static void time_steps(void)
+{
+    static double ref[PTS * ROWS], H[3][PTS * ROWS];
+    gel_config c = film_strong(32);
+    c.solver.rtol = 1e-9;
+    c.solver.atol = 1e-13;
+    heights(&c, ref);
+    double e[3];
+    for (int l = 0; l < 3; l++) {
+        gel_config f = film_strong(32);
+        f.solver.fixed_dt = 0.01 / (1 << l);
+        heights(&f, H[l]);
+        e[l] = max_diff(H[l], ref);
+    }
+    printf("  fixed dt 0.01, 0.005, 0.0025: errors %.3e %.3e %.3e, orders %.2f %.2f\n", e[0], e[1], e[2],
+           log2(e[0] / e[1]), log2(e[1] / e[2]));
+    check(log2(e[1] / e[2]) >= 1.8, "time order on the 2D film (ESDIRK3(2), a DAE)", log2(e[1] / e[2]), ">= 1.8");
+}
+
 int main(void)
 {
     modes();
     z_grid();
+    time_steps();
     return checks_result();
 }
