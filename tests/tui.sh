@@ -159,19 +159,14 @@ check_nudge() {
     quit_clean
 }
 
-# A live change mid-run is either applied from the current time (the run goes on) or refused
-# by the solver with a message (the 2D film refuses them for now); either way the panel
-# shows the value the run uses.
+# A live change mid-run is applied from the current time (the solver rebuilds its operators
+# and restarts its integrator there) and the run goes on with the new value.
 check_live() {
     start
     wait_time_above 0.02 20 || fail "t does not advance"
     keys j j +
-    expect 'model.nu = [0-9.]+ .* (applied from t = [0-9.]+|not applied: )' 20
-    if screen | grep -q 'not applied: '; then
-        screen | grep -Eq '^│▸ nu +225 ' || fail "nu does not show 225 after the refusal"
-    else
-        screen | grep -Eq '^│▸ nu +247.5 ' || fail "nu does not show 247.5"
-    fi
+    expect 'model.nu = [0-9.]+ .* applied from t = [0-9.]+' 20
+    screen | grep -Eq '^│▸ nu +247.5 ' || fail "nu does not show 247.5"
     local t1; t1=$(sim_time)
     wait_time_above "$t1" 20 || fail "t stays at $t1 after the change"
     quit_clean
