@@ -72,13 +72,21 @@ core_lib = static_library('gelcore',
 core_dep = declare_dependency(link_with : core_lib, include_directories : inc_core,
   dependencies : [m_dep, suitesparse_dep, fftw_dep, omp_dep])
 
+# zlib (CRC-32 of checkpoints) comes with libpng-dev.
+zlib_dep = dependency('zlib', required : false)
+if not zlib_dep.found()
+  error('dependency zlib not found: apt-get install zlib1g-dev')
+endif
 io_lib = static_library('gelio',
   'src/io/preset.c',
   'src/io/csv.c',
+  'src/io/vtk.c',
+  'src/io/checkpoint.c',
+  'src/io/run_hooks.c',
   include_directories : [inc_io],
-  dependencies : [core_dep, inih_dep])
+  dependencies : [core_dep, inih_dep, zlib_dep])
 io_dep = declare_dependency(link_with : io_lib, include_directories : inc_io,
-  dependencies : [core_dep, inih_dep])
+  dependencies : [core_dep, inih_dep, zlib_dep])
 
 # The control panel (src/tui): ncursesw and a solver thread, over core and io.
 threads_dep = dependency('threads')

@@ -16,6 +16,7 @@
 #include "sim.h"
 #include "preset.h"
 #include "render_job.h"
+#include "run_hooks.h"
 #include "tui.h"
 
 #ifndef GELVIEW_VERSION
@@ -34,6 +35,7 @@ typedef struct {
     const char *frames;     /* --frames DIR: PNG frames (NULL: none) */
     const char *movie;      /* --movie FILE: an ffmpeg movie (NULL: none) */
     const char *size;       /* --size WxH: overrides render.width and render.height */
+    run_hooks_opts hooks;   /* --vtk, --vtk-every, --checkpoint, --checkpoint-every, --resume */
     int n_sets;
 } options;
 
@@ -99,12 +101,21 @@ static void print_help(FILE *f)
           "                   ... (a 1D preset gives its column view: profiles and h(t))\n"
           "  --size WxH       frame size in pixels (render.width x render.height)\n"
           "  --movie FILE     pipe the frames to ffmpeg, which writes FILE (e.g. movie.mp4)\n"
+          "  --vtk DIR        write VTK files for ParaView: DIR/gel_00000.vtr, ... (one per\n"
+          "                   output row: the fields on a rectilinear grid) and DIR/gel.pvd\n"
+          "  --vtk-every N    a VTK file every N output rows only (and at the end)\n"
+          "  --checkpoint FILE  save the whole state to FILE every 100 output rows, at the end\n"
+          "                   and on SIGINT/SIGTERM (then exit 130/143)\n"
+          "  --checkpoint-every N  checkpoint every N output rows instead\n"
+          "  --resume FILE    continue the run saved in FILE (same preset and --set; --until\n"
+          "                   may differ), appending to the CSV it was writing\n"
           "  --quiet          print no progress and no summary (errors are still printed)\n"
           "  --help           print this help and exit\n"
           "  --version        print the version and exit\n"
           "\n"
           "Exit status: 0 done; 1 the run failed (the CSV keeps the rows so far);\n"
-          "2 bad usage or input (one line FILE:LINE: message on stderr, nothing written).\n"
+          "2 bad usage or input (one line FILE:LINE: message on stderr, nothing written);\n"
+          "130/143 stopped by SIGINT/SIGTERM with --checkpoint (the checkpoint written).\n"
           "\n"
           "A preset is an INI file: '[section]' headers, then 'name = value ; comment'.\n"
           "Key 'name' in section [sec] is KEY sec.name below; absent keys keep their default.\n"
@@ -158,6 +169,19 @@ static int parse_one(int argc, char **argv, int *i, options *o)
     const char *v = NULL;
     if (parse_flag(argv[*i], o))
         return 0;
+    static const char *const hook_names[] = { "--vtk", "--vtk-every", "--checkpoint",
+                                              "--checkpoint-every", "--resume" };
+    const char **hook_values[] = { &o->hooks.vtk_dir, &o->hooks.vtk_every, &o->hooks.checkpoint,
+                                   &o->hooks.checkpoint_every, &o->hooks.resume };
+    for (int k = 0; k < 5; k++) {
+        int m = option_value(argc, argv, i, hook_names[k], &v);
+        if (m < 0)
+            return usage_error("%s needs a value", hook_names[k]);
+        if (m > 0) {
+            *hook_values[k] = v;
+            return 0;
+        }
+    }
     for (int k = 0; k < 6; k++) {
         int m = option_value(argc, argv, i, with_value[k], &v);
         if (m < 0)
@@ -272,6 +296,7 @@ typedef struct {
     FILE *csv;
     FILE *report;         /* where the progress and the summary go (NULL: nowhere) */
     render_job *render;   /* --frames / --movie (NULL: none) */
+    run_hooks *hooks;     /* --vtk, --checkpoint, --resume */
     double peak_h, peak_t, h0, last_h;
     long rows;
     double wall0, last_progress;
@@ -350,14 +375,30 @@ static gel_status advance(job *j, double t, gel_error *err)
     return gel_sim_advance(j->s, t, err);
 }
 
+/* After row k: VTK, checkpoints, a pending signal (run_hooks.h); 0 or an exit status. */
+static int hooks_row(job *j, long k)
+{
+    char msg[RUN_HOOKS_MSG_MAX];
+    int rc = run_hooks_row(j->hooks, j->s, k, j->csv, msg, sizeof msg);
+    if (rc) {
+        show_progress(j, gel_sim_time(j->s), gel_sim_config(j->s)->run.t_end, 1);
+        fprintf(stderr, "gelview: %s\n", msg);
+    }
+    return rc;
+}
+
 /* Rows at every output time; returns 0, or an exit status after saying what went wrong. */
 static int run_loop(job *j)
 {
     const gel_run_opts *r = &gel_sim_config(j->s)->run;
     double t;
-    if (write_row(j))
+    long k0 = run_hooks_first_row(j->hooks);  /* resumed: row k0 is in the CSV already */
+    if (k0 == 0 && write_row(j))
         return EXIT_RUN_FAILED;
-    for (long k = 1; output_time(r, k, &t); k++) {
+    int hrc = k0 == 0 ? hooks_row(j, 0) : 0;
+    if (hrc)
+        return hrc;
+    for (long k = k0 + 1; output_time(r, k, &t); k++) {
         gel_error gerr;
         if (advance(j, t, &gerr) != GEL_OK) {
             show_progress(j, gel_sim_time(j->s), r->t_end, 1);
@@ -368,6 +409,8 @@ static int run_loop(job *j)
         }
         if (write_row(j))
             return EXIT_RUN_FAILED;
+        if ((hrc = hooks_row(j, k)))
+            return hrc;
         show_progress(j, t, r->t_end, 0);
     }
     show_progress(j, gel_sim_time(j->s), r->t_end, 1);
@@ -450,14 +493,23 @@ static int run_job(const options *o, const preset *p)
                 gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
         return EXIT_RUN_FAILED;
     }
-    int rc = open_render(o, &j);
-    if (rc == 0 && o->csv && !(j.csv = open_csv(o->csv)))
+    char hmsg[RUN_HOOKS_MSG_MAX];
+    run_hooks_opts ho = o->hooks;
+    ho.csv = o->csv;
+    int rc = run_hooks_open(&ho, p, j.s, &j.hooks, hmsg, sizeof hmsg);
+    if (rc)
+        fprintf(stderr, rc == EXIT_BAD_INPUT ? "%s\n" : "gelview: %s\n", hmsg);
+    if (rc == 0)
+        rc = open_render(o, &j);
+    j.csv = run_hooks_csv(j.hooks);  /* a resumed run's CSV, opened for appending */
+    if (rc == 0 && o->csv && !j.csv && !(j.csv = open_csv(o->csv)))
         rc = EXIT_BAD_INPUT;
     j.report = o->quiet ? NULL : j.csv == stdout ? stderr : stdout;
     if (rc == 0)
         rc = run_loop(&j);
     int crc = close_csv(o, j.csv);
     int rrc = close_render(&j);
+    run_hooks_close(&j.hooks);
     gel_sim_free(&j.s);
     return rc ? rc : crc ? crc : rrc;
 }
@@ -470,6 +522,8 @@ static int run_panel(const options *o, const preset *p)
     tui_opts t = { .render = NULL, .render_ctx = NULL };
     if (o->csv)
         return usage_error("--csv needs --headless (the control panel writes no CSV)");
+    if (o->hooks.vtk_dir || o->hooks.checkpoint || o->hooks.resume)
+        return usage_error("--vtk, --checkpoint and --resume need --headless");
     return tui_run(p, &t);
 }
 

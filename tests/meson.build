@@ -12,6 +12,17 @@ test('preset', test_preset, suite : 'io')
 
 test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
 
+# --vtk (structure checked by vtk_check.py) and --checkpoint/--resume (byte-equal CSVs).
+python3 = find_program('python3', required : false)
+if python3.found()
+  test('vtk', bash, args : [files('vtk.sh'), gelview, presets_dir, python3.full_path()], suite : 'io',
+    timeout : 60)
+  test('checkpoint', bash, args : [files('checkpoint.sh'), gelview, presets_dir, python3.full_path()],
+    suite : 'io', timeout : 60)
+else
+  warning('python3 not found (apt-get install python3): the vtk and checkpoint tests are left out')
+endif
+
 # ---- the control panel, driven through tmux (suite 'tui') ----------------------------
 # One test per preset and case (tui.sh says what each checks; every case ends by quitting
 # with q and checking the shell); each has its own tmux socket, so they run in parallel.

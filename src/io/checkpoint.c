@@ -1,0 +1,377 @@
+#include "checkpoint.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include "preset.h"
+
+static const char MAGIC[] = "gelview-checkpoint ";
+enum { TRAILER_LEN = 15 };  /* "crc32 xxxxxxxx\n" */
+
+unsigned long checkpoint_crc32(unsigned long crc, const void *buf, size_t n)
+{
+    const unsigned char *p = buf;
+    while (n > 0) {
+        uInt chunk = n > (size_t)1 << 30 ? (uInt)1 << 30 : (uInt)n;
+        crc = crc32(crc, p, chunk);
+        p += chunk;
+        n -= chunk;
+    }
+    return crc;
+}
+
+static const char *byte_order(void)
+{
+    const uint16_t one = 1;
+    unsigned char first;
+    memcpy(&first, &one, 1);
+    return first == 1 ? "binary64-le" : "binary64-be";
+}
+
+/* ---- writing ---- */
+
+/* The configuration as preset text (malloc'ed, *len bytes), or NULL. */
+static char *config_text(const gel_config *cfg, size_t *len)
+{
+    char *buf = NULL;
+    FILE *f = open_memstream(&buf, len);
+    if (!f)
+        return NULL;
+    int bad = preset_write(f, cfg, "gelview checkpoint: the configuration of the run");
+    if (fclose(f) != 0 || bad) {
+        free(buf);
+        return NULL;
+    }
+    return buf;
+}
+
+static int header_text(char *h, size_t size, const checkpoint *c, size_t cfg_len,
+                       long long total)
+{
+    return snprintf(h, size,
+                    "%s%d\nlength %016lld\nrow %ld\ntime %.17g\ncsv_rows %ld\ncsv_bytes %lld\n"
+                    "csv_crc32 %08lx\nsnapshot_doubles %zu\nsnapshot_format %s\n"
+                    "config_bytes %zu\nend-of-header\n",
+                    MAGIC, CHECKPOINT_VERSION, total, c->row, c->t, c->csv_rows, c->csv_bytes,
+                    c->csv_crc & 0xffffffffUL, c->n_snap, byte_order(), cfg_len);
+}
+
+/* Makes the directory entry of a rename durable (best effort: not every file system can). */
+static void sync_dir_of(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    char *dir = slash ? strndup(path, slash == path ? 1 : (size_t)(slash - path)) : strdup(".");
+    if (!dir)
+        return;
+    int fd = open(dir, O_RDONLY);
+    if (fd >= 0) {
+        fsync(fd);
+        close(fd);
+    }
+    free(dir);
+}
+
+static gel_status write_all(const char *path, const char *buf, size_t len, gel_error *err)
+{
+    size_t n = strlen(path) + 5;
+    char *tmp = malloc(n);
+    if (!tmp)
+        return gel_fail(err, GEL_ENOMEM, NAN, "checkpoint: out of memory");
+    snprintf(tmp, n, "%s.tmp", path);
+    FILE *f = fopen(tmp, "wb");
+    if (!f) {
+        gel_fail(err, GEL_EINVAL, NAN, "cannot create %s: %s", tmp, strerror(errno));
+        free(tmp);
+        return GEL_EINVAL;
+    }
+    int ok = fwrite(buf, 1, len, f) == len && fflush(f) == 0 && fsync(fileno(f)) == 0;
+    int e = errno;
+    if (fclose(f) != 0 && ok) {
+        ok = 0;
+        e = errno;
+    }
+    if (ok && rename(tmp, path) != 0) {
+        ok = 0;
+        e = errno;
+    }
+    if (!ok) {
+        remove(tmp);
+        gel_fail(err, GEL_EINVAL, NAN, "cannot write %s: %s", path, strerror(e));
+    } else
+        sync_dir_of(path);
+    free(tmp);
+    return ok ? GEL_OK : GEL_EINVAL;
+}
+
+gel_status checkpoint_write(const char *path, const checkpoint *c, gel_error *err)
+{
+    size_t cfg_len;
+    char *cfg = config_text(&c->cfg, &cfg_len);
+    if (!cfg)
+        return gel_fail(err, GEL_ENOMEM, NAN, "checkpoint: cannot format the configuration");
+    size_t snap_bytes = c->n_snap * sizeof(double);
+    char head[1024];
+    int hlen = header_text(head, sizeof head, c, cfg_len, 0);
+    if (hlen < 0 || (size_t)hlen >= sizeof head) {
+        free(cfg);
+        return gel_fail(err, GEL_EINVAL, NAN, "checkpoint: header too long");
+    }
+    size_t total = (size_t)hlen + cfg_len + snap_bytes + TRAILER_LEN;
+    header_text(head, sizeof head, c, cfg_len, (long long)total);  /* same length: fixed width */
+    char *buf = malloc(total + 1);
+    if (!buf) {
+        free(cfg);
+        return gel_fail(err, GEL_ENOMEM, NAN, "checkpoint: out of memory");
+    }
+    memcpy(buf, head, (size_t)hlen);
+    memcpy(buf + hlen, cfg, cfg_len);
+    if (snap_bytes)
+        memcpy(buf + (size_t)hlen + cfg_len, c->snap, snap_bytes);
+    size_t body = total - TRAILER_LEN;
+    snprintf(buf + body, TRAILER_LEN + 1, "crc32 %08lx\n",
+             checkpoint_crc32(0, buf, body) & 0xffffffffUL);
+    free(cfg);
+    gel_status st = write_all(path, buf, total, err);
+    free(buf);
+    return st;
+}
+
+/* ---- reading ---- */
+
+static gel_status read_file(const char *path, char **out, size_t *len, gel_error *err)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return gel_fail(err, GEL_EINVAL, NAN, "cannot open: %s", strerror(errno));
+    size_t cap = 1 << 16, n = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        n += fread(buf + n, 1, cap - n, f);
+        if (n < cap)
+            break;
+        char *more = cap > SIZE_MAX / 2 ? NULL : realloc(buf, cap * 2);
+        if (!more) {
+            free(buf);
+            buf = NULL;
+        } else {
+            buf = more;
+            cap *= 2;
+        }
+    }
+    int bad = ferror(f);
+    fclose(f);
+    if (!buf)
+        return gel_fail(err, GEL_ENOMEM, NAN, "out of memory");
+    if (bad) {
+        free(buf);
+        return gel_fail(err, GEL_EINVAL, NAN, "cannot read: %s", strerror(errno));
+    }
+    *out = buf;
+    *len = n;
+    return GEL_OK;
+}
+
+/* The next header line "name VALUE" at *pos: the value text (NUL-terminated in line). */
+static const char *field(const char *buf, size_t len, size_t *pos, const char *name,
+                         char *line, size_t size)
+{
+    const char *start = buf + *pos, *nl = memchr(start, '\n', len - *pos);
+    size_t n = strlen(name);
+    if (!nl || (size_t)(nl - start) >= size)
+        return NULL;
+    memcpy(line, start, (size_t)(nl - start));
+    line[nl - start] = '\0';
+    *pos += (size_t)(nl - start) + 1;
+    if (strncmp(line, name, n) != 0 || line[n] != ' ')
+        return NULL;
+    return line + n + 1;
+}
+
+static int parse_ll(const char *s, long long *v)
+{
+    char *end;
+    errno = 0;
+    if (!s || !*s)
+        return 0;
+    *v = strtoll(s, &end, 10);
+    return errno == 0 && *end == '\0';
+}
+
+static int parse_long(const char *s, long *v)
+{
+    long long x;
+    if (!parse_ll(s, &x) || x < LONG_MIN || x > LONG_MAX)
+        return 0;
+    *v = (long)x;
+    return 1;
+}
+
+static gel_status bad(gel_error *err, const char *what)
+{
+    return gel_fail(err, GEL_EINVAL, NAN, "corrupt checkpoint: %s", what);
+}
+
+/* The header fields after the length line; *pos ends after "end-of-header". */
+static gel_status parse_header(const char *buf, size_t len, size_t *pos, checkpoint *c,
+                               size_t *cfg_len, gel_error *err)
+{
+    char line[256];
+    const char *v;
+    long long ll;
+    char *end;
+    if (!parse_long(field(buf, len, pos, "row", line, sizeof line), &c->row) || c->row < 0)
+        return bad(err, "bad row");
+    v = field(buf, len, pos, "time", line, sizeof line);
+    c->t = v ? strtod(v, &end) : NAN;
+    if (!v || *end != '\0' || !isfinite(c->t))
+        return bad(err, "bad time");
+    if (!parse_long(field(buf, len, pos, "csv_rows", line, sizeof line), &c->csv_rows))
+        return bad(err, "bad csv_rows");
+    if (!parse_ll(field(buf, len, pos, "csv_bytes", line, sizeof line), &c->csv_bytes))
+        return bad(err, "bad csv_bytes");
+    v = field(buf, len, pos, "csv_crc32", line, sizeof line);
+    c->csv_crc = v ? strtoul(v, &end, 16) : 0;
+    if (!v || *end != '\0')
+        return bad(err, "bad csv_crc32");
+    if (!parse_ll(field(buf, len, pos, "snapshot_doubles", line, sizeof line), &ll) || ll < 0 ||
+        (unsigned long long)ll > len / sizeof(double))
+        return bad(err, "bad snapshot_doubles");
+    c->n_snap = (size_t)ll;
+    v = field(buf, len, pos, "snapshot_format", line, sizeof line);
+    if (!v)
+        return bad(err, "bad snapshot_format");
+    if (strcmp(v, byte_order()) != 0)
+        return gel_fail(err, GEL_EINVAL, NAN, "snapshot format %s, this machine reads %s", v,
+                        byte_order());
+    if (!parse_ll(field(buf, len, pos, "config_bytes", line, sizeof line), &ll) || ll <= 0 ||
+        (unsigned long long)ll > len)
+        return bad(err, "bad config_bytes");
+    *cfg_len = (size_t)ll;
+    const char *eoh = "end-of-header\n";
+    if (len - *pos < strlen(eoh) || memcmp(buf + *pos, eoh, strlen(eoh)) != 0)
+        return bad(err, "no end-of-header");
+    *pos += strlen(eoh);
+    return GEL_OK;
+}
+
+/* The configuration from its preset text. */
+static gel_status parse_config(const char *text, size_t len, gel_config *cfg, gel_error *err)
+{
+    preset *p = malloc(sizeof *p);
+    preset_error perr;
+    FILE *f = p ? fmemopen((void *)text, len, "r") : NULL;
+    if (!f) {
+        free(p);
+        return gel_fail(err, GEL_ENOMEM, NAN, "out of memory");
+    }
+    int rc = preset_init(p, &perr) || preset_load_stream(p, f, "configuration", &perr);
+    fclose(f);
+    if (!rc)
+        *cfg = p->cfg;
+    free(p);
+    if (rc)
+        return gel_fail(err, GEL_EINVAL, NAN, "corrupt checkpoint: %.200s", perr.msg);
+    return GEL_OK;
+}
+
+/* Magic, version and length: what tells a wrong or truncated file from a damaged one. */
+static gel_status check_frame(const char *buf, size_t len, size_t *pos, gel_error *err)
+{
+    char line[64];
+    size_t m = strlen(MAGIC);
+    if (len < m || memcmp(buf, MAGIC, m) != 0)
+        return gel_fail(err, GEL_EINVAL, NAN, "not a gelview checkpoint (bad magic)");
+    const char *nl = memchr(buf, '\n', len);
+    long version;
+    if (!nl || (size_t)(nl - buf) - m >= sizeof line)
+        return bad(err, "bad version line");
+    memcpy(line, buf + m, (size_t)(nl - buf) - m);
+    line[(nl - buf) - (long)m] = '\0';
+    if (!parse_long(line, &version))
+        return bad(err, "bad version line");
+    if (version != CHECKPOINT_VERSION)
+        return gel_fail(err, GEL_EINVAL, NAN, "checkpoint version %ld, this gelview reads "
+                        "version %d", version, CHECKPOINT_VERSION);
+    *pos = (size_t)(nl - buf) + 1;
+    long long total;
+    const char *v = field(buf, len, pos, "length", line, sizeof line);
+    if (!v)
+        return gel_fail(err, GEL_EINVAL, NAN, "truncated checkpoint: %zu bytes, no length", len);
+    if (!parse_ll(v, &total) || total < 0)
+        return bad(err, "bad length");
+    if ((unsigned long long)total > len)
+        return gel_fail(err, GEL_EINVAL, NAN, "truncated checkpoint: %zu of %lld bytes", len,
+                        total);
+    if ((unsigned long long)total < len)
+        return gel_fail(err, GEL_EINVAL, NAN, "corrupt checkpoint: %zu bytes, the header "
+                        "says %lld", len, total);
+    if (len < *pos + TRAILER_LEN)
+        return bad(err, "too short");
+    unsigned long want;
+    char trailer[TRAILER_LEN + 1], *end;
+    memcpy(trailer, buf + len - TRAILER_LEN, TRAILER_LEN);
+    trailer[TRAILER_LEN] = '\0';
+    if (strncmp(trailer, "crc32 ", 6) != 0 || trailer[TRAILER_LEN - 1] != '\n')
+        return bad(err, "no checksum line at the end");
+    want = strtoul(trailer + 6, &end, 16);
+    if (end != trailer + TRAILER_LEN - 1)
+        return bad(err, "bad checksum line");
+    if ((checkpoint_crc32(0, buf, len - TRAILER_LEN) & 0xffffffffUL) != want)
+        return gel_fail(err, GEL_EINVAL, NAN, "corrupt checkpoint: checksum mismatch");
+    return GEL_OK;
+}
+
+gel_status checkpoint_read(const char *path, checkpoint *c, gel_error *err)
+{
+    char *buf = NULL;
+    size_t len = 0, pos = 0, cfg_len = 0;
+    memset(c, 0, sizeof *c);
+    gel_status st = read_file(path, &buf, &len, err);
+    if (st != GEL_OK)
+        return st;
+    st = check_frame(buf, len, &pos, err);
+    if (st == GEL_OK)
+        st = parse_header(buf, len, &pos, c, &cfg_len, err);
+    if (st == GEL_OK && (cfg_len > len - pos ||
+                         c->n_snap * sizeof(double) != len - pos - cfg_len - TRAILER_LEN))
+        st = bad(err, "the sizes do not add up");
+    if (st == GEL_OK)
+        st = parse_config(buf + pos, cfg_len, &c->cfg, err);
+    if (st == GEL_OK && !(c->snap = malloc(sizeof(double) * (c->n_snap ? c->n_snap : 1))))
+        st = gel_fail(err, GEL_ENOMEM, NAN, "out of memory");
+    if (st == GEL_OK && c->n_snap)
+        memcpy(c->snap, buf + pos + cfg_len, c->n_snap * sizeof(double));
+    free(buf);
+    if (st != GEL_OK)
+        checkpoint_free(c);
+    return st;
+}
+
+void checkpoint_free(checkpoint *c)
+{
+    free(c->snap);
+    c->snap = NULL;
+    c->n_snap = 0;
+}
+
+const char *checkpoint_config_diff(const gel_config *a, const gel_config *b)
+{
+    size_t count;
+    const gel_param_desc *t = gel_param_table(&count);
+    for (size_t i = 0; i < count; i++) {
+        if (strcmp(t[i].key, "run.t_end") == 0 || strncmp(t[i].key, "render.", 7) == 0)
+            continue;
+        double x = gel_param_get(a, &t[i]), y = gel_param_get(b, &t[i]);
+        if (!(x == y || (isnan(x) && isnan(y))))
+            return t[i].key;
+    }
+    return NULL;
+}

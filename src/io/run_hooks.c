@@ -1,0 +1,298 @@
+#include "run_hooks.h"
+
+#include <errno.h>
+#include <math.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "checkpoint.h"
+#include "vtk.h"
+
+enum { DEFAULT_CHECKPOINT_EVERY = 100 };
+
+/* Set by the handler, read by the run loop after every row: all a handler may safely do. */
+static volatile sig_atomic_t stop_signal;
+
+static void on_signal(int sig) { stop_signal = sig; }
+
+struct run_hooks {
+    vtk_series *vtk;
+    long vtk_every;
+    const char *ck_path;   /* NULL: no checkpoints */
+    long ck_every;
+    double *snap;
+    size_t n_snap;
+    long first_row;        /* 0, or the resumed checkpoint's row */
+    FILE *resumed_csv;     /* a resumed run's CSV, opened for appending */
+    /* The CSV file as far as the checkpoints know it (csv_path NULL: not a regular file). */
+    const char *csv_path;
+    long csv_rows;
+    long long csv_bytes;   /* bytes covered by csv_crc */
+    unsigned long csv_crc;
+    int signals_installed;
+    struct sigaction old_int, old_term;
+};
+
+static int say(char *msg, size_t size, int status, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+static int say(char *msg, size_t size, int status, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, size, fmt, ap);
+    va_end(ap);
+    return status;
+}
+
+/* "N" as a whole number >= 1 (NULL: def). */
+static int parse_every(const char *text, long def, long *v)
+{
+    if (!text) {
+        *v = def;
+        return 1;
+    }
+    char *end;
+    errno = 0;
+    long n = strtol(text, &end, 10);
+    if (errno || end == text || *end || n < 1)
+        return 0;
+    *v = n;
+    return 1;
+}
+
+static int is_regular(const char *path)
+{
+    struct stat sb;
+    return stat(path, &sb) == 0 && S_ISREG(sb.st_mode);
+}
+
+/* Extends h->csv_crc over the CSV's bytes from h->csv_bytes to `to`. */
+static int crc_csv_to(run_hooks *h, long long to)
+{
+    FILE *f = fopen(h->csv_path, "rb");
+    if (!f)
+        return -1;
+    int ok = fseeko(f, (off_t)h->csv_bytes, SEEK_SET) == 0;
+    char buf[1 << 15];
+    while (ok && h->csv_bytes < to) {
+        size_t want = (size_t)(to - h->csv_bytes < (long long)sizeof buf ? to - h->csv_bytes
+                                                                          : (long long)sizeof buf);
+        size_t got = fread(buf, 1, want, f);
+        h->csv_crc = checkpoint_crc32(h->csv_crc, buf, got);
+        h->csv_bytes += (long long)got;
+        ok = got == want;
+    }
+    fclose(f);
+    return ok ? 0 : -1;
+}
+
+/* ---- resuming ---- */
+
+static void format_value(const gel_config *cfg, const gel_param_desc *d, char *buf, size_t n)
+{
+    double v = gel_param_get(cfg, d);
+    if (isnan(v)) {
+        snprintf(buf, n, "unset");
+        return;
+    }
+    for (int prec = 1; prec <= 17; prec++) {  /* the shortest text that reads back to v */
+        snprintf(buf, n, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v)
+            break;
+    }
+}
+
+/* The checkpoint's config against the one given now: status 2 naming the first difference. */
+static int same_config(const char *file, const checkpoint *ck, const preset *p, char *msg,
+                       size_t size)
+{
+    const char *key = checkpoint_config_diff(&ck->cfg, &p->cfg);
+    if (!key)
+        return 0;
+    size_t count;
+    const gel_param_desc *table = gel_param_table(&count), *d = gel_param_find(key);
+    char was[40], now[40];
+    format_value(&ck->cfg, d, was, sizeof was);
+    format_value(&p->cfg, d, now, sizeof now);
+    const char *origin = p->origin[d - table];
+    return say(msg, size, 2, "--resume %s: the checkpoint was made with %s = %s, but now %s = %s"
+               " (%s)", file, key, was, key, now, origin[0] ? origin : "the default");
+}
+
+/* A CSV the checkpoint knows: checks its first csv_bytes against the checkpoint's CRC. */
+static int check_csv(run_hooks *h, const char *file, const checkpoint *ck, char *msg,
+                     size_t size)
+{
+    h->csv_bytes = 0;
+    h->csv_crc = 0;
+    struct stat sb;
+    if (stat(h->csv_path, &sb) != 0 || sb.st_size < ck->csv_bytes || crc_csv_to(h, ck->csv_bytes) ||
+        (h->csv_crc & 0xffffffffUL) != (ck->csv_crc & 0xffffffffUL))
+        return say(msg, size, 2, "--resume %s: %s does not start with the %ld rows the "
+                   "checkpoint was written after (changed, or another file)", file,
+                   h->csv_path, ck->csv_rows);
+    h->csv_rows = ck->csv_rows;
+    return 0;
+}
+
+static int resume(run_hooks *h, const run_hooks_opts *o, const preset *p, gel_sim *s,
+                  char *msg, size_t size)
+{
+    checkpoint ck;
+    gel_error gerr;
+    const char *file = o->resume;
+    if (checkpoint_read(file, &ck, &gerr) != GEL_OK)
+        return say(msg, size, 2, "--resume %s: %s", file, gerr.msg);
+    int rc = same_config(file, &ck, p, msg, size);
+    if (!rc && ck.n_snap != gel_sim_snapshot_size(s))
+        rc = say(msg, size, 2, "--resume %s: corrupt checkpoint: a snapshot of %zu values, the "
+                 "solver's has %zu", file, ck.n_snap, gel_sim_snapshot_size(s));
+    if (!rc && ck.t > p->cfg.run.t_end)
+        rc = say(msg, size, 2, "--resume %s: the checkpoint is at t = %.9g, after the end of "
+                 "the run (run.t_end = %.9g)", file, ck.t, p->cfg.run.t_end);
+    h->csv_path = o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL;
+    int exists = h->csv_path && access(h->csv_path, F_OK) == 0;
+    int append = exists && ck.csv_bytes >= 0 && is_regular(h->csv_path);
+    if (!rc && append)
+        rc = check_csv(h, file, &ck, msg, size);
+    else if (!rc && exists && ck.csv_bytes < 0 && is_regular(h->csv_path))
+        rc = say(msg, size, 2, "--resume %s: the checkpoint was written without a CSV file, and "
+                 "%s exists: name a new file (or remove it)", file, h->csv_path);
+    if (!rc) {
+        gel_sim_snapshot_load(s, ck.snap);
+        h->first_row = ck.row;
+        if (gel_sim_time(s) != ck.t)
+            rc = say(msg, size, 2, "--resume %s: corrupt checkpoint: its snapshot is at t = "
+                     "%.9g, its header says %.9g", file, gel_sim_time(s), ck.t);
+    }
+    checkpoint_free(&ck);
+    if (rc || !append)
+        return rc;
+    /* Everything checked: now the CSV may be cut back to the checkpoint's rows. */
+    if (truncate(h->csv_path, (off_t)h->csv_bytes) != 0 ||
+        !(h->resumed_csv = fopen(h->csv_path, "a")))
+        return say(msg, size, 1, "cannot reopen %s: %s", h->csv_path, strerror(errno));
+    return 0;
+}
+
+/* ---- the hooks ---- */
+
+int run_hooks_open(const run_hooks_opts *o, const preset *p, gel_sim *s, run_hooks **out,
+                   char *msg, size_t size)
+{
+    *out = NULL;
+    run_hooks *h = calloc(1, sizeof *h);
+    if (!h)
+        return say(msg, size, 1, "out of memory");
+    int rc = 0;
+    h->ck_path = o->checkpoint ? o->checkpoint : o->resume;
+    if (!parse_every(o->vtk_every, 1, &h->vtk_every))
+        rc = say(msg, size, 2, "--vtk-every %s: want a whole number of output rows >= 1",
+                 o->vtk_every);
+    else if (!parse_every(o->checkpoint_every, DEFAULT_CHECKPOINT_EVERY, &h->ck_every))
+        rc = say(msg, size, 2, "--checkpoint-every %s: want a whole number of output rows >= 1",
+                 o->checkpoint_every);
+    else if (o->vtk_every && !o->vtk_dir)
+        rc = say(msg, size, 2, "--vtk-every needs --vtk DIR");
+    else if (o->checkpoint_every && !h->ck_path)
+        rc = say(msg, size, 2, "--checkpoint-every needs --checkpoint FILE");
+    else if (o->checkpoint && o->csv && strcmp(o->checkpoint, o->csv) == 0)
+        rc = say(msg, size, 2, "--checkpoint %s: the same file as --csv", o->checkpoint);
+    if (!rc && h->ck_path) {
+        h->n_snap = gel_sim_snapshot_size(s);
+        if (!(h->snap = malloc(sizeof(double) * (h->n_snap ? h->n_snap : 1))))
+            rc = say(msg, size, 1, "out of memory");
+    }
+    if (!rc && o->resume)
+        rc = resume(h, o, p, s, msg, size);
+    else if (!rc)
+        h->csv_path = o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL;
+    gel_error gerr;
+    if (!rc && o->vtk_dir &&
+        vtk_series_open(o->vtk_dir, o->resume ? gel_sim_time(s) : -1, &h->vtk, &gerr) != GEL_OK)
+        rc = say(msg, size, 2, "--vtk %s: %s", o->vtk_dir, gerr.msg);
+    if (!rc && h->ck_path) {
+        struct sigaction sa;
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = on_signal;
+        sa.sa_flags = SA_RESTART;
+        sigemptyset(&sa.sa_mask);
+        stop_signal = 0;
+        sigaction(SIGINT, &sa, &h->old_int);
+        sigaction(SIGTERM, &sa, &h->old_term);
+        h->signals_installed = 1;
+    }
+    if (rc) {
+        if (h->resumed_csv)
+            fclose(h->resumed_csv);
+        h->resumed_csv = NULL;
+        run_hooks_close(&h);
+        return rc;
+    }
+    *out = h;
+    return 0;
+}
+
+long run_hooks_first_row(const run_hooks *h) { return h ? h->first_row : 0; }
+
+FILE *run_hooks_csv(run_hooks *h) { return h ? h->resumed_csv : NULL; }
+
+static int write_checkpoint(run_hooks *h, gel_sim *s, long k, FILE *csv, char *msg, size_t size)
+{
+    checkpoint ck = { .row = k, .t = gel_sim_time(s), .csv_rows = -1, .csv_bytes = -1,
+                      .cfg = *gel_sim_config(s), .n_snap = h->n_snap, .snap = h->snap };
+    if (csv && h->csv_path && is_regular(h->csv_path)) {
+        off_t end = fflush(csv) == 0 ? ftello(csv) : -1;
+        if (end < 0 || crc_csv_to(h, (long long)end))
+            return say(msg, size, 1, "cannot read back %s for the checkpoint: %s", h->csv_path,
+                       strerror(errno));
+        ck.csv_rows = h->csv_rows;
+        ck.csv_bytes = h->csv_bytes;
+        ck.csv_crc = h->csv_crc;
+    }
+    gel_sim_snapshot_save(s, h->snap);
+    gel_error gerr;
+    if (checkpoint_write(h->ck_path, &ck, &gerr) != GEL_OK)
+        return say(msg, size, 1, "checkpoint: %s", gerr.msg);
+    return 0;
+}
+
+int run_hooks_row(run_hooks *h, gel_sim *s, long k, FILE *csv, char *msg, size_t size)
+{
+    if (!h)
+        return 0;
+    if (csv)
+        h->csv_rows++;
+    int last = gel_sim_time(s) >= gel_sim_config(s)->run.t_end;
+    gel_error gerr;
+    if (h->vtk && (k % h->vtk_every == 0 || last) && vtk_series_write(h->vtk, s, &gerr) != GEL_OK)
+        return say(msg, size, 1, "--vtk: %s", gerr.msg);
+    int sig = stop_signal;
+    if (!h->ck_path || !(k % h->ck_every == 0 || last || sig))
+        return 0;
+    int rc = write_checkpoint(h, s, k, csv, msg, size);
+    if (rc || !sig)
+        return rc;
+    return say(msg, size, 128 + sig, "stopped by %s at t = %.9g: checkpoint %s written "
+               "(row %ld); --resume %s continues", sig == SIGINT ? "SIGINT" : "SIGTERM",
+               gel_sim_time(s), h->ck_path, k, h->ck_path);
+}
+
+void run_hooks_close(run_hooks **ph)
+{
+    run_hooks *h = *ph;
+    if (!h)
+        return;
+    if (h->signals_installed) {
+        sigaction(SIGINT, &h->old_int, NULL);
+        sigaction(SIGTERM, &h->old_term, NULL);
+    }
+    vtk_series_free(&h->vtk);
+    free(h->snap);
+    free(h);
+    *ph = NULL;
+}

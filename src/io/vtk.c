@@ -1,0 +1,421 @@
+#include "vtk.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "gel1d.h"
+
+struct vtk_series {
+    char *dir;
+    long n, cap;     /* entries of the collection */
+    double *times;
+    long *number;    /* file number of each entry: gel_NNNNN.vtr */
+    long next;       /* number of the next file */
+};
+
+/* The fields on the output grid: nxp x 1 x nz points, x fastest. */
+typedef struct {
+    int nxp, nz;
+    double *x, *z;
+    double *c, *a, *b, *beta, *p, *ux, *uz;
+    double *vel;     /* 3 per point; NULL for the 1D column */
+} grid_data;
+
+static const char PVD_NAME[] = "gel.pvd";
+
+/* ---- small helpers ---- */
+
+static char *path_in(const char *dir, const char *name)
+{
+    size_t n = strlen(dir) + strlen(name) + 2;
+    char *p = malloc(n);
+    if (p)
+        snprintf(p, n, "%s/%s", dir, name);
+    return p;
+}
+
+static int little_endian(void)
+{
+    const uint16_t one = 1;
+    unsigned char first;
+    memcpy(&first, &one, 1);
+    return first == 1;
+}
+
+/* Closes f and renames tmp to path; on any error removes tmp. */
+static gel_status finish_file(FILE *f, const char *tmp, const char *path, gel_error *err)
+{
+    int bad = ferror(f);
+    if (fclose(f) != 0 || bad) {
+        int e = errno;
+        remove(tmp);
+        return gel_fail(err, GEL_EINVAL, NAN, "cannot write %s: %s", tmp, strerror(e));
+    }
+    if (rename(tmp, path) != 0) {
+        int e = errno;
+        remove(tmp);
+        return gel_fail(err, GEL_EINVAL, NAN, "cannot rename %s to %s: %s", tmp, path,
+                        strerror(e));
+    }
+    return GEL_OK;
+}
+
+/* ---- base64 ---- */
+
+typedef struct {
+    FILE *f;
+    unsigned char in[3];
+    int n;
+} b64;
+
+static const char B64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+static void b64_flush3(b64 *e)
+{
+    unsigned char *s = e->in;
+    char out[4];
+    out[0] = B64[s[0] >> 2];
+    out[1] = B64[((s[0] & 3) << 4) | (e->n > 1 ? s[1] >> 4 : 0)];
+    out[2] = e->n > 1 ? B64[((s[1] & 15) << 2) | (e->n > 2 ? s[2] >> 6 : 0)] : '=';
+    out[3] = e->n > 2 ? B64[s[2] & 63] : '=';
+    fwrite(out, 1, 4, e->f);
+    e->n = 0;
+}
+
+static void b64_put(b64 *e, const void *data, size_t len)
+{
+    const unsigned char *d = data;
+    for (size_t i = 0; i < len; i++) {
+        e->in[e->n++] = d[i];
+        if (e->n == 3)
+            b64_flush3(e);
+    }
+}
+
+static void b64_end(b64 *e)
+{
+    if (e->n > 0) {
+        for (int i = e->n; i < 3; i++)
+            e->in[i] = 0;
+        b64_flush3(e);
+    }
+}
+
+/* One DataArray of count tuples of ncomp Float64 values, inline binary: a UInt32 byte count,
+ * then the values, encoded together as one base64 stream (VTK's own layout). */
+static void write_array(FILE *f, const char *indent, const char *name, int ncomp,
+                        const double *v, size_t count)
+{
+    size_t values = count * (size_t)ncomp;
+    uint32_t bytes = (uint32_t)(values * sizeof(double));
+    fprintf(f, "%s<DataArray type=\"Float64\" Name=\"%s\"", indent, name);
+    if (ncomp > 1)
+        fprintf(f, " NumberOfComponents=\"%d\"", ncomp);
+    fprintf(f, " format=\"binary\">\n%s  ", indent);
+    b64 e = { .f = f };
+    b64_put(&e, &bytes, sizeof bytes);
+    b64_put(&e, v, values * sizeof(double));
+    b64_end(&e);
+    fprintf(f, "\n%s</DataArray>\n", indent);
+}
+
+/* ---- the fields on the output grid ---- */
+
+static void grid_free(grid_data *g)
+{
+    double **all[] = { &g->x, &g->z, &g->c, &g->a, &g->b, &g->beta, &g->p, &g->ux, &g->uz,
+                       &g->vel };
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) {
+        free(*all[i]);
+        *all[i] = NULL;
+    }
+}
+
+static gel_status grid_alloc(grid_data *g, int nxp, int nz, int with_velocity, gel_error *err)
+{
+    size_t np = (size_t)nxp * (size_t)nz;
+    *g = (grid_data){ .nxp = nxp, .nz = nz };
+    g->x = malloc(sizeof(double) * (size_t)nxp);
+    g->z = malloc(sizeof(double) * (size_t)nz);
+    double **fields[] = { &g->c, &g->a, &g->b, &g->beta, &g->p, &g->ux, &g->uz };
+    int ok = g->x && g->z;
+    for (size_t i = 0; i < sizeof fields / sizeof fields[0]; i++)
+        ok = (*fields[i] = malloc(sizeof(double) * np)) && ok;
+    if (with_velocity)
+        ok = (g->vel = calloc(3 * np, sizeof(double))) && ok;
+    if (!ok) {
+        grid_free(g);
+        return gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+    }
+    return GEL_OK;
+}
+
+/* Linear interpolation of face values uf[0..n_gel] (stride nx, column ix) to gel cell iz. */
+static double face_to_centre(const gel_grid1d *z, const double *uf, int nx, int ix, int iz)
+{
+    double f0 = z->face[iz], f1 = z->face[iz + 1];
+    double w = (z->center[iz] - f0) / (f1 - f0);
+    return (1 - w) * uf[(size_t)iz * (size_t)nx + (size_t)ix] +
+           w * uf[(size_t)(iz + 1) * (size_t)nx + (size_t)ix];
+}
+
+/* Copies the 2D snapshot f onto the output grid g (same point order: x fastest). */
+static void fill_2d(const gel_fields2d *f, grid_data *g)
+{
+    int nx = f->nx, n = f->z.n, ng = f->z.n_gel;
+    for (int i = 0; i < nx; i++)
+        g->x[i] = i * f->Lambda / nx;
+    for (int k = 0; k < n; k++)
+        g->z[k] = f->z.center[k];
+    for (int k = 0; k < n; k++)
+        for (int i = 0; i < nx; i++) {
+            size_t q = (size_t)k * (size_t)nx + (size_t)i;
+            int gel = k < ng;
+            g->c[q] = f->c[q];
+            g->a[q] = f->a[q];
+            g->b[q] = gel ? f->b[q] : NAN;
+            g->beta[q] = gel ? f->beta[q] : NAN;
+            g->p[q] = gel ? f->p[q] : NAN;
+            g->ux[q] = gel ? face_to_centre(&f->z, f->ux, nx, i, k) : NAN;
+            g->uz[q] = gel ? face_to_centre(&f->z, f->uz, nx, i, k) : NAN;
+            g->vel[3 * q] = f->vx[q];
+            g->vel[3 * q + 1] = 0;
+            g->vel[3 * q + 2] = f->vz[q];
+        }
+}
+
+static gel_status gather_2d(const gel_sim *s, grid_data *g, gel_error *err)
+{
+    gel_fields2d f;
+    gel_status st = gel_sim_fields2d(s, &f, err);
+    if (st != GEL_OK)
+        return st;
+    st = grid_alloc(g, f.nx, f.z.n, 1, err);
+    if (st == GEL_OK)
+        fill_2d(&f, g);
+    gel_fields2d_free(&f);
+    return st;
+}
+
+/* The 1D column on two x points; u at the faces 1..n_gel from the solver, u(0) = 0. */
+static gel_status gather_1d(const gel_sim *s, grid_data *g, gel_error *err)
+{
+    const gel1d *col = gel_sim_column(s);
+    const gel_grid1d *z = gel1d_grid(col);
+    int n = z->n, ng = z->n_gel;
+    double *prof[5] = { NULL };
+    const gel_field which[5] = { GEL_FIELD_C, GEL_FIELD_A, GEL_FIELD_B, GEL_FIELD_BETA,
+                                 GEL_FIELD_P };
+    double *uf = calloc((size_t)ng + 1, sizeof(double));
+    int ok = uf != NULL;
+    for (int i = 0; i < 5; i++)
+        ok = (prof[i] = malloc(sizeof(double) * gel1d_field_size(col, which[i]))) && ok;
+    gel_status st = ok ? grid_alloc(g, 2, n, 0, err)
+                       : gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+    if (st == GEL_OK) {
+        for (int i = 0; i < 5; i++)
+            gel1d_field_get(col, which[i], prof[i]);
+        gel1d_field_get(col, GEL_FIELD_U, uf + 1);
+        g->x[0] = 0;
+        g->x[1] = 1;
+        for (int k = 0; k < n; k++) {
+            int gel = k < ng;
+            g->z[k] = z->center[k];
+            for (int i = 0; i < 2; i++) {
+                size_t q = 2 * (size_t)k + (size_t)i;
+                g->c[q] = prof[0][k];
+                g->a[q] = prof[1][k];
+                g->b[q] = gel ? prof[2][k] : NAN;
+                g->beta[q] = gel ? prof[3][k] : NAN;
+                g->p[q] = gel ? prof[4][k] : NAN;
+                g->ux[q] = gel ? 0 : NAN;
+                g->uz[q] = gel ? face_to_centre(z, uf, 1, 0, k) : NAN;
+            }
+        }
+    }
+    for (int i = 0; i < 5; i++)
+        free(prof[i]);
+    free(uf);
+    return st;
+}
+
+/* ---- files ---- */
+
+static void write_vtr(FILE *f, const grid_data *g, double t)
+{
+    size_t np = (size_t)g->nxp * (size_t)g->nz;
+    const double y0 = 0;
+    fprintf(f, "<?xml version=\"1.0\"?>\n"
+               "<VTKFile type=\"RectilinearGrid\" version=\"0.1\" byte_order=\"%s\">\n",
+            little_endian() ? "LittleEndian" : "BigEndian");
+    fprintf(f, "  <RectilinearGrid WholeExtent=\"0 %d 0 0 0 %d\">\n", g->nxp - 1, g->nz - 1);
+    fprintf(f, "    <FieldData>\n"
+               "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+               "format=\"ascii\">%.17g</DataArray>\n"
+               "    </FieldData>\n", t);
+    fprintf(f, "    <Piece Extent=\"0 %d 0 0 0 %d\">\n", g->nxp - 1, g->nz - 1);
+    fprintf(f, "      <PointData Scalars=\"c\"%s>\n", g->vel ? " Vectors=\"velocity\"" : "");
+    const char *in = "        ";
+    write_array(f, in, "c", 1, g->c, np);
+    write_array(f, in, "a", 1, g->a, np);
+    write_array(f, in, "b", 1, g->b, np);
+    write_array(f, in, "beta", 1, g->beta, np);
+    write_array(f, in, "p", 1, g->p, np);
+    write_array(f, in, "u_x", 1, g->ux, np);
+    write_array(f, in, "u_z", 1, g->uz, np);
+    if (g->vel)
+        write_array(f, in, "velocity", 3, g->vel, np);
+    fprintf(f, "      </PointData>\n      <CellData>\n      </CellData>\n"
+               "      <Coordinates>\n");
+    write_array(f, in, "x", 1, g->x, (size_t)g->nxp);
+    write_array(f, in, "y", 1, &y0, 1);
+    write_array(f, in, "z", 1, g->z, (size_t)g->nz);
+    fprintf(f, "      </Coordinates>\n    </Piece>\n  </RectilinearGrid>\n</VTKFile>\n");
+}
+
+static gel_status write_pvd(const vtk_series *v, gel_error *err)
+{
+    char *path = path_in(v->dir, PVD_NAME), *tmp = path_in(v->dir, ".gel.pvd.tmp");
+    gel_status st = GEL_OK;
+    FILE *f = path && tmp ? fopen(tmp, "w") : NULL;
+    if (!path || !tmp)
+        st = gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+    else if (!f)
+        st = gel_fail(err, GEL_EINVAL, NAN, "cannot create %s: %s", tmp, strerror(errno));
+    else {
+        fprintf(f, "<?xml version=\"1.0\"?>\n"
+                   "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"%s\">\n"
+                   "  <Collection>\n", little_endian() ? "LittleEndian" : "BigEndian");
+        for (long i = 0; i < v->n; i++)
+            fprintf(f, "    <DataSet timestep=\"%.17g\" group=\"\" part=\"0\" "
+                       "file=\"gel_%05ld.vtr\"/>\n", v->times[i], v->number[i]);
+        fprintf(f, "  </Collection>\n</VTKFile>\n");
+        st = finish_file(f, tmp, path, err);
+    }
+    free(path);
+    free(tmp);
+    return st;
+}
+
+static gel_status add_entry(vtk_series *v, double t, long number, gel_error *err)
+{
+    if (v->n == v->cap) {
+        long cap = v->cap ? 2 * v->cap : 64;
+        double *times = realloc(v->times, sizeof(double) * (size_t)cap);
+        if (times)
+            v->times = times;
+        long *number_new = times ? realloc(v->number, sizeof(long) * (size_t)cap) : NULL;
+        if (!number_new)
+            return gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+        v->number = number_new;
+        v->cap = cap;
+    }
+    v->times[v->n] = t;
+    v->number[v->n++] = number;
+    if (number >= v->next)
+        v->next = number + 1;
+    return GEL_OK;
+}
+
+/* The entries of an existing DIR/gel.pvd (as written by write_pvd) up to time t_max. */
+static gel_status keep_entries(vtk_series *v, double t_max, gel_error *err)
+{
+    char *path = path_in(v->dir, PVD_NAME);
+    if (!path)
+        return gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+    FILE *f = fopen(path, "r");
+    free(path);
+    if (!f)
+        return GEL_OK;  /* no series yet: start one */
+    char line[512];
+    gel_status st = GEL_OK;
+    while (st == GEL_OK && fgets(line, sizeof line, f)) {
+        const char *ts = strstr(line, "<DataSet timestep=\""), *fs = strstr(line, "file=\"gel_");
+        if (!ts || !fs)
+            continue;
+        char *end;
+        double t = strtod(ts + strlen("<DataSet timestep=\""), &end);
+        long number = strtol(fs + strlen("file=\"gel_"), NULL, 10);
+        if (*end == '"' && isfinite(t) && t <= t_max && number >= 0)
+            st = add_entry(v, t, number, err);
+    }
+    fclose(f);
+    return st;
+}
+
+/* ---- the series ---- */
+
+gel_status vtk_series_open(const char *dir, double keep_until, vtk_series **out, gel_error *err)
+{
+    *out = NULL;
+    struct stat sb;
+    if (mkdir(dir, 0777) != 0 && errno != EEXIST)
+        return gel_fail(err, GEL_EINVAL, NAN, "cannot create directory %s: %s", dir,
+                        strerror(errno));
+    if (stat(dir, &sb) != 0 || !S_ISDIR(sb.st_mode))
+        return gel_fail(err, GEL_EINVAL, NAN, "%s is not a directory", dir);
+    vtk_series *v = calloc(1, sizeof *v);
+    if (!v || !(v->dir = malloc(strlen(dir) + 1))) {
+        free(v);
+        return gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+    }
+    strcpy(v->dir, dir);
+    if (keep_until >= 0) {
+        gel_status st = keep_entries(v, keep_until, err);
+        if (st != GEL_OK) {
+            vtk_series_free(&v);
+            return st;
+        }
+    }
+    *out = v;
+    return GEL_OK;
+}
+
+void vtk_series_free(vtk_series **pv)
+{
+    vtk_series *v = *pv;
+    if (!v)
+        return;
+    free(v->dir);
+    free(v->times);
+    free(v->number);
+    free(v);
+    *pv = NULL;
+}
+
+long vtk_series_files(const vtk_series *v) { return v->n; }
+
+gel_status vtk_series_write(vtk_series *v, const gel_sim *s, gel_error *err)
+{
+    grid_data g;
+    gel_status st = gel_sim_dimension(s) == 2 ? gather_2d(s, &g, err) : gather_1d(s, &g, err);
+    if (st != GEL_OK)
+        return st;
+    char name[40], tmpname[48];
+    snprintf(name, sizeof name, "gel_%05ld.vtr", v->next);
+    snprintf(tmpname, sizeof tmpname, ".%s.tmp", name);
+    char *path = path_in(v->dir, name), *tmp = path_in(v->dir, tmpname);
+    FILE *f = path && tmp ? fopen(tmp, "w") : NULL;
+    double t = gel_sim_time(s);
+    if (!path || !tmp)
+        st = gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+    else if (!f)
+        st = gel_fail(err, GEL_EINVAL, NAN, "cannot create %s: %s", tmp, strerror(errno));
+    else {
+        write_vtr(f, &g, t);
+        st = finish_file(f, tmp, path, err);
+    }
+    if (st == GEL_OK)
+        st = add_entry(v, t, v->next, err);
+    if (st == GEL_OK)
+        st = write_pvd(v, err);
+    free(path);
+    free(tmp);
+    grid_free(&g);
+    return st;
+}
