@@ -78,15 +78,21 @@ int main(int argc, char **argv)
         w[i] = r[i].wall;
     }
     qsort(w, RUNS, sizeof *w, cmp_double);
-    const result *x = &r[0];
+    const result *x = &r[0]; /* the breakdown of the median run */
+    for (int i = 0; i < RUNS; i++)
+        if (r[i].wall == w[RUNS / 2])
+            x = &r[i];
     double other = x->wall - x->timing.transforms - x->timing.linear - x->timing.reactions;
     printf("2D film %s: nx = %d (%d modes), %d+%d cells, rtol %g, to t = 12\n", argv[1], p.cfg.grid.nx,
            p.cfg.grid.nx / 2, p.cfg.grid.gel_cells, p.cfg.grid.sup_cells, p.cfg.solver.rtol);
-    printf("  median wall time: %.2f s (%d runs)\n", w[RUNS / 2], RUNS);
+    printf("  median wall time: %.2f s (%d runs:", w[RUNS / 2], RUNS);
+    for (int i = 0; i < RUNS; i++)
+        printf(" %.2f", r[i].wall);
+    printf(" s)\n");
     printf("  steps %ld (rejected %ld), Newton %ld, GMRES %ld, mode factorizations %ld + %ld refactor\n",
            x->stats.steps, x->stats.rejected, x->stats.newton_iters, x->stats.krylov_iters,
            x->stats.factorizations, x->stats.refactorizations);
-    printf("  breakdown of run 1 (%.2f s): transforms %.2f s, linear solves %.2f s, reactions %.2f s, other %.2f s\n",
+    printf("  breakdown of the median run (%.2f s): transforms %.2f s, linear solves %.2f s, reactions %.2f s, other %.2f s\n",
            x->wall, x->timing.transforms, x->timing.linear, x->timing.reactions, other);
     printf("  centre-band peak h = %.5f at t = %.2f\n", x->h_peak, x->t_peak);
     return 0;
