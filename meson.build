@@ -112,7 +112,8 @@ tui_dep = declare_dependency(link_with : tui_lib, include_directories : inc_tui,
 # source tree, then the install directory).
 shader_install_dir = get_option('prefix') / get_option('datadir') / 'gelview' / 'shaders'
 install_data(files('shaders/solid.vert', 'shaders/solid.frag', 'shaders/field.vert',
-  'shaders/field.frag', 'shaders/text.vert', 'shaders/text.frag'),
+  'shaders/field.frag', 'shaders/text.vert', 'shaders/text.frag', 'shaders/grid.vert',
+  'shaders/grid.frag'),
   install_dir : shader_install_dir)
 inc_render = include_directories('src/render')
 render_lib = static_library('gelrender',

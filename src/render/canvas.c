@@ -10,7 +10,8 @@ const gv_rgba GV_BLACK = { 0, 0, 0, 1 };
 static gv_batch *all_batches(gv_canvas *c, int i)
 {
     gv_batch *b[] = { &c->field[0], &c->field[1], &c->lines, &c->bars[0], &c->bars[1],
-                      &c->over, &c->text[0], &c->text[1] };
+                      &c->over, &c->text[0], &c->text[1], &c->grid[0].quads,
+                      &c->grid[1].quads };
     return i < (int)(sizeof b / sizeof b[0]) ? b[i] : NULL;
 }
 
@@ -20,6 +21,7 @@ void gv_canvas_init(gv_canvas *c)
     for (int i = 0; i < 2; i++) {
         gv_batch_init(&c->field[i], GV_FIELD_STRIDE);
         gv_batch_init(&c->bars[i], GV_FIELD_STRIDE);
+        gv_grid_init(&c->grid[i]);
     }
     gv_batch_init(&c->lines, GV_SOLID_STRIDE);
     gv_batch_init(&c->over, GV_SOLID_STRIDE);
@@ -39,6 +41,8 @@ void gv_canvas_free(gv_canvas *c)
     gv_batch *b;
     for (int i = 0; (b = all_batches(c, i)); i++)
         gv_batch_free(b);
+    for (int i = 0; i < 2; i++)
+        gv_grid_free(&c->grid[i]);
 }
 
 int gv_canvas_failed(const gv_canvas *c)

@@ -1,7 +1,8 @@
-/* One frame's geometry, before any GL: colour-mapped meshes, lines and text in output
- * pixels, in the layers they are drawn in (plot fields, plot lines, both clipped to the
- * plot; then colour bars, axes and text, unclipped). The frame builders (film.c, column.c)
- * fill it; renderer.c draws it. Also the axis and colour-bar helpers they share. */
+/* One frame's geometry, before any GL: colour-mapped meshes and gridded fields, lines and
+ * text in output pixels, in the layers they are drawn in (plot fields, plot lines, both
+ * clipped to the plot; then colour bars, axes and text, unclipped). The frame builders
+ * (film.c, column.c) fill it; renderer.c draws it. Also the axis and colour-bar helpers
+ * they share. */
 #ifndef GV_CANVAS_H
 #define GV_CANVAS_H
 
@@ -13,6 +14,7 @@ enum { GV_FONT_SMALL, GV_FONT_LARGE, GV_FONTS };
 
 typedef struct {
     gv_batch field[2];      /* meshes coloured by map[0], map[1] (clipped) */
+    gv_grid grid[2];        /* gridded fields in map[0], map[1] (clipped; after field[i]) */
     gv_cmap_id map[2];
     gv_batch lines;         /* mesh lines, streamlines, curves (clipped) */
     gv_batch bars[2];       /* colour bars in map[0], map[1] */

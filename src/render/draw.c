@@ -6,22 +6,26 @@
 
 #include "gl.h"
 
-enum { PROG_SOLID, PROG_FIELD, PROG_TEXT, PROG_COUNT };
+enum { PROG_SOLID, PROG_FIELD, PROG_TEXT, PROG_GRID, PROG_COUNT };
 
 static const char *const shader_files[PROG_COUNT][2] = {
     { "solid.vert", "solid.frag" },
     { "field.vert", "field.frag" },
     { "text.vert", "text.frag" },
+    { "grid.vert", "grid.frag" },
 };
-static const int strides[PROG_COUNT] = { GV_SOLID_STRIDE, GV_FIELD_STRIDE, GV_TEXT_STRIDE };
+static const int strides[PROG_COUNT] = { GV_SOLID_STRIDE, GV_FIELD_STRIDE, GV_TEXT_STRIDE,
+                                         GV_GRID_STRIDE };
 
 struct gv_draw {
     GLuint prog[PROG_COUNT];
     GLint size_loc[PROG_COUNT];
-    GLuint vao[PROG_COUNT], vbo[PROG_COUNT];
+    GLuint vao[PROG_COUNT], vbo[PROG_COUNT], ebo[PROG_COUNT];
+    GLint missing_loc[PROG_COUNT];
     GLuint cmap[GV_CMAP_COUNT];
+    GLuint values;   /* a gv_grid's values (R32F) */
     GLuint font[2];
-    int w, h, ss;
+    int w, h, ss;    /* ss: framebuffer pixels per output pixel (gv_fb_scale) */
 };
 
 static gel_status compile(GLenum type, const char *path, GLuint *out, gel_error *err)
@@ -80,11 +84,13 @@ static gel_status link_program(const gv_search *dirs, int k, GLuint *out, gel_er
 /* Vertex layouts: position first, then the per-kind attributes. */
 static void setup_vertex_array(gv_draw *d, int k)
 {
-    static const int sizes[PROG_COUNT][3] = { { 2, 4, 0 }, { 2, 1, 0 }, { 2, 2, 4 } };
+    static const int sizes[PROG_COUNT][3] = { { 2, 4, 0 }, { 2, 1, 0 }, { 2, 2, 4 }, { 2, 2, 0 } };
     glGenVertexArrays(1, &d->vao[k]);
     glGenBuffers(1, &d->vbo[k]);
+    glGenBuffers(1, &d->ebo[k]);
     glBindVertexArray(d->vao[k]);
     glBindBuffer(GL_ARRAY_BUFFER, d->vbo[k]);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, d->ebo[k]);  /* part of the vertex array's state */
     GLsizei stride = (GLsizei)(strides[k] * sizeof(float));
     size_t offset = 0;
     for (GLuint a = 0; a < 3 && sizes[k][a]; a++) {
@@ -121,12 +127,22 @@ gel_status gv_draw_create(const gv_search *shaders, gv_draw **out, gel_error *er
             return err->code;
         }
         d->size_loc[k] = glGetUniformLocation(d->prog[k], "u_size");
+        d->missing_loc[k] = glGetUniformLocation(d->prog[k], "u_missing");
         setup_vertex_array(d, k);
     }
     upload_cmaps(d);
-    glUseProgram(d->prog[PROG_FIELD]);
-    glUniform1i(glGetUniformLocation(d->prog[PROG_FIELD], "u_cmap"), 0);
-    glUniform1f(glGetUniformLocation(d->prog[PROG_FIELD], "u_texels"), GV_CMAP_SIZE);
+    glGenTextures(1, &d->values);
+    glBindTexture(GL_TEXTURE_2D, d->values);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    for (int k = PROG_FIELD; k <= PROG_GRID; k += PROG_GRID - PROG_FIELD) {
+        glUseProgram(d->prog[k]);
+        glUniform1i(glGetUniformLocation(d->prog[k], "u_cmap"), 0);
+        glUniform1f(glGetUniformLocation(d->prog[k], "u_texels"), GV_CMAP_SIZE);
+    }
+    glUniform1i(glGetUniformLocation(d->prog[PROG_GRID], "u_values"), 1);
     glUseProgram(d->prog[PROG_TEXT]);
     glUniform1i(glGetUniformLocation(d->prog[PROG_TEXT], "u_atlas"), 0);
     *out = d;
@@ -144,8 +160,11 @@ void gv_draw_free(gv_draw **pd)
         if (d->vao[k]) {
             glDeleteVertexArrays(1, &d->vao[k]);
             glDeleteBuffers(1, &d->vbo[k]);
+            glDeleteBuffers(1, &d->ebo[k]);
         }
     }
+    if (d->values)
+        glDeleteTextures(1, &d->values);
     if (d->cmap[0])
         glDeleteTextures(GV_CMAP_COUNT, d->cmap);
     for (int i = 0; i < 2; i++)
@@ -206,14 +225,36 @@ void gv_draw_clip(gv_draw *d, const float *r)
 
 static void draw_batch(gv_draw *d, int k, const gv_batch *b)
 {
-    size_t n = gv_batch_vertices(b);
-    if (n == 0)
+    if (b->ni == 0)
         return;
     glUseProgram(d->prog[k]);
     glBindVertexArray(d->vao[k]);
     glBindBuffer(GL_ARRAY_BUFFER, d->vbo[k]);
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(b->n * sizeof(float)), b->v, GL_STREAM_DRAW);
-    glDrawArrays(GL_TRIANGLES, 0, (GLsizei)n);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(b->ni * sizeof(unsigned)), b->idx,
+                 GL_STREAM_DRAW);
+    glDrawElements(GL_TRIANGLES, (GLsizei)b->ni, GL_UNSIGNED_INT, NULL);
+}
+
+/* The colour map as texture unit 0 and its missing-data colour; opaque drawing, and one
+ * sample per pixel: the fields are the large fills (most of llvmpipe's time would go into
+ * their samples) and their edges are the plot's and the colour bars' frames and the gel
+ * surface, each drawn over them as an anti-aliased line. end_fill() restores the state. */
+static void use_cmap(gv_draw *d, int k, gv_cmap_id map)
+{
+    const unsigned char *m = gv_cmap_get(map)->missing;
+    glUseProgram(d->prog[k]);
+    glUniform3f(d->missing_loc[k], m[0] / 255.0f, m[1] / 255.0f, m[2] / 255.0f);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_1D, d->cmap[map]);
+    glDisable(GL_BLEND);
+    glDisable(GL_MULTISAMPLE);
+}
+
+static void end_fill(void)
+{
+    glEnable(GL_BLEND);
+    glEnable(GL_MULTISAMPLE);
 }
 
 void gv_draw_solid(gv_draw *d, const gv_batch *b)
@@ -223,15 +264,25 @@ void gv_draw_solid(gv_draw *d, const gv_batch *b)
 
 void gv_draw_field(gv_draw *d, const gv_batch *b, gv_cmap_id map)
 {
-    const unsigned char *m = gv_cmap_get(map)->missing;
-    glUseProgram(d->prog[PROG_FIELD]);
-    glUniform3f(glGetUniformLocation(d->prog[PROG_FIELD], "u_missing"), m[0] / 255.0f,
-                m[1] / 255.0f, m[2] / 255.0f);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_1D, d->cmap[map]);
-    glDisable(GL_BLEND);  /* opaque, and blending is what costs most in llvmpipe's fill */
+    if (b->ni == 0)
+        return;
+    use_cmap(d, PROG_FIELD, map);
     draw_batch(d, PROG_FIELD, b);
-    glEnable(GL_BLEND);
+    end_fill();
+}
+
+void gv_draw_grid(gv_draw *d, const gv_grid *g, gv_cmap_id map)
+{
+    if (g->quads.ni == 0 || g->w < 1 || g->h < 1)
+        return;
+    use_cmap(d, PROG_GRID, map);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, d->values);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, g->w, g->h, 0, GL_RED, GL_FLOAT, g->s);
+    glActiveTexture(GL_TEXTURE0);
+    draw_batch(d, PROG_GRID, &g->quads);
+    end_fill();
 }
 
 void gv_draw_text(gv_draw *d, const gv_batch *b, int slot)

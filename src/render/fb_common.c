@@ -7,6 +7,18 @@ void gv_fb_downsample(const unsigned char *src, int w, int h, int ss, unsigned c
 {
     size_t stride = (size_t)w * (size_t)ss * 4;
     int n = ss * ss;
+    if (ss == 1) {  /* a copy: RGBA to RGB, rows flipped */
+        for (int y = 0; y < h; y++) {
+            const unsigned char *p = src + (size_t)(h - 1 - y) * stride;
+            unsigned char *out = dst + (size_t)y * (size_t)w * 3;
+            for (int x = 0; x < w; x++, p += 4, out += 3) {
+                out[0] = p[0];
+                out[1] = p[1];
+                out[2] = p[2];
+            }
+        }
+        return;
+    }
     for (int y = 0; y < h; y++) {
         /* output row y (from the top) is made of source rows counted from the bottom */
         const unsigned char *block = src + (size_t)(h - 1 - y) * (size_t)ss * stride;

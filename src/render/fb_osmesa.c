@@ -1,7 +1,15 @@
 /* The OSMesa backend of fb.h: Mesa's software rasterizer (llvmpipe) drawing into our own
  * memory, so no display or GPU is needed. Mesa 25.1 removed OSMesa; an EGL surfaceless
- * backend (fb_egl.c) would implement the same four functions. */
+ * backend (fb_egl.c) would implement the same functions.
+ *
+ * Multisampled: the frame is drawn into a framebuffer object with a multisampled
+ * renderbuffer (ss * ss samples), which glBlitFramebuffer resolves into OSMesa's own w x h
+ * buffer. On llvmpipe this costs about as much CPU as drawing at 2x2 the size, but the
+ * fragment shaders run once per pixel and the resolve runs on llvmpipe's threads instead
+ * of a box filter on ours. Where the GL offers fewer samples than ss * ss (llvmpipe has 4:
+ * ss = 3 or 4), OSMesa's buffer itself is (w * ss) x (h * ss) and is box-filtered. */
 #include "fb.h"
+#include "gl.h"
 
 #include <GL/osmesa.h>
 #include <math.h>
@@ -9,8 +17,9 @@
 
 struct gv_fb {
     OSMesaContext ctx;
-    unsigned char *pixels;   /* (w*ss) x (h*ss) RGBA, bottom row first */
-    int w, h, ss;
+    unsigned char *pixels;   /* OSMesa's buffer, bw x bh RGBA, bottom row first */
+    int w, h, ss, bw, bh;
+    GLuint fbo, rb;          /* the multisampled target, 0 when supersampling */
 };
 
 static OSMesaContext core_context(void)
@@ -23,6 +32,53 @@ static OSMesaContext core_context(void)
     return OSMesaCreateContextAttribs(attribs, NULL);
 }
 
+static gel_status bind(gv_fb *fb, gel_error *err)
+{
+    if (!OSMesaMakeCurrent(fb->ctx, fb->pixels, GL_UNSIGNED_BYTE, fb->bw, fb->bh))
+        return gel_fail(err, GEL_EINVAL, NAN, "OSMesaMakeCurrent failed");
+    return GEL_OK;
+}
+
+/* The multisampled framebuffer object, if the GL has ss * ss samples; 0 if not (then
+ * nothing is left behind). */
+static int multisample(gv_fb *fb)
+{
+    GLint max = 0, n = fb->ss * fb->ss;
+    glGetIntegerv(GL_MAX_SAMPLES, &max);
+    if (max < n)
+        return 0;
+    glGenFramebuffers(1, &fb->fbo);
+    glGenRenderbuffers(1, &fb->rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, fb->rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_RGBA8, fb->w, fb->h);
+    glBindFramebuffer(GL_FRAMEBUFFER, fb->fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, fb->rb);
+    GLint got = 0;
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &got);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE && got >= n &&
+        glGetError() == GL_NO_ERROR)
+        return 1;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &fb->fbo);
+    glDeleteRenderbuffers(1, &fb->rb);
+    fb->fbo = fb->rb = 0;
+    while (glGetError() != GL_NO_ERROR)
+        continue;
+    return 0;
+}
+
+/* Makes the context current on a buffer of bw x bh pixels. */
+static gel_status open_buffer(gv_fb *fb, int bw, int bh, gel_error *err)
+{
+    free(fb->pixels);
+    fb->bw = bw;
+    fb->bh = bh;
+    fb->pixels = malloc((size_t)bw * (size_t)bh * 4);
+    if (!fb->pixels)
+        return gel_fail(err, GEL_ENOMEM, NAN, "framebuffer: out of memory");
+    return bind(fb, err);
+}
+
 gel_status gv_fb_create(int w, int h, int ss, gv_fb **out, gel_error *err)
 {
     *out = NULL;
@@ -33,31 +89,53 @@ gel_status gv_fb_create(int w, int h, int ss, gv_fb **out, gel_error *err)
     if (!fb)
         return gel_fail(err, GEL_ENOMEM, NAN, "framebuffer: out of memory");
     *fb = (gv_fb){ .w = w, .h = h, .ss = ss };
-    fb->pixels = malloc((size_t)w * ss * (size_t)h * ss * 4);
-    fb->ctx = fb->pixels ? core_context() : NULL;
+    fb->ctx = core_context();
     if (!fb->ctx) {
-        int nomem = !fb->pixels;
         gv_fb_destroy(&fb);
-        return nomem ? gel_fail(err, GEL_ENOMEM, NAN, "framebuffer: out of memory")
-                     : gel_fail(err, GEL_EINVAL, NAN, "OSMesa could not create an OpenGL 3.3 "
-                                "core profile context");
+        return gel_fail(err, GEL_EINVAL, NAN, "OSMesa could not create an OpenGL 3.3 core "
+                        "profile context");
+    }
+    /* first w x h, which is all a multisampled frame needs; else the supersampled size */
+    gel_status st = open_buffer(fb, w, h, err);
+    if (st == GEL_OK && ss > 1 && !multisample(fb))
+        st = open_buffer(fb, w * ss, h * ss, err);
+    if (st != GEL_OK) {
+        gv_fb_destroy(&fb);
+        return st;
     }
     *out = fb;
-    return gv_fb_make_current(fb, err);
+    return GEL_OK;
+}
+
+int gv_fb_scale(const gv_fb *fb)
+{
+    return fb->fbo ? 1 : fb->ss;
 }
 
 gel_status gv_fb_make_current(gv_fb *fb, gel_error *err)
 {
-    if (!OSMesaMakeCurrent(fb->ctx, fb->pixels, GL_UNSIGNED_BYTE, fb->w * fb->ss,
-                           fb->h * fb->ss))
-        return gel_fail(err, GEL_EINVAL, NAN, "OSMesaMakeCurrent failed");
+    if (bind(fb, err))
+        return err->code;
+    if (fb->fbo)
+        glBindFramebuffer(GL_FRAMEBUFFER, fb->fbo);
     return GEL_OK;
 }
 
 void gv_fb_read(gv_fb *fb, unsigned char *rgb)
 {
-    glFinish();  /* OSMesa draws straight into fb->pixels; wait until it has */
-    gv_fb_downsample(fb->pixels, fb->w, fb->h, fb->ss, rgb);
+    if (fb->fbo) {
+        glDisable(GL_SCISSOR_TEST);  /* it would clip the resolve */
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, fb->fbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+        glBlitFramebuffer(0, 0, fb->w, fb->h, 0, 0, fb->w, fb->h, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+    }
+    /* OSMesa's buffer holds the frame once the GL is done (and OSMesa copies it there only
+     * while its own framebuffer is bound) */
+    glFinish();
+    if (fb->fbo)
+        glBindFramebuffer(GL_FRAMEBUFFER, fb->fbo);
+    gv_fb_downsample(fb->pixels, fb->w, fb->h, fb->bw / fb->w, rgb);
 }
 
 void gv_fb_destroy(gv_fb **pfb)
@@ -66,6 +144,10 @@ void gv_fb_destroy(gv_fb **pfb)
     if (!fb)
         return;
     if (fb->ctx) {
+        if (fb->fbo && bind(fb, NULL) == GEL_OK) {
+            glDeleteFramebuffers(1, &fb->fbo);
+            glDeleteRenderbuffers(1, &fb->rb);
+        }
         OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);  /* let go of the buffer */
         OSMesaDestroyContext(fb->ctx);
     }

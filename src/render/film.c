@@ -156,60 +156,119 @@ static void gel_vertices(film_ctx *fc)
         }
 }
 
-static void gel_mesh(film_ctx *fc, gv_batch *b)
+/* Whether columns c0 < i < c1 of the deformed mesh lie, in every row, within `tol` pixels
+ * of the straight line between columns c0 and c1 (so that one quad per row can stand for
+ * the cells between them). */
+static int straight(const film_ctx *fc, int c0, int c1, float tol)
 {
+    int rows = fc->f->z.n_gel + 1;
+    for (int j = 0; j < rows; j++) {
+        size_t row = (size_t)j * (size_t)fc->cols;
+        const float *x = fc->gx + row, *y = fc->gy + row;
+        for (int i = c0 + 1; i < c1; i++) {
+            float t = (float)(i - c0) / (float)(c1 - c0);
+            if (fabsf(x[c0] + t * (x[c1] - x[c0]) - x[i]) > tol ||
+                fabsf(y[c0] + t * (y[c1] - y[c0]) - y[i]) > tol)
+                return 0;
+        }
+    }
+    return 1;
+}
+
+/* The gel: its values on the mesh points (the mean of the gel cells above and below each
+ * face) as a grid, shown through the deformed mesh. Where the mesh is straight across
+ * several columns (everywhere but near a bump) one quad per row spans them, so that the
+ * triangles are few and large; elsewhere every cell has its own. */
+static void gel_mesh(film_ctx *fc, gv_grid *g)
+{
+    enum { MAX_RUN = 64 };
+    const float tol = 0.05f;  /* pixels */
     const gel_fields2d *f = fc->f;
     const gv_scale *sc = &fc->st->scale[fc->st->gel_field];
-    for (int j = 0; j < f->z.n_gel; j++)
-        for (int i = 0; i + 1 < fc->cols; i++) {
-            size_t v0 = (size_t)j * (size_t)fc->cols + (size_t)i, v1 = v0 + (size_t)fc->cols;
-            const float xy[8] = { fc->gx[v0], fc->gy[v0], fc->gx[v0 + 1], fc->gy[v0 + 1],
-                                  fc->gx[v1 + 1], fc->gy[v1 + 1], fc->gx[v1], fc->gy[v1] };
-            int a = i % f->nx, c = (i + 1) % f->nx;
-            const float s[4] = {
-                gv_scale_map(sc, face_value(f, fc->st->gel_field, j, a)),
-                gv_scale_map(sc, face_value(f, fc->st->gel_field, j, c)),
-                gv_scale_map(sc, face_value(f, fc->st->gel_field, j + 1, c)),
-                gv_scale_map(sc, face_value(f, fc->st->gel_field, j + 1, a)),
-            };
-            gv_field_quad(b, xy, s);
-        }
-}
-
-/* Supernatant row r: 0 is the deformed gel surface, 1..n_sup the cell centres, n_sup + 1
- * the lid. Its screen position at column i and the cell whose value it shows. */
-static void sup_row(const film_ctx *fc, int r, int i, float *x, float *y, int *cell)
-{
-    const gel_fields2d *f = fc->f;
-    int ng = f->z.n_gel, ns = f->z.n_sup;
-    if (r == 0) {
-        size_t v = (size_t)ng * (size_t)fc->cols + (size_t)i;
-        *x = fc->gx[v];
-        *y = fc->gy[v];
-        *cell = ng;
+    int rows = f->z.n_gel + 1;
+    float *s = gv_grid_reset(g, fc->cols, rows);
+    int *keep = malloc(sizeof(int) * (size_t)fc->cols);
+    if (!s || !keep) {
+        g->quads.failed = 1;
+        free(keep);
         return;
     }
-    *x = map_x(&fc->m, i * f->Lambda / f->nx);
-    *cell = r <= ns ? ng + r - 1 : f->z.n - 1;
-    *y = map_y(&fc->m, r <= ns ? f->z.center[*cell] : f->z.face[f->z.n]);
+    for (int j = 0; j < rows; j++)
+        for (int i = 0; i < fc->cols; i++)
+            s[(size_t)j * (size_t)fc->cols + (size_t)i] =
+                gv_scale_map(sc, face_value(f, fc->st->gel_field, j, i % f->nx));
+    int nk = 0;
+    keep[nk++] = 0;
+    for (int c0 = 0; c0 + 1 < fc->cols;) {
+        int c1 = c0 + 1;
+        while (c1 + 1 < fc->cols && c1 + 1 - c0 <= MAX_RUN && straight(fc, c0, c1 + 1, tol))
+            c1++;
+        keep[nk++] = c1;
+        c0 = c1;
+    }
+    gv_batch *b = &g->quads;
+    unsigned first = (unsigned)gv_batch_vertices(b);
+    for (int j = 0; j < rows; j++)
+        for (int k = 0; k < nk; k++) {
+            size_t v = (size_t)j * (size_t)fc->cols + (size_t)keep[k];
+            const float p[GV_GRID_STRIDE] = { fc->gx[v], fc->gy[v], gv_grid_u(g, keep[k]),
+                                              gv_grid_v(g, j) };
+            gv_batch_vertex(b, p);
+        }
+    for (int j = 0; j + 1 < rows; j++)
+        for (int k = 0; k + 1 < nk; k++) {
+            unsigned v0 = first + (unsigned)(j * nk + k), v1 = v0 + (unsigned)nk;
+            gv_batch_quad(b, v0, v0 + 1, v1 + 1, v1);
+        }
+    free(keep);
 }
 
-static void sup_mesh(film_ctx *fc, gv_batch *b)
+/* The supernatant as a grid of values: row 0 at the deformed gel surface (the first cell's
+ * value), rows 1..n_sup at the cell centres, row n_sup + 1 at the lid (the last cell's);
+ * column nx repeats column 0 (periodic). Drawn as one quad per band between rows, except
+ * the band at the surface, which follows the surface column by column. */
+static void sup_mesh(film_ctx *fc, gv_grid *g)
 {
     const gel_fields2d *f = fc->f;
     const gv_scale *sc = &fc->st->scale[fc->st->sup_field];
-    for (int r = 0; r <= f->z.n_sup; r++)
-        for (int i = 0; i + 1 < fc->cols; i++) {
-            float xy[8], s[4];
-            static const int di[4] = { 0, 1, 1, 0 }, dr[4] = { 0, 0, 1, 1 };
-            for (int k = 0; k < 4; k++) {
-                int cell;
-                sup_row(fc, r + dr[k], i + di[k], &xy[2 * k], &xy[2 * k + 1], &cell);
-                s[k] = gv_scale_map(sc, cell_value(f, fc->st->sup_field, cell,
-                                                   (i + di[k]) % f->nx));
-            }
-            gv_field_quad(b, xy, s);
-        }
+    int ng = f->z.n_gel, ns = f->z.n_sup, rows = ns + 2;
+    float *s = gv_grid_reset(g, fc->cols, rows);
+    if (!s)
+        return;
+    for (int r = 0; r < rows; r++) {
+        int cell = r == 0 ? ng : r <= ns ? ng + r - 1 : f->z.n - 1;
+        for (int i = 0; i < f->nx; i++)
+            s[(size_t)r * (size_t)fc->cols + (size_t)i] =
+                gv_scale_map(sc, cell_value(f, fc->st->sup_field, cell, i));
+        s[(size_t)r * (size_t)fc->cols + (size_t)f->nx] = s[(size_t)r * (size_t)fc->cols];
+    }
+    gv_batch *b = &g->quads;
+    /* the band at the surface: a strip of quads between the surface and row 1 */
+    float y1 = map_y(&fc->m, f->z.center[ng]), v0 = gv_grid_v(g, 0), v1 = gv_grid_v(g, 1);
+    unsigned prev_lo = 0, prev_hi = 0;
+    for (int i = 0; i < fc->cols; i++) {
+        size_t k = (size_t)ng * (size_t)fc->cols + (size_t)i;
+        float u = gv_grid_u(g, i), x = map_x(&fc->m, i * f->Lambda / f->nx);
+        const float lo[GV_GRID_STRIDE] = { fc->gx[k], fc->gy[k], u, v0 };
+        const float hi[GV_GRID_STRIDE] = { x, y1, u, v1 };
+        unsigned a = gv_batch_vertex(b, lo), c = gv_batch_vertex(b, hi);
+        if (i > 0)
+            gv_batch_quad(b, prev_lo, a, c, prev_hi);
+        prev_lo = a, prev_hi = c;
+    }
+    /* the bands above: flat, one quad each across the whole width */
+    float x0 = fc->m.x0, x1 = fc->m.x1, u0 = gv_grid_u(g, 0), u1 = gv_grid_u(g, f->nx);
+    for (int r = 1; r + 1 < rows; r++) {
+        float ya = map_y(&fc->m, f->z.center[ng + r - 1]);
+        float yb = map_y(&fc->m, r + 1 <= ns ? f->z.center[ng + r] : f->z.face[f->z.n]);
+        float va = gv_grid_v(g, r), vb = gv_grid_v(g, r + 1);
+        const float q[4][GV_GRID_STRIDE] = {
+            { x0, ya, u0, va }, { x1, ya, u1, va }, { x1, yb, u1, vb }, { x0, yb, u0, vb },
+        };
+        unsigned i0 = gv_batch_vertex(b, q[0]), i1 = gv_batch_vertex(b, q[1]);
+        unsigned i2 = gv_batch_vertex(b, q[2]);
+        gv_batch_quad(b, i0, i1, i2, gv_batch_vertex(b, q[3]));
+    }
 }
 
 /* The deformed mesh grid: about 50 columns and 6 rows of its lines, and the surface. */
@@ -408,8 +467,8 @@ gel_status gv_film_build(gv_canvas *c, int w, int h, const gel_fields2d *f,
         c->map[0] = gv_field_cmap(st->sup_field);
         c->map[1] = gv_field_cmap(st->gel_field);
         gel_vertices(&fc);
-        sup_mesh(&fc, &c->field[0]);
-        gel_mesh(&fc, &c->field[1]);
+        sup_mesh(&fc, &c->grid[0]);
+        gel_mesh(&fc, &c->grid[1]);
         mesh_lines(&fc, &c->lines, c->unit);
         rc = streamlines(&fc, l.plot, &c->lines, c->unit);
         gv_colorbar(c, 0, l.sup_bar, &st->scale[st->sup_field], gv_field_label(st->sup_field),

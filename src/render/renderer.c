@@ -32,7 +32,7 @@ static gel_status open_fonts(gv_renderer *r, const gv_search *fonts, gel_error *
     }
     if (gv_find_file(fonts, NULL, "font", path, sizeof path, err))
         return err->code;
-    int ss = r->setup.supersample;
+    int ss = gv_fb_scale(r->fb);  /* glyphs are rasterized in framebuffer pixels */
     float u = r->canvas.unit;
     const int px[GV_FONTS] = { (int)lroundf(u * (float)ss), (int)lroundf(1.3f * u * (float)ss) };
     for (int i = 0; i < GV_FONTS; i++) {
@@ -90,10 +90,12 @@ static gel_status draw_canvas(gv_renderer *r, unsigned char *rgb, gel_error *err
     gv_draw *d = r->draw;
     if (gv_fb_make_current(r->fb, err))
         return err->code;
-    gv_draw_begin(d, r->setup.width, r->setup.height, r->setup.supersample);
+    gv_draw_begin(d, r->setup.width, r->setup.height, gv_fb_scale(r->fb));
     gv_draw_clip(d, c->clip);
-    gv_draw_field(d, &c->field[0], c->map[0]);
-    gv_draw_field(d, &c->field[1], c->map[1]);
+    for (int i = 0; i < 2; i++) {
+        gv_draw_field(d, &c->field[i], c->map[i]);
+        gv_draw_grid(d, &c->grid[i], c->map[i]);
+    }
     gv_draw_solid(d, &c->lines);
     gv_draw_clip(d, NULL);
     gv_draw_field(d, &c->bars[0], c->map[0]);
@@ -121,6 +123,11 @@ gel_status gv_render_column(gv_renderer *r, const gv_column *col, unsigned char 
     if (gv_column_build(&r->canvas, r->setup.width, r->setup.height, col, err))
         return err->code;
     return draw_canvas(r, rgb, err);
+}
+
+const char *gv_renderer_antialiasing(const gv_renderer *r)
+{
+    return gv_fb_scale(r->fb) == 1 && r->setup.supersample > 1 ? "multisampled" : "supersampled";
 }
 
 void gv_renderer_film_layout(const gv_renderer *r, const gv_film_style *st, gv_film_layout *l)

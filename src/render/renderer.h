@@ -12,7 +12,7 @@ typedef struct gv_renderer gv_renderer;
 
 typedef struct {
     int width, height;     /* output pixels */
-    int supersample;       /* samples per pixel along each axis */
+    int supersample;       /* samples per pixel along each axis (anti-aliasing, fb.h) */
     const gv_search *shaders, *fonts;   /* NULL: the defaults of findfile.h */
 } gv_setup;
 
@@ -24,6 +24,9 @@ gel_status gv_render_film(gv_renderer *r, const gel_fields2d *f, const gv_film_s
                           unsigned char *rgb, gel_error *err);
 gel_status gv_render_column(gv_renderer *r, const gv_column *col, unsigned char *rgb,
                             gel_error *err);
+
+/* How the frames are anti-aliased: "multisampled" or "supersampled" (fb.h). */
+const char *gv_renderer_antialiasing(const gv_renderer *r);
 
 /* Where things are in a frame of this renderer (for tests and overlays). */
 void gv_renderer_film_layout(const gv_renderer *r, const gv_film_style *st, gv_film_layout *l);

@@ -174,15 +174,15 @@ static void glyph_quad(gv_batch *b, const gv_font *f, const glyph *g, float ox, 
     float u1 = (float)(g->x + g->w) / f->aw, v1 = (float)(g->y + g->h) / f->ah;
     const float cx[4] = { x0, x1, x1, x0 }, cy[4] = { y0, y0, y1, y1 };
     const float cu[4] = { u0, u1, u1, u0 }, cv[4] = { v0, v0, v1, v1 };
-    static const int order[6] = { 0, 1, 2, 0, 2, 3 };
-    for (int k = 0; k < 6; k++) {
-        int i = order[k];
+    unsigned k[4];
+    for (int i = 0; i < 4; i++) {
         /* rotation by +90 degrees on screen (y down): (dx, dy) -> (dy, -dx) */
         float X = vertical ? ox + cy[i] : ox + cx[i];
         float Y = vertical ? oy - cx[i] : oy + cy[i];
         const float v[GV_TEXT_STRIDE] = { X, Y, cu[i], cv[i], c.r, c.g, c.b, c.a };
-        gv_batch_vertex(b, v);
+        k[i] = gv_batch_vertex(b, v);
     }
+    gv_batch_quad(b, k[0], k[1], k[2], k[3]);
 }
 
 void gv_text(gv_batch *b, const gv_font *f, const char *s, float x, float y, float scale,

@@ -74,10 +74,10 @@ int main(void)
         return 1;
     }
     double drain = now_ms() - c;
-    printf("bench_render: %dx%d, %dx supersampling, llvmpipe: median %.1f ms per frame "
-           "(render + PNG write, overlapped), median render alone %.1f ms; last PNG drained "
-           "in %.1f ms\n", su.width, su.height, su.supersample, median(frame, FRAMES),
-           median(render, FRAMES), drain);
+    printf("bench_render: %dx%d, %dx%d samples per pixel (%s), llvmpipe: median %.1f ms per "
+           "frame (render + PNG write, overlapped), median render alone %.1f ms; last PNG "
+           "drained in %.1f ms\n", su.width, su.height, su.supersample, su.supersample,
+           gv_renderer_antialiasing(r), median(frame, FRAMES), median(render, FRAMES), drain);
     for (int i = 0; i < FRAMES; i++) {
         char path[128];
         snprintf(path, sizeof path, "%s/frame_%05d.png", dir, i);

@@ -37,6 +37,18 @@ PATH="$work/bin:$PATH" run --headless "$presets/strong_acid_1d" --movie "$work/m
 bytes=$(stat -c %s "$work/m.raw" 2>/dev/null || echo 0)
 [ "$bytes" -eq $((5 * 64 * 32 * 3)) ] || fail "movie: $bytes bytes, want 5 raw 64x32 frames"
 
+# --movie with the real ffmpeg where it is installed (CI does not need it): an H.264 file
+# with every frame, an odd size padded to even.
+if command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null; then
+    run --headless "$presets/strong_acid_1d" --movie "$work/m.mp4" --size 65x33 --until 0.2 --quiet
+    [ "$status" -eq 0 ] || fail "ffmpeg movie: exit $status: $(cat "$work/err")"
+    got=$(ffprobe -v error -count_frames -select_streams v:0 -of csv=p=0 \
+        -show_entries stream=codec_name,width,height,nb_read_frames "$work/m.mp4" 2>&1)
+    [ "$got" = "h264,66,34,5" ] || fail "ffmpeg movie: '$got', want h264,66,34,5"
+else
+    echo "render_cli: ffmpeg or ffprobe not installed: the real --movie check is skipped"
+fi
+
 # Bad sizes and ranges are bad input (exit 2, one line naming the origin).
 run --headless "$presets/strong_acid_1d" --frames "$work/g" --size 320by128
 [ "$status" -eq 2 ] && grep -q "^--size 320by128: " "$work/err" || fail "bad --size: $status $(cat "$work/err")"

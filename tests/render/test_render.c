@@ -1,8 +1,8 @@
 /* The renderer, headless, on small frames (320x128): frames render at the right size; the
  * gel is blue at t = 0 and pale once the copper is released (synthetic 2D fields, and the
  * real 1D solver's column view); red streamlines show above the gel where the fluid flows;
- * the same state renders to the same bytes; a missing shader or font fails with a message
- * naming the paths tried. */
+ * the same state renders to the same bytes, multisampled, supersampled or neither; a
+ * missing shader or font fails with a message naming the paths tried. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -59,12 +59,19 @@ static long red_pixels(const unsigned char *rgb, float x0, float y0, float x1, f
     return n;
 }
 
-static gv_renderer *renderer(const gv_search *shaders, const gv_search *fonts, gel_error *err)
+static gv_renderer *renderer_ss(int ss, const gv_search *shaders, const gv_search *fonts,
+                                gel_error *err)
 {
-    gv_setup s = { .width = W, .height = H, .supersample = 2, .shaders = shaders, .fonts = fonts };
+    gv_setup s = { .width = W, .height = H, .supersample = ss, .shaders = shaders,
+                   .fonts = fonts };
     gv_renderer *r = NULL;
     gv_renderer_create(&s, &r, err);
     return r;
+}
+
+static gv_renderer *renderer(const gv_search *shaders, const gv_search *fonts, gel_error *err)
+{
+    return renderer_ss(2, shaders, fonts, err);
 }
 
 static void film_at(gv_renderer *r, const gel_config *cfg, double t, unsigned char *rgb)
@@ -203,6 +210,16 @@ int main(void)
         test_png(r, &cfg);
     }
     gv_renderer_free(&r);
+    /* 2x2 samples are multisampled (llvmpipe has 4); 3x3 fall back to supersampling with the
+     * box filter, 1 is no anti-aliasing: the same frames either way */
+    const int other[2] = { 1, 3 };
+    for (int i = 0; i < 2; i++) {
+        r = renderer_ss(other[i], NULL, NULL, &err);
+        check(r != NULL, "renderer with %d samples per axis: %s", other[i], err.msg);
+        if (r)
+            test_film(r, &cfg);
+        gv_renderer_free(&r);
+    }
     test_missing();
     if (failures)
         printf("%d check(s) failed\n", failures);
