@@ -87,6 +87,7 @@ struct gel2d {
     gel_stats stats;
     double t_out;
     double *y_out, *y_work;
+    double *trig_cos, *trig_sin; /* cos, sin of k_m x_j, nm x nx: the fields' synthesis */
     int event_pending;
     gel_outputs out;
     gel2d_timing timing;
@@ -715,8 +716,16 @@ static gel_status alloc_state(gel2d *s, gel_error *err)
     s->y_out = calloc((size_t)s->n, sizeof(double));
     s->y_work = calloc((size_t)s->n, sizeof(double));
     s->mask = malloc((size_t)s->n);
-    if (!s->y_out || !s->y_work || !s->mask)
+    s->trig_cos = malloc(sizeof(double) * (size_t)s->nm * (size_t)s->nx);
+    s->trig_sin = malloc(sizeof(double) * (size_t)s->nm * (size_t)s->nx);
+    if (!s->y_out || !s->y_work || !s->mask || !s->trig_cos || !s->trig_sin)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
+    for (int m = 0; m < s->nm; m++)
+        for (int x = 0; x < s->nx; x++) {
+            double arg = 2.0 * 3.14159265358979323846 * (double)((long)m * x % s->nx) / s->nx;
+            s->trig_cos[(size_t)m * s->nx + x] = cos(arg);
+            s->trig_sin[(size_t)m * s->nx + x] = sin(arg);
+        }
     /* p' is algebraic: the method estimates no local error for it */
     memset(s->mask, 1, (size_t)s->n);
     for (int m = 0; m < 2 * s->nm; m++)
@@ -959,6 +968,8 @@ void gel2d_free(gel2d **ps)
     free(s->y_out);
     free(s->y_work);
     free(s->mask);
+    free(s->trig_cos);
+    free(s->trig_sin);
     gel_column_free(&s->col);
     gel_grid1d_free(&s->grid);
     free(s);
@@ -989,7 +1000,7 @@ gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err)
 /* Value at x of entry idx of coefficient blocks laid out like the state (2 nm blocks of
  * stride entries): sum over modes of (re + i im) e^{i k x} + c.c. With times_i the
  * coefficient is multiplied by i first (u_x = i U and the other x components). */
-static double synth(const gel2d *s, const double *coef, int stride, int idx, double x, int times_i)
+static double synth(const gel2d *s, const double *coef, int stride, int idx, int x, int times_i)
 {
     double v = 0;
     for (int m = 0; m < s->nm; m++) {
@@ -999,8 +1010,8 @@ static double synth(const gel2d *s, const double *coef, int stride, int idx, dou
             re = -im;
             im = t;
         }
-        double k = kx(s, m);
-        v += (m ? 2.0 : 1.0) * (re * cos(k * x) - im * sin(k * x));
+        size_t q = (size_t)m * s->nx + x;
+        v += (m ? 2.0 : 1.0) * (re * s->trig_cos[q] - im * s->trig_sin[q]);
     }
     return v;
 }
@@ -1008,7 +1019,7 @@ static double synth(const gel2d *s, const double *coef, int stride, int idx, dou
 void gel2d_height_profile(const gel2d *s, double *h)
 {
     for (int x = 0; x < s->nx; x++)
-        h[x] = 1.0 + synth(s, s->y_out, s->nb, juz(s->ng), s->cfg.model.Lambda * x / s->nx, 0);
+        h[x] = 1.0 + synth(s, s->y_out, s->nb, juz(s->ng), x, 0);
 }
 
 /* p' at the gel nodes 0..ng of one mode part: weighted cell averages, p'(1) = -nu c(1) on top. */
@@ -1084,10 +1095,9 @@ static gel_status fill_flow(const gel2d *s, gel_fields2d *f, gel_error *err)
         flow_part(s, s->y_out + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / 2,
                   vt + (size_t)m * n, vz + (size_t)m * n, NULL);
     for (int x = 0; x < s->nx; x++) {
-        double X = s->cfg.model.Lambda * x / s->nx;
         for (int j = 0; j < n; j++) {
-            f->vx[(size_t)j * s->nx + x] = synth(s, vt, n, j, X, 1);
-            f->vz[(size_t)j * s->nx + x] = synth(s, vz, n, j, X, 0);
+            f->vx[(size_t)j * s->nx + x] = synth(s, vt, n, j, x, 1);
+            f->vz[(size_t)j * s->nx + x] = synth(s, vz, n, j, x, 0);
         }
     }
     free(dy), free(vt), free(vz);
@@ -1100,21 +1110,20 @@ static void fill_gel(const gel2d *s, gel_fields2d *f)
     int nb = s->nb;
     double off = 0.5 * s->cfg.model.K * s->cfg.model.phi_p * s->cfg.model.phi_p;
     for (int x = 0; x < s->nx; x++) {
-        double X = s->cfg.model.Lambda * x / s->nx;
         for (int j = 1; j <= s->ng; j++) {
-            f->ux[(size_t)j * s->nx + x] = synth(s, y, nb, jux(j), X, 1);
-            f->uz[(size_t)j * s->nx + x] = synth(s, y, nb, juz(j), X, 0);
+            f->ux[(size_t)j * s->nx + x] = synth(s, y, nb, jux(j), x, 1);
+            f->uz[(size_t)j * s->nx + x] = synth(s, y, nb, juz(j), x, 0);
         }
         for (int i = 0; i < s->ng; i++) {
             size_t q = (size_t)i * s->nx + x;
-            f->b[q] = synth(s, y, nb, jg(i, VB), X, 0);
-            f->beta[q] = synth(s, y, nb, jg(i, VE), X, 0);
-            f->p[q] = synth(s, y, nb, jg(i, VP), X, 0) - off;
+            f->b[q] = synth(s, y, nb, jg(i, VB), x, 0);
+            f->beta[q] = synth(s, y, nb, jg(i, VE), x, 0);
+            f->p[q] = synth(s, y, nb, jg(i, VP), x, 0) - off;
         }
         for (int j = 0; j < s->grid.n; j++) {
             size_t q = (size_t)j * s->nx + x;
-            f->c[q] = synth(s, y, nb, jc(s, j), X, 0);
-            f->a[q] = synth(s, y, nb, ja(s, j), X, 0);
+            f->c[q] = synth(s, y, nb, jc(s, j), x, 0);
+            f->a[q] = synth(s, y, nb, ja(s, j), x, 0);
         }
     }
 }
