@@ -514,12 +514,21 @@ static int run_job(const options *o, const preset *p)
     return rc ? rc : crc ? crc : rrc;
 }
 
+/* The panel's 'p': the current frame to a PNG (called on the panel's solver thread). */
+static int panel_render(void *ctx, const gel_sim *sim, const char *path, char *msg, size_t size)
+{
+    const options *o = ctx;
+    gel_error err;
+    if (render_snapshot(sim, path, o->preset, "gelview " GELVIEW_VERSION, &err) == GEL_OK)
+        return 0;
+    snprintf(msg, size, "%s", err.msg);
+    return -1;
+}
+
 /* On a terminal, without --headless: the control panel (src/tui), which writes no CSV. */
 static int run_panel(const options *o, const preset *p)
 {
-    /* TODO(render): pass the renderer's frame-to-PNG function here; until then 'p' in the
-     * panel says that rendering is not available yet. */
-    tui_opts t = { .render = NULL, .render_ctx = NULL };
+    tui_opts t = { .render = panel_render, .render_ctx = (void *)o };
     if (o->csv)
         return usage_error("--csv needs --headless (the control panel writes no CSV)");
     if (o->hooks.vtk_dir || o->hooks.checkpoint || o->hooks.resume)

@@ -34,13 +34,15 @@ if tmux.found()
     'strong_acid_1d' : ['advance', 'pause', 'nudge', 'invalid', 'restart', 'write', 'resize',
                         'ctrl_c', 'p'],
     'weak_acid_1d' : ['advance', 'pause', 'nudge'],
-    'strong_acid' : ['advance', 'pause', 'live', 'restart'],
+    'strong_acid' : ['advance', 'pause', 'live', 'restart', 'p'],
   }
   foreach preset_name, cases : tui_cases
     foreach c : cases
       test('tui_' + preset_name + '_' + c, bash,
         args : [files('tui.sh'), gelview, presets_dir, preset_name, c],
-        suite : 'tui', timeout : 60)
+        suite : 'tui', timeout : 60,
+        # 'p' renders with OSMesa, whose internal allocations LeakSanitizer would report
+        env : ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'render' / 'lsan.supp'])
     endforeach
   endforeach
 else

@@ -254,10 +254,15 @@ check_ctrl_c() {
     quit_clean C-c
 }
 
+# p renders the current frame (the renderer of src/render) to PRESET-1.png in the current
+# directory, on the solver thread, and says so.
 check_p() {
     start
     keys p
-    expect 'rendering|frame at t|no frame written'
+    expect "frame at t = [0-9.]+ τ written to ${preset_name}-1.png" 30
+    [ -f "$work/${preset_name}-1.png" ] || fail "no file ${preset_name}-1.png"
+    head -c 8 "$work/${preset_name}-1.png" | od -An -tx1 | grep -q '89 50 4e 47' ||
+        fail "${preset_name}-1.png is not a PNG"
     quit_clean
 }
 

@@ -1,9 +1,11 @@
 #include "render_job.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "png_out.h"
 #include "renderer.h"
 #include "sink.h"
 
@@ -172,4 +174,32 @@ gel_status render_job_close(render_job **pj, gel_error *err)
 long render_job_frames(const render_job *j)
 {
     return gv_sink_frames(j->sink);
+}
+
+gel_status render_snapshot(const gel_sim *s, const char *path, const char *preset,
+                           const char *version, gel_error *err)
+{
+    const gel_render_opts *ro = &gel_sim_config(s)->render;
+    render_job j = { 0 };
+    gv_film_style_from_config(gel_sim_config(s), &j.film);
+    gv_setup setup = { .width = ro->width, .height = ro->height, .supersample = ro->supersample };
+    unsigned char *rgb = malloc((size_t)ro->width * (size_t)ro->height * 3);
+    gel_status st = rgb ? GEL_OK : gel_fail(err, GEL_ENOMEM, NAN, "render: out of memory");
+    if (st == GEL_OK)
+        st = gv_renderer_create(&setup, &j.r, err);
+    if (st == GEL_OK && push_h(&j, s))
+        st = gel_fail(err, GEL_ENOMEM, NAN, "render: out of memory");
+    if (st == GEL_OK)
+        st = gel_sim_dimension(s) == 1 ? render_column(&j, s, rgb, err) : render_film(&j, s, rgb, err);
+    if (st == GEL_OK) {
+        char t[32];
+        snprintf(t, sizeof t, "%.6g", gel_sim_time(s));
+        gv_png_text meta[] = { { "Software", version }, { "preset", preset }, { "t", t } };
+        st = gv_png_write(path, rgb, ro->width, ro->height, meta, 3, err);
+    }
+    gv_renderer_free(&j.r);
+    free(j.ht);
+    free(j.hh);
+    free(rgb);
+    return st;
 }

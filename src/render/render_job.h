@@ -31,4 +31,10 @@ gel_status render_job_advance(render_job *j, gel_sim *s, double t_out, gel_error
 gel_status render_job_close(render_job **j, gel_error *err);
 long render_job_frames(const render_job *j);
 
+/* One PNG of s's current state at path (temporary name, then renamed), for the control
+ * panel's 'p'. It makes a renderer for the call: GL contexts belong to one thread, and the
+ * panel calls this on its solver thread. The 1D view's h(t) then shows the current point. */
+gel_status render_snapshot(const gel_sim *s, const char *path, const char *preset,
+                           const char *version, gel_error *err);
+
 #endif
