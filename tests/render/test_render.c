@@ -1,6 +1,7 @@
 /* The renderer, headless, on small frames (320x128): frames render at the right size; the
  * gel is blue at t = 0 and pale once the copper is released (synthetic 2D fields, and the
- * real 1D solver's column view); red streamlines show above the gel where the fluid flows;
+ * real 1D solver's column view, and the real 2D film); red streamlines show above the gel
+ * where the fluid flows;
  * the same state renders to the same bytes, multisampled, supersampled or neither; a
  * missing shader or font fails with a message naming the paths tried. */
 #include <math.h>
@@ -156,6 +157,48 @@ static void test_column(gv_renderer *r, const gel_config *cfg)
     gel_sim_free(&s);
 }
 
+/* Frames of the real 2D solver (the strong-acid scene at a coarse nx): a blue gel at t = 0,
+ * red streamlines above it at t = 0.3, a pale gel at t = 3. */
+static void test_real_film(gv_renderer *r)
+{
+    gel_config c;
+    gel_config_defaults(&c);
+    c.dimension = 2;
+    c.grid.nx = 32;
+    c.front.Gamma = 8000;
+    c.front.z0 = 1.04158;
+    c.front.dip_depth = 0.03158;
+    gel_sim *s;
+    gel_error err;
+    check(gel_sim_create(&c, &s, &err) == GEL_OK, "2D solver: %s", err.msg);
+    unsigned char *rgb = malloc(W * H * 3);
+    gv_film_style st;
+    gv_film_layout l;
+    gv_film_style_from_config(&c, &st);
+    gv_renderer_film_layout(r, &st, &l);
+    float gy0 = l.ymid + 0.3f * (l.plot[3] - l.ymid), gy1 = l.plot[3] - 1;
+    const double times[3] = { 0, 0.3, 3 };
+    for (int k = 0; k < 3; k++) {
+        gel_fields2d f;
+        double m[3];
+        check(gel_sim_advance(s, times[k], &err) == GEL_OK, "2D advance: %s", err.msg);
+        check(gel_sim_fields2d(s, &f, &err) == GEL_OK, "2D fields: %s", err.msg);
+        check(gv_render_film(r, &f, &st, rgb, &err) == GEL_OK, "2D film: %s", err.msg);
+        gel_fields2d_free(&f);
+        mean_rgb(rgb, l.plot[0] + 1, gy0, l.plot[2] - 1, gy1, m);
+        if (k == 0)
+            check(blue_dominant(m), "2D t = 0: gel not blue: %.0f %.0f %.0f", m[0], m[1], m[2]);
+        if (k == 1) {
+            long red = red_pixels(rgb, l.plot[0] + 1, l.plot[1] + 1, l.plot[2] - 1, l.ymid - 1);
+            check(red > 20, "2D t = 0.3: %ld red streamline pixels above the gel, want > 20", red);
+        }
+        if (k == 2)
+            check(pale(m), "2D t = 3: gel not pale: %.0f %.0f %.0f", m[0], m[1], m[2]);
+    }
+    free(rgb);
+    gel_sim_free(&s);
+}
+
 /* A frame written as PNG reads back at its size, with its metadata key. */
 static void test_png(gv_renderer *r, const gel_config *cfg)
 {
@@ -207,6 +250,7 @@ int main(void)
     if (r) {
         test_film(r, &cfg);
         test_column(r, &cfg);
+        test_real_film(r);
         test_png(r, &cfg);
     }
     gv_renderer_free(&r);
