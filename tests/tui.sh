@@ -111,7 +111,9 @@ check_pause() {
     ms=$((($(date +%s%N) - t0) / 1000000))
     echo "space answered in $ms ms"
     [ "$ms" -lt 1000 ] || fail "space took $ms ms to show"
-    expect 'paused'
+    # the status line's state, not the message line's "paused (space resumes...)", which
+    # shows at once while a 2D step under way may still end
+    expect '(⏸|[|][|]) paused'
     local t1 t2; t1=$(sim_time)
     sleep 0.5
     t2=$(sim_time)
