@@ -9,25 +9,11 @@ here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export OMP_NUM_THREADS=1  # I/O tests: no spinning threads on a loaded machine
-failures=0 checks=0
+. "$here/checks.sh"
 
-check() {  # check DESCRIPTION COMMAND...
-    local what=$1
-    shift
-    checks=$((checks + 1))
-    if ! "$@"; then
-        echo "FAIL: $what"
-        failures=$((failures + 1))
-    fi
-}
 run() {
     "$gelview" --headless --quiet "$@" </dev/null >"$work/out" 2>"$work/err"
     status=$?
-}
-status_is() { [ "$status" -eq "$1" ] || { echo "  exit status $status, want $1; stderr:"; cat "$work/err"; false; }; }
-one_line_matching() {
-    [ "$(wc -l <"$work/err")" -eq 1 ] && grep -Eq -- "$1" "$work/err" ||
-        { echo "  stderr, want one line matching $1:"; cat "$work/err"; false; }
 }
 same() { cmp "$1" "$2" || { diff "$1" "$2" | head -4; false; }; }  # files, not pipes
 field() { sed -n "s/^$2 //p" "$1" | head -1; }  # field CHECKPOINT NAME: a header value

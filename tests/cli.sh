@@ -5,17 +5,7 @@ set -u
 gelview=$1 presets=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0 checks=0
-
-check() {  # check DESCRIPTION COMMAND...: the command must succeed
-    local what=$1
-    shift
-    checks=$((checks + 1))
-    if ! "$@"; then
-        echo "FAIL: $what"
-        failures=$((failures + 1))
-    fi
-}
+. "$(cd "$(dirname "$0")" && pwd)/checks.sh"
 
 # run ARGS...: runs gelview (stdin not a terminal), keeping status, stdout and stderr.
 run() {
@@ -26,11 +16,6 @@ run() {
 
 lines() { wc -l <"$1"; }
 has() { grep -q -- "$1" "$2"; }
-status_is() { [ "$status" -eq "$1" ] || { echo "  exit status $status, want $1; stderr:"; cat "$work/err"; false; }; }
-one_line_matching() {  # stderr is exactly one line and matches the extended regex $1
-    [ "$(lines "$work/err")" -eq 1 ] && grep -Eq -- "$1" "$work/err" ||
-        { echo "  stderr, want one line matching $1:"; cat "$work/err"; false; }
-}
 absent() { [ ! -e "$1" ] || { echo "  $1 exists"; false; }; }
 
 # ---- bad input: exit 2, one line FILE:LINE: message, no CSV file ----

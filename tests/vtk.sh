@@ -8,25 +8,11 @@ here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export OMP_NUM_THREADS=1  # I/O tests: no spinning threads on a loaded machine
-failures=0 checks=0
+. "$here/checks.sh"
 
-check() {  # check DESCRIPTION COMMAND...
-    local what=$1
-    shift
-    checks=$((checks + 1))
-    if ! "$@"; then
-        echo "FAIL: $what"
-        failures=$((failures + 1))
-    fi
-}
 run() {
     "$gelview" "$@" </dev/null >"$work/out" 2>"$work/err"
     status=$?
-}
-status_is() { [ "$status" -eq "$1" ] || { echo "  exit status $status, want $1; stderr:"; cat "$work/err"; false; }; }
-one_line_matching() {
-    [ "$(wc -l <"$work/err")" -eq 1 ] && grep -Eq -- "$1" "$work/err" ||
-        { echo "  stderr, want one line matching $1:"; cat "$work/err"; false; }
 }
 absent() { [ ! -e "$1" ] || { echo "  $1 exists"; false; }; }
 # The grid: 36 gel + 90 supernatant cells in both presets.
