@@ -141,9 +141,20 @@ render_dep = declare_dependency(link_with : render_lib, include_directories : in
   dependencies : [core_dep, found['osmesa'], found['freetype2'], found['libpng'],
                   dependency('threads')])
 
-gelview = executable('gelview', 'src/main.c',
-  dependencies : [io_dep, tui_dep, render_dep],
-  c_args : ['-DGELVIEW_VERSION="' + meson.project_version() + '"'],
+# The renderer is a module that gelview loads only when a run renders (render_api.h): OSMesa
+# brings LLVM, whose start-up would cost every CSV-only run ~50 ms.
+module_install_dir = get_option('prefix') / get_option('libdir') / 'gelview'
+render_module = shared_module('gelview-render', 'src/render/module.c',
+  dependencies : [render_dep],
+  name_prefix : 'lib', name_suffix : 'so',
+  gnu_symbol_visibility : 'hidden',
+  install : true, install_dir : module_install_dir)
+
+gelview = executable('gelview', 'src/main.c', 'src/render_load.c',
+  dependencies : [io_dep, tui_dep, cc.find_library('dl', required : false)],
+  include_directories : [inc_render],
+  c_args : ['-DGELVIEW_VERSION="' + meson.project_version() + '"',
+            '-DGELVIEW_MODULE_INSTALL_DIR="' + module_install_dir + '"'],
   install : true)
 
 subdir('tests')

@@ -15,7 +15,7 @@
 #include "csv.h"
 #include "sim.h"
 #include "preset.h"
-#include "render_job.h"
+#include "render_load.h"
 #include "run_hooks.h"
 #include "tui.h"
 
@@ -257,17 +257,6 @@ static int apply_size(const char *size, preset *p, preset_error *err)
     return 0;
 }
 
-/* The renderer's checks across render.* keys, blamed where the key was set. */
-static int render_ok(const preset *p, preset_error *err)
-{
-    const char *bad_key;
-    gel_error gerr;
-    if (render_job_check(&p->cfg, &bad_key, &gerr) == GEL_OK)
-        return 1;
-    preset_blame(p, bad_key, gerr.msg, err);
-    return 0;
-}
-
 /* File, then --set in order, then --until and --size; then the cross-key checks. */
 static int load_preset(const options *o, preset *p, preset_error *err)
 {
@@ -284,7 +273,7 @@ static int load_preset(const options *o, preset *p, preset_error *err)
     }
     if (o->size && apply_size(o->size, p, err))
         return -1;
-    if (preset_check(p, err) || !row_count_ok(p, err) || !render_ok(p, err))
+    if (preset_check(p, err) || !row_count_ok(p, err))
         return -1;
     return 0;
 }
@@ -297,6 +286,7 @@ typedef struct {
     FILE *csv;
     FILE *report;         /* where the progress and the summary go (NULL: nowhere) */
     render_job *render;   /* --frames / --movie (NULL: none) */
+    const gv_render_api *rapi; /* the loaded renderer module, when rendering */
     run_hooks *hooks;     /* --vtk, --checkpoint, --resume */
     double peak_h, peak_t, h0, last_h;
     long rows;
@@ -372,7 +362,7 @@ static void print_summary(const job *j)
 static gel_status advance(job *j, double t, gel_error *err)
 {
     if (j->render)
-        return render_job_advance(j->render, j->s, t, err);
+        return j->rapi->job_advance(j->render, j->s, t, err);
     return gel_sim_advance(j->s, t, err);
 }
 
@@ -454,7 +444,7 @@ static int open_render(const options *o, job *j)
                            .version = GELVIEW_VERSION };
     if (!o->frames && !o->movie)
         return 0;
-    if (render_job_open(&ro, j->s, &j->render, &gerr) == GEL_OK)
+    if ((j->rapi = render_load(&gerr)) && j->rapi->job_open(&ro, j->s, &j->render, &gerr) == GEL_OK)
         return 0;
     fprintf(stderr, "gelview: cannot render: %s\n", gerr.msg);
     return EXIT_RUN_FAILED;
@@ -465,8 +455,8 @@ static int close_render(job *j)
     gel_error gerr;
     if (!j->render)
         return 0;
-    long frames = render_job_frames(j->render);
-    if (render_job_close(&j->render, &gerr) != GEL_OK) {
+    long frames = j->rapi->job_frames(j->render);
+    if (j->rapi->job_close(&j->render, &gerr) != GEL_OK) {
         fprintf(stderr, "gelview: %s\n", gerr.msg);
         return EXIT_RUN_FAILED;
     }
@@ -520,7 +510,8 @@ static int panel_render(void *ctx, const gel_sim *sim, const char *path, char *m
 {
     const options *o = ctx;
     gel_error err;
-    if (render_snapshot(sim, path, o->preset, "gelview " GELVIEW_VERSION, &err) == GEL_OK)
+    const gv_render_api *api = render_load(&err);
+    if (api && api->snapshot(sim, path, o->preset, "gelview " GELVIEW_VERSION, &err) == GEL_OK)
         return 0;
     snprintf(msg, size, "%s", err.msg);
     return -1;

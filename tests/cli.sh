@@ -7,6 +7,10 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$(cd "$(dirname "$0")" && pwd)/checks.sh"
 
+# The renderer (OSMesa, and with it LLVM) is a module loaded only by runs that render: the
+# executable itself must not link it, or every CSV-only run pays LLVM's start-up.
+check "gelview does not link OSMesa" bash -c "! ldd '$gelview' | grep -q libOSMesa"
+
 # run ARGS...: runs gelview (stdin not a terminal), keeping status, stdout and stderr.
 run() {
     "$gelview" "$@" <"$work/null" >"$work/out" 2>"$work/err"

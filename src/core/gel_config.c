@@ -154,6 +154,10 @@ gel_status gel_config_check(const gel_config *cfg, const char **bad_key, gel_err
         st = gel_fail(err, GEL_EINVAL, NAN,
                       "grid.sup_first = %g times grid.sup_cells = %d exceeds model.alpha = %g",
                       cfg->grid.sup_first, cfg->grid.sup_cells, cfg->model.alpha);
+    } else if (!(cfg->render.speed_min < cfg->render.speed_max)) {
+        key = "render.speed_min";
+        st = gel_fail(err, GEL_EINVAL, NAN, "render.speed_min = %g is not below render.speed_max = %g",
+                      cfg->render.speed_min, cfg->render.speed_max);
     } else if (cfg->solver.dt_max > 0 && cfg->solver.dt_min >= cfg->solver.dt_max) {
         key = "solver.dt_min";
         st = gel_fail(err, GEL_EINVAL, NAN, "solver.dt_min = %g is not below solver.dt_max = %g",

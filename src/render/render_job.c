@@ -21,16 +21,6 @@ struct render_job {
     int nh, caph;
 };
 
-gel_status render_job_check(const gel_config *cfg, const char **bad_key, gel_error *err)
-{
-    *bad_key = NULL;
-    if (cfg->render.speed_min < cfg->render.speed_max)
-        return GEL_OK;
-    *bad_key = "render.speed_min";
-    return gel_fail(err, GEL_EINVAL, NAN, "render.speed_min = %g is not below render.speed_max"
-                    " = %g", cfg->render.speed_min, cfg->render.speed_max);
-}
-
 static int push_h(render_job *j, const gel_sim *s)
 {
     if (gel_sim_dimension(s) != 1)

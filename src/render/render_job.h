@@ -17,10 +17,6 @@ typedef struct {
 
 typedef struct render_job render_job;
 
-/* The render.* keys' checks across keys (speed_min < speed_max); on error *bad_key names
- * the key to blame. For the driver's bad-input path, before anything is written. */
-gel_status render_job_check(const gel_config *cfg, const char **bad_key, gel_error *err);
-
 /* Sets up the renderer and the outputs for the simulation s at its current time. Fails
  * with a message naming what is missing (shader, font, ffmpeg) or cannot be created. */
 gel_status render_job_open(const render_job_opts *o, const gel_sim *s, render_job **out,
