@@ -26,353 +26,26 @@
  * Time: the ESDIRK integrator with the mass matrix; each Newton step is solved by GMRES on
  * the exact Jacobian (linear part per mode + reaction Jacobian in physical space),
  * preconditioned per mode by KLU factors of M - gdt (L_k + R), R the x-averaged reaction
- * Jacobian: exact for a uniform front, close for the weakly perturbed one. */
+ * Jacobian: exact for a uniform front, close for the weakly perturbed one.
+ *
+ * Files: this one (state, reactions, the Newton solves, time stepping, outputs, checkpoints),
+ * gel2d_ops.c (the per-mode operators), gel2d_flow.c (flow, advection, physical fields). */
 #include "gel2d.h"
 
-#include <complex.h>
-#include <fftw3.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
-#include "column.h"
-#include "esdirk.h"
-#include "gmres.h"
-#include "sparse.h"
-#include "stokes.h"
+#include "gel2d_internal.h"
 
-enum { NF_GEL = 7, NF_SUP = 2 };          /* unknowns per gel cell / supernatant cell */
-enum { VC, VA, VB, VE, VP, VUX, VUZ };    /* offsets in a gel cell (E: bound acid beta) */
-enum { N_CHEM = 4 };                      /* c, a, b, beta: the fields reactions see */
-enum { GMRES_RESTART = 30 };
 /* Inexact Newton could stop GMRES at 1e-3, but the early stop leaks rounding-level
  * asymmetry into the odd modes, which then grows to ~atol (measured: mirror asymmetry 5e-9
  * at 1e-3, 1e-12 at 1e-6, at the same run time: fewer Newton iterations make up for it). */
 static const double GMRES_RTOL = 1e-6;
-static const double BAND = 1e-4;          /* half-width of the centre band, in Lambda */
-
-typedef struct {
-    int k;
-    int *rows, *cols;
-    double *vals;
-} sink;
-
-struct gel2d {
-    gel_config cfg;
-    gel_grid1d grid;
-    gel_column col;
-    int ng, ns, nb;      /* gel cells, supernatant cells, unknowns per mode part */
-    int nx, nm, nxp;     /* physical points, modes, padded points */
-    int n;               /* all unknowns: 2 nm nb (real and imaginary part of each mode) */
-    double mu, lam;      /* m and l of model.md from the Poisson ratio, 2m + l = 1 */
-    /* per-mode linear operator L and mass M, as (row, col) lists shared by all modes and
-     * values per mode */
-    int nL, nM, nR;
-    int *Lr, *Lc, *Mr, *Mc;
-    double *Lv, *Mv;     /* nm x nL, nm x nM */
-    double *Rv;          /* nR: x-averaged reaction Jacobian (same for every mode) */
-    sp_pattern pat;      /* of M - gdt (L + R): emissions M, then L, then R */
-    sp_solver *prec;     /* one per mode */
-    double gdt_prec;
-    /* physical space */
-    fftw_plan c2r, r2c;  /* N_CHEM ng lines, padded */
-    fftw_complex *spec;
-    double *phys, *Yphys;
-    gmres_work gm;
-    double gdt_solve;
-    const double *Y_solve;
-    unsigned char *mask;
-    ode_integrator integ;
-    gel_stats stats;
-    double t_out;
-    double *y_out, *y_work;
-    double *trig_cos, *trig_sin; /* cos, sin of k_m x_j, nm x nx: the fields' synthesis */
-    int event_pending;
-    gel_outputs out;
-    gel2d_timing timing;
-    /* advection by the flow of the last accepted step (see advection()) */
-    int adv_on;
-    fftw_plan adv_c2r, adv_r2c;  /* n lines of every cell, padded */
-    fftw_complex *adv_spec;
-    double *adv_vx, *adv_vz;     /* physical V_x at cell centres, V_z at inner faces */
-    double *adv_c, *adv_flux;
-};
-
-/* ---- indices in a mode part */
-static int jc(const gel2d *s, int cell) { return cell < s->ng ? NF_GEL * cell + VC : NF_GEL * s->ng + NF_SUP * (cell - s->ng); }
-static int ja(const gel2d *s, int cell) { return jc(s, cell) + 1; }
-static int jg(int cell, int v) { return NF_GEL * cell + v; }           /* gel cell unknown */
-static int jux(int node) { return NF_GEL * (node - 1) + VUX; }          /* node >= 1 */
-static int juz(int node) { return NF_GEL * (node - 1) + VUZ; }
-static double kx(const gel2d *s, int m) { return 2.0 * 3.14159265358979323846 * m / s->cfg.model.Lambda; }
-static double *part(const gel2d *s, double *y, int m, int im) { return y + (size_t)(2 * m + im) * s->nb; }
-
-static void advection(const gel2d *s, const double *y, double *f);
-static void update_flow(gel2d *s);
-
-static void emit(sink *sk, int row, int col, double v)
-{
-    if (sk->rows) {
-        sk->rows[sk->k] = row;
-        sk->cols[sk->k] = col;
-    } else if (sk->vals) {
-        sk->vals[sk->k] = v;
-    }
-    sk->k++; /* with neither, the sink only counts */
-}
-
-/* ---- linear forms: the discrete stresses as lists of (unknown, coefficient) */
-typedef struct {
-    int n;
-    int idx[16];
-    double v[16];
-} lform;
-
-static void lf_add(lform *f, int idx, double v)
-{
-    f->idx[f->n] = idx;
-    f->v[f->n++] = v;
-}
-
-static void lf_axpy(lform *dst, double a, const lform *src)
-{
-    for (int q = 0; q < src->n; q++)
-        lf_add(dst, src->idx[q], a * src->v[q]);
-}
-
-static void emit_form(sink *sk, int row, double scale, const lform *f)
-{
-    for (int q = 0; q < f->n; q++)
-        emit(sk, row, f->idx[q], scale * f->v[q]);
-}
-
-/* d/dz and the average over cell i of the unknown v (VUX or VUZ) on its two nodes. */
-static lform node_diff(const gel2d *s, int i, int v)
-{
-    lform f = { 0 };
-    double inv = 1.0 / s->grid.width[i];
-    lf_add(&f, NF_GEL * i + v, inv);
-    if (i > 0)
-        lf_add(&f, NF_GEL * (i - 1) + v, -inv);
-    return f;
-}
-
-static lform node_mean(int i, int v)
-{
-    lform f = { 0 };
-    lf_add(&f, NF_GEL * i + v, 0.5);
-    if (i > 0)
-        lf_add(&f, NF_GEL * (i - 1) + v, 0.5);
-    return f;
-}
-
-/* Volumetric strain e = d_x u_x + d_z u_z = -k U + d_z u_z in cell i. */
-static lform strain(const gel2d *s, int i, double k)
-{
-    lform e = node_diff(s, i, VUZ), ub = node_mean(i, VUX);
-    lf_axpy(&e, -k, &ub);
-    return e;
-}
-
-/* p' - s: the isotropic stress that the elastic strain balances. */
-static lform pstar(const gel2d *s, int i)
-{
-    const gel_model *m = &s->cfg.model;
-    lform f = { 0 };
-    lf_add(&f, jg(i, VP), 1.0);
-    lf_add(&f, jg(i, VB), -m->gamma);
-    lf_add(&f, jg(i, VE), -m->chi);
-    lf_add(&f, jg(i, VC), m->nu);
-    return f;
-}
-
-/* sigma_zz, sigma_xz / i and sigma_xx in cell i. */
-static lform sigma_zz(const gel2d *s, int i, double k)
-{
-    lform f = { 0 }, dz = node_diff(s, i, VUZ), e = strain(s, i, k), ps = pstar(s, i);
-    lf_axpy(&f, 2 * s->mu, &dz);
-    lf_axpy(&f, s->lam, &e);
-    lf_axpy(&f, -1.0, &ps);
-    return f;
-}
-
-static lform sigma_xz(const gel2d *s, int i, double k)
-{
-    lform f = { 0 }, dz = node_diff(s, i, VUX), uz = node_mean(i, VUZ);
-    lf_axpy(&f, s->mu, &dz);
-    lf_axpy(&f, s->mu * k, &uz);
-    return f;
-}
-
-static lform sigma_xx(const gel2d *s, int i, double k)
-{
-    lform f = { 0 }, ub = node_mean(i, VUX), e = strain(s, i, k), ps = pstar(s, i);
-    lf_axpy(&f, -2 * s->mu * k, &ub);
-    lf_axpy(&f, s->lam, &e);
-    lf_axpy(&f, -1.0, &ps);
-    return f;
-}
-
-/* Momentum balance on the dual cell of node j (between the centres of cells j-1 and j;
- * the top one is half a cell with a traction-free top face). */
-static void emit_momentum(const gel2d *s, int j, double k, sink *sk)
-{
-    int below = j - 1, top = j == s->ng;
-    double W = s->col.W[j - 1];
-    lform xz_b = sigma_xz(s, below, k), zz_b = sigma_zz(s, below, k), xx_b = sigma_xx(s, below, k);
-    if (top) {
-        emit_form(sk, jux(j), -1.0, &xz_b);
-        emit_form(sk, jux(j), k * W, &xx_b);
-        emit_form(sk, juz(j), -1.0, &zz_b);
-        emit_form(sk, juz(j), -0.5 * k * W, &xz_b); /* sigma_xz falls to 0 at the top */
-        return;
-    }
-    lform xz_a = sigma_xz(s, j, k), zz_a = sigma_zz(s, j, k), xx_a = sigma_xx(s, j, k);
-    double tb = s->grid.width[below] / (2 * W), ta = s->grid.width[j] / (2 * W);
-    emit_form(sk, jux(j), 1.0, &xz_a);
-    emit_form(sk, jux(j), -1.0, &xz_b);
-    emit_form(sk, jux(j), k * W * tb, &xx_b);
-    emit_form(sk, jux(j), k * W * ta, &xx_a);
-    emit_form(sk, juz(j), 1.0, &zz_a);
-    emit_form(sk, juz(j), -1.0, &zz_b);
-    emit_form(sk, juz(j), -k * W * tb, &xz_b);
-    emit_form(sk, juz(j), -k * W * ta, &xz_a);
-}
-
-/* lap p' in cell i: bottom impermeable, top p'(1) = -nu c(1). */
-static void emit_darcy(const gel2d *s, int i, double k, sink *sk)
-{
-    int row = jg(i, VP);
-    double inv = 1.0 / s->grid.width[i];
-    if (i > 0) {
-        double g = inv / s->col.W[i - 1];
-        emit(sk, row, jg(i, VP), -g);
-        emit(sk, row, jg(i - 1, VP), g);
-    }
-    double g = inv / s->col.W[i];
-    emit(sk, row, jg(i, VP), -g);
-    if (i + 1 < s->ng) {
-        emit(sk, row, jg(i + 1, VP), g);
-    } else {
-        double nu = s->cfg.model.nu;
-        emit(sk, row, jc(s, s->ng - 1), -nu * g * s->col.wL);
-        emit(sk, row, jc(s, s->ng), -nu * g * s->col.wR);
-    }
-    emit(sk, row, jg(i, VP), -k * k);
-}
-
-static void emit_diffusion(const gel2d *s, double k, sink *sk)
-{
-    const double *w = s->grid.width;
-    const gel_model *m = &s->cfg.model;
-    for (int j = 0; j + 1 < s->grid.n; j++) {
-        int l[2] = { jc(s, j), ja(s, j) }, r[2] = { jc(s, j + 1), ja(s, j + 1) };
-        double T[2] = { s->col.Tc[j], s->col.Ta[j] };
-        for (int q = 0; q < 2; q++) {
-            emit(sk, l[q], l[q], -T[q] / w[j]);
-            emit(sk, l[q], r[q], T[q] / w[j]);
-            emit(sk, r[q], r[q], -T[q] / w[j + 1]);
-            emit(sk, r[q], l[q], T[q] / w[j + 1]);
-        }
-    }
-    for (int j = 0; j < s->grid.n; j++) {
-        int gel = j < s->ng;
-        emit(sk, jc(s, j), jc(s, j), -(gel ? m->xi_c : m->xi_c_sup) * k * k);
-        emit(sk, ja(s, j), ja(s, j), -(gel ? m->xi_a : m->xi_a_sup) * k * k);
-    }
-}
-
-static void emit_linear(const gel2d *s, double k, sink *sk)
-{
-    emit_diffusion(s, k, sk);
-    for (int i = 0; i < s->ng; i++)
-        emit_darcy(s, i, k, sk);
-    for (int j = 1; j <= s->ng; j++)
-        emit_momentum(s, j, k, sk);
-}
-
-/* Mass matrix: identity on c, a, b, beta; the strain on the pressure rows; zero on the
- * (algebraic) momentum rows. */
-static void emit_mass(const gel2d *s, double k, sink *sk)
-{
-    for (int j = 0; j < s->grid.n; j++) {
-        emit(sk, jc(s, j), jc(s, j), 1.0);
-        emit(sk, ja(s, j), ja(s, j), 1.0);
-    }
-    for (int i = 0; i < s->ng; i++) {
-        emit(sk, jg(i, VB), jg(i, VB), 1.0);
-        emit(sk, jg(i, VE), jg(i, VE), 1.0);
-        lform e = strain(s, i, k);
-        emit_form(sk, jg(i, VP), 1.0, &e);
-    }
-}
-
-/* Reaction Jacobian of one gel cell, from point values (c, a, b, beta); order fixed. */
-static void emit_reaction(const gel2d *s, int i, const double v[N_CHEM], sink *sk)
-{
-    const gel_model *m = &s->cfg.model;
-    double r = m->r, c = v[0], a = v[1], b = v[2], be = v[3];
-    int C = jg(i, VC), A = jg(i, VA), B = jg(i, VB), E = jg(i, VE);
-    int cols[4] = { C, A, B, E };
-    double dR[4] = { -r * (m->phi_star - 2 * b - be), r * b, r * (a + 2 * c), r * c };
-    for (int q = 0; q < 4; q++) {
-        emit(sk, C, cols[q], dR[q]);
-        emit(sk, B, cols[q], -dR[q]);
-    }
-    double dRa_a = r * (m->phi_star - be), dRa_be = -r * a;
-    emit(sk, A, A, -dRa_a);
-    emit(sk, A, E, -dRa_be);
-    emit(sk, E, A, dRa_a);
-    emit(sk, E, E, dRa_be);
-}
-
-static void emit_reactions(const gel2d *s, const double *mean, sink *sk)
-{
-    double zero[N_CHEM] = { 0 };
-    for (int i = 0; i < s->ng; i++)
-        emit_reaction(s, i, mean ? mean + N_CHEM * i : zero, sk);
-}
-
-/* ---- operators: build the (row, col) lists once and the values of every mode */
-
-typedef void (*emitter)(const gel2d *s, double k, sink *sk);
-
-/* The entries do not depend on k (a zero coefficient is still an entry). */
-static int count_emissions(const gel2d *s, emitter e)
-{
-    sink sk = { 0 };
-    e(s, 1.0, &sk);
-    return sk.k;
-}
-
-/* The operators' values for every mode (again after parameters changed). */
-static void fill_values(const gel2d *s, emitter e, int n, double *vals)
-{
-    for (int m = 0; m < s->nm; m++) {
-        sink v = { .vals = vals + (size_t)m * n };
-        e(s, kx(s, m), &v);
-    }
-}
-
-static gel_status record(const gel2d *s, emitter e, int *n, int **rows, int **cols, double **vals,
-                         gel_error *err)
-{
-    *n = count_emissions(s, e);
-    *rows = malloc(sizeof(int) * (size_t)*n);
-    *cols = malloc(sizeof(int) * (size_t)*n);
-    *vals = malloc(sizeof(double) * (size_t)*n * (size_t)s->nm);
-    if (*n == 0 || !*rows || !*cols || !*vals)
-        return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
-    sink sk = { .rows = *rows, .cols = *cols };
-    e(s, 0.0, &sk);
-    fill_values(s, e, *n, *vals);
-    return GEL_OK;
-}
+static const double BAND = 1e-4; /* half-width of the centre band, in Lambda */
 
 /* ---- physical space: the chemistry fields of the gel cells on the padded x grid */
-
-static int nh(const gel2d *s) { return s->nxp / 2 + 1; }
 
 /* Zero-padded spectra of the N_CHEM fields of y (line f * ng + i) into s->spec. */
 static void gather_chem(const gel2d *s, const double *y)
@@ -388,7 +61,7 @@ static void gather_chem(const gel2d *s, const double *y)
         }
 }
 
-static double clock_now(void)
+double gel2d_clock(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -397,17 +70,17 @@ static double clock_now(void)
 
 static void to_physical(const gel2d *s, const double *y, double *phys)
 {
-    double t0 = clock_now();
+    double t0 = gel2d_clock();
     gather_chem(s, y);
     fftw_execute_dft_c2r(s->c2r, s->spec, phys);
-    ((gel2d *)s)->timing.transforms += clock_now() - t0; /* statistics only */
+    ((gel2d *)s)->timing.transforms += gel2d_clock() - t0; /* statistics only */
 }
 
 /* Adds the transforms of the physical lines R (copper release, 0..ng-1) and Ra (acid
  * binding, ng..2ng-1) to the c, a, b, beta rows of f, scaled by 1/nxp. */
 static void add_reaction_spectra(const gel2d *s, double *R, double *f)
 {
-    double t0 = clock_now();
+    double t0 = gel2d_clock();
     fftw_execute_dft_r2c(s->r2c, R, s->spec);
     double scale = 1.0 / s->nxp;
     for (int i = 0; i < s->ng; i++) {
@@ -423,7 +96,7 @@ static void add_reaction_spectra(const gel2d *s, double *R, double *f)
                 fp[jg(i, VE)] += ra;
             }
     }
-    ((gel2d *)s)->timing.transforms += clock_now() - t0;
+    ((gel2d *)s)->timing.transforms += gel2d_clock() - t0;
 }
 
 #define PHYS(ph, f, i) ((ph) + (size_t)((f) * s->ng + (i)) * s->nxp)
@@ -432,7 +105,7 @@ static void reactions(const gel2d *s, const double *y, double *f)
 {
     const gel_model *m = &s->cfg.model;
     to_physical(s, y, s->phys);
-    double t0 = clock_now();
+    double t0 = gel2d_clock();
     double *R = s->phys + (size_t)N_CHEM * s->ng * s->nxp; /* 2 ng lines after the fields */
     for (int i = 0; i < s->ng; i++) {
         const double *c = PHYS(s->phys, 0, i), *a = PHYS(s->phys, 1, i);
@@ -443,7 +116,7 @@ static void reactions(const gel2d *s, const double *y, double *f)
             Ra[x] = m->r * a[x] * (m->phi_star - be[x]);
         }
     }
-    ((gel2d *)s)->timing.reactions += clock_now() - t0;
+    ((gel2d *)s)->timing.reactions += gel2d_clock() - t0;
     add_reaction_spectra(s, R, f);
 }
 
@@ -452,7 +125,7 @@ static void reaction_jv(const gel2d *s, const double *v, double *f)
 {
     const gel_model *m = &s->cfg.model;
     to_physical(s, v, s->phys);
-    double t0 = clock_now();
+    double t0 = gel2d_clock();
     double *R = s->phys + (size_t)N_CHEM * s->ng * s->nxp;
     for (int i = 0; i < s->ng; i++) {
         const double *c = PHYS(s->Yphys, 0, i), *a = PHYS(s->Yphys, 1, i);
@@ -466,7 +139,7 @@ static void reaction_jv(const gel2d *s, const double *v, double *f)
             Ra[x] = m->r * ((m->phi_star - be[x]) * da[x] - a[x] * dbe[x]);
         }
     }
-    ((gel2d *)s)->timing.reactions += clock_now() - t0;
+    ((gel2d *)s)->timing.reactions += gel2d_clock() - t0;
     add_reaction_spectra(s, R, f);
 }
 
@@ -493,7 +166,7 @@ static void rhs(void *ctx, const double *y, double *f)
     memset(f, 0, sizeof(double) * (size_t)s->n);
     apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, y, f);
     reactions(s, y, f);
-    advection(s, y, f);
+    gel2d_advection(s, y, f);
 }
 
 static void mass(void *ctx, const double *x, double *Mx)
@@ -524,7 +197,7 @@ static gel_status factor_mode(gel2d *s, int m, double gdt, int *full, gel_error 
 /* The modes are independent: OpenMP spreads them over the cores. */
 static gel_status factor_modes(gel2d *s, double gdt, gel_stats *st, gel_error *err)
 {
-    double t0 = clock_now();
+    double t0 = gel2d_clock();
     long fulls = 0;
     int failed = -1;
     gel_error e_m = { 0 };
@@ -543,13 +216,12 @@ static gel_status factor_modes(gel2d *s, double gdt, gel_stats *st, gel_error *e
     }
     st->factorizations += fulls;
     st->refactorizations += s->nm - fulls;
-    s->timing.linear += clock_now() - t0;
+    s->timing.linear += gel2d_clock() - t0;
     if (failed >= 0) {
         if (err)
             *err = e_m;
         return e_m.code;
     }
-    s->gdt_prec = gdt;
     return GEL_OK;
 }
 
@@ -567,7 +239,7 @@ static gel_status setup(void *ctx, const double *y, int new_jac, double gdt, gel
             for (int f = 0; f < N_CHEM; f++)
                 mean[N_CHEM * i + f] = y[jg(i, f)];
         sink sk = { .vals = s->Rv };
-        emit_reactions(s, mean, &sk);
+        gel2d_emit_reactions(s, mean, &sk);
         free(mean);
         st->jac_evals++;
     }
@@ -581,7 +253,7 @@ static void newton_matrix_apply(void *ctx, const double *x, double *Ax)
     memset(Jx, 0, sizeof(double) * (size_t)s->n);
     apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, x, Jx);
     reaction_jv(s, x, Jx);
-    advection(s, x, Jx); /* linear in c and a: the flow is frozen over a step */
+    gel2d_advection(s, x, Jx); /* linear in c and a: the flow is frozen over a step */
     mass(s, x, Ax);
     for (int i = 0; i < s->n; i++)
         Ax[i] -= s->gdt_solve * Jx[i];
@@ -590,12 +262,12 @@ static void newton_matrix_apply(void *ctx, const double *x, double *Ax)
 static gel_status precondition(void *ctx, double *x, gel_error *err)
 {
     gel2d *s = ctx;
-    double t0 = clock_now();
+    double t0 = gel2d_clock();
     int failed = 0;
 #pragma omp parallel for schedule(static) reduction(| : failed)
     for (int m = 0; m < s->nm; m++)
         failed |= sp_solver_solve_many(&s->prec[m], x + (size_t)(2 * m) * s->nb, 2, NULL) != GEL_OK;
-    s->timing.linear += clock_now() - t0;
+    s->timing.linear += gel2d_clock() - t0;
     if (failed)
         return gel_fail(err, GEL_ESOLVE, NAN, "gel2d: a mode's preconditioner solve failed");
     return GEL_OK;
@@ -633,37 +305,6 @@ static void elastic_moduli(double poisson, double *mu, double *lam)
     double ratio = poisson / (1.0 - 2.0 * poisson); /* l / (2m) */
     *mu = 0.5 / (1.0 + ratio);
     *lam = 1.0 - 2.0 * *mu;
-}
-
-static void emit_all(const gel2d *s, double k, sink *sk)
-{
-    emit_mass(s, k, sk);
-    emit_linear(s, k, sk);
-    emit_reactions(s, NULL, sk);
-}
-
-static gel_status build_operators(gel2d *s, gel_error *err)
-{
-    gel_status st = record(s, emit_linear, &s->nL, &s->Lr, &s->Lc, &s->Lv, err);
-    if (st == GEL_OK)
-        st = record(s, emit_mass, &s->nM, &s->Mr, &s->Mc, &s->Mv, err);
-    if (st != GEL_OK)
-        return st;
-    s->nR = 12 * s->ng;
-    int total = count_emissions(s, emit_all);
-    int *rows = malloc(sizeof(int) * (size_t)total), *cols = malloc(sizeof(int) * (size_t)total);
-    s->Rv = calloc((size_t)s->nR, sizeof(double));
-    if (!rows || !cols || !s->Rv) {
-        free(rows);
-        free(cols);
-        return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
-    }
-    sink sk = { .rows = rows, .cols = cols };
-    emit_all(s, 0.0, &sk);
-    st = sp_pattern_build(&s->pat, s->nb, total, rows, cols, err);
-    free(rows);
-    free(cols);
-    return st;
 }
 
 static gel_status build_solvers(gel2d *s, gel_error *err)
@@ -846,7 +487,7 @@ static gel_status step_to(gel2d *s, double t_target, double t_stop, gel_error *e
         gel_status st = ode_step(&s->integ, t_stop, err);
         if (st != GEL_OK)
             return st;
-        update_flow(s);
+        gel2d_update_flow(s);
     }
     return GEL_OK;
 }
@@ -902,7 +543,7 @@ static gel_status build(gel2d *s, gel_error *err)
     if ((st = gel_column_alloc(&s->col, &s->grid, err)) != GEL_OK)
         return st;
     gel_column_build(&s->col, &s->grid, &s->cfg.model);
-    if ((st = build_operators(s, err)) == GEL_OK && (st = build_solvers(s, err)) == GEL_OK &&
+    if ((st = gel2d_build_operators(s, err)) == GEL_OK && (st = build_solvers(s, err)) == GEL_OK &&
         (st = build_transforms(s, err)) == GEL_OK)
         st = alloc_state(s, err);
     if (st != GEL_OK)
@@ -987,158 +628,11 @@ gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err)
     s->cfg = *cfg;
     elastic_moduli(s->cfg.model.poisson, &s->mu, &s->lam);
     gel_column_build(&s->col, &s->grid, &s->cfg.model);
-    fill_values(s, emit_linear, s->nL, s->Lv);
-    fill_values(s, emit_mass, s->nM, s->Mv);
+    gel2d_refill_operators(s);
     ode_opts o = ode_opts_from(&cfg->solver);
     ode_set_opts(&s->integ, &o);
     restart(s, s->y_out, s->t_out);
     return GEL_OK;
-}
-
-/* ---- fields on the physical grid */
-
-/* Value at x of entry idx of coefficient blocks laid out like the state (2 nm blocks of
- * stride entries): sum over modes of (re + i im) e^{i k x} + c.c. With times_i the
- * coefficient is multiplied by i first (u_x = i U and the other x components). */
-static double synth(const gel2d *s, const double *coef, int stride, int idx, int x, int times_i)
-{
-    double v = 0;
-    for (int m = 0; m < s->nm; m++) {
-        double re = coef[(size_t)(2 * m) * stride + idx], im = coef[(size_t)(2 * m + 1) * stride + idx];
-        if (times_i) {
-            double t = re;
-            re = -im;
-            im = t;
-        }
-        size_t q = (size_t)m * s->nx + x;
-        v += (m ? 2.0 : 1.0) * (re * s->trig_cos[q] - im * s->trig_sin[q]);
-    }
-    return v;
-}
-
-void gel2d_height_profile(const gel2d *s, double *h)
-{
-    for (int x = 0; x < s->nx; x++)
-        h[x] = 1.0 + synth(s, s->y_out, s->nb, juz(s->ng), x, 0);
-}
-
-/* p' at the gel nodes 0..ng of one mode part: weighted cell averages, p'(1) = -nu c(1) on top. */
-static double node_pressure(const gel2d *s, const double *yp, int j)
-{
-    if (j == 0)
-        return yp[jg(0, VP)];
-    if (j == s->ng)
-        return -s->cfg.model.nu * (s->col.wL * yp[jc(s, s->ng - 1)] + s->col.wR * yp[jc(s, s->ng)]);
-    double W = s->col.W[j - 1], tb = s->grid.width[j - 1] / (2 * W);
-    return tb * yp[jg(j - 1, VP)] + (1 - tb) * yp[jg(j, VP)];
-}
-
-/* Lab-frame flux q = -grad p' + du/dt at gel node j of one mode part (qt: q_x = i qt). */
-static void node_flux(const gel2d *s, const double *yp, const double *dyp, double k, int j,
-                      double *qt, double *qz)
-{
-    double pn = node_pressure(s, yp, j);
-    *qt = -k * pn + (j > 0 ? dyp[jux(j)] : 0.0);
-    if (j == 0) {
-        *qz = 0.0; /* impermeable substrate, fixed gel */
-        return;
-    }
-    double below = yp[jg(j - 1, VP)], above = j < s->ng ? yp[jg(j, VP)] : pn;
-    *qz = -(above - below) / s->col.W[j - 1] + dyp[juz(j)];
-}
-
-/* Velocity coefficients (vt: V_x = i vt) at every cell centre of one mode part: q in the
- * gel (mean of the cell's nodes), Stokes flow above, driven by q at the interface; and, if
- * vzf is not NULL, V_z at the inner faces 1..n-1 (index face - 1). */
-static void flow_part(const gel2d *s, const double *yp, const double *dyp, int m, double *vt,
-                      double *vz, double *vzf)
-{
-    double k = kx(s, m), qt[2] = { 0 }, qz[2] = { 0 };
-    node_flux(s, yp, dyp, k, 0, &qt[0], &qz[0]);
-    for (int i = 0; i < s->ng; i++) {
-        node_flux(s, yp, dyp, k, i + 1, &qt[1], &qz[1]);
-        vt[i] = 0.5 * (qt[0] + qt[1]);
-        vz[i] = 0.5 * (qz[0] + qz[1]);
-        if (vzf)
-            vzf[i] = qz[1];
-        qt[0] = qt[1];
-        qz[0] = qz[1];
-    }
-    stokes_mode sm;
-    if (m > 0)
-        stokes_mode_solve(&sm, k, s->cfg.model.alpha, qt[1], qz[1]);
-    for (int j = s->ng; j < s->grid.n; j++) {
-        double unused;
-        vt[j] = vz[j] = 0.0; /* the mean mode carries no flow: its q vanishes */
-        if (m > 0)
-            stokes_mode_eval(&sm, s->grid.center[j] - 1.0, &vt[j], &vz[j]);
-        if (vzf && j + 1 < s->grid.n) {
-            vzf[j] = 0.0;
-            if (m > 0)
-                stokes_mode_eval(&sm, s->grid.face[j + 1] - 1.0, &unused, &vzf[j]);
-        }
-    }
-}
-
-static gel_status fill_flow(const gel2d *s, gel_fields2d *f, gel_error *err)
-{
-    int n = s->grid.n;
-    double *dy = malloc(sizeof(double) * (size_t)s->n);
-    double *vt = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
-    double *vz = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
-    if (!dy || !vt || !vz) {
-        free(dy), free(vt), free(vz);
-        return gel_fail(err, GEL_ENOMEM, s->t_out, "gel2d: out of memory");
-    }
-    ode_interpolate_derivative(&s->integ, s->t_out, dy);
-    for (int m = 0; m < 2 * s->nm; m++)
-        flow_part(s, s->y_out + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / 2,
-                  vt + (size_t)m * n, vz + (size_t)m * n, NULL);
-    for (int x = 0; x < s->nx; x++) {
-        for (int j = 0; j < n; j++) {
-            f->vx[(size_t)j * s->nx + x] = synth(s, vt, n, j, x, 1);
-            f->vz[(size_t)j * s->nx + x] = synth(s, vz, n, j, x, 0);
-        }
-    }
-    free(dy), free(vt), free(vz);
-    return GEL_OK;
-}
-
-static void fill_gel(const gel2d *s, gel_fields2d *f)
-{
-    const double *y = s->y_out;
-    int nb = s->nb;
-    double off = 0.5 * s->cfg.model.K * s->cfg.model.phi_p * s->cfg.model.phi_p;
-    for (int x = 0; x < s->nx; x++) {
-        for (int j = 1; j <= s->ng; j++) {
-            f->ux[(size_t)j * s->nx + x] = synth(s, y, nb, jux(j), x, 1);
-            f->uz[(size_t)j * s->nx + x] = synth(s, y, nb, juz(j), x, 0);
-        }
-        for (int i = 0; i < s->ng; i++) {
-            size_t q = (size_t)i * s->nx + x;
-            f->b[q] = synth(s, y, nb, jg(i, VB), x, 0);
-            f->beta[q] = synth(s, y, nb, jg(i, VE), x, 0);
-            f->p[q] = synth(s, y, nb, jg(i, VP), x, 0) - off;
-        }
-        for (int j = 0; j < s->grid.n; j++) {
-            size_t q = (size_t)j * s->nx + x;
-            f->c[q] = synth(s, y, nb, jc(s, j), x, 0);
-            f->a[q] = synth(s, y, nb, ja(s, j), x, 0);
-        }
-    }
-}
-
-gel_status gel2d_fields(const gel2d *s, gel_fields2d *f, gel_error *err)
-{
-    gel_status st = gel_fields2d_alloc(f, s->nx, s->cfg.model.Lambda, &s->grid, err);
-    if (st != GEL_OK)
-        return st;
-    f->t = s->t_out;
-    fill_gel(s, f);
-    st = fill_flow(s, f, err);
-    if (st != GEL_OK)
-        gel_fields2d_free(f);
-    return st;
 }
 
 /* ---- checkpoints: [t_out, event pending, counters, integrator] */
@@ -1204,101 +698,4 @@ void gel2d_apply_linear(const gel2d *s, int m, const double *x, double *Lx)
     memset(Lx, 0, sizeof(double) * (size_t)s->nb);
     for (int q = 0; q < s->nL; q++)
         Lx[s->Lr[q]] += v[q] * x[s->Lc[q]];
-}
-
-/* ---- advection of c and a by the lab-frame flow: div (c V) with V = q in the gel and the
- * Stokes flow above.
- *
- * q depends on du/dt, which the stage equations do not have as a function of the state, so
- * the flow is taken from the end of the last accepted step and frozen over the next one
- * (first order in that lag). It is small: the fluid speed stays below 0.02 U0, cell Peclet
- * numbers below 0.1, which is why central face values are stable and the preconditioner can
- * leave it out. Measured on the strong-acid scene (nx = 128, t <= 3): switching it off
- * changes h by at most 1.7e-6, against 1.3e-4 for halving the modes. It is kept because the
- * model has it and it costs ~10 % of a step; a scene with faster flow would need it.
- * Conservative: face fluxes telescope and d/dx has no mean mode. */
-
-/* Coefficients (2 nm parts of n values, times i if asked) to the padded physical grid. */
-static void synth_padded(const gel2d *s, const double *coef, int times_i, double *phys)
-{
-    int n = s->grid.n;
-    for (int j = 0; j < n; j++) {
-        fftw_complex *L = s->adv_spec + (size_t)j * nh(s);
-        for (int m = 0; m < s->nm; m++) {
-            double re = coef[(size_t)(2 * m) * n + j], im = coef[(size_t)(2 * m + 1) * n + j];
-            L[m] = times_i ? -im + I * re : re + I * im;
-        }
-        for (int m = s->nm; m < nh(s); m++)
-            L[m] = 0;
-    }
-    fftw_execute_dft_c2r(s->adv_c2r, s->adv_spec, phys);
-}
-
-/* The flow at the end of the step just accepted, for the next step's advection. */
-static void update_flow(gel2d *s)
-{
-    int n = s->grid.n;
-    double *vt = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
-    double *vz = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
-    double *vf = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
-    if (vt && vz && vf) {
-        const double *y = s->integ.y, *dy = s->integ.k[0]; /* derivative at the step's end */
-        for (int m = 0; m < 2 * s->nm; m++) {
-            vf[(size_t)m * n + n - 1] = 0; /* the lid: no flow through it */
-            flow_part(s, y + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / 2, vt + (size_t)m * n,
-                      vz + (size_t)m * n, vf + (size_t)m * n);
-        }
-        synth_padded(s, vt, 1, s->adv_vx);
-        synth_padded(s, vf, 0, s->adv_vz);
-        s->adv_on = 1;
-    }
-    free(vt), free(vz), free(vf);
-}
-
-/* Adds -div(q V) for q = c and a to f, with V frozen (s->adv_vx, s->adv_vz). */
-static void advect_species(const gel2d *s, const double *y, int acid, double *f)
-{
-    int n = s->grid.n, np = s->nxp;
-    for (int j = 0; j < n; j++) {
-        fftw_complex *L = s->adv_spec + (size_t)j * nh(s);
-        int idx = acid ? ja(s, j) : jc(s, j);
-        for (int m = 0; m < s->nm; m++)
-            L[m] = y[(size_t)(2 * m) * s->nb + idx] + I * y[(size_t)(2 * m + 1) * s->nb + idx];
-        for (int m = s->nm; m < nh(s); m++)
-            L[m] = 0;
-    }
-    fftw_execute_dft_c2r(s->adv_c2r, s->adv_spec, s->adv_c);
-    double scale = 1.0 / np;
-    for (int pass = 0; pass < 2; pass++) { /* 0: x flux c V_x at centres, 1: z flux at faces */
-        for (int j = 0; j < n; j++) {
-            const double *c = s->adv_c + (size_t)j * np, *up = j + 1 < n ? c + np : c;
-            const double *v = (pass ? s->adv_vz : s->adv_vx) + (size_t)j * np;
-            double *F = s->adv_flux + (size_t)j * np;
-            for (int x = 0; x < np; x++)
-                F[x] = pass ? (j + 1 < n ? 0.5 * (c[x] + up[x]) * v[x] : 0.0) : c[x] * v[x];
-        }
-        fftw_execute_dft_r2c(s->adv_r2c, s->adv_flux, s->adv_spec);
-        for (int j = 0; j < n; j++) {
-            int idx = acid ? ja(s, j) : jc(s, j);
-            double w = s->grid.width[j];
-            const fftw_complex *Fj = s->adv_spec + (size_t)j * nh(s);
-            const fftw_complex *Fb = j > 0 ? s->adv_spec + (size_t)(j - 1) * nh(s) : NULL;
-            for (int m = 0; m < s->nm; m++) {
-                double k = kx(s, m);
-                fftw_complex d = pass ? (Fj[m] - (Fb ? Fb[m] : 0)) / w : I * k * Fj[m];
-                part(s, f, m, 0)[idx] -= scale * creal(d);
-                part(s, f, m, 1)[idx] -= scale * cimag(d);
-            }
-        }
-    }
-}
-
-static void advection(const gel2d *s, const double *y, double *f)
-{
-    if (!s->adv_on)
-        return;
-    double t0 = clock_now();
-    advect_species(s, y, 0, f);
-    advect_species(s, y, 1, f);
-    ((gel2d *)s)->timing.transforms += clock_now() - t0;
 }

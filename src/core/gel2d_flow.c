@@ -1,0 +1,252 @@
+/* The 2D film's lab-frame flow and its fields (gel2d_internal.h): q in the gel from Darcy
+ * and du/dt, the closed-form Stokes flow above (stokes.h), the advection of copper and acid
+ * by that flow, and the fields on the physical grid for the renderer and VTK. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gel2d_internal.h"
+#include "stokes.h"
+
+/* ---- fields on the physical grid */
+
+/* Value at x of entry idx of coefficient blocks laid out like the state (2 nm blocks of
+ * stride entries): sum over modes of (re + i im) e^{i k x} + c.c. With times_i the
+ * coefficient is multiplied by i first (u_x = i U and the other x components). */
+static double synth(const gel2d *s, const double *coef, int stride, int idx, int x, int times_i)
+{
+    double v = 0;
+    for (int m = 0; m < s->nm; m++) {
+        double re = coef[(size_t)(2 * m) * stride + idx], im = coef[(size_t)(2 * m + 1) * stride + idx];
+        if (times_i) {
+            double t = re;
+            re = -im;
+            im = t;
+        }
+        size_t q = (size_t)m * s->nx + x;
+        v += (m ? 2.0 : 1.0) * (re * s->trig_cos[q] - im * s->trig_sin[q]);
+    }
+    return v;
+}
+
+void gel2d_height_profile(const gel2d *s, double *h)
+{
+    for (int x = 0; x < s->nx; x++)
+        h[x] = 1.0 + synth(s, s->y_out, s->nb, juz(s->ng), x, 0);
+}
+
+/* p' at the gel nodes 0..ng of one mode part: weighted cell averages, p'(1) = -nu c(1) on top. */
+static double node_pressure(const gel2d *s, const double *yp, int j)
+{
+    if (j == 0)
+        return yp[jg(0, VP)];
+    if (j == s->ng)
+        return -s->cfg.model.nu * (s->col.wL * yp[jc(s, s->ng - 1)] + s->col.wR * yp[jc(s, s->ng)]);
+    double W = s->col.W[j - 1], tb = s->grid.width[j - 1] / (2 * W);
+    return tb * yp[jg(j - 1, VP)] + (1 - tb) * yp[jg(j, VP)];
+}
+
+/* Lab-frame flux q = -grad p' + du/dt at gel node j of one mode part (qt: q_x = i qt). */
+static void node_flux(const gel2d *s, const double *yp, const double *dyp, double k, int j,
+                      double *qt, double *qz)
+{
+    double pn = node_pressure(s, yp, j);
+    *qt = -k * pn + (j > 0 ? dyp[jux(j)] : 0.0);
+    if (j == 0) {
+        *qz = 0.0; /* impermeable substrate, fixed gel */
+        return;
+    }
+    double below = yp[jg(j - 1, VP)], above = j < s->ng ? yp[jg(j, VP)] : pn;
+    *qz = -(above - below) / s->col.W[j - 1] + dyp[juz(j)];
+}
+
+/* Velocity coefficients (vt: V_x = i vt) at every cell centre of one mode part: q in the
+ * gel (mean of the cell's nodes), Stokes flow above, driven by q at the interface; and, if
+ * vzf is not NULL, V_z at the inner faces 1..n-1 (index face - 1). */
+static void flow_part(const gel2d *s, const double *yp, const double *dyp, int m, double *vt,
+                      double *vz, double *vzf)
+{
+    double k = kx(s, m), qt[2] = { 0 }, qz[2] = { 0 };
+    node_flux(s, yp, dyp, k, 0, &qt[0], &qz[0]);
+    for (int i = 0; i < s->ng; i++) {
+        node_flux(s, yp, dyp, k, i + 1, &qt[1], &qz[1]);
+        vt[i] = 0.5 * (qt[0] + qt[1]);
+        vz[i] = 0.5 * (qz[0] + qz[1]);
+        if (vzf)
+            vzf[i] = qz[1];
+        qt[0] = qt[1];
+        qz[0] = qz[1];
+    }
+    stokes_mode sm;
+    if (m > 0)
+        stokes_mode_solve(&sm, k, s->cfg.model.alpha, qt[1], qz[1]);
+    for (int j = s->ng; j < s->grid.n; j++) {
+        double unused;
+        vt[j] = vz[j] = 0.0; /* the mean mode carries no flow: its q vanishes */
+        if (m > 0)
+            stokes_mode_eval(&sm, s->grid.center[j] - 1.0, &vt[j], &vz[j]);
+        if (vzf && j + 1 < s->grid.n) {
+            vzf[j] = 0.0;
+            if (m > 0)
+                stokes_mode_eval(&sm, s->grid.face[j + 1] - 1.0, &unused, &vzf[j]);
+        }
+    }
+}
+
+static gel_status fill_flow(const gel2d *s, gel_fields2d *f, gel_error *err)
+{
+    int n = s->grid.n;
+    double *dy = malloc(sizeof(double) * (size_t)s->n);
+    double *vt = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
+    double *vz = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
+    if (!dy || !vt || !vz) {
+        free(dy), free(vt), free(vz);
+        return gel_fail(err, GEL_ENOMEM, s->t_out, "gel2d: out of memory");
+    }
+    ode_interpolate_derivative(&s->integ, s->t_out, dy);
+    for (int m = 0; m < 2 * s->nm; m++)
+        flow_part(s, s->y_out + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / 2,
+                  vt + (size_t)m * n, vz + (size_t)m * n, NULL);
+    for (int x = 0; x < s->nx; x++) {
+        for (int j = 0; j < n; j++) {
+            f->vx[(size_t)j * s->nx + x] = synth(s, vt, n, j, x, 1);
+            f->vz[(size_t)j * s->nx + x] = synth(s, vz, n, j, x, 0);
+        }
+    }
+    free(dy), free(vt), free(vz);
+    return GEL_OK;
+}
+
+static void fill_gel(const gel2d *s, gel_fields2d *f)
+{
+    const double *y = s->y_out;
+    int nb = s->nb;
+    double off = 0.5 * s->cfg.model.K * s->cfg.model.phi_p * s->cfg.model.phi_p;
+    for (int x = 0; x < s->nx; x++) {
+        for (int j = 1; j <= s->ng; j++) {
+            f->ux[(size_t)j * s->nx + x] = synth(s, y, nb, jux(j), x, 1);
+            f->uz[(size_t)j * s->nx + x] = synth(s, y, nb, juz(j), x, 0);
+        }
+        for (int i = 0; i < s->ng; i++) {
+            size_t q = (size_t)i * s->nx + x;
+            f->b[q] = synth(s, y, nb, jg(i, VB), x, 0);
+            f->beta[q] = synth(s, y, nb, jg(i, VE), x, 0);
+            f->p[q] = synth(s, y, nb, jg(i, VP), x, 0) - off;
+        }
+        for (int j = 0; j < s->grid.n; j++) {
+            size_t q = (size_t)j * s->nx + x;
+            f->c[q] = synth(s, y, nb, jc(s, j), x, 0);
+            f->a[q] = synth(s, y, nb, ja(s, j), x, 0);
+        }
+    }
+}
+
+gel_status gel2d_fields(const gel2d *s, gel_fields2d *f, gel_error *err)
+{
+    gel_status st = gel_fields2d_alloc(f, s->nx, s->cfg.model.Lambda, &s->grid, err);
+    if (st != GEL_OK)
+        return st;
+    f->t = s->t_out;
+    fill_gel(s, f);
+    st = fill_flow(s, f, err);
+    if (st != GEL_OK)
+        gel_fields2d_free(f);
+    return st;
+}
+
+/* ---- advection of c and a by the lab-frame flow: div (c V) with V = q in the gel and the
+ * Stokes flow above.
+ *
+ * q depends on du/dt, which the stage equations do not have as a function of the state, so
+ * the flow is taken from the end of the last accepted step and frozen over the next one
+ * (first order in that lag). It is small: the fluid speed stays below 0.02 U0, cell Peclet
+ * numbers below 0.1, which is why central face values are stable and the preconditioner can
+ * leave it out. Measured on the strong-acid scene (nx = 128, t <= 3): switching it off
+ * changes h by at most 1.7e-6, against 1.3e-4 for halving the modes. It is kept because the
+ * model has it and it costs ~10 % of a step; a scene with faster flow would need it.
+ * Conservative: face fluxes telescope and d/dx has no mean mode. */
+
+/* Coefficients (2 nm parts of n values, times i if asked) to the padded physical grid. */
+static void synth_padded(const gel2d *s, const double *coef, int times_i, double *phys)
+{
+    int n = s->grid.n;
+    for (int j = 0; j < n; j++) {
+        fftw_complex *L = s->adv_spec + (size_t)j * nh(s);
+        for (int m = 0; m < s->nm; m++) {
+            double re = coef[(size_t)(2 * m) * n + j], im = coef[(size_t)(2 * m + 1) * n + j];
+            L[m] = times_i ? -im + I * re : re + I * im;
+        }
+        for (int m = s->nm; m < nh(s); m++)
+            L[m] = 0;
+    }
+    fftw_execute_dft_c2r(s->adv_c2r, s->adv_spec, phys);
+}
+
+/* The flow at the end of the step just accepted, for the next step's advection. */
+void gel2d_update_flow(gel2d *s)
+{
+    int n = s->grid.n;
+    double *vt = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
+    double *vz = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
+    double *vf = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
+    if (vt && vz && vf) {
+        const double *y = s->integ.y, *dy = s->integ.k[0]; /* derivative at the step's end */
+        for (int m = 0; m < 2 * s->nm; m++) {
+            vf[(size_t)m * n + n - 1] = 0; /* the lid: no flow through it */
+            flow_part(s, y + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / 2, vt + (size_t)m * n,
+                      vz + (size_t)m * n, vf + (size_t)m * n);
+        }
+        synth_padded(s, vt, 1, s->adv_vx);
+        synth_padded(s, vf, 0, s->adv_vz);
+        s->adv_on = 1;
+    }
+    free(vt), free(vz), free(vf);
+}
+
+/* Adds -div(q V) for q = c and a to f, with V frozen (s->adv_vx, s->adv_vz). */
+static void advect_species(const gel2d *s, const double *y, int acid, double *f)
+{
+    int n = s->grid.n, np = s->nxp;
+    for (int j = 0; j < n; j++) {
+        fftw_complex *L = s->adv_spec + (size_t)j * nh(s);
+        int idx = acid ? ja(s, j) : jc(s, j);
+        for (int m = 0; m < s->nm; m++)
+            L[m] = y[(size_t)(2 * m) * s->nb + idx] + I * y[(size_t)(2 * m + 1) * s->nb + idx];
+        for (int m = s->nm; m < nh(s); m++)
+            L[m] = 0;
+    }
+    fftw_execute_dft_c2r(s->adv_c2r, s->adv_spec, s->adv_c);
+    double scale = 1.0 / np;
+    for (int pass = 0; pass < 2; pass++) { /* 0: x flux c V_x at centres, 1: z flux at faces */
+        for (int j = 0; j < n; j++) {
+            const double *c = s->adv_c + (size_t)j * np, *up = j + 1 < n ? c + np : c;
+            const double *v = (pass ? s->adv_vz : s->adv_vx) + (size_t)j * np;
+            double *F = s->adv_flux + (size_t)j * np;
+            for (int x = 0; x < np; x++)
+                F[x] = pass ? (j + 1 < n ? 0.5 * (c[x] + up[x]) * v[x] : 0.0) : c[x] * v[x];
+        }
+        fftw_execute_dft_r2c(s->adv_r2c, s->adv_flux, s->adv_spec);
+        for (int j = 0; j < n; j++) {
+            int idx = acid ? ja(s, j) : jc(s, j);
+            double w = s->grid.width[j];
+            const fftw_complex *Fj = s->adv_spec + (size_t)j * nh(s);
+            const fftw_complex *Fb = j > 0 ? s->adv_spec + (size_t)(j - 1) * nh(s) : NULL;
+            for (int m = 0; m < s->nm; m++) {
+                double k = kx(s, m);
+                fftw_complex d = pass ? (Fj[m] - (Fb ? Fb[m] : 0)) / w : I * k * Fj[m];
+                part(s, f, m, 0)[idx] -= scale * creal(d);
+                part(s, f, m, 1)[idx] -= scale * cimag(d);
+            }
+        }
+    }
+}
+
+void gel2d_advection(const gel2d *s, const double *y, double *f)
+{
+    if (!s->adv_on)
+        return;
+    double t0 = gel2d_clock();
+    advect_species(s, y, 0, f);
+    advect_species(s, y, 1, f);
+    ((gel2d *)s)->timing.transforms += gel2d_clock() - t0;
+}

@@ -1,0 +1,100 @@
+/* The 2D film's internals, shared by its three files: gel2d.c (state, reactions, the Newton
+ * solves, time stepping, outputs), gel2d_ops.c (the per-mode linear operators and mass
+ * matrix) and gel2d_flow.c (the lab-frame flow, advection and the physical fields). Not for
+ * use outside src/core/gel2d*.c. */
+#ifndef GEL2D_INTERNAL_H
+#define GEL2D_INTERNAL_H
+
+#include <complex.h>
+#include <fftw3.h>
+
+#include "column.h"
+#include "esdirk.h"
+#include "gel2d.h"
+#include "gmres.h"
+#include "sparse.h"
+
+enum { NF_GEL = 7, NF_SUP = 2 };          /* unknowns per gel cell / supernatant cell */
+enum { VC, VA, VB, VE, VP, VUX, VUZ };    /* offsets in a gel cell (E: bound acid beta) */
+enum { N_CHEM = 4 };                      /* c, a, b, beta: the fields reactions see */
+enum { GMRES_RESTART = 30 };
+
+
+typedef struct {
+    int k;
+    int *rows, *cols;
+    double *vals;
+} sink;
+
+struct gel2d {
+    gel_config cfg;
+    gel_grid1d grid;
+    gel_column col;
+    int ng, ns, nb;      /* gel cells, supernatant cells, unknowns per mode part */
+    int nx, nm, nxp;     /* physical points, modes, padded points */
+    int n;               /* all unknowns: 2 nm nb (real and imaginary part of each mode) */
+    double mu, lam;      /* m and l of model.md from the Poisson ratio, 2m + l = 1 */
+    /* per-mode linear operator L and mass M, as (row, col) lists shared by all modes and
+     * values per mode */
+    int nL, nM, nR;
+    int *Lr, *Lc, *Mr, *Mc;
+    double *Lv, *Mv;     /* nm x nL, nm x nM */
+    double *Rv;          /* nR: x-averaged reaction Jacobian (same for every mode) */
+    sp_pattern pat;      /* of M - gdt (L + R): emissions M, then L, then R */
+    sp_solver *prec;     /* one per mode */
+    /* physical space */
+    fftw_plan c2r, r2c;  /* N_CHEM ng lines, padded */
+    fftw_complex *spec;
+    double *phys, *Yphys;
+    gmres_work gm;
+    double gdt_solve;
+    unsigned char *mask;
+    ode_integrator integ;
+    gel_stats stats;
+    double t_out;
+    double *y_out, *y_work;
+    double *trig_cos, *trig_sin; /* cos, sin of k_m x_j, nm x nx: the fields' synthesis */
+    int event_pending;
+    gel_outputs out;
+    gel2d_timing timing;
+    /* advection by the flow of the last accepted step (see advection()) */
+    int adv_on;
+    fftw_plan adv_c2r, adv_r2c;  /* n lines of every cell, padded */
+    fftw_complex *adv_spec;
+    double *adv_vx, *adv_vz;     /* physical V_x at cell centres, V_z at inner faces */
+    double *adv_c, *adv_flux;
+};
+
+/* ---- indices in a mode part: gel cell i holds [c, a, b, beta, p', U, u_z] (U and u_z at its
+ * top node), a supernatant cell [c, a]; part im of mode m is the block 2 m + im */
+static inline int jc(const gel2d *s, int cell)
+{
+    return cell < s->ng ? NF_GEL * cell + VC : NF_GEL * s->ng + NF_SUP * (cell - s->ng);
+}
+static inline int ja(const gel2d *s, int cell) { return jc(s, cell) + 1; }
+static inline int jg(int cell, int v) { return NF_GEL * cell + v; }
+static inline int jux(int node) { return NF_GEL * (node - 1) + VUX; } /* node >= 1 */
+static inline int juz(int node) { return NF_GEL * (node - 1) + VUZ; }
+static inline double kx(const gel2d *s, int m) { return 2.0 * 3.14159265358979323846 * m / s->cfg.model.Lambda; }
+static inline double *part(const gel2d *s, double *y, int m, int im) { return y + (size_t)(2 * m + im) * s->nb; }
+static inline int nh(const gel2d *s) { return s->nxp / 2 + 1; }
+
+/* gel2d.c */
+double gel2d_clock(void);
+
+/* gel2d_ops.c */
+void gel2d_emit(sink *sk, int row, int col, double v);
+/* The x-averaged reaction Jacobian of the gel cells from mean fields (NULL: the pattern). */
+void gel2d_emit_reactions(const gel2d *s, const double *mean, sink *sk);
+/* Lists and values of L and M for every mode, and the preconditioner's pattern. */
+gel_status gel2d_build_operators(gel2d *s, gel_error *err);
+/* The values again, after parameters changed. */
+void gel2d_refill_operators(gel2d *s);
+
+/* gel2d_flow.c */
+/* Advection of c and a by the flow frozen at the last accepted step (adds to f). */
+void gel2d_advection(const gel2d *s, const double *y, double *f);
+/* Freezes the flow at the end of the step just accepted. */
+void gel2d_update_flow(gel2d *s);
+
+#endif

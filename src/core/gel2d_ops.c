@@ -1,0 +1,305 @@
+/* The 2D film's per-mode linear operators (gel2d_internal.h): transport, the Biot problem's
+ * momentum and Darcy rows, the mass matrix, and the reaction pattern of the preconditioner,
+ * each assembled as a stream of (row, col, value) whose rows and columns are the same for
+ * every mode (a zero coefficient is still an entry) and whose values depend on k. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gel2d_internal.h"
+
+void gel2d_emit(sink *sk, int row, int col, double v)
+{
+    if (sk->rows) {
+        sk->rows[sk->k] = row;
+        sk->cols[sk->k] = col;
+    } else if (sk->vals) {
+        sk->vals[sk->k] = v;
+    }
+    sk->k++; /* with neither, the sink only counts */
+}
+
+/* ---- linear forms: the discrete stresses as lists of (unknown, coefficient) */
+typedef struct {
+    int n;
+    int idx[16];
+    double v[16];
+} lform;
+
+static void lf_add(lform *f, int idx, double v)
+{
+    f->idx[f->n] = idx;
+    f->v[f->n++] = v;
+}
+
+static void lf_axpy(lform *dst, double a, const lform *src)
+{
+    for (int q = 0; q < src->n; q++)
+        lf_add(dst, src->idx[q], a * src->v[q]);
+}
+
+static void emit_form(sink *sk, int row, double scale, const lform *f)
+{
+    for (int q = 0; q < f->n; q++)
+        gel2d_emit(sk, row, f->idx[q], scale * f->v[q]);
+}
+
+/* d/dz and the average over cell i of the unknown v (VUX or VUZ) on its two nodes. */
+static lform node_diff(const gel2d *s, int i, int v)
+{
+    lform f = { 0 };
+    double inv = 1.0 / s->grid.width[i];
+    lf_add(&f, NF_GEL * i + v, inv);
+    if (i > 0)
+        lf_add(&f, NF_GEL * (i - 1) + v, -inv);
+    return f;
+}
+
+static lform node_mean(int i, int v)
+{
+    lform f = { 0 };
+    lf_add(&f, NF_GEL * i + v, 0.5);
+    if (i > 0)
+        lf_add(&f, NF_GEL * (i - 1) + v, 0.5);
+    return f;
+}
+
+/* Volumetric strain e = d_x u_x + d_z u_z = -k U + d_z u_z in cell i. */
+static lform strain(const gel2d *s, int i, double k)
+{
+    lform e = node_diff(s, i, VUZ), ub = node_mean(i, VUX);
+    lf_axpy(&e, -k, &ub);
+    return e;
+}
+
+/* p' - s: the isotropic stress that the elastic strain balances. */
+static lform pstar(const gel2d *s, int i)
+{
+    const gel_model *m = &s->cfg.model;
+    lform f = { 0 };
+    lf_add(&f, jg(i, VP), 1.0);
+    lf_add(&f, jg(i, VB), -m->gamma);
+    lf_add(&f, jg(i, VE), -m->chi);
+    lf_add(&f, jg(i, VC), m->nu);
+    return f;
+}
+
+/* sigma_zz, sigma_xz / i and sigma_xx in cell i. */
+static lform sigma_zz(const gel2d *s, int i, double k)
+{
+    lform f = { 0 }, dz = node_diff(s, i, VUZ), e = strain(s, i, k), ps = pstar(s, i);
+    lf_axpy(&f, 2 * s->mu, &dz);
+    lf_axpy(&f, s->lam, &e);
+    lf_axpy(&f, -1.0, &ps);
+    return f;
+}
+
+static lform sigma_xz(const gel2d *s, int i, double k)
+{
+    lform f = { 0 }, dz = node_diff(s, i, VUX), uz = node_mean(i, VUZ);
+    lf_axpy(&f, s->mu, &dz);
+    lf_axpy(&f, s->mu * k, &uz);
+    return f;
+}
+
+static lform sigma_xx(const gel2d *s, int i, double k)
+{
+    lform f = { 0 }, ub = node_mean(i, VUX), e = strain(s, i, k), ps = pstar(s, i);
+    lf_axpy(&f, -2 * s->mu * k, &ub);
+    lf_axpy(&f, s->lam, &e);
+    lf_axpy(&f, -1.0, &ps);
+    return f;
+}
+
+/* Momentum balance on the dual cell of node j (between the centres of cells j-1 and j;
+ * the top one is half a cell with a traction-free top face). */
+static void emit_momentum(const gel2d *s, int j, double k, sink *sk)
+{
+    int below = j - 1, top = j == s->ng;
+    double W = s->col.W[j - 1];
+    lform xz_b = sigma_xz(s, below, k), zz_b = sigma_zz(s, below, k), xx_b = sigma_xx(s, below, k);
+    if (top) {
+        emit_form(sk, jux(j), -1.0, &xz_b);
+        emit_form(sk, jux(j), k * W, &xx_b);
+        emit_form(sk, juz(j), -1.0, &zz_b);
+        emit_form(sk, juz(j), -0.5 * k * W, &xz_b); /* sigma_xz falls to 0 at the top */
+        return;
+    }
+    lform xz_a = sigma_xz(s, j, k), zz_a = sigma_zz(s, j, k), xx_a = sigma_xx(s, j, k);
+    double tb = s->grid.width[below] / (2 * W), ta = s->grid.width[j] / (2 * W);
+    emit_form(sk, jux(j), 1.0, &xz_a);
+    emit_form(sk, jux(j), -1.0, &xz_b);
+    emit_form(sk, jux(j), k * W * tb, &xx_b);
+    emit_form(sk, jux(j), k * W * ta, &xx_a);
+    emit_form(sk, juz(j), 1.0, &zz_a);
+    emit_form(sk, juz(j), -1.0, &zz_b);
+    emit_form(sk, juz(j), -k * W * tb, &xz_b);
+    emit_form(sk, juz(j), -k * W * ta, &xz_a);
+}
+
+/* lap p' in cell i: bottom impermeable, top p'(1) = -nu c(1). */
+static void emit_darcy(const gel2d *s, int i, double k, sink *sk)
+{
+    int row = jg(i, VP);
+    double inv = 1.0 / s->grid.width[i];
+    if (i > 0) {
+        double g = inv / s->col.W[i - 1];
+        gel2d_emit(sk, row, jg(i, VP), -g);
+        gel2d_emit(sk, row, jg(i - 1, VP), g);
+    }
+    double g = inv / s->col.W[i];
+    gel2d_emit(sk, row, jg(i, VP), -g);
+    if (i + 1 < s->ng) {
+        gel2d_emit(sk, row, jg(i + 1, VP), g);
+    } else {
+        double nu = s->cfg.model.nu;
+        gel2d_emit(sk, row, jc(s, s->ng - 1), -nu * g * s->col.wL);
+        gel2d_emit(sk, row, jc(s, s->ng), -nu * g * s->col.wR);
+    }
+    gel2d_emit(sk, row, jg(i, VP), -k * k);
+}
+
+static void emit_diffusion(const gel2d *s, double k, sink *sk)
+{
+    const double *w = s->grid.width;
+    const gel_model *m = &s->cfg.model;
+    for (int j = 0; j + 1 < s->grid.n; j++) {
+        int l[2] = { jc(s, j), ja(s, j) }, r[2] = { jc(s, j + 1), ja(s, j + 1) };
+        double T[2] = { s->col.Tc[j], s->col.Ta[j] };
+        for (int q = 0; q < 2; q++) {
+            gel2d_emit(sk, l[q], l[q], -T[q] / w[j]);
+            gel2d_emit(sk, l[q], r[q], T[q] / w[j]);
+            gel2d_emit(sk, r[q], r[q], -T[q] / w[j + 1]);
+            gel2d_emit(sk, r[q], l[q], T[q] / w[j + 1]);
+        }
+    }
+    for (int j = 0; j < s->grid.n; j++) {
+        int gel = j < s->ng;
+        gel2d_emit(sk, jc(s, j), jc(s, j), -(gel ? m->xi_c : m->xi_c_sup) * k * k);
+        gel2d_emit(sk, ja(s, j), ja(s, j), -(gel ? m->xi_a : m->xi_a_sup) * k * k);
+    }
+}
+
+static void emit_linear(const gel2d *s, double k, sink *sk)
+{
+    emit_diffusion(s, k, sk);
+    for (int i = 0; i < s->ng; i++)
+        emit_darcy(s, i, k, sk);
+    for (int j = 1; j <= s->ng; j++)
+        emit_momentum(s, j, k, sk);
+}
+
+/* Mass matrix: identity on c, a, b, beta; the strain on the pressure rows; zero on the
+ * (algebraic) momentum rows. */
+static void emit_mass(const gel2d *s, double k, sink *sk)
+{
+    for (int j = 0; j < s->grid.n; j++) {
+        gel2d_emit(sk, jc(s, j), jc(s, j), 1.0);
+        gel2d_emit(sk, ja(s, j), ja(s, j), 1.0);
+    }
+    for (int i = 0; i < s->ng; i++) {
+        gel2d_emit(sk, jg(i, VB), jg(i, VB), 1.0);
+        gel2d_emit(sk, jg(i, VE), jg(i, VE), 1.0);
+        lform e = strain(s, i, k);
+        emit_form(sk, jg(i, VP), 1.0, &e);
+    }
+}
+
+/* Reaction Jacobian of one gel cell, from point values (c, a, b, beta); order fixed. */
+static void emit_reaction(const gel2d *s, int i, const double v[N_CHEM], sink *sk)
+{
+    const gel_model *m = &s->cfg.model;
+    double r = m->r, c = v[0], a = v[1], b = v[2], be = v[3];
+    int C = jg(i, VC), A = jg(i, VA), B = jg(i, VB), E = jg(i, VE);
+    int cols[4] = { C, A, B, E };
+    double dR[4] = { -r * (m->phi_star - 2 * b - be), r * b, r * (a + 2 * c), r * c };
+    for (int q = 0; q < 4; q++) {
+        gel2d_emit(sk, C, cols[q], dR[q]);
+        gel2d_emit(sk, B, cols[q], -dR[q]);
+    }
+    double dRa_a = r * (m->phi_star - be), dRa_be = -r * a;
+    gel2d_emit(sk, A, A, -dRa_a);
+    gel2d_emit(sk, A, E, -dRa_be);
+    gel2d_emit(sk, E, A, dRa_a);
+    gel2d_emit(sk, E, E, dRa_be);
+}
+
+void gel2d_emit_reactions(const gel2d *s, const double *mean, sink *sk)
+{
+    double zero[N_CHEM] = { 0 };
+    for (int i = 0; i < s->ng; i++)
+        emit_reaction(s, i, mean ? mean + N_CHEM * i : zero, sk);
+}
+
+/* ---- operators: build the (row, col) lists once and the values of every mode */
+
+typedef void (*emitter)(const gel2d *s, double k, sink *sk);
+
+/* The entries do not depend on k (a zero coefficient is still an entry). */
+static int count_emissions(const gel2d *s, emitter e)
+{
+    sink sk = { 0 };
+    e(s, 1.0, &sk);
+    return sk.k;
+}
+
+/* The operators' values for every mode (again after parameters changed). */
+static void fill_values(const gel2d *s, emitter e, int n, double *vals)
+{
+    for (int m = 0; m < s->nm; m++) {
+        sink v = { .vals = vals + (size_t)m * n };
+        e(s, kx(s, m), &v);
+    }
+}
+
+static gel_status record(const gel2d *s, emitter e, int *n, int **rows, int **cols, double **vals,
+                         gel_error *err)
+{
+    *n = count_emissions(s, e);
+    *rows = malloc(sizeof(int) * (size_t)*n);
+    *cols = malloc(sizeof(int) * (size_t)*n);
+    *vals = malloc(sizeof(double) * (size_t)*n * (size_t)s->nm);
+    if (*n == 0 || !*rows || !*cols || !*vals)
+        return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
+    sink sk = { .rows = *rows, .cols = *cols };
+    e(s, 0.0, &sk);
+    fill_values(s, e, *n, *vals);
+    return GEL_OK;
+}
+
+static void emit_all(const gel2d *s, double k, sink *sk)
+{
+    emit_mass(s, k, sk);
+    emit_linear(s, k, sk);
+    gel2d_emit_reactions(s, NULL, sk);
+}
+
+gel_status gel2d_build_operators(gel2d *s, gel_error *err)
+{
+    gel_status st = record(s, emit_linear, &s->nL, &s->Lr, &s->Lc, &s->Lv, err);
+    if (st == GEL_OK)
+        st = record(s, emit_mass, &s->nM, &s->Mr, &s->Mc, &s->Mv, err);
+    if (st != GEL_OK)
+        return st;
+    s->nR = 12 * s->ng;
+    int total = count_emissions(s, emit_all);
+    int *rows = malloc(sizeof(int) * (size_t)total), *cols = malloc(sizeof(int) * (size_t)total);
+    s->Rv = calloc((size_t)s->nR, sizeof(double));
+    if (!rows || !cols || !s->Rv) {
+        free(rows);
+        free(cols);
+        return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
+    }
+    sink sk = { .rows = rows, .cols = cols };
+    emit_all(s, 0.0, &sk);
+    st = sp_pattern_build(&s->pat, s->nb, total, rows, cols, err);
+    free(rows);
+    free(cols);
+    return st;
+}
+
+void gel2d_refill_operators(gel2d *s)
+{
+    fill_values(s, emit_linear, s->nL, s->Lv);
+    fill_values(s, emit_mass, s->nM, s->Mv);
+}
