@@ -388,8 +388,6 @@ void vtk_series_free(vtk_series **pv)
     *pv = NULL;
 }
 
-long vtk_series_files(const vtk_series *v) { return v->n; }
-
 gel_status vtk_series_write(vtk_series *v, const gel_sim *s, gel_error *err)
 {
     grid_data g;

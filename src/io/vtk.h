@@ -37,7 +37,4 @@ void vtk_series_free(vtk_series **v);
 /* Writes the state of s at its current output time as the next file, then rewrites gel.pvd. */
 gel_status vtk_series_write(vtk_series *v, const gel_sim *s, gel_error *err);
 
-/* Files listed in gel.pvd so far (kept ones included). */
-long vtk_series_files(const vtk_series *v);
-
 #endif

@@ -68,9 +68,3 @@ float gv_scale_map(const gv_scale *sc, double v)
     return (float)(s < 0 ? 0 : s > 1 ? 1 : s);
 }
 
-double gv_scale_value(const gv_scale *sc, double s)
-{
-    if (sc->log)
-        return sc->lo * pow(sc->hi / sc->lo, s);
-    return sc->lo + s * (sc->hi - sc->lo);
-}

@@ -39,7 +39,5 @@ typedef struct {
  * GV_MISSING, which the shader draws in the map's missing colour. */
 #define GV_MISSING (-1.0f)
 float gv_scale_map(const gv_scale *sc, double v);
-/* The inverse, for tick positions: the value at s. */
-double gv_scale_value(const gv_scale *sc, double s);
 
 #endif

@@ -28,7 +28,7 @@ struct gv_font {
     glyph g[N_GLYPHS];
     unsigned char *atlas;
     int aw, ah;
-    float ascent, line;
+    float ascent;
 };
 
 static unsigned code_at(int i)
@@ -79,7 +79,6 @@ static gel_status rasterize(gv_font *f, FT_Face face, int px, gel_error *err)
                             f->g[i].code, px);
     }
     f->ascent = (float)face->size->metrics.ascender / 64.0f * 0.72f;
-    f->line = (float)face->size->metrics.height / 64.0f;
     return GEL_OK;
 }
 
@@ -162,7 +161,6 @@ float gv_text_width(const gv_font *f, const char *s, float scale)
 }
 
 float gv_font_ascent(const gv_font *f, float scale) { return f->ascent * scale; }
-float gv_font_line(const gv_font *f, float scale) { return f->line * scale; }
 
 /* One glyph quad; (ox, oy) is the anchor, (px, py) the pen in the unrotated text frame. */
 static void glyph_quad(gv_batch *b, const gv_font *f, const glyph *g, float ox, float oy,

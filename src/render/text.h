@@ -21,7 +21,6 @@ const unsigned char *gv_font_atlas(const gv_font *f, int *w, int *h);
 /* Metrics in output pixels when drawn at `scale` output pixels per framebuffer pixel. */
 float gv_text_width(const gv_font *f, const char *utf8, float scale);
 float gv_font_ascent(const gv_font *f, float scale);   /* cap height, roughly */
-float gv_font_line(const gv_font *f, float scale);     /* line spacing */
 
 typedef enum { GV_LEFT = 0, GV_CENTER = 1, GV_RIGHT = 2 } gv_halign;
 typedef enum { GV_BASELINE = 0, GV_MIDDLE = 1, GV_TOP = 2, GV_BOTTOM = 3 } gv_valign;
