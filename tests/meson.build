@@ -2,6 +2,9 @@
 # gelview command), 'fuzz' (clang builds only), and the physics suites below.
 presets_dir = meson.project_source_root() / 'presets'
 bash = find_program('bash')
+# The benchmarks' clock and median (bench_util.h).
+bench_util = files('bench_util.c')
+inc_tests = include_directories('.')
 
 # ---- io and command line --------------------------------------------------------------
 

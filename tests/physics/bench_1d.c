@@ -8,8 +8,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <sys/wait.h>
-#include <time.h>
 
+#include "bench_util.h"
 #include "gel1d.h"
 #include "preset.h"
 
@@ -17,32 +17,13 @@ extern char **environ;
 
 enum { RUNS = 5 };
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_double);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 /* One run to t_end with outputs every output_dt; h per output row into h (may be NULL). */
 static double run(const gel_config *cfg, double *h, gel_stats *stats)
 {
     gel1d *s;
     gel_error err;
     int rows = (int)llround(cfg->run.t_end / cfg->run.output_dt);
-    double t0 = now();
+    double t0 = bench_seconds();
     if (gel1d_create(cfg, &s, &err) != GEL_OK) {
         fprintf(stderr, "bench: %s\n", err.msg);
         exit(1);
@@ -57,7 +38,7 @@ static double run(const gel_config *cfg, double *h, gel_stats *stats)
         if (h)
             h[k] = o.h;
     }
-    double wall = now() - t0;
+    double wall = bench_seconds() - t0;
     if (stats)
         *stats = *gel1d_stats(s);
     gel1d_free(&s);
@@ -91,13 +72,13 @@ static double process_median(const char *gelview, const char *preset_path)
     for (int r = 0; r < RUNS; r++) {
         pid_t pid;
         int status;
-        double t0 = now();
+        double t0 = bench_seconds();
         if (posix_spawn(&pid, gelview, NULL, NULL, argv, environ) != 0 ||
             waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
             return NAN;
-        w[r] = now() - t0;
+        w[r] = bench_seconds() - t0;
     }
-    return median(w, RUNS);
+    return bench_median(w, RUNS);
 }
 
 /* Work-precision: wall time against error for tolerances and grids around the preset's. */
@@ -121,7 +102,7 @@ static void work_precision(const gel_config *cfg, const double *h_fine, int rows
             for (int r = 0; r < RUNS; r++)
                 w[r] = run(&c, h, &st);
             printf("  %3d+%-6d %-8.0e %10.2f %8ld %10.2e\n", c.grid.gel_cells, c.grid.sup_cells,
-                   tols[t], 1e3 * median(w, RUNS), st.steps, max_diff(h, h_fine, rows + 1));
+                   tols[t], 1e3 * bench_median(w, RUNS), st.steps, max_diff(h, h_fine, rows + 1));
         }
     }
     free(h);
@@ -159,7 +140,7 @@ int main(int argc, char **argv)
         w[r] = run(&cfg, h, &st);
     printf("strong acid 1D, %d+%d cells, rtol %g, atol %g, to t = %g with %d output rows\n",
            cfg.grid.gel_cells, cfg.grid.sup_cells, cfg.solver.rtol, cfg.solver.atol, cfg.run.t_end, rows + 1);
-    printf("  median wall time in-process : %.2f ms (%d runs)\n", 1e3 * median(w, RUNS), RUNS);
+    printf("  median wall time in-process : %.2f ms (%d runs)\n", 1e3 * bench_median(w, RUNS), RUNS);
     if (argc > 2)
         printf("  median whole gelview process: %.2f ms (%d runs, CSV to /dev/null)\n",
                1e3 * process_median(argv[2], argv[1]), RUNS);

@@ -5,25 +5,12 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
+#include "bench_util.h"
 #include "gel2d.h"
 #include "preset.h"
 
 enum { RUNS = 3 };
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 typedef struct {
     double wall;
@@ -37,7 +24,7 @@ static result run(const gel_config *cfg)
     result r = { 0 };
     gel2d *s;
     gel_error err;
-    double t0 = now();
+    double t0 = bench_seconds();
     if (gel2d_create(cfg, &s, &err) != GEL_OK) {
         fprintf(stderr, "bench: %s\n", err.msg);
         exit(1);
@@ -55,7 +42,7 @@ static result run(const gel_config *cfg)
             r.t_peak = o.t;
         }
     }
-    r.wall = now() - t0;
+    r.wall = bench_seconds() - t0;
     r.stats = *gel2d_stats(s);
     r.timing = *gel2d_timing_get(s);
     gel2d_free(&s);
@@ -77,15 +64,15 @@ int main(int argc, char **argv)
         r[i] = run(&p.cfg);
         w[i] = r[i].wall;
     }
-    qsort(w, RUNS, sizeof *w, cmp_double);
+    double med = bench_median(w, RUNS);
     const result *x = &r[0]; /* the breakdown of the median run */
     for (int i = 0; i < RUNS; i++)
-        if (r[i].wall == w[RUNS / 2])
+        if (r[i].wall == med)
             x = &r[i];
     double other = x->wall - x->timing.transforms - x->timing.linear - x->timing.reactions;
     printf("2D film %s: nx = %d (%d modes), %d+%d cells, rtol %g, to t = 12\n", argv[1], p.cfg.grid.nx,
            p.cfg.grid.nx / 2, p.cfg.grid.gel_cells, p.cfg.grid.sup_cells, p.cfg.solver.rtol);
-    printf("  median wall time: %.2f s (%d runs:", w[RUNS / 2], RUNS);
+    printf("  median wall time: %.2f s (%d runs:", med, RUNS);
     for (int i = 0; i < RUNS; i++)
         printf(" %.2f", r[i].wall);
     printf(" s)\n");

@@ -4,33 +4,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
+#include "bench_util.h"
 #include "renderer.h"
 #include "sink.h"
 #include "synth.h"
 
 enum { FRAMES = 40 };
-
-static double now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 int main(void)
 {
@@ -55,29 +36,29 @@ int main(void)
     for (int i = 0; i < FRAMES; i++)
         if (synth_fields(&cfg, 512, 0.05 * i, &f[i], &err))
             return 1;
-    double t0 = now_ms();
+    double t0 = 1e3 * bench_seconds();
     for (int i = 0; i < FRAMES; i++) {
         unsigned char *rgb = gv_sink_buffer(sink);
-        double a = now_ms();
+        double a = 1e3 * bench_seconds();
         if (gv_render_film(r, &f[i], &st, rgb, &err) || gv_sink_submit(sink, f[i].t, &err)) {
             fprintf(stderr, "bench_render: %s\n", err.msg);
             return 1;
         }
-        double b = now_ms();
+        double b = 1e3 * bench_seconds();
         render[i] = b - a;
         frame[i] = b - t0;
         t0 = b;
     }
-    double c = now_ms();
+    double c = 1e3 * bench_seconds();
     if (gv_sink_close(&sink, &err)) {
         fprintf(stderr, "bench_render: %s\n", err.msg);
         return 1;
     }
-    double drain = now_ms() - c;
+    double drain = 1e3 * bench_seconds() - c;
     printf("bench_render: %dx%d, %dx%d samples per pixel (%s), llvmpipe: median %.1f ms per "
            "frame (render + PNG write, overlapped), median render alone %.1f ms; last PNG "
            "drained in %.1f ms\n", su.width, su.height, su.supersample, su.supersample,
-           gv_renderer_antialiasing(r), median(frame, FRAMES), median(render, FRAMES), drain);
+           gv_renderer_antialiasing(r), bench_median(frame, FRAMES), bench_median(render, FRAMES), drain);
     for (int i = 0; i < FRAMES; i++) {
         char path[128];
         snprintf(path, sizeof path, "%s/frame_%05d.png", dir, i);

@@ -14,6 +14,7 @@ test('render', test_render, suite : 'render', timeout : 60, env : render_env)
 test('render_cli', bash, args : [files('render_cli.sh'), gelview, presets_dir],
   suite : 'render', timeout : 60, env : render_env)
 
-bench_render = executable('bench_render', 'bench_render.c', synth,
+bench_render = executable('bench_render', 'bench_render.c', synth, bench_util,
+  include_directories : inc_tests,
   dependencies : [render_dep])
 benchmark('render_1280x512', bench_render, timeout : 120, env : render_env)
