@@ -33,7 +33,7 @@ enum { F_U_TOP, F_BOUND_CU, F_BOUND_ACID, F_FREE_CU, F_FREE_ACID, F_P_INT, F_C_I
 struct gel1d {
     gel_config cfg;
     gel_grid1d grid;
-    int ng, ns, n;        /* gel cells, supernatant cells, unknowns */
+    int ng, n;            /* gel cells (copied from the grid: used everywhere), unknowns */
     gel_column col;       /* transmissibilities, dual widths, interface weights */
     sp_pattern pattern;
     linsys_klu lin;
@@ -296,8 +296,7 @@ gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err)
     gel_status st = gel_grid1d_build(&cfg->grid, cfg->model.alpha, &s->grid, err);
     if (st == GEL_OK) {
         s->ng = s->grid.n_gel;
-        s->ns = s->grid.n_sup;
-        s->n = 5 * s->ng + 2 * s->ns;
+        s->n = 5 * s->ng + 2 * s->grid.n_sup;
         st = alloc_arrays(s, err);
     }
     if (st == GEL_OK) {

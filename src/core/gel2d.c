@@ -533,8 +533,7 @@ static gel_status build(gel2d *s, gel_error *err)
     if (st != GEL_OK)
         return st;
     s->ng = s->grid.n_gel;
-    s->ns = s->grid.n_sup;
-    s->nb = NF_GEL * s->ng + NF_SUP * s->ns;
+    s->nb = NF_GEL * s->ng + NF_SUP * s->grid.n_sup;
     s->nx = s->cfg.grid.nx;
     s->nm = s->nx / 2;
     s->nxp = 3 * s->nx / 2;

@@ -30,7 +30,7 @@ struct gel2d {
     gel_config cfg;
     gel_grid1d grid;
     gel_column col;
-    int ng, ns, nb;      /* gel cells, supernatant cells, unknowns per mode part */
+    int ng, nb;          /* gel cells (copied from the grid), unknowns per mode part */
     int nx, nm, nxp;     /* physical points, modes, padded points */
     int n;               /* all unknowns: 2 nm nb (real and imaginary part of each mode) */
     double mu, lam;      /* m and l of model.md from the Poisson ratio, 2m + l = 1 */
