@@ -11,22 +11,12 @@
 
 #include "gel_config.h"
 #include "gel_error.h"
+#include "gel_outputs.h"
 #include "gel_stats.h"
 #include "grid1d.h"
 
 typedef struct gel1d gel1d;
 
-/* Scalar outputs at the current output time (model.md "Outputs"). */
-typedef struct {
-    double t;
-    double h;           /* gel height 1 + u(1) */
-    double bound_cu;    /* integral of b over the gel */
-    double bound_acid;  /* integral of beta over the gel */
-    double cu_total;    /* integral of c + b over the column (conserved) */
-    double acid_total;  /* integral of a + beta over the column (conserved between events) */
-    double p_avg;       /* integral of the gel pore pressure p over the gel */
-    double c_interface; /* free copper at z = 1 */
-} gel_outputs;
 
 
 typedef enum {

@@ -1,0 +1,81 @@
+#include "species.h"
+
+#include <math.h>
+#include <string.h>
+
+/* The copper/acid exchange of model.md. R_cu releases copper (b -> c) as acid binds and
+ * re-binds free copper to the sites left (phi* - 2b - beta); R_a binds acid to free sites. */
+static void copper_acid(const gel_chemistry *ch, const gel_model *m, const double *v, double *R,
+                        double *dR)
+{
+    (void)ch;
+    double r = m->r, c = v[GEL_SP_C], a = v[GEL_SP_A], b = v[GEL_SP_B], be = v[GEL_SP_BETA];
+    double Rcu = r * (a * b - c * (m->phi_star - 2 * b - be));
+    double Ra = r * a * (m->phi_star - be);
+    R[GEL_SP_C] = Rcu;
+    R[GEL_SP_B] = -Rcu;
+    R[GEL_SP_A] = -Ra;
+    R[GEL_SP_BETA] = Ra;
+    if (!dR)
+        return;
+    enum { N = GEL_SP_DEFAULT_COUNT };
+    /* dR_cu / d(c, a, b, beta) and dR_a / d(c, a, b, beta) */
+    double dcu[N] = { -r * (m->phi_star - 2 * b - be), r * b, r * (a + 2 * c), r * c };
+    double da[N] = { 0, r * (m->phi_star - be), 0, -r * a };
+    for (int j = 0; j < N; j++) {
+        dR[GEL_SP_C * N + j] = dcu[j];
+        dR[GEL_SP_B * N + j] = -dcu[j];
+        dR[GEL_SP_A * N + j] = -da[j];
+        dR[GEL_SP_BETA * N + j] = da[j];
+    }
+}
+
+static const gel_chemistry copper_acid_chemistry = {
+    .n = GEL_SP_DEFAULT_COUNT,
+    .n_mobile = 2,
+    .sp = {
+        [GEL_SP_C] = { "c", "free copper", "volume fraction", 1, "model.xi_c", "model.xi_c_sup",
+                       "model.nu", -1.0 },
+        [GEL_SP_A] = { "a", "free acid", "volume fraction", 1, "model.xi_a", "model.xi_a_sup",
+                       NULL, 0.0 },
+        [GEL_SP_B] = { "b", "bound copper", "volume fraction", 0, NULL, NULL, "model.gamma", 1.0 },
+        [GEL_SP_BETA] = { "beta", "bound acid (COOH)", "volume fraction", 0, NULL, NULL,
+                          "model.chi", 1.0 },
+    },
+    .react = copper_acid,
+};
+
+const gel_chemistry *gel_chemistry_default(void) { return &copper_acid_chemistry; }
+
+static int is_model_key(const char *key)
+{
+    const gel_param_desc *d = key ? gel_param_find(key) : NULL;
+    return d && d->type == GEL_PARAM_DOUBLE && strncmp(key, "model.", 6) == 0;
+}
+
+gel_status gel_chemistry_check(const gel_chemistry *ch, gel_error *err)
+{
+    if (ch->n < 1 || ch->n > GEL_SPECIES_MAX || ch->n_mobile < 0 || ch->n_mobile > ch->n)
+        return gel_fail(err, GEL_EINVAL, NAN, "chemistry: %d species, %d mobile", ch->n, ch->n_mobile);
+    if (!ch->react)
+        return gel_fail(err, GEL_EINVAL, NAN, "chemistry: no reaction function");
+    for (int i = 0; i < ch->n; i++) {
+        const gel_species *s = &ch->sp[i];
+        if (!s->name || s->mobile != (i < ch->n_mobile))
+            return gel_fail(err, GEL_EINVAL, NAN, "chemistry: species %d: mobile ones come first", i);
+        if (s->mobile && (!is_model_key(s->xi_gel_key) || !is_model_key(s->xi_sup_key)))
+            return gel_fail(err, GEL_EINVAL, NAN, "chemistry: %s: no diffusivity keys", s->name);
+        if (s->stress_key && !is_model_key(s->stress_key))
+            return gel_fail(err, GEL_EINVAL, NAN, "chemistry: %s: unknown key %s", s->name,
+                            s->stress_key);
+    }
+    return GEL_OK;
+}
+
+int gel_chemistry_find(const gel_chemistry *ch, const char *name)
+{
+    for (int i = 0; i < ch->n; i++)
+        if (strcmp(ch->sp[i].name, name) == 0)
+            return i;
+    return -1;
+}
