@@ -524,6 +524,28 @@ void gel1d_state_get(const gel1d *s, double *y)
 }
 void gel1d_rhs(const gel1d *s, const double *y, double *f) { rhs((void *)s, y, f); }
 
+int gel1d_jacobian_nnz(const gel1d *s) { return s->pattern.nnz; }
+
+void gel1d_jacobian_pattern(const gel1d *s, int *colptr, int *rowind)
+{
+    memcpy(colptr, s->pattern.Ap, sizeof(int) * (size_t)(s->n + 1));
+    memcpy(rowind, s->pattern.Ai, sizeof(int) * (size_t)s->pattern.nnz);
+}
+
+int gel1d_jacobian_values(const gel1d *s, const double *y, double *vals)
+{
+    const sp_pattern *p = &s->pattern;
+    double *contrib = malloc(sizeof(double) * (size_t)p->n_emit);
+    if (!contrib)
+        return -1;
+    jac((void *)s, y, contrib);
+    memset(vals, 0, sizeof(double) * (size_t)p->nnz);
+    for (int k = 0; k < p->n_emit; k++)
+        vals[p->slot[k]] += contrib[k];
+    free(contrib);
+    return 0;
+}
+
 static double column_mismatch(const gel1d *s, const double *Ax, const double *rowmax, double *y,
                               int j, double *fp, double *fm)
 {

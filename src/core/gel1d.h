@@ -64,6 +64,13 @@ void gel1d_snapshot_load(gel1d *s, const double *buf);
  * negative value if memory ran out. A diagnostic for tests. */
 double gel1d_jacobian_check(const gel1d *s);
 
+/* The analytic Jacobian df/dy in compressed-column form (for outside integrators such as
+ * CVODE with KLU): its pattern is fixed at creation; the values are those at y. */
+int gel1d_jacobian_nnz(const gel1d *s);
+void gel1d_jacobian_pattern(const gel1d *s, int *colptr, int *rowind);
+/* vals[nnz] at y; returns 0, or -1 if memory ran out. */
+int gel1d_jacobian_values(const gel1d *s, const double *y, double *vals);
+
 /* The semi-discrete system itself, for tests of other integrators (e.g. where explicit ones
  * fail): the size of the state vector, a copy of it at the output time, and f(y). */
 size_t gel1d_state_size(const gel1d *s);
