@@ -1,14 +1,14 @@
 /* One frame's geometry, before any GL: colour-mapped meshes and gridded fields, lines and
  * text in output pixels, in the layers they are drawn in (plot fields, plot lines, both
  * clipped to the plot; then colour bars, axes and text, unclipped). The frame builders
- * (film.c, column.c) fill it; renderer.c draws it. Also the axis and colour-bar helpers
+ * (film.c, column_view.c) fill it; renderer.c draws it. Also the axis and colour-bar helpers
  * they share. */
 #ifndef GV_CANVAS_H
 #define GV_CANVAS_H
 
 #include "colormap.h"
 #include "geom.h"
-#include "text.h"
+#include "font.h"
 
 enum { GV_FONT_SMALL, GV_FONT_LARGE, GV_FONTS };
 

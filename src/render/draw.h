@@ -8,7 +8,7 @@
 #include "colormap.h"
 #include "findfile.h"
 #include "geom.h"
-#include "text.h"
+#include "font.h"
 
 typedef struct gv_draw gv_draw;
 

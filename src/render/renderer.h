@@ -1,10 +1,10 @@
 /* The renderer: an off-screen GL context (fb.h), the shaders and fonts, and the two kinds
- * of frame (film.h: the 2D film of Movies S1/S2; column.h: the 1D column), drawn into RGB
- * bytes. One renderer per thread; it keeps no state between frames except buffers. */
+ * of frame (film.h: the 2D film of Movies S1/S2; column_view.h: the 1D column), drawn into
+ * RGB bytes. One renderer per thread; it keeps no state between frames except buffers. */
 #ifndef GV_RENDERER_H
 #define GV_RENDERER_H
 
-#include "column.h"
+#include "column_view.h"
 #include "film.h"
 #include "findfile.h"
 

@@ -6,7 +6,7 @@
 #include "params.h"
 #include "preset.h"
 #include "samples.h"
-#include "text.h"
+#include "tui_text.h"
 #include "theme.h"
 #include "tui.h"
 #include "worker.h"

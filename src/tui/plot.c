@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "text.h"
+#include "tui_text.h"
 
 enum { YLABEL_W = 9 };  /* "-2.6e-11" and the axis */
 

@@ -2,8 +2,8 @@
  * into a single-channel atlas (a CPU bitmap the renderer uploads as a texture); strings
  * become textured quads in a gv_batch. UTF-8 input; characters outside the atlas are drawn
  * as '?'. */
-#ifndef GV_TEXT_H
-#define GV_TEXT_H
+#ifndef GV_FONT_H
+#define GV_FONT_H
 
 #include "geom.h"
 #include "gel_error.h"

@@ -1,7 +1,7 @@
 #include <curses.h>
 #include <string.h>
 
-#include "text.h"
+#include "tui_text.h"
 
 /* Every character the panel writes is one column wide; continuation bytes and combining
  * marks (U+0300..U+036F, as in p̄) take none. */

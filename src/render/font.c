@@ -1,4 +1,4 @@
-#include "text.h"
+#include "font.h"
 
 #include <ft2build.h>
 #include FT_FREETYPE_H

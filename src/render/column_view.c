@@ -1,4 +1,4 @@
-#include "column.h"
+#include "column_view.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -1,8 +1,8 @@
 /* The frame of a 1D (uniaxial column) run: the gel column coloured by the bound copper b at
  * its current height, the profiles of b, beta, c and a over z, and h(t) so far. Builds a
  * gv_canvas, no GL. */
-#ifndef GV_COLUMN_H
-#define GV_COLUMN_H
+#ifndef GV_COLUMN_VIEW_H
+#define GV_COLUMN_VIEW_H
 
 #include "canvas.h"
 #include "grid1d.h"
