@@ -1,5 +1,6 @@
 # Tests: one executable (or script) per concern. Suites: 'io' (presets, CSV), 'cli' (the
-# gelview command), 'fuzz' (clang builds only), and the physics suites below.
+# gelview command), 'source' (the source tree), 'fuzz' (clang builds only), and the physics
+# suites below.
 presets_dir = meson.project_source_root() / 'presets'
 bash = find_program('bash')
 # The benchmarks' clock and median (bench_util.h).
@@ -14,6 +15,9 @@ test_preset = executable('test_preset', 'test_preset.c',
 test('preset', test_preset, suite : 'io')
 
 test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
+
+test('header_names', bash, args : [files('header_names.sh'), meson.project_source_root() / 'src'],
+  suite : 'source')
 
 # --vtk (structure checked by vtk_check.py) and --checkpoint/--resume (byte-equal CSVs).
 python3 = find_program('python3', required : false)
