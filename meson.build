@@ -147,17 +147,23 @@ render_dep = declare_dependency(link_with : render_lib, include_directories : in
 # The renderer is a module that gelview loads only when a run renders (render_api.h): OSMesa
 # brings LLVM, whose start-up would cost every CSV-only run ~50 ms.
 module_install_dir = get_option('prefix') / get_option('libdir') / 'gelview'
-render_module = shared_module('gelview-render', 'src/render/module.c',
+# It exports only its entry point (module.map): the core and renderer linked into it stay
+# private, so they cannot bind to, or be bound by, the executable's copies.
+version_arg = '-DGELVIEW_VERSION="' + meson.project_version() + '"'
+module_map = files('src/render/module.map')
+module_link_args = ['-Wl,--version-script=' + meson.project_source_root() / 'src/render/module.map']
+module_c = files('src/render/module.c')
+render_module = shared_module('gelview-render', module_c,
   dependencies : [render_dep],
+  c_args : [version_arg],
+  link_args : module_link_args, link_depends : module_map,
   name_prefix : 'lib', name_suffix : 'so',
-  gnu_symbol_visibility : 'hidden',
   install : true, install_dir : module_install_dir)
 
 gelview = executable('gelview', 'src/main.c', 'src/render_load.c',
   dependencies : [io_dep, tui_dep, cc.find_library('dl', required : false)],
   include_directories : [inc_render],
-  c_args : ['-DGELVIEW_VERSION="' + meson.project_version() + '"',
-            '-DGELVIEW_MODULE_INSTALL_DIR="' + module_install_dir + '"'],
+  c_args : [version_arg, '-DGELVIEW_MODULE_INSTALL_DIR="' + module_install_dir + '"'],
   install : true)
 
 subdir('tests')

@@ -18,7 +18,7 @@ typedef enum {
 typedef struct {
     gel_status code;
     double t;        /* simulated time at which the error occurred (NaN if none) */
-    char msg[256];
+    char msg[1024];  /* room for several paths, e.g. every place a file was looked for */
 } gel_error;
 
 /* Fill *err (if non-NULL) and return code. printf-style message. */

@@ -1,10 +1,28 @@
-/* The entry point of the renderer module (render_api.h). */
+/* The entry point of the renderer module (render_api.h); the linker exports nothing else
+ * (module.map). */
 #include "render_api.h"
 
-__attribute__((visibility("default"))) const gv_render_api *gelview_render_api(void)
+/* GV_STAMP_TEST_MISMATCH builds the module of the stamp test: one layout entry more, as
+ * if its core had a type the driver's has not. */
+static const size_t layout[] = {
+    GV_RENDER_LAYOUT,
+#ifdef GV_STAMP_TEST_MISMATCH
+    0,
+#endif
+};
+
+static const gv_render_stamp stamp = {
+    .version = GELVIEW_VERSION,
+    .api = GV_RENDER_API_VERSION,
+    .n_layout = (int)(sizeof layout / sizeof layout[0]),
+    .layout = layout,
+};
+
+const gv_render_api *gelview_render_api(void)
 {
     static const gv_render_api api = {
         .version = GV_RENDER_API_VERSION,
+        .stamp = &stamp,
         .job_open = render_job_open,
         .job_advance = render_job_advance,
         .job_close = render_job_close,

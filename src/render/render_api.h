@@ -5,12 +5,42 @@
 #ifndef RENDER_API_H
 #define RENDER_API_H
 
+#include <stddef.h>
+
+#include "gel_config.h"
+#include "gel_error.h"
+#include "gel_outputs.h"
+#include "gel_stats.h"
+#include "grid1d.h"
 #include "render_job.h"
 
-enum { GV_RENDER_API_VERSION = 1 };
+enum { GV_RENDER_API_VERSION = 2 };
+
+/* The module carries its own copy of the core, which reads the simulation the driver's copy
+ * built (gel_sim is opaque, but both copies see its insides) and fills gel_error for the
+ * driver; the two copies must therefore lay these types out alike. Each side lists the
+ * sizes and offsets as its compiler saw them; a module built from another core, or by
+ * another version of gelview, is refused. Add a type here when it starts to cross. */
+#define GV_RENDER_LAYOUT \
+    sizeof(gel_config), offsetof(gel_config, model), offsetof(gel_config, front), \
+    offsetof(gel_config, event), offsetof(gel_config, grid), offsetof(gel_config, solver), \
+    offsetof(gel_config, run), offsetof(gel_config, render), \
+    sizeof(gel_model), sizeof(gel_acid_front), sizeof(gel_event), sizeof(gel_grid_opts), \
+    sizeof(gel_solver_opts), sizeof(gel_run_opts), sizeof(gel_render_opts), \
+    sizeof(gel_grid1d), sizeof(gel_stats), sizeof(gel_outputs), \
+    sizeof(gel_error), offsetof(gel_error, t), offsetof(gel_error, msg), \
+    sizeof(render_job_opts), offsetof(render_job_opts, version)
 
 typedef struct {
-    int version; /* GV_RENDER_API_VERSION of the module */
+    const char *version;   /* the gelview version the module was built with */
+    int api;               /* GV_RENDER_API_VERSION */
+    int n_layout;
+    const size_t *layout;  /* GV_RENDER_LAYOUT */
+} gv_render_stamp;
+
+typedef struct {
+    int version;   /* GV_RENDER_API_VERSION of the module: first in every version */
+    const gv_render_stamp *stamp;
     gel_status (*job_open)(const render_job_opts *o, const gel_sim *s, render_job **out,
                            gel_error *err);
     gel_status (*job_advance)(render_job *j, gel_sim *s, double t_out, gel_error *err);

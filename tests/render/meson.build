@@ -11,6 +11,16 @@ test_render = executable('test_render', 'test_render.c', synth,
   dependencies : [render_dep])
 test('render', test_render, suite : 'render', timeout : 60, env : render_env)
 
+# The module's exports and stamp (module.sh); its mismatched twin is a test-only build.
+mismatch_module = shared_module('gelview-render-mismatch', module_c,
+  dependencies : [render_dep],
+  c_args : [version_arg, '-DGV_STAMP_TEST_MISMATCH'],
+  link_args : module_link_args, link_depends : module_map,
+  name_prefix : 'lib', name_suffix : 'so')
+test('module', bash, args : [files('module.sh'), gelview, render_module, mismatch_module,
+  presets_dir, find_program('nm').full_path()],
+  suite : 'render', timeout : 60, env : render_env)
+
 test('render_cli', bash, args : [files('render_cli.sh'), gelview, presets_dir],
   suite : 'render', timeout : 60, env : render_env)
 
