@@ -9,10 +9,10 @@
 
 #include <stddef.h>
 
-#include "fields2d.h"
-#include "gel1d.h"
+#include "gel_fields.h"
 #include "gel_config.h"
 #include "gel_error.h"
+#include "gel_outputs.h"
 #include "gel_stats.h"
 #include "grid1d.h"
 
@@ -53,8 +53,8 @@ size_t gel2d_snapshot_size(const gel2d *s);
 void gel2d_snapshot_save(gel2d *s, double *buf);
 void gel2d_snapshot_load(gel2d *s, const double *buf);
 
-/* All fields on the nx physical points at the current output time (fields2d.h). */
-gel_status gel2d_fields(const gel2d *s, gel_fields2d *f, gel_error *err);
+/* All fields on the nx physical points at the current output time (gel_fields.h). */
+gel_status gel2d_fields(const gel2d *s, gel_fields *f, gel_error *err);
 
 /* Gel height 1 + u_z(x, 1) at nx points, for tests and the panel. */
 void gel2d_height_profile(const gel2d *s, double *h);

@@ -93,7 +93,7 @@ static void flow_part(const gel2d *s, const double *yp, const double *dyp, int m
     }
 }
 
-static gel_status fill_flow(const gel2d *s, gel_fields2d *f, gel_error *err)
+static gel_status fill_flow(const gel2d *s, gel_fields *f, gel_error *err)
 {
     int n = s->grid.n;
     double *dy = malloc(sizeof(double) * (size_t)s->n);
@@ -117,7 +117,7 @@ static gel_status fill_flow(const gel2d *s, gel_fields2d *f, gel_error *err)
     return GEL_OK;
 }
 
-static void fill_gel(const gel2d *s, gel_fields2d *f)
+static void fill_gel(const gel2d *s, gel_fields *f)
 {
     const double *y = s->y_out;
     int nb = s->nb;
@@ -129,28 +129,29 @@ static void fill_gel(const gel2d *s, gel_fields2d *f)
         }
         for (int i = 0; i < s->ng; i++) {
             size_t q = (size_t)i * s->nx + x;
-            f->b[q] = synth(s, y, nb, jg(i, VB), x, 0);
-            f->beta[q] = synth(s, y, nb, jg(i, VE), x, 0);
+            f->sp[GEL_SP_B][q] = synth(s, y, nb, jg(i, VB), x, 0);
+            f->sp[GEL_SP_BETA][q] = synth(s, y, nb, jg(i, VE), x, 0);
             f->p[q] = synth(s, y, nb, jg(i, VP), x, 0) - off;
         }
         for (int j = 0; j < s->grid.n; j++) {
             size_t q = (size_t)j * s->nx + x;
-            f->c[q] = synth(s, y, nb, jc(s, j), x, 0);
-            f->a[q] = synth(s, y, nb, ja(s, j), x, 0);
+            f->sp[GEL_SP_C][q] = synth(s, y, nb, jc(s, j), x, 0);
+            f->sp[GEL_SP_A][q] = synth(s, y, nb, ja(s, j), x, 0);
         }
     }
 }
 
-gel_status gel2d_fields(const gel2d *s, gel_fields2d *f, gel_error *err)
+gel_status gel2d_fields(const gel2d *s, gel_fields *f, gel_error *err)
 {
-    gel_status st = gel_fields2d_alloc(f, s->nx, s->cfg.model.Lambda, &s->grid, err);
+    gel_status st = gel_fields_alloc(f, s->nx, s->cfg.model.Lambda, &s->grid,
+                                     gel_chemistry_default(), err);
     if (st != GEL_OK)
         return st;
     f->t = s->t_out;
     fill_gel(s, f);
     st = fill_flow(s, f, err);
     if (st != GEL_OK)
-        gel_fields2d_free(f);
+        gel_fields_free(f);
     return st;
 }
 

@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "gel1d.h"
 #include "gel2d.h"
 
 /* One of the two solvers; every call dispatches on which. */
@@ -69,13 +70,28 @@ gel_status gel_sim_reconfigure(gel_sim *s, const gel_config *cfg, gel_error *err
     return s->film ? gel2d_reconfigure(s->film, cfg, err) : gel1d_reconfigure(s->column, cfg, err);
 }
 
-const gel1d *gel_sim_column(const gel_sim *s) { return s->column; }
-
-gel_status gel_sim_fields2d(const gel_sim *s, gel_fields2d *f, gel_error *err)
+/* The column's profiles as a snapshot one point wide; u(0) = 0 is not stored by gel1d. */
+static gel_status column_fields(const gel1d *g, gel_fields *f, gel_error *err)
 {
-    if (!s->film)
-        return gel_fail(err, GEL_EINVAL, gel_sim_time(s), "a 1D column has no 2D fields");
-    return gel2d_fields(s->film, f, err);
+    const gel_chemistry *ch = gel_chemistry_default();
+    const gel_field field_of[GEL_SP_DEFAULT_COUNT] = {
+        [GEL_SP_C] = GEL_FIELD_C, [GEL_SP_A] = GEL_FIELD_A, [GEL_SP_B] = GEL_FIELD_B,
+        [GEL_SP_BETA] = GEL_FIELD_BETA,
+    };
+    gel_status st = gel_fields_alloc(f, 1, 1.0, gel1d_grid(g), ch, err);
+    if (st != GEL_OK)
+        return st;
+    f->t = gel1d_time(g);
+    gel1d_field_get(g, GEL_FIELD_U, f->uz + 1);
+    gel1d_field_get(g, GEL_FIELD_P, f->p);
+    for (int i = 0; i < GEL_SP_DEFAULT_COUNT; i++)  /* gel1d's fields: the default four */
+        gel1d_field_get(g, field_of[i], f->sp[i]);
+    return GEL_OK;
+}
+
+gel_status gel_sim_fields(const gel_sim *s, gel_fields *f, gel_error *err)
+{
+    return s->film ? gel2d_fields(s->film, f, err) : column_fields(s->column, f, err);
 }
 
 size_t gel_sim_snapshot_size(const gel_sim *s)

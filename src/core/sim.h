@@ -5,10 +5,10 @@
 #ifndef SIM_H
 #define SIM_H
 
-#include "fields2d.h"
-#include "gel1d.h"
 #include "gel_config.h"
 #include "gel_error.h"
+#include "gel_fields.h"
+#include "gel_outputs.h"
 #include "gel_stats.h"
 
 typedef struct gel_sim gel_sim;
@@ -35,10 +35,8 @@ size_t gel_sim_snapshot_size(const gel_sim *s);
 void gel_sim_snapshot_save(gel_sim *s, double *buf);
 void gel_sim_snapshot_load(gel_sim *s, const double *buf);
 
-/* The 1D column, for views of its profiles; NULL for a 2D simulation. */
-const gel1d *gel_sim_column(const gel_sim *s);
-/* The 2D fields at the current time into f (allocated by the callee; free with
- * gel_fields2d_free). GEL_EINVAL for a 1D simulation. */
-gel_status gel_sim_fields2d(const gel_sim *s, gel_fields2d *f, gel_error *err);
+/* The fields at the current time into f (allocated by the callee; free with gel_fields_free),
+ * for either scene: the 1D column as one x-point of unit width (Lambda = 1), without flow. */
+gel_status gel_sim_fields(const gel_sim *s, gel_fields *f, gel_error *err);
 
 #endif

@@ -6,7 +6,7 @@
 
 #include <stdio.h>
 
-#include "gel1d.h"
+#include "gel_outputs.h"
 
 /* The column names, comma-separated; the first six are fixed by the project's contract. */
 extern const char csv_header[];

@@ -8,7 +8,6 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "gel1d.h"
 
 struct vtk_series {
     char *dir;
@@ -21,9 +20,10 @@ struct vtk_series {
 /* The fields on the output grid: nxp x 1 x nz points, x fastest. */
 typedef struct {
     int nxp, nz;
+    const gel_chemistry *chem;
     double *x, *z;
-    double *c, *a, *b, *beta, *p, *ux, *uz;
-    double *vel;     /* 3 per point; NULL for the 1D column */
+    double *sp[GEL_SPECIES_MAX], *p, *ux, *uz;
+    double *vel;     /* 3 per point; NULL for a column one point wide (it has no flow) */
 } grid_data;
 
 static const char PVD_NAME[] = "gel.pvd";
@@ -128,25 +128,33 @@ static void write_array(FILE *f, const char *indent, const char *name, int ncomp
 
 static void grid_free(grid_data *g)
 {
-    double **all[] = { &g->x, &g->z, &g->c, &g->a, &g->b, &g->beta, &g->p, &g->ux, &g->uz,
-                       &g->vel };
+    double **all[] = { &g->x, &g->z, &g->p, &g->ux, &g->uz, &g->vel };
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) {
         free(*all[i]);
         *all[i] = NULL;
     }
+    for (int i = 0; i < GEL_SPECIES_MAX; i++) {
+        free(g->sp[i]);
+        g->sp[i] = NULL;
+    }
 }
 
-static gel_status grid_alloc(grid_data *g, int nxp, int nz, int with_velocity, gel_error *err)
+static gel_status grid_alloc(grid_data *g, const gel_fields *f, gel_error *err)
 {
-    size_t np = (size_t)nxp * (size_t)nz;
-    *g = (grid_data){ .nxp = nxp, .nz = nz };
+    /* A column one point wide is written at both edges, x = 0 and Lambda, so that ParaView
+     * shows it as a strip. */
+    int nxp = f->nx > 1 ? f->nx : 2;
+    size_t np = (size_t)nxp * (size_t)f->z.n;
+    *g = (grid_data){ .nxp = nxp, .nz = f->z.n, .chem = f->chem };
     g->x = malloc(sizeof(double) * (size_t)nxp);
-    g->z = malloc(sizeof(double) * (size_t)nz);
-    double **fields[] = { &g->c, &g->a, &g->b, &g->beta, &g->p, &g->ux, &g->uz };
+    g->z = malloc(sizeof(double) * (size_t)f->z.n);
+    double **fields[] = { &g->p, &g->ux, &g->uz };
     int ok = g->x && g->z;
     for (size_t i = 0; i < sizeof fields / sizeof fields[0]; i++)
         ok = (*fields[i] = malloc(sizeof(double) * np)) && ok;
-    if (with_velocity)
+    for (int i = 0; i < f->chem->n; i++)
+        ok = (g->sp[i] = malloc(sizeof(double) * np)) && ok;
+    if (f->nx > 1)
         ok = (g->vel = calloc(3 * np, sizeof(double))) && ok;
     if (!ok) {
         grid_free(g);
@@ -164,83 +172,42 @@ static double face_to_centre(const gel_grid1d *z, const double *uf, int nx, int 
            w * uf[(size_t)(iz + 1) * (size_t)nx + (size_t)ix];
 }
 
-/* Copies the 2D snapshot f onto the output grid g (same point order: x fastest). */
-static void fill_2d(const gel_fields2d *f, grid_data *g)
+/* Output point q = (row k, x-point i) from the snapshot's column ix; NaN where the field
+ * does not live (bound species, p and u above the gel). */
+static void fill_point(const gel_fields *f, grid_data *g, int k, int ix, size_t q)
 {
-    int nx = f->nx, n = f->z.n, ng = f->z.n_gel;
-    for (int i = 0; i < nx; i++)
-        g->x[i] = i * f->Lambda / nx;
-    for (int k = 0; k < n; k++)
-        g->z[k] = f->z.center[k];
-    for (int k = 0; k < n; k++)
-        for (int i = 0; i < nx; i++) {
-            size_t q = (size_t)k * (size_t)nx + (size_t)i;
-            int gel = k < ng;
-            g->c[q] = f->c[q];
-            g->a[q] = f->a[q];
-            g->b[q] = gel ? f->b[q] : NAN;
-            g->beta[q] = gel ? f->beta[q] : NAN;
-            g->p[q] = gel ? f->p[q] : NAN;
-            g->ux[q] = gel ? face_to_centre(&f->z, f->ux, nx, i, k) : NAN;
-            g->uz[q] = gel ? face_to_centre(&f->z, f->uz, nx, i, k) : NAN;
-            g->vel[3 * q] = f->vx[q];
-            g->vel[3 * q + 1] = 0;
-            g->vel[3 * q + 2] = f->vz[q];
-        }
+    size_t src = (size_t)k * (size_t)f->nx + (size_t)ix;
+    int gel = k < f->z.n_gel;
+    for (int i = 0; i < f->chem->n; i++)
+        g->sp[i][q] = f->chem->sp[i].mobile || gel ? f->sp[i][src] : NAN;
+    g->p[q] = gel ? f->p[src] : NAN;
+    g->ux[q] = gel ? face_to_centre(&f->z, f->ux, f->nx, ix, k) : NAN;
+    g->uz[q] = gel ? face_to_centre(&f->z, f->uz, f->nx, ix, k) : NAN;
+    if (g->vel) {
+        g->vel[3 * q] = f->vx[src];
+        g->vel[3 * q + 1] = 0;
+        g->vel[3 * q + 2] = f->vz[src];
+    }
 }
 
-static gel_status gather_2d(const gel_sim *s, grid_data *g, gel_error *err)
+/* The snapshot of s on the output grid g (same point order: x fastest). */
+static gel_status gather(const gel_sim *s, grid_data *g, gel_error *err)
 {
-    gel_fields2d f;
-    gel_status st = gel_sim_fields2d(s, &f, err);
+    gel_fields f;
+    gel_status st = gel_sim_fields(s, &f, err);
     if (st != GEL_OK)
         return st;
-    st = grid_alloc(g, f.nx, f.z.n, 1, err);
-    if (st == GEL_OK)
-        fill_2d(&f, g);
-    gel_fields2d_free(&f);
-    return st;
-}
-
-/* The 1D column on two x points; u at the faces 1..n_gel from the solver, u(0) = 0. */
-static gel_status gather_1d(const gel_sim *s, grid_data *g, gel_error *err)
-{
-    const gel1d *col = gel_sim_column(s);
-    const gel_grid1d *z = gel1d_grid(col);
-    int n = z->n, ng = z->n_gel;
-    double *prof[5] = { NULL };
-    const gel_field which[5] = { GEL_FIELD_C, GEL_FIELD_A, GEL_FIELD_B, GEL_FIELD_BETA,
-                                 GEL_FIELD_P };
-    double *uf = calloc((size_t)ng + 1, sizeof(double));
-    int ok = uf != NULL;
-    for (int i = 0; i < 5; i++)
-        ok = (prof[i] = malloc(sizeof(double) * gel1d_field_size(col, which[i]))) && ok;
-    gel_status st = ok ? grid_alloc(g, 2, n, 0, err)
-                       : gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+    st = grid_alloc(g, &f, err);
     if (st == GEL_OK) {
-        for (int i = 0; i < 5; i++)
-            gel1d_field_get(col, which[i], prof[i]);
-        gel1d_field_get(col, GEL_FIELD_U, uf + 1);
-        g->x[0] = 0;
-        g->x[1] = 1;
-        for (int k = 0; k < n; k++) {
-            int gel = k < ng;
-            g->z[k] = z->center[k];
-            for (int i = 0; i < 2; i++) {
-                size_t q = 2 * (size_t)k + (size_t)i;
-                g->c[q] = prof[0][k];
-                g->a[q] = prof[1][k];
-                g->b[q] = gel ? prof[2][k] : NAN;
-                g->beta[q] = gel ? prof[3][k] : NAN;
-                g->p[q] = gel ? prof[4][k] : NAN;
-                g->ux[q] = gel ? 0 : NAN;
-                g->uz[q] = gel ? face_to_centre(z, uf, 1, 0, k) : NAN;
-            }
+        for (int i = 0; i < g->nxp; i++)
+            g->x[i] = i * f.Lambda / (f.nx > 1 ? f.nx : 1);
+        for (int k = 0; k < g->nz; k++) {
+            g->z[k] = f.z.center[k];
+            for (int i = 0; i < g->nxp; i++)
+                fill_point(&f, g, k, i % f.nx, (size_t)k * (size_t)g->nxp + (size_t)i);
         }
     }
-    for (int i = 0; i < 5; i++)
-        free(prof[i]);
-    free(uf);
+    gel_fields_free(&f);
     return st;
 }
 
@@ -259,12 +226,11 @@ static void write_vtr(FILE *f, const grid_data *g, double t)
                "format=\"ascii\">%.17g</DataArray>\n"
                "    </FieldData>\n", t);
     fprintf(f, "    <Piece Extent=\"0 %d 0 0 0 %d\">\n", g->nxp - 1, g->nz - 1);
-    fprintf(f, "      <PointData Scalars=\"c\"%s>\n", g->vel ? " Vectors=\"velocity\"" : "");
+    fprintf(f, "      <PointData Scalars=\"%s\"%s>\n", g->chem->sp[0].name,
+            g->vel ? " Vectors=\"velocity\"" : "");
     const char *in = "        ";
-    write_array(f, in, "c", 1, g->c, np);
-    write_array(f, in, "a", 1, g->a, np);
-    write_array(f, in, "b", 1, g->b, np);
-    write_array(f, in, "beta", 1, g->beta, np);
+    for (int i = 0; i < g->chem->n; i++)
+        write_array(f, in, g->chem->sp[i].name, 1, g->sp[i], np);
     write_array(f, in, "p", 1, g->p, np);
     write_array(f, in, "u_x", 1, g->ux, np);
     write_array(f, in, "u_z", 1, g->uz, np);
@@ -391,7 +357,7 @@ void vtk_series_free(vtk_series **pv)
 gel_status vtk_series_write(vtk_series *v, const gel_sim *s, gel_error *err)
 {
     grid_data g;
-    gel_status st = gel_sim_dimension(s) == 2 ? gather_2d(s, &g, err) : gather_1d(s, &g, err);
+    gel_status st = gather(s, &g, err);
     if (st != GEL_OK)
         return st;
     char name[40], tmpname[48];

@@ -13,8 +13,9 @@
  *       cell centres: dimensions 2 x 1 x n.
  * Point data, Float64, base64-encoded binary (format="binary", UInt32 byte-count header,
  * little or big endian as the machine is):
- *   c, a              free copper and acid, every cell
- *   b, beta, p        bound copper, bound acid and pore pressure: gel cells, NaN above
+ *   one array per species of the chemistry (species.h), named by it: a mobile species
+ *   (c, a: free copper and acid) in every cell, a bound one (b, beta) in the gel cells, NaN above
+ *   p                 pore pressure: gel cells, NaN above
  *   u_x, u_z          the gel's displacement, interpolated linearly from the gel's faces
  *                     to its cell centres: gel cells, NaN above (1D: u_x = 0 in the gel)
  *   velocity          2D only: the lab-frame fluid velocity (vx, 0, vz), every cell (q in

@@ -112,14 +112,14 @@ void gv_film_layout_get(const gv_canvas *c, int w, int h, const gv_film_style *s
 /* ---- field values ---- */
 
 /* The value of `field` in cell iz at x-point ix; NaN where the region has no such field. */
-static double cell_value(const gel_fields2d *f, int field, int iz, int ix)
+static double cell_value(const gel_fields *f, int field, int iz, int ix)
 {
     size_t k = (size_t)iz * (size_t)f->nx + (size_t)ix;
     int gel = iz < f->z.n_gel;
     switch (field) {
-    case GEL_RFIELD_B: return gel ? f->b[k] : NAN;
-    case GEL_RFIELD_C: return f->c[k];
-    case GEL_RFIELD_A: return f->a[k];
+    case GEL_RFIELD_B: return gel ? f->sp[GEL_SP_B][k] : NAN;
+    case GEL_RFIELD_C: return f->sp[GEL_SP_C][k];
+    case GEL_RFIELD_A: return f->sp[GEL_SP_A][k];
     case GEL_RFIELD_SPEED: return hypot(f->vx[k], f->vz[k]);
     case GEL_RFIELD_PRESSURE: return gel ? f->p[k] : NAN;
     default: return NAN;
@@ -127,7 +127,7 @@ static double cell_value(const gel_fields2d *f, int field, int iz, int ix)
 }
 
 /* At gel face j: the mean of the gel cells on either side (the nearer one at the ends). */
-static double face_value(const gel_fields2d *f, int field, int j, int ix)
+static double face_value(const gel_fields *f, int field, int j, int ix)
 {
     int lo = j > 0 ? j - 1 : 0, hi = j < f->z.n_gel ? j : f->z.n_gel - 1;
     return 0.5 * (cell_value(f, field, lo, ix) + cell_value(f, field, hi, ix));
@@ -136,7 +136,7 @@ static double face_value(const gel_fields2d *f, int field, int j, int ix)
 /* ---- meshes ---- */
 
 typedef struct {
-    const gel_fields2d *f;
+    const gel_fields *f;
     const gv_film_style *st;
     film_map m;
     int cols;          /* nx + 1: column nx repeats column 0 at x = Lambda (periodic) */
@@ -145,7 +145,7 @@ typedef struct {
 
 static void gel_vertices(film_ctx *fc)
 {
-    const gel_fields2d *f = fc->f;
+    const gel_fields *f = fc->f;
     double e = fc->st->exaggerate, dx = f->Lambda / f->nx;
     for (int j = 0; j <= f->z.n_gel; j++)
         for (int i = 0; i < fc->cols; i++) {
@@ -183,7 +183,7 @@ static void gel_mesh(film_ctx *fc, gv_grid *g)
 {
     enum { MAX_RUN = 64 };
     const float tol = 0.05f;  /* pixels */
-    const gel_fields2d *f = fc->f;
+    const gel_fields *f = fc->f;
     const gv_scale *sc = &fc->st->scale[fc->st->gel_field];
     int rows = f->z.n_gel + 1;
     float *s = gv_grid_reset(g, fc->cols, rows);
@@ -229,7 +229,7 @@ static void gel_mesh(film_ctx *fc, gv_grid *g)
  * the band at the surface, which follows the surface column by column. */
 static void sup_mesh(film_ctx *fc, gv_grid *g)
 {
-    const gel_fields2d *f = fc->f;
+    const gel_fields *f = fc->f;
     const gv_scale *sc = &fc->st->scale[fc->st->sup_field];
     int ng = f->z.n_gel, ns = f->z.n_sup, rows = ns + 2;
     float *s = gv_grid_reset(g, fc->cols, rows);
@@ -274,7 +274,7 @@ static void sup_mesh(film_ctx *fc, gv_grid *g)
 /* The deformed mesh grid: about 50 columns and 6 rows of its lines, and the surface. */
 static void mesh_lines(film_ctx *fc, gv_batch *b, float unit)
 {
-    const gel_fields2d *f = fc->f;
+    const gel_fields *f = fc->f;
     int ng = f->z.n_gel, kx = f->nx / 50 > 1 ? f->nx / 50 : 1, kz = ng / 6 > 1 ? ng / 6 : 1;
     const gv_rgba grid = { 0.12f, 0.14f, 0.22f, 0.55f }, edge = { 0.05f, 0.05f, 0.1f, 1 };
     float *x = malloc(sizeof(float) * (size_t)(fc->cols > ng + 1 ? fc->cols : ng + 1));
@@ -308,7 +308,7 @@ typedef struct {
 } flow_ctx;
 
 /* Bilinear interpolation of the cell-centred lab-frame velocity at (x, z). */
-static void velocity(const gel_fields2d *f, double x, double z, double *vx, double *vz)
+static void velocity(const gel_fields *f, double x, double z, double *vx, double *vz)
 {
     const double *zc = f->z.center;
     int n = f->z.n, lo = 0, hi = n - 1;
@@ -448,7 +448,7 @@ static void axes(gv_canvas *c, const gv_film_layout *l, const film_map *m, doubl
     gv_label(c, GV_FONT_LARGE, title, 0.5f * (p[0] + p[2]), 0.5f * p[1], GV_CENTER, GV_MIDDLE, 0);
 }
 
-gel_status gv_film_build(gv_canvas *c, int w, int h, const gel_fields2d *f,
+gel_status gv_film_build(gv_canvas *c, int w, int h, const gel_fields *f,
                          const gv_film_style *st, gel_error *err)
 {
     gv_canvas_clear(c);

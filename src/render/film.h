@@ -7,7 +7,7 @@
 #define GV_FILM_H
 
 #include "canvas.h"
-#include "fields2d.h"
+#include "gel_fields.h"
 #include "gel_config.h"
 
 typedef struct {
@@ -32,7 +32,7 @@ typedef struct {
 void gv_film_layout_get(const gv_canvas *c, int w, int h, const gv_film_style *st,
                         gv_film_layout *l);
 /* Fills c (cleared first) for the fields f; GEL_ENOMEM if memory ran out. */
-gel_status gv_film_build(gv_canvas *c, int w, int h, const gel_fields2d *f,
+gel_status gv_film_build(gv_canvas *c, int w, int h, const gel_fields *f,
                          const gv_film_style *st, gel_error *err);
 
 /* Field names for colour-bar labels, and their symbols for small frames. */

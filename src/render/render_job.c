@@ -21,10 +21,9 @@ struct render_job {
     int nh, caph;
 };
 
+/* h(t) so far, for the column view (kept for either scene: a few doubles per row). */
 static int push_h(render_job *j, const gel_sim *s)
 {
-    if (gel_sim_dimension(s) != 1)
-        return 0;
     if (j->nh == j->caph) {
         int cap = j->caph ? 2 * j->caph : 1024;
         double *t = realloc(j->ht, sizeof(double) * (size_t)cap);
@@ -72,49 +71,36 @@ gel_status render_job_open(const render_job_opts *o, const gel_sim *s, render_jo
     return GEL_OK;
 }
 
-/* The 1D column view of the current state. */
-static gel_status render_column(render_job *j, const gel_sim *s, unsigned char *rgb,
-                                gel_error *err)
+/* The column view (profiles and h(t)) of a snapshot one point wide. */
+static gel_status render_column(render_job *j, const gel_sim *s, const gel_fields *f,
+                                unsigned char *rgb, gel_error *err)
 {
-    const gel1d *g = gel_sim_column(s);
-    const gel_grid1d *z = gel1d_grid(g);
     const gel_config *cfg = gel_sim_config(s);
-    size_t nc = gel1d_field_size(g, GEL_FIELD_C);
-    size_t ng = (size_t)z->n_gel;
-    double *buf = malloc(sizeof(double) * (ng * 3 + nc * 2));
-    if (!buf)
-        return gel_fail(err, GEL_ENOMEM, gel_sim_time(s), "render: out of memory");
-    double *u = buf, *b = u + ng, *beta = b + ng, *c = beta + ng, *a = c + nc;
-    gel1d_field_get(g, GEL_FIELD_U, u);
-    gel1d_field_get(g, GEL_FIELD_B, b);
-    gel1d_field_get(g, GEL_FIELD_BETA, beta);
-    gel1d_field_get(g, GEL_FIELD_C, c);
-    gel1d_field_get(g, GEL_FIELD_A, a);
-    gv_column col = { .z = z, .u = u, .b = b, .beta = beta, .c = c, .a = a,
-                      .t = gel_sim_time(s), .t_end = cfg->run.t_end, .ht = j->ht, .hh = j->hh,
+    gv_column col = { .z = &f->z, .u = f->uz + 1, .b = f->sp[GEL_SP_B],
+                      .beta = f->sp[GEL_SP_BETA], .c = f->sp[GEL_SP_C], .a = f->sp[GEL_SP_A],
+                      .t = f->t, .t_end = cfg->run.t_end, .ht = j->ht, .hh = j->hh,
                       .nh = j->nh, .phi_star = cfg->model.phi_star,
                       .b_scale = j->film.scale[GEL_RFIELD_B] };
-    gel_status st = gv_render_column(j->r, &col, rgb, err);
-    free(buf);
-    return st;
+    return gv_render_column(j->r, &col, rgb, err);
 }
 
-static gel_status render_film(render_job *j, const gel_sim *s, unsigned char *rgb,
-                              gel_error *err)
+/* The current state into rgb: the column view for one x-point, else the film. */
+static gel_status render_state(render_job *j, const gel_sim *s, unsigned char *rgb,
+                               gel_error *err)
 {
-    gel_fields2d f;
-    if (gel_sim_fields2d(s, &f, err))
+    gel_fields f;
+    if (gel_sim_fields(s, &f, err))
         return err->code;
-    gel_status st = gv_render_film(j->r, &f, &j->film, rgb, err);
-    gel_fields2d_free(&f);
+    gel_status st = f.nx == 1 ? render_column(j, s, &f, rgb, err)
+                              : gv_render_film(j->r, &f, &j->film, rgb, err);
+    gel_fields_free(&f);
     return st;
 }
 
 static gel_status render_now(render_job *j, const gel_sim *s, gel_error *err)
 {
     unsigned char *rgb = gv_sink_buffer(j->sink);
-    gel_status st = gel_sim_dimension(s) == 1 ? render_column(j, s, rgb, err)
-                                               : render_film(j, s, rgb, err);
+    gel_status st = render_state(j, s, rgb, err);
     if (st == GEL_OK)
         st = gv_sink_submit(j->sink, gel_sim_time(s), err);
     return st;
@@ -180,7 +166,7 @@ gel_status render_snapshot(const gel_sim *s, const char *path, const char *prese
     if (st == GEL_OK && push_h(&j, s))
         st = gel_fail(err, GEL_ENOMEM, NAN, "render: out of memory");
     if (st == GEL_OK)
-        st = gel_sim_dimension(s) == 1 ? render_column(&j, s, rgb, err) : render_film(&j, s, rgb, err);
+        st = render_state(&j, s, rgb, err);
     if (st == GEL_OK) {
         char t[32];
         snprintf(t, sizeof t, "%.6g", gel_sim_time(s));

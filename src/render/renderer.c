@@ -109,7 +109,7 @@ static gel_status draw_canvas(gv_renderer *r, unsigned char *rgb, gel_error *err
     return GEL_OK;
 }
 
-gel_status gv_render_film(gv_renderer *r, const gel_fields2d *f, const gv_film_style *st,
+gel_status gv_render_film(gv_renderer *r, const gel_fields *f, const gv_film_style *st,
                           unsigned char *rgb, gel_error *err)
 {
     if (gv_film_build(&r->canvas, r->setup.width, r->setup.height, f, st, err))

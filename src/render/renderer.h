@@ -20,7 +20,7 @@ gel_status gv_renderer_create(const gv_setup *s, gv_renderer **out, gel_error *e
 void gv_renderer_free(gv_renderer **r);
 
 /* Frames into rgb (width * height * 3 bytes, top row first). */
-gel_status gv_render_film(gv_renderer *r, const gel_fields2d *f, const gv_film_style *st,
+gel_status gv_render_film(gv_renderer *r, const gel_fields *f, const gv_film_style *st,
                           unsigned char *rgb, gel_error *err);
 gel_status gv_render_column(gv_renderer *r, const gv_column *col, unsigned char *rgb,
                             gel_error *err);

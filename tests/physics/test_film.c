@@ -55,7 +55,7 @@ static double asymmetry(const gel2d *s)
 
 static scene_row observe(const gel2d *s, double t)
 {
-    gel_fields2d f;
+    gel_fields f;
     gel_error err;
     if (gel2d_fields(s, &f, &err) != GEL_OK)
         exit(1);
@@ -63,7 +63,7 @@ static scene_row observe(const gel2d *s, double t)
     scene_row r = { .t = t };
     r.centre_minus_far = f.uz[(size_t)ng * nx + nx / 2] - f.uz[(size_t)ng * nx];
     r.vz_centre = f.vz[(size_t)ng * nx + nx / 2]; /* first supernatant cell over the centre */
-    gel_fields2d_free(&f);
+    gel_fields_free(&f);
     r.spread = film_spread(s, &r.x_max);
     r.asym = asymmetry(s);
     return r;

@@ -31,7 +31,7 @@ int main(void)
         fprintf(stderr, "bench_render: %s\n", so.dir ? err.msg : "mkdtemp failed");
         return 1;
     }
-    gel_fields2d f[FRAMES];
+    gel_fields f[FRAMES];
     double frame[FRAMES], render[FRAMES];
     for (int i = 0; i < FRAMES; i++)
         if (synth_fields(&cfg, 512, 0.05 * i, &f[i], &err))
@@ -63,7 +63,7 @@ int main(void)
         char path[128];
         snprintf(path, sizeof path, "%s/frame_%05d.png", dir, i);
         remove(path);
-        gel_fields2d_free(&f[i]);
+        gel_fields_free(&f[i]);
     }
     rmdir(dir);
     gv_renderer_free(&r);

@@ -29,7 +29,7 @@ static void vortex(double x, double z, double t, double Lambda, double *vx, doub
     *vz = -S * dbump(x, Lambda) * w * 20;  /* lateral exaggeration: visible over 50 H */
 }
 
-static void gel_column(const gel_config *cfg, gel_fields2d *f, int ix, double t)
+static void gel_column(const gel_config *cfg, gel_fields *f, int ix, double t)
 {
     const gel_model *m = &cfg->model;
     double x = ix * f->Lambda / f->nx, g = bump(x, f->Lambda);
@@ -43,19 +43,19 @@ static void gel_column(const gel_config *cfg, gel_fields2d *f, int ix, double t)
     for (int j = 0; j < f->z.n_gel; j++) {
         double z = f->z.center[j];
         size_t k = (size_t)j * (size_t)f->nx + (size_t)ix;
-        f->b[k] = m->phi_star / 2 / (1 + exp((z - front) / 0.05));
-        f->beta[k] = m->phi_star - 2 * f->b[k];
+        f->sp[GEL_SP_B][k] = m->phi_star / 2 / (1 + exp((z - front) / 0.05));
+        f->sp[GEL_SP_BETA][k] = m->phi_star - 2 * f->sp[GEL_SP_B][k];
         f->p[k] = -m->K * m->phi_p * m->phi_p / 2 - 0.3 * amp;
     }
 }
 
-gel_status synth_fields(const gel_config *cfg, int nx, double t, gel_fields2d *f, gel_error *err)
+gel_status synth_fields(const gel_config *cfg, int nx, double t, gel_fields *f, gel_error *err)
 {
     gel_grid1d g;
     gel_status st = gel_grid1d_build(&cfg->grid, cfg->model.alpha, &g, err);
     if (st)
         return st;
-    st = gel_fields2d_alloc(f, nx, cfg->model.Lambda, &g, err);
+    st = gel_fields_alloc(f, nx, cfg->model.Lambda, &g, gel_chemistry_default(), err);
     gel_grid1d_free(&g);
     if (st)
         return st;
@@ -67,8 +67,8 @@ gel_status synth_fields(const gel_config *cfg, int nx, double t, gel_fields2d *f
             size_t k = (size_t)j * (size_t)nx + (size_t)ix;
             double z = f->z.center[j], zeta = 1 + (z - 1) / cfg->model.alpha;
             vortex(x, z, t, f->Lambda, &f->vx[k], &f->vz[k]);
-            f->a[k] = cfg->front.phi_i / 2 * (1 + tanh(cfg->front.Gamma * (zeta - 1.02 + 0.01 * t)));
-            f->c[k] = cfg->model.phi_star / 4 * exp(-fabs(z - 1) / (0.3 + t)) * (t > 0);
+            f->sp[GEL_SP_A][k] = cfg->front.phi_i / 2 * (1 + tanh(cfg->front.Gamma * (zeta - 1.02 + 0.01 * t)));
+            f->sp[GEL_SP_C][k] = cfg->model.phi_star / 4 * exp(-fabs(z - 1) / (0.3 + t)) * (t > 0);
         }
     }
     return GEL_OK;

@@ -77,13 +77,13 @@ static gv_renderer *renderer(const gv_search *shaders, const gv_search *fonts, g
 
 static void film_at(gv_renderer *r, const gel_config *cfg, double t, unsigned char *rgb)
 {
-    gel_fields2d f;
+    gel_fields f;
     gel_error err;
     gv_film_style st;
     gv_film_style_from_config(cfg, &st);
     check(synth_fields(cfg, 128, t, &f, &err) == GEL_OK, "synth: %s", err.msg);
     check(gv_render_film(r, &f, &st, rgb, &err) == GEL_OK, "film t = %g: %s", t, err.msg);
-    gel_fields2d_free(&f);
+    gel_fields_free(&f);
 }
 
 static void test_film(gv_renderer *r, const gel_config *cfg)
@@ -132,17 +132,11 @@ static void test_column(gv_renderer *r, const gel_config *cfg)
     for (int k = 0; k < 2; k++) {
         if (k == 1)
             check(gel_sim_advance(s, 3.0, &err) == GEL_OK, "advance: %s", err.msg);
-        const gel1d *g = gel_sim_column(s);
-        const gel_grid1d *z = gel1d_grid(g);
-        double *u = malloc(sizeof(double) * 6 * (size_t)z->n);
-        double *b = u + z->n, *be = b + z->n, *cc = be + z->n, *aa = cc + z->n;
-        gel1d_field_get(g, GEL_FIELD_U, u);
-        gel1d_field_get(g, GEL_FIELD_B, b);
-        gel1d_field_get(g, GEL_FIELD_BETA, be);
-        gel1d_field_get(g, GEL_FIELD_C, cc);
-        gel1d_field_get(g, GEL_FIELD_A, aa);
+        gel_fields f;
+        check(gel_sim_fields(s, &f, &err) == GEL_OK && f.nx == 1, "1D fields: %s", err.msg);
         ht[1] = gel_sim_time(s);
-        gv_column col = { .z = z, .u = u, .b = b, .beta = be, .c = cc, .a = aa,
+        gv_column col = { .z = &f.z, .u = f.uz + 1, .b = f.sp[GEL_SP_B],
+                          .beta = f.sp[GEL_SP_BETA], .c = f.sp[GEL_SP_C], .a = f.sp[GEL_SP_A],
                           .t = gel_sim_time(s), .t_end = 12, .ht = ht, .hh = hh, .nh = k + 1,
                           .phi_star = c.model.phi_star, .b_scale = bs };
         check(gv_render_column(r, &col, rgb, &err) == GEL_OK, "column: %s", err.msg);
@@ -151,7 +145,7 @@ static void test_column(gv_renderer *r, const gel_config *cfg)
             check(blue_dominant(m), "1D t = 0: column not blue: %.0f %.0f %.0f", m[0], m[1], m[2]);
         else
             check(pale(m), "1D t = 3: column not pale: %.0f %.0f %.0f", m[0], m[1], m[2]);
-        free(u);
+        gel_fields_free(&f);
     }
     free(rgb);
     gel_sim_free(&s);
@@ -179,12 +173,12 @@ static void test_real_film(gv_renderer *r)
     float gy0 = l.ymid + 0.3f * (l.plot[3] - l.ymid), gy1 = l.plot[3] - 1;
     const double times[3] = { 0, 0.3, 3 };
     for (int k = 0; k < 3; k++) {
-        gel_fields2d f;
+        gel_fields f;
         double m[3];
         check(gel_sim_advance(s, times[k], &err) == GEL_OK, "2D advance: %s", err.msg);
-        check(gel_sim_fields2d(s, &f, &err) == GEL_OK, "2D fields: %s", err.msg);
+        check(gel_sim_fields(s, &f, &err) == GEL_OK, "2D fields: %s", err.msg);
         check(gv_render_film(r, &f, &st, rgb, &err) == GEL_OK, "2D film: %s", err.msg);
-        gel_fields2d_free(&f);
+        gel_fields_free(&f);
         mean_rgb(rgb, l.plot[0] + 1, gy0, l.plot[2] - 1, gy1, m);
         if (k == 0)
             check(blue_dominant(m), "2D t = 0: gel not blue: %.0f %.0f %.0f", m[0], m[1], m[2]);

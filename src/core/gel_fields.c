@@ -1,4 +1,4 @@
-#include "fields2d.h"
+#include "gel_fields.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -12,12 +12,18 @@ static double *copy_of(const double *v, int n)
     return c;
 }
 
-gel_status gel_fields2d_alloc(gel_fields2d *f, int nx, double Lambda, const gel_grid1d *z,
-                              gel_error *err)
+int gel_fields_species_rows(const gel_fields *f, int i)
+{
+    return f->chem->sp[i].mobile ? f->z.n : f->z.n_gel;
+}
+
+gel_status gel_fields_alloc(gel_fields *f, int nx, double Lambda, const gel_grid1d *z,
+                            const gel_chemistry *chem, gel_error *err)
 {
     memset(f, 0, sizeof *f);
     f->nx = nx;
     f->Lambda = Lambda;
+    f->chem = chem;
     f->z = (gel_grid1d){ .n_gel = z->n_gel, .n_sup = z->n_sup, .n = z->n };
     f->z.face = copy_of(z->face, z->n + 1);
     f->z.center = copy_of(z->center, z->n);
@@ -28,25 +34,28 @@ gel_status gel_fields2d_alloc(gel_fields2d *f, int nx, double Lambda, const gel_
     f->uz = calloc(nodes, sizeof(double));
     f->vx = calloc(all, sizeof(double));
     f->vz = calloc(all, sizeof(double));
-    f->c = calloc(all, sizeof(double));
-    f->a = calloc(all, sizeof(double));
-    f->b = calloc(gel, sizeof(double));
-    f->beta = calloc(gel, sizeof(double));
     f->p = calloc(gel, sizeof(double));
-    if (!f->z.face || !f->z.center || !f->z.width || !f->ux || !f->uz || !f->vx || !f->vz ||
-        !f->c || !f->a || !f->b || !f->beta || !f->p) {
-        gel_fields2d_free(f);
-        return gel_fail(err, GEL_ENOMEM, NAN, "fields2d: out of memory");
+    int ok = f->z.face && f->z.center && f->z.width && f->ux && f->uz && f->vx && f->vz && f->p;
+    for (int i = 0; i < chem->n; i++)
+        ok = (f->sp[i] = calloc((size_t)gel_fields_species_rows(f, i) * (size_t)nx,
+                                sizeof(double))) && ok;
+    if (!ok) {
+        gel_fields_free(f);
+        return gel_fail(err, GEL_ENOMEM, NAN, "fields: out of memory");
     }
     return GEL_OK;
 }
 
-void gel_fields2d_free(gel_fields2d *f)
+void gel_fields_free(gel_fields *f)
 {
-    double **all[] = { &f->ux, &f->uz, &f->vx, &f->vz, &f->c, &f->a, &f->b, &f->beta, &f->p };
+    double **all[] = { &f->ux, &f->uz, &f->vx, &f->vz, &f->p };
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) {
         free(*all[i]);
         *all[i] = NULL;
+    }
+    for (int i = 0; i < GEL_SPECIES_MAX; i++) {
+        free(f->sp[i]);
+        f->sp[i] = NULL;
     }
     gel_grid1d_free(&f->z);
 }
