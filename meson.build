@@ -69,6 +69,7 @@ core_lib = static_library('gelcore',
   'src/core/gel2d_flow.c',
   'src/core/stokes.c',
   'src/core/gel_fields.c',
+  'src/core/output_table.c',
   'src/core/sim.c',
   include_directories : inc_core,
   dependencies : [m_dep, suitesparse_dep, fftw_dep, omp_dep])

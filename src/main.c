@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "csv.h"
+#include "output_table.h"
 #include "sim.h"
 #include "preset.h"
 #include "render_load.h"
@@ -81,6 +82,17 @@ static void print_keys(FILE *f)
     }
 }
 
+/* The CSV columns, from the output table. */
+static void print_columns(FILE *f)
+{
+    size_t count;
+    const gel_output_desc *t = gel_output_table(&count);
+    fprintf(f, "%-18s %-26s %s\n", "CSV COLUMN", "UNIT", "MEANING: HOW COMPUTED");
+    for (size_t i = 0; i < count; i++)
+        fprintf(f, "%-18s %-26s %s: %s\n", t[i].name, t[i].unit, t[i].meaning, t[i].computed);
+    fputc('\n', f);
+}
+
 static void print_help(FILE *f)
 {
     fputs("Usage: gelview --headless PRESET [--until T] [--csv FILE] [--set KEY=VALUE]... [--quiet]\n"
@@ -95,8 +107,7 @@ static void print_help(FILE *f)
           "  --until T        end the run at time T (tau), overriding run.t_end\n"
           "  --csv FILE       write the time series to FILE ('-': standard output), one row\n"
           "                   per run.output_dt from t = 0, flushed as it is produced; the\n"
-          "                   columns are t,h,bound_cu,cu_total,acid_total,p_avg,bound_acid,\n"
-          "                   c_interface,steps,dt\n"
+          "                   columns are listed below\n"
           "  --set KEY=VALUE  override a preset key (repeatable, applied in order)\n"
           "  --frames DIR     render a frame every render.frame_every to DIR/frame_00000.png,\n"
           "                   ... (a 1D preset gives its column view: profiles and h(t))\n"
@@ -123,6 +134,7 @@ static void print_help(FILE *f)
           "Without event.time there is no acid-replacement event. Units: lengths in H (gel\n"
           "thickness), time in tau, stresses in pbar, concentrations as volume fractions.\n"
           "\n", f);
+    print_columns(f);
     print_keys(f);
 }
 

@@ -13,6 +13,10 @@ test_preset = executable('test_preset', 'test_preset.c',
   c_args : ['-DPRESET_DIR="' + presets_dir + '"'])
 test('preset', test_preset, suite : 'io')
 
+# The output table against the CSV it drives and README.md's column table.
+test_outputs = executable('test_outputs', 'test_outputs.c', dependencies : [io_dep])
+test('outputs', test_outputs, args : [meson.project_source_root() / 'README.md'], suite : 'io')
+
 test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
 
 # --vtk (structure checked by vtk_check.py) and --checkpoint/--resume (byte-equal CSVs).

@@ -1,7 +1,8 @@
 #include "csv.h"
 
-const char csv_header[] =
-    "t,h,bound_cu,cu_total,acid_total,p_avg,bound_acid,c_interface,steps,dt";
+#include <stdio.h>
+
+#include "output_table.h"
 
 static int flushed(FILE *f)
 {
@@ -10,16 +11,31 @@ static int flushed(FILE *f)
 
 int csv_write_header(FILE *f)
 {
-    fprintf(f, "%s\n", csv_header);
+    size_t n;
+    const gel_output_desc *t = gel_output_table(&n);
+    for (size_t i = 0; i < n; i++)
+        fprintf(f, "%s%s", t[i].name, i + 1 < n ? "," : "\n");
     return flushed(f);
 }
 
-/* %.12g keeps h and the profiles' integrals well past their accuracy; the conserved totals
- * get %.12e so that drifts of 1e-10 relative stay visible in every row. */
+/* One value in its column's format (the table's conversions are literal printf formats). */
+static void write_value(FILE *f, const gel_output_desc *d, const gel_outputs *o,
+                        const gel_stats *st)
+{
+    const void *v = gel_output_value(d, o, st);
+    if (d->type == GEL_OUT_LONG)
+        fprintf(f, d->format, *(const long *)v);
+    else
+        fprintf(f, d->format, *(const double *)v);
+}
+
 int csv_write_row(FILE *f, const gel_outputs *o, const gel_stats *st)
 {
-    fprintf(f, "%.12g,%.12g,%.12g,%.12e,%.12e,%.12g,%.12g,%.12g,%ld,%.6e\n",
-            o->t, o->h, o->bound_cu, o->cu_total, o->acid_total, o->p_avg, o->bound_acid,
-            o->c_interface, st->steps, st->dt);
+    size_t n;
+    const gel_output_desc *t = gel_output_table(&n);
+    for (size_t i = 0; i < n; i++) {
+        write_value(f, &t[i], o, st);
+        fputc(i + 1 < n ? ',' : '\n', f);
+    }
     return flushed(f);
 }

@@ -1,4 +1,5 @@
-/* CSV time series of a run: one header line, then one row per output time.
+/* CSV time series of a run: one header line, then one row per output time, with the columns
+ * of the output table (output_table.h: names, units, formats).
  * Every row is flushed as it is written, so a run that fails or is killed leaves every row
  * up to that point on disk. */
 #ifndef CSV_H
@@ -7,9 +8,6 @@
 #include <stdio.h>
 
 #include "gel_outputs.h"
-
-/* The column names, comma-separated; the first six are fixed by the project's contract. */
-extern const char csv_header[];
 
 /* Write the header line / one row, then fflush. Return 0, or -1 on a write error (errno set). */
 int csv_write_header(FILE *f);
