@@ -82,6 +82,7 @@ if not zlib_dep.found()
   error('dependency zlib not found: apt-get install zlib1g-dev')
 endif
 io_lib = static_library('gelio',
+  'src/io/io_error.c',
   'src/io/preset.c',
   'src/io/csv.c',
   'src/io/vtk.c',

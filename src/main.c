@@ -1,10 +1,13 @@
-/* The command line: reads a preset, applies --set/--until, runs the 1D column and writes the
+/* The command line: reads a preset, applies --set/--until, runs the simulation and writes the
  * CSV time series. The only file that sees every layer; the only function that exits is main.
  *
- * Exit status: 0 the run finished; 1 the run failed (the CSV keeps every row produced);
- * 2 bad usage or bad input (nothing written, not even an empty CSV file). */
+ * Every step returns an io_status with its one-line message in an io_error (io_error.h);
+ * main prints the message and exit_code() turns the status into the exit status: 0 the run
+ * finished; 1 the run failed (the CSV keeps every row produced); 2 bad usage or bad input
+ * (nothing written, not even an empty CSV file); 130/143 stopped by SIGINT/SIGTERM. */
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,7 +27,6 @@
 #define GELVIEW_VERSION "unknown"
 #endif
 
-enum { EXIT_RUN_FAILED = 1, EXIT_BAD_INPUT = 2 };
 static const double MAX_ROWS = 1e8;  /* more output rows than this is surely a typo */
 
 typedef struct {
@@ -42,16 +44,36 @@ typedef struct {
 
 /* ---- usage ---- */
 
-static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-static int usage_error(const char *fmt, ...)
+/* The one place statuses become exit codes. */
+static int exit_code(io_status st)
 {
+    switch (st) {
+    case IO_OK: return 0;
+    case IO_EFAIL: return 1;
+    case IO_EINPUT: return 2;
+    case IO_ESIGINT: return 128 + SIGINT;
+    case IO_ESIGTERM: return 128 + SIGTERM;
+    }
+    return 1;
+}
+
+/* A library's error as gelview prints it: bad input as it is ("FILE:LINE: message"), any
+ * other failure after "gelview: ". */
+static io_status adopt(io_error *e, io_status st, const io_error *lib)
+{
+    return io_fail(e, st, "%s%s", st == IO_EINPUT ? "" : "gelview: ", lib->msg);
+}
+
+static io_status usage_error(io_error *e, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+static io_status usage_error(io_error *e, const char *fmt, ...)
+{
+    char what[IO_MSG_MAX / 2];
     va_list ap;
     va_start(ap, fmt);
-    fputs("gelview: ", stderr);
-    vfprintf(stderr, fmt, ap);
-    fputs(" (see gelview --help)\n", stderr);
+    vsnprintf(what, sizeof what, fmt, ap);
     va_end(ap);
-    return EXIT_BAD_INPUT;
+    return io_fail(e, IO_EINPUT, "gelview: %s (see gelview --help)", what);
 }
 
 static void print_range(FILE *f, const gel_param_desc *d)
@@ -174,14 +196,14 @@ static int parse_flag(const char *arg, options *o)
     return 1;
 }
 
-/* One argument (or an option and its value); returns 0 or an exit status. */
-static int parse_one(int argc, char **argv, int *i, options *o)
+/* One argument (or an option and its value). */
+static io_status parse_one(int argc, char **argv, int *i, options *o, io_error *e)
 {
     static const char *const with_value[] = { "--until", "--csv", "--set", "--frames",
                                               "--movie", "--size" };
     const char *v = NULL;
     if (parse_flag(argv[*i], o))
-        return 0;
+        return IO_OK;
     static const char *const hook_names[] = { "--vtk", "--vtk-every", "--checkpoint",
                                               "--checkpoint-every", "--resume" };
     const char **hook_values[] = { &o->hooks.vtk_dir, &o->hooks.vtk_every, &o->hooks.checkpoint,
@@ -189,16 +211,16 @@ static int parse_one(int argc, char **argv, int *i, options *o)
     for (int k = 0; k < 5; k++) {
         int m = option_value(argc, argv, i, hook_names[k], &v);
         if (m < 0)
-            return usage_error("%s needs a value", hook_names[k]);
+            return usage_error(e, "%s needs a value", hook_names[k]);
         if (m > 0) {
             *hook_values[k] = v;
-            return 0;
+            return IO_OK;
         }
     }
     for (int k = 0; k < 6; k++) {
         int m = option_value(argc, argv, i, with_value[k], &v);
         if (m < 0)
-            return usage_error("%s needs a value", with_value[k]);
+            return usage_error(e, "%s needs a value", with_value[k]);
         if (m == 0)
             continue;
         if (k == 0)
@@ -213,28 +235,28 @@ static int parse_one(int argc, char **argv, int *i, options *o)
             o->movie = v;
         else
             o->size = v;
-        return 0;
+        return IO_OK;
     }
     if (argv[*i][0] == '-' && argv[*i][1] != '\0')
-        return usage_error("unknown option '%s'", argv[*i]);
+        return usage_error(e, "unknown option '%s'", argv[*i]);
     if (o->preset)
-        return usage_error("more than one preset given ('%s' and '%s')", o->preset, argv[*i]);
+        return usage_error(e, "more than one preset given ('%s' and '%s')", o->preset, argv[*i]);
     o->preset = argv[*i];
-    return 0;
+    return IO_OK;
 }
 
-static int parse_args(int argc, char **argv, options *o)
+static io_status parse_args(int argc, char **argv, options *o, io_error *e)
 {
     for (int i = 1; i < argc; i++) {
-        int rc = parse_one(argc, argv, &i, o);
-        if (rc)
-            return rc;
+        io_status st = parse_one(argc, argv, &i, o, e);
+        if (st != IO_OK)
+            return st;
     }
     if (o->help || o->version)
-        return 0;
+        return IO_OK;
     if (!o->preset)
-        return usage_error("no preset given");
-    return 0;
+        return usage_error(e, "no preset given");
+    return IO_OK;
 }
 
 /* ---- the preset ---- */
@@ -258,8 +280,7 @@ static int apply_size(const char *size, preset *p, preset_error *err)
     snprintf(origin, sizeof origin, "--size %s", size);
     size_t n = strcspn(size, "x");
     if (size[n] != 'x' || n == 0 || n >= sizeof w || size[n + 1] == '\0') {
-        snprintf(err->msg, sizeof err->msg, "%s: want WIDTHxHEIGHT in pixels, e.g. 1280x512",
-                 origin);
+        io_fail(err, IO_EINPUT, "%s: want WIDTHxHEIGHT in pixels, e.g. 1280x512", origin);
         return -1;
     }
     snprintf(w, sizeof w, "%.*s", (int)n, size);
@@ -269,25 +290,25 @@ static int apply_size(const char *size, preset *p, preset_error *err)
     return 0;
 }
 
-/* File, then --set in order, then --until and --size; then the cross-key checks. */
-static int load_preset(const options *o, preset *p, preset_error *err)
+/* File, then --set in order, then --until and --size; then the cross-key checks. Returns
+ * IO_OK, or the status of the first error (in err). */
+static io_status load_preset(const options *o, preset *p, preset_error *err)
 {
-    if (preset_init(p, err) || preset_load(p, o->preset, err))
-        return -1;
-    for (int i = 0; i < o->n_sets; i++)
-        if (preset_apply_override(p, o->sets[i], err))
-            return -1;
-    if (o->until) {
+    io_status st = preset_init(p, err);
+    if (st == IO_OK)
+        st = preset_load(p, o->preset, err);
+    for (int i = 0; st == IO_OK && i < o->n_sets; i++)
+        st = preset_apply_override(p, o->sets[i], err);
+    if (st == IO_OK && o->until) {
         char origin[PRESET_ORIGIN_MAX];
         snprintf(origin, sizeof origin, "--until %s", o->until);
-        if (preset_set(p, "run.t_end", o->until, origin, err))
-            return -1;
+        st = preset_set(p, "run.t_end", o->until, origin, err);
     }
-    if (o->size && apply_size(o->size, p, err))
-        return -1;
-    if (preset_check(p, err) || !row_count_ok(p, err))
-        return -1;
-    return 0;
+    if (st == IO_OK && o->size && apply_size(o->size, p, err))
+        st = IO_EINPUT;
+    if (st == IO_OK && (preset_check(p, err) || !row_count_ok(p, err)))
+        st = IO_EINPUT;
+    return st;
 }
 
 /* ---- the run ---- */
@@ -325,7 +346,7 @@ static int output_time(const gel_run_opts *r, long k, double *t)
     return 1;
 }
 
-static int write_row(job *j)
+static io_status write_row(job *j, io_error *e)
 {
     gel_outputs out;
     gel_sim_outputs(j->s, &out);
@@ -336,11 +357,10 @@ static int write_row(job *j)
     if (j->rows++ == 0)
         j->h0 = out.h;
     j->last_h = out.h;
-    if (j->csv && csv_write_row(j->csv, &out, gel_sim_stats(j->s))) {
-        fprintf(stderr, "gelview: cannot write %s: %s\n", j->o->csv, strerror(errno));
-        return -1;
-    }
-    return 0;
+    io_error werr;
+    io_status st = j->csv ? csv_write_row(j->csv, j->o->csv, &out, gel_sim_stats(j->s), &werr)
+                          : IO_OK;
+    return st == IO_OK ? IO_OK : adopt(e, st, &werr);
 }
 
 /* A one-line progress display, redrawn at most twice a second on a terminal. */
@@ -378,59 +398,57 @@ static gel_status advance(job *j, double t, gel_error *err)
     return gel_sim_advance(j->s, t, err);
 }
 
-/* After row k: VTK, checkpoints, a pending signal (run_hooks.h); 0 or an exit status. */
-static int hooks_row(job *j, long k)
+/* After row k: VTK, checkpoints, a pending signal (run_hooks.h). */
+static io_status hooks_row(job *j, long k, io_error *e)
 {
-    char msg[RUN_HOOKS_MSG_MAX];
-    int rc = run_hooks_row(j->hooks, j->s, k, j->csv, msg, sizeof msg);
-    if (rc) {
-        show_progress(j, gel_sim_time(j->s), gel_sim_config(j->s)->run.t_end, 1);
-        fprintf(stderr, "gelview: %s\n", msg);
-    }
-    return rc;
+    io_error herr;
+    io_status st = run_hooks_row(j->hooks, j->s, k, j->csv, &herr);
+    if (st == IO_OK)
+        return IO_OK;
+    show_progress(j, gel_sim_time(j->s), gel_sim_config(j->s)->run.t_end, 1);
+    return adopt(e, st, &herr);
 }
 
-/* Rows at every output time; returns 0, or an exit status after saying what went wrong. */
-static int run_loop(job *j)
+/* Rows at every output time; on failure e says what went wrong. */
+static io_status run_loop(job *j, io_error *e)
 {
     const gel_run_opts *r = &gel_sim_config(j->s)->run;
     double t;
     long k0 = run_hooks_first_row(j->hooks);  /* resumed: row k0 is in the CSV already */
-    if (k0 == 0 && write_row(j))
-        return EXIT_RUN_FAILED;
-    int hrc = k0 == 0 ? hooks_row(j, 0) : 0;
-    if (hrc)
-        return hrc;
+    io_status st = k0 == 0 ? write_row(j, e) : IO_OK;
+    if (st == IO_OK && k0 == 0)
+        st = hooks_row(j, 0, e);
+    if (st != IO_OK)
+        return st;
     for (long k = k0 + 1; output_time(r, k, &t); k++) {
         gel_error gerr;
         if (advance(j, t, &gerr) != GEL_OK) {
             show_progress(j, gel_sim_time(j->s), r->t_end, 1);
             double when = isnan(gerr.t) ? gel_sim_time(j->s) : gerr.t;
-            fprintf(stderr, "gelview: run failed at t = %.9g: %s\n", when,
-                    gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
-            return EXIT_RUN_FAILED;
+            return io_fail(e, IO_EFAIL, "gelview: run failed at t = %.9g: %s", when,
+                           gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
         }
-        if (write_row(j))
-            return EXIT_RUN_FAILED;
-        if ((hrc = hooks_row(j, k)))
-            return hrc;
+        if ((st = write_row(j, e)) || (st = hooks_row(j, k, e)))
+            return st;
         show_progress(j, t, r->t_end, 0);
     }
     show_progress(j, gel_sim_time(j->s), r->t_end, 1);
     print_summary(j);
-    return 0;
+    return IO_OK;
 }
 
-/* Opens the CSV ("-": standard output) and writes its header; NULL after saying why. */
-static FILE *open_csv(const char *path)
+/* Opens the CSV ("-": standard output) and writes its header; a failure is bad input (the
+ * run has not started). */
+static FILE *open_csv(const char *path, io_error *e)
 {
     FILE *f = strcmp(path, "-") == 0 ? stdout : fopen(path, "w");
+    io_error werr;
     if (!f) {
-        fprintf(stderr, "gelview: cannot create %s: %s\n", path, strerror(errno));
+        io_fail(e, IO_EINPUT, "gelview: cannot create %s: %s", path, strerror(errno));
         return NULL;
     }
-    if (csv_write_header(f)) {
-        fprintf(stderr, "gelview: cannot write %s: %s\n", path, strerror(errno));
+    if (csv_write_header(f, path, &werr)) {
+        io_fail(e, IO_EINPUT, "gelview: %s", werr.msg);
         if (f != stdout)
             fclose(f);
         return NULL;
@@ -438,83 +456,86 @@ static FILE *open_csv(const char *path)
     return f;
 }
 
-static int close_csv(const options *o, FILE *f)
+static io_status close_csv(const options *o, FILE *f, io_error *e)
 {
-    if (!f || f == stdout)
-        return 0;
-    if (fclose(f) == 0)
-        return 0;
-    fprintf(stderr, "gelview: cannot write %s: %s\n", o->csv, strerror(errno));
-    return EXIT_RUN_FAILED;
+    if (!f || f == stdout || fclose(f) == 0)
+        return IO_OK;
+    return io_fail(e, IO_EFAIL, "gelview: cannot write %s: %s", o->csv, strerror(errno));
 }
 
 /* --frames / --movie: the renderer, the frame directory and ffmpeg, before any CSV. */
-static int open_render(const options *o, job *j)
+static io_status open_render(const options *o, job *j, io_error *e)
 {
     gel_error gerr;
     render_job_opts ro = { .frames_dir = o->frames, .movie = o->movie, .preset = o->preset,
                            .version = GELVIEW_VERSION };
     if (!o->frames && !o->movie)
-        return 0;
+        return IO_OK;
     if ((j->rapi = render_load(&gerr)) && j->rapi->job_open(&ro, j->s, &j->render, &gerr) == GEL_OK)
-        return 0;
-    fprintf(stderr, "gelview: cannot render: %s\n", gerr.msg);
-    return EXIT_RUN_FAILED;
+        return IO_OK;
+    return io_fail(e, IO_EFAIL, "gelview: cannot render: %s", gerr.msg);
 }
 
-static int close_render(job *j)
+static io_status close_render(job *j, io_error *e)
 {
     gel_error gerr;
     if (!j->render)
-        return 0;
+        return IO_OK;
     long frames = j->rapi->job_frames(j->render);
-    if (j->rapi->job_close(&j->render, &gerr) != GEL_OK) {
-        fprintf(stderr, "gelview: %s\n", gerr.msg);
-        return EXIT_RUN_FAILED;
-    }
+    if (j->rapi->job_close(&j->render, &gerr) != GEL_OK)
+        return io_fail(e, IO_EFAIL, "gelview: %s", gerr.msg);
     if (j->report)
         fprintf(j->report, "  %ld frames%s%s%s%s\n", frames, j->o->frames ? " in " : "",
                 j->o->frames ? j->o->frames : "", j->o->movie ? ", movie " : "",
                 j->o->movie ? j->o->movie : "");
-    return 0;
+    return IO_OK;
 }
 
-/* The solver is built before the CSV is opened, so that a configuration it refuses leaves
- * no file behind. */
-static int run_job(const options *o, const preset *p)
+/* The solver, built before the CSV is opened so that a configuration it refuses leaves no
+ * file behind. */
+static io_status create_sim(const preset *p, gel_sim **s, io_error *e)
+{
+    gel_error gerr;
+    if (gel_sim_create(&p->cfg, s, &gerr) == GEL_OK)
+        return IO_OK;
+    if (gerr.code == GEL_EINVAL) {
+        preset_blame(p, NULL, gerr.msg, e);
+        return IO_EINPUT;
+    }
+    return io_fail(e, IO_EFAIL, "gelview: run failed at t = 0: %s",
+                   gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
+}
+
+/* The headless run; the first error is the one reported. */
+static io_status run_job(const options *o, const preset *p, io_error *e)
 {
     job j = { .o = o, .wall0 = wall_seconds() };
-    gel_error gerr;
-    if (gel_sim_create(&p->cfg, &j.s, &gerr) != GEL_OK) {
-        preset_error perr;
-        preset_blame(p, NULL, gerr.msg, &perr);
-        if (gerr.code == GEL_EINVAL) {
-            fprintf(stderr, "%s\n", perr.msg);
-            return EXIT_BAD_INPUT;
-        }
-        fprintf(stderr, "gelview: run failed at t = 0: %s\n",
-                gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
-        return EXIT_RUN_FAILED;
-    }
-    char hmsg[RUN_HOOKS_MSG_MAX];
+    io_status st = create_sim(p, &j.s, e);
+    if (st != IO_OK)
+        return st;
+    io_error herr;
     run_hooks_opts ho = o->hooks;
     ho.csv = o->csv;
-    int rc = run_hooks_open(&ho, p, j.s, &j.hooks, hmsg, sizeof hmsg);
-    if (rc)
-        fprintf(stderr, rc == EXIT_BAD_INPUT ? "%s\n" : "gelview: %s\n", hmsg);
-    if (rc == 0)
-        rc = open_render(o, &j);
+    if ((st = run_hooks_open(&ho, p, j.s, &j.hooks, &herr)))
+        adopt(e, st, &herr);
+    if (st == IO_OK)
+        st = open_render(o, &j, e);
     j.csv = run_hooks_csv(j.hooks);  /* a resumed run's CSV, opened for appending */
-    if (rc == 0 && o->csv && !j.csv && !(j.csv = open_csv(o->csv)))
-        rc = EXIT_BAD_INPUT;
+    if (st == IO_OK && o->csv && !j.csv && !(j.csv = open_csv(o->csv, e)))
+        st = IO_EINPUT;
     j.report = o->quiet ? NULL : j.csv == stdout ? stderr : stdout;
-    if (rc == 0)
-        rc = run_loop(&j);
-    int crc = close_csv(o, j.csv);
-    int rrc = close_render(&j);
+    if (st == IO_OK)
+        st = run_loop(&j, e);
+    io_error later[2];  /* closing errors count only after a run that went well */
+    io_status cst = close_csv(o, j.csv, &later[0]);
+    io_status rst = close_render(&j, &later[1]);
     run_hooks_close(&j.hooks);
     gel_sim_free(&j.s);
-    return rc ? rc : crc ? crc : rrc;
+    if (st == IO_OK && (cst || rst)) {
+        *e = later[cst ? 0 : 1];
+        st = cst ? cst : rst;
+    }
+    return st;
 }
 
 /* The panel's 'p': the current frame to a PNG (called on the panel's solver thread). */
@@ -530,46 +551,55 @@ static int panel_render(void *ctx, const gel_sim *sim, const char *path, char *m
 }
 
 /* On a terminal, without --headless: the control panel (src/tui), which writes no CSV. */
-static int run_panel(const options *o, const preset *p)
+static io_status run_panel(const options *o, const preset *p, io_error *e)
 {
     tui_opts t = { .render = panel_render, .render_ctx = (void *)o };
+    io_error terr;
     if (o->csv)
-        return usage_error("--csv needs --headless (the control panel writes no CSV)");
+        return usage_error(e, "--csv needs --headless (the control panel writes no CSV)");
     if (o->hooks.vtk_dir || o->hooks.checkpoint || o->hooks.resume)
-        return usage_error("--vtk, --checkpoint and --resume need --headless");
-    return tui_run(p, &t);
+        return usage_error(e, "--vtk, --checkpoint and --resume need --headless");
+    io_status st = tui_run(p, &t, &terr);
+    return st == IO_OK ? IO_OK : adopt(e, st, &terr);
 }
 
 /* Without --headless gelview wants a terminal, for the control panel. */
-static int needs_headless(const options *o)
+static io_status needs_headless(const options *o, io_error *e)
 {
     if (o->headless || (isatty(STDIN_FILENO) && isatty(STDOUT_FILENO)))
-        return 0;
-    fprintf(stderr, "gelview: not on a terminal: use gelview --headless %s [--csv FILE]\n",
-            o->preset);
-    return 1;
+        return IO_OK;
+    return io_fail(e, IO_EINPUT, "gelview: not on a terminal: use gelview --headless %s "
+                   "[--csv FILE]", o->preset);
+}
+
+/* The preset, then the panel or the headless run. */
+static io_status run(const options *o, preset *p, io_error *e)
+{
+    io_error perr;
+    io_status st = needs_headless(o, e);
+    if (st == IO_OK && (st = load_preset(o, p, &perr)))
+        adopt(e, st, &perr);
+    if (st != IO_OK)
+        return st;
+    return o->headless ? run_job(o, p, e) : run_panel(o, p, e);
 }
 
 int main(int argc, char **argv)
 {
     options o = { .sets = calloc((size_t)argc, sizeof(const char *)) };
     preset *p = malloc(sizeof *p);
-    preset_error err;
-    int rc = (!o.sets || !p) ? EXIT_RUN_FAILED : parse_args(argc, argv, &o);
-    if (rc == 0 && o.help)
+    io_error e = { "" };
+    io_status st = (!o.sets || !p) ? io_fail(&e, IO_EFAIL, "gelview: out of memory")
+                                   : parse_args(argc, argv, &o, &e);
+    if (st == IO_OK && o.help)
         print_help(stdout);
-    else if (rc == 0 && o.version)
+    else if (st == IO_OK && o.version)
         printf("gelview %s\n", GELVIEW_VERSION);
-    else if (rc == 0 && needs_headless(&o))
-        rc = EXIT_BAD_INPUT;
-    else if (rc == 0 && load_preset(&o, p, &err)) {
-        fprintf(stderr, "%s\n", err.msg);
-        rc = EXIT_BAD_INPUT;
-    } else if (rc == 0 && !o.headless)
-        rc = run_panel(&o, p);
-    else if (rc == 0)
-        rc = run_job(&o, p);
+    else if (st == IO_OK)
+        st = run(&o, p, &e);
+    if (st != IO_OK)
+        fprintf(stderr, "%s\n", e.msg);
     free(p);
     free(o.sets);
-    return rc;
+    return exit_code(st);
 }

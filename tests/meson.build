@@ -62,7 +62,8 @@ endif
 if cc.get_id() == 'clang'
   fuzz_preset = executable('fuzz_preset',
     'fuzz_preset.c',
-    files('..' / 'src' / 'io' / 'preset.c', '..' / 'src' / 'core' / 'gel_config.c',
+    files('..' / 'src' / 'io' / 'preset.c', '..' / 'src' / 'io' / 'io_error.c',
+          '..' / 'src' / 'core' / 'gel_config.c',
           '..' / 'src' / 'core' / 'gel_error.c'),
     include_directories : [inc_core, inc_io],
     dependencies : [inih_dep, m_dep],

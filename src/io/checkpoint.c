@@ -79,18 +79,18 @@ static void sync_dir_of(const char *path)
     free(dir);
 }
 
-static gel_status write_all(const char *path, const char *buf, size_t len, gel_error *err)
+static io_status write_all(const char *path, const char *buf, size_t len, io_error *err)
 {
     size_t n = strlen(path) + 5;
     char *tmp = malloc(n);
     if (!tmp)
-        return gel_fail(err, GEL_ENOMEM, NAN, "checkpoint: out of memory");
+        return io_fail(err, IO_EFAIL, "checkpoint: out of memory");
     snprintf(tmp, n, "%s.tmp", path);
     FILE *f = fopen(tmp, "wb");
     if (!f) {
-        gel_fail(err, GEL_EINVAL, NAN, "cannot create %s: %s", tmp, strerror(errno));
+        io_fail(err, IO_EFAIL, "cannot create %s: %s", tmp, strerror(errno));
         free(tmp);
-        return GEL_EINVAL;
+        return IO_EFAIL;
     }
     int ok = fwrite(buf, 1, len, f) == len && fflush(f) == 0 && fsync(fileno(f)) == 0;
     int e = errno;
@@ -104,32 +104,32 @@ static gel_status write_all(const char *path, const char *buf, size_t len, gel_e
     }
     if (!ok) {
         remove(tmp);
-        gel_fail(err, GEL_EINVAL, NAN, "cannot write %s: %s", path, strerror(e));
+        io_fail(err, IO_EFAIL, "cannot write %s: %s", path, strerror(e));
     } else
         sync_dir_of(path);
     free(tmp);
-    return ok ? GEL_OK : GEL_EINVAL;
+    return ok ? IO_OK : IO_EFAIL;
 }
 
-gel_status checkpoint_write(const char *path, const checkpoint *c, gel_error *err)
+io_status checkpoint_write(const char *path, const checkpoint *c, io_error *err)
 {
     size_t cfg_len;
     char *cfg = config_text(&c->cfg, &cfg_len);
     if (!cfg)
-        return gel_fail(err, GEL_ENOMEM, NAN, "checkpoint: cannot format the configuration");
+        return io_fail(err, IO_EFAIL, "checkpoint: cannot format the configuration");
     size_t snap_bytes = c->n_snap * sizeof(double);
     char head[1024];
     int hlen = header_text(head, sizeof head, c, cfg_len, 0);
     if (hlen < 0 || (size_t)hlen >= sizeof head) {
         free(cfg);
-        return gel_fail(err, GEL_EINVAL, NAN, "checkpoint: header too long");
+        return io_fail(err, IO_EFAIL, "checkpoint: header too long");
     }
     size_t total = (size_t)hlen + cfg_len + snap_bytes + TRAILER_LEN;
     header_text(head, sizeof head, c, cfg_len, (long long)total);  /* same length: fixed width */
     char *buf = malloc(total + 1);
     if (!buf) {
         free(cfg);
-        return gel_fail(err, GEL_ENOMEM, NAN, "checkpoint: out of memory");
+        return io_fail(err, IO_EFAIL, "checkpoint: out of memory");
     }
     memcpy(buf, head, (size_t)hlen);
     memcpy(buf + hlen, cfg, cfg_len);
@@ -139,18 +139,18 @@ gel_status checkpoint_write(const char *path, const checkpoint *c, gel_error *er
     snprintf(buf + body, TRAILER_LEN + 1, "crc32 %08lx\n",
              checkpoint_crc32(0, buf, body) & 0xffffffffUL);
     free(cfg);
-    gel_status st = write_all(path, buf, total, err);
+    io_status st = write_all(path, buf, total, err);
     free(buf);
     return st;
 }
 
 /* ---- reading ---- */
 
-static gel_status read_file(const char *path, char **out, size_t *len, gel_error *err)
+static io_status read_file(const char *path, char **out, size_t *len, io_error *err)
 {
     FILE *f = fopen(path, "rb");
     if (!f)
-        return gel_fail(err, GEL_EINVAL, NAN, "cannot open: %s", strerror(errno));
+        return io_fail(err, IO_EINPUT, "cannot open: %s", strerror(errno));
     size_t cap = 1 << 16, n = 0;
     char *buf = malloc(cap);
     while (buf) {
@@ -169,14 +169,14 @@ static gel_status read_file(const char *path, char **out, size_t *len, gel_error
     int bad = ferror(f);
     fclose(f);
     if (!buf)
-        return gel_fail(err, GEL_ENOMEM, NAN, "out of memory");
+        return io_fail(err, IO_EFAIL, "out of memory");
     if (bad) {
         free(buf);
-        return gel_fail(err, GEL_EINVAL, NAN, "cannot read: %s", strerror(errno));
+        return io_fail(err, IO_EINPUT, "cannot read: %s", strerror(errno));
     }
     *out = buf;
     *len = n;
-    return GEL_OK;
+    return IO_OK;
 }
 
 /* The next header line "name VALUE" at *pos: the value text (NUL-terminated in line). */
@@ -214,14 +214,14 @@ static int parse_long(const char *s, long *v)
     return 1;
 }
 
-static gel_status bad(gel_error *err, const char *what)
+static io_status bad(io_error *err, const char *what)
 {
-    return gel_fail(err, GEL_EINVAL, NAN, "corrupt checkpoint: %s", what);
+    return io_fail(err, IO_EINPUT, "corrupt checkpoint: %s", what);
 }
 
 /* The header fields after the length line; *pos ends after "end-of-header". */
-static gel_status parse_header(const char *buf, size_t len, size_t *pos, checkpoint *c,
-                               size_t *cfg_len, gel_error *err)
+static io_status parse_header(const char *buf, size_t len, size_t *pos, checkpoint *c,
+                               size_t *cfg_len, io_error *err)
 {
     char line[256];
     const char *v;
@@ -249,7 +249,7 @@ static gel_status parse_header(const char *buf, size_t len, size_t *pos, checkpo
     if (!v)
         return bad(err, "bad snapshot_format");
     if (strcmp(v, byte_order()) != 0)
-        return gel_fail(err, GEL_EINVAL, NAN, "snapshot format %s, this machine reads %s", v,
+        return io_fail(err, IO_EINPUT, "snapshot format %s, this machine reads %s", v,
                         byte_order());
     if (!parse_ll(field(buf, len, pos, "config_bytes", line, sizeof line), &ll) || ll <= 0 ||
         (unsigned long long)ll > len)
@@ -259,18 +259,18 @@ static gel_status parse_header(const char *buf, size_t len, size_t *pos, checkpo
     if (len - *pos < strlen(eoh) || memcmp(buf + *pos, eoh, strlen(eoh)) != 0)
         return bad(err, "no end-of-header");
     *pos += strlen(eoh);
-    return GEL_OK;
+    return IO_OK;
 }
 
 /* The configuration from its preset text. */
-static gel_status parse_config(const char *text, size_t len, gel_config *cfg, gel_error *err)
+static io_status parse_config(const char *text, size_t len, gel_config *cfg, io_error *err)
 {
     preset *p = malloc(sizeof *p);
     preset_error perr;
     FILE *f = p ? fmemopen((void *)text, len, "r") : NULL;
     if (!f) {
         free(p);
-        return gel_fail(err, GEL_ENOMEM, NAN, "out of memory");
+        return io_fail(err, IO_EFAIL, "out of memory");
     }
     int rc = preset_init(p, &perr) || preset_load_stream(p, f, "configuration", &perr);
     fclose(f);
@@ -278,17 +278,17 @@ static gel_status parse_config(const char *text, size_t len, gel_config *cfg, ge
         *cfg = p->cfg;
     free(p);
     if (rc)
-        return gel_fail(err, GEL_EINVAL, NAN, "corrupt checkpoint: %.200s", perr.msg);
-    return GEL_OK;
+        return io_fail(err, IO_EINPUT, "corrupt checkpoint: %.200s", perr.msg);
+    return IO_OK;
 }
 
 /* Magic, version and length: what tells a wrong or truncated file from a damaged one. */
-static gel_status check_frame(const char *buf, size_t len, size_t *pos, gel_error *err)
+static io_status check_frame(const char *buf, size_t len, size_t *pos, io_error *err)
 {
     char line[64];
     size_t m = strlen(MAGIC);
     if (len < m || memcmp(buf, MAGIC, m) != 0)
-        return gel_fail(err, GEL_EINVAL, NAN, "not a gelview checkpoint (bad magic)");
+        return io_fail(err, IO_EINPUT, "not a gelview checkpoint (bad magic)");
     const char *nl = memchr(buf, '\n', len);
     long version;
     if (!nl || (size_t)(nl - buf) - m >= sizeof line)
@@ -298,20 +298,20 @@ static gel_status check_frame(const char *buf, size_t len, size_t *pos, gel_erro
     if (!parse_long(line, &version))
         return bad(err, "bad version line");
     if (version != CHECKPOINT_VERSION)
-        return gel_fail(err, GEL_EINVAL, NAN, "checkpoint version %ld, this gelview reads "
+        return io_fail(err, IO_EINPUT, "checkpoint version %ld, this gelview reads "
                         "version %d", version, CHECKPOINT_VERSION);
     *pos = (size_t)(nl - buf) + 1;
     long long total;
     const char *v = field(buf, len, pos, "length", line, sizeof line);
     if (!v)
-        return gel_fail(err, GEL_EINVAL, NAN, "truncated checkpoint: %zu bytes, no length", len);
+        return io_fail(err, IO_EINPUT, "truncated checkpoint: %zu bytes, no length", len);
     if (!parse_ll(v, &total) || total < 0)
         return bad(err, "bad length");
     if ((unsigned long long)total > len)
-        return gel_fail(err, GEL_EINVAL, NAN, "truncated checkpoint: %zu of %lld bytes", len,
+        return io_fail(err, IO_EINPUT, "truncated checkpoint: %zu of %lld bytes", len,
                         total);
     if ((unsigned long long)total < len)
-        return gel_fail(err, GEL_EINVAL, NAN, "corrupt checkpoint: %zu bytes, the header "
+        return io_fail(err, IO_EINPUT, "corrupt checkpoint: %zu bytes, the header "
                         "says %lld", len, total);
     if (len < *pos + TRAILER_LEN)
         return bad(err, "too short");
@@ -325,32 +325,32 @@ static gel_status check_frame(const char *buf, size_t len, size_t *pos, gel_erro
     if (end != trailer + TRAILER_LEN - 1)
         return bad(err, "bad checksum line");
     if ((checkpoint_crc32(0, buf, len - TRAILER_LEN) & 0xffffffffUL) != want)
-        return gel_fail(err, GEL_EINVAL, NAN, "corrupt checkpoint: checksum mismatch");
-    return GEL_OK;
+        return io_fail(err, IO_EINPUT, "corrupt checkpoint: checksum mismatch");
+    return IO_OK;
 }
 
-gel_status checkpoint_read(const char *path, checkpoint *c, gel_error *err)
+io_status checkpoint_read(const char *path, checkpoint *c, io_error *err)
 {
     char *buf = NULL;
     size_t len = 0, pos = 0, cfg_len = 0;
     memset(c, 0, sizeof *c);
-    gel_status st = read_file(path, &buf, &len, err);
-    if (st != GEL_OK)
+    io_status st = read_file(path, &buf, &len, err);
+    if (st != IO_OK)
         return st;
     st = check_frame(buf, len, &pos, err);
-    if (st == GEL_OK)
+    if (st == IO_OK)
         st = parse_header(buf, len, &pos, c, &cfg_len, err);
-    if (st == GEL_OK && (cfg_len > len - pos ||
+    if (st == IO_OK && (cfg_len > len - pos ||
                          c->n_snap * sizeof(double) != len - pos - cfg_len - TRAILER_LEN))
         st = bad(err, "the sizes do not add up");
-    if (st == GEL_OK)
+    if (st == IO_OK)
         st = parse_config(buf + pos, cfg_len, &c->cfg, err);
-    if (st == GEL_OK && !(c->snap = malloc(sizeof(double) * (c->n_snap ? c->n_snap : 1))))
-        st = gel_fail(err, GEL_ENOMEM, NAN, "out of memory");
-    if (st == GEL_OK && c->n_snap)
+    if (st == IO_OK && !(c->snap = malloc(sizeof(double) * (c->n_snap ? c->n_snap : 1))))
+        st = io_fail(err, IO_EFAIL, "out of memory");
+    if (st == IO_OK && c->n_snap)
         memcpy(c->snap, buf + pos + cfg_len, c->n_snap * sizeof(double));
     free(buf);
-    if (st != GEL_OK)
+    if (st != IO_OK)
         checkpoint_free(c);
     return st;
 }

@@ -26,7 +26,7 @@
 #include <stddef.h>
 
 #include "gel_config.h"
-#include "gel_error.h"
+#include "io_error.h"
 
 enum { CHECKPOINT_VERSION = 1 };
 
@@ -41,13 +41,13 @@ typedef struct {
     double *snap;          /* n_snap values; owned (checkpoint_free) after checkpoint_read */
 } checkpoint;
 
-/* Writes c atomically to path. GEL_EINVAL with "cannot write PATH: reason" on failure. */
-gel_status checkpoint_write(const char *path, const checkpoint *c, gel_error *err);
+/* Writes c atomically to path. IO_EFAIL with "cannot write PATH: reason" on failure. */
+io_status checkpoint_write(const char *path, const checkpoint *c, io_error *err);
 
-/* Reads and verifies path into c. On failure err->msg is one line without the path
- * ("not a gelview checkpoint", "truncated: 100 of 5000 bytes", "checksum mismatch", ...)
- * and c holds nothing to free. */
-gel_status checkpoint_read(const char *path, checkpoint *c, gel_error *err);
+/* Reads and verifies path into c. On failure (IO_EINPUT: not a usable checkpoint; IO_EFAIL:
+ * out of memory) err->msg is one line without the path ("not a gelview checkpoint",
+ * "truncated: 100 of 5000 bytes", "checksum mismatch", ...) and c holds nothing to free. */
+io_status checkpoint_read(const char *path, checkpoint *c, io_error *err);
 void checkpoint_free(checkpoint *c);
 
 /* CRC-32 (zlib's) of n bytes continuing crc (start with 0). */

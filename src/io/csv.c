@@ -1,21 +1,25 @@
 #include "csv.h"
 
+#include <errno.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "output_table.h"
 
-static int flushed(FILE *f)
+static io_status flushed(FILE *f, const char *name, io_error *err)
 {
-    return fflush(f) == 0 && !ferror(f) ? 0 : -1;
+    if (fflush(f) == 0 && !ferror(f))
+        return IO_OK;
+    return io_fail(err, IO_EFAIL, "cannot write %s: %s", name, strerror(errno));
 }
 
-int csv_write_header(FILE *f)
+io_status csv_write_header(FILE *f, const char *name, io_error *err)
 {
     size_t n;
     const gel_output_desc *t = gel_output_table(&n);
     for (size_t i = 0; i < n; i++)
         fprintf(f, "%s%s", t[i].name, i + 1 < n ? "," : "\n");
-    return flushed(f);
+    return flushed(f, name, err);
 }
 
 /* One value in its column's format (the table's conversions are literal printf formats). */
@@ -29,7 +33,8 @@ static void write_value(FILE *f, const gel_output_desc *d, const gel_outputs *o,
         fprintf(f, d->format, *(const double *)v);
 }
 
-int csv_write_row(FILE *f, const gel_outputs *o, const gel_stats *st)
+io_status csv_write_row(FILE *f, const char *name, const gel_outputs *o, const gel_stats *st,
+                        io_error *err)
 {
     size_t n;
     const gel_output_desc *t = gel_output_table(&n);
@@ -37,5 +42,5 @@ int csv_write_row(FILE *f, const gel_outputs *o, const gel_stats *st)
         write_value(f, &t[i], o, st);
         fputc(i + 1 < n ? ',' : '\n', f);
     }
-    return flushed(f);
+    return flushed(f, name, err);
 }

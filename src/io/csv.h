@@ -8,9 +8,12 @@
 #include <stdio.h>
 
 #include "gel_outputs.h"
+#include "io_error.h"
 
-/* Write the header line / one row, then fflush. Return 0, or -1 on a write error (errno set). */
-int csv_write_header(FILE *f);
-int csv_write_row(FILE *f, const gel_outputs *o, const gel_stats *st);
+/* Write the header line / one row to f, then fflush. IO_OK, or IO_EFAIL with "cannot write
+ * NAME: reason" in err (name: how f is called in messages). */
+io_status csv_write_header(FILE *f, const char *name, io_error *err);
+io_status csv_write_row(FILE *f, const char *name, const gel_outputs *o, const gel_stats *st,
+                        io_error *err);
 
 #endif

@@ -37,15 +37,15 @@ static void vreport(preset_error *err, const char *origin, const char *fmt, va_l
     one_line(err->msg);
 }
 
-static int report(preset_error *err, const char *origin, const char *fmt, ...)
+static io_status report(preset_error *err, const char *origin, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
-static int report(preset_error *err, const char *origin, const char *fmt, ...)
+static io_status report(preset_error *err, const char *origin, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
     vreport(err, origin, fmt, ap);
     va_end(ap);
-    return -1;
+    return IO_EINPUT;
 }
 
 /* A user's text quoted in a message, shortened so that the message stays readable. */
@@ -80,21 +80,21 @@ static int section_known(const char *section)
     return 0;
 }
 
-int preset_init(preset *p, preset_error *err)
+io_status preset_init(preset *p, preset_error *err)
 {
     size_t count;
     memset(p, 0, sizeof *p);
     gel_config_defaults(&p->cfg);
     gel_param_table(&count);
     if (count > PRESET_MAX_KEYS)
-        return report(err, "gelview", "the parameter table has %zu keys, more than "
-                      "PRESET_MAX_KEYS = %d: raise it in preset.h", count, PRESET_MAX_KEYS);
-    return 0;
+        return io_fail(err, IO_EFAIL, "the parameter table has %zu keys, more than "
+                       "PRESET_MAX_KEYS = %d: raise it in preset.h", count, PRESET_MAX_KEYS);
+    return IO_OK;
 }
 
 /* ---- values ---- */
 
-int preset_parse_number(const char *text, double *v, preset_error *err)
+io_status preset_parse_number(const char *text, double *v, preset_error *err)
 {
     preset_error local;
     char *end;
@@ -112,14 +112,14 @@ int preset_parse_number(const char *text, double *v, preset_error *err)
         snprintf(err->msg, sizeof err->msg, "'%s' is too close to zero (underflow); "
                  "use 0 or a number above 1e-307", show(text).s);
     else
-        return 0;
+        return IO_OK;
     one_line(err->msg);
-    return -1;
+    return IO_EINPUT;
 }
 
 /* Parses and range-checks value, then stores it and remembers where it came from. */
-static int set_key(preset *p, const gel_param_desc *d, const char *value, const char *origin,
-                   int by_arg, preset_error *err)
+static io_status set_key(preset *p, const gel_param_desc *d, const char *value,
+                         const char *origin, int by_arg, preset_error *err)
 {
     double v;
     preset_error perr;
@@ -132,10 +132,10 @@ static int set_key(preset *p, const gel_param_desc *d, const char *value, const 
     p->seq[i] = ++p->next_seq;
     p->by_arg[i] = by_arg;
     snprintf(p->origin[i], sizeof p->origin[i], "%s", origin);
-    return 0;
+    return IO_OK;
 }
 
-int preset_set(preset *p, const char *key, const char *value, const char *origin,
+io_status preset_set(preset *p, const char *key, const char *value, const char *origin,
                preset_error *err)
 {
     const gel_param_desc *d = gel_param_find(key);
@@ -160,7 +160,7 @@ static void strip_copy(char *dst, size_t size, const char *s, size_t n)
     dst[n] = '\0';
 }
 
-int preset_apply_override(preset *p, const char *assignment, preset_error *err)
+io_status preset_apply_override(preset *p, const char *assignment, preset_error *err)
 {
     char origin[PRESET_ORIGIN_MAX], key[128], value[128];
     snprintf(origin, sizeof origin, "--set %s", assignment);
@@ -223,14 +223,14 @@ void preset_blame(const preset *p, const char *bad_key, const char *msg, preset_
     report(err, p->file[0] ? whole : "gelview", "%s", msg);
 }
 
-int preset_check(const preset *p, preset_error *err)
+io_status preset_check(const preset *p, preset_error *err)
 {
     const char *bad_key = NULL;
     gel_error gerr;
     if (gel_config_check(&p->cfg, &bad_key, &gerr) == GEL_OK)
-        return 0;
+        return IO_OK;
     preset_blame(p, bad_key, gerr.msg, err);
-    return -1;
+    return IO_EINPUT;
 }
 
 /* ---- reading ---- */
@@ -356,7 +356,7 @@ static int on_pair(void *user, const char *section, const char *name, const char
     return 1;
 }
 
-int preset_load_stream(preset *p, FILE *f, const char *name, preset_error *err)
+io_status preset_load_stream(preset *p, FILE *f, const char *name, preset_error *err)
 {
     load_state st = { .p = p, .f = f, .name = name, .err_line = -1, .err = err };
     snprintf(p->file, sizeof p->file, "%s", name);
@@ -367,10 +367,10 @@ int preset_load_stream(preset *p, FILE *f, const char *name, preset_error *err)
     } else if (ret < 0 && st.err_line < 0) {
         fail_at(&st, 0, "cannot read: out of memory");
     }
-    return st.err_line >= 0 ? -1 : 0;
+    return st.err_line >= 0 ? IO_EINPUT : IO_OK;
 }
 
-int preset_load(preset *p, const char *path, preset_error *err)
+io_status preset_load(preset *p, const char *path, preset_error *err)
 {
     FILE *f = fopen(path, "r");
     if (!f) {
@@ -378,9 +378,9 @@ int preset_load(preset *p, const char *path, preset_error *err)
         snprintf(origin, sizeof origin, "%s:0", path);
         return report(err, origin, "cannot open: %s", strerror(errno));
     }
-    int rc = preset_load_stream(p, f, path, err);
+    io_status st = preset_load_stream(p, f, path, err);
     fclose(f);
-    return rc;
+    return st;
 }
 
 /* ---- writing ---- */

@@ -18,16 +18,15 @@
 #include <stdio.h>
 
 #include "gel_config.h"
+#include "io_error.h"
 
 enum {
     PRESET_MAX_KEYS = 64,     /* room for the parameter table (checked at run time) */
-    PRESET_ORIGIN_MAX = 256,  /* "FILE:LINE" or "--set key=value", truncated if longer */
-    PRESET_MSG_MAX = 640
+    PRESET_ORIGIN_MAX = 256   /* "FILE:LINE" or "--set key=value", truncated if longer */
 };
 
-typedef struct {
-    char msg[PRESET_MSG_MAX];  /* one line, no trailing newline: "ORIGIN: message" */
-} preset_error;
+/* The preset functions' errors: status IO_EINPUT and one line "ORIGIN: message". */
+typedef io_error preset_error;
 
 /* The parsed configuration and where each table key was set, indexed like gel_param_table(). */
 typedef struct {
@@ -40,27 +39,28 @@ typedef struct {
     int next_seq;
 } preset;
 
-/* Defaults (gel_config_defaults), no key set. Returns 0, or -1 if the table outgrew
- * PRESET_MAX_KEYS (a build problem, reported in err). */
-int preset_init(preset *p, preset_error *err);
+/* Defaults (gel_config_defaults), no key set. Returns IO_OK, or IO_EFAIL if the table
+ * outgrew PRESET_MAX_KEYS (a build problem, reported in err). The functions below return
+ * IO_OK or IO_EINPUT (= -1) with the message in err. */
+io_status preset_init(preset *p, preset_error *err);
 
 /* Reads a preset file over p (normally fresh from preset_init). Returns 0, or -1 with the
  * first error by line in err; on error p may be partly updated. Cross-key checks are left to
  * preset_check(), so that command-line overrides can still be applied. */
-int preset_load(preset *p, const char *path, preset_error *err);
+io_status preset_load(preset *p, const char *path, preset_error *err);
 /* The same from an open stream; name is used in messages. */
-int preset_load_stream(preset *p, FILE *f, const char *name, preset_error *err);
+io_status preset_load_stream(preset *p, FILE *f, const char *name, preset_error *err);
 
 /* Sets one table key from its text; origin ("FILE:LINE", "--until 5") prefixes any error
  * message and is remembered for blame. Returns 0 or -1. */
-int preset_set(preset *p, const char *key, const char *value, const char *origin,
+io_status preset_set(preset *p, const char *key, const char *value, const char *origin,
                preset_error *err);
 
 /* "key=value" from the command line's --set; errors read "--set key=value: message". */
-int preset_apply_override(preset *p, const char *assignment, preset_error *err);
+io_status preset_apply_override(preset *p, const char *assignment, preset_error *err);
 
 /* gel_config_check() on p->cfg; an error blames the place that set the offending key. */
-int preset_check(const preset *p, preset_error *err);
+io_status preset_check(const preset *p, preset_error *err);
 
 /* Formats msg as "ORIGIN: msg" for the place most likely responsible: a key named in msg
  * that was set on the command line, else bad_key where it was set, else any key named in msg
@@ -70,7 +70,7 @@ void preset_blame(const preset *p, const char *bad_key, const char *msg, preset_
 
 /* Strict number parsing: the whole text must be a finite number. Returns 0, or -1 with a
  * message (without origin) in err. */
-int preset_parse_number(const char *text, double *v, preset_error *err);
+io_status preset_parse_number(const char *text, double *v, preset_error *err);
 
 /* Writes cfg as a preset that preset_load() reads back to the same values: every key, with
  * its unit and help as a comment; an unset event.time is written commented out. title

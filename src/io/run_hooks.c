@@ -3,7 +3,6 @@
 #include <errno.h>
 #include <math.h>
 #include <signal.h>
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -36,17 +35,6 @@ struct run_hooks {
     int signals_installed;
     struct sigaction old_int, old_term;
 };
-
-static int say(char *msg, size_t size, int status, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
-static int say(char *msg, size_t size, int status, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, size, fmt, ap);
-    va_end(ap);
-    return status;
-}
 
 /* "N" as a whole number >= 1 (NULL: def). */
 static int parse_every(const char *text, long def, long *v)
@@ -106,67 +94,67 @@ static void format_value(const gel_config *cfg, const gel_param_desc *d, char *b
     }
 }
 
-/* The checkpoint's config against the one given now: status 2 naming the first difference. */
-static int same_config(const char *file, const checkpoint *ck, const preset *p, char *msg,
-                       size_t size)
+/* The checkpoint's config against the one given now: IO_EINPUT naming the first difference. */
+static io_status same_config(const char *file, const checkpoint *ck, const preset *p,
+                             io_error *err)
 {
     const char *key = checkpoint_config_diff(&ck->cfg, &p->cfg);
     if (!key)
-        return 0;
+        return IO_OK;
     size_t count;
     const gel_param_desc *table = gel_param_table(&count), *d = gel_param_find(key);
     char was[40], now[40];
     format_value(&ck->cfg, d, was, sizeof was);
     format_value(&p->cfg, d, now, sizeof now);
     const char *origin = p->origin[d - table];
-    return say(msg, size, 2, "--resume %s: the checkpoint was made with %s = %s, but now %s = %s"
+    return io_fail(err, IO_EINPUT, "--resume %s: the checkpoint was made with %s = %s, but now %s = %s"
                " (%s)", file, key, was, key, now, origin[0] ? origin : "the default");
 }
 
 /* A CSV the checkpoint knows: checks its first csv_bytes against the checkpoint's CRC. */
-static int check_csv(run_hooks *h, const char *file, const checkpoint *ck, char *msg,
-                     size_t size)
+static io_status check_csv(run_hooks *h, const char *file, const checkpoint *ck, io_error *err)
 {
     h->csv_bytes = 0;
     h->csv_crc = 0;
     struct stat sb;
     if (stat(h->csv_path, &sb) != 0 || sb.st_size < ck->csv_bytes || crc_csv_to(h, ck->csv_bytes) ||
         (h->csv_crc & 0xffffffffUL) != (ck->csv_crc & 0xffffffffUL))
-        return say(msg, size, 2, "--resume %s: %s does not start with the %ld rows the "
+        return io_fail(err, IO_EINPUT, "--resume %s: %s does not start with the %ld rows the "
                    "checkpoint was written after (changed, or another file)", file,
                    h->csv_path, ck->csv_rows);
     h->csv_rows = ck->csv_rows;
-    return 0;
+    return IO_OK;
 }
 
-static int resume(run_hooks *h, const run_hooks_opts *o, const preset *p, gel_sim *s,
-                  char *msg, size_t size)
+static io_status resume(run_hooks *h, const run_hooks_opts *o, const preset *p, gel_sim *s,
+                        io_error *err)
 {
     checkpoint ck;
-    gel_error gerr;
+    io_error cerr;
     const char *file = o->resume;
-    if (checkpoint_read(file, &ck, &gerr) != GEL_OK)
-        return say(msg, size, 2, "--resume %s: %s", file, gerr.msg);
-    int rc = same_config(file, &ck, p, msg, size);
+    io_status st = checkpoint_read(file, &ck, &cerr);
+    if (st != IO_OK)
+        return io_fail(err, st, "--resume %s: %s", file, cerr.msg);
+    io_status rc = same_config(file, &ck, p, err);
     if (!rc && ck.n_snap != gel_sim_snapshot_size(s))
-        rc = say(msg, size, 2, "--resume %s: corrupt checkpoint: a snapshot of %zu values, the "
+        rc = io_fail(err, IO_EINPUT, "--resume %s: corrupt checkpoint: a snapshot of %zu values, the "
                  "solver's has %zu", file, ck.n_snap, gel_sim_snapshot_size(s));
     if (!rc && ck.t > p->cfg.run.t_end)
-        rc = say(msg, size, 2, "--resume %s: the checkpoint is at t = %.9g, after the end of "
+        rc = io_fail(err, IO_EINPUT, "--resume %s: the checkpoint is at t = %.9g, after the end of "
                  "the run (run.t_end = %.9g)", file, ck.t, p->cfg.run.t_end);
     h->csv_path = o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL;
     int exists = h->csv_path && access(h->csv_path, F_OK) == 0;
     int append = exists && ck.csv_bytes >= 0 && is_regular(h->csv_path);
     if (!rc && append)
-        rc = check_csv(h, file, &ck, msg, size);
+        rc = check_csv(h, file, &ck, err);
     else if (!rc && exists && ck.csv_bytes < 0 && is_regular(h->csv_path))
-        rc = say(msg, size, 2, "--resume %s: the checkpoint was written without a CSV file, and "
+        rc = io_fail(err, IO_EINPUT, "--resume %s: the checkpoint was written without a CSV file, and "
                  "%s exists: name a new file (or remove it)", file, h->csv_path);
     if (!rc) {
         gel_sim_snapshot_load(s, ck.snap);
         h->first_row = ck.row;
         if (gel_sim_time(s) != ck.t)
-            rc = say(msg, size, 2, "--resume %s: corrupt checkpoint: its snapshot is at t = "
+            rc = io_fail(err, IO_EINPUT, "--resume %s: corrupt checkpoint: its snapshot is at t = "
                      "%.9g, its header says %.9g", file, gel_sim_time(s), ck.t);
     }
     checkpoint_free(&ck);
@@ -175,46 +163,46 @@ static int resume(run_hooks *h, const run_hooks_opts *o, const preset *p, gel_si
     /* Everything checked: now the CSV may be cut back to the checkpoint's rows. */
     if (truncate(h->csv_path, (off_t)h->csv_bytes) != 0 ||
         !(h->resumed_csv = fopen(h->csv_path, "a")))
-        return say(msg, size, 1, "cannot reopen %s: %s", h->csv_path, strerror(errno));
-    return 0;
+        return io_fail(err, IO_EFAIL, "cannot reopen %s: %s", h->csv_path, strerror(errno));
+    return IO_OK;
 }
 
 /* ---- the hooks ---- */
 
-int run_hooks_open(const run_hooks_opts *o, const preset *p, gel_sim *s, run_hooks **out,
-                   char *msg, size_t size)
+io_status run_hooks_open(const run_hooks_opts *o, const preset *p, gel_sim *s,
+                         run_hooks **out, io_error *err)
 {
     *out = NULL;
     run_hooks *h = calloc(1, sizeof *h);
     if (!h)
-        return say(msg, size, 1, "out of memory");
-    int rc = 0;
+        return io_fail(err, IO_EFAIL, "out of memory");
+    io_status rc = IO_OK;
     h->ck_path = o->checkpoint ? o->checkpoint : o->resume;
     if (!parse_every(o->vtk_every, 1, &h->vtk_every))
-        rc = say(msg, size, 2, "--vtk-every %s: want a whole number of output rows >= 1",
+        rc = io_fail(err, IO_EINPUT, "--vtk-every %s: want a whole number of output rows >= 1",
                  o->vtk_every);
     else if (!parse_every(o->checkpoint_every, DEFAULT_CHECKPOINT_EVERY, &h->ck_every))
-        rc = say(msg, size, 2, "--checkpoint-every %s: want a whole number of output rows >= 1",
+        rc = io_fail(err, IO_EINPUT, "--checkpoint-every %s: want a whole number of output rows >= 1",
                  o->checkpoint_every);
     else if (o->vtk_every && !o->vtk_dir)
-        rc = say(msg, size, 2, "--vtk-every needs --vtk DIR");
+        rc = io_fail(err, IO_EINPUT, "--vtk-every needs --vtk DIR");
     else if (o->checkpoint_every && !h->ck_path)
-        rc = say(msg, size, 2, "--checkpoint-every needs --checkpoint FILE");
+        rc = io_fail(err, IO_EINPUT, "--checkpoint-every needs --checkpoint FILE");
     else if (o->checkpoint && o->csv && strcmp(o->checkpoint, o->csv) == 0)
-        rc = say(msg, size, 2, "--checkpoint %s: the same file as --csv", o->checkpoint);
+        rc = io_fail(err, IO_EINPUT, "--checkpoint %s: the same file as --csv", o->checkpoint);
     if (!rc && h->ck_path) {
         h->n_snap = gel_sim_snapshot_size(s);
         if (!(h->snap = malloc(sizeof(double) * (h->n_snap ? h->n_snap : 1))))
-            rc = say(msg, size, 1, "out of memory");
+            rc = io_fail(err, IO_EFAIL, "out of memory");
     }
     if (!rc && o->resume)
-        rc = resume(h, o, p, s, msg, size);
+        rc = resume(h, o, p, s, err);
     else if (!rc)
         h->csv_path = o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL;
-    gel_error gerr;
+    io_error verr;
     if (!rc && o->vtk_dir &&
-        vtk_series_open(o->vtk_dir, o->resume ? gel_sim_time(s) : -1, &h->vtk, &gerr) != GEL_OK)
-        rc = say(msg, size, 2, "--vtk %s: %s", o->vtk_dir, gerr.msg);
+        (rc = vtk_series_open(o->vtk_dir, o->resume ? gel_sim_time(s) : -1, &h->vtk, &verr)))
+        io_fail(err, rc, "--vtk %s: %s", o->vtk_dir, verr.msg);
     if (!rc && h->ck_path) {
         struct sigaction sa;
         memset(&sa, 0, sizeof sa);
@@ -234,52 +222,53 @@ int run_hooks_open(const run_hooks_opts *o, const preset *p, gel_sim *s, run_hoo
         return rc;
     }
     *out = h;
-    return 0;
+    return IO_OK;
 }
 
 long run_hooks_first_row(const run_hooks *h) { return h ? h->first_row : 0; }
 
 FILE *run_hooks_csv(run_hooks *h) { return h ? h->resumed_csv : NULL; }
 
-static int write_checkpoint(run_hooks *h, gel_sim *s, long k, FILE *csv, char *msg, size_t size)
+static io_status write_checkpoint(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err)
 {
     checkpoint ck = { .row = k, .t = gel_sim_time(s), .csv_rows = -1, .csv_bytes = -1,
                       .cfg = *gel_sim_config(s), .n_snap = h->n_snap, .snap = h->snap };
     if (csv && h->csv_path && is_regular(h->csv_path)) {
         off_t end = fflush(csv) == 0 ? ftello(csv) : -1;
         if (end < 0 || crc_csv_to(h, (long long)end))
-            return say(msg, size, 1, "cannot read back %s for the checkpoint: %s", h->csv_path,
+            return io_fail(err, IO_EFAIL, "cannot read back %s for the checkpoint: %s", h->csv_path,
                        strerror(errno));
         ck.csv_rows = h->csv_rows;
         ck.csv_bytes = h->csv_bytes;
         ck.csv_crc = h->csv_crc;
     }
     gel_sim_snapshot_save(s, h->snap);
-    gel_error gerr;
-    if (checkpoint_write(h->ck_path, &ck, &gerr) != GEL_OK)
-        return say(msg, size, 1, "checkpoint: %s", gerr.msg);
-    return 0;
+    io_error cerr;
+    if (checkpoint_write(h->ck_path, &ck, &cerr) != IO_OK)
+        return io_fail(err, IO_EFAIL, "checkpoint: %s", cerr.msg);
+    return IO_OK;
 }
 
-int run_hooks_row(run_hooks *h, gel_sim *s, long k, FILE *csv, char *msg, size_t size)
+io_status run_hooks_row(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err)
 {
     if (!h)
-        return 0;
+        return IO_OK;
     if (csv)
         h->csv_rows++;
     int last = gel_sim_time(s) >= gel_sim_config(s)->run.t_end;
-    gel_error gerr;
-    if (h->vtk && (k % h->vtk_every == 0 || last) && vtk_series_write(h->vtk, s, &gerr) != GEL_OK)
-        return say(msg, size, 1, "--vtk: %s", gerr.msg);
+    io_error verr;
+    if (h->vtk && (k % h->vtk_every == 0 || last) && vtk_series_write(h->vtk, s, &verr) != IO_OK)
+        return io_fail(err, IO_EFAIL, "--vtk: %s", verr.msg);
     int sig = stop_signal;
     if (!h->ck_path || !(k % h->ck_every == 0 || last || sig))
-        return 0;
-    int rc = write_checkpoint(h, s, k, csv, msg, size);
+        return IO_OK;
+    io_status rc = write_checkpoint(h, s, k, csv, err);
     if (rc || !sig)
         return rc;
-    return say(msg, size, 128 + sig, "stopped by %s at t = %.9g: checkpoint %s written "
-               "(row %ld); --resume %s continues", sig == SIGINT ? "SIGINT" : "SIGTERM",
-               gel_sim_time(s), h->ck_path, k, h->ck_path);
+    return io_fail(err, sig == SIGINT ? IO_ESIGINT : IO_ESIGTERM, "stopped by %s at t = %.9g: "
+                   "checkpoint %s written (row %ld); --resume %s continues",
+                   sig == SIGINT ? "SIGINT" : "SIGTERM", gel_sim_time(s), h->ck_path, k,
+                   h->ck_path);
 }
 
 void run_hooks_close(run_hooks **ph)

@@ -8,29 +8,30 @@
  *     run_hooks_row()        after every CSV row written, including row 0 of a new run
  *     run_hooks_close()
  *
- * Like every io function these never print and never exit: they return an exit status for
- * main with one line in msg.
+ * Like every io function these never print and never exit: they return an io_status with
+ * one line in an io_error (io_error.h).
  *
  * Checkpoints are written every N output rows (row k with k % N == 0, default N = 100), at
  * the last row of the run, and after the row during which SIGINT or SIGTERM arrived; the
  * signal handlers (installed only when checkpointing) only set a flag, and the run then
- * stops with status 128 + signal (130 SIGINT, 143 SIGTERM).
+ * stops with IO_ESIGINT or IO_ESIGTERM (gelview exits 130 or 143).
  *
- * --resume FILE refuses (status 2) a checkpoint that is corrupt (bad magic, version, length
+ * --resume FILE refuses (IO_EINPUT) a checkpoint that is corrupt (bad magic, version, length
  * or checksum) or whose configuration differs from the one given now (naming the first key
  * that differs; run.t_end and render.* may differ). It continues from the checkpoint's row,
  * checkpointing to FILE unless --checkpoint names another file. The CSV:
  *   a file the checkpoint knows (the interrupted run's): it must still start with the bytes
- *     the checkpoint was written after (CRC-32, else status 2); it is truncated to them and
+ *     the checkpoint was written after (CRC-32, else IO_EINPUT); it is truncated to them and
  *     the new rows are appended, so that it reads as one uninterrupted run;
  *   a file that does not exist, or "-": a header, then the rows after the checkpoint's;
- *   an existing file when the checkpoint was written without one: refused (status 2). */
+ *   an existing file when the checkpoint was written without one: refused (IO_EINPUT). */
 #ifndef RUN_HOOKS_H
 #define RUN_HOOKS_H
 
 #include <stddef.h>
 #include <stdio.h>
 
+#include "io_error.h"
 #include "preset.h"
 #include "sim.h"
 
@@ -45,21 +46,19 @@ typedef struct {
 
 typedef struct run_hooks run_hooks;
 
-enum { RUN_HOOKS_MSG_MAX = 768 };
-
 /* Checks the options, and for --resume reads and checks the checkpoint against p->cfg (the
- * preset with --set and --until now), loads it into s and prepares the CSV. Returns 0, or an
- * exit status (2 bad input: nothing was written; 1 a failure) with one line in msg. */
-int run_hooks_open(const run_hooks_opts *o, const preset *p, gel_sim *s, run_hooks **out,
-                   char *msg, size_t msg_size);
+ * preset with --set and --until now), loads it into s and prepares the CSV. Returns IO_OK,
+ * IO_EINPUT (bad input: nothing was written) or IO_EFAIL, with one line in err. */
+io_status run_hooks_open(const run_hooks_opts *o, const preset *p, gel_sim *s,
+                         run_hooks **out, io_error *err);
 
 long run_hooks_first_row(const run_hooks *h);
 FILE *run_hooks_csv(run_hooks *h);
 
-/* After output row k (written to csv, which may be NULL or stdout). Returns 0 to go on, or an
- * exit status: 128 + signal after a signal (the checkpoint written), 1 on a write error;
- * msg says what happened. */
-int run_hooks_row(run_hooks *h, gel_sim *s, long k, FILE *csv, char *msg, size_t msg_size);
+/* After output row k (written to csv, which may be NULL or stdout). Returns IO_OK to go on,
+ * IO_ESIGINT/IO_ESIGTERM after a signal (the checkpoint written) or IO_EFAIL on a write
+ * error; err says what happened. */
+io_status run_hooks_row(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err);
 
 /* Restores the signal handlers; closes nothing of the caller's (the CSV from run_hooks_csv
  * is the caller's to close). */

@@ -48,21 +48,21 @@ static int little_endian(void)
 }
 
 /* Closes f and renames tmp to path; on any error removes tmp. */
-static gel_status finish_file(FILE *f, const char *tmp, const char *path, gel_error *err)
+static io_status finish_file(FILE *f, const char *tmp, const char *path, io_error *err)
 {
     int bad = ferror(f);
     if (fclose(f) != 0 || bad) {
         int e = errno;
         remove(tmp);
-        return gel_fail(err, GEL_EINVAL, NAN, "cannot write %s: %s", tmp, strerror(e));
+        return io_fail(err, IO_EFAIL, "cannot write %s: %s", tmp, strerror(e));
     }
     if (rename(tmp, path) != 0) {
         int e = errno;
         remove(tmp);
-        return gel_fail(err, GEL_EINVAL, NAN, "cannot rename %s to %s: %s", tmp, path,
+        return io_fail(err, IO_EFAIL, "cannot rename %s to %s: %s", tmp, path,
                         strerror(e));
     }
-    return GEL_OK;
+    return IO_OK;
 }
 
 /* ---- base64 ---- */
@@ -139,7 +139,7 @@ static void grid_free(grid_data *g)
     }
 }
 
-static gel_status grid_alloc(grid_data *g, const gel_fields *f, gel_error *err)
+static io_status grid_alloc(grid_data *g, const gel_fields *f, io_error *err)
 {
     /* A column one point wide is written at both edges, x = 0 and Lambda, so that ParaView
      * shows it as a strip. */
@@ -158,9 +158,9 @@ static gel_status grid_alloc(grid_data *g, const gel_fields *f, gel_error *err)
         ok = (g->vel = calloc(3 * np, sizeof(double))) && ok;
     if (!ok) {
         grid_free(g);
-        return gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+        return io_fail(err, IO_EFAIL, "vtk: out of memory");
     }
-    return GEL_OK;
+    return IO_OK;
 }
 
 /* Linear interpolation of face values uf[0..n_gel] (stride nx, column ix) to gel cell iz. */
@@ -191,14 +191,14 @@ static void fill_point(const gel_fields *f, grid_data *g, int k, int ix, size_t 
 }
 
 /* The snapshot of s on the output grid g (same point order: x fastest). */
-static gel_status gather(const gel_sim *s, grid_data *g, gel_error *err)
+static io_status gather(const gel_sim *s, grid_data *g, io_error *err)
 {
     gel_fields f;
-    gel_status st = gel_sim_fields(s, &f, err);
-    if (st != GEL_OK)
-        return st;
-    st = grid_alloc(g, &f, err);
-    if (st == GEL_OK) {
+    gel_error gerr;
+    if (gel_sim_fields(s, &f, &gerr) != GEL_OK)
+        return io_from_gel(err, IO_EFAIL, &gerr);
+    io_status st = grid_alloc(g, &f, err);
+    if (st == IO_OK) {
         for (int i = 0; i < g->nxp; i++)
             g->x[i] = i * f.Lambda / (f.nx > 1 ? f.nx : 1);
         for (int k = 0; k < g->nz; k++) {
@@ -244,15 +244,15 @@ static void write_vtr(FILE *f, const grid_data *g, double t)
     fprintf(f, "      </Coordinates>\n    </Piece>\n  </RectilinearGrid>\n</VTKFile>\n");
 }
 
-static gel_status write_pvd(const vtk_series *v, gel_error *err)
+static io_status write_pvd(const vtk_series *v, io_error *err)
 {
     char *path = path_in(v->dir, PVD_NAME), *tmp = path_in(v->dir, ".gel.pvd.tmp");
-    gel_status st = GEL_OK;
+    io_status st = IO_OK;
     FILE *f = path && tmp ? fopen(tmp, "w") : NULL;
     if (!path || !tmp)
-        st = gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+        st = io_fail(err, IO_EFAIL, "vtk: out of memory");
     else if (!f)
-        st = gel_fail(err, GEL_EINVAL, NAN, "cannot create %s: %s", tmp, strerror(errno));
+        st = io_fail(err, IO_EFAIL, "cannot create %s: %s", tmp, strerror(errno));
     else {
         fprintf(f, "<?xml version=\"1.0\"?>\n"
                    "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"%s\">\n"
@@ -268,7 +268,7 @@ static gel_status write_pvd(const vtk_series *v, gel_error *err)
     return st;
 }
 
-static gel_status add_entry(vtk_series *v, double t, long number, gel_error *err)
+static io_status add_entry(vtk_series *v, double t, long number, io_error *err)
 {
     if (v->n == v->cap) {
         long cap = v->cap ? 2 * v->cap : 64;
@@ -277,7 +277,7 @@ static gel_status add_entry(vtk_series *v, double t, long number, gel_error *err
             v->times = times;
         long *number_new = times ? realloc(v->number, sizeof(long) * (size_t)cap) : NULL;
         if (!number_new)
-            return gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+            return io_fail(err, IO_EFAIL, "vtk: out of memory");
         v->number = number_new;
         v->cap = cap;
     }
@@ -285,22 +285,22 @@ static gel_status add_entry(vtk_series *v, double t, long number, gel_error *err
     v->number[v->n++] = number;
     if (number >= v->next)
         v->next = number + 1;
-    return GEL_OK;
+    return IO_OK;
 }
 
 /* The entries of an existing DIR/gel.pvd (as written by write_pvd) up to time t_max. */
-static gel_status keep_entries(vtk_series *v, double t_max, gel_error *err)
+static io_status keep_entries(vtk_series *v, double t_max, io_error *err)
 {
     char *path = path_in(v->dir, PVD_NAME);
     if (!path)
-        return gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+        return io_fail(err, IO_EFAIL, "vtk: out of memory");
     FILE *f = fopen(path, "r");
     free(path);
     if (!f)
-        return GEL_OK;  /* no series yet: start one */
+        return IO_OK;  /* no series yet: start one */
     char line[512];
-    gel_status st = GEL_OK;
-    while (st == GEL_OK && fgets(line, sizeof line, f)) {
+    io_status st = IO_OK;
+    while (st == IO_OK && fgets(line, sizeof line, f)) {
         const char *ts = strstr(line, "<DataSet timestep=\""), *fs = strstr(line, "file=\"gel_");
         if (!ts || !fs)
             continue;
@@ -316,30 +316,30 @@ static gel_status keep_entries(vtk_series *v, double t_max, gel_error *err)
 
 /* ---- the series ---- */
 
-gel_status vtk_series_open(const char *dir, double keep_until, vtk_series **out, gel_error *err)
+io_status vtk_series_open(const char *dir, double keep_until, vtk_series **out, io_error *err)
 {
     *out = NULL;
     struct stat sb;
     if (mkdir(dir, 0777) != 0 && errno != EEXIST)
-        return gel_fail(err, GEL_EINVAL, NAN, "cannot create directory %s: %s", dir,
+        return io_fail(err, IO_EINPUT, "cannot create directory %s: %s", dir,
                         strerror(errno));
     if (stat(dir, &sb) != 0 || !S_ISDIR(sb.st_mode))
-        return gel_fail(err, GEL_EINVAL, NAN, "%s is not a directory", dir);
+        return io_fail(err, IO_EINPUT, "%s is not a directory", dir);
     vtk_series *v = calloc(1, sizeof *v);
     if (!v || !(v->dir = malloc(strlen(dir) + 1))) {
         free(v);
-        return gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+        return io_fail(err, IO_EFAIL, "vtk: out of memory");
     }
     strcpy(v->dir, dir);
     if (keep_until >= 0) {
-        gel_status st = keep_entries(v, keep_until, err);
-        if (st != GEL_OK) {
+        io_status st = keep_entries(v, keep_until, err);
+        if (st != IO_OK) {
             vtk_series_free(&v);
             return st;
         }
     }
     *out = v;
-    return GEL_OK;
+    return IO_OK;
 }
 
 void vtk_series_free(vtk_series **pv)
@@ -354,11 +354,11 @@ void vtk_series_free(vtk_series **pv)
     *pv = NULL;
 }
 
-gel_status vtk_series_write(vtk_series *v, const gel_sim *s, gel_error *err)
+io_status vtk_series_write(vtk_series *v, const gel_sim *s, io_error *err)
 {
-    grid_data g;
-    gel_status st = gather(s, &g, err);
-    if (st != GEL_OK)
+    grid_data g = { 0 };
+    io_status st = gather(s, &g, err);
+    if (st != IO_OK)
         return st;
     char name[40], tmpname[48];
     snprintf(name, sizeof name, "gel_%05ld.vtr", v->next);
@@ -367,16 +367,16 @@ gel_status vtk_series_write(vtk_series *v, const gel_sim *s, gel_error *err)
     FILE *f = path && tmp ? fopen(tmp, "w") : NULL;
     double t = gel_sim_time(s);
     if (!path || !tmp)
-        st = gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+        st = io_fail(err, IO_EFAIL, "vtk: out of memory");
     else if (!f)
-        st = gel_fail(err, GEL_EINVAL, NAN, "cannot create %s: %s", tmp, strerror(errno));
+        st = io_fail(err, IO_EFAIL, "cannot create %s: %s", tmp, strerror(errno));
     else {
         write_vtr(f, &g, t);
         st = finish_file(f, tmp, path, err);
     }
-    if (st == GEL_OK)
+    if (st == IO_OK)
         st = add_entry(v, t, v->next, err);
-    if (st == GEL_OK)
+    if (st == IO_OK)
         st = write_pvd(v, err);
     free(path);
     free(tmp);

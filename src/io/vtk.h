@@ -24,18 +24,19 @@
 #ifndef VTK_H
 #define VTK_H
 
-#include "gel_error.h"
+#include "io_error.h"
 #include "sim.h"
 
 typedef struct vtk_series vtk_series;
 
-/* Creates DIR if it does not exist. keep_until < 0: a new series (an old gel.pvd in DIR is
+/* Creates DIR if it does not exist (IO_EINPUT if it cannot be, or is not a directory;
+ * failures while writing are IO_EFAIL). keep_until < 0: a new series (an old gel.pvd in DIR is
  * replaced with the first file). keep_until >= 0 (a resumed run): the entries of an existing
  * DIR/gel.pvd up to that time are kept and new files are numbered after them. */
-gel_status vtk_series_open(const char *dir, double keep_until, vtk_series **out, gel_error *err);
+io_status vtk_series_open(const char *dir, double keep_until, vtk_series **out, io_error *err);
 void vtk_series_free(vtk_series **v);
 
 /* Writes the state of s at its current output time as the next file, then rewrites gel.pvd. */
-gel_status vtk_series_write(vtk_series *v, const gel_sim *s, gel_error *err);
+io_status vtk_series_write(vtk_series *v, const gel_sim *s, io_error *err);
 
 #endif

@@ -180,34 +180,30 @@ static void app_init(tui_app *a, const preset *p, const tui_opts *opts, int utf8
 }
 
 /* Builds the simulation before the terminal is taken, so that a refused configuration is
- * reported like the headless run reports it. Returns 0 or an exit status. */
-static int create_sim(const preset *p, gel_sim **sim)
+ * reported like the headless run reports it. */
+static io_status create_sim(const preset *p, gel_sim **sim, io_error *err)
 {
     gel_error gerr;
     if (gel_sim_create(&p->cfg, sim, &gerr) == GEL_OK)
-        return 0;
-    preset_error perr;
-    preset_blame(p, NULL, gerr.msg, &perr);
+        return IO_OK;
     if (gerr.code == GEL_EINVAL) {
-        fprintf(stderr, "%s\n", perr.msg);
-        return 2;
+        preset_blame(p, NULL, gerr.msg, err);
+        return IO_EINPUT;
     }
-    fprintf(stderr, "gelview: run failed at t = 0: %s\n",
-            gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
-    return 1;
+    return io_fail(err, IO_EFAIL, "run failed at t = 0: %s",
+                   gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
 }
 
-int tui_run(const preset *p, const tui_opts *opts)
+io_status tui_run(const preset *p, const tui_opts *opts, io_error *err)
 {
     gel_sim *sim = NULL;
-    int rc = create_sim(p, &sim);
-    if (rc)
-        return rc;
+    io_status st = create_sim(p, &sim, err);
+    if (st != IO_OK)
+        return st;
     tui_app *a = calloc(1, sizeof *a);
     if (!a) {
         gel_sim_free(&sim);
-        fprintf(stderr, "gelview: out of memory\n");
-        return 1;
+        return io_fail(err, IO_EFAIL, "out of memory");
     }
     app_init(a, p, opts, set_locale());
     install_signals();
@@ -220,11 +216,10 @@ int tui_run(const preset *p, const tui_opts *opts)
         close_terminal(scr);
     restore_signals();
     if (!scr)
-        fprintf(stderr, "gelview: cannot open the terminal (TERM=%s); try --headless\n",
-                getenv("TERM") ? getenv("TERM") : "unset");
+        st = io_fail(err, IO_EFAIL, "cannot open the terminal (TERM=%s); try --headless",
+                     getenv("TERM") ? getenv("TERM") : "unset");
     else if (!a->worker)
-        fprintf(stderr, "gelview: cannot start the solver thread\n");
-    rc = a->worker ? 0 : 1;
+        st = io_fail(err, IO_EFAIL, "cannot start the solver thread");
     if (a->worker)
         tui_worker_free(&a->worker);  /* frees sim */
     else
@@ -232,5 +227,5 @@ int tui_run(const preset *p, const tui_opts *opts)
     tui_samples_free(&a->history);
     tui_samples_free(&a->fresh);
     free(a);
-    return rc;
+    return st;
 }

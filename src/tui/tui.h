@@ -21,9 +21,9 @@ typedef struct {
 } tui_opts;
 
 /* Opens the panel on the terminal for the configuration in p (already checked), runs until
- * the user quits, restores the terminal. Returns the exit status: 0 after q or Ctrl-C;
- * 1 if the terminal or the solver could not be started (after saying why on stderr);
- * 2 if the solver refuses the configuration (one line "ORIGIN: message" on stderr). */
-int tui_run(const preset *p, const tui_opts *opts);
+ * the user quits, restores the terminal. Returns IO_OK after q or Ctrl-C; IO_EFAIL if the
+ * terminal or the solver could not be started; IO_EINPUT if the solver refuses the
+ * configuration (one line "ORIGIN: message"); err says why. */
+io_status tui_run(const preset *p, const tui_opts *opts, io_error *err);
 
 #endif
