@@ -134,6 +134,11 @@ static void test_column(gv_renderer *r, const gel_config *cfg)
             check(gel_sim_advance(s, 3.0, &err) == GEL_OK, "advance: %s", err.msg);
         gel_fields f;
         check(gel_sim_fields(s, &f, &err) == GEL_OK && f.nx == 1, "1D fields: %s", err.msg);
+        gel_outputs out;
+        gel_sim_outputs(s, &out);
+        check(f.uz[0] == 0 && fabs(1 + f.uz[f.z.n_gel] - out.h) < 1e-12 && f.t == out.t &&
+              f.chem->n == GEL_SP_DEFAULT_COUNT, "1D snapshot: u_z(0) = %g, 1 + u_z(1) = %.15g, "
+              "h = %.15g", f.uz[0], 1 + f.uz[f.z.n_gel], out.h);
         ht[1] = gel_sim_time(s);
         gv_column col = { .z = &f.z, .u = f.uz + 1, .b = f.sp[GEL_SP_B],
                           .beta = f.sp[GEL_SP_BETA], .c = f.sp[GEL_SP_C], .a = f.sp[GEL_SP_A],
