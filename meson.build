@@ -68,7 +68,8 @@ core_lib = static_library('gelcore',
   'src/core/gel2d_ops.c',
   'src/core/gel2d_flow.c',
   'src/core/stokes.c',
-  'src/core/fields2d.c',
+  'src/core/gel_fields.c',
+  'src/core/output_table.c',
   'src/core/sim.c',
   include_directories : inc_core,
   dependencies : [m_dep, suitesparse_dep, fftw_dep, omp_dep])
@@ -81,6 +82,7 @@ if not zlib_dep.found()
   error('dependency zlib not found: apt-get install zlib1g-dev')
 endif
 io_lib = static_library('gelio',
+  'src/io/io_error.c',
   'src/io/preset.c',
   'src/io/csv.c',
   'src/io/vtk.c',

@@ -14,6 +14,10 @@ test_preset = executable('test_preset', 'test_preset.c',
   c_args : ['-DPRESET_DIR="' + presets_dir + '"'])
 test('preset', test_preset, suite : 'io')
 
+# The output table against the CSV it drives and README.md's column table.
+test_outputs = executable('test_outputs', 'test_outputs.c', dependencies : [io_dep])
+test('outputs', test_outputs, args : [meson.project_source_root() / 'README.md'], suite : 'io')
+
 test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
 
 test('header_names', bash, args : [files('header_names.sh'), meson.project_source_root() / 'src'],
@@ -62,7 +66,8 @@ endif
 if cc.get_id() == 'clang'
   fuzz_preset = executable('fuzz_preset',
     'fuzz_preset.c',
-    files('..' / 'src' / 'io' / 'preset.c', '..' / 'src' / 'core' / 'gel_config.c',
+    files('..' / 'src' / 'io' / 'preset.c', '..' / 'src' / 'io' / 'io_error.c',
+          '..' / 'src' / 'core' / 'gel_config.c',
           '..' / 'src' / 'core' / 'gel_error.c'),
     include_directories : [inc_core, inc_io],
     dependencies : [inih_dep, m_dep],

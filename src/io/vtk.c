@@ -8,7 +8,6 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "gel1d.h"
 
 struct vtk_series {
     char *dir;
@@ -21,9 +20,10 @@ struct vtk_series {
 /* The fields on the output grid: nxp x 1 x nz points, x fastest. */
 typedef struct {
     int nxp, nz;
+    const gel_chemistry *chem;
     double *x, *z;
-    double *c, *a, *b, *beta, *p, *ux, *uz;
-    double *vel;     /* 3 per point; NULL for the 1D column */
+    double *sp[GEL_SPECIES_MAX], *p, *ux, *uz;
+    double *vel;     /* 3 per point; NULL for a column one point wide (it has no flow) */
 } grid_data;
 
 static const char PVD_NAME[] = "gel.pvd";
@@ -48,21 +48,21 @@ static int little_endian(void)
 }
 
 /* Closes f and renames tmp to path; on any error removes tmp. */
-static gel_status finish_file(FILE *f, const char *tmp, const char *path, gel_error *err)
+static io_status finish_file(FILE *f, const char *tmp, const char *path, io_error *err)
 {
     int bad = ferror(f);
     if (fclose(f) != 0 || bad) {
         int e = errno;
         remove(tmp);
-        return gel_fail(err, GEL_EINVAL, NAN, "cannot write %s: %s", tmp, strerror(e));
+        return io_fail(err, IO_EFAIL, "cannot write %s: %s", tmp, strerror(e));
     }
     if (rename(tmp, path) != 0) {
         int e = errno;
         remove(tmp);
-        return gel_fail(err, GEL_EINVAL, NAN, "cannot rename %s to %s: %s", tmp, path,
+        return io_fail(err, IO_EFAIL, "cannot rename %s to %s: %s", tmp, path,
                         strerror(e));
     }
-    return GEL_OK;
+    return IO_OK;
 }
 
 /* ---- base64 ---- */
@@ -128,31 +128,39 @@ static void write_array(FILE *f, const char *indent, const char *name, int ncomp
 
 static void grid_free(grid_data *g)
 {
-    double **all[] = { &g->x, &g->z, &g->c, &g->a, &g->b, &g->beta, &g->p, &g->ux, &g->uz,
-                       &g->vel };
+    double **all[] = { &g->x, &g->z, &g->p, &g->ux, &g->uz, &g->vel };
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) {
         free(*all[i]);
         *all[i] = NULL;
     }
+    for (int i = 0; i < GEL_SPECIES_MAX; i++) {
+        free(g->sp[i]);
+        g->sp[i] = NULL;
+    }
 }
 
-static gel_status grid_alloc(grid_data *g, int nxp, int nz, int with_velocity, gel_error *err)
+static io_status grid_alloc(grid_data *g, const gel_fields *f, io_error *err)
 {
-    size_t np = (size_t)nxp * (size_t)nz;
-    *g = (grid_data){ .nxp = nxp, .nz = nz };
+    /* A column one point wide is written at both edges, x = 0 and Lambda, so that ParaView
+     * shows it as a strip. */
+    int nxp = f->nx > 1 ? f->nx : 2;
+    size_t np = (size_t)nxp * (size_t)f->z.n;
+    *g = (grid_data){ .nxp = nxp, .nz = f->z.n, .chem = f->chem };
     g->x = malloc(sizeof(double) * (size_t)nxp);
-    g->z = malloc(sizeof(double) * (size_t)nz);
-    double **fields[] = { &g->c, &g->a, &g->b, &g->beta, &g->p, &g->ux, &g->uz };
+    g->z = malloc(sizeof(double) * (size_t)f->z.n);
+    double **fields[] = { &g->p, &g->ux, &g->uz };
     int ok = g->x && g->z;
     for (size_t i = 0; i < sizeof fields / sizeof fields[0]; i++)
         ok = (*fields[i] = malloc(sizeof(double) * np)) && ok;
-    if (with_velocity)
+    for (int i = 0; i < f->chem->n; i++)
+        ok = (g->sp[i] = malloc(sizeof(double) * np)) && ok;
+    if (f->nx > 1)
         ok = (g->vel = calloc(3 * np, sizeof(double))) && ok;
     if (!ok) {
         grid_free(g);
-        return gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+        return io_fail(err, IO_EFAIL, "vtk: out of memory");
     }
-    return GEL_OK;
+    return IO_OK;
 }
 
 /* Linear interpolation of face values uf[0..n_gel] (stride nx, column ix) to gel cell iz. */
@@ -164,83 +172,42 @@ static double face_to_centre(const gel_grid1d *z, const double *uf, int nx, int 
            w * uf[(size_t)(iz + 1) * (size_t)nx + (size_t)ix];
 }
 
-/* Copies the 2D snapshot f onto the output grid g (same point order: x fastest). */
-static void fill_2d(const gel_fields2d *f, grid_data *g)
+/* Output point q = (row k, x-point i) from the snapshot's column ix; NaN where the field
+ * does not live (bound species, p and u above the gel). */
+static void fill_point(const gel_fields *f, grid_data *g, int k, int ix, size_t q)
 {
-    int nx = f->nx, n = f->z.n, ng = f->z.n_gel;
-    for (int i = 0; i < nx; i++)
-        g->x[i] = i * f->Lambda / nx;
-    for (int k = 0; k < n; k++)
-        g->z[k] = f->z.center[k];
-    for (int k = 0; k < n; k++)
-        for (int i = 0; i < nx; i++) {
-            size_t q = (size_t)k * (size_t)nx + (size_t)i;
-            int gel = k < ng;
-            g->c[q] = f->c[q];
-            g->a[q] = f->a[q];
-            g->b[q] = gel ? f->b[q] : NAN;
-            g->beta[q] = gel ? f->beta[q] : NAN;
-            g->p[q] = gel ? f->p[q] : NAN;
-            g->ux[q] = gel ? face_to_centre(&f->z, f->ux, nx, i, k) : NAN;
-            g->uz[q] = gel ? face_to_centre(&f->z, f->uz, nx, i, k) : NAN;
-            g->vel[3 * q] = f->vx[q];
-            g->vel[3 * q + 1] = 0;
-            g->vel[3 * q + 2] = f->vz[q];
-        }
+    size_t src = (size_t)k * (size_t)f->nx + (size_t)ix;
+    int gel = k < f->z.n_gel;
+    for (int i = 0; i < f->chem->n; i++)
+        g->sp[i][q] = f->chem->sp[i].mobile || gel ? f->sp[i][src] : NAN;
+    g->p[q] = gel ? f->p[src] : NAN;
+    g->ux[q] = gel ? face_to_centre(&f->z, f->ux, f->nx, ix, k) : NAN;
+    g->uz[q] = gel ? face_to_centre(&f->z, f->uz, f->nx, ix, k) : NAN;
+    if (g->vel) {
+        g->vel[3 * q] = f->vx[src];
+        g->vel[3 * q + 1] = 0;
+        g->vel[3 * q + 2] = f->vz[src];
+    }
 }
 
-static gel_status gather_2d(const gel_sim *s, grid_data *g, gel_error *err)
+/* The snapshot of s on the output grid g (same point order: x fastest). */
+static io_status gather(const gel_sim *s, grid_data *g, io_error *err)
 {
-    gel_fields2d f;
-    gel_status st = gel_sim_fields2d(s, &f, err);
-    if (st != GEL_OK)
-        return st;
-    st = grid_alloc(g, f.nx, f.z.n, 1, err);
-    if (st == GEL_OK)
-        fill_2d(&f, g);
-    gel_fields2d_free(&f);
-    return st;
-}
-
-/* The 1D column on two x points; u at the faces 1..n_gel from the solver, u(0) = 0. */
-static gel_status gather_1d(const gel_sim *s, grid_data *g, gel_error *err)
-{
-    const gel1d *col = gel_sim_column(s);
-    const gel_grid1d *z = gel1d_grid(col);
-    int n = z->n, ng = z->n_gel;
-    double *prof[5] = { NULL };
-    const gel_field which[5] = { GEL_FIELD_C, GEL_FIELD_A, GEL_FIELD_B, GEL_FIELD_BETA,
-                                 GEL_FIELD_P };
-    double *uf = calloc((size_t)ng + 1, sizeof(double));
-    int ok = uf != NULL;
-    for (int i = 0; i < 5; i++)
-        ok = (prof[i] = malloc(sizeof(double) * gel1d_field_size(col, which[i]))) && ok;
-    gel_status st = ok ? grid_alloc(g, 2, n, 0, err)
-                       : gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
-    if (st == GEL_OK) {
-        for (int i = 0; i < 5; i++)
-            gel1d_field_get(col, which[i], prof[i]);
-        gel1d_field_get(col, GEL_FIELD_U, uf + 1);
-        g->x[0] = 0;
-        g->x[1] = 1;
-        for (int k = 0; k < n; k++) {
-            int gel = k < ng;
-            g->z[k] = z->center[k];
-            for (int i = 0; i < 2; i++) {
-                size_t q = 2 * (size_t)k + (size_t)i;
-                g->c[q] = prof[0][k];
-                g->a[q] = prof[1][k];
-                g->b[q] = gel ? prof[2][k] : NAN;
-                g->beta[q] = gel ? prof[3][k] : NAN;
-                g->p[q] = gel ? prof[4][k] : NAN;
-                g->ux[q] = gel ? 0 : NAN;
-                g->uz[q] = gel ? face_to_centre(z, uf, 1, 0, k) : NAN;
-            }
+    gel_fields f;
+    gel_error gerr;
+    if (gel_sim_fields(s, &f, &gerr) != GEL_OK)
+        return io_from_gel(err, IO_EFAIL, &gerr);
+    io_status st = grid_alloc(g, &f, err);
+    if (st == IO_OK) {
+        for (int i = 0; i < g->nxp; i++)
+            g->x[i] = i * f.Lambda / (f.nx > 1 ? f.nx : 1);
+        for (int k = 0; k < g->nz; k++) {
+            g->z[k] = f.z.center[k];
+            for (int i = 0; i < g->nxp; i++)
+                fill_point(&f, g, k, i % f.nx, (size_t)k * (size_t)g->nxp + (size_t)i);
         }
     }
-    for (int i = 0; i < 5; i++)
-        free(prof[i]);
-    free(uf);
+    gel_fields_free(&f);
     return st;
 }
 
@@ -259,12 +226,11 @@ static void write_vtr(FILE *f, const grid_data *g, double t)
                "format=\"ascii\">%.17g</DataArray>\n"
                "    </FieldData>\n", t);
     fprintf(f, "    <Piece Extent=\"0 %d 0 0 0 %d\">\n", g->nxp - 1, g->nz - 1);
-    fprintf(f, "      <PointData Scalars=\"c\"%s>\n", g->vel ? " Vectors=\"velocity\"" : "");
+    fprintf(f, "      <PointData Scalars=\"%s\"%s>\n", g->chem->sp[0].name,
+            g->vel ? " Vectors=\"velocity\"" : "");
     const char *in = "        ";
-    write_array(f, in, "c", 1, g->c, np);
-    write_array(f, in, "a", 1, g->a, np);
-    write_array(f, in, "b", 1, g->b, np);
-    write_array(f, in, "beta", 1, g->beta, np);
+    for (int i = 0; i < g->chem->n; i++)
+        write_array(f, in, g->chem->sp[i].name, 1, g->sp[i], np);
     write_array(f, in, "p", 1, g->p, np);
     write_array(f, in, "u_x", 1, g->ux, np);
     write_array(f, in, "u_z", 1, g->uz, np);
@@ -278,15 +244,15 @@ static void write_vtr(FILE *f, const grid_data *g, double t)
     fprintf(f, "      </Coordinates>\n    </Piece>\n  </RectilinearGrid>\n</VTKFile>\n");
 }
 
-static gel_status write_pvd(const vtk_series *v, gel_error *err)
+static io_status write_pvd(const vtk_series *v, io_error *err)
 {
     char *path = path_in(v->dir, PVD_NAME), *tmp = path_in(v->dir, ".gel.pvd.tmp");
-    gel_status st = GEL_OK;
+    io_status st = IO_OK;
     FILE *f = path && tmp ? fopen(tmp, "w") : NULL;
     if (!path || !tmp)
-        st = gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+        st = io_fail(err, IO_EFAIL, "vtk: out of memory");
     else if (!f)
-        st = gel_fail(err, GEL_EINVAL, NAN, "cannot create %s: %s", tmp, strerror(errno));
+        st = io_fail(err, IO_EFAIL, "cannot create %s: %s", tmp, strerror(errno));
     else {
         fprintf(f, "<?xml version=\"1.0\"?>\n"
                    "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"%s\">\n"
@@ -302,7 +268,7 @@ static gel_status write_pvd(const vtk_series *v, gel_error *err)
     return st;
 }
 
-static gel_status add_entry(vtk_series *v, double t, long number, gel_error *err)
+static io_status add_entry(vtk_series *v, double t, long number, io_error *err)
 {
     if (v->n == v->cap) {
         long cap = v->cap ? 2 * v->cap : 64;
@@ -311,7 +277,7 @@ static gel_status add_entry(vtk_series *v, double t, long number, gel_error *err
             v->times = times;
         long *number_new = times ? realloc(v->number, sizeof(long) * (size_t)cap) : NULL;
         if (!number_new)
-            return gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+            return io_fail(err, IO_EFAIL, "vtk: out of memory");
         v->number = number_new;
         v->cap = cap;
     }
@@ -319,22 +285,22 @@ static gel_status add_entry(vtk_series *v, double t, long number, gel_error *err
     v->number[v->n++] = number;
     if (number >= v->next)
         v->next = number + 1;
-    return GEL_OK;
+    return IO_OK;
 }
 
 /* The entries of an existing DIR/gel.pvd (as written by write_pvd) up to time t_max. */
-static gel_status keep_entries(vtk_series *v, double t_max, gel_error *err)
+static io_status keep_entries(vtk_series *v, double t_max, io_error *err)
 {
     char *path = path_in(v->dir, PVD_NAME);
     if (!path)
-        return gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+        return io_fail(err, IO_EFAIL, "vtk: out of memory");
     FILE *f = fopen(path, "r");
     free(path);
     if (!f)
-        return GEL_OK;  /* no series yet: start one */
+        return IO_OK;  /* no series yet: start one */
     char line[512];
-    gel_status st = GEL_OK;
-    while (st == GEL_OK && fgets(line, sizeof line, f)) {
+    io_status st = IO_OK;
+    while (st == IO_OK && fgets(line, sizeof line, f)) {
         const char *ts = strstr(line, "<DataSet timestep=\""), *fs = strstr(line, "file=\"gel_");
         if (!ts || !fs)
             continue;
@@ -350,30 +316,30 @@ static gel_status keep_entries(vtk_series *v, double t_max, gel_error *err)
 
 /* ---- the series ---- */
 
-gel_status vtk_series_open(const char *dir, double keep_until, vtk_series **out, gel_error *err)
+io_status vtk_series_open(const char *dir, double keep_until, vtk_series **out, io_error *err)
 {
     *out = NULL;
     struct stat sb;
     if (mkdir(dir, 0777) != 0 && errno != EEXIST)
-        return gel_fail(err, GEL_EINVAL, NAN, "cannot create directory %s: %s", dir,
+        return io_fail(err, IO_EINPUT, "cannot create directory %s: %s", dir,
                         strerror(errno));
     if (stat(dir, &sb) != 0 || !S_ISDIR(sb.st_mode))
-        return gel_fail(err, GEL_EINVAL, NAN, "%s is not a directory", dir);
+        return io_fail(err, IO_EINPUT, "%s is not a directory", dir);
     vtk_series *v = calloc(1, sizeof *v);
     if (!v || !(v->dir = malloc(strlen(dir) + 1))) {
         free(v);
-        return gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+        return io_fail(err, IO_EFAIL, "vtk: out of memory");
     }
     strcpy(v->dir, dir);
     if (keep_until >= 0) {
-        gel_status st = keep_entries(v, keep_until, err);
-        if (st != GEL_OK) {
+        io_status st = keep_entries(v, keep_until, err);
+        if (st != IO_OK) {
             vtk_series_free(&v);
             return st;
         }
     }
     *out = v;
-    return GEL_OK;
+    return IO_OK;
 }
 
 void vtk_series_free(vtk_series **pv)
@@ -388,11 +354,11 @@ void vtk_series_free(vtk_series **pv)
     *pv = NULL;
 }
 
-gel_status vtk_series_write(vtk_series *v, const gel_sim *s, gel_error *err)
+io_status vtk_series_write(vtk_series *v, const gel_sim *s, io_error *err)
 {
-    grid_data g;
-    gel_status st = gel_sim_dimension(s) == 2 ? gather_2d(s, &g, err) : gather_1d(s, &g, err);
-    if (st != GEL_OK)
+    grid_data g = { 0 };
+    io_status st = gather(s, &g, err);
+    if (st != IO_OK)
         return st;
     char name[40], tmpname[48];
     snprintf(name, sizeof name, "gel_%05ld.vtr", v->next);
@@ -401,16 +367,16 @@ gel_status vtk_series_write(vtk_series *v, const gel_sim *s, gel_error *err)
     FILE *f = path && tmp ? fopen(tmp, "w") : NULL;
     double t = gel_sim_time(s);
     if (!path || !tmp)
-        st = gel_fail(err, GEL_ENOMEM, NAN, "vtk: out of memory");
+        st = io_fail(err, IO_EFAIL, "vtk: out of memory");
     else if (!f)
-        st = gel_fail(err, GEL_EINVAL, NAN, "cannot create %s: %s", tmp, strerror(errno));
+        st = io_fail(err, IO_EFAIL, "cannot create %s: %s", tmp, strerror(errno));
     else {
         write_vtr(f, &g, t);
         st = finish_file(f, tmp, path, err);
     }
-    if (st == GEL_OK)
+    if (st == IO_OK)
         st = add_entry(v, t, v->next, err);
-    if (st == GEL_OK)
+    if (st == IO_OK)
         st = write_pvd(v, err);
     free(path);
     free(tmp);

@@ -13,8 +13,9 @@
  *       cell centres: dimensions 2 x 1 x n.
  * Point data, Float64, base64-encoded binary (format="binary", UInt32 byte-count header,
  * little or big endian as the machine is):
- *   c, a              free copper and acid, every cell
- *   b, beta, p        bound copper, bound acid and pore pressure: gel cells, NaN above
+ *   one array per species of the chemistry (species.h), named by it: a mobile species
+ *   (c, a: free copper and acid) in every cell, a bound one (b, beta) in the gel cells, NaN above
+ *   p                 pore pressure: gel cells, NaN above
  *   u_x, u_z          the gel's displacement, interpolated linearly from the gel's faces
  *                     to its cell centres: gel cells, NaN above (1D: u_x = 0 in the gel)
  *   velocity          2D only: the lab-frame fluid velocity (vx, 0, vz), every cell (q in
@@ -23,18 +24,19 @@
 #ifndef VTK_H
 #define VTK_H
 
-#include "gel_error.h"
+#include "io_error.h"
 #include "sim.h"
 
 typedef struct vtk_series vtk_series;
 
-/* Creates DIR if it does not exist. keep_until < 0: a new series (an old gel.pvd in DIR is
+/* Creates DIR if it does not exist (IO_EINPUT if it cannot be, or is not a directory;
+ * failures while writing are IO_EFAIL). keep_until < 0: a new series (an old gel.pvd in DIR is
  * replaced with the first file). keep_until >= 0 (a resumed run): the entries of an existing
  * DIR/gel.pvd up to that time are kept and new files are numbered after them. */
-gel_status vtk_series_open(const char *dir, double keep_until, vtk_series **out, gel_error *err);
+io_status vtk_series_open(const char *dir, double keep_until, vtk_series **out, io_error *err);
 void vtk_series_free(vtk_series **v);
 
 /* Writes the state of s at its current output time as the next file, then rewrites gel.pvd. */
-gel_status vtk_series_write(vtk_series *v, const gel_sim *s, gel_error *err);
+io_status vtk_series_write(vtk_series *v, const gel_sim *s, io_error *err);
 
 #endif
