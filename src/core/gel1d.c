@@ -23,7 +23,7 @@
 #include <string.h>
 
 #include "column.h"
-#include "esdirk.h"
+#include "ode.h"
 #include "linsys_klu.h"
 #include "sparse.h"
 
@@ -37,7 +37,7 @@ struct gel1d {
     gel_column col;       /* transmissibilities, dual widths, interface weights */
     sp_pattern pattern;
     linsys_klu lin;
-    ode_integrator integ;
+    ode_integrator *integ;
     gel_stats stats;
     double t_out;         /* current output time */
     gel_outputs out;    /* outputs at t_out */
@@ -265,7 +265,7 @@ static void update_outputs(gel1d *s);
 /* Restarts the integrator at (y, t), which becomes the output state. */
 static void restart(gel1d *s, const double *y, double t)
 {
-    ode_restart(&s->integ, y, t);
+    ode_restart(s->integ, y, t);
     if (y != s->y_out)
         memcpy(s->y_out, y, sizeof(double) * (size_t)s->n);
     s->t_out = t;
@@ -309,7 +309,7 @@ gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err)
     if (st == GEL_OK) {
         ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .lin = linsys_klu_view(&s->lin) };
         ode_opts o = ode_opts_from(&cfg->solver);
-        st = ode_init(&s->integ, &p, &o, &s->stats, err);
+        st = ode_create(&p, &o, &s->stats, &s->integ, err);
     }
     if (st != GEL_OK) {
         gel1d_free(&s);
@@ -344,16 +344,16 @@ void gel1d_free(gel1d **ps)
 static void keep_output_state(gel1d *s)
 {
     if (!s->y_out_fresh) {
-        ode_interpolate(&s->integ, s->t_out, s->y_out);
+        ode_interpolate(s->integ, s->t_out, s->y_out);
         s->y_out_fresh = 1;
     }
 }
 
 static gel_status step_to(gel1d *s, double t_target, double t_stop, gel_error *err)
 {
-    while (s->integ.t < t_target) {
+    while (ode_get_time(s->integ) < t_target) {
         keep_output_state(s);
-        gel_status st = ode_step(&s->integ, t_stop, err);
+        gel_status st = ode_step(s->integ, t_stop, err);
         if (st != GEL_OK)
             return st;
         s->fun_fresh = 0;
@@ -365,7 +365,7 @@ static gel_status step_to(gel1d *s, double t_target, double t_stop, gel_error *e
  * event's phi_i; the gel and everything else carry on. The integrator restarts there. */
 static void apply_event(gel1d *s)
 {
-    memcpy(s->y_work, s->integ.y, sizeof(double) * (size_t)s->n);
+    memcpy(s->y_work, ode_get_state(s->integ), sizeof(double) * (size_t)s->n);
     set_supernatant_acid(s, s->cfg.event.phi_i, s->y_work);
     restart(s, s->y_work, s->cfg.event.time);
     s->event_pending = 0;
@@ -425,9 +425,10 @@ static void functionals(const gel1d *s, const double *y, double *F)
 
 static void update_outputs(gel1d *s)
 {
-    const ode_integrator *it = &s->integ;
+    const ode_integrator *it = s->integ;
     if (!s->fun_fresh) {
-        const double *v[4] = { it->y_old, it->f_old, it->y, it->k[0] };
+        ode_step_points p = ode_get_last_step(it);
+        const double *v[4] = { p.y_old, p.f_old, p.y, p.f };
         for (int q = 0; q < 4; q++)
             functionals(s, v[q], s->fun[q]);
         s->fun_fresh = 1;
@@ -468,7 +469,7 @@ static int field_index(const gel1d *s, gel_field f, int k)
 
 static double state_value(const gel1d *s, int i)
 {
-    return s->y_out_fresh ? s->y_out[i] : ode_interpolate_component(&s->integ, s->t_out, i);
+    return s->y_out_fresh ? s->y_out[i] : ode_interpolate_component(s->integ, s->t_out, i);
 }
 
 static double pressure_at(const gel1d *s, int i)
@@ -506,7 +507,7 @@ gel_status gel1d_reconfigure(gel1d *s, const gel_config *cfg, gel_error *err)
     s->cfg = *cfg;
     gel_column_build(&s->col, &s->grid, &s->cfg.model);
     ode_opts o = ode_opts_from(&cfg->solver);
-    ode_set_opts(&s->integ, &o);
+    ode_set_opts(s->integ, &o);
     keep_output_state(s);
     restart(s, s->y_out, s->t_out);
     return GEL_OK;
@@ -520,7 +521,7 @@ void gel1d_state_get(const gel1d *s, double *y)
     if (s->y_out_fresh)
         memcpy(y, s->y_out, sizeof(double) * (size_t)s->n);
     else
-        ode_interpolate(&s->integ, s->t_out, y);
+        ode_interpolate(s->integ, s->t_out, y);
 }
 void gel1d_rhs(const gel1d *s, const double *y, double *f) { rhs((void *)s, y, f); }
 
@@ -600,14 +601,14 @@ double gel1d_jacobian_check(const gel1d *s)
 
 enum { SNAP_HEAD = 2 + GEL_STATS_PACKED };
 
-size_t gel1d_snapshot_size(const gel1d *s) { return SNAP_HEAD + ode_snapshot_size(&s->integ); }
+size_t gel1d_snapshot_size(const gel1d *s) { return SNAP_HEAD + ode_snapshot_size(s->integ); }
 
 void gel1d_snapshot_save(gel1d *s, double *buf)
 {
     buf[0] = s->t_out;
     buf[1] = s->event_pending;
     gel_stats_pack(&s->stats, buf + 2);
-    ode_snapshot_save(&s->integ, buf + SNAP_HEAD);
+    ode_snapshot_save(s->integ, buf + SNAP_HEAD);
 }
 
 void gel1d_snapshot_load(gel1d *s, const double *buf)
@@ -615,7 +616,7 @@ void gel1d_snapshot_load(gel1d *s, const double *buf)
     s->t_out = buf[0];
     s->event_pending = buf[1] != 0;
     gel_stats_unpack(&s->stats, buf + 2);
-    ode_snapshot_load(&s->integ, buf + SNAP_HEAD);
+    ode_snapshot_load(s->integ, buf + SNAP_HEAD);
     s->y_out_fresh = 0;
     s->fun_fresh = 0;
     update_outputs(s);

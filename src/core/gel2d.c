@@ -474,7 +474,7 @@ const gel2d_timing *gel2d_timing_get(const gel2d *s) { return &s->timing; }
 
 static void restart(gel2d *s, const double *y, double t)
 {
-    ode_restart(&s->integ, y, t);
+    ode_restart(s->integ, y, t);
     if (y != s->y_out)
         memcpy(s->y_out, y, sizeof(double) * (size_t)s->n);
     s->t_out = t;
@@ -483,8 +483,8 @@ static void restart(gel2d *s, const double *y, double t)
 
 static gel_status step_to(gel2d *s, double t_target, double t_stop, gel_error *err)
 {
-    while (s->integ.t < t_target) {
-        gel_status st = ode_step(&s->integ, t_stop, err);
+    while (ode_get_time(s->integ) < t_target) {
+        gel_status st = ode_step(s->integ, t_stop, err);
         if (st != GEL_OK)
             return st;
         gel2d_update_flow(s);
@@ -494,7 +494,7 @@ static gel_status step_to(gel2d *s, double t_target, double t_stop, gel_error *e
 
 static gel_status apply_event(gel2d *s, gel_error *err)
 {
-    memcpy(s->y_out, s->integ.y, sizeof(double) * (size_t)s->n);
+    memcpy(s->y_out, ode_get_state(s->integ), sizeof(double) * (size_t)s->n);
     if (set_supernatant_acid(s, s->cfg.event.phi_i, s->y_out) != GEL_OK)
         return gel_fail(err, GEL_ENOMEM, s->cfg.event.time, "gel2d: out of memory");
     restart(s, s->y_out, s->cfg.event.time);
@@ -518,7 +518,7 @@ gel_status gel2d_advance(gel2d *s, double t_out, gel_error *err)
     double t_stop = s->event_pending ? s->cfg.event.time : INFINITY;
     if ((st = step_to(s, t_out, t_stop, err)) != GEL_OK)
         return st;
-    ode_interpolate(&s->integ, t_out, s->y_out);
+    ode_interpolate(s->integ, t_out, s->y_out);
     s->t_out = t_out;
     update_outputs(s);
     return GEL_OK;
@@ -551,7 +551,7 @@ static gel_status build(gel2d *s, gel_error *err)
                       .norm_blocks = 2 * s->nm,
                       .lin = { .ctx = s, .setup = setup, .solve = solve } };
     ode_opts o = ode_opts_from(&s->cfg.solver);
-    return ode_init(&s->integ, &p, &o, &s->stats, err);
+    return ode_create(&p, &o, &s->stats, &s->integ, err);
 }
 
 gel_status gel2d_create(const gel_config *cfg, gel2d **out, gel_error *err)
@@ -629,7 +629,7 @@ gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err)
     gel_column_build(&s->col, &s->grid, &s->cfg.model);
     gel2d_refill_operators(s);
     ode_opts o = ode_opts_from(&cfg->solver);
-    ode_set_opts(&s->integ, &o);
+    ode_set_opts(s->integ, &o);
     restart(s, s->y_out, s->t_out);
     return GEL_OK;
 }
@@ -645,18 +645,18 @@ static size_t flow_size(const gel2d *s) { return (size_t)s->grid.n * (size_t)s->
 
 size_t gel2d_snapshot_size(const gel2d *s)
 {
-    return SNAP_HEAD + ode_snapshot_size(&s->integ) + 2 * flow_size(s);
+    return SNAP_HEAD + ode_snapshot_size(s->integ) + 2 * flow_size(s);
 }
 
 void gel2d_snapshot_save(gel2d *s, double *buf)
 {
     size_t nf = flow_size(s);
-    double *flow = buf + SNAP_HEAD + ode_snapshot_size(&s->integ);
+    double *flow = buf + SNAP_HEAD + ode_snapshot_size(s->integ);
     buf[0] = s->t_out;
     buf[1] = s->event_pending;
     buf[2] = s->adv_on;
     gel_stats_pack(&s->stats, buf + 3);
-    ode_snapshot_save(&s->integ, buf + SNAP_HEAD);
+    ode_snapshot_save(s->integ, buf + SNAP_HEAD);
     memset(flow, 0, sizeof(double) * 2 * nf);  /* no flow yet before the first step */
     if (s->adv_on) {
         memcpy(flow, s->adv_vx, sizeof(double) * nf);
@@ -667,15 +667,15 @@ void gel2d_snapshot_save(gel2d *s, double *buf)
 void gel2d_snapshot_load(gel2d *s, const double *buf)
 {
     size_t nf = flow_size(s);
-    const double *flow = buf + SNAP_HEAD + ode_snapshot_size(&s->integ);
+    const double *flow = buf + SNAP_HEAD + ode_snapshot_size(s->integ);
     s->t_out = buf[0];
     s->event_pending = buf[1] != 0;
     s->adv_on = buf[2] != 0;
     gel_stats_unpack(&s->stats, buf + 3);
-    ode_snapshot_load(&s->integ, buf + SNAP_HEAD);
+    ode_snapshot_load(s->integ, buf + SNAP_HEAD);
     memcpy(s->adv_vx, flow, sizeof(double) * nf);
     memcpy(s->adv_vz, flow + nf, sizeof(double) * nf);
-    ode_interpolate(&s->integ, s->t_out, s->y_out);
+    ode_interpolate(s->integ, s->t_out, s->y_out);
     update_outputs(s);
 }
 

@@ -103,7 +103,7 @@ static gel_status fill_flow(const gel2d *s, gel_fields2d *f, gel_error *err)
         free(dy), free(vt), free(vz);
         return gel_fail(err, GEL_ENOMEM, s->t_out, "gel2d: out of memory");
     }
-    ode_interpolate_derivative(&s->integ, s->t_out, dy);
+    ode_interpolate_derivative(s->integ, s->t_out, dy);
     for (int m = 0; m < 2 * s->nm; m++)
         flow_part(s, s->y_out + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / 2,
                   vt + (size_t)m * n, vz + (size_t)m * n, NULL);
@@ -190,7 +190,7 @@ void gel2d_update_flow(gel2d *s)
     double *vz = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
     double *vf = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
     if (vt && vz && vf) {
-        const double *y = s->integ.y, *dy = s->integ.k[0]; /* derivative at the step's end */
+        const double *y = ode_get_state(s->integ), *dy = ode_get_derivative(s->integ);
         for (int m = 0; m < 2 * s->nm; m++) {
             vf[(size_t)m * n + n - 1] = 0; /* the lid: no flow through it */
             flow_part(s, y + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / 2, vt + (size_t)m * n,

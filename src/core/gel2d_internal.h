@@ -9,7 +9,7 @@
 #include <fftw3.h>
 
 #include "column.h"
-#include "esdirk.h"
+#include "ode.h"
 #include "gel2d.h"
 #include "gmres.h"
 #include "sparse.h"
@@ -49,7 +49,7 @@ struct gel2d {
     gmres_work gm;
     double gdt_solve;
     unsigned char *mask;
-    ode_integrator integ;
+    ode_integrator *integ;
     gel_stats stats;
     double t_out;
     double *y_out, *y_work;

@@ -22,7 +22,7 @@ void gel_config_defaults(gel_config *cfg)
     };
     cfg->solver = (gel_solver_opts){
         .rtol = 1e-4, .atol = 1e-8, .dt_init = 0.0, .dt_max = 0.0, .dt_min = 1e-12,
-        .fixed_dt = 0.0,
+        .fixed_dt = 0.0, .method = 0,
     };
     cfg->run = (gel_run_opts){ .t_end = 12.0, .output_dt = 0.01 };
     cfg->render = (gel_render_opts){
@@ -80,6 +80,7 @@ static const gel_param_desc table[] = {
     { "solver.dt_min", "tau", "step floor: a smaller step is a failure", D, OFF(solver.dt_min), 0, 1, 1, LIVE, 0 },
 
     { "solver.fixed_dt", "tau", "constant step without error control (0: adaptive)", D, OFF(solver.fixed_dt), 0, 1e3, 0, LIVE, 0 },
+    { "solver.method", "-", "time integrator: 0 esdirk32, 1 bdf1, 2 bdf2, 3 cn, 4 imex, 5 strang, 6 euler (1-6: fixed_dt > 0)", I, OFF(solver.method), 0, 6, 0, RESTART, 0 },
 
     { "run.t_end", "tau", "end of the run", D, OFF(run.t_end), 0, 1e6, 1, LIVE, 0 },
     { "run.output_dt", "tau", "interval between output rows", D, OFF(run.output_dt), 0, 1e6, 1, LIVE, 0 },
@@ -158,6 +159,11 @@ gel_status gel_config_check(const gel_config *cfg, const char **bad_key, gel_err
         key = "render.speed_min";
         st = gel_fail(err, GEL_EINVAL, NAN, "render.speed_min = %g is not below render.speed_max = %g",
                       cfg->render.speed_min, cfg->render.speed_max);
+    } else if (cfg->solver.method != 0 && !(cfg->solver.fixed_dt > 0)) {
+        key = "solver.fixed_dt";
+        st = gel_fail(err, GEL_EINVAL, NAN,
+                      "solver.method = %d is a fixed-step method: set solver.fixed_dt > 0",
+                      cfg->solver.method);
     } else if (cfg->solver.dt_max > 0 && cfg->solver.dt_min >= cfg->solver.dt_max) {
         key = "solver.dt_min";
         st = gel_fail(err, GEL_EINVAL, NAN, "solver.dt_min = %g is not below solver.dt_max = %g",

@@ -56,6 +56,8 @@ typedef struct {
     double dt_min;      /* floor below which the step counts as collapsed */
     double fixed_dt;    /* > 0: constant steps with no error control (for order and
                            stability studies); 0: adaptive */
+    int method;         /* time integrator, an ode_method code (ode.h): 0 the adaptive
+                           ESDIRK3(2); the others need fixed_dt > 0 */
 } gel_solver_opts;
 
 typedef struct {

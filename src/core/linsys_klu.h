@@ -3,7 +3,7 @@
 #ifndef LINSYS_KLU_H
 #define LINSYS_KLU_H
 
-#include "esdirk.h"
+#include "ode.h"
 #include "sparse.h"
 
 typedef struct {

@@ -6,7 +6,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "esdirk.h"
+#include "ode.h"
 #include "support.h"
 
 static void check_order_conditions(const esdirk_table *t)

@@ -1,0 +1,370 @@
+#include "ode_internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const method_names[ODE_METHOD_COUNT] = {
+    "esdirk32", "bdf1", "bdf2", "cn", "imex", "strang", "euler",
+};
+
+const char *ode_method_name(int method)
+{
+    return method >= 0 && method < ODE_METHOD_COUNT ? method_names[method] : NULL;
+}
+
+ode_opts ode_opts_from(const gel_solver_opts *o)
+{
+    return (ode_opts){ .rtol = o->rtol, .atol = o->atol, .dt_init = o->dt_init,
+                       .dt_max = o->dt_max, .dt_min = o->dt_min, .fixed_dt = o->fixed_dt,
+                       .method = o->method };
+}
+
+static const double NEWTON_KAPPA = 0.1; /* Newton stops at this fraction of the tolerance */
+
+static double *vec(int n) { return calloc((size_t)n, sizeof(double)); }
+
+#define ALL_VECTORS(it)                                                                       \
+    { &it->y, &it->z, &it->Y, &it->delta, &it->resid, &it->err, &it->mz, &it->y_old,          \
+      &it->f_old, &it->k[0], &it->k[1], &it->k[2], &it->k[3] }
+
+/* What the method needs from the problem and the options. */
+static gel_status check_method(const ode_problem *p, const ode_opts *o, gel_error *err)
+{
+    const char *name = ode_method_name(o->method);
+    if (!name)
+        return gel_fail(err, GEL_EINVAL, NAN, "solver.method = %d is not a method", o->method);
+    int split = o->method == ODE_IMEX || o->method == ODE_STRANG;
+    if (split && (!p->rhs_part || !p->lin_transport.setup || !p->lin_transport.solve))
+        return gel_fail(err, GEL_EINVAL, NAN,
+                        "solver.method = %s needs a problem split into transport and reactions",
+                        name);
+    if (o->method == ODE_STRANG && !p->react_advance)
+        return gel_fail(err, GEL_EINVAL, NAN,
+                        "solver.method = strang needs the model's point-wise reaction step");
+    if (o->method == ODE_EULER && p->mass)
+        return gel_fail(err, GEL_EINVAL, NAN,
+                        "solver.method = euler needs M = I (this problem has algebraic rows)");
+    if (o->method != ODE_ESDIRK32 && !(o->fixed_dt > 0))
+        return gel_fail(err, GEL_EINVAL, NAN, "solver.method = %s needs solver.fixed_dt > 0",
+                        name);
+    return GEL_OK;
+}
+
+gel_status ode_create(const ode_problem *p, const ode_opts *o, gel_stats *stats,
+                      ode_integrator **out, gel_error *err)
+{
+    *out = NULL;
+    gel_status st = check_method(p, o, err);
+    if (st != GEL_OK)
+        return st;
+    ode_integrator *it = calloc(1, sizeof *it);
+    if (!it)
+        return gel_fail(err, GEL_ENOMEM, NAN, "integrator: out of memory");
+    it->prob = *p;
+    it->opts = *o;
+    it->stats = stats;
+    int ok = 1;
+    double **all[] = ALL_VECTORS(it);
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
+        ok &= (*all[i] = vec(p->n)) != NULL;
+    if (!ok) {
+        ode_free(&it);
+        return gel_fail(err, GEL_ENOMEM, NAN, "integrator: out of memory");
+    }
+    *out = it;
+    return GEL_OK;
+}
+
+void ode_free(ode_integrator **pit)
+{
+    ode_integrator *it = *pit;
+    if (!it)
+        return;
+    double **all[] = ALL_VECTORS(it);
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
+        free(*all[i]);
+    free(it);
+    *pit = NULL;
+}
+
+void ode_eval(ode_integrator *it, int part, const double *y, double *f)
+{
+    if (part == ODE_PART_ALL)
+        it->prob.rhs(it->prob.ctx, y, f);
+    else
+        it->prob.rhs_part(it->prob.ctx, (ode_part)part, y, f);
+    it->stats->rhs_evals++;
+}
+
+/* Weighted RMS norm over one block of components, weights from the larger of two states. */
+static double block_wrms(const ode_integrator *it, int lo, int hi, const double *v,
+                         const double *y1, const double *y2)
+{
+    double s = 0;
+    const unsigned char *mask = it->prob.norm_mask;
+    for (int i = lo; i < hi; i++) {
+        if (mask && !mask[i])
+            continue;
+        double ymax = fmax(fabs(y1[i]), fabs(y2[i]));
+        double w = v[i] / (it->opts.atol + it->opts.rtol * ymax);
+        s += w * w;
+    }
+    return sqrt(s / (hi - lo));
+}
+
+/* The largest block norm: blocks (Fourier modes) that are nearly zero must not dilute the
+ * error of the ones that carry the solution. */
+double ode_wrms(const ode_integrator *it, const double *v, const double *y1, const double *y2)
+{
+    int blocks = it->prob.norm_blocks > 1 ? it->prob.norm_blocks : 1, size = it->prob.n / blocks;
+    double worst = 0;
+    for (int b = 0; b < blocks; b++)
+        worst = fmax(worst, block_wrms(it, b * size, (b + 1) * size, v, y1, y2));
+    return worst;
+}
+
+static double initial_step(ode_integrator *it)
+{
+    if (it->opts.fixed_dt > 0)
+        return it->opts.fixed_dt;
+    if (it->opts.dt_init > 0)
+        return it->opts.dt_init;
+    double d0 = ode_wrms(it, it->y, it->y, it->y), d1 = ode_wrms(it, it->k[0], it->y, it->y);
+    double dt = (d0 > 1e-5 && d1 > 1e-5) ? 0.01 * d0 / d1 : 1e-6;
+    return fmin(dt, 1e-3); /* no error history yet: a small first step costs little */
+}
+
+void ode_restart(ode_integrator *it, const double *y, double t)
+{
+    memcpy(it->y, y, sizeof(double) * (size_t)it->prob.n);
+    it->t = it->t_old = t;
+    memcpy(it->y_old, y, sizeof(double) * (size_t)it->prob.n);
+    it->fsal = 0;
+    it->have_jac = 0;
+    it->gdt_factored = 0;
+    it->eta = 1.0;
+    ode_eval(it, ODE_PART_ALL, it->y, it->k[0]);
+    it->fsal = 1;
+    it->dt = initial_step(it);
+    memcpy(it->f_old, it->k[0], sizeof(double) * (size_t)it->prob.n);
+}
+
+void ode_set_opts(ode_integrator *it, const ode_opts *o)
+{
+    int method = it->opts.method;
+    it->opts = *o;
+    it->opts.method = method;
+    if (o->fixed_dt > 0)
+        it->dt = o->fixed_dt;
+}
+
+/* M x into out (a copy when M = I). */
+static void apply_mass(const ode_integrator *it, const double *x, double *out)
+{
+    if (it->prob.mass)
+        it->prob.mass(it->prob.ctx, x, out);
+    else
+        memcpy(out, x, sizeof(double) * (size_t)it->prob.n);
+}
+
+/* The Newton correction's right-hand side -(M (Y - z) - gdt f(Y) - ex), f(Y) in resid. */
+static void newton_residual(ode_integrator *it, const ode_newton_sys *ns, double gdt)
+{
+    int n = it->prob.n;
+    for (int i = 0; i < n; i++)
+        it->delta[i] = it->Y[i] - it->z[i];
+    apply_mass(it, it->delta, it->mz);
+    if (ns->ex) {
+        for (int i = 0; i < n; i++)
+            it->delta[i] = -(it->mz[i] - gdt * it->resid[i] - ns->ex[i]);
+    } else {
+        for (int i = 0; i < n; i++)
+            it->delta[i] = -(it->mz[i] - gdt * it->resid[i]);
+    }
+}
+
+/* Simplified Newton for M (Y - z) - gdt f(Y) - ex = 0, starting from it->Y. The matrix may
+ * lag gdt by up to 30 % (ESDIRK). */
+int ode_newton(ode_integrator *it, const ode_newton_sys *ns, double gdt, gel_error *err,
+               gel_status *st)
+{
+    int n = it->prob.n;
+    double prev = 0, eta = fmax(it->eta, 1e-10);
+    eta = pow(eta, 0.8);
+    for (int m = 0; m < ns->max_iters; m++) {
+        ode_eval(it, ns->part, it->Y, it->resid);
+        newton_residual(it, ns, gdt);
+        *st = ns->lin->solve(ns->lin->ctx, it->Y, gdt, it->delta, it->stats, err);
+        if (*st != GEL_OK)
+            return 0;
+        it->stats->newton_iters++;
+        for (int i = 0; i < n; i++)
+            it->Y[i] += it->delta[i];
+        double dn = ode_wrms(it, it->delta, it->Y, it->y);
+        if (!isfinite(dn))
+            return 0;
+        if (m > 0) {
+            double theta = dn / prev;
+            if (theta >= 0.9)
+                return 0;
+            eta = theta / (1.0 - theta);
+        }
+        if (eta * dn <= NEWTON_KAPPA || dn == 0.0) {
+            it->eta = eta;
+            if (m + 1 > it->max_iters)
+                it->max_iters = m + 1;
+            return 1;
+        }
+        prev = dn;
+    }
+    return 0;
+}
+
+void ode_accept(ode_integrator *it, double dt)
+{
+    int n = it->prob.n;
+    it->t_old = it->t;
+    memcpy(it->y_old, it->y, sizeof(double) * (size_t)n);
+    memcpy(it->f_old, it->k[0], sizeof(double) * (size_t)n);
+    it->t += dt;
+    memcpy(it->y, it->Y, sizeof(double) * (size_t)n);
+    memcpy(it->k[0], it->k[ESDIRK_STAGES - 1], sizeof(double) * (size_t)n);
+    it->fsal = 1;
+    it->jac_age++;
+    it->stats->steps++;
+    it->stats->dt = dt;
+}
+
+double ode_clamp_step(const ode_integrator *it, double dt)
+{
+    return it->opts.dt_max > 0 ? fmin(dt, it->opts.dt_max) : dt;
+}
+
+/* A fixed-step method's step: the size of solver.fixed_dt, clipped to t_stop. */
+static gel_status fixed_step(ode_integrator *it, double t_stop, gel_error *err)
+{
+    if (!(it->opts.fixed_dt > 0))
+        return gel_fail(err, GEL_EINVAL, it->t, "solver.method = %s needs solver.fixed_dt > 0",
+                        ode_method_name(it->opts.method));
+    if (!it->fsal) {
+        ode_eval(it, ODE_PART_ALL, it->y, it->k[0]);
+        it->fsal = 1;
+    }
+    double dt = fmin(ode_clamp_step(it, it->dt), t_stop - it->t);
+    it->max_iters = 0;
+    int split = it->opts.method == ODE_IMEX || it->opts.method == ODE_STRANG;
+    gel_status st = split ? ode_split_step(it, dt, err) : ode_multistep_step(it, dt, err);
+    if (st != GEL_OK)
+        return st;
+    ode_accept(it, dt);
+    return GEL_OK;
+}
+
+gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err)
+{
+    if (it->opts.method == ODE_ESDIRK32)
+        return ode_esdirk_step(it, t_stop, err);
+    return fixed_step(it, t_stop, err);
+}
+
+/* ---- getters */
+
+double ode_get_time(const ode_integrator *it) { return it->t; }
+const double *ode_get_state(const ode_integrator *it) { return it->y; }
+const double *ode_get_derivative(const ode_integrator *it) { return it->k[0]; }
+const gel_stats *ode_get_stats(const ode_integrator *it) { return it->stats; }
+ode_method ode_get_method(const ode_integrator *it) { return (ode_method)it->opts.method; }
+
+ode_step_points ode_get_last_step(const ode_integrator *it)
+{
+    return (ode_step_points){ .t_old = it->t_old, .t = it->t, .y_old = it->y_old,
+                              .f_old = it->f_old, .y = it->y, .f = it->k[0] };
+}
+
+/* ---- dense output */
+
+void ode_hermite_weights(const ode_integrator *it, double t_out, double w[4])
+{
+    double h = it->t - it->t_old;
+    if (h <= 0 || t_out >= it->t) {
+        w[0] = w[1] = w[3] = 0;
+        w[2] = 1;
+        return;
+    }
+    double s = (t_out - it->t_old) / h, s2 = s * s, s3 = s2 * s;
+    w[0] = 2 * s3 - 3 * s2 + 1;
+    w[1] = h * (s3 - 2 * s2 + s);
+    w[2] = -2 * s3 + 3 * s2;
+    w[3] = h * (s3 - s2);
+}
+
+void ode_interpolate(const ode_integrator *it, double t_out, double *y_out)
+{
+    double w[4];
+    ode_hermite_weights(it, t_out, w);
+    for (int i = 0; i < it->prob.n; i++)
+        y_out[i] = w[0] * it->y_old[i] + w[1] * it->f_old[i] + w[2] * it->y[i] + w[3] * it->k[0][i];
+}
+
+double ode_interpolate_component(const ode_integrator *it, double t_out, int i)
+{
+    double w[4];
+    ode_hermite_weights(it, t_out, w);
+    return w[0] * it->y_old[i] + w[1] * it->f_old[i] + w[2] * it->y[i] + w[3] * it->k[0][i];
+}
+
+void ode_interpolate_derivative(const ode_integrator *it, double t_out, double *dy)
+{
+    double h = it->t - it->t_old;
+    int n = it->prob.n;
+    if (h <= 0) {
+        memcpy(dy, it->k[0], sizeof(double) * (size_t)n);
+        return;
+    }
+    double s = fmin(fmax((t_out - it->t_old) / h, 0.0), 1.0);
+    double d00 = (6 * s * s - 6 * s) / h, d10 = 3 * s * s - 4 * s + 1;
+    double d01 = -d00, d11 = 3 * s * s - 2 * s;
+    for (int i = 0; i < n; i++)
+        dy[i] = d00 * it->y_old[i] + d10 * it->f_old[i] + d01 * it->y[i] + d11 * it->k[0][i];
+}
+
+/* ---- snapshots: every method's history is the last step's end points */
+
+enum { SNAP_SCALARS = 6 };
+
+size_t ode_snapshot_size(const ode_integrator *it) { return SNAP_SCALARS + 4 * (size_t)it->prob.n; }
+
+void ode_snapshot_save(ode_integrator *it, double *buf)
+{
+    size_t n = (size_t)it->prob.n;
+    buf[0] = it->t;
+    buf[1] = it->dt;
+    buf[2] = it->t_old;
+    buf[3] = it->eta;
+    buf[4] = it->max_iters;
+    buf[5] = it->fsal;
+    memcpy(buf + SNAP_SCALARS, it->y, sizeof(double) * n);
+    memcpy(buf + SNAP_SCALARS + n, it->y_old, sizeof(double) * n);
+    memcpy(buf + SNAP_SCALARS + 2 * n, it->f_old, sizeof(double) * n);
+    memcpy(buf + SNAP_SCALARS + 3 * n, it->k[0], sizeof(double) * n);
+    it->have_jac = 0;
+    it->gdt_factored = 0;
+}
+
+void ode_snapshot_load(ode_integrator *it, const double *buf)
+{
+    size_t n = (size_t)it->prob.n;
+    it->t = buf[0];
+    it->dt = buf[1];
+    it->t_old = buf[2];
+    it->eta = buf[3];
+    it->max_iters = (int)buf[4];
+    it->fsal = (int)buf[5];
+    memcpy(it->y, buf + SNAP_SCALARS, sizeof(double) * n);
+    memcpy(it->y_old, buf + SNAP_SCALARS + n, sizeof(double) * n);
+    memcpy(it->f_old, buf + SNAP_SCALARS + 2 * n, sizeof(double) * n);
+    memcpy(it->k[0], buf + SNAP_SCALARS + 3 * n, sizeof(double) * n);
+    it->have_jac = 0;
+    it->gdt_factored = 0;
+}

@@ -1,0 +1,161 @@
+/* ESDIRK3(2)4L[2]SA steps, adaptive or fixed (see ode.h). */
+#include "ode_internal.h"
+
+#include <math.h>
+
+#define G_ 0.43586652150845899941601945 /* 1767732205903/4055673282236 */
+
+static const esdirk_table table = {
+    .gamma = G_,
+    .A = {
+        { 0, 0, 0, 0 },
+        { G_, G_, 0, 0 },
+        { 2746238789719.0 / 10658868560708.0, -640167445237.0 / 6845629431997.0, G_, 0 },
+        { 1471266399579.0 / 7840856788654.0, -4482444167858.0 / 7529755066697.0,
+          11266239266428.0 / 11593286722821.0, G_ },
+    },
+    .b = { 1471266399579.0 / 7840856788654.0, -4482444167858.0 / 7529755066697.0,
+           11266239266428.0 / 11593286722821.0, G_ },
+    .bhat = { 2756255671327.0 / 12835298489170.0, -10771552573575.0 / 22201958757719.0,
+              9247589265047.0 / 10645013368117.0, 2193209047091.0 / 5459859503100.0 },
+    .c = { 0, 1767732205903.0 / 2027836641118.0, 0.6, 1.0 },
+};
+
+const esdirk_table *esdirk_table_get(void) { return &table; }
+
+enum {
+    NEWTON_MAXIT = 6,
+    JAC_MAX_AGE = 20,   /* steps before a stale Jacobian is refreshed anyway */
+    SLOW_ITERS = 2,     /* a stage needing more Newton iterations asks for a fresh J: with
+                           fast reactions J drifts within a few steps, and an analytic J plus a
+                           refactorization costs about one extra iteration (measured) */
+};
+static const double GDT_SLACK = 0.3;     /* refactor when gamma dt moved by more than this */
+
+/* Makes sure M - gdt J is ready for this step; refreshes J when asked, slow or too old. */
+static gel_status prepare_matrix(ode_integrator *it, double gdt, int fresh_jac, gel_error *err)
+{
+    int stale = it->jac_age >= JAC_MAX_AGE || (it->jac_age > 0 && it->max_iters > SLOW_ITERS);
+    int new_jac = (fresh_jac && it->jac_age > 0) || !it->have_jac || stale;
+    if (!new_jac && it->gdt_factored > 0 && fabs(gdt / it->gdt_factored - 1.0) <= GDT_SLACK)
+        return GEL_OK;
+    gel_status st = it->prob.lin.setup(it->prob.lin.ctx, it->y, new_jac, gdt, it->stats, err);
+    if (st != GEL_OK)
+        return st;
+    if (new_jac) {
+        it->have_jac = 1;
+        it->jac_age = 0;
+    }
+    it->gdt_factored = gdt;
+    return GEL_OK;
+}
+
+/* Runs the implicit stages of a step of size dt. Returns 1 if every stage converged. The
+ * last stage is the new state (stiffly accurate), k[3] its derivative (FSAL). */
+static int run_stages(ode_integrator *it, double dt, gel_error *err, gel_status *st)
+{
+    int n = it->prob.n;
+    double gdt = table.gamma * dt;
+    const ode_newton_sys ns = { .part = ODE_PART_ALL, .lin = &it->prob.lin,
+                                .max_iters = NEWTON_MAXIT };
+    for (int s = 1; s < ESDIRK_STAGES; s++) {
+        for (int i = 0; i < n; i++) {
+            double acc = 0;
+            for (int j = 0; j < s; j++)
+                acc += table.A[s][j] * it->k[j][i];
+            it->z[i] = it->y[i] + dt * acc;
+            it->Y[i] = it->z[i] + gdt * it->k[s - 1][i]; /* predictor */
+        }
+        if (!ode_newton(it, &ns, gdt, err, st))
+            return 0;
+        /* The stage derivative from the converged Y, not f(Y): f would amplify the Newton
+         * residual by the stiff eigenvalues (~1e7 here). */
+        for (int i = 0; i < n; i++)
+            it->k[s][i] = (it->Y[i] - it->z[i]) / gdt;
+    }
+    return 1;
+}
+
+static double error_norm(ode_integrator *it, double dt)
+{
+    int n = it->prob.n;
+    for (int i = 0; i < n; i++) {
+        double e = 0;
+        for (int j = 0; j < ESDIRK_STAGES; j++)
+            e += (table.b[j] - table.bhat[j]) * it->k[j][i];
+        it->err[i] = dt * e;
+    }
+    return ode_wrms(it, it->err, it->y, it->Y);
+}
+
+/* Why the last attempt failed, for the message when the step size collapses. */
+typedef enum { FAIL_NONE, FAIL_ERROR_TEST, FAIL_NEWTON, FAIL_NAN } fail_reason;
+
+static gel_status collapsed(const ode_integrator *it, double dt, fail_reason why, gel_error *err)
+{
+    if (why == FAIL_NAN)
+        return gel_fail(err, GEL_ENAN, it->t, "non-finite values in the state (step %.3g)", dt);
+    if (why == FAIL_NEWTON)
+        return gel_fail(err, GEL_ENEWTON, it->t,
+                        "Newton iteration diverged with a fresh Jacobian down to step %.3g", dt);
+    return gel_fail(err, GEL_ESTEP, it->t, "step size collapsed to %.3g (floor %.3g)", dt,
+                    it->opts.dt_min);
+}
+
+gel_status ode_esdirk_step(ode_integrator *it, double t_stop, gel_error *err)
+{
+    gel_status st = GEL_OK;
+    int fresh_jac = 0;
+    fail_reason why = FAIL_NONE;
+    if (!it->fsal) {
+        ode_eval(it, ODE_PART_ALL, it->y, it->k[0]);
+        it->fsal = 1;
+    }
+    for (;;) {
+        double dt = ode_clamp_step(it, it->dt), left = t_stop - it->t;
+        int clipped = dt >= left;
+        if (clipped)
+            dt = left;
+        if (dt < it->opts.dt_min && (!clipped || why != FAIL_NONE))
+            return collapsed(it, dt, why, err);
+        if ((st = prepare_matrix(it, table.gamma * dt, fresh_jac, err)) != GEL_OK)
+            return st;
+        it->max_iters = 0;
+        if (!run_stages(it, dt, err, &st)) {
+            if (st != GEL_OK)
+                return st;
+            it->stats->newton_fails++;
+            if (!fresh_jac && it->jac_age > 0) {
+                fresh_jac = 1; /* first blame the stale Jacobian, then the step size */
+                continue;
+            }
+            why = FAIL_NEWTON;
+            if (it->opts.fixed_dt > 0)
+                return collapsed(it, dt, why, err);
+            it->dt = dt * 0.25;
+            continue;
+        }
+        double e = error_norm(it, dt); /* also the finiteness check with fixed steps */
+        if (!isfinite(e)) {
+            why = FAIL_NAN;
+            if (it->opts.fixed_dt > 0)
+                return collapsed(it, dt, why, err);
+            it->dt = dt * 0.25;
+            continue;
+        }
+        if (e > 1.0 && !(it->opts.fixed_dt > 0)) {
+            why = FAIL_ERROR_TEST;
+            it->stats->rejected++;
+            it->dt = dt * fmax(0.2, 0.9 * pow(e, -1.0 / 3.0));
+            continue;
+        }
+        ode_accept(it, dt);
+        if (!(it->opts.fixed_dt > 0)) {
+            double grow = fmin(why == FAIL_NONE ? 5.0 : 1.0,
+                               fmax(0.2, 0.9 * pow(fmax(e, 1e-10), -1.0 / 3.0)));
+            /* A step clipped to t_stop says nothing about the size the error allows. */
+            it->dt = clipped ? fmax(it->dt, dt * grow) : dt * grow;
+        }
+        return GEL_OK;
+    }
+}

@@ -1,0 +1,61 @@
+/* The integrator's state and the pieces its methods share (ode.c), for ode_esdirk.c,
+ * ode_multistep.c and ode_split.c only. */
+#ifndef ODE_INTERNAL_H
+#define ODE_INTERNAL_H
+
+#include "ode.h"
+
+struct ode_integrator {
+    ode_problem prob;
+    ode_opts opts;
+    gel_stats *stats;
+    double t, dt;         /* current time and the next step to try */
+    double *y;            /* state at t */
+    /* k[0]: dy/dt at t; the others: stage derivatives (ESDIRK) or scratch; a method's step
+     * leaves the new state in Y and its derivative in k[ESDIRK_STAGES - 1] */
+    double *k[ESDIRK_STAGES];
+    double *z, *Y, *delta, *resid, *err, *mz;
+    double t_old, *y_old, *f_old; /* start of the last step, for dense output */
+    int fsal;             /* k[0] holds dy/dt at y */
+    int have_jac, jac_age;
+    double gdt_factored;  /* gamma dt of the current factorization, 0: none */
+    double eta;           /* Newton convergence rate memory */
+    int max_iters;        /* most Newton iterations of a stage in the last attempt */
+};
+
+/* Which system a Newton iteration solves: M (Y - z) - gdt f_part(Y) - ex = 0. */
+enum { ODE_PART_ALL = -1 };
+typedef struct {
+    int part;               /* ODE_PART_ALL or an ode_part */
+    const ode_linsys *lin;  /* M - gdt J of that part */
+    const double *ex;       /* explicit term, NULL: none */
+    int max_iters;
+} ode_newton_sys;
+
+void ode_eval(ode_integrator *it, int part, const double *y, double *f);
+double ode_wrms(const ode_integrator *it, const double *v, const double *y1, const double *y2);
+/* Newton from it->Y with it->z; returns 1 on convergence (*st says why not when it is an
+ * error of the linear solver). */
+int ode_newton(ode_integrator *it, const ode_newton_sys *ns, double gdt, gel_error *err,
+               gel_status *st);
+/* Takes it->Y, it->k[ESDIRK_STAGES - 1] as the state and derivative at t + dt. */
+void ode_accept(ode_integrator *it, double dt);
+double ode_clamp_step(const ode_integrator *it, double dt);
+
+/* Solves M (Y - z) - gdt f_part(Y) - ex = 0 from the predictor Y = z + gdt k[0], with a
+ * Jacobian evaluated afresh at y_setup (NULL: the factorization of the last call); the
+ * derivative (Y - z) / gdt goes to k[3]. */
+enum { NEWTON_MAXIT_FIXED = 10 }; /* one Jacobian per step: allow a few more iterations */
+gel_status ode_implicit_solve(ode_integrator *it, const ode_newton_sys *ns, const double *y_setup,
+                              double gdt, gel_error *err);
+/* z and gdt of variable-step BDF2, M (Y - z) = gdt f(Y); 0 when there is no usable previous
+ * step (after a restart, or a step ratio beyond zero-stability) and BDF1 must start. */
+int ode_bdf2_coefficients(const ode_integrator *it, double dt, double *gdt);
+
+/* One adaptive or fixed ESDIRK step (ode_esdirk.c). */
+gel_status ode_esdirk_step(ode_integrator *it, double t_stop, gel_error *err);
+/* One step of size dt of a fixed-step method, leaving Y and k[ESDIRK_STAGES - 1]. */
+gel_status ode_multistep_step(ode_integrator *it, double dt, gel_error *err);
+gel_status ode_split_step(ode_integrator *it, double dt, gel_error *err);
+
+#endif
