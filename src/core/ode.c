@@ -184,8 +184,8 @@ static void newton_residual(ode_integrator *it, const ode_newton_sys *ns, double
     }
 }
 
-/* Simplified Newton for M (Y - z) - gdt f(Y) - ex = 0, starting from it->Y. The matrix may
- * lag gdt by up to 30 % (ESDIRK). */
+/* Newton for M (Y - z) - gdt f(Y) - ex = 0, starting from it->Y: simplified (the matrix as
+ * set up, which may lag gdt by up to 30 %: ESDIRK) or full (J at every iterate). */
 int ode_newton(ode_integrator *it, const ode_newton_sys *ns, double gdt, gel_error *err,
                gel_status *st)
 {
@@ -193,6 +193,9 @@ int ode_newton(ode_integrator *it, const ode_newton_sys *ns, double gdt, gel_err
     double prev = 0, eta = fmax(it->eta, 1e-10);
     eta = pow(eta, 0.8);
     for (int m = 0; m < ns->max_iters; m++) {
+        if (ns->full && m > 0 &&
+            (*st = ns->lin->setup(ns->lin->ctx, it->Y, 1, gdt, it->stats, err)) != GEL_OK)
+            return 0;
         ode_eval(it, ns->part, it->Y, it->resid);
         newton_residual(it, ns, gdt);
         *st = ns->lin->solve(ns->lin->ctx, it->Y, gdt, it->delta, it->stats, err);

@@ -11,7 +11,8 @@
  *   slowed down, or when J is old: that is what keeps the cost low on this problem. A
  *   one-step method restarts cleanly at events and parameter changes with no history.
  * - BDF1, BDF2 (variable-coefficient, started by one BDF1 step), Crank-Nicolson: fixed
- *   steps, a fresh Jacobian every step (as the authors' FEniCS code does).
+ *   steps, full Newton with a fresh Jacobian at every iterate (as the authors' FEniCS
+ *   code does).
  * - IMEX (SBDF2: reactions extrapolated explicitly, transport by BDF2) and Strang splitting
  *   (reactions for dt/2 point-wise, transport by L-stable SDIRK2, reactions for dt/2): fixed
  *   steps, and the problem split into transport and reactions (the optional callbacks).

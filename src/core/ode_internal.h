@@ -30,6 +30,7 @@ typedef struct {
     const ode_linsys *lin;  /* M - gdt J of that part */
     const double *ex;       /* explicit term, NULL: none */
     int max_iters;
+    int full;               /* 1: J re-evaluated at every iterate (after the first) */
 } ode_newton_sys;
 
 void ode_eval(ode_integrator *it, int part, const double *y, double *f);
@@ -42,12 +43,16 @@ int ode_newton(ode_integrator *it, const ode_newton_sys *ns, double gdt, gel_err
 void ode_accept(ode_integrator *it, double dt);
 double ode_clamp_step(const ode_integrator *it, double dt);
 
-/* Solves M (Y - z) - gdt f_part(Y) - ex = 0 from the predictor Y = z + gdt k[0], with a
- * Jacobian evaluated afresh at y_setup (NULL: the factorization of the last call); the
- * derivative (Y - z) / gdt goes to k[3]. */
-enum { NEWTON_MAXIT_FIXED = 10 }; /* one Jacobian per step: allow a few more iterations */
+/* Solves M (Y - z) - gdt f_part(Y) - ex = 0 by full Newton (a fresh J at every iterate, as
+ * FEniCS's Newton solver does) from the predictor Y = z + gdt k[0], the first J at y_setup
+ * (NULL: the factorization of the last call); the derivative (Y - z) / gdt goes to k[3]. */
+enum { NEWTON_MAXIT_FIXED = 10 };
 gel_status ode_implicit_solve(ode_integrator *it, const ode_newton_sys *ns, const double *y_setup,
                               double gdt, gel_error *err);
+/* Alexander's two-stage SDIRK2 (L-stable, stiffly accurate, no explicit stage, so safe with
+ * a singular M) for M y' = f_part(y) over dt from y0; leaves Y and its derivative k[3]. */
+gel_status ode_sdirk2(ode_integrator *it, int part, const ode_linsys *lin, const double *y0,
+                      double dt, gel_error *err);
 /* z and gdt of variable-step BDF2, M (Y - z) = gdt f(Y); 0 when there is no usable previous
  * step (after a restart, or a step ratio beyond zero-stability) and BDF1 must start. */
 int ode_bdf2_coefficients(const ode_integrator *it, double dt, double *gdt);

@@ -1,6 +1,5 @@
 /* Fixed-step BDF1, BDF2, Crank-Nicolson and forward Euler (see ode.h). Each implicit step
- * solves M (Y - z) = gdt f(Y) by Newton with a Jacobian evaluated afresh at the step's start
- * (as FEniCS does), and takes (Y - z) / gdt as the derivative at the new point, which
+ * solves M (Y - z) = gdt f(Y) by full Newton (ode_implicit_solve) and takes (Y - z) / gdt as the derivative at the new point, which
  * satisfies M y' = f(Y) also in algebraic rows, for the Hermite dense output. */
 #include "ode_internal.h"
 
@@ -36,6 +35,25 @@ gel_status ode_implicit_solve(ode_integrator *it, const ode_newton_sys *ns, cons
     return GEL_OK;
 }
 
+static const double SDIRK2_GAMMA = 0.29289321881345247560; /* 1 - 1/sqrt 2 */
+
+gel_status ode_sdirk2(ode_integrator *it, int part, const ode_linsys *lin, const double *y0,
+                      double dt, gel_error *err)
+{
+    int n = it->prob.n;
+    double gdt = SDIRK2_GAMMA * dt, *k1 = it->k[1], *k = it->k[ESDIRK_STAGES - 1];
+    const ode_newton_sys ns = { .part = part, .lin = lin, .max_iters = NEWTON_MAXIT_FIXED,
+                                .full = 1 };
+    memcpy(it->z, y0, sizeof(double) * (size_t)n);
+    gel_status st = ode_implicit_solve(it, &ns, y0, gdt, err);
+    if (st != GEL_OK)
+        return st;
+    memcpy(k1, k, sizeof(double) * (size_t)n);
+    for (int i = 0; i < n; i++)
+        it->z[i] = y0[i] + (1 - SDIRK2_GAMMA) * dt * k1[i];
+    return ode_implicit_solve(it, &ns, NULL, gdt, err);
+}
+
 /* Variable-step BDF2 with w = dt / previous step. */
 int ode_bdf2_coefficients(const ode_integrator *it, double dt, double *gdt)
 {
@@ -49,15 +67,18 @@ int ode_bdf2_coefficients(const ode_integrator *it, double dt, double *gdt)
     return 1;
 }
 
+/* BDF2 starts (after a restart) with one SDIRK2 step: second order, L-stable and safe with
+ * a singular M, so the start costs no accuracy (a BDF1 start would, before the asymptotic
+ * range, on fast transients). */
 static gel_status bdf_step(ode_integrator *it, double dt, int order, gel_error *err)
 {
     const ode_newton_sys ns = { .part = ODE_PART_ALL, .lin = &it->prob.lin,
-                                .max_iters = NEWTON_MAXIT_FIXED };
+                                .max_iters = NEWTON_MAXIT_FIXED, .full = 1 };
     double gdt = dt;
-    if (order < 2 || !ode_bdf2_coefficients(it, dt, &gdt)) {
+    if (order == 2 && !ode_bdf2_coefficients(it, dt, &gdt))
+        return ode_sdirk2(it, ODE_PART_ALL, &it->prob.lin, it->y, dt, err);
+    if (order < 2)
         memcpy(it->z, it->y, sizeof(double) * (size_t)it->prob.n);
-        gdt = dt;
-    }
     return ode_implicit_solve(it, &ns, it->y, gdt, err);
 }
 
@@ -65,13 +86,13 @@ static gel_status bdf_step(ode_integrator *it, double dt, int order, gel_error *
  * step (M y' = f(y)). With a singular M its algebraic rows read 0 = f(Y): the constraint
  * holds at every step's end instead of being averaged, (f(Y) + f(y))/2 = 0, which would
  * only be marginally stable. Just after a restart y' is f(y), not a solution of M y' = f(y),
- * so a DAE starts with one BDF1 step; an ODE starts with plain CN. */
+ * so a DAE starts with one SDIRK2 step; an ODE starts with plain CN. */
 static gel_status cn_step(ode_integrator *it, double dt, gel_error *err)
 {
     if (it->prob.mass && !(it->t > it->t_old))
-        return bdf_step(it, dt, 1, err);
+        return ode_sdirk2(it, ODE_PART_ALL, &it->prob.lin, it->y, dt, err);
     const ode_newton_sys ns = { .part = ODE_PART_ALL, .lin = &it->prob.lin,
-                                .max_iters = NEWTON_MAXIT_FIXED };
+                                .max_iters = NEWTON_MAXIT_FIXED, .full = 1 };
     double gdt = 0.5 * dt;
     for (int i = 0; i < it->prob.n; i++)
         it->z[i] = it->y[i] + gdt * it->k[0][i];

@@ -15,8 +15,6 @@
 #include <math.h>
 #include <string.h>
 
-static const double SDIRK2_GAMMA = 0.29289321881345247560; /* 1 - 1/sqrt 2 */
-
 static gel_status imex_step(ode_integrator *it, double dt, gel_error *err)
 {
     int n = it->prob.n;
@@ -34,25 +32,8 @@ static gel_status imex_step(ode_integrator *it, double dt, gel_error *err)
             ex[i] *= dt;
     }
     const ode_newton_sys ns = { .part = ODE_PART_TRANSPORT, .lin = &it->prob.lin_transport,
-                                .ex = ex, .max_iters = NEWTON_MAXIT_FIXED };
+                                .ex = ex, .max_iters = NEWTON_MAXIT_FIXED, .full = 1 };
     return ode_implicit_solve(it, &ns, it->y, gdt, err);
-}
-
-/* SDIRK2 for M y' = f_transport(y) over dt from y0; leaves Y and its derivative k[3]. */
-static gel_status transport_sdirk2(ode_integrator *it, const double *y0, double dt, gel_error *err)
-{
-    int n = it->prob.n;
-    double gdt = SDIRK2_GAMMA * dt, *k1 = it->k[1], *k = it->k[ESDIRK_STAGES - 1];
-    const ode_newton_sys ns = { .part = ODE_PART_TRANSPORT, .lin = &it->prob.lin_transport,
-                                .max_iters = NEWTON_MAXIT_FIXED };
-    memcpy(it->z, y0, sizeof(double) * (size_t)n);
-    gel_status st = ode_implicit_solve(it, &ns, y0, gdt, err);
-    if (st != GEL_OK)
-        return st;
-    memcpy(k1, k, sizeof(double) * (size_t)n);
-    for (int i = 0; i < n; i++)
-        it->z[i] = y0[i] + (1 - SDIRK2_GAMMA) * dt * k1[i];
-    return ode_implicit_solve(it, &ns, NULL, gdt, err);
 }
 
 static gel_status strang_step(ode_integrator *it, double dt, gel_error *err)
@@ -62,7 +43,7 @@ static gel_status strang_step(ode_integrator *it, double dt, gel_error *err)
     memcpy(y0, it->y, sizeof(double) * (size_t)n);
     gel_status st = it->prob.react_advance(it->prob.ctx, y0, 0.5 * dt, err);
     if (st == GEL_OK)
-        st = transport_sdirk2(it, y0, dt, err);
+        st = ode_sdirk2(it, ODE_PART_TRANSPORT, &it->prob.lin_transport, y0, dt, err);
     if (st == GEL_OK)
         st = it->prob.react_advance(it->prob.ctx, it->Y, 0.5 * dt, err);
     if (st != GEL_OK)

@@ -10,6 +10,8 @@ physics_tests = {
   'exact_diffusion' : 'test_exact_diffusion.c',
   'grid_convergence_1d' : 'test_grid_convergence.c',
   'esdirk_table' : 'test_esdirk.c',
+  'ode_methods' : 'test_methods.c',
+  'react_point' : 'test_react_point.c',
   'stability_1d' : 'test_stability.c',
   'film_2d' : 'test_film.c',
   'stokes_mode' : 'test_stokes.c',
