@@ -10,9 +10,11 @@
  *   iteration whose matrix is rebuilt only when gamma dt moved by more than 30 %, when Newton
  *   slowed down, or when J is old: that is what keeps the cost low on this problem. A
  *   one-step method restarts cleanly at events and parameter changes with no history.
- * - BDF1, BDF2 (variable-coefficient, started by one BDF1 step), Crank-Nicolson: fixed
+ * - BDF1, BDF2 (variable-coefficient, started by one SDIRK2 step), Crank-Nicolson: fixed
  *   steps, full Newton with a fresh Jacobian at every iterate (as the authors' FEniCS
- *   code does).
+ *   code does). CN is A-stable, not L-stable: stiff modes flip sign each step, undamped.
+ *   With a singular M it is the trapezoidal rule on the differential rows and holds the
+ *   constraint at each step's end (ode_multistep.c).
  * - IMEX (SBDF2: reactions extrapolated explicitly, transport by BDF2) and Strang splitting
  *   (reactions for dt/2 point-wise, transport by L-stable SDIRK2, reactions for dt/2): fixed
  *   steps, and the problem split into transport and reactions (the optional callbacks).

@@ -373,6 +373,10 @@ static void check_snapshot(void)
         ode_step(a, INFINITY, &err);
     }
     memcpy(ya, ode_get_state(a), sizeof ya);
+    const gel_stats *st = ode_get_stats(a);
+    check(ode_get_method(a) == ODE_BDF2 && st->steps == 20 && st->factorizations > st->steps,
+          "bdf2: a Jacobian at every Newton iterate (factorizations per step)",
+          (double)st->factorizations / (double)st->steps, "> 1");
     ode_snapshot_load(b, buf);
     for (int k = 0; k < 10; k++)
         ode_step(b, INFINITY, &err);
