@@ -3,49 +3,49 @@
 #include <math.h>
 #include <stdlib.h>
 
-gel_status gel_column_alloc(gel_column *c, const gel_grid1d *g, gel_error *err)
+gel_status gel_column_alloc(gel_column *c, const gel_grid1d *g, int n_mobile, gel_error *err)
 {
-    c->Tc = malloc(sizeof(double) * (size_t)g->n);
-    c->Ta = malloc(sizeof(double) * (size_t)g->n);
-    c->W = malloc(sizeof(double) * (size_t)g->n_gel);
-    if (!c->Tc || !c->Ta || !c->W) {
+    *c = (gel_column){ .n_mobile = n_mobile };
+    int ok = (c->W = malloc(sizeof(double) * (size_t)g->n_gel)) != NULL;
+    for (int k = 0; k < n_mobile && ok; k++)
+        ok = (c->T[k] = malloc(sizeof(double) * (size_t)g->n)) != NULL;
+    if (!ok) {
         gel_column_free(c);
         return gel_fail(err, GEL_ENOMEM, NAN, "column: out of memory");
     }
     return GEL_OK;
 }
 
-static double xi_of(const gel_grid1d *g, const gel_model *m, int cell, int acid)
+static double xi_of(const gel_grid1d *g, const gel_chem_coefs *co, int cell, int k)
 {
-    if (cell < g->n_gel)
-        return acid ? m->xi_a : m->xi_c;
-    return acid ? m->xi_a_sup : m->xi_c_sup;
+    return cell < g->n_gel ? co->xi_gel[k] : co->xi_sup[k];
 }
 
-void gel_column_build(gel_column *c, const gel_grid1d *g, const gel_model *m)
+void gel_column_build(gel_column *c, const gel_grid1d *g, const gel_chem_coefs *co)
 {
     const double *w = g->width;
     int ng = g->n_gel;
-    for (int j = 0; j + 1 < g->n; j++) {
-        double dl = 0.5 * w[j], dr = 0.5 * w[j + 1];
-        c->Tc[j] = 1.0 / (dl / xi_of(g, m, j, 0) + dr / xi_of(g, m, j + 1, 0));
-        c->Ta[j] = 1.0 / (dl / xi_of(g, m, j, 1) + dr / xi_of(g, m, j + 1, 1));
+    for (int k = 0; k < c->n_mobile; k++) {
+        for (int j = 0; j + 1 < g->n; j++) {
+            double dl = 0.5 * w[j], dr = 0.5 * w[j + 1];
+            c->T[k][j] = 1.0 / (dl / xi_of(g, co, j, k) + dr / xi_of(g, co, j + 1, k));
+        }
+        double gl = xi_of(g, co, ng - 1, k) / (0.5 * w[ng - 1]);
+        double gr = xi_of(g, co, ng, k) / (0.5 * w[ng]);
+        c->wL[k] = gl / (gl + gr);
+        c->wR[k] = gr / (gl + gr);
     }
     for (int node = 1; node < ng; node++)
         c->W[node - 1] = 0.5 * (w[node - 1] + w[node]);
     c->W[ng - 1] = 0.5 * w[ng - 1];
-    double gl = xi_of(g, m, ng - 1, 0) / (0.5 * w[ng - 1]);
-    double gr = xi_of(g, m, ng, 0) / (0.5 * w[ng]);
-    c->wL = gl / (gl + gr);
-    c->wR = gr / (gl + gr);
 }
 
 void gel_column_free(gel_column *c)
 {
-    free(c->Tc);
-    free(c->Ta);
+    for (int k = 0; k < c->n_mobile; k++)
+        free(c->T[k]);
     free(c->W);
-    c->Tc = c->Ta = c->W = NULL;
+    *c = (gel_column){ 0 };
 }
 
 static double log_cosh(double x)

@@ -1,8 +1,11 @@
 /* The uniaxial column (model.md "1D").
  *
+ * The species, their diffusivities, stress moduli and reactions come from the chemistry
+ * (species.h); below, c, a, b, beta name the default one's.
+ *
  * Discretization. The column is cut into finite volumes: gel cells on 0 < z < 1 and
- * supernatant cells up to the lid. c and a are cell averages on the whole column (one field,
- * piecewise diffusivity); b and beta live in gel cells. Fluxes between cells use the
+ * supernatant cells up to the lid. The mobile species (c, a) are cell averages on the whole
+ * column (one field, piecewise diffusivity); the bound ones (b, beta) live in gel cells. Fluxes between cells use the
  * harmonic transmissibility 1/(dL/xiL + dR/xiR), exact for piecewise-linear profiles, which
  * gives continuity of value and flux at z = 1 with different diffusivities on each side.
  * Sums of volume times value therefore change only through reactions that cancel pairwise:
@@ -32,8 +35,12 @@ enum { F_U_TOP, F_BOUND_CU, F_BOUND_ACID, F_FREE_CU, F_FREE_ACID, F_P_INT, F_C_I
 
 struct gel1d {
     gel_config cfg;
+    const gel_chemistry *ch;
+    gel_chem_coefs co;    /* the chemistry's parameters on cfg */
+    int role[GEL_SP_DEFAULT_COUNT]; /* where c, a, b, beta are in ch */
     gel_grid1d grid;
     int ng, n;            /* gel cells (copied from the grid: used everywhere), unknowns */
+    int nf;               /* unknowns per gel cell: the species, then u */
     gel_column col;       /* transmissibilities, dual widths, interface weights */
     sp_pattern pattern;
     linsys_klu lin;
@@ -53,13 +60,14 @@ struct gel1d {
     int event_pending;
 };
 
-/* ---- state layout: gel cell i holds [c, a, b, beta, u at its top node]; each supernatant
- * cell holds [c, a]. Interleaving keeps the Jacobian banded. */
-static int ic(const gel1d *s, int cell) { return cell < s->ng ? 5 * cell : 5 * s->ng + 2 * (cell - s->ng); }
-static int ia(const gel1d *s, int cell) { return ic(s, cell) + 1; }
-static int ib(int i) { return 5 * i + 2; }
-static int ibeta(int i) { return 5 * i + 3; }
-static int iu(int node) { return 5 * (node - 1) + 4; } /* node >= 1 */
+/* ---- state layout: gel cell i holds [the species in the chemistry's order, u at its top
+ * node]; each supernatant cell holds the mobile species. Interleaving keeps the Jacobian
+ * banded. The default chemistry gives [c, a, b, beta, u] and [c, a]. */
+static int isp(const gel1d *s, int cell, int k)
+{
+    return cell < s->ng ? s->nf * cell + k : s->nf * s->ng + s->ch->n_mobile * (cell - s->ng) + k;
+}
+static int iu(const gel1d *s, int node) { return s->nf * (node - 1) + s->ch->n; } /* node >= 1 */
 
 /* ---- one assembly routine serves the pattern (rows/cols recorded) and the Jacobian
  * (values written), so the two can never disagree. */
@@ -74,63 +82,69 @@ static void emit(sink *sk, int row, int col, double v)
     if (sk->rows) {
         sk->rows[sk->k] = row;
         sk->cols[sk->k] = col;
-    } else {
+    } else if (sk->vals) {
         sk->vals[sk->k] = v;
     }
-    sk->k++;
+    sk->k++; /* with neither, the sink only counts */
 }
 
 /* ---- right-hand side */
 
+/* Transport: every mobile species diffuses through the whole column. */
 static void rhs_diffusion(const gel1d *s, const double *y, double *f)
 {
     const double *w = s->grid.width;
-    for (int j = 0; j + 1 < s->grid.n; j++) {
-        double fc = s->col.Tc[j] * (y[ic(s, j + 1)] - y[ic(s, j)]);
-        double fa = s->col.Ta[j] * (y[ia(s, j + 1)] - y[ia(s, j)]);
-        f[ic(s, j)] += fc / w[j];
-        f[ic(s, j + 1)] -= fc / w[j + 1];
-        f[ia(s, j)] += fa / w[j];
-        f[ia(s, j + 1)] -= fa / w[j + 1];
-    }
+    for (int j = 0; j + 1 < s->grid.n; j++)
+        for (int k = 0; k < s->ch->n_mobile; k++) {
+            double fl = s->col.T[k][j] * (y[isp(s, j + 1, k)] - y[isp(s, j, k)]);
+            f[isp(s, j, k)] += fl / w[j];
+            f[isp(s, j + 1, k)] -= fl / w[j + 1];
+        }
 }
 
+/* The species of a gel cell are contiguous, in the chemistry's order: react() reads them in place. */
 static void rhs_reactions(const gel1d *s, const double *y, double *f)
 {
-    const gel_model *m = &s->cfg.model;
+    double R[GEL_SPECIES_MAX];
     for (int i = 0; i < s->ng; i++) {
-        double c = y[ic(s, i)], a = y[ia(s, i)], b = y[ib(i)], be = y[ibeta(i)];
-        double Rcu = m->r * (a * b - c * (m->phi_star - 2 * b - be));
-        double Ra = m->r * a * (m->phi_star - be);
-        f[ic(s, i)] += Rcu;
-        f[ib(i)] -= Rcu;
-        f[ia(s, i)] -= Ra;
-        f[ibeta(i)] += Ra;
+        s->ch->react(s->ch, &s->cfg.model, y + isp(s, i, 0), R, NULL);
+        for (int k = 0; k < s->ch->n; k++)
+            f[isp(s, i, k)] += R[k];
     }
 }
 
 static double flux_S(const gel1d *s, const double *y, int i)
 {
-    const gel_model *m = &s->cfg.model;
-    double u_top = y[iu(i + 1)], u_bot = i > 0 ? y[iu(i)] : 0.0;
-    return (u_top - u_bot) / s->grid.width[i] + m->gamma * y[ib(i)] + m->chi * y[ibeta(i)] -
-           m->nu * y[ic(s, i)];
+    double u_top = y[iu(s, i + 1)], u_bot = i > 0 ? y[iu(s, i)] : 0.0;
+    return gel_chem_stress(&s->co, (u_top - u_bot) / s->grid.width[i], y + isp(s, i, 0));
 }
 
-static double c_interface(const gel1d *s, const double *y)
+/* Value at z = 1 of mobile species k. */
+static double interface_value(const gel1d *s, const double *y, int k)
 {
-    return s->col.wL * y[ic(s, s->ng - 1)] + s->col.wR * y[ic(s, s->ng)];
+    return s->col.wL[k] * y[isp(s, s->ng - 1, k)] + s->col.wR[k] * y[isp(s, s->ng, k)];
+}
+
+/* S(1) = p'(1): the traction-free top with the osmotic jump of the mobile species that
+ * stress the gel (p'(1) = -nu c(1) for the default chemistry). */
+static double flux_S_top(const gel1d *s, const double *y)
+{
+    double S = 0;
+    for (int q = 0; q < s->co.n_stress; q++)
+        if (s->co.stress_sp[q] < s->ch->n_mobile)
+            S += s->co.stress_coef[q] * interface_value(s, y, s->co.stress_sp[q]);
+    return S;
 }
 
 static void rhs_displacement(const gel1d *s, const double *y, double *f)
 {
     for (int i = 0; i < s->ng; i++) {
         double S = flux_S(s, y, i);
-        f[iu(i + 1)] -= S / s->col.W[i];
+        f[iu(s, i + 1)] -= S / s->col.W[i];
         if (i > 0)
-            f[iu(i)] += S / s->col.W[i - 1];
+            f[iu(s, i)] += S / s->col.W[i - 1];
     }
-    f[iu(s->ng)] += -s->cfg.model.nu * c_interface(s, y) / s->col.W[s->ng - 1];
+    f[iu(s, s->ng)] += flux_S_top(s, y) / s->col.W[s->ng - 1];
 }
 
 static void rhs(void *ctx, const double *y, double *f)
@@ -147,62 +161,58 @@ static void rhs(void *ctx, const double *y, double *f)
 static void jac_diffusion(const gel1d *s, sink *sk)
 {
     const double *w = s->grid.width;
-    for (int j = 0; j + 1 < s->grid.n; j++) {
-        int l[2] = { ic(s, j), ia(s, j) }, r[2] = { ic(s, j + 1), ia(s, j + 1) };
-        double T[2] = { s->col.Tc[j], s->col.Ta[j] };
-        for (int q = 0; q < 2; q++) {
-            emit(sk, l[q], l[q], -T[q] / w[j]);
-            emit(sk, l[q], r[q], T[q] / w[j]);
-            emit(sk, r[q], r[q], -T[q] / w[j + 1]);
-            emit(sk, r[q], l[q], T[q] / w[j + 1]);
+    for (int j = 0; j + 1 < s->grid.n; j++)
+        for (int k = 0; k < s->ch->n_mobile; k++) {
+            int l = isp(s, j, k), r = isp(s, j + 1, k);
+            double T = s->col.T[k][j];
+            emit(sk, l, l, -T / w[j]);
+            emit(sk, l, r, T / w[j]);
+            emit(sk, r, r, -T / w[j + 1]);
+            emit(sk, r, l, T / w[j + 1]);
         }
-    }
 }
 
+/* dR of each gel cell on the pattern the chemistry declares (depends); y NULL: the pattern. */
 static void jac_reactions(const gel1d *s, const double *y, sink *sk)
 {
-    const gel_model *m = &s->cfg.model;
-    double r = m->r;
+    int n = s->ch->n;
+    double R[GEL_SPECIES_MAX], dR[GEL_SPECIES_MAX * GEL_SPECIES_MAX] = { 0 };
     for (int i = 0; i < s->ng; i++) {
-        int C = ic(s, i), A = ia(s, i), B = ib(i), E = ibeta(i);
-        double c = y ? y[C] : 0, a = y ? y[A] : 0, b = y ? y[B] : 0, be = y ? y[E] : 0;
-        int cols[4] = { C, A, B, E };
-        double dR[4] = { -r * (m->phi_star - 2 * b - be), r * b, r * (a + 2 * c), r * c };
-        for (int q = 0; q < 4; q++) {
-            emit(sk, C, cols[q], dR[q]);
-            emit(sk, B, cols[q], -dR[q]);
-        }
-        double dRa_a = r * (m->phi_star - be), dRa_be = -r * a;
-        emit(sk, A, A, -dRa_a);
-        emit(sk, A, E, -dRa_be);
-        emit(sk, E, A, dRa_a);
-        emit(sk, E, E, dRa_be);
+        if (y)
+            s->ch->react(s->ch, &s->cfg.model, y + isp(s, i, 0), R, dR);
+        for (int r = 0; r < n; r++)
+            for (int c = 0; c < n; c++)
+                if (s->ch->sp[r].depends & GEL_SP_BIT(c))
+                    emit(sk, isp(s, i, r), isp(s, i, c), dR[r * n + c]);
     }
 }
 
 /* Derivatives of S_i, sent to the rows of the nodes whose dual cells it bounds. */
 static void jac_flux_S(const gel1d *s, int i, int row, double scale, sink *sk)
 {
-    const gel_model *m = &s->cfg.model;
     double inv = 1.0 / s->grid.width[i];
-    emit(sk, row, iu(i + 1), scale * inv);
+    emit(sk, row, iu(s, i + 1), scale * inv);
     if (i > 0)
-        emit(sk, row, iu(i), -scale * inv);
-    emit(sk, row, ib(i), scale * m->gamma);
-    emit(sk, row, ibeta(i), scale * m->chi);
-    emit(sk, row, ic(s, i), -scale * m->nu);
+        emit(sk, row, iu(s, i), -scale * inv);
+    for (int q = 0; q < s->co.n_stress; q++)
+        emit(sk, row, isp(s, i, s->co.stress_sp[q]), scale * s->co.stress_coef[q]);
 }
 
 static void jac_displacement(const gel1d *s, sink *sk)
 {
     for (int i = 0; i < s->ng; i++) {
-        jac_flux_S(s, i, iu(i + 1), -1.0 / s->col.W[i], sk);
+        jac_flux_S(s, i, iu(s, i + 1), -1.0 / s->col.W[i], sk);
         if (i > 0)
-            jac_flux_S(s, i, iu(i), 1.0 / s->col.W[i - 1], sk);
+            jac_flux_S(s, i, iu(s, i), 1.0 / s->col.W[i - 1], sk);
     }
-    double k = -s->cfg.model.nu / s->col.W[s->ng - 1];
-    emit(sk, iu(s->ng), ic(s, s->ng - 1), k * s->col.wL);
-    emit(sk, iu(s->ng), ic(s, s->ng), k * s->col.wR);
+    for (int q = 0; q < s->co.n_stress; q++) {
+        int sp = s->co.stress_sp[q];
+        if (sp >= s->ch->n_mobile)
+            continue;
+        double k = s->co.stress_coef[q] / s->col.W[s->ng - 1];
+        emit(sk, iu(s, s->ng), isp(s, s->ng - 1, sp), k * s->col.wL[sp]);
+        emit(sk, iu(s, s->ng), isp(s, s->ng, sp), k * s->col.wR[sp]);
+    }
 }
 
 static void assemble(const gel1d *s, const double *y, sink *sk)
@@ -220,9 +230,10 @@ static void jac(void *ctx, const double *y, double *contrib)
 
 static gel_status build_pattern(gel1d *s, gel_error *err)
 {
-    sink count = { .vals = NULL };
-    /* An upper bound of the contributions; assemble() counts the exact number. */
-    int n_emit = 4 * 2 * (s->grid.n - 1) + 12 * s->ng + 10 * s->ng + 2;
+    sink count = { 0 };
+    assemble(s, NULL, &count);
+    int n_emit = count.k;
+    count = (sink){ 0 };
     count.rows = malloc(sizeof(int) * (size_t)n_emit);
     count.cols = malloc(sizeof(int) * (size_t)n_emit);
     if (!count.rows || !count.cols) {
@@ -242,18 +253,17 @@ static gel_status build_pattern(gel1d *s, gel_error *err)
 static void set_supernatant_acid(const gel1d *s, double phi_i, double *y)
 {
     for (int j = s->ng; j < s->grid.n; j++)
-        y[ia(s, j)] = gel_front_average(&s->cfg, phi_i, s->cfg.front.z0, s->grid.face[j],
+        y[isp(s, j, s->role[GEL_SP_A])] = gel_front_average(&s->cfg, phi_i, s->cfg.front.z0, s->grid.face[j],
                                         s->grid.face[j + 1]);
 }
 
+/* b = phi_star / 2, the other species 0, and u = -s z: no strain energy left to drive it. */
 static void initial_state(const gel1d *s, double *y)
 {
-    const gel_model *m = &s->cfg.model;
-    double b0 = 0.5 * m->phi_star;
     memset(y, 0, sizeof(double) * (size_t)s->n);
     for (int i = 0; i < s->ng; i++) {
-        y[ib(i)] = b0;
-        y[iu(i + 1)] = -m->gamma * b0 * s->grid.face[i + 1];
+        y[isp(s, i, s->role[GEL_SP_B])] = 0.5 * s->cfg.model.phi_star;
+        y[iu(s, i + 1)] = -gel_chem_stress(&s->co, 0.0, y + isp(s, i, 0)) * s->grid.face[i + 1];
     }
     set_supernatant_acid(s, s->cfg.front.phi_i, y);
 }
@@ -281,26 +291,52 @@ static gel_status alloc_arrays(gel1d *s, gel_error *err)
     s->y_work = malloc(sizeof(double) * (size_t)s->n);
     if (!s->y_out || !s->y_work)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
-    return gel_column_alloc(&s->col, &s->grid, err);
+    return gel_column_alloc(&s->col, &s->grid, s->ch->n_mobile, err);
+}
+
+/* The chemistry and its parameters on the configuration (again after it changes). */
+static void resolve(gel1d *s)
+{
+    gel_chemistry_resolve(s->ch, &s->cfg, &s->co);
+    gel_column_build(&s->col, &s->grid, &s->co);
+}
+
+static gel_status check_args(const gel_config *cfg, const gel_chemistry *ch, int *role, gel_error *err)
+{
+    if (cfg->dimension != 1)
+        return gel_fail(err, GEL_EINVAL, NAN, "gel1d: scene.dimension is %d, not 1", cfg->dimension);
+    gel_status st = gel_chemistry_check(ch, err);
+    return st == GEL_OK ? gel_chemistry_roles(ch, role, err) : st;
 }
 
 gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err)
 {
+    return gel1d_create_chem(cfg, gel_chemistry_default(), out, err);
+}
+
+gel_status gel1d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel1d **out,
+                             gel_error *err)
+{
     *out = NULL;
-    if (cfg->dimension != 1)
-        return gel_fail(err, GEL_EINVAL, NAN, "gel1d: scene.dimension is %d, not 1", cfg->dimension);
+    int role[GEL_SP_DEFAULT_COUNT];
+    gel_status st = check_args(cfg, ch, role, err);
+    if (st != GEL_OK)
+        return st;
     gel1d *s = calloc(1, sizeof *s);
     if (!s)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
     s->cfg = *cfg;
-    gel_status st = gel_grid1d_build(&cfg->grid, cfg->model.alpha, &s->grid, err);
+    s->ch = ch;
+    memcpy(s->role, role, sizeof role);
+    st = gel_grid1d_build(&cfg->grid, cfg->model.alpha, &s->grid, err);
     if (st == GEL_OK) {
         s->ng = s->grid.n_gel;
-        s->n = 5 * s->ng + 2 * s->grid.n_sup;
+        s->nf = ch->n + 1;
+        s->n = s->nf * s->ng + ch->n_mobile * s->grid.n_sup;
         st = alloc_arrays(s, err);
     }
     if (st == GEL_OK) {
-        gel_column_build(&s->col, &s->grid, &s->cfg.model);
+        resolve(s);
         st = build_pattern(s, err);
     }
     if (st == GEL_OK) {
@@ -410,16 +446,17 @@ static void functionals(const gel1d *s, const double *y, double *F)
     const double *w = s->grid.width;
     for (int q = 0; q < GEL1D_N_FUN; q++)
         F[q] = 0;
-    F[F_U_TOP] = y[iu(s->ng)];
-    F[F_C_IF] = c_interface(s, y);
+    const int *r = s->role;
+    F[F_U_TOP] = y[iu(s, s->ng)];
+    F[F_C_IF] = interface_value(s, y, r[GEL_SP_C]);
     for (int i = 0; i < s->ng; i++) {
-        F[F_BOUND_CU] += w[i] * y[ib(i)];
-        F[F_BOUND_ACID] += w[i] * y[ibeta(i)];
+        F[F_BOUND_CU] += w[i] * y[isp(s, i, r[GEL_SP_B])];
+        F[F_BOUND_ACID] += w[i] * y[isp(s, i, r[GEL_SP_BETA])];
         F[F_P_INT] += w[i] * flux_S(s, y, i);
     }
     for (int j = 0; j < s->grid.n; j++) {
-        F[F_FREE_CU] += w[j] * y[ic(s, j)];
-        F[F_FREE_ACID] += w[j] * y[ia(s, j)];
+        F[F_FREE_CU] += w[j] * y[isp(s, j, r[GEL_SP_C])];
+        F[F_FREE_ACID] += w[j] * y[isp(s, j, r[GEL_SP_A])];
     }
 }
 
@@ -447,23 +484,38 @@ static void update_outputs(gel1d *s)
 
 void gel1d_outputs_get(const gel1d *s, gel_outputs *o) { *o = s->out; }
 
-size_t gel1d_field_size(const gel1d *s, gel_field f)
-{
-    return (f == GEL_FIELD_C || f == GEL_FIELD_A) ? (size_t)s->grid.n : (size_t)s->ng;
-}
-
-/* Index of value k of a field in the state vector (P is derived, not stored). */
-static int field_index(const gel1d *s, gel_field f, int k)
+/* The species behind a field, or -1 (U and P are not species). */
+static int field_species(const gel1d *s, gel_field f)
 {
     switch (f) {
-    case GEL_FIELD_U: return iu(k + 1);
-    case GEL_FIELD_C: return ic(s, k);
-    case GEL_FIELD_A: return ia(s, k);
-    case GEL_FIELD_B: return ib(k);
-    case GEL_FIELD_BETA: return ibeta(k);
+    case GEL_FIELD_C: return s->role[GEL_SP_C];
+    case GEL_FIELD_A: return s->role[GEL_SP_A];
+    case GEL_FIELD_B: return s->role[GEL_SP_B];
+    case GEL_FIELD_BETA: return s->role[GEL_SP_BETA];
+    case GEL_FIELD_U:
     case GEL_FIELD_P: break;
     }
     return -1;
+}
+
+const gel_chemistry *gel1d_chemistry(const gel1d *s) { return s->ch; }
+
+size_t gel1d_species_size(const gel1d *s, int k)
+{
+    return s->ch->sp[k].mobile ? (size_t)s->grid.n : (size_t)s->ng;
+}
+
+size_t gel1d_field_size(const gel1d *s, gel_field f)
+{
+    int k = field_species(s, f);
+    return k >= 0 ? gel1d_species_size(s, k) : (size_t)s->ng;
+}
+
+/* Index of value q of a field in the state vector (P is derived, not stored). */
+static int field_index(const gel1d *s, gel_field f, int q)
+{
+    int k = field_species(s, f);
+    return k >= 0 ? isp(s, q, k) : iu(s, q + 1);
 }
 
 static double state_value(const gel1d *s, int i)
@@ -473,10 +525,12 @@ static double state_value(const gel1d *s, int i)
 
 static double pressure_at(const gel1d *s, int i)
 {
-    const gel_model *m = &s->cfg.model;
-    double u_top = state_value(s, iu(i + 1)), u_bot = i > 0 ? state_value(s, iu(i)) : 0.0;
-    return (u_top - u_bot) / s->grid.width[i] + m->gamma * state_value(s, ib(i)) +
-           m->chi * state_value(s, ibeta(i)) - m->nu * state_value(s, ic(s, i)) - pressure_offset(m);
+    double v[GEL_SPECIES_MAX];
+    for (int k = 0; k < s->ch->n; k++)
+        v[k] = state_value(s, isp(s, i, k));
+    double u_top = state_value(s, iu(s, i + 1)), u_bot = i > 0 ? state_value(s, iu(s, i)) : 0.0;
+    return gel_chem_stress(&s->co, (u_top - u_bot) / s->grid.width[i], v) -
+           pressure_offset(&s->cfg.model);
 }
 
 void gel1d_field_get(const gel1d *s, gel_field f, double *v)
@@ -484,6 +538,13 @@ void gel1d_field_get(const gel1d *s, gel_field f, double *v)
     int n = (int)gel1d_field_size(s, f);
     for (int k = 0; k < n; k++)
         v[k] = f == GEL_FIELD_P ? pressure_at(s, k) : state_value(s, field_index(s, f, k));
+}
+
+void gel1d_species_get(const gel1d *s, int k, double *v)
+{
+    int n = (int)gel1d_species_size(s, k);
+    for (int q = 0; q < n; q++)
+        v[q] = state_value(s, isp(s, q, k));
 }
 
 gel_status gel1d_field_set(gel1d *s, gel_field f, const double *v, gel_error *err)
@@ -498,13 +559,25 @@ gel_status gel1d_field_set(gel1d *s, gel_field f, const double *v, gel_error *er
     return GEL_OK;
 }
 
+gel_status gel1d_species_set(gel1d *s, int k, const double *v, gel_error *err)
+{
+    if (k < 0 || k >= s->ch->n)
+        return gel_fail(err, GEL_EINVAL, s->t_out, "gel1d: no species %d", k);
+    keep_output_state(s);
+    int n = (int)gel1d_species_size(s, k);
+    for (int q = 0; q < n; q++)
+        s->y_out[isp(s, q, k)] = v[q];
+    restart(s, s->y_out, s->t_out);
+    return GEL_OK;
+}
+
 gel_status gel1d_reconfigure(gel1d *s, const gel_config *cfg, gel_error *err)
 {
     const char *key = NULL;
     if (!gel_config_restart_equal(&s->cfg, cfg, &key))
         return gel_fail(err, GEL_EINVAL, s->t_out, "%s changes the initial state or grid: restart needed", key);
     s->cfg = *cfg;
-    gel_column_build(&s->col, &s->grid, &s->cfg.model);
+    resolve(s);
     ode_opts o = ode_opts_from(&cfg->solver);
     ode_set_opts(&s->integ, &o);
     keep_output_state(s);

@@ -14,10 +14,9 @@
 #include "gel_outputs.h"
 #include "gel_stats.h"
 #include "grid1d.h"
+#include "species.h"
 
 typedef struct gel1d gel1d;
-
-
 
 typedef enum {
     GEL_FIELD_U,     /* displacement at the gel nodes z_1..z_N (u(0) = 0 not stored) */
@@ -28,8 +27,15 @@ typedef enum {
     GEL_FIELD_P      /* pore pressure, gel cells */
 } gel_field;
 
-/* Builds the grid and the initial state of cfg (model.md "Initial conditions") at t = 0. */
+/* Builds the grid and the initial state of cfg (model.md "Initial conditions") at t = 0,
+ * with the default chemistry (species.h). */
 gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err);
+/* The same with another chemistry, which must keep the default's species c, a (mobile), b
+ * and beta (bound) under those names: the initial state, the event and the outputs are
+ * stated in terms of them. Other species start at 0 (gel1d_species_set changes that).
+ * ch must outlive the solver. docs/adding_a_species.md has an example. */
+gel_status gel1d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel1d **out,
+                             gel_error *err);
 void gel1d_free(gel1d **s);
 
 /* Integrates to t_out >= the current output time, applying events on the way.
@@ -47,6 +53,13 @@ size_t gel1d_field_size(const gel1d *s, gel_field f);
 void gel1d_field_get(const gel1d *s, gel_field f, double *values);
 /* Replaces a field (not P) at the current output time and restarts the integrator there. */
 gel_status gel1d_field_set(gel1d *s, gel_field f, const double *values, gel_error *err);
+
+/* Any species k of the chemistry (0 <= k < n): every cell of the column if it is mobile,
+ * the gel cells if bound. Setting restarts the integrator at the current output time. */
+const gel_chemistry *gel1d_chemistry(const gel1d *s);
+size_t gel1d_species_size(const gel1d *s, int k);
+void gel1d_species_get(const gel1d *s, int k, double *values);
+gel_status gel1d_species_set(gel1d *s, int k, const double *values, gel_error *err);
 
 /* Changes parameters that may apply mid-run (GEL_APPLY_LIVE in the table): the integrator
  * restarts at the current output time with a fresh Jacobian. Restart-class changes are refused. */

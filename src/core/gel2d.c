@@ -45,15 +45,21 @@
 static const double GMRES_RTOL = 1e-6;
 static const double BAND = 1e-4; /* half-width of the centre band, in Lambda */
 
-/* ---- physical space: the chemistry fields of the gel cells on the padded x grid */
+/* ---- physical space: the species of the gel cells on the padded x grid. Line k ng + i
+ * of s->phys is species k in cell i; after the n ng species lines come the n_rate ng rate
+ * lines (q ng + i: the rate of species rate_sp[q]). */
 
-/* Zero-padded spectra of the N_CHEM fields of y (line f * ng + i) into s->spec. */
-static void gather_chem(const gel2d *s, const double *y)
+#define PHYS(ph, f, i) ((ph) + (size_t)((f) * s->ng + (i)) * s->nxp)
+
+static double *rate_lines(const gel2d *s) { return s->phys + (size_t)s->ch->n * s->ng * s->nxp; }
+
+/* Zero-padded spectra of the species of y (line k ng + i) into s->spec. */
+static void gather_species(gel2d *s, const double *y)
 {
-    for (int f = 0; f < N_CHEM; f++)
+    for (int f = 0; f < s->ch->n; f++)
         for (int i = 0; i < s->ng; i++) {
             fftw_complex *L = s->spec + (size_t)(f * s->ng + i) * nh(s);
-            int idx = jg(i, f);
+            int idx = jg(s, i, f);
             for (int m = 0; m < s->nm; m++)
                 L[m] = y[(size_t)(2 * m) * s->nb + idx] + I * y[(size_t)(2 * m + 1) * s->nb + idx];
             for (int m = s->nm; m < nh(s); m++)
@@ -68,79 +74,94 @@ double gel2d_clock(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static void to_physical(const gel2d *s, const double *y, double *phys)
+static void to_physical(gel2d *s, const double *y)
 {
     double t0 = gel2d_clock();
-    gather_chem(s, y);
-    fftw_execute_dft_c2r(s->c2r, s->spec, phys);
-    ((gel2d *)s)->timing.transforms += gel2d_clock() - t0; /* statistics only */
+    gather_species(s, y);
+    fftw_execute_dft_c2r(s->c2r, s->spec, s->phys);
+    s->timing.transforms += gel2d_clock() - t0;
 }
 
-/* Adds the transforms of the physical lines R (copper release, 0..ng-1) and Ra (acid
- * binding, ng..2ng-1) to the c, a, b, beta rows of f, scaled by 1/nxp. */
-static void add_reaction_spectra(const gel2d *s, double *R, double *f)
+/* Adds the transforms of the rate lines to the rows of their species in f, scaled by 1/nxp. */
+static void add_reaction_spectra(gel2d *s, double *f)
 {
     double t0 = gel2d_clock();
-    fftw_execute_dft_r2c(s->r2c, R, s->spec);
+    fftw_execute_dft_r2c(s->r2c, rate_lines(s), s->spec);
     double scale = 1.0 / s->nxp;
-    for (int i = 0; i < s->ng; i++) {
-        const fftw_complex *Rcu = s->spec + (size_t)i * nh(s), *Ra = s->spec + (size_t)(s->ng + i) * nh(s);
-        for (int m = 0; m < s->nm; m++)
-            for (int im = 0; im < 2; im++) {
-                double *fp = part(s, f, m, im);
-                double rc = scale * (im ? cimag(Rcu[m]) : creal(Rcu[m]));
-                double ra = scale * (im ? cimag(Ra[m]) : creal(Ra[m]));
-                fp[jg(i, VC)] += rc;
-                fp[jg(i, VB)] -= rc;
-                fp[jg(i, VA)] -= ra;
-                fp[jg(i, VE)] += ra;
+    for (int q = 0; q < s->n_rate; q++)
+        for (int i = 0; i < s->ng; i++) {
+            const fftw_complex *R = s->spec + (size_t)(q * s->ng + i) * nh(s);
+            int idx = jg(s, i, s->rate_sp[q]);
+            for (int m = 0; m < s->nm; m++) {
+                part(s, f, m, 0)[idx] += scale * creal(R[m]);
+                part(s, f, m, 1)[idx] += scale * cimag(R[m]);
             }
-    }
-    ((gel2d *)s)->timing.transforms += gel2d_clock() - t0;
+        }
+    s->timing.transforms += gel2d_clock() - t0;
 }
 
-#define PHYS(ph, f, i) ((ph) + (size_t)((f) * s->ng + (i)) * s->nxp)
-
-static void reactions(const gel2d *s, const double *y, double *f)
+/* The species' values at physical point x of gel cell i. */
+static void point_values(const gel2d *s, int i, int x, double *v)
 {
-    const gel_model *m = &s->cfg.model;
-    to_physical(s, y, s->phys);
-    double t0 = gel2d_clock();
-    double *R = s->phys + (size_t)N_CHEM * s->ng * s->nxp; /* 2 ng lines after the fields */
-    for (int i = 0; i < s->ng; i++) {
-        const double *c = PHYS(s->phys, 0, i), *a = PHYS(s->phys, 1, i);
-        const double *b = PHYS(s->phys, 2, i), *be = PHYS(s->phys, 3, i);
-        double *Rcu = R + (size_t)i * s->nxp, *Ra = R + (size_t)(s->ng + i) * s->nxp;
-        for (int x = 0; x < s->nxp; x++) {
-            Rcu[x] = m->r * (a[x] * b[x] - c[x] * (m->phi_star - 2 * b[x] - be[x]));
-            Ra[x] = m->r * a[x] * (m->phi_star - be[x]);
-        }
-    }
-    ((gel2d *)s)->timing.reactions += gel2d_clock() - t0;
-    add_reaction_spectra(s, R, f);
+    for (int k = 0; k < s->ch->n; k++)
+        v[k] = PHYS(s->phys, k, i)[x];
 }
 
-/* The reaction Jacobian at the state whose fields are in s->Yphys, applied to v. */
-static void reaction_jv(const gel2d *s, const double *v, double *f)
+static void reactions(gel2d *s, const double *y, double *f)
 {
-    const gel_model *m = &s->cfg.model;
-    to_physical(s, v, s->phys);
-    double t0 = gel2d_clock();
-    double *R = s->phys + (size_t)N_CHEM * s->ng * s->nxp;
-    for (int i = 0; i < s->ng; i++) {
-        const double *c = PHYS(s->Yphys, 0, i), *a = PHYS(s->Yphys, 1, i);
-        const double *b = PHYS(s->Yphys, 2, i), *be = PHYS(s->Yphys, 3, i);
-        const double *dc = PHYS(s->phys, 0, i), *da = PHYS(s->phys, 1, i);
-        const double *db = PHYS(s->phys, 2, i), *dbe = PHYS(s->phys, 3, i);
-        double *Rcu = R + (size_t)i * s->nxp, *Ra = R + (size_t)(s->ng + i) * s->nxp;
+    if (s->n_rate == 0)
+        return;
+    to_physical(s, y);
+    double t0 = gel2d_clock(), *R = rate_lines(s);
+    for (int i = 0; i < s->ng; i++)
         for (int x = 0; x < s->nxp; x++) {
-            Rcu[x] = m->r * (b[x] * da[x] + a[x] * db[x] - (m->phi_star - 2 * b[x] - be[x]) * dc[x] +
-                             c[x] * (2 * db[x] + dbe[x]));
-            Ra[x] = m->r * ((m->phi_star - be[x]) * da[x] - a[x] * dbe[x]);
+            double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX];
+            point_values(s, i, x, v);
+            s->ch->react(s->ch, &s->cfg.model, v, r, NULL);
+            for (int q = 0; q < s->n_rate; q++)
+                PHYS(R, q, i)[x] = r[s->rate_sp[q]];
         }
-    }
-    ((gel2d *)s)->timing.reactions += gel2d_clock() - t0;
-    add_reaction_spectra(s, R, f);
+    s->timing.reactions += gel2d_clock() - t0;
+    add_reaction_spectra(s, f);
+}
+
+/* The declared entries of dR at every physical point of Y, into s->dR (line q ng + i), for
+ * the Jacobian products of one Newton solve. */
+static void reaction_jacobian(gel2d *s, const double *Y)
+{
+    if (s->n_rate == 0)
+        return;
+    to_physical(s, Y);
+    double t0 = gel2d_clock();
+    int n = s->ch->n;
+    for (int i = 0; i < s->ng; i++)
+        for (int x = 0; x < s->nxp; x++) {
+            double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX], dR[GEL_SPECIES_MAX * GEL_SPECIES_MAX];
+            point_values(s, i, x, v);
+            s->ch->react(s->ch, &s->cfg.model, v, r, dR);
+            for (int q = 0; q < s->n_dr; q++)
+                PHYS(s->dR, q, i)[x] = dR[s->rate_sp[s->dr_row[q]] * n + s->dr_col[q]];
+        }
+    s->timing.reactions += gel2d_clock() - t0;
+}
+
+/* The reaction Jacobian of the last reaction_jacobian() applied to v: dR times v at each point. */
+static void reaction_jv(gel2d *s, const double *v, double *f)
+{
+    if (s->n_rate == 0)
+        return;
+    to_physical(s, v);
+    double t0 = gel2d_clock(), *R = rate_lines(s);
+    memset(R, 0, sizeof(double) * (size_t)s->n_rate * s->ng * s->nxp);
+    for (int q = 0; q < s->n_dr; q++)
+        for (int i = 0; i < s->ng; i++) {
+            double *out = PHYS(R, s->dr_row[q], i);
+            const double *d = PHYS(s->dR, q, i), *dv = PHYS(s->phys, s->dr_col[q], i);
+            for (int x = 0; x < s->nxp; x++)
+                out[x] += d[x] * dv[x];
+        }
+    s->timing.reactions += gel2d_clock() - t0;
+    add_reaction_spectra(s, f);
 }
 
 /* ---- the semi-discrete system M y' = F(y) */
@@ -162,7 +183,7 @@ static void apply_lists(const gel2d *s, int n, const int *rows, const int *cols,
 
 static void rhs(void *ctx, const double *y, double *f)
 {
-    const gel2d *s = ctx;
+    gel2d *s = ctx;
     memset(f, 0, sizeof(double) * (size_t)s->n);
     apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, y, f);
     reactions(s, y, f);
@@ -232,12 +253,13 @@ static gel_status setup(void *ctx, const double *y, int new_jac, double gdt, gel
 {
     gel2d *s = ctx;
     if (new_jac) {
-        double *mean = malloc(sizeof(double) * (size_t)(N_CHEM * s->ng));
+        int n = s->ch->n;
+        double *mean = malloc(sizeof(double) * (size_t)(n * s->ng));
         if (!mean)
             return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
         for (int i = 0; i < s->ng; i++)
-            for (int f = 0; f < N_CHEM; f++)
-                mean[N_CHEM * i + f] = y[jg(i, f)];
+            for (int f = 0; f < n; f++)
+                mean[n * i + f] = y[jg(s, i, f)];
         sink sk = { .vals = s->Rv };
         gel2d_emit_reactions(s, mean, &sk);
         free(mean);
@@ -246,14 +268,20 @@ static gel_status setup(void *ctx, const double *y, int new_jac, double gdt, gel
     return factor_modes(s, gdt, st, err);
 }
 
+/* J x at the state of the last reaction_jacobian(). */
+static void jacobian_apply(gel2d *s, const double *x, double *Jx)
+{
+    memset(Jx, 0, sizeof(double) * (size_t)s->n);
+    apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, x, Jx);
+    reaction_jv(s, x, Jx);
+    gel2d_advection(s, x, Jx); /* linear in the species: the flow is frozen over a step */
+}
+
 static void newton_matrix_apply(void *ctx, const double *x, double *Ax)
 {
     gel2d *s = ctx;
     double *Jx = s->y_work;
-    memset(Jx, 0, sizeof(double) * (size_t)s->n);
-    apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, x, Jx);
-    reaction_jv(s, x, Jx);
-    gel2d_advection(s, x, Jx); /* linear in c and a: the flow is frozen over a step */
+    jacobian_apply(s, x, Jx);
     mass(s, x, Ax);
     for (int i = 0; i < s->n; i++)
         Ax[i] -= s->gdt_solve * Jx[i];
@@ -277,7 +305,7 @@ static gel_status solve(void *ctx, const double *Y, double gdt, double *b, gel_s
                         gel_error *err)
 {
     gel2d *s = ctx;
-    to_physical(s, Y, s->Yphys);
+    reaction_jacobian(s, Y);
     s->gdt_solve = gdt;
     gmres_operator op = { .ctx = s, .apply = newton_matrix_apply, .precondition = precondition };
     int iters = 0;
@@ -320,21 +348,32 @@ static gel_status build_solvers(gel2d *s, gel_error *err)
     return gmres_alloc(&s->gm, s->n, GMRES_RESTART, err);
 }
 
-static gel_status build_transforms(gel2d *s, gel_error *err)
+/* The species' lines to physical space and the rates' back (none without reactions). */
+static gel_status build_reaction_transforms(gel2d *s, gel_error *err)
 {
-    int lines = N_CHEM * s->ng, half = nh(s), n = s->nxp;
-    s->spec = fftw_malloc(sizeof(fftw_complex) * (size_t)lines * (size_t)half);
-    s->phys = fftw_malloc(sizeof(double) * (size_t)(lines + 2 * s->ng) * (size_t)n);
-    s->Yphys = fftw_malloc(sizeof(double) * (size_t)lines * (size_t)n);
-    if (!s->spec || !s->phys || !s->Yphys)
+    if (s->n_rate == 0)
+        return GEL_OK;
+    int lines = s->ch->n * s->ng, rates = s->n_rate * s->ng, half = nh(s), n = s->nxp;
+    s->spec = fftw_malloc(sizeof(fftw_complex) * (size_t)(lines > rates ? lines : rates) * (size_t)half);
+    s->phys = fftw_malloc(sizeof(double) * (size_t)(lines + rates) * (size_t)n);
+    s->dR = fftw_malloc(sizeof(double) * (size_t)(s->n_dr > 0 ? s->n_dr : 1) * s->ng * (size_t)n);
+    if (!s->spec || !s->phys || !s->dR)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
     s->c2r = fftw_plan_many_dft_c2r(1, &n, lines, s->spec, NULL, 1, half, s->phys, NULL, 1, n,
                                     FFTW_ESTIMATE);
-    double *R = s->phys + (size_t)lines * n;
-    s->r2c = fftw_plan_many_dft_r2c(1, &n, 2 * s->ng, R, NULL, 1, n, s->spec, NULL, 1, half,
+    s->r2c = fftw_plan_many_dft_r2c(1, &n, rates, rate_lines(s), NULL, 1, n, s->spec, NULL, 1, half,
                                     FFTW_ESTIMATE);
     if (!s->c2r || !s->r2c)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: FFTW planning failed");
+    return GEL_OK;
+}
+
+static gel_status build_transforms(gel2d *s, gel_error *err)
+{
+    int half = nh(s), n = s->nxp;
+    gel_status st = build_reaction_transforms(s, err);
+    if (st != GEL_OK)
+        return st;
     int all = s->grid.n;
     s->adv_spec = fftw_malloc(sizeof(fftw_complex) * (size_t)all * (size_t)half);
     s->adv_vx = fftw_malloc(sizeof(double) * (size_t)all * (size_t)n);
@@ -371,7 +410,7 @@ static gel_status alloc_state(gel2d *s, gel_error *err)
     memset(s->mask, 1, (size_t)s->n);
     for (int m = 0; m < 2 * s->nm; m++)
         for (int i = 0; i < s->ng; i++)
-            s->mask[(size_t)m * s->nb + jg(i, VP)] = 0;
+            s->mask[(size_t)m * s->nb + jp(s, i)] = 0;
     return GEL_OK;
 }
 
@@ -412,16 +451,15 @@ static gel_status set_supernatant_acid(const gel2d *s, double phi_i, double *y)
     return GEL_OK;
 }
 
-/* The contracted gel with stored copper: u_z = -gamma b0 z, b = b0 = phi_star / 2 and p = -K phi_p^2 / 2,
- * which satisfies the momentum balance (the DAE starts consistent). */
+/* The contracted gel with stored copper: b = b0 = phi_star / 2, u_z = -s z (s = gamma b0)
+ * and p = -K phi_p^2 / 2, which satisfies the momentum balance (the DAE starts consistent). */
 static gel_status initial_state(const gel2d *s, double *y)
 {
-    const gel_model *m = &s->cfg.model;
-    double b0 = 0.5 * m->phi_star, *y0 = part(s, y, 0, 0);
+    double *y0 = part(s, y, 0, 0);
     memset(y, 0, sizeof(double) * (size_t)s->n);
     for (int i = 0; i < s->ng; i++) {
-        y0[jg(i, VB)] = b0;
-        y0[juz(i + 1)] = -m->gamma * b0 * s->grid.face[i + 1];
+        y0[jg(s, i, s->role[GEL_SP_B])] = 0.5 * s->cfg.model.phi_star;
+        y0[juz(s, i + 1)] = -gel_chem_stress(&s->co, 0.0, y0 + jg(s, i, 0)) * s->grid.face[i + 1];
     }
     return set_supernatant_acid(s, s->cfg.front.phi_i, y);
 }
@@ -444,15 +482,17 @@ static void update_outputs(gel2d *s)
     const double *y = s->y_out, *w = s->grid.width, *y0 = y;
     const gel_model *m = &s->cfg.model;
     gel_outputs *o = &s->out;
-    *o = (gel_outputs){ .t = s->t_out, .h = 1.0 + band_value(s, y, juz(s->ng)) };
-    o->c_interface = s->col.wL * band_value(s, y, jc(s, s->ng - 1)) + s->col.wR * band_value(s, y, jc(s, s->ng));
+    int C = s->role[GEL_SP_C], B = s->role[GEL_SP_B], E = s->role[GEL_SP_BETA];
+    *o = (gel_outputs){ .t = s->t_out, .h = 1.0 + band_value(s, y, juz(s, s->ng)) };
+    o->c_interface = s->col.wL[C] * band_value(s, y, jc(s, s->ng - 1)) +
+                     s->col.wR[C] * band_value(s, y, jc(s, s->ng));
     double cu = 0, acid = 0; /* mode 0: totals per unit length, bound plus free */
     for (int i = 0; i < s->ng; i++) {
-        o->bound_cu += w[i] * band_value(s, y, jg(i, VB));
-        o->bound_acid += w[i] * band_value(s, y, jg(i, VE));
-        o->p_avg += w[i] * band_value(s, y, jg(i, VP));
-        cu += w[i] * y0[jg(i, VB)];
-        acid += w[i] * y0[jg(i, VE)];
+        o->bound_cu += w[i] * band_value(s, y, jg(s, i, B));
+        o->bound_acid += w[i] * band_value(s, y, jg(s, i, E));
+        o->p_avg += w[i] * band_value(s, y, jp(s, i));
+        cu += w[i] * y0[jg(s, i, B)];
+        acid += w[i] * y0[jg(s, i, E)];
     }
     o->p_avg -= 0.5 * m->K * m->phi_p * m->phi_p; /* p = p' - K phi_p^2 / 2, gel depth 1 */
     for (int j = 0; j < s->grid.n; j++) {
@@ -527,21 +567,43 @@ gel_status gel2d_advance(gel2d *s, double t_out, gel_error *err)
 /* ---- life cycle */
 
 
+/* The unknowns' layout and the reactions' pattern, from the chemistry. */
+static void layout(gel2d *s)
+{
+    const gel_chemistry *ch = s->ch;
+    s->ng = s->grid.n_gel;
+    s->nf = ch->n + N_MECH;
+    s->vp = ch->n + MECH_P;
+    s->vux = ch->n + MECH_UX;
+    s->vuz = ch->n + MECH_UZ;
+    s->nb = s->nf * s->ng + ch->n_mobile * s->grid.n_sup;
+    for (int r = 0; r < ch->n; r++) {
+        if (!ch->sp[r].depends)
+            continue; /* no reaction rate */
+        for (int c = 0; c < ch->n; c++)
+            if (ch->sp[r].depends & GEL_SP_BIT(c)) {
+                s->dr_row[s->n_dr] = s->n_rate;
+                s->dr_col[s->n_dr++] = c;
+            }
+        s->rate_sp[s->n_rate++] = r;
+    }
+}
+
 static gel_status build(gel2d *s, gel_error *err)
 {
     gel_status st = gel_grid1d_build(&s->cfg.grid, s->cfg.model.alpha, &s->grid, err);
     if (st != GEL_OK)
         return st;
-    s->ng = s->grid.n_gel;
-    s->nb = NF_GEL * s->ng + NF_SUP * s->grid.n_sup;
+    layout(s);
     s->nx = s->cfg.grid.nx;
     s->nm = s->nx / 2;
     s->nxp = 3 * s->nx / 2;
     s->n = 2 * s->nm * s->nb;
     elastic_moduli(s->cfg.model.poisson, &s->mu, &s->lam);
-    if ((st = gel_column_alloc(&s->col, &s->grid, err)) != GEL_OK)
+    if ((st = gel_column_alloc(&s->col, &s->grid, s->ch->n_mobile, err)) != GEL_OK)
         return st;
-    gel_column_build(&s->col, &s->grid, &s->cfg.model);
+    gel_chemistry_resolve(s->ch, &s->cfg, &s->co);
+    gel_column_build(&s->col, &s->grid, &s->co);
     if ((st = gel2d_build_operators(s, err)) == GEL_OK && (st = build_solvers(s, err)) == GEL_OK &&
         (st = build_transforms(s, err)) == GEL_OK)
         st = alloc_state(s, err);
@@ -556,14 +618,27 @@ static gel_status build(gel2d *s, gel_error *err)
 
 gel_status gel2d_create(const gel_config *cfg, gel2d **out, gel_error *err)
 {
+    return gel2d_create_chem(cfg, gel_chemistry_default(), out, err);
+}
+
+gel_status gel2d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel2d **out,
+                             gel_error *err)
+{
     *out = NULL;
+    int role[GEL_SP_DEFAULT_COUNT];
     gel_status st = check_config(cfg, err);
+    if (st == GEL_OK)
+        st = gel_chemistry_check(ch, err);
+    if (st == GEL_OK)
+        st = gel_chemistry_roles(ch, role, err);
     if (st != GEL_OK)
         return st;
     gel2d *s = calloc(1, sizeof *s);
     if (!s)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
     s->cfg = *cfg;
+    s->ch = ch;
+    memcpy(s->role, role, sizeof role);
     st = build(s, err);
     if (st == GEL_OK && initial_state(s, s->y_out) != GEL_OK)
         st = gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
@@ -594,7 +669,7 @@ void gel2d_free(gel2d **ps)
         fftw_destroy_plan(s->r2c);
     fftw_free(s->spec);
     fftw_free(s->phys);
-    fftw_free(s->Yphys);
+    fftw_free(s->dR);
     if (s->adv_c2r)
         fftw_destroy_plan(s->adv_c2r);
     if (s->adv_r2c)
@@ -626,7 +701,8 @@ gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err)
         return gel_fail(err, GEL_EINVAL, s->t_out, "%s changes the initial state or grid: restart needed", key);
     s->cfg = *cfg;
     elastic_moduli(s->cfg.model.poisson, &s->mu, &s->lam);
-    gel_column_build(&s->col, &s->grid, &s->cfg.model);
+    gel_chemistry_resolve(s->ch, &s->cfg, &s->co);
+    gel_column_build(&s->col, &s->grid, &s->co);
     gel2d_refill_operators(s);
     ode_opts o = ode_opts_from(&cfg->solver);
     ode_set_opts(&s->integ, &o);
@@ -686,9 +762,118 @@ double gel2d_wavenumber(const gel2d *s, int m) { return kx(s, m); }
 
 int gel2d_block_index(const gel2d *s, gel2d_var v, int i)
 {
-    if ((v == GEL2D_C || v == GEL2D_A) && i >= s->ng)
-        return v == GEL2D_C ? jc(s, i) : ja(s, i);
-    return jg(i, (int)v); /* the gel2d_var order is the cell layout's */
+    if (v < GEL2D_P)
+        return jsp(s, i, s->role[v]);
+    return jg(s, i, s->vp + (int)(v - GEL2D_P)); /* mechanics in the gel2d_var order */
+}
+
+/* The kind of unknown idx of a mode part: its offset in a gel cell, or the species. */
+static int unknown_kind(const gel2d *s, int idx)
+{
+    int gel = s->nf * s->ng;
+    return idx < gel ? idx % s->nf : (idx - gel) % s->ch->n_mobile;
+}
+
+/* A fixed perturbation: a percent of the state, with signs and sizes mixed by a hash. */
+static void check_direction(const gel2d *s, const double *y, double *v)
+{
+    for (int i = 0; i < s->n; i++) {
+        unsigned h = (unsigned)i * 2654435761u;
+        v[i] = 0.01 * (fabs(y[i]) + 1e-6) * ((double)(h >> 16) / 32768.0 - 1.0);
+    }
+}
+
+/* Worst |a - b| relative to the largest |a| of its kind of unknown. */
+static double kind_mismatch(const gel2d *s, const double *a, const double *b)
+{
+    double scale[GEL_SPECIES_MAX + N_MECH] = { 0 }, worst = 0;
+    for (int i = 0; i < s->n; i++) {
+        int q = unknown_kind(s, i % s->nb);
+        scale[q] = fmax(scale[q], fabs(a[i]));
+    }
+    for (int i = 0; i < s->n; i++) {
+        double sc = scale[unknown_kind(s, i % s->nb)];
+        worst = fmax(worst, fabs(a[i] - b[i]) / (sc > 0 ? sc : 1.0));
+    }
+    return worst;
+}
+
+/* The reactions are quadratic and the rest is linear, so centred differences are exact
+ * up to rounding for any step: the step is the whole of v. */
+double gel2d_jacobian_check(gel2d *s)
+{
+    size_t n = (size_t)s->n;
+    double *y = malloc(sizeof(double) * n), *v = malloc(sizeof(double) * n);
+    double *Jv = malloc(sizeof(double) * n), *fp = malloc(sizeof(double) * n);
+    double *fm = malloc(sizeof(double) * n), worst = -1;
+    if (y && v && Jv && fp && fm) {
+        check_direction(s, s->y_out, v);
+        reaction_jacobian(s, s->y_out);
+        jacobian_apply(s, v, Jv);
+        for (size_t i = 0; i < n; i++)
+            y[i] = s->y_out[i] + v[i];
+        rhs(s, y, fp);
+        for (size_t i = 0; i < n; i++)
+            y[i] = s->y_out[i] - v[i];
+        rhs(s, y, fm);
+        for (size_t i = 0; i < n; i++)
+            fp[i] = 0.5 * (fp[i] - fm[i]);
+        worst = kind_mismatch(s, Jv, fp);
+    }
+    free(y), free(v), free(Jv), free(fp), free(fm);
+    return worst;
+}
+
+/* Centred differences of the reaction function at v[n]: D[r * n + c] = dR_r / dv_c. */
+static void reaction_differences(const gel2d *s, const double *v, double *D)
+{
+    int n = s->ch->n;
+    double w[GEL_SPECIES_MAX], Rp[GEL_SPECIES_MAX], Rm[GEL_SPECIES_MAX];
+    memcpy(w, v, sizeof(double) * (size_t)n);
+    for (int c = 0; c < n; c++) {
+        double h = 0.01 * fmax(fabs(v[c]), 1e-4);
+        w[c] = v[c] + h;
+        s->ch->react(s->ch, &s->cfg.model, w, Rp, NULL);
+        w[c] = v[c] - h;
+        s->ch->react(s->ch, &s->cfg.model, w, Rm, NULL);
+        w[c] = v[c];
+        for (int r = 0; r < n; r++)
+            D[r * n + c] = (Rp[r] - Rm[r]) / (2 * h);
+    }
+}
+
+/* The preconditioner's block as setup() builds it, at the output state's mean fields,
+ * against differences of the reaction function there. */
+double gel2d_prec_reaction_check(const gel2d *s)
+{
+    int n = s->ch->n, nn = n * n, k = s->n_dr * s->ng;
+    double *mean = malloc(sizeof(double) * (size_t)(n * s->ng)), *vals = malloc(sizeof(double) * (size_t)k);
+    int *rows = malloc(sizeof(int) * (size_t)k), *cols = malloc(sizeof(int) * (size_t)k);
+    double *E = calloc((size_t)(nn * s->ng), sizeof(double)), *D = malloc(sizeof(double) * (size_t)nn);
+    double worst = -1, dmax = 0;
+    if (mean && vals && rows && cols && E && D) {
+        for (int i = 0; i < s->ng; i++)
+            for (int f = 0; f < n; f++)
+                mean[n * i + f] = s->y_out[jg(s, i, f)];
+        sink pat = { .rows = rows, .cols = cols }, val = { .vals = vals };
+        gel2d_emit_reactions(s, NULL, &pat);
+        gel2d_emit_reactions(s, mean, &val);
+        for (int q = 0; q < k; q++) {
+            int i = rows[q] / s->nf; /* the cell: rows and columns in the same one */
+            E[nn * i + (rows[q] - jg(s, i, 0)) * n + cols[q] - jg(s, i, 0)] += vals[q];
+        }
+        worst = 0;
+        for (int i = 0; i < s->ng; i++) {
+            reaction_differences(s, mean + n * i, D);
+            for (int q = 0; q < nn; q++) {
+                worst = fmax(worst, fabs(E[nn * i + q] - D[q]));
+                dmax = fmax(dmax, fabs(D[q]));
+            }
+        }
+        worst /= dmax > 0 ? dmax : 1.0;
+    }
+    free(mean), free(vals), free(rows), free(cols), free(E), free(D);
+    return worst;
 }
 
 void gel2d_apply_linear(const gel2d *s, int m, const double *x, double *Lx)

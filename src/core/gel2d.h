@@ -18,7 +18,10 @@
 
 typedef struct gel2d gel2d;
 
+/* With the default chemistry; _chem as gel1d_create_chem (gel1d.h). */
 gel_status gel2d_create(const gel_config *cfg, gel2d **out, gel_error *err);
+gel_status gel2d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel2d **out,
+                             gel_error *err);
 void gel2d_free(gel2d **s);
 
 gel_status gel2d_advance(gel2d *s, double t_out, gel_error *err);
@@ -41,12 +44,26 @@ const gel2d_timing *gel2d_timing_get(const gel2d *s);
 
 /* Diagnostics for tests of the per-mode operators: unknowns of one part of a mode, the
  * index of a variable (cell i; for GEL2D_UX/UZ the node i + 1), the wavenumber of mode m,
- * and the linear operator L_m of M y' = L y + reactions applied to one part. */
+ * and the linear operator L_m of M y' = L y + reactions applied to one part. The species
+ * are the default chemistry's (found by name in another one); the order is the default
+ * cell layout's. */
 typedef enum { GEL2D_C, GEL2D_A, GEL2D_B, GEL2D_BETA, GEL2D_P, GEL2D_UX, GEL2D_UZ } gel2d_var;
 int gel2d_block_size(const gel2d *s);
 int gel2d_block_index(const gel2d *s, gel2d_var v, int i);
 double gel2d_wavenumber(const gel2d *s, int m);
 void gel2d_apply_linear(const gel2d *s, int m, const double *x, double *Lx);
+
+/* Checks of the Newton solves' ingredients at the current output state, for tests; each
+ * returns the largest difference relative to the scale of what it compares, or a negative
+ * value if memory ran out.
+ * jacobian_check: the product J v GMRES uses (linear part, reactions in physical space,
+ * advection) against centred differences of the right-hand side along a fixed v whose
+ * entries are a percent of the state's; scaled per kind of unknown (species k, p', U, u_z).
+ * prec_reaction_check: the preconditioner's x-averaged reaction block against centred
+ * differences of the chemistry's reaction function at the mean fields, every cell and
+ * every (rate, species) pair, declared or not; scaled by the largest derivative. */
+double gel2d_jacobian_check(gel2d *s);
+double gel2d_prec_reaction_check(const gel2d *s);
 
 /* Checkpoints, as for gel1d (gel1d.h). */
 size_t gel2d_snapshot_size(const gel2d *s);

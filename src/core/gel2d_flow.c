@@ -32,18 +32,24 @@ static double synth(const gel2d *s, const double *coef, int stride, int idx, int
 void gel2d_height_profile(const gel2d *s, double *h)
 {
     for (int x = 0; x < s->nx; x++)
-        h[x] = 1.0 + synth(s, s->y_out, s->nb, juz(s->ng), x, 0);
+        h[x] = 1.0 + synth(s, s->y_out, s->nb, juz(s, s->ng), x, 0);
 }
 
-/* p' at the gel nodes 0..ng of one mode part: weighted cell averages, p'(1) = -nu c(1) on top. */
+/* p' at the gel nodes 0..ng of one mode part: weighted cell averages; on top, the stress
+ * terms of the mobile species at z = 1 (p'(1) = -nu c(1) for the default chemistry). */
 static double node_pressure(const gel2d *s, const double *yp, int j)
 {
     if (j == 0)
-        return yp[jg(0, VP)];
-    if (j == s->ng)
-        return -s->cfg.model.nu * (s->col.wL * yp[jc(s, s->ng - 1)] + s->col.wR * yp[jc(s, s->ng)]);
+        return yp[jp(s, 0)];
+    if (j == s->ng) {
+        double p = 0;
+        for (int q = 0; q < s->co.n_stress; q++)
+            if (s->co.stress_sp[q] < s->ch->n_mobile)
+                p += s->co.stress_coef[q] * jinterface(s, yp, s->co.stress_sp[q]);
+        return p;
+    }
     double W = s->col.W[j - 1], tb = s->grid.width[j - 1] / (2 * W);
-    return tb * yp[jg(j - 1, VP)] + (1 - tb) * yp[jg(j, VP)];
+    return tb * yp[jp(s, j - 1)] + (1 - tb) * yp[jp(s, j)];
 }
 
 /* Lab-frame flux q = -grad p' + du/dt at gel node j of one mode part (qt: q_x = i qt). */
@@ -51,13 +57,13 @@ static void node_flux(const gel2d *s, const double *yp, const double *dyp, doubl
                       double *qt, double *qz)
 {
     double pn = node_pressure(s, yp, j);
-    *qt = -k * pn + (j > 0 ? dyp[jux(j)] : 0.0);
+    *qt = -k * pn + (j > 0 ? dyp[jux(s, j)] : 0.0);
     if (j == 0) {
         *qz = 0.0; /* impermeable substrate, fixed gel */
         return;
     }
-    double below = yp[jg(j - 1, VP)], above = j < s->ng ? yp[jg(j, VP)] : pn;
-    *qz = -(above - below) / s->col.W[j - 1] + dyp[juz(j)];
+    double below = yp[jp(s, j - 1)], above = j < s->ng ? yp[jp(s, j)] : pn;
+    *qz = -(above - below) / s->col.W[j - 1] + dyp[juz(s, j)];
 }
 
 /* Velocity coefficients (vt: V_x = i vt) at every cell centre of one mode part: q in the
@@ -124,14 +130,14 @@ static void fill_gel(const gel2d *s, gel_fields2d *f)
     double off = 0.5 * s->cfg.model.K * s->cfg.model.phi_p * s->cfg.model.phi_p;
     for (int x = 0; x < s->nx; x++) {
         for (int j = 1; j <= s->ng; j++) {
-            f->ux[(size_t)j * s->nx + x] = synth(s, y, nb, jux(j), x, 1);
-            f->uz[(size_t)j * s->nx + x] = synth(s, y, nb, juz(j), x, 0);
+            f->ux[(size_t)j * s->nx + x] = synth(s, y, nb, jux(s, j), x, 1);
+            f->uz[(size_t)j * s->nx + x] = synth(s, y, nb, juz(s, j), x, 0);
         }
         for (int i = 0; i < s->ng; i++) {
             size_t q = (size_t)i * s->nx + x;
-            f->b[q] = synth(s, y, nb, jg(i, VB), x, 0);
-            f->beta[q] = synth(s, y, nb, jg(i, VE), x, 0);
-            f->p[q] = synth(s, y, nb, jg(i, VP), x, 0) - off;
+            f->b[q] = synth(s, y, nb, jg(s, i, s->role[GEL_SP_B]), x, 0);
+            f->beta[q] = synth(s, y, nb, jg(s, i, s->role[GEL_SP_BETA]), x, 0);
+            f->p[q] = synth(s, y, nb, jp(s, i), x, 0) - off;
         }
         for (int j = 0; j < s->grid.n; j++) {
             size_t q = (size_t)j * s->nx + x;
@@ -154,7 +160,7 @@ gel_status gel2d_fields(const gel2d *s, gel_fields2d *f, gel_error *err)
     return st;
 }
 
-/* ---- advection of c and a by the lab-frame flow: div (c V) with V = q in the gel and the
+/* ---- advection of the mobile species by the lab-frame flow: div (c V) with V = q in the gel and the
  * Stokes flow above.
  *
  * q depends on du/dt, which the stage equations do not have as a function of the state, so
@@ -203,13 +209,13 @@ void gel2d_update_flow(gel2d *s)
     free(vt), free(vz), free(vf);
 }
 
-/* Adds -div(q V) for q = c and a to f, with V frozen (s->adv_vx, s->adv_vz). */
-static void advect_species(const gel2d *s, const double *y, int acid, double *f)
+/* Adds -div(q V) for q = mobile species k to f, with V frozen (s->adv_vx, s->adv_vz). */
+static void advect_species(gel2d *s, const double *y, int k, double *f)
 {
     int n = s->grid.n, np = s->nxp;
     for (int j = 0; j < n; j++) {
         fftw_complex *L = s->adv_spec + (size_t)j * nh(s);
-        int idx = acid ? ja(s, j) : jc(s, j);
+        int idx = jsp(s, j, k);
         for (int m = 0; m < s->nm; m++)
             L[m] = y[(size_t)(2 * m) * s->nb + idx] + I * y[(size_t)(2 * m + 1) * s->nb + idx];
         for (int m = s->nm; m < nh(s); m++)
@@ -227,7 +233,7 @@ static void advect_species(const gel2d *s, const double *y, int acid, double *f)
         }
         fftw_execute_dft_r2c(s->adv_r2c, s->adv_flux, s->adv_spec);
         for (int j = 0; j < n; j++) {
-            int idx = acid ? ja(s, j) : jc(s, j);
+            int idx = jsp(s, j, k);
             double w = s->grid.width[j];
             const fftw_complex *Fj = s->adv_spec + (size_t)j * nh(s);
             const fftw_complex *Fb = j > 0 ? s->adv_spec + (size_t)(j - 1) * nh(s) : NULL;
@@ -241,12 +247,12 @@ static void advect_species(const gel2d *s, const double *y, int acid, double *f)
     }
 }
 
-void gel2d_advection(const gel2d *s, const double *y, double *f)
+void gel2d_advection(gel2d *s, const double *y, double *f)
 {
     if (!s->adv_on)
         return;
     double t0 = gel2d_clock();
-    advect_species(s, y, 0, f);
-    advect_species(s, y, 1, f);
-    ((gel2d *)s)->timing.transforms += gel2d_clock() - t0;
+    for (int k = 0; k < s->ch->n_mobile; k++)
+        advect_species(s, y, k, f);
+    s->timing.transforms += gel2d_clock() - t0;
 }

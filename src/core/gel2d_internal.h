@@ -14,9 +14,14 @@
 #include "gmres.h"
 #include "sparse.h"
 
-enum { NF_GEL = 7, NF_SUP = 2 };          /* unknowns per gel cell / supernatant cell */
-enum { VC, VA, VB, VE, VP, VUX, VUZ };    /* offsets in a gel cell (E: bound acid beta) */
-enum { N_CHEM = 4 };                      /* c, a, b, beta: the fields reactions see */
+/* The mechanics unknowns of a gel cell, after its species: offsets from ch->n. */
+enum { MECH_P, MECH_UX, MECH_UZ, N_MECH };
+_Static_assert(GEL2D_P == (int)GEL_SP_DEFAULT_COUNT && GEL2D_UX == GEL2D_P + MECH_UX &&
+                   GEL2D_UZ == GEL2D_P + MECH_UZ,
+               "gel2d_var lists the default cell layout: species, then p', U, u_z");
+_Static_assert(GEL2D_C == (int)GEL_SP_C && GEL2D_A == (int)GEL_SP_A && GEL2D_B == (int)GEL_SP_B &&
+                   GEL2D_BETA == (int)GEL_SP_BETA,
+               "gel2d_var's species are the default chemistry's, in its order");
 enum { GMRES_RESTART = 30 };
 
 
@@ -28,9 +33,17 @@ typedef struct {
 
 struct gel2d {
     gel_config cfg;
+    const gel_chemistry *ch;
+    gel_chem_coefs co;   /* the chemistry's parameters on cfg */
+    int role[GEL_SP_DEFAULT_COUNT]; /* where c, a, b, beta are in ch */
     gel_grid1d grid;
     gel_column col;
     int ng, nb;          /* gel cells (copied from the grid), unknowns per mode part */
+    int nf, vp, vux, vuz; /* unknowns per gel cell; offsets of p', U, u_z in it */
+    /* reactions: the species with a rate (n_rate, their indices), and the entries of dR
+     * the chemistry declares (n_dr, as (row, col) species pairs; row as a rate index) */
+    int n_rate, rate_sp[GEL_SPECIES_MAX];
+    int n_dr, dr_row[GEL_SPECIES_MAX * GEL_SPECIES_MAX], dr_col[GEL_SPECIES_MAX * GEL_SPECIES_MAX];
     int nx, nm, nxp;     /* physical points, modes, padded points */
     int n;               /* all unknowns: 2 nm nb (real and imaginary part of each mode) */
     double mu, lam;      /* m and l of model.md from the Poisson ratio, 2m + l = 1 */
@@ -43,9 +56,10 @@ struct gel2d {
     sp_pattern pat;      /* of M - gdt (L + R): emissions M, then L, then R */
     sp_solver *prec;     /* one per mode */
     /* physical space */
-    fftw_plan c2r, r2c;  /* N_CHEM ng lines, padded */
+    fftw_plan c2r, r2c;  /* n ng species lines to physical space, n_rate ng rate lines back */
     fftw_complex *spec;
-    double *phys, *Yphys;
+    double *phys;        /* the species' lines, then the rates' */
+    double *dR;          /* n_dr ng lines: dR at the Newton solve's state, per physical point */
     gmres_work gm;
     double gdt_solve;
     unsigned char *mask;
@@ -65,16 +79,24 @@ struct gel2d {
     double *adv_c, *adv_flux;
 };
 
-/* ---- indices in a mode part: gel cell i holds [c, a, b, beta, p', U, u_z] (U and u_z at its
- * top node), a supernatant cell [c, a]; part im of mode m is the block 2 m + im */
-static inline int jc(const gel2d *s, int cell)
+/* ---- indices in a mode part: gel cell i holds [the species in the chemistry's order, p', U,
+ * u_z] (U and u_z at its top node), a supernatant cell the mobile species; part im of mode m
+ * is the block 2 m + im. The default chemistry gives [c, a, b, beta, p', U, u_z] and [c, a]. */
+static inline int jsp(const gel2d *s, int cell, int k)
 {
-    return cell < s->ng ? NF_GEL * cell + VC : NF_GEL * s->ng + NF_SUP * (cell - s->ng);
+    return cell < s->ng ? s->nf * cell + k : s->nf * s->ng + s->ch->n_mobile * (cell - s->ng) + k;
 }
-static inline int ja(const gel2d *s, int cell) { return jc(s, cell) + 1; }
-static inline int jg(int cell, int v) { return NF_GEL * cell + v; }
-static inline int jux(int node) { return NF_GEL * (node - 1) + VUX; } /* node >= 1 */
-static inline int juz(int node) { return NF_GEL * (node - 1) + VUZ; }
+static inline int jc(const gel2d *s, int cell) { return jsp(s, cell, s->role[GEL_SP_C]); }
+static inline int ja(const gel2d *s, int cell) { return jsp(s, cell, s->role[GEL_SP_A]); }
+static inline int jg(const gel2d *s, int cell, int v) { return s->nf * cell + v; }
+static inline int jp(const gel2d *s, int cell) { return s->nf * cell + s->vp; }
+static inline int jux(const gel2d *s, int node) { return s->nf * (node - 1) + s->vux; } /* node >= 1 */
+static inline int juz(const gel2d *s, int node) { return s->nf * (node - 1) + s->vuz; }
+/* Value at z = 1 of mobile species k in one mode part. */
+static inline double jinterface(const gel2d *s, const double *yp, int k)
+{
+    return s->col.wL[k] * yp[jsp(s, s->ng - 1, k)] + s->col.wR[k] * yp[jsp(s, s->ng, k)];
+}
 static inline double kx(const gel2d *s, int m) { return 2.0 * 3.14159265358979323846 * m / s->cfg.model.Lambda; }
 static inline double *part(const gel2d *s, double *y, int m, int im) { return y + (size_t)(2 * m + im) * s->nb; }
 static inline int nh(const gel2d *s) { return s->nxp / 2 + 1; }
@@ -92,8 +114,8 @@ gel_status gel2d_build_operators(gel2d *s, gel_error *err);
 void gel2d_refill_operators(gel2d *s);
 
 /* gel2d_flow.c */
-/* Advection of c and a by the flow frozen at the last accepted step (adds to f). */
-void gel2d_advection(const gel2d *s, const double *y, double *f);
+/* Advection of the mobile species by the flow frozen at the last accepted step (adds to f). */
+void gel2d_advection(gel2d *s, const double *y, double *f);
 /* Freezes the flow at the end of the step just accepted. */
 void gel2d_update_flow(gel2d *s);
 

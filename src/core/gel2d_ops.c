@@ -44,30 +44,30 @@ static void emit_form(sink *sk, int row, double scale, const lform *f)
         gel2d_emit(sk, row, f->idx[q], scale * f->v[q]);
 }
 
-/* d/dz and the average over cell i of the unknown v (VUX or VUZ) on its two nodes. */
+/* d/dz and the average over cell i of the unknown v (s->vux or s->vuz) on its two nodes. */
 static lform node_diff(const gel2d *s, int i, int v)
 {
     lform f = { 0 };
     double inv = 1.0 / s->grid.width[i];
-    lf_add(&f, NF_GEL * i + v, inv);
+    lf_add(&f, jg(s, i, v), inv);
     if (i > 0)
-        lf_add(&f, NF_GEL * (i - 1) + v, -inv);
+        lf_add(&f, jg(s, i - 1, v), -inv);
     return f;
 }
 
-static lform node_mean(int i, int v)
+static lform node_mean(const gel2d *s, int i, int v)
 {
     lform f = { 0 };
-    lf_add(&f, NF_GEL * i + v, 0.5);
+    lf_add(&f, jg(s, i, v), 0.5);
     if (i > 0)
-        lf_add(&f, NF_GEL * (i - 1) + v, 0.5);
+        lf_add(&f, jg(s, i - 1, v), 0.5);
     return f;
 }
 
 /* Volumetric strain e = d_x u_x + d_z u_z = -k U + d_z u_z in cell i. */
 static lform strain(const gel2d *s, int i, double k)
 {
-    lform e = node_diff(s, i, VUZ), ub = node_mean(i, VUX);
+    lform e = node_diff(s, i, s->vuz), ub = node_mean(s, i, s->vux);
     lf_axpy(&e, -k, &ub);
     return e;
 }
@@ -75,19 +75,17 @@ static lform strain(const gel2d *s, int i, double k)
 /* p' - s: the isotropic stress that the elastic strain balances. */
 static lform pstar(const gel2d *s, int i)
 {
-    const gel_model *m = &s->cfg.model;
     lform f = { 0 };
-    lf_add(&f, jg(i, VP), 1.0);
-    lf_add(&f, jg(i, VB), -m->gamma);
-    lf_add(&f, jg(i, VE), -m->chi);
-    lf_add(&f, jg(i, VC), m->nu);
+    lf_add(&f, jp(s, i), 1.0);
+    for (int q = 0; q < s->co.n_stress; q++)
+        lf_add(&f, jsp(s, i, s->co.stress_sp[q]), -s->co.stress_coef[q]);
     return f;
 }
 
 /* sigma_zz, sigma_xz / i and sigma_xx in cell i. */
 static lform sigma_zz(const gel2d *s, int i, double k)
 {
-    lform f = { 0 }, dz = node_diff(s, i, VUZ), e = strain(s, i, k), ps = pstar(s, i);
+    lform f = { 0 }, dz = node_diff(s, i, s->vuz), e = strain(s, i, k), ps = pstar(s, i);
     lf_axpy(&f, 2 * s->mu, &dz);
     lf_axpy(&f, s->lam, &e);
     lf_axpy(&f, -1.0, &ps);
@@ -96,7 +94,7 @@ static lform sigma_zz(const gel2d *s, int i, double k)
 
 static lform sigma_xz(const gel2d *s, int i, double k)
 {
-    lform f = { 0 }, dz = node_diff(s, i, VUX), uz = node_mean(i, VUZ);
+    lform f = { 0 }, dz = node_diff(s, i, s->vux), uz = node_mean(s, i, s->vuz);
     lf_axpy(&f, s->mu, &dz);
     lf_axpy(&f, s->mu * k, &uz);
     return f;
@@ -104,7 +102,7 @@ static lform sigma_xz(const gel2d *s, int i, double k)
 
 static lform sigma_xx(const gel2d *s, int i, double k)
 {
-    lform f = { 0 }, ub = node_mean(i, VUX), e = strain(s, i, k), ps = pstar(s, i);
+    lform f = { 0 }, ub = node_mean(s, i, s->vux), e = strain(s, i, k), ps = pstar(s, i);
     lf_axpy(&f, -2 * s->mu * k, &ub);
     lf_axpy(&f, s->lam, &e);
     lf_axpy(&f, -1.0, &ps);
@@ -119,65 +117,76 @@ static void emit_momentum(const gel2d *s, int j, double k, sink *sk)
     double W = s->col.W[j - 1];
     lform xz_b = sigma_xz(s, below, k), zz_b = sigma_zz(s, below, k), xx_b = sigma_xx(s, below, k);
     if (top) {
-        emit_form(sk, jux(j), -1.0, &xz_b);
-        emit_form(sk, jux(j), k * W, &xx_b);
-        emit_form(sk, juz(j), -1.0, &zz_b);
-        emit_form(sk, juz(j), -0.5 * k * W, &xz_b); /* sigma_xz falls to 0 at the top */
+        emit_form(sk, jux(s, j), -1.0, &xz_b);
+        emit_form(sk, jux(s, j), k * W, &xx_b);
+        emit_form(sk, juz(s, j), -1.0, &zz_b);
+        emit_form(sk, juz(s, j), -0.5 * k * W, &xz_b); /* sigma_xz falls to 0 at the top */
         return;
     }
     lform xz_a = sigma_xz(s, j, k), zz_a = sigma_zz(s, j, k), xx_a = sigma_xx(s, j, k);
     double tb = s->grid.width[below] / (2 * W), ta = s->grid.width[j] / (2 * W);
-    emit_form(sk, jux(j), 1.0, &xz_a);
-    emit_form(sk, jux(j), -1.0, &xz_b);
-    emit_form(sk, jux(j), k * W * tb, &xx_b);
-    emit_form(sk, jux(j), k * W * ta, &xx_a);
-    emit_form(sk, juz(j), 1.0, &zz_a);
-    emit_form(sk, juz(j), -1.0, &zz_b);
-    emit_form(sk, juz(j), -k * W * tb, &xz_b);
-    emit_form(sk, juz(j), -k * W * ta, &xz_a);
+    emit_form(sk, jux(s, j), 1.0, &xz_a);
+    emit_form(sk, jux(s, j), -1.0, &xz_b);
+    emit_form(sk, jux(s, j), k * W * tb, &xx_b);
+    emit_form(sk, jux(s, j), k * W * ta, &xx_a);
+    emit_form(sk, juz(s, j), 1.0, &zz_a);
+    emit_form(sk, juz(s, j), -1.0, &zz_b);
+    emit_form(sk, juz(s, j), -k * W * tb, &xz_b);
+    emit_form(sk, juz(s, j), -k * W * ta, &xz_a);
 }
 
-/* lap p' in cell i: bottom impermeable, top p'(1) = -nu c(1). */
+/* The top value p'(1) = sum of the stress terms of the mobile species at z = 1 (-nu c(1)
+ * for the default chemistry), scaled by g, into row. */
+static void emit_top_pressure(const gel2d *s, int row, double g, sink *sk)
+{
+    for (int q = 0; q < s->co.n_stress; q++) {
+        int sp = s->co.stress_sp[q];
+        if (sp >= s->ch->n_mobile)
+            continue;
+        double c = s->co.stress_coef[q];
+        gel2d_emit(sk, row, jsp(s, s->ng - 1, sp), c * g * s->col.wL[sp]);
+        gel2d_emit(sk, row, jsp(s, s->ng, sp), c * g * s->col.wR[sp]);
+    }
+}
+
+/* lap p' in cell i: bottom impermeable, top p'(1) from the mobile species. */
 static void emit_darcy(const gel2d *s, int i, double k, sink *sk)
 {
-    int row = jg(i, VP);
+    int row = jp(s, i);
     double inv = 1.0 / s->grid.width[i];
     if (i > 0) {
         double g = inv / s->col.W[i - 1];
-        gel2d_emit(sk, row, jg(i, VP), -g);
-        gel2d_emit(sk, row, jg(i - 1, VP), g);
+        gel2d_emit(sk, row, jp(s, i), -g);
+        gel2d_emit(sk, row, jp(s, i - 1), g);
     }
     double g = inv / s->col.W[i];
-    gel2d_emit(sk, row, jg(i, VP), -g);
-    if (i + 1 < s->ng) {
-        gel2d_emit(sk, row, jg(i + 1, VP), g);
-    } else {
-        double nu = s->cfg.model.nu;
-        gel2d_emit(sk, row, jc(s, s->ng - 1), -nu * g * s->col.wL);
-        gel2d_emit(sk, row, jc(s, s->ng), -nu * g * s->col.wR);
-    }
-    gel2d_emit(sk, row, jg(i, VP), -k * k);
+    gel2d_emit(sk, row, jp(s, i), -g);
+    if (i + 1 < s->ng)
+        gel2d_emit(sk, row, jp(s, i + 1), g);
+    else
+        emit_top_pressure(s, row, g, sk);
+    gel2d_emit(sk, row, jp(s, i), -k * k);
 }
 
+/* Every mobile species diffuses: -xi k^2 in x, finite volumes in z. */
 static void emit_diffusion(const gel2d *s, double k, sink *sk)
 {
     const double *w = s->grid.width;
-    const gel_model *m = &s->cfg.model;
-    for (int j = 0; j + 1 < s->grid.n; j++) {
-        int l[2] = { jc(s, j), ja(s, j) }, r[2] = { jc(s, j + 1), ja(s, j + 1) };
-        double T[2] = { s->col.Tc[j], s->col.Ta[j] };
-        for (int q = 0; q < 2; q++) {
-            gel2d_emit(sk, l[q], l[q], -T[q] / w[j]);
-            gel2d_emit(sk, l[q], r[q], T[q] / w[j]);
-            gel2d_emit(sk, r[q], r[q], -T[q] / w[j + 1]);
-            gel2d_emit(sk, r[q], l[q], T[q] / w[j + 1]);
+    int nm = s->ch->n_mobile;
+    for (int j = 0; j + 1 < s->grid.n; j++)
+        for (int q = 0; q < nm; q++) {
+            int l = jsp(s, j, q), r = jsp(s, j + 1, q);
+            double T = s->col.T[q][j];
+            gel2d_emit(sk, l, l, -T / w[j]);
+            gel2d_emit(sk, l, r, T / w[j]);
+            gel2d_emit(sk, r, r, -T / w[j + 1]);
+            gel2d_emit(sk, r, l, T / w[j + 1]);
         }
-    }
-    for (int j = 0; j < s->grid.n; j++) {
-        int gel = j < s->ng;
-        gel2d_emit(sk, jc(s, j), jc(s, j), -(gel ? m->xi_c : m->xi_c_sup) * k * k);
-        gel2d_emit(sk, ja(s, j), ja(s, j), -(gel ? m->xi_a : m->xi_a_sup) * k * k);
-    }
+    for (int j = 0; j < s->grid.n; j++)
+        for (int q = 0; q < nm; q++) {
+            double xi = j < s->ng ? s->co.xi_gel[q] : s->co.xi_sup[q];
+            gel2d_emit(sk, jsp(s, j, q), jsp(s, j, q), -xi * k * k);
+        }
 }
 
 static void emit_linear(const gel2d *s, double k, sink *sk)
@@ -189,46 +198,38 @@ static void emit_linear(const gel2d *s, double k, sink *sk)
         emit_momentum(s, j, k, sk);
 }
 
-/* Mass matrix: identity on c, a, b, beta; the strain on the pressure rows; zero on the
+/* Mass matrix: identity on the species; the strain on the pressure rows; zero on the
  * (algebraic) momentum rows. */
 static void emit_mass(const gel2d *s, double k, sink *sk)
 {
-    for (int j = 0; j < s->grid.n; j++) {
-        gel2d_emit(sk, jc(s, j), jc(s, j), 1.0);
-        gel2d_emit(sk, ja(s, j), ja(s, j), 1.0);
-    }
+    for (int j = 0; j < s->grid.n; j++)
+        for (int q = 0; q < s->ch->n_mobile; q++)
+            gel2d_emit(sk, jsp(s, j, q), jsp(s, j, q), 1.0);
     for (int i = 0; i < s->ng; i++) {
-        gel2d_emit(sk, jg(i, VB), jg(i, VB), 1.0);
-        gel2d_emit(sk, jg(i, VE), jg(i, VE), 1.0);
+        for (int q = s->ch->n_mobile; q < s->ch->n; q++)
+            gel2d_emit(sk, jg(s, i, q), jg(s, i, q), 1.0);
         lform e = strain(s, i, k);
-        emit_form(sk, jg(i, VP), 1.0, &e);
+        emit_form(sk, jp(s, i), 1.0, &e);
     }
 }
 
-/* Reaction Jacobian of one gel cell, from point values (c, a, b, beta); order fixed. */
-static void emit_reaction(const gel2d *s, int i, const double v[N_CHEM], sink *sk)
+/* Reaction Jacobian of one gel cell at the point values v[n], on the declared entries. */
+static void emit_reaction(const gel2d *s, int i, const double *v, sink *sk)
 {
-    const gel_model *m = &s->cfg.model;
-    double r = m->r, c = v[0], a = v[1], b = v[2], be = v[3];
-    int C = jg(i, VC), A = jg(i, VA), B = jg(i, VB), E = jg(i, VE);
-    int cols[4] = { C, A, B, E };
-    double dR[4] = { -r * (m->phi_star - 2 * b - be), r * b, r * (a + 2 * c), r * c };
-    for (int q = 0; q < 4; q++) {
-        gel2d_emit(sk, C, cols[q], dR[q]);
-        gel2d_emit(sk, B, cols[q], -dR[q]);
+    int n = s->ch->n;
+    double R[GEL_SPECIES_MAX], dR[GEL_SPECIES_MAX * GEL_SPECIES_MAX] = { 0 };
+    if (v)
+        s->ch->react(s->ch, &s->cfg.model, v, R, dR);
+    for (int q = 0; q < s->n_dr; q++) {
+        int r = s->rate_sp[s->dr_row[q]], c = s->dr_col[q];
+        gel2d_emit(sk, jg(s, i, r), jg(s, i, c), dR[r * n + c]);
     }
-    double dRa_a = r * (m->phi_star - be), dRa_be = -r * a;
-    gel2d_emit(sk, A, A, -dRa_a);
-    gel2d_emit(sk, A, E, -dRa_be);
-    gel2d_emit(sk, E, A, dRa_a);
-    gel2d_emit(sk, E, E, dRa_be);
 }
 
 void gel2d_emit_reactions(const gel2d *s, const double *mean, sink *sk)
 {
-    double zero[N_CHEM] = { 0 };
     for (int i = 0; i < s->ng; i++)
-        emit_reaction(s, i, mean ? mean + N_CHEM * i : zero, sk);
+        emit_reaction(s, i, mean ? mean + s->ch->n * i : NULL, sk);
 }
 
 /* ---- operators: build the (row, col) lists once and the values of every mode */
@@ -281,7 +282,7 @@ gel_status gel2d_build_operators(gel2d *s, gel_error *err)
         st = record(s, emit_mass, &s->nM, &s->Mr, &s->Mc, &s->Mv, err);
     if (st != GEL_OK)
         return st;
-    s->nR = 12 * s->ng;
+    s->nR = s->n_dr * s->ng;
     int total = count_emissions(s, emit_all);
     int *rows = malloc(sizeof(int) * (size_t)total), *cols = malloc(sizeof(int) * (size_t)total);
     s->Rv = calloc((size_t)s->nR, sizeof(double));

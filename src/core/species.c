@@ -30,17 +30,22 @@ static void copper_acid(const gel_chemistry *ch, const gel_model *m, const doubl
     }
 }
 
+/* R_cu depends on every species, R_a on a and beta only. */
+#define ALL (GEL_SP_BIT(GEL_SP_C) | GEL_SP_BIT(GEL_SP_A) | GEL_SP_BIT(GEL_SP_B) | GEL_SP_BIT(GEL_SP_BETA))
+#define ACID_SITES (GEL_SP_BIT(GEL_SP_A) | GEL_SP_BIT(GEL_SP_BETA))
+
 static const gel_chemistry copper_acid_chemistry = {
     .n = GEL_SP_DEFAULT_COUNT,
     .n_mobile = 2,
     .sp = {
         [GEL_SP_C] = { "c", "free copper", "volume fraction", 1, "model.xi_c", "model.xi_c_sup",
-                       "model.nu", -1.0 },
+                       "model.nu", -1.0, ALL },
         [GEL_SP_A] = { "a", "free acid", "volume fraction", 1, "model.xi_a", "model.xi_a_sup",
-                       NULL, 0.0 },
-        [GEL_SP_B] = { "b", "bound copper", "volume fraction", 0, NULL, NULL, "model.gamma", 1.0 },
+                       NULL, 0.0, ACID_SITES },
+        [GEL_SP_B] = { "b", "bound copper", "volume fraction", 0, NULL, NULL, "model.gamma", 1.0,
+                       ALL },
         [GEL_SP_BETA] = { "beta", "bound acid (COOH)", "volume fraction", 0, NULL, NULL,
-                          "model.chi", 1.0 },
+                          "model.chi", 1.0, ACID_SITES },
     },
     .react = copper_acid,
 };
@@ -65,9 +70,50 @@ gel_status gel_chemistry_check(const gel_chemistry *ch, gel_error *err)
             return gel_fail(err, GEL_EINVAL, NAN, "chemistry: species %d: mobile ones come first", i);
         if (s->mobile && (!is_model_key(s->xi_gel_key) || !is_model_key(s->xi_sup_key)))
             return gel_fail(err, GEL_EINVAL, NAN, "chemistry: %s: no diffusivity keys", s->name);
+        if (ch->n < GEL_SPECIES_MAX && (s->depends >> ch->n) != 0)
+            return gel_fail(err, GEL_EINVAL, NAN, "chemistry: %s depends on unknown species", s->name);
         if (s->stress_key && !is_model_key(s->stress_key))
             return gel_fail(err, GEL_EINVAL, NAN, "chemistry: %s: unknown key %s", s->name,
                             s->stress_key);
+    }
+    return GEL_OK;
+}
+
+static double param(const gel_config *cfg, const char *key)
+{
+    return gel_param_get(cfg, gel_param_find(key)); /* keys checked by gel_chemistry_check */
+}
+
+static void add_stress(const gel_chemistry *ch, const gel_config *cfg, int i, gel_chem_coefs *co)
+{
+    const gel_species *sp = &ch->sp[i];
+    if (!sp->stress_key)
+        return;
+    co->stress_sp[co->n_stress] = i;
+    co->stress_coef[co->n_stress++] = sp->stress_sign * param(cfg, sp->stress_key);
+}
+
+void gel_chemistry_resolve(const gel_chemistry *ch, const gel_config *cfg, gel_chem_coefs *co)
+{
+    *co = (gel_chem_coefs){ 0 };
+    for (int i = 0; i < ch->n_mobile; i++) {
+        co->xi_gel[i] = param(cfg, ch->sp[i].xi_gel_key);
+        co->xi_sup[i] = param(cfg, ch->sp[i].xi_sup_key);
+    }
+    for (int i = ch->n_mobile; i < ch->n; i++)
+        add_stress(ch, cfg, i, co);
+    for (int i = 0; i < ch->n_mobile; i++)
+        add_stress(ch, cfg, i, co);
+}
+
+gel_status gel_chemistry_roles(const gel_chemistry *ch, int idx[GEL_SP_DEFAULT_COUNT], gel_error *err)
+{
+    const gel_chemistry *def = gel_chemistry_default();
+    for (int k = 0; k < GEL_SP_DEFAULT_COUNT; k++) {
+        idx[k] = gel_chemistry_find(ch, def->sp[k].name);
+        if (idx[k] < 0 || ch->sp[idx[k]].mobile != def->sp[k].mobile)
+            return gel_fail(err, GEL_EINVAL, NAN, "chemistry: needs %s %s", def->sp[k].mobile ? "mobile" : "bound",
+                            def->sp[k].name);
     }
     return GEL_OK;
 }

@@ -29,7 +29,13 @@ typedef struct {
     const char *xi_sup_key;  /* diffusivities in the gel and in the supernatant */
     const char *stress_key;  /* NULL or the key of its modulus in the isotropic stress */
     double stress_sign;      /* s = sum of sign * modulus * value: +gamma b + chi beta - nu c */
+    unsigned depends;        /* bit j (GEL_SP_BIT(j)) set if this species' reaction rate
+                                depends on species j: the pattern of the rows of dR */
 } gel_species;
+
+#define GEL_SP_BIT(j) (1u << (j))
+_Static_assert((int)GEL_SP_DEFAULT_COUNT <= (int)GEL_SPECIES_MAX, "the default species fit the table");
+_Static_assert(GEL_SPECIES_MAX <= 8 * sizeof(unsigned), "a species' dependencies fit its bit mask");
 
 typedef struct gel_chemistry gel_chemistry;
 /* Point-wise reactions at one point: v[n] the species' values, R[n] their rates of change
@@ -54,5 +60,32 @@ gel_status gel_chemistry_check(const gel_chemistry *ch, gel_error *err);
 
 /* Index of the species called name, or -1. */
 int gel_chemistry_find(const gel_chemistry *ch, const char *name);
+
+/* A description's parameters resolved on one configuration (again after it changes). */
+typedef struct {
+    double xi_gel[GEL_SPECIES_MAX], xi_sup[GEL_SPECIES_MAX]; /* mobile species only */
+    /* The isotropic stress s = sum over q < n_stress of coef[q] * v[sp[q]]. Bound species come
+     * first, then mobile ones: the order the sum gamma b + chi beta - nu c has always been
+     * formed in, so results stay the same to the last bit. */
+    int n_stress;
+    int stress_sp[GEL_SPECIES_MAX];
+    double stress_coef[GEL_SPECIES_MAX];
+} gel_chem_coefs;
+
+void gel_chemistry_resolve(const gel_chemistry *ch, const gel_config *cfg, gel_chem_coefs *co);
+
+/* start + s at one point from the species' values v[n] (start: e.g. the strain, added first). */
+static inline double gel_chem_stress(const gel_chem_coefs *co, double start, const double *v)
+{
+    double s = start;
+    for (int q = 0; q < co->n_stress; q++)
+        s += co->stress_coef[q] * v[co->stress_sp[q]];
+    return s;
+}
+
+/* Indices in ch of the default model's species (GEL_SP_C .. GEL_SP_BETA), found by name:
+ * the solvers' initial state, event and outputs are stated in terms of them. Fails unless
+ * all four are there with c and a mobile. */
+gel_status gel_chemistry_roles(const gel_chemistry *ch, int idx[GEL_SP_DEFAULT_COUNT], gel_error *err);
 
 #endif
