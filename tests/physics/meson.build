@@ -15,6 +15,8 @@ physics_tests = {
   'stokes_mode' : 'test_stokes.c',
   'film_convergence' : 'test_film_convergence.c',
   'biot_mode' : 'test_biot_mode.c',
+  'film_jacobian' : 'test_film_jacobian.c',
+  'tracer_1d' : 'test_tracer.c',
 }
 foreach name, src : physics_tests
   exe = executable('test_' + name, src, dependencies : [support_dep])
