@@ -34,6 +34,9 @@ static void copper_acid(const gel_chemistry *ch, const gel_model *m, const doubl
 #define ALL (GEL_SP_BIT(GEL_SP_C) | GEL_SP_BIT(GEL_SP_A) | GEL_SP_BIT(GEL_SP_B) | GEL_SP_BIT(GEL_SP_BETA))
 #define ACID_SITES (GEL_SP_BIT(GEL_SP_A) | GEL_SP_BIT(GEL_SP_BETA))
 
+_Static_assert(GEL_SP_C < 2 && GEL_SP_A < 2 && GEL_SP_B >= 2 && GEL_SP_BETA >= 2,
+               "the default's mobile species (c, a) come first");
+
 static const gel_chemistry copper_acid_chemistry = {
     .n = GEL_SP_DEFAULT_COUNT,
     .n_mobile = 2,
