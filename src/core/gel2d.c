@@ -18,10 +18,13 @@
  * sees a traction-free top (model.md). For k = 0 these equations are exactly the 1D column's
  * (whose u equation is their time integral), so a uniform front reproduces gel1d.
  *
- * Transport: c and a diffuse in both domains (-xi k^2 in x, finite volumes in z) and are
- * advected by the lab-frame flow (q in the gel, the closed-form Stokes flow above: stokes.h);
- * reactions and advective fluxes are evaluated in physical space on 3nx/2 points (quadratic
- * products de-aliased by the 3/2 rule).
+ * The species, their diffusivities, stress moduli and reactions come from the chemistry
+ * (species.h); c, a, b, beta name the default one's.
+ *
+ * Transport: the mobile species (c, a) diffuse in both domains (-xi k^2 in x, finite volumes
+ * in z) and are advected by the lab-frame flow (q in the gel, the closed-form Stokes flow
+ * above: stokes.h); reactions and advective fluxes are evaluated in physical space on 3nx/2
+ * points (quadratic products de-aliased by the 3/2 rule).
  *
  * Time: the ESDIRK integrator with the mass matrix; each Newton step is solved by GMRES on
  * the exact Jacobian (linear part per mode + reaction Jacobian in physical space),
