@@ -73,19 +73,15 @@ gel_status gel_sim_reconfigure(gel_sim *s, const gel_config *cfg, gel_error *err
 /* The column's profiles as a snapshot one point wide; u(0) = 0 is not stored by gel1d. */
 static gel_status column_fields(const gel1d *g, gel_fields *f, gel_error *err)
 {
-    const gel_chemistry *ch = gel_chemistry_default();
-    const gel_field field_of[GEL_SP_DEFAULT_COUNT] = {
-        [GEL_SP_C] = GEL_FIELD_C, [GEL_SP_A] = GEL_FIELD_A, [GEL_SP_B] = GEL_FIELD_B,
-        [GEL_SP_BETA] = GEL_FIELD_BETA,
-    };
+    const gel_chemistry *ch = gel1d_chemistry(g);
     gel_status st = gel_fields_alloc(f, 1, 1.0, gel1d_grid(g), ch, err);
     if (st != GEL_OK)
         return st;
     f->t = gel1d_time(g);
     gel1d_field_get(g, GEL_FIELD_U, f->uz + 1);
     gel1d_field_get(g, GEL_FIELD_P, f->p);
-    for (int i = 0; i < GEL_SP_DEFAULT_COUNT; i++)  /* gel1d's fields: the default four */
-        gel1d_field_get(g, field_of[i], f->sp[i]);
+    for (int k = 0; k < ch->n; k++)
+        gel1d_species_get(g, k, f->sp[k]);
     return GEL_OK;
 }
 
