@@ -9,6 +9,7 @@
 
 #include "gel_config.h"
 #include "gel_error.h"
+#include "gel_fields.h"
 #include "gel_outputs.h"
 #include "gel_stats.h"
 #include "grid1d.h"
@@ -29,7 +30,8 @@ enum { GV_RENDER_API_VERSION = 2 };
     sizeof(gel_solver_opts), sizeof(gel_run_opts), sizeof(gel_render_opts), \
     sizeof(gel_grid1d), sizeof(gel_stats), sizeof(gel_outputs), \
     sizeof(gel_error), offsetof(gel_error, t), offsetof(gel_error, msg), \
-    sizeof(render_job_opts), offsetof(render_job_opts, version)
+    sizeof(render_job_opts), offsetof(render_job_opts, version), \
+    sizeof(gel_fields), offsetof(gel_fields, chem), offsetof(gel_fields, sp), sizeof(gel_chemistry)
 
 typedef struct {
     const char *version;   /* the gelview version the module was built with */
