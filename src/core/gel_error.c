@@ -26,6 +26,7 @@ const char *gel_status_name(gel_status code)
     case GEL_ENEWTON: return "Newton divergence";
     case GEL_ESTEP: return "step size collapsed";
     case GEL_ENAN: return "non-finite value";
+    case GEL_EDOMAIN: return "state outside the model";
     }
     return "unknown error";
 }

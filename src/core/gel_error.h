@@ -12,7 +12,8 @@ typedef enum {
     GEL_ESOLVE = -3,   /* the sparse direct solver failed (singular matrix) */
     GEL_ENEWTON = -4,  /* Newton's method did not converge even with a fresh Jacobian */
     GEL_ESTEP = -5,    /* the step size collapsed below its floor */
-    GEL_ENAN = -6      /* a non-finite value appeared in the state */
+    GEL_ENAN = -6,     /* a non-finite value appeared in the state */
+    GEL_EDOMAIN = -7   /* the state left the model's validity (h <= 0, negative fractions) */
 } gel_status;
 
 typedef struct {

@@ -134,8 +134,18 @@ gel_status gmres_solve(gmres_work *w, const gmres_operator *op, double *b, doubl
             r0[q] = b[q] - r0[q];
         beta = sqrt(dot(r0, r0, n));
     }
-    if (st == GEL_OK)
-        memcpy(b, xs, sizeof(double) * (size_t)n);
     *iters = total;
-    return st;
+    if (st != GEL_OK)
+        return st;
+    /* Unconverged: a bad state (e.g. a degenerate grid) would otherwise cost the Newton
+     * iteration max_iters per solve, step after rejected step, for minutes. */
+    if (!isfinite(beta))
+        return gel_fail(err, GEL_ENAN, NAN, "gmres: non-finite residual (%s right-hand side)",
+                        isfinite(bnorm) ? "finite" : "non-finite");
+    if (beta > rtol * bnorm)
+        return gel_fail(err, GEL_ESOLVE, NAN, "gmres: no convergence in %d iterations "
+                        "(residual %.3g of the right-hand side, wanted %.3g)", total,
+                        beta / bnorm, rtol);
+    memcpy(b, xs, sizeof(double) * (size_t)n);
+    return GEL_OK;
 }

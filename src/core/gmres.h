@@ -22,8 +22,9 @@ gel_status gmres_alloc(gmres_work *w, int n, int restart, gel_error *err);
 void gmres_free(gmres_work *w);
 
 /* Solves A x = b from x = 0 until ||b - A x|| <= rtol ||b|| or max_iters iterations; b is
- * overwritten with x. *iters gets the iterations taken. Not converging is not an error: the
- * caller's Newton iteration judges the step it gets. */
+ * overwritten with x. *iters gets the iterations taken. Not converging within max_iters is an
+ * error (GEL_ESOLVE, with the residual reached), and so is a non-finite residual (GEL_ENAN):
+ * max_iters bounds the work of one solve, so a degenerate state fails instead of spinning. */
 gel_status gmres_solve(gmres_work *w, const gmres_operator *op, double *b, double rtol,
                        int max_iters, int *iters, gel_error *err);
 

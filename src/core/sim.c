@@ -1,6 +1,7 @@
 #include "sim.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "gel1d.h"
@@ -20,8 +21,10 @@ gel_status gel_sim_create(const gel_config *cfg, gel_sim **out, gel_error *err)
         return gel_fail(err, GEL_ENOMEM, NAN, "sim: out of memory");
     gel_status st = cfg->dimension == 2 ? gel2d_create(cfg, &s->film, err)
                                         : gel1d_create(cfg, &s->column, err);
+    if (st == GEL_OK)
+        st = gel_sim_check(s, err);  /* e.g. a grid so fine that the first state is NaN */
     if (st != GEL_OK) {
-        free(s);
+        gel_sim_free(&s);
         return st;
     }
     *out = s;
@@ -40,7 +43,80 @@ void gel_sim_free(gel_sim **ps)
 
 gel_status gel_sim_advance(gel_sim *s, double t_out, gel_error *err)
 {
-    return s->film ? gel2d_advance(s->film, t_out, err) : gel1d_advance(s->column, t_out, err);
+    gel_status st = s->film ? gel2d_advance(s->film, t_out, err)
+                            : gel1d_advance(s->column, t_out, err);
+    return st == GEL_OK ? gel_sim_check(s, err) : st;
+}
+
+/* ---- validity of a state ---- */
+
+/* Volume fractions undershoot zero near fronts: the 1D presets stay above -1e-8, the 2D film's
+ * Fourier modes ring to -5e-5 (strong_acid at t = 0). Below -1e-3 (0.1 % of the volume) they
+ * are no state of the model. */
+static const double NEGATIVE_FRACTION_TOL = 1e-3;
+
+static gel_status check_outputs(const gel_outputs *o, gel_error *err)
+{
+    const double v[] = { o->t, o->h, o->bound_cu, o->bound_acid, o->cu_total, o->acid_total,
+                         o->p_avg, o->c_interface };
+    static const char *const name[] = { "t", "h", "bound_cu", "bound_acid", "cu_total",
+                                        "acid_total", "p_avg", "c_interface" };
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        if (!isfinite(v[i]))
+            return gel_fail(err, GEL_ENAN, o->t, "non-finite state: %s = %g", name[i], v[i]);
+    if (!(o->h > 0))
+        return gel_fail(err, GEL_EDOMAIN, o->t, "the gel collapsed: height h = %g <= 0 (outside "
+                        "the model)", o->h);
+    return GEL_OK;
+}
+
+/* The first non-finite value of a[0..n) or, if min_ok is finite, the first below it: its
+ * index, or -1. */
+static long first_bad(const double *a, size_t n, double min_ok)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(a[i]) || a[i] < min_ok)
+            return (long)i;
+    return -1;
+}
+
+static gel_status check_fields(const gel_fields *f, gel_error *err)
+{
+    size_t nx = (size_t)f->nx, n = (size_t)f->z.n, ng = (size_t)f->z.n_gel;
+    const double *arr[] = { f->uz, f->ux, f->p, f->vx, f->vz };
+    const size_t len[] = { (ng + 1) * nx, (ng + 1) * nx, ng * nx, n * nx, n * nx };
+    static const char *const name[] = { "u_z", "u_x", "p", "v_x", "v_z" };
+    for (size_t i = 0; i < sizeof arr / sizeof arr[0]; i++) {
+        long k = first_bad(arr[i], len[i], -INFINITY);
+        if (k >= 0)
+            return gel_fail(err, GEL_ENAN, f->t, "non-finite state: %s = %g (cell %ld)", name[i],
+                            arr[i][k], k);
+    }
+    for (int i = 0; i < f->chem->n; i++) {
+        const double *a = f->sp[i];
+        long k = first_bad(a, (size_t)gel_fields_species_rows(f, i) * nx, -NEGATIVE_FRACTION_TOL);
+        if (k >= 0 && !isfinite(a[k]))
+            return gel_fail(err, GEL_ENAN, f->t, "non-finite state: %s = %g (cell %ld)",
+                            f->chem->sp[i].name, a[k], k);
+        if (k >= 0)
+            return gel_fail(err, GEL_EDOMAIN, f->t, "negative volume fraction %s = %.3g (cell "
+                            "%ld; tolerance %g): outside the model", f->chem->sp[i].name, a[k],
+                            k, NEGATIVE_FRACTION_TOL);
+    }
+    return GEL_OK;
+}
+
+gel_status gel_sim_check(const gel_sim *s, gel_error *err)
+{
+    gel_outputs o;
+    gel_fields f;
+    gel_sim_outputs(s, &o);
+    gel_status st = check_outputs(&o, err);
+    if (st != GEL_OK || (st = gel_sim_fields(s, &f, err)) != GEL_OK)
+        return st;
+    st = check_fields(&f, err);
+    gel_fields_free(&f);
+    return st;
 }
 
 double gel_sim_time(const gel_sim *s) { return s->film ? gel2d_time(s->film) : gel1d_time(s->column); }

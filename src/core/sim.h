@@ -16,7 +16,14 @@ typedef struct gel_sim gel_sim;
 gel_status gel_sim_create(const gel_config *cfg, gel_sim **out, gel_error *err);
 void gel_sim_free(gel_sim **s);
 
+/* Creating and advancing end with gel_sim_check: a state that fails it is an error (the
+ * simulation keeps that state, so the caller can still show it). */
 gel_status gel_sim_advance(gel_sim *s, double t_out, gel_error *err);
+
+/* Whether the current state is one of the model's: every output and field finite (GEL_ENAN),
+ * the gel height h > 0 and no volume fraction below -1e-3 (GEL_EDOMAIN); err names the value,
+ * the cell and the time. */
+gel_status gel_sim_check(const gel_sim *s, gel_error *err);
 double gel_sim_time(const gel_sim *s);
 void gel_sim_outputs(const gel_sim *s, gel_outputs *out);
 const gel_stats *gel_sim_stats(const gel_sim *s);

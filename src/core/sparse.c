@@ -73,6 +73,20 @@ void sp_pattern_free(sp_pattern *p)
     p->Ap = p->Ai = p->slot = p->diag = NULL;
 }
 
+/* KLU's status after a failed call, by what it means: out of memory is not a singular
+ * matrix, and the user needs to know which. */
+static gel_status klu_failed(const sp_solver *s, const char *call, gel_error *err)
+{
+    int status = s->common.status;
+    if (status == KLU_OUT_OF_MEMORY || status == KLU_TOO_LARGE)
+        return gel_fail(err, GEL_ENOMEM, NAN, "%s failed: out of memory (KLU status %d)", call,
+                        status);
+    if (status == KLU_SINGULAR || status == KLU_OK)
+        return gel_fail(err, GEL_ESOLVE, NAN, "%s failed: matrix singular (KLU status %d)",
+                        call, status);
+    return gel_fail(err, GEL_ESOLVE, NAN, "%s failed (KLU status %d)", call, status);
+}
+
 gel_status sp_solver_init(sp_solver *s, const sp_pattern *pat, gel_error *err)
 {
     memset(s, 0, sizeof *s);
@@ -83,7 +97,7 @@ gel_status sp_solver_init(sp_solver *s, const sp_pattern *pat, gel_error *err)
         return gel_fail(err, GEL_ENOMEM, NAN, "sparse solver: out of memory");
     s->symbolic = klu_analyze(pat->n, pat->Ap, pat->Ai, &s->common);
     if (!s->symbolic)
-        return gel_fail(err, GEL_ESOLVE, NAN, "klu_analyze failed (status %d)", s->common.status);
+        return klu_failed(s, "klu_analyze", err);
     return GEL_OK;
 }
 
@@ -110,8 +124,7 @@ gel_status sp_solver_factor(sp_solver *s, int *full, gel_error *err)
     *full = 1;
     s->numeric = klu_factor(p->Ap, p->Ai, s->Ax, s->symbolic, &s->common);
     if (!s->numeric || s->common.status == KLU_SINGULAR)
-        return gel_fail(err, GEL_ESOLVE, NAN, "klu_factor failed: matrix singular (status %d)",
-                        s->common.status);
+        return klu_failed(s, "klu_factor", err);
     return GEL_OK;
 }
 
@@ -123,7 +136,7 @@ gel_status sp_solver_solve(sp_solver *s, double *b, gel_error *err)
 gel_status sp_solver_solve_many(sp_solver *s, double *b, int nrhs, gel_error *err)
 {
     if (!klu_solve(s->symbolic, s->numeric, s->pat->n, nrhs, b, &s->common))
-        return gel_fail(err, GEL_ESOLVE, NAN, "klu_solve failed (status %d)", s->common.status);
+        return klu_failed(s, "klu_solve", err);
     return GEL_OK;
 }
 
