@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "csv.h"
+#include "out_paths.h"
 #include "output_table.h"
 #include "sim.h"
 #include "preset.h"
@@ -27,7 +28,9 @@
 #define GELVIEW_VERSION "unknown"
 #endif
 
-static const double MAX_ROWS = 1e8;  /* more output rows than this is surely a typo */
+/* The output a run may write unless --max-output raises it: far beyond any real run (the
+ * 2D preset with --vtk writes ~0.3 GB), well below what fills a disk by a typo. */
+static const double DEFAULT_MAX_OUTPUT = 4e9;
 
 typedef struct {
     int headless, quiet, help, version;
@@ -38,6 +41,7 @@ typedef struct {
     const char *frames;     /* --frames DIR: PNG frames (NULL: none) */
     const char *movie;      /* --movie FILE: an ffmpeg movie (NULL: none) */
     const char *size;       /* --size WxH: overrides render.width and render.height */
+    const char *max_output; /* --max-output BYTES (NULL: DEFAULT_MAX_OUTPUT) */
     run_hooks_opts hooks;   /* --vtk, --vtk-every, --checkpoint, --checkpoint-every, --resume */
     int n_sets;
 } options;
@@ -143,6 +147,8 @@ static void print_help(FILE *f)
           "  --checkpoint-every N  checkpoint every N output rows instead\n"
           "  --resume FILE    continue the run saved in FILE (same preset and --set; --until\n"
           "                   may differ), appending to the CSV it was writing\n"
+          "  --max-output SIZE  refuse a run whose CSV, frames and VTK files would exceed SIZE\n"
+          "                   bytes (estimated before the run; default 4G; k, M, G, T suffixes)\n"
           "  --quiet          print no progress and no summary (errors are still printed)\n"
           "  --help           print this help and exit\n"
           "  --version        print the version and exit\n"
@@ -200,7 +206,7 @@ static int parse_flag(const char *arg, options *o)
 static io_status parse_one(int argc, char **argv, int *i, options *o, io_error *e)
 {
     static const char *const with_value[] = { "--until", "--csv", "--set", "--frames",
-                                              "--movie", "--size" };
+                                              "--movie", "--size", "--max-output" };
     const char *v = NULL;
     if (parse_flag(argv[*i], o))
         return IO_OK;
@@ -217,7 +223,7 @@ static io_status parse_one(int argc, char **argv, int *i, options *o, io_error *
             return IO_OK;
         }
     }
-    for (int k = 0; k < 6; k++) {
+    for (int k = 0; k < 7; k++) {
         int m = option_value(argc, argv, i, with_value[k], &v);
         if (m < 0)
             return usage_error(e, "%s needs a value", with_value[k]);
@@ -233,8 +239,10 @@ static io_status parse_one(int argc, char **argv, int *i, options *o, io_error *
             o->frames = v;
         else if (k == 4)
             o->movie = v;
-        else
+        else if (k == 5)
             o->size = v;
+        else
+            o->max_output = v;
         return IO_OK;
     }
     if (argv[*i][0] == '-' && argv[*i][1] != '\0')
@@ -260,18 +268,6 @@ static io_status parse_args(int argc, char **argv, options *o, io_error *e)
 }
 
 /* ---- the preset ---- */
-
-static int row_count_ok(const preset *p, preset_error *err)
-{
-    const gel_run_opts *r = &p->cfg.run;
-    char msg[200];
-    if (r->t_end / r->output_dt <= MAX_ROWS)
-        return 1;
-    snprintf(msg, sizeof msg, "run.t_end / run.output_dt = %g output rows is more than %g",
-             r->t_end / r->output_dt, MAX_ROWS);
-    preset_blame(p, "run.output_dt", msg, err);
-    return 0;
-}
 
 /* --size WxH as render.width and render.height, blamed on "--size WxH". */
 static int apply_size(const char *size, preset *p, preset_error *err)
@@ -306,7 +302,7 @@ static io_status load_preset(const options *o, preset *p, preset_error *err)
     }
     if (st == IO_OK && o->size && apply_size(o->size, p, err))
         st = IO_EINPUT;
-    if (st == IO_OK && (preset_check(p, err) || !row_count_ok(p, err)))
+    if (st == IO_OK && preset_check(p, err))
         st = IO_EINPUT;
     return st;
 }
@@ -414,9 +410,10 @@ static io_status run_loop(job *j, io_error *e)
 {
     const gel_run_opts *r = &gel_sim_config(j->s)->run;
     double t;
-    long k0 = run_hooks_first_row(j->hooks);  /* resumed: row k0 is in the CSV already */
-    io_status st = k0 == 0 ? write_row(j, e) : IO_OK;
-    if (st == IO_OK && k0 == 0)
+    long k0 = run_hooks_first_row(j->hooks);
+    int resumed = run_hooks_resumed(j->hooks);  /* row k0 is in the CSV already, or not wanted */
+    io_status st = resumed ? IO_OK : write_row(j, e);
+    if (st == IO_OK && !resumed)
         st = hooks_row(j, 0, e);
     if (st != IO_OK)
         return st;
@@ -473,7 +470,8 @@ static io_status open_render(const options *o, job *j, io_error *e)
         return IO_OK;
     if ((j->rapi = render_load(&gerr)) && j->rapi->job_open(&ro, j->s, &j->render, &gerr) == GEL_OK)
         return IO_OK;
-    return io_fail(e, IO_EFAIL, "gelview: cannot render: %s", gerr.msg);
+    /* before the first step, like every other output: nothing is written yet */
+    return io_fail(e, IO_EINPUT, "gelview: cannot render: %s", gerr.msg);
 }
 
 static io_status close_render(job *j, io_error *e)
@@ -506,11 +504,101 @@ static io_status create_sim(const preset *p, gel_sim **s, io_error *e)
                    gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
 }
 
+/* ---- before the run: every path and the output volume ---- */
+
+/* Every file the run reads or writes, before anything is created (out_paths.h), and ffmpeg
+ * with its encoder for --movie. */
+static io_status check_paths(const options *o, io_error *e)
+{
+    const char *ck = o->hooks.checkpoint ? o->hooks.checkpoint : o->hooks.resume;
+    const out_path paths[] = {
+        { "preset", o->preset, OUT_INPUT, 0 },
+        { "--resume", o->hooks.resume, OUT_INPUT, 1 },
+        { "--csv", o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL, OUT_FILE, 0 },
+        { "--checkpoint", ck, OUT_REPLACED, 1 },
+        { "--movie", o->movie, OUT_FILE, 0 },
+        { "--frames", o->frames, OUT_DIR, 0 },
+        { "--vtk", o->hooks.vtk_dir, OUT_DIR, 0 },
+    };
+    io_error perr;
+    gel_error gerr;
+    io_status st = out_paths_check(paths, sizeof paths / sizeof paths[0], &perr);
+    if (st != IO_OK)
+        return io_fail(e, st, "gelview: %s", perr.msg);
+    const gv_render_api *api = o->movie ? render_load(&gerr) : NULL;
+    if (o->movie && (!api || api->movie_check(o->movie, &gerr) != GEL_OK))
+        return io_fail(e, IO_EINPUT, "gelview: %s", gerr.msg);
+    return IO_OK;
+}
+
+/* "4e9", "500M", "2G": bytes (k, M, G, T are powers of 1000). */
+static int parse_bytes(const char *text, double *v)
+{
+    char *end;
+    errno = 0;
+    double x = strtod(text, &end);
+    const char *units = "kMGT";
+    const char *u = *end ? strchr(units, *end) : NULL;
+    if (u && end[1] == '\0')
+        x *= pow(1000.0, (double)(u - units + 1));
+    else if (*end)
+        return 0;
+    *v = x;
+    return errno == 0 && end != text && isfinite(x) && x > 0;
+}
+
+/* "N" of --vtk-every, 1 if absent (run_hooks refuses bad text later). */
+static double vtk_every(const options *o)
+{
+    double n = o->hooks.vtk_every ? atof(o->hooks.vtk_every) : 1;
+    return n >= 1 ? n : 1;
+}
+
+/* Bytes the run would write: CSV rows, PNG frames (~1 byte a pixel), VTK files (base64
+ * doubles) and the gel.pvd rewritten after each (~80 bytes an entry). */
+static double output_bytes(const options *o, const gel_sim *s, char *what, size_t size)
+{
+    const gel_config *c = gel_sim_config(s);
+    double rows = floor(c->run.t_end / c->run.output_dt) + 2, bytes = 0;
+    double frames = o->frames ? floor(c->run.t_end / c->render.frame_every) + 2 : 0;
+    double vtk = o->hooks.vtk_dir ? rows / vtk_every(o) + 1 : 0;
+    gel_fields f;
+    gel_error gerr;
+    if (vtk > 0 && gel_sim_fields(s, &f, &gerr) == GEL_OK) {
+        double points = (f.nx == 1 ? 2.0 : f.nx) * f.z.n;
+        bytes += vtk * (points * (f.chem->n + 6) * 8 * 4 / 3 + 2000) + 40 * vtk * vtk;
+        gel_fields_free(&f);
+    }
+    bytes += (o->csv ? rows * 150 : 0) + frames * c->render.width * c->render.height;
+    snprintf(what, size, "%.3g CSV rows, %.3g frames, %.3g VTK files", o->csv ? rows : 0, frames,
+             vtk);
+    return bytes;
+}
+
+static io_status check_volume(const options *o, const gel_sim *s, io_error *e)
+{
+    double limit = DEFAULT_MAX_OUTPUT;
+    char what[160];
+    if (o->max_output && !parse_bytes(o->max_output, &limit))
+        return usage_error(e, "--max-output %s: want a size in bytes, e.g. 4e9 or 20G",
+                           o->max_output);
+    double bytes = output_bytes(o, s, what, sizeof what);
+    if (bytes <= limit)
+        return IO_OK;
+    return io_fail(e, IO_EINPUT, "gelview: the run would write about %.3g GB (%s), more than "
+                   "--max-output %.3g GB: coarsen run.output_dt, render.frame_every or "
+                   "--vtk-every, or raise --max-output", bytes / 1e9, what, limit / 1e9);
+}
+
 /* The headless run; the first error is the one reported. */
 static io_status run_job(const options *o, const preset *p, io_error *e)
 {
     job j = { .o = o, .wall0 = wall_seconds() };
-    io_status st = create_sim(p, &j.s, e);
+    io_status st = check_paths(o, e);
+    if (st == IO_OK)
+        st = create_sim(p, &j.s, e);
+    if (st == IO_OK && (st = check_volume(o, j.s, e)))
+        gel_sim_free(&j.s);
     if (st != IO_OK)
         return st;
     io_error herr;

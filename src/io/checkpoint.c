@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <zlib.h>
 
@@ -79,19 +80,52 @@ static void sync_dir_of(const char *path)
     free(dir);
 }
 
-static io_status write_all(const char *path, const char *buf, size_t len, io_error *err)
+/* PATH.tmp-XXXXXX, unique: two runs checkpointing to one path never share a temporary. */
+static FILE *create_temp(const char *path, char **tmp_out)
 {
-    size_t n = strlen(path) + 5;
+    size_t n = strlen(path) + 12;
     char *tmp = malloc(n);
     if (!tmp)
-        return io_fail(err, IO_EFAIL, "checkpoint: out of memory");
-    snprintf(tmp, n, "%s.tmp", path);
-    FILE *f = fopen(tmp, "wb");
+        return NULL;
+    snprintf(tmp, n, "%s.tmp-XXXXXX", path);
+    int fd = mkstemp(tmp);
+    mode_t mask = umask(0);  /* mkstemp makes 0600; a checkpoint is an ordinary file */
+    umask(mask);
+    FILE *f = fd >= 0 && fchmod(fd, 0666 & ~mask) == 0 ? fdopen(fd, "wb") : NULL;
     if (!f) {
-        io_fail(err, IO_EFAIL, "cannot create %s: %s", tmp, strerror(errno));
+        int e = errno;
+        if (fd >= 0) {
+            close(fd);
+            unlink(tmp);
+        }
         free(tmp);
-        return IO_EFAIL;
+        errno = e;
+        return NULL;
     }
+    *tmp_out = tmp;
+    return f;
+}
+
+/* The rename may replace only a regular file (or nothing): never a device, FIFO or link
+ * that appeared at the path since the run was checked. */
+static int replaceable(const char *path)
+{
+    struct stat sb;
+    if (lstat(path, &sb) != 0)
+        return errno == ENOENT;
+    return S_ISREG(sb.st_mode);
+}
+
+static io_status write_all(const char *path, const char *buf, size_t len, io_error *err)
+{
+    char *tmp = NULL;
+    if (!replaceable(path))
+        return io_fail(err, IO_EFAIL, "cannot write %s: not a regular file (not replaced)",
+                       path);
+    FILE *f = create_temp(path, &tmp);
+    if (!f)
+        return io_fail(err, IO_EFAIL, "cannot create a temporary file for %s: %s", path,
+                       strerror(errno));
     int ok = fwrite(buf, 1, len, f) == len && fflush(f) == 0 && fsync(fileno(f)) == 0;
     int e = errno;
     if (fclose(f) != 0 && ok) {
@@ -332,12 +366,21 @@ static io_status check_frame(const char *buf, size_t len, size_t *pos, io_error 
 io_status checkpoint_read(const char *path, checkpoint *c, io_error *err)
 {
     char *buf = NULL;
-    size_t len = 0, pos = 0, cfg_len = 0;
+    size_t len = 0;
     memset(c, 0, sizeof *c);
     io_status st = read_file(path, &buf, &len, err);
     if (st != IO_OK)
         return st;
-    st = check_frame(buf, len, &pos, err);
+    st = checkpoint_parse(buf, len, c, err);
+    free(buf);
+    return st;
+}
+
+io_status checkpoint_parse(const char *buf, size_t len, checkpoint *c, io_error *err)
+{
+    size_t pos = 0, cfg_len = 0;
+    memset(c, 0, sizeof *c);
+    io_status st = check_frame(buf, len, &pos, err);
     if (st == IO_OK)
         st = parse_header(buf, len, &pos, c, &cfg_len, err);
     if (st == IO_OK && (cfg_len > len - pos ||
@@ -349,7 +392,6 @@ io_status checkpoint_read(const char *path, checkpoint *c, io_error *err)
         st = io_fail(err, IO_EFAIL, "out of memory");
     if (st == IO_OK && c->n_snap)
         memcpy(c->snap, buf + pos + cfg_len, c->n_snap * sizeof(double));
-    free(buf);
     if (st != IO_OK)
         checkpoint_free(c);
     return st;

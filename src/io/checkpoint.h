@@ -17,8 +17,9 @@
  *     <the solver snapshot (gel_sim_snapshot_save): snapshot_doubles raw doubles>
  *     crc32 0a1b2c3d                   CRC-32 (zlib) of every byte before this line
  *
- * Writing goes to PATH.tmp, fsync, rename to PATH, fsync of the directory: a crash leaves
- * either the old checkpoint or the new one. Reading checks, in order: the magic line, the
+ * Writing goes to a unique PATH.tmp-XXXXXX, fsync, rename to PATH (only if PATH is a regular
+ * file or absent), fsync of the directory: a crash leaves either the old checkpoint or the
+ * new one (and at most a stray temporary). Reading checks, in order: the magic line, the
  * version, the length (truncated or longer files), the checksum, then the fields. */
 #ifndef CHECKPOINT_H
 #define CHECKPOINT_H
@@ -49,6 +50,10 @@ io_status checkpoint_write(const char *path, const checkpoint *c, io_error *err)
  * "truncated: 100 of 5000 bytes", "checksum mismatch", ...) and c holds nothing to free. */
 io_status checkpoint_read(const char *path, checkpoint *c, io_error *err);
 void checkpoint_free(checkpoint *c);
+
+/* The same checks on a checkpoint's bytes in memory (what checkpoint_read does after reading
+ * the file; the fuzzer's entry point). */
+io_status checkpoint_parse(const char *buf, size_t len, checkpoint *c, io_error *err);
 
 /* CRC-32 (zlib's) of n bytes continuing crc (start with 0). */
 unsigned long checkpoint_crc32(unsigned long crc, const void *buf, size_t n);

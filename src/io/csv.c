@@ -3,44 +3,81 @@
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "output_table.h"
 
-static io_status flushed(FILE *f, const char *name, io_error *err)
+enum { LINE_MAX_BYTES = 4096 };  /* a row of the output table is ~150 bytes */
+
+/* Writes line to f's descriptor as one piece. A failure (a full disk) cuts a regular file
+ * back to where it ended before, so that it holds whole rows only. */
+static io_status write_line(FILE *f, const char *name, const char *line, size_t len,
+                            io_error *err)
 {
-    if (fflush(f) == 0 && !ferror(f))
+    int fd = fileno(f);
+    struct stat sb;
+    if (fflush(f) != 0 || fd < 0)
+        return io_fail(err, IO_EFAIL, "cannot write %s: %s", name, strerror(errno));
+    off_t start = fstat(fd, &sb) == 0 && S_ISREG(sb.st_mode) ? sb.st_size : -1;
+    size_t done = 0;
+    errno = 0;
+    while (done < len) {
+        ssize_t k = write(fd, line + done, len - done);
+        if (k < 0 && errno == EINTR)
+            continue;
+        if (k <= 0)
+            break;
+        done += (size_t)k;
+    }
+    if (done == len)
         return IO_OK;
-    return io_fail(err, IO_EFAIL, "cannot write %s: %s", name, strerror(errno));
+    int e = errno ? errno : EIO;
+    if (start < 0)
+        return io_fail(err, IO_EFAIL, "cannot write %s: %s", name, strerror(e));
+    int cut = ftruncate(fd, start) == 0 && lseek(fd, start, SEEK_SET) == start;
+    return io_fail(err, IO_EFAIL, "cannot write %s: %s (%s)", name, strerror(e),
+                   cut ? "cut back to its last whole row" : "could not cut it back");
 }
 
 io_status csv_write_header(FILE *f, const char *name, io_error *err)
 {
-    size_t n;
+    size_t n, len = 0;
+    char line[LINE_MAX_BYTES];
     const gel_output_desc *t = gel_output_table(&n);
-    for (size_t i = 0; i < n; i++)
-        fprintf(f, "%s%s", t[i].name, i + 1 < n ? "," : "\n");
-    return flushed(f, name, err);
+    for (size_t i = 0; i < n && len < sizeof line; i++)
+        len += (size_t)snprintf(line + len, sizeof line - len, "%s%s", t[i].name,
+                                i + 1 < n ? "," : "\n");
+    if (len >= sizeof line)
+        return io_fail(err, IO_EFAIL, "cannot write %s: header too long", name);
+    return write_line(f, name, line, len, err);
 }
 
 /* One value in its column's format (the table's conversions are literal printf formats). */
-static void write_value(FILE *f, const gel_output_desc *d, const gel_outputs *o,
+static int format_value(char *buf, size_t size, const gel_output_desc *d, const gel_outputs *o,
                         const gel_stats *st)
 {
     const void *v = gel_output_value(d, o, st);
     if (d->type == GEL_OUT_LONG)
-        fprintf(f, d->format, *(const long *)v);
-    else
-        fprintf(f, d->format, *(const double *)v);
+        return snprintf(buf, size, d->format, *(const long *)v);
+    return snprintf(buf, size, d->format, *(const double *)v);
 }
 
 io_status csv_write_row(FILE *f, const char *name, const gel_outputs *o, const gel_stats *st,
                         io_error *err)
 {
-    size_t n;
+    size_t n, len = 0;
+    char line[LINE_MAX_BYTES];
     const gel_output_desc *t = gel_output_table(&n);
-    for (size_t i = 0; i < n; i++) {
-        write_value(f, &t[i], o, st);
-        fputc(i + 1 < n ? ',' : '\n', f);
+    for (size_t i = 0; i < n && len + 1 < sizeof line; i++) {
+        int k = format_value(line + len, sizeof line - len, &t[i], o, st);
+        if (k < 0)
+            break;
+        len += (size_t)k;
+        if (len + 1 < sizeof line)
+            line[len++] = i + 1 < n ? ',' : '\n';
     }
-    return flushed(f, name, err);
+    if (len == 0 || len + 1 >= sizeof line || line[len - 1] != '\n')
+        return io_fail(err, IO_EFAIL, "cannot write %s: row too long", name);
+    return write_line(f, name, line, len, err);
 }

@@ -1,7 +1,9 @@
 /* CSV time series of a run: one header line, then one row per output time, with the columns
  * of the output table (output_table.h: names, units, formats).
- * Every row is flushed as it is written, so a run that fails or is killed leaves every row
- * up to that point on disk. */
+ * Every row is formatted whole and written with one write(2) on the stream's descriptor (the
+ * FILE's own buffer is flushed first and then left empty: use no other stdio output on f), so
+ * a run that fails or is killed leaves every row up to that point on disk; a write that fails
+ * part way (a full disk) cuts a regular file back to its last whole row. */
 #ifndef CSV_H
 #define CSV_H
 

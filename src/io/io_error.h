@@ -6,6 +6,8 @@
 #ifndef IO_ERROR_H
 #define IO_ERROR_H
 
+#include <stddef.h>
+
 #include "gel_error.h"
 
 typedef enum {
@@ -23,7 +25,12 @@ typedef struct {
     char msg[IO_MSG_MAX];  /* one line, no trailing newline */
 } io_error;
 
-/* Fills err->msg (if err is non-NULL) and returns status. printf-style message. */
+/* Rewrites msg (size bytes) as one line of printable text: newline, CR and tab as \n, \r, \t,
+ * other control characters (ESC ...) as \xHH; other bytes (UTF-8 text) are kept. */
+void io_escape(char *msg, size_t size);
+
+/* Fills err->msg (if err is non-NULL) and returns status. printf-style message; control
+ * characters in the arguments (a file name, an option) come out escaped (io_escape). */
 io_status io_fail(io_error *err, io_status status, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 

@@ -21,9 +21,7 @@
 /* Every message must stay one line whatever the input contained. */
 static void one_line(char *s)
 {
-    for (; *s; s++)
-        if (iscntrl((unsigned char)*s))
-            *s = '?';
+    io_escape(s, IO_MSG_MAX);
 }
 
 static void vreport(preset_error *err, const char *origin, const char *fmt, va_list ap)

@@ -16,7 +16,15 @@ enum { DEFAULT_CHECKPOINT_EVERY = 100 };
 /* Set by the handler, read by the run loop after every row: all a handler may safely do. */
 static volatile sig_atomic_t stop_signal;
 
-static void on_signal(int sig) { stop_signal = sig; }
+/* The first SIGINT/SIGTERM asks for a stop after the row (and its checkpoint); a second one
+ * stops at once: the checkpoint on disk is then the last one written (a rename makes it
+ * whole), and the CSV beyond it is cut back when the run is resumed. */
+static void on_signal(int sig)
+{
+    if (stop_signal)
+        _exit(128 + sig);
+    stop_signal = sig;
+}
 
 struct run_hooks {
     vtk_series *vtk;
@@ -26,6 +34,7 @@ struct run_hooks {
     double *snap;
     size_t n_snap;
     long first_row;        /* 0, or the resumed checkpoint's row */
+    int resumed;           /* first_row is a checkpoint's (row 0 included) */
     FILE *resumed_csv;     /* a resumed run's CSV, opened for appending */
     /* The CSV file as far as the checkpoints know it (csv_path NULL: not a regular file). */
     const char *csv_path;
@@ -126,6 +135,52 @@ static io_status check_csv(run_hooks *h, const char *file, const checkpoint *ck,
     return IO_OK;
 }
 
+/* Whether row k of the run r is at time t: k * output_dt, or t_end for its last row. */
+static int row_at(const gel_run_opts *r, long k, double t)
+{
+    const double slack = 1e-9 * r->output_dt;
+    double rows = r->t_end / r->output_dt;
+    if (k < 0 || (double)k > rows + 2)
+        return 0;
+    double tk = (double)k * r->output_dt;
+    return fabs(tk - t) <= slack * fmax(1.0, (double)k) ||
+           (t == r->t_end && tk >= t - slack && tk - r->output_dt < t);
+}
+
+/* Values that no state of the model holds: the solvers' loaders convert some (counters, the
+ * iteration count) to integers, where a NaN or a huge value is undefined behaviour. */
+static const double SNAPSHOT_MAX_ABS = 1e9;
+
+/* The snapshot by itself, before it is loaded: every value finite and bounded, the row at the
+ * checkpoint's time in its own configuration. */
+static io_status check_snapshot(const char *file, const checkpoint *ck, io_error *err)
+{
+    for (size_t i = 0; i < ck->n_snap; i++)
+        if (!isfinite(ck->snap[i]) || fabs(ck->snap[i]) > SNAPSHOT_MAX_ABS)
+            return io_fail(err, IO_EINPUT, "--resume %s: corrupt checkpoint: snapshot value %zu "
+                           "is %g", file, i, ck->snap[i]);
+    if (!row_at(&ck->cfg.run, ck->row, ck->t))
+        return io_fail(err, IO_EINPUT, "--resume %s: corrupt checkpoint: row %ld is not at its "
+                       "time t = %.9g (run.output_dt = %g, run.t_end = %g)", file, ck->row,
+                       ck->t, ck->cfg.run.output_dt, ck->cfg.run.t_end);
+    if (ck->csv_rows < -1 || ck->csv_bytes < -1 || (ck->csv_rows < 0) != (ck->csv_bytes < 0))
+        return io_fail(err, IO_EINPUT, "--resume %s: corrupt checkpoint: csv_rows %ld with "
+                       "csv_bytes %lld", file, ck->csv_rows, ck->csv_bytes);
+    return IO_OK;
+}
+
+/* The loaded state: the time the header says, and a state of the model (sim.h). */
+static io_status check_loaded(const char *file, const checkpoint *ck, gel_sim *s, io_error *err)
+{
+    gel_error gerr;
+    if (gel_sim_time(s) != ck->t)
+        return io_fail(err, IO_EINPUT, "--resume %s: corrupt checkpoint: its snapshot is at t = "
+                       "%.9g, its header says %.9g", file, gel_sim_time(s), ck->t);
+    if (gel_sim_check(s, &gerr) != GEL_OK)
+        return io_fail(err, IO_EINPUT, "--resume %s: corrupt checkpoint: %s", file, gerr.msg);
+    return IO_OK;
+}
+
 static io_status resume(run_hooks *h, const run_hooks_opts *o, const preset *p, gel_sim *s,
                         io_error *err)
 {
@@ -139,6 +194,8 @@ static io_status resume(run_hooks *h, const run_hooks_opts *o, const preset *p, 
     if (!rc && ck.n_snap != gel_sim_snapshot_size(s))
         rc = io_fail(err, IO_EINPUT, "--resume %s: corrupt checkpoint: a snapshot of %zu values, the "
                  "solver's has %zu", file, ck.n_snap, gel_sim_snapshot_size(s));
+    if (!rc)
+        rc = check_snapshot(file, &ck, err);
     if (!rc && ck.t > p->cfg.run.t_end)
         rc = io_fail(err, IO_EINPUT, "--resume %s: the checkpoint is at t = %.9g, after the end of "
                  "the run (run.t_end = %.9g)", file, ck.t, p->cfg.run.t_end);
@@ -153,9 +210,8 @@ static io_status resume(run_hooks *h, const run_hooks_opts *o, const preset *p, 
     if (!rc) {
         gel_sim_snapshot_load(s, ck.snap);
         h->first_row = ck.row;
-        if (gel_sim_time(s) != ck.t)
-            rc = io_fail(err, IO_EINPUT, "--resume %s: corrupt checkpoint: its snapshot is at t = "
-                     "%.9g, its header says %.9g", file, gel_sim_time(s), ck.t);
+        h->resumed = 1;
+        rc = check_loaded(file, &ck, s, err);
     }
     checkpoint_free(&ck);
     if (rc || !append)
@@ -188,8 +244,6 @@ io_status run_hooks_open(const run_hooks_opts *o, const preset *p, gel_sim *s,
         rc = io_fail(err, IO_EINPUT, "--vtk-every needs --vtk DIR");
     else if (o->checkpoint_every && !h->ck_path)
         rc = io_fail(err, IO_EINPUT, "--checkpoint-every needs --checkpoint FILE");
-    else if (o->checkpoint && o->csv && strcmp(o->checkpoint, o->csv) == 0)
-        rc = io_fail(err, IO_EINPUT, "--checkpoint %s: the same file as --csv", o->checkpoint);
     if (!rc && h->ck_path) {
         h->n_snap = gel_sim_snapshot_size(s);
         if (!(h->snap = malloc(sizeof(double) * (h->n_snap ? h->n_snap : 1))))
@@ -227,14 +281,18 @@ io_status run_hooks_open(const run_hooks_opts *o, const preset *p, gel_sim *s,
 
 long run_hooks_first_row(const run_hooks *h) { return h ? h->first_row : 0; }
 
+int run_hooks_resumed(const run_hooks *h) { return h && h->resumed; }
+
 FILE *run_hooks_csv(run_hooks *h) { return h ? h->resumed_csv : NULL; }
 
 static io_status write_checkpoint(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err)
 {
     checkpoint ck = { .row = k, .t = gel_sim_time(s), .csv_rows = -1, .csv_bytes = -1,
                       .cfg = *gel_sim_config(s), .n_snap = h->n_snap, .snap = h->snap };
+    struct stat sb;
     if (csv && h->csv_path && is_regular(h->csv_path)) {
-        off_t end = fflush(csv) == 0 ? ftello(csv) : -1;
+        /* csv.h writes whole rows past stdio: the file's size is where the rows end */
+        off_t end = fflush(csv) == 0 && fstat(fileno(csv), &sb) == 0 ? sb.st_size : -1;
         if (end < 0 || crc_csv_to(h, (long long)end))
             return io_fail(err, IO_EFAIL, "cannot read back %s for the checkpoint: %s", h->csv_path,
                        strerror(errno));

@@ -3,6 +3,8 @@
  * run from a checkpoint (--resume). The driver (main.c) calls, in this order:
  *
  *     run_hooks_open()       after gel_sim_create, before any output file is opened
+ *     run_hooks_resumed()    whether the run continues a checkpoint (then row first_row, even
+ *                            row 0, is in the CSV already or belongs to no new CSV)
  *     run_hooks_first_row()  the row to continue after (0 for a new run: write row 0)
  *     run_hooks_csv()        a resumed run's CSV, opened for appending (NULL: open as usual)
  *     run_hooks_row()        after every CSV row written, including row 0 of a new run
@@ -53,6 +55,7 @@ io_status run_hooks_open(const run_hooks_opts *o, const preset *p, gel_sim *s,
                          run_hooks **out, io_error *err);
 
 long run_hooks_first_row(const run_hooks *h);
+int run_hooks_resumed(const run_hooks *h);
 FILE *run_hooks_csv(run_hooks *h);
 
 /* After output row k (written to csv, which may be NULL or stdout). Returns IO_OK to go on,

@@ -1,6 +1,7 @@
 /* The entry point of the renderer module (render_api.h); the linker exports nothing else
  * (module.map). */
 #include "render_api.h"
+#include "sink.h"
 
 /* GV_STAMP_TEST_MISMATCH builds the module of the stamp test: one layout entry more, as
  * if its core had a type the driver's has not. */
@@ -28,6 +29,7 @@ const gv_render_api *gelview_render_api(void)
         .job_close = render_job_close,
         .job_frames = render_job_frames,
         .snapshot = render_snapshot,
+        .movie_check = gv_movie_check,
     };
     return &api;
 }

@@ -14,7 +14,7 @@
 #include "grid1d.h"
 #include "render_job.h"
 
-enum { GV_RENDER_API_VERSION = 2 };
+enum { GV_RENDER_API_VERSION = 3 };
 
 /* The module carries its own copy of the core, which reads the simulation the driver's copy
  * built (gel_sim is opaque, but both copies see its insides) and fills gel_error for the
@@ -48,6 +48,8 @@ typedef struct {
     long (*job_frames)(const render_job *j);
     gel_status (*snapshot)(const gel_sim *s, const char *path, const char *preset,
                            const char *version, gel_error *err);
+    /* ffmpeg and its encoder for --movie, before the run (sink.h) */
+    gel_status (*movie_check)(const char *movie, gel_error *err);
 } gv_render_api;
 
 /* The module's one exported symbol. */

@@ -16,6 +16,8 @@
 
 extern char **environ;
 
+#define MOVIE_ENCODER "libx264"
+
 struct gv_sink {
     gv_sink_opts o;
     unsigned char *buf[2];
@@ -49,21 +51,69 @@ int gv_find_ffmpeg(char *path, size_t size)
     return -1;
 }
 
+/* Runs ffmpeg's help for the encoder: it prints "Encoder libx264 ..." only if it has it. */
+static int has_encoder(const char *exe, const char *encoder)
+{
+    char arg[64], out[4096];
+    snprintf(arg, sizeof arg, "encoder=%s", encoder);
+    char *const argv[] = { (char *)exe, "-hide_banner", "-loglevel", "error", "-h", arg, NULL };
+    int fd[2];
+    if (pipe(fd))
+        return 0;
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_adddup2(&fa, fd[1], STDOUT_FILENO);
+    posix_spawn_file_actions_addclose(&fa, fd[0]);
+    pid_t pid;
+    int rc = posix_spawn(&pid, exe, &fa, NULL, argv, environ);
+    posix_spawn_file_actions_destroy(&fa);
+    close(fd[1]);
+    size_t n = 0;
+    ssize_t k;
+    while (rc == 0 && n + 1 < sizeof out && (k = read(fd[0], out + n, sizeof out - 1 - n)) != 0)
+        if (k > 0)
+            n += (size_t)k;
+        else if (errno != EINTR)
+            break;
+    close(fd[0]);
+    out[n] = '\0';
+    int status = 0;
+    while (rc == 0 && waitpid(pid, &status, 0) < 0 && errno == EINTR)
+        continue;
+    char want[80];
+    snprintf(want, sizeof want, "Encoder %s ", encoder);
+    return rc == 0 && strstr(out, want) != NULL;
+}
+
+gel_status gv_movie_check(const char *movie, gel_error *err)
+{
+    char exe[1024];
+    if (gv_find_ffmpeg(exe, sizeof exe))
+        return gel_fail(err, GEL_EINVAL, NAN, "--movie %s: ffmpeg is not installed (not found "
+                        "on PATH); install it (apt-get install ffmpeg) or use --frames DIR",
+                        movie);
+    if (!has_encoder(exe, MOVIE_ENCODER))
+        return gel_fail(err, GEL_EINVAL, NAN, "--movie %s: %s has no %s encoder (ffmpeg -h "
+                        "encoder=%s); install a full ffmpeg or use --frames DIR", movie, exe,
+                        MOVIE_ENCODER, MOVIE_ENCODER);
+    return GEL_OK;
+}
+
 /* ffmpeg reads raw RGB frames on its standard input: an argument vector, no shell. Its stdin
  * is a socket rather than a pipe so that a dead ffmpeg makes our writes fail with EPIPE
  * (send with MSG_NOSIGNAL) instead of killing gelview with SIGPIPE. */
 static gel_status start_ffmpeg(gv_sink *s, gel_error *err)
 {
     char exe[1024], size[32], fps[32];
-    if (gv_find_ffmpeg(exe, sizeof exe))
-        return gel_fail(err, GEL_EINVAL, NAN, "--movie %s: ffmpeg is not installed (not found "
-                        "on PATH); install it (apt-get install ffmpeg) or use --frames DIR",
-                        s->o.movie);
+    gel_status st = gv_movie_check(s->o.movie, err);
+    if (st != GEL_OK)
+        return st;
+    gv_find_ffmpeg(exe, sizeof exe);
     snprintf(size, sizeof size, "%dx%d", s->o.width, s->o.height);
     snprintf(fps, sizeof fps, "%g", s->o.fps);
     char *const argv[] = {
         exe, "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size,
-        "-r", fps, "-i", "-", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264",
+        "-r", fps, "-i", "-", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", MOVIE_ENCODER,
         "-pix_fmt", "yuv420p", "-crf", "18", (char *)s->o.movie, NULL,
     };
     int sv[2];

@@ -35,4 +35,8 @@ long gv_sink_frames(const gv_sink *s);
 /* The ffmpeg executable on PATH, into path; 0 if found. */
 int gv_find_ffmpeg(char *path, size_t size);
 
+/* Whether --movie can work: ffmpeg on PATH with the encoder the movie is written with
+ * (GEL_EINVAL naming what is missing). Starts ffmpeg once, writes nothing. */
+gel_status gv_movie_check(const char *movie, gel_error *err);
+
 #endif
