@@ -468,7 +468,9 @@ static io_status open_render(const options *o, job *j, io_error *e)
                            .version = GELVIEW_VERSION };
     if (!o->frames && !o->movie)
         return IO_OK;
-    if ((j->rapi = render_load(&gerr)) && j->rapi->job_open(&ro, j->s, &j->render, &gerr) == GEL_OK)
+    if (!(j->rapi = render_load(&gerr)))  /* an installation problem, not bad input */
+        return io_fail(e, IO_EFAIL, "gelview: cannot render: %s", gerr.msg);
+    if (j->rapi->job_open(&ro, j->s, &j->render, &gerr) == GEL_OK)
         return IO_OK;
     /* before the first step, like every other output: nothing is written yet */
     return io_fail(e, IO_EINPUT, "gelview: cannot render: %s", gerr.msg);
@@ -523,10 +525,12 @@ static io_status check_paths(const options *o, io_error *e)
     io_error perr;
     gel_error gerr;
     io_status st = out_paths_check(paths, sizeof paths / sizeof paths[0], &perr);
-    if (st != IO_OK)
-        return io_fail(e, st, "gelview: %s", perr.msg);
+    if (st != IO_OK)  /* "--csv PATH: why", like a preset's "FILE:LINE: why" */
+        return io_fail(e, st, "%s", perr.msg);
     const gv_render_api *api = o->movie ? render_load(&gerr) : NULL;
-    if (o->movie && (!api || api->movie_check(o->movie, &gerr) != GEL_OK))
+    if (o->movie && !api)
+        return io_fail(e, IO_EFAIL, "gelview: cannot render: %s", gerr.msg);
+    if (o->movie && api->movie_check(o->movie, &gerr) != GEL_OK)
         return io_fail(e, IO_EINPUT, "gelview: %s", gerr.msg);
     return IO_OK;
 }

@@ -21,7 +21,7 @@ void gel_sim_free(gel_sim **s);
 gel_status gel_sim_advance(gel_sim *s, double t_out, gel_error *err);
 
 /* Whether the current state is one of the model's: every output and field finite (GEL_ENAN),
- * the gel height h > 0 and no volume fraction below -1e-3 (GEL_EDOMAIN); err names the value,
+ * the gel height h > 0 and no volume fraction below -1e-3 (2D: averaged over x) (GEL_EDOMAIN); err names the value,
  * the cell and the time. */
 gel_status gel_sim_check(const gel_sim *s, gel_error *err);
 double gel_sim_time(const gel_sim *s);

@@ -57,7 +57,8 @@ static io_status identify(const out_path *p, identity *id, io_error *err)
         if (errno != ENOENT)
             return io_fail(err, IO_EINPUT, "%s %s: %s", p->option, p->path, strerror(errno));
         if (p->kind == OUT_INPUT)
-            return io_fail(err, IO_EINPUT, "%s %s: %s", p->option, p->path, strerror(ENOENT));
+            return io_fail(err, IO_EINPUT, "%s %s: cannot open: %s", p->option, p->path,
+                           strerror(ENOENT));
         return identify_new(p, id, err);
     }
     if (S_ISLNK(ls.st_mode) && p->kind == OUT_REPLACED)

@@ -102,6 +102,9 @@ io_status preset_parse_number(const char *text, double *v, preset_error *err)
     *v = strtod(text, &end);
     if (*text == '\0')
         snprintf(err->msg, sizeof err->msg, "missing value");
+    else if (text[strspn(text, "0123456789+-.eE")] != '\0' && isfinite(*v) && *end == '\0')
+        snprintf(err->msg, sizeof err->msg, "'%s' is not a decimal number (write e.g. 16 or "
+                 "0.5, not hexadecimal)", show(text).s);
     else if (end == text || *end != '\0')
         snprintf(err->msg, sizeof err->msg, "'%s' is not a number", show(text).s);
     else if (!isfinite(*v))
@@ -238,7 +241,6 @@ typedef struct {
     FILE *f;
     const char *name;
     int line;          /* lines returned by the reader so far = the line being handled */
-    int indented;      /* the current line starts with a blank (inih: a continuation) */
     int seen[PRESET_MAX_KEYS];  /* line where this file set each key */
     int err_line;      /* line of the first error, -1 while none */
     preset_error *err;
@@ -271,6 +273,27 @@ static int skip_rest_of_line(FILE *f)
     return extra;
 }
 
+/* What inih would read differently from what it looks like, refused with the line:
+ * a CR that ends no CRLF (old Mac line ends: inih would see one long line), an indented
+ * line (inih: a continuation of the key above), text after a '[section]' header (inih
+ * ignores it). */
+static void check_line(load_state *st, const char *line)
+{
+    const char *cr = strchr(line, '\r');
+    size_t lead = strspn(line, " \t");
+    const char *text = line + lead, *close = text[0] == '[' ? strchr(text, ']') : NULL;
+    if (cr && cr[1] != '\n' && cr[1] != '\0')
+        fail_at(st, st->line, "a carriage return (CR) that ends no CRLF line: save the file "
+                "with LF or CRLF line ends");
+    else if (lead > 0 && text[0] != '\0' && !strchr(";#\r\n", text[0]))
+        fail_at(st, st->line, "indented line: remove the indentation (inih would read it as "
+                "a continuation of the line above)");
+    else if (close && close[1 + strspn(close + 1, " \t\r\n")] != '\0' &&
+             !strchr(";#", close[1 + strspn(close + 1, " \t")]))
+        fail_at(st, st->line, "text after the section header '%.*s': put each 'name = value' "
+                "on a line of its own", (int)(close - text + 1), text);
+}
+
 /* fgets-like reader for ini_parse_stream that counts lines. Keeps two bytes of str for the
  * line end and the terminator, so a line of up to num - 2 characters fits. */
 static char *read_line(char *str, int num, void *stream)
@@ -296,11 +319,11 @@ static char *read_line(char *str, int num, void *stream)
         return NULL;
     str[len] = '\0';
     st->line++;
-    st->indented = str[0] == ' ' || str[0] == '\t';
     if (nul)
         fail_at(st, st->line, "line contains a NUL byte");
     if (str[len - 1] != '\n' && len == num - 2 && skip_rest_of_line(st->f))
         fail_at(st, st->line, "line is longer than %d characters", num - 2);
+    check_line(st, str);
     return str;
 }
 
@@ -336,10 +359,7 @@ static int on_pair(void *user, const char *section, const char *name, const char
     if (!d)
         return 1;
     size_t i = table_index(d);
-    if (st->seen[i] && st->indented)
-        fail_at(st, st->line, "an indented line continues '%s' (line %d); remove the "
-                "indentation", name, st->seen[i]);
-    else if (st->seen[i])
+    if (st->seen[i])
         fail_at(st, st->line, "duplicate key '%s' in [%s] (first set on line %d)", name,
                 section, st->seen[i]);
     if (st->err_line >= 0)

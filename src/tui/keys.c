@@ -276,6 +276,15 @@ static unsigned edit_key(tui_app *a, int key)
         /* Anything printable is kept, so that a typo is refused with a message, not lost. */
         a->input[n] = (char)key;
         a->input[n + 1] = '\0';
+    } else if (key >= 0xc0 && key <= 0xff && n + 1 < sizeof a->input) {
+        /* The first byte of a non-ASCII character (a minus sign U+2212, an accent): kept as
+         * '?' so that the number is refused, not read without it (U+2212 '3' as 3, '1' U+00E9 '2'
+         * as 12).
+         * Its continuation bytes (0x80..0xbf) are dropped below. */
+        a->input[n] = '?';
+        a->input[n + 1] = '\0';
+    } else if (key >= 0x80 && key < 0xc0) {
+        return TUI_HANDLED;
     } else {
         return 0;
     }

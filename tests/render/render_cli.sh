@@ -22,14 +22,16 @@ ihdr=$(head -c 24 "$work/f/frame_00010.png" | tail -c 8 | od -An -tx1 | tr -d ' 
 grep -aq "gelview" "$work/f/frame_00003.png" && grep -aq "strong_acid_1d" "$work/f/frame_00003.png" ||
     fail "frames: no tEXt metadata (Software, preset)"
 
-# --movie without ffmpeg on PATH: a clear message, exit 1, nothing written.
+# --movie without ffmpeg on PATH: found before the run: a clear message, exit 2, nothing written.
 PATH=/nonexistent run --headless "$presets/strong_acid_1d" --movie "$work/m.mp4" --until 0.1
-[ "$status" -eq 1 ] || fail "no ffmpeg: exit $status, want 1"
+[ "$status" -eq 2 ] || fail "no ffmpeg: exit $status, want 2"
+[ ! -e "$work/m.mp4" ] || fail "no ffmpeg: $work/m.mp4 written"
 grep -q "ffmpeg is not installed" "$work/err" || fail "no ffmpeg: stderr: $(cat "$work/err")"
 
-# --movie with a stand-in ffmpeg: the raw frames arrive on its standard input.
+# --movie with a stand-in ffmpeg: the raw frames arrive on its standard input (asked for its
+# encoder first, it says it has it).
 mkdir "$work/bin"
-printf '#!/bin/sh\nfor a; do out=$a; done\ncat > "$out"\n' >"$work/bin/ffmpeg"
+printf '#!/bin/sh\ncase "$*" in *encoder=libx264*) echo "Encoder libx264 [stand-in]:"; exit 0;; esac\nfor a; do out=$a; done\ncat > "$out"\n' >"$work/bin/ffmpeg"
 chmod +x "$work/bin/ffmpeg"
 PATH="$work/bin:$PATH" run --headless "$presets/strong_acid_1d" --movie "$work/m.raw" \
     --size 64x32 --until 0.2 --quiet
