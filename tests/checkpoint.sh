@@ -26,7 +26,7 @@ run "$one_d" --until 0.4 --csv "$work/ref.csv" --checkpoint "$work/ref.ck" --che
 check "1D reference: exit 0" status_is 0
 check "1D reference: checkpoint at the last row" eval '[ "$(field "$work/ref.ck" row)" = 40 ]'
 check "1D reference: magic line" eval '[ "$(head -1 "$work/ref.ck")" = "gelview-checkpoint 1" ]'
-check "1D reference: no temporary file left" eval '[ ! -e "$work/ref.ck.tmp" ]'
+check "1D reference: no temporary file left" eval '[ -z "$(ls "$work" | grep "^ref.ck.tmp")" ]'
 run "$one_d" --until 0.2 --csv "$work/a.csv" --checkpoint "$work/a.ck" --checkpoint-every 10 \
     --vtk "$work/a_vtk"
 check "1D to T/2: exit 0" status_is 0

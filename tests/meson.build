@@ -1,6 +1,6 @@
 # Tests: one executable (or script) per concern. Suites: 'io' (presets, CSV), 'cli' (the
-# gelview command), 'source' (the source tree), 'fuzz' (clang builds only), and the physics
-# suites below.
+# gelview command), 'source' (the source tree), 'fuzz' (clang builds only), 'faults' (fault
+# injection, faults/), and the physics suites below.
 presets_dir = meson.project_source_root() / 'presets'
 bash = find_program('bash')
 # The benchmarks' clock and median (bench_util.h).
@@ -76,6 +76,9 @@ if cc.get_id() == 'clang'
   test('fuzz_preset', bash, args : [files('fuzz.sh'), fuzz_preset, presets_dir, '60'],
     suite : 'fuzz', timeout : 150)
 endif
+
+# ---- faults: fault injection, hostile input, the checkpoint fuzzer --------------------
+subdir('faults')
 
 # ---- physics (solver core; these link only core_dep) -----------------------------------
 subdir('physics')

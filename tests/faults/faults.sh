@@ -1,0 +1,242 @@
+#!/bin/bash
+# Fault injection and hostile input (README "Guarantees under faults"): one CASE per run.
+# Usage: faults.sh GELVIEW PRESETS_DIR PYTHON3 CASE. Exits 0 (all checks pass), 1 (a check
+# failed) or 77 (skipped: the case needs root, mknod or mount, and cannot have them).
+set -u
+gelview=$(realpath "$1") presets=$2 python=$3 case=$4
+here=$(cd "$(dirname "$0")/.." && pwd)
+work=$(mktemp -d)
+mnt=
+cleanup() { [ -n "$mnt" ] && umount "$mnt" 2>/dev/null; rm -rf "$work"; }
+trap cleanup EXIT
+export OMP_NUM_THREADS=1
+. "$here/checks.sh"
+cd "$work"
+
+run() { timeout 120 "$gelview" --headless --quiet "$@" </dev/null >"$work/out" 2>"$work/err"; status=$?; }
+one_d=$presets/strong_acid_1d
+two_d=("$presets/strong_acid" --set grid.nx=8)
+skip() { echo "faults $case: skipped: $*"; exit 77; }
+need_root() { [ "$(id -u)" = 0 ] || skip "needs root"; }
+mount_tmpfs() {  # mount_tmpfs DIR OPTIONS: a small file system of our own, unmounted on exit
+    mkdir -p "$1"
+    mount -t tmpfs -o "$2" gelview-faults "$1" 2>/dev/null || skip "cannot mount a tmpfs"
+    mnt=$1
+}
+whole_rows() {  # every line of the CSV complete: as many fields as the header, a final newline
+    [ "$(tail -c 1 "$1" | od -An -c | tr -d ' ')" = '\n' ] &&
+        awk -F, 'NR == 1 { n = NF } NF != n { bad = 1 } END { exit bad }' "$1"
+}
+nothing_new() { [ -z "$(ls -A "$work/new" 2>/dev/null)" ]; }
+
+case $case in
+paths)  # 1: never write over what is not ours; outputs distinct by identity
+    cp "$one_d" p
+    ck_sum=$(md5sum p)
+    mkfifo fifo
+    run p --checkpoint fifo
+    check "FIFO as --checkpoint: exit 2, one line" eval 'status_is 2 && one_line_matching "^--checkpoint fifo: is not a regular file"'
+    check "FIFO as --checkpoint: still a FIFO" test -p fifo
+    run p --csv fifo
+    check "FIFO as --csv: exit 2" status_is 2
+    if [ "$(id -u)" = 0 ] && mknod null c 1 3 2>/dev/null; then
+        run p --checkpoint null
+        check "device as --checkpoint: exit 2" status_is 2
+        check "device as --checkpoint: still a device" test -c null
+        run p --checkpoint /dev/full
+        check "/dev/full as --checkpoint: exit 2" status_is 2
+        check "/dev/full: still a device" test -c /dev/full
+    fi
+    touch out.csv
+    ln -s out.csv link.csv
+    ln out.csv hard.csv
+    for spelling in ./out.csv out.csv "$work/out.csv" link.csv hard.csv sub/../out.csv; do
+        mkdir -p sub
+        run p --csv out.csv --checkpoint "$spelling"
+        check "--checkpoint $spelling with --csv out.csv: exit 2, one line" eval \
+            'status_is 2 && one_line_matching "the same file as --csv out.csv|symbolic link"'
+    done
+    run p --csv new.csv --checkpoint ./new.csv
+    check "not yet existing, two spellings: exit 2" status_is 2
+    check "not yet existing: nothing written" test ! -e new.csv
+    run p --csv p
+    check "--csv the preset: exit 2" status_is 2
+    run p --checkpoint ./p
+    check "--checkpoint the preset: exit 2" status_is 2
+    run p --movie p
+    check "--movie the preset: exit 2" status_is 2
+    check "the preset unchanged" eval '[ "$(md5sum p)" = "$ck_sum" ]'
+    check "out.csv untouched (empty)" test ! -s out.csv
+    run p --csv a.csv --checkpoint c.ck --until 0.2
+    cp c.ck resume.ck
+    run p --csv resume.ck --resume resume.ck --until 0.3
+    check "--csv the --resume file: exit 2" status_is 2
+    ln -s gone dangling
+    run p --csv dangling
+    check "--csv a dangling link: exit 2" status_is 2
+    check "dangling link: target not created" test ! -e gone
+    ;;
+temp_names)  # 1: two runs sharing one checkpoint path never share a temporary
+    run "$one_d" --until 0.05 --checkpoint c.ck --checkpoint-every 1 &
+    run "$one_d" --until 0.05 --checkpoint c.ck --checkpoint-every 1
+    wait
+    check "two writers of one checkpoint: it is whole" eval \
+        'run "$one_d" --until 0.06 --resume c.ck && status_is 0'
+    check "no temporary left" eval '[ -z "$(ls | grep tmp)" ]'
+    ;;
+probe)  # 2: every output probed before the first step: exit 2, one line, nothing written
+    need_root
+    mount_tmpfs ro "size=64k,ro"
+    mkdir new
+    for opt in "--frames ro/f" "--vtk ro/v" "--checkpoint ro/c.ck" "--csv ro/c.csv" "--movie ro/m.mp4"; do
+        run "$one_d" --csv new/a.csv $opt --until 0.2
+        check "$opt on a read-only file system: exit 2, one line" eval \
+            'status_is 2 && one_line_matching "^(gelview: )?--[a-z]+ ro/"'
+        check "$opt: nothing written" eval 'nothing_new && [ -z "$(ls -A ro)" ]'
+    done
+    touch file
+    run "$one_d" --csv new/a.csv --frames file
+    check "--frames a file: exit 2" status_is 2
+    run "$one_d" --csv new/a.csv --vtk nodir/sub
+    check "--vtk in a missing directory: exit 2" status_is 2
+    check "nothing written" nothing_new
+    mkdir bin
+    printf '#!/bin/sh\nexit 0\n' >bin/ffmpeg
+    chmod +x bin/ffmpeg
+    PATH="$work/bin:$PATH" run "$one_d" --csv new/a.csv --movie new/m.mp4
+    check "ffmpeg without libx264: exit 2, one line" eval \
+        'status_is 2 && one_line_matching "has no libx264 encoder"'
+    check "nothing written" nothing_new
+    ;;
+full_disk)  # 3: whole rows or none on a full disk, and exit 1 saying so
+    need_root
+    mount_tmpfs small "size=64k"
+    run "$one_d" --csv small/a.csv
+    check "full disk: exit 1" status_is 1
+    check "full disk: says so, one line" one_line_matching "cannot write small/a.csv: No space left on device \(cut back to its last whole row\)"
+    check "full disk: whole rows only" whole_rows small/a.csv
+    rm -f small/*
+    head -c 40000 /dev/zero >small/fill
+    run "$one_d" --csv a.csv --checkpoint small/c.ck --checkpoint-every 1 --until 0.5
+    check "full disk under the checkpoint: exit 1" status_is 1
+    check "full disk under the checkpoint: no temporary left" eval '[ -z "$(ls small | grep tmp)" ]'
+    check "its CSV: whole rows" whole_rows a.csv
+    ;;
+numeric)  # 4: a failed numerical state is a failure, with the time and the reason
+    run "$one_d" --set grid.sup_first=1e-16 --csv a.csv
+    check "1D sup_first=1e-16: exit 1, non-finite at t = 0" eval \
+        'status_is 1 && one_line_matching "at t = 0: non-finite state"'
+    check "1D sup_first=1e-16: no NaN row" eval '! grep -qi nan a.csv 2>/dev/null'
+    run "$one_d" --set model.gamma=1000 --set model.chi=1000 --csv b.csv
+    check "1D gamma=chi=1000: exit 1, collapse named" eval \
+        'status_is 1 && one_line_matching "gel collapsed: height h = -[0-9.]+ <= 0"'
+    run "${two_d[@]}" --set grid.sup_first=1e-20 --until 0.1 --csv c.csv
+    check "2D sup_first=1e-20: exit 1 with a reason" eval 'status_is 1 && one_line_matching "non-finite"'
+    run "$presets/strong_acid" --set grid.sup_first=1e-15 --until 0.1 --csv d.csv
+    check "2D sup_first=1e-15: exit 1, GMRES gives up with its residual" eval \
+        'status_is 1 && one_line_matching "gmres: no convergence in [0-9]+ iterations"'
+    check "2D sup_first=1e-15: row 0 kept" eval '[ "$(wc -l <d.csv)" -eq 2 ]'
+    ;;
+resume_row0)  # 5: resume exact from a checkpoint written at row 0 (killed before row 100)
+    run "$one_d" --until 3 --csv ref.csv --checkpoint ref.ck
+    "$gelview" --headless --quiet "$one_d" --until 3 --csv a.csv --checkpoint a.ck </dev/null &
+    pid=$!
+    for _ in $(seq 2000); do [ -e a.ck ] && break; sleep 0.005; done
+    kill -KILL $pid 2>/dev/null
+    wait $pid
+    check "killed run: checkpoint at row 0" eval '[ "$(sed -n "s/^row //p" a.ck)" = 0 ]'
+    cp a.ck b.ck
+    run "$one_d" --until 3 --csv a.csv --resume a.ck
+    check "resumed from row 0: exit 0" status_is 0
+    check "resumed from row 0: the CSV equals the uninterrupted run's" cmp ref.csv a.csv
+    run "$one_d" --until 3 --csv new.csv --resume b.ck
+    check "resumed from row 0 into a new CSV: header and rows 1.." eval \
+        '[ "$(sed 2d ref.csv | md5sum)" = "$(md5sum <new.csv)" ]'
+    ;;
+crafted)  # 5: crafted checkpoints are refused (exit 2, one line), nothing written
+    run "$one_d" --until 0.2 --csv a.csv --checkpoint a.ck --checkpoint-every 10
+    cp a.csv a_saved.csv
+    for bad in nan row_max row_time n_snap; do
+        "$python" "$here/faults/craft.py" a.ck "$bad.ck" "$bad"
+        run "$one_d" --until 0.4 --csv a.csv --resume "$bad.ck"
+        check "checkpoint with $bad: exit 2, one line" eval \
+            'status_is 2 && one_line_matching "^--resume $bad.ck: corrupt checkpoint: "'
+        check "checkpoint with $bad: the CSV untouched" cmp a.csv a_saved.csv
+    done
+    ;;
+kill_resume)  # 5: SIGKILL at seeded random points, mostly inside checkpoint writes, then resume
+    args=("$one_d" --until 2 --set run.output_dt=0.02 --checkpoint-every 1)
+    run "${args[@]}" --csv ref.csv --checkpoint ref.ck
+    RANDOM=13
+    for round in 1 2 3 4; do
+        rm -f a.csv a.ck
+        first=("${args[@]}" --csv a.csv --checkpoint a.ck)
+        for attempt in 1 2 3 4 5 6 7 8; do
+            [ -e a.ck ] && cmd=("${args[@]}" --csv a.csv --resume a.ck) || cmd=("${first[@]}")
+            "$gelview" --headless --quiet "${cmd[@]}" </dev/null 2>err &
+            pid=$!
+            sleep "0.0$((RANDOM % 90 + 10))"
+            kill -KILL $pid 2>/dev/null
+            wait $pid
+            [ $? -eq 0 ] && break
+        done
+        [ -e a.ck ] && run "${args[@]}" --csv a.csv --resume a.ck || run "${first[@]}"
+        check "round $round: finished after kills" status_is 0
+        check "round $round: the CSV equals the uninterrupted run's" cmp ref.csv a.csv
+    done
+    ;;
+volume)  # 6: output estimated before the run, refused beyond --max-output
+    run "$one_d" --set run.output_dt=1e-7 --csv a.csv
+    check "1e8 rows: exit 2 naming the estimate" eval \
+        'status_is 2 && one_line_matching "would write about [0-9.e+]+ GB \(1.2e\+08 CSV rows"'
+    check "1e8 rows: nothing written" test ! -e a.csv
+    run "$one_d" --set render.frame_every=1e-9 --frames f
+    check "frame_every=1e-9: exit 2 naming the frames" eval 'status_is 2 && one_line_matching "1.2e\+10 frames"'
+    run "$one_d" --set run.output_dt=1e-5 --vtk v
+    check "VTK every 1e-5: exit 2" eval 'status_is 2 && one_line_matching "VTK files"'
+    check "VTK: nothing written" test ! -e v
+    run "$one_d" --csv b.csv --until 1 --max-output 10k
+    check "--max-output 10k refuses 100 rows" status_is 2
+    run "$one_d" --csv b.csv --until 1 --max-output 1M
+    check "--max-output 1M allows them" status_is 0
+    ;;
+signals)  # 7: a second SIGINT stops at once; the checkpoint then resumes exactly
+    args=("${two_d[@]}" --until 0.6 --set run.output_dt=0.02 --checkpoint-every 1)
+    run "${args[@]}" --csv ref.csv --checkpoint ref.ck
+    "$gelview" --headless --quiet "${args[@]}" --csv a.csv --checkpoint a.ck </dev/null 2>err &
+    pid=$!
+    for _ in $(seq 2000); do [ -e a.ck ] && break; sleep 0.005; done
+    kill -INT $pid; kill -INT $pid
+    wait $pid
+    status=$?
+    check "two SIGINTs: exit 130" status_is 130
+    run "${args[@]}" --csv a.csv --resume a.ck
+    check "resumed after two SIGINTs: exit 0" status_is 0
+    check "resumed after two SIGINTs: the CSV equals the uninterrupted run's" cmp ref.csv a.csv
+    ;;
+input)  # 8: the preset reader and messages refuse what they would misread
+    printf '[run]\rt_end = 1\r' >cr
+    printf '[run] t_end = 1\n' >oneline
+    printf '[run]\n  t_end = 1\n' >indented
+    printf '[render]\nwidth = 0x100\n' >hex
+    printf '[model]\ngamma = 0x1p-1074\n' >hexfloat
+    for f in cr oneline indented hex hexfloat; do
+        run "$f"
+        check "preset $f: exit 2, FILE:LINE" eval 'status_is 2 && one_line_matching "^$f:[0-9]+: "'
+    done
+    printf '[run]\r\nt_end = 0.05\r\n' >crlf
+    run crlf
+    check "CRLF preset: accepted" status_is 0
+    run "$one_d" $'--bo\ngus'
+    check "option with a newline: one line, escaped" eval 'status_is 2 && one_line_matching "--bo\\\\ngus"'
+    run "$one_d" --csv $'x\e[31m/a.csv'
+    check "path with ESC: one line, escaped, no raw ESC" eval \
+        'status_is 2 && one_line_matching "x\\\\x1b\[31m" && ! grep -q $'"'"'\e'"'"' err'
+    ;;
+*)
+    echo "faults.sh: unknown case $case"
+    exit 1
+    ;;
+esac
+echo "faults $case: $((checks - failures)) of $checks checks passed"
+exit $((failures != 0))

@@ -1,0 +1,28 @@
+# Fault injection and hostile input (suite 'faults'; README "Guarantees under faults"): one
+# test per case of faults.sh. Cases that need root, mknod or mount skip (exit 77) without
+# them; CI runs as root, so there they run.
+if python3.found()
+  fault_cases = ['paths', 'temp_names', 'probe', 'full_disk', 'numeric', 'resume_row0',
+                 'crafted', 'kill_resume', 'volume', 'signals', 'input']
+  foreach c : fault_cases
+    test('faults_' + c, bash,
+      args : [files('faults.sh'), gelview, presets_dir, python3.full_path(), c],
+      suite : 'faults', timeout : 120)
+  endforeach
+endif
+
+# The checkpoint reader's fuzzer (clang builds only, like the preset fuzzer), 20 s here.
+if cc.get_id() == 'clang'
+  fuzz_checkpoint = executable('fuzz_checkpoint',
+    'fuzz_checkpoint.c',
+    files('..' / '..' / 'src' / 'io' / 'checkpoint.c', '..' / '..' / 'src' / 'io' / 'preset.c',
+          '..' / '..' / 'src' / 'io' / 'io_error.c', '..' / '..' / 'src' / 'core' / 'gel_config.c',
+          '..' / '..' / 'src' / 'core' / 'gel_error.c'),
+    include_directories : [inc_core, inc_io],
+    dependencies : [inih_dep, m_dep, zlib_dep],
+    c_args : ['-fsanitize=fuzzer'],
+    link_args : ['-fsanitize=fuzzer'])
+  test('fuzz_checkpoint', bash,
+    args : [files('fuzz_checkpoint.sh'), fuzz_checkpoint, gelview, presets_dir, '20'],
+    suite : ['fuzz', 'faults'], timeout : 120)
+endif
