@@ -220,6 +220,8 @@ io_status tui_run(const preset *p, const tui_opts *opts, io_error *err)
                      getenv("TERM") ? getenv("TERM") : "unset");
     else if (!a->worker)
         st = io_fail(err, IO_EFAIL, "cannot start the solver thread");
+    else if (quit_signal == SIGTERM)  /* exit 143 like the headless run; Ctrl-C is a quit key */
+        st = io_fail(err, IO_ESIGTERM, "stopped by SIGTERM");
     if (a->worker)
         tui_worker_free(&a->worker);  /* frees sim */
     else
