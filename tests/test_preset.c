@@ -97,7 +97,7 @@ static void test_lookup_errors(void)
                  "duplicate key 'gamma' in [model] (first set on line 2)", "duplicate key");
     expect_error("[model]\ngamma = 1\n[acid]\n[model]\ngamma = 3\n", 5, "duplicate key",
                  "duplicate key in a repeated section");
-    expect_error("[model]\ngamma = 1\n  chi = 2\n", 3, "indented line continues 'gamma'",
+    expect_error("[model]\ngamma = 1\n  chi = 2\n", 3, "indented line: remove the indentation",
                  "indented key (inih continuation)");
 }
 
