@@ -26,8 +26,10 @@
 #include <string.h>
 
 #include "column.h"
+#include "explicit_limits.h"
 #include "ode.h"
 #include "linsys_klu.h"
+#include "react_point.h"
 #include "sparse.h"
 
 /* Linear functionals of the state that make up the outputs. */
@@ -44,6 +46,7 @@ struct gel1d {
     gel_column col;       /* transmissibilities, dual widths, interface weights */
     sp_pattern pattern;
     linsys_klu lin;
+    linsys_klu lin_transport; /* the transport part's, for the split methods only */
     ode_integrator *integ;
     gel_stats stats;
     double t_out;         /* current output time */
@@ -58,6 +61,9 @@ struct gel1d {
     double fun[4][GEL1D_N_FUN]; /* functionals of y_old, f_old, y, f of the current step */
     int fun_fresh;
     int event_pending;
+    /* the accepted steps' heights, for check_state's oscillation test */
+    double h_prev, dh_prev;
+    int n_growing;
 };
 
 /* ---- state layout: gel cell i holds [the species in the chemistry's order, u at its top
@@ -268,6 +274,125 @@ static void initial_state(const gel1d *s, double *y)
     set_supernatant_acid(s, s->cfg.front.phi_i, y);
 }
 
+/* ---- the split into transport and reactions (solver.method = imex, strang) */
+
+/* Transport: diffusion and the displacement; reactions: the gel cells' species rows (where
+ * M = I, as ode_problem asks). */
+static void rhs_part(void *ctx, ode_part part, const double *y, double *f)
+{
+    const gel1d *s = ctx;
+    memset(f, 0, sizeof(double) * (size_t)s->n);
+    if (part == ODE_PART_REACTION) {
+        rhs_reactions(s, y, f);
+        return;
+    }
+    rhs_diffusion(s, y, f);
+    rhs_displacement(s, y, f);
+}
+
+/* The transport Jacobian on the full pattern: the reaction entries are emitted as zeros. */
+static void jac_transport(void *ctx, const double *y, double *contrib)
+{
+    (void)y; /* transport is linear */
+    sink sk = { .vals = contrib };
+    jac_diffusion(ctx, &sk);
+    jac_reactions(ctx, NULL, &sk);
+    jac_displacement(ctx, &sk);
+}
+
+/* Sub-steps of the point-wise reactions at a thousandth of the run's tolerances: their error
+ * then sits well below Strang's splitting error at any step the method is used with. */
+static const double REACT_TOL_FRACTION = 1e-3;
+
+static gel_status react_advance(void *ctx, double *y, double dt, gel_error *err)
+{
+    const gel1d *s = ctx;
+    const gel_solver_opts *so = &s->cfg.solver;
+    const react_point_opts o = { .rtol = REACT_TOL_FRACTION * so->rtol,
+                                 .atol = REACT_TOL_FRACTION * so->atol, .max_substeps = 100000 };
+    for (int i = 0; i < s->ng; i++) {
+        gel_status st = react_point_advance(s->ch, &s->cfg.model, y + isp(s, i, 0), dt, &o, err);
+        if (st != GEL_OK)
+            return st;
+    }
+    return GEL_OK;
+}
+
+/* ---- the validity of each accepted step (ode_problem.check) */
+
+/* Growing oscillation: this many successive height increments, each of opposite sign to the
+ * last and larger than it and than OSC_MIN (far above the error control's jitter). */
+enum { OSC_STEPS = 6 };
+static const double OSC_MIN = 1e-6;
+
+static double last_step(const gel1d *s)
+{
+    ode_step_points p = ode_get_last_step(s->integ);
+    return p.t - p.t_old;
+}
+
+static gel_status check_species(const gel1d *s, double t, const double *y, gel_error *err)
+{
+    double floor = -GEL_NEGATIVE_TOL * s->cfg.model.phi_star;
+    for (int j = 0; j < s->grid.n; j++)
+        for (int k = 0; k < (j < s->ng ? s->ch->n : s->ch->n_mobile); k++) {
+            double v = y[isp(s, j, k)];
+            if (v < floor)
+                return gel_fail(err, GEL_ENEGATIVE, t,
+                                "negative volume fraction %s = %.3g in cell %d (z = %.4g) after "
+                                "a step of %.3g: beyond the method's stability limit",
+                                s->ch->sp[k].name, v, j, s->grid.center[j], last_step(s));
+        }
+    return GEL_OK;
+}
+
+/* The height's increments alternate in sign and grow: an unstable mode the other tests have
+ * not caught yet. */
+static gel_status check_oscillation(gel1d *s, double t, double h, gel_error *err)
+{
+    double dh = h - s->h_prev;
+    int growing = dh * s->dh_prev < 0 && fabs(dh) > fabs(s->dh_prev) && fabs(dh) > OSC_MIN;
+    s->n_growing = growing ? s->n_growing + 1 : 0;
+    s->dh_prev = isnan(s->h_prev) ? 0 : dh;
+    s->h_prev = h;
+    if (s->n_growing >= OSC_STEPS)
+        return gel_fail(err, GEL_EOSCILLATION, t,
+                        "growing oscillation of the height (%d steps of %.3g, last change "
+                        "%.3g): beyond the method's stability limit", OSC_STEPS, last_step(s), dh);
+    return GEL_OK;
+}
+
+static gel_status check_state(void *ctx, double t, const double *y, gel_error *err)
+{
+    gel1d *s = ctx;
+    for (int i = 0; i < s->n; i++)
+        if (!isfinite(y[i]))
+            return gel_fail(err, GEL_ENAN, t, "non-finite state (blow-up) after a step of %.3g",
+                            last_step(s));
+    double h = 1.0 + y[iu(s, s->ng)];
+    if (!(h > 0))
+        return gel_fail(err, GEL_EHEIGHT, t, "gel height h = %.3g is not positive after a step "
+                        "of %.3g", h, last_step(s));
+    gel_status st = check_species(s, t, y, err);
+    return st == GEL_OK ? check_oscillation(s, t, h, err) : st;
+}
+
+static gel_status create_integrator(gel1d *s, gel_error *err)
+{
+    ode_opts o = ode_opts_from(&s->cfg.solver);
+    ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .lin = linsys_klu_view(&s->lin),
+                      .check = check_state };
+    if (o.method == ODE_IMEX || o.method == ODE_STRANG) {
+        gel_status st = linsys_klu_init(&s->lin_transport, &s->pattern, s, jac_transport, err);
+        if (st != GEL_OK)
+            return st;
+        p.rhs_part = rhs_part;
+        p.lin_transport = linsys_klu_view(&s->lin_transport);
+        p.react_advance = react_advance;
+    }
+    return ode_create(&p, &o, &s->stats, &s->integ, err);
+}
+
 /* ---- life cycle */
 
 static void update_outputs(gel1d *s);
@@ -281,6 +406,8 @@ static void restart(gel1d *s, const double *y, double t)
     s->t_out = t;
     s->y_out_fresh = 1;
     s->fun_fresh = 0;
+    s->h_prev = NAN;
+    s->n_growing = 0;
     update_outputs(s);
 }
 
@@ -342,11 +469,8 @@ gel_status gel1d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel
     if (st == GEL_OK) {
         st = linsys_klu_init(&s->lin, &s->pattern, s, jac, err);
     }
-    if (st == GEL_OK) {
-        ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .lin = linsys_klu_view(&s->lin) };
-        ode_opts o = ode_opts_from(&cfg->solver);
-        st = ode_create(&p, &o, &s->stats, &s->integ, err);
-    }
+    if (st == GEL_OK)
+        st = create_integrator(s, err);
     if (st != GEL_OK) {
         gel1d_free(&s);
         return st;
@@ -365,6 +489,7 @@ void gel1d_free(gel1d **ps)
         return;
     ode_free(&s->integ);
     linsys_klu_free(&s->lin);
+    linsys_klu_free(&s->lin_transport);
     sp_pattern_free(&s->pattern);
     gel_grid1d_free(&s->grid);
     gel_column_free(&s->col);
@@ -597,6 +722,18 @@ void gel1d_state_get(const gel1d *s, double *y)
         ode_interpolate(s->integ, s->t_out, y);
 }
 void gel1d_rhs(const gel1d *s, const double *y, double *f) { rhs((void *)s, y, f); }
+
+void gel1d_explicit_limits(const gel1d *s, gel_explicit_limits *lim)
+{
+    lim->diffusion = gel_diffusion_limit(&s->col, &s->grid, &s->co, 0.0);
+    lim->reaction = INFINITY;
+    for (int i = 0; i < s->ng; i++) {
+        double v[GEL_SPECIES_MAX];
+        for (int k = 0; k < s->ch->n; k++)
+            v[k] = state_value(s, isp(s, i, k));
+        lim->reaction = fmin(lim->reaction, gel_reaction_time(s->ch, &s->cfg.model, v));
+    }
+}
 
 int gel1d_jacobian_nnz(const gel1d *s) { return s->pattern.nnz; }
 

@@ -9,6 +9,7 @@
 
 #include <stddef.h>
 
+#include "explicit_limits.h"
 #include "gel_config.h"
 #include "gel_error.h"
 #include "gel_outputs.h"
@@ -89,5 +90,8 @@ int gel1d_jacobian_values(const gel1d *s, const double *y, double *vals);
 size_t gel1d_state_size(const gel1d *s);
 void gel1d_state_get(const gel1d *s, double *y);
 void gel1d_rhs(const gel1d *s, const double *y, double *f);
+/* The explicit stability limits (explicit_limits.h) on this grid, the reactions' at the
+ * current output state (the contracted gel at t = 0). */
+void gel1d_explicit_limits(const gel1d *s, gel_explicit_limits *lim);
 
 #endif

@@ -213,7 +213,7 @@ static gel_status factor_mode(gel2d *s, int m, double gdt, int *full, gel_error 
         Ax[slot[q]] += Mv[q];
     for (int q = 0; q < s->nL; q++)
         Ax[slot[s->nM + q]] -= gdt * Lv[q];
-    for (int q = 0; q < s->nR; q++)
+    for (int q = 0; q < s->nR && !s->transport_only; q++)
         Ax[slot[s->nM + s->nL + q]] -= gdt * s->Rv[q];
     return sp_solver_factor(&s->prec[m], full, err);
 }
@@ -276,7 +276,8 @@ static void jacobian_apply(gel2d *s, const double *x, double *Jx)
 {
     memset(Jx, 0, sizeof(double) * (size_t)s->n);
     apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, x, Jx);
-    reaction_jv(s, x, Jx);
+    if (!s->transport_only)
+        reaction_jv(s, x, Jx);
     gel2d_advection(s, x, Jx); /* linear in the species: the flow is frozen over a step */
 }
 
@@ -308,7 +309,8 @@ static gel_status solve(void *ctx, const double *Y, double gdt, double *b, gel_s
                         gel_error *err)
 {
     gel2d *s = ctx;
-    reaction_jacobian(s, Y);
+    if (!s->transport_only)
+        reaction_jacobian(s, Y);
     s->gdt_solve = gdt;
     gmres_operator op = { .ctx = s, .apply = newton_matrix_apply, .precondition = precondition };
     int iters = 0;
@@ -316,6 +318,52 @@ static gel_status solve(void *ctx, const double *Y, double gdt, double *b, gel_s
     st->solves += iters + 1;
     st->krylov_iters += iters;
     return r;
+}
+
+/* ---- the split into transport and reactions (solver.method = imex, strang) */
+
+/* Transport: the linear operators (diffusion, mechanics) and advection; reactions: the
+ * physical-space rates, which touch only species rows (where M is the identity). */
+static void rhs_part(void *ctx, ode_part part, const double *y, double *f)
+{
+    gel2d *s = ctx;
+    memset(f, 0, sizeof(double) * (size_t)s->n);
+    if (part == ODE_PART_REACTION) {
+        reactions(s, y, f);
+        return;
+    }
+    apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, y, f);
+    gel2d_advection(s, y, f);
+}
+
+/* M - gdt J_transport: the same GMRES and per-mode factors without the reaction block. */
+static gel_status setup_transport(void *ctx, const double *y, int new_jac, double gdt,
+                                  gel_stats *st, gel_error *err)
+{
+    (void)y, (void)new_jac; /* transport is linear in the state */
+    gel2d *s = ctx;
+    s->transport_only = 1;
+    gel_status r = factor_modes(s, gdt, st, err);
+    s->transport_only = 0;
+    return r;
+}
+
+static gel_status solve_transport(void *ctx, const double *Y, double gdt, double *b,
+                                  gel_stats *st, gel_error *err)
+{
+    gel2d *s = ctx;
+    s->transport_only = 1;
+    gel_status r = solve(ctx, Y, gdt, b, st, err);
+    s->transport_only = 0;
+    return r;
+}
+
+static ode_problem split_problem(gel2d *s, ode_problem p)
+{
+    p.rhs_part = rhs_part;
+    p.lin_transport = (ode_linsys){ .ctx = s, .setup = setup_transport, .solve = solve_transport };
+    p.react_advance = gel2d_react_advance;
+    return p;
 }
 
 /* ---- set-up */
@@ -608,14 +656,17 @@ static gel_status build(gel2d *s, gel_error *err)
     gel_chemistry_resolve(s->ch, &s->cfg, &s->co);
     gel_column_build(&s->col, &s->grid, &s->co);
     if ((st = gel2d_build_operators(s, err)) == GEL_OK && (st = build_solvers(s, err)) == GEL_OK &&
-        (st = build_transforms(s, err)) == GEL_OK)
+        (st = build_transforms(s, err)) == GEL_OK && (st = gel2d_split_build(s, err)) == GEL_OK)
         st = alloc_state(s, err);
     if (st != GEL_OK)
         return st;
     ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .mass = mass, .norm_mask = s->mask,
                       .norm_blocks = 2 * s->nm,
-                      .lin = { .ctx = s, .setup = setup, .solve = solve } };
+                      .lin = { .ctx = s, .setup = setup, .solve = solve },
+                      .check = gel2d_check_state };
     ode_opts o = ode_opts_from(&s->cfg.solver);
+    if (o.method == ODE_IMEX || o.method == ODE_STRANG)
+        p = split_problem(s, p);
     return ode_create(&p, &o, &s->stats, &s->integ, err);
 }
 
@@ -682,6 +733,7 @@ void gel2d_free(gel2d **ps)
     fftw_free(s->adv_vz);
     fftw_free(s->adv_c);
     fftw_free(s->adv_flux);
+    gel2d_split_free(s);
     free(s->Lr), free(s->Lc), free(s->Lv), free(s->Mr), free(s->Mc), free(s->Mv), free(s->Rv);
     free(s->y_out);
     free(s->y_work);

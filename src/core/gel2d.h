@@ -9,6 +9,7 @@
 
 #include <stddef.h>
 
+#include "explicit_limits.h"
 #include "gel_fields.h"
 #include "gel_config.h"
 #include "gel_error.h"
@@ -72,6 +73,10 @@ void gel2d_snapshot_load(gel2d *s, const double *buf);
 
 /* All fields on the nx physical points at the current output time (gel_fields.h). */
 gel_status gel2d_fields(const gel2d *s, gel_fields *f, gel_error *err);
+
+/* The explicit stability limits (explicit_limits.h): diffusion with the fastest mode's
+ * lateral term, the reactions' at the x-mean fields of the output state. */
+void gel2d_explicit_limits(const gel2d *s, gel_explicit_limits *lim);
 
 /* Gel height 1 + u_z(x, 1) at nx points, for tests and the panel. */
 void gel2d_height_profile(const gel2d *s, double *h);

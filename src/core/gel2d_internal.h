@@ -9,6 +9,7 @@
 #include <fftw3.h>
 
 #include "column.h"
+#include "explicit_limits.h"
 #include "ode.h"
 #include "gel2d.h"
 #include "gmres.h"
@@ -77,6 +78,11 @@ struct gel2d {
     fftw_complex *adv_spec;
     double *adv_vx, *adv_vz;     /* physical V_x at cell centres, V_z at inner faces */
     double *adv_c, *adv_flux;
+    /* the split methods and the step check (gel2d_split.c) */
+    int transport_only;          /* the Newton matrix and its preconditioner leave out R */
+    fftw_plan pt_c2r, pt_r2c;    /* the gel's species and top u_z on the nx points, and back */
+    fftw_complex *pt_spec;
+    double *pt_phys;
 };
 
 /* ---- indices in a mode part: gel cell i holds [the species in the chemistry's order, p', U,
@@ -112,6 +118,14 @@ void gel2d_emit_reactions(const gel2d *s, const double *mean, sink *sk);
 gel_status gel2d_build_operators(gel2d *s, gel_error *err);
 /* The values again, after parameters changed. */
 void gel2d_refill_operators(gel2d *s);
+
+/* gel2d_split.c */
+gel_status gel2d_split_build(gel2d *s, gel_error *err);
+void gel2d_split_free(gel2d *s);
+/* ode_problem.react_advance: every gel point's chemistry over dt (react_point.h). */
+gel_status gel2d_react_advance(void *ctx, double *y, double dt, gel_error *err);
+/* ode_problem.check: non-finite values, h <= 0, negative volume fractions in the gel. */
+gel_status gel2d_check_state(void *ctx, double t, const double *y, gel_error *err);
 
 /* gel2d_flow.c */
 /* Advection of the mobile species by the flow frozen at the last accepted step (adds to f). */

@@ -26,6 +26,9 @@ const char *gel_status_name(gel_status code)
     case GEL_ENEWTON: return "Newton divergence";
     case GEL_ESTEP: return "step size collapsed";
     case GEL_ENAN: return "non-finite value";
+    case GEL_ENEGATIVE: return "negative volume fraction";
+    case GEL_EHEIGHT: return "gel height not positive";
+    case GEL_EOSCILLATION: return "growing oscillation";
     }
     return "unknown error";
 }

@@ -12,7 +12,11 @@ typedef enum {
     GEL_ESOLVE = -3,   /* the sparse direct solver failed (singular matrix) */
     GEL_ENEWTON = -4,  /* Newton's method did not converge even with a fresh Jacobian */
     GEL_ESTEP = -5,    /* the step size collapsed below its floor */
-    GEL_ENAN = -6      /* a non-finite value appeared in the state */
+    GEL_ENAN = -6,     /* a non-finite value appeared in the state (blow-up) */
+    /* The model's check of an accepted step (ode_problem.check) found the state invalid: */
+    GEL_ENEGATIVE = -7,    /* a volume fraction below zero beyond round-off */
+    GEL_EHEIGHT = -8,      /* the gel height is not positive */
+    GEL_EOSCILLATION = -9  /* the height oscillates from step to step with growing amplitude */
 } gel_status;
 
 typedef struct {

@@ -266,9 +266,11 @@ static gel_status fixed_step(ode_integrator *it, double t_stop, gel_error *err)
 
 gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err)
 {
-    if (it->opts.method == ODE_ESDIRK32)
-        return ode_esdirk_step(it, t_stop, err);
-    return fixed_step(it, t_stop, err);
+    gel_status st = it->opts.method == ODE_ESDIRK32 ? ode_esdirk_step(it, t_stop, err)
+                                                    : fixed_step(it, t_stop, err);
+    if (st == GEL_OK && it->prob.check)
+        st = it->prob.check(it->prob.ctx, it->t, it->y, err);
+    return st;
 }
 
 /* ---- getters */

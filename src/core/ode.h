@@ -72,6 +72,11 @@ typedef struct {
     /* Strang only: advances y by dt under the reactions alone (point-wise, e.g. with
      * react_point_advance), leaving the other components unchanged. */
     gel_status (*react_advance)(void *ctx, double *y, double dt, gel_error *err);
+    /* Optional: called with the state after every accepted step. The model reports a state
+     * it cannot continue from (non-finite, negative volume fractions, no gel left: a method
+     * beyond its stability limit) as a failure naming t and the cause; ode_step returns it
+     * (the step stays taken). */
+    gel_status (*check)(void *ctx, double t, const double *y, gel_error *err);
 } ode_problem;
 
 typedef struct {
@@ -105,7 +110,8 @@ void ode_restart(ode_integrator *it, const double *y, double t);
 /* Changes tolerances and limits (not the method, fixed at creation); the next step continues
  * from the current state. */
 void ode_set_opts(ode_integrator *it, const ode_opts *o);
-/* One accepted step that does not pass t_stop (it lands on t_stop exactly if it would). */
+/* One accepted step that does not pass t_stop (it lands on t_stop exactly if it would);
+ * then the problem's check, whose failure it returns. */
 gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err);
 
 /* ---- what the integrator holds */
