@@ -20,6 +20,10 @@ test('outputs', test_outputs, args : [meson.project_source_root() / 'README.md']
 
 test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
 
+# Explicit methods beyond their stability limits stop with a reason, rows kept.
+test('stability', bash, args : [files('stability.sh'), gelview, presets_dir], suite : 'cli',
+  timeout : 120)
+
 test('header_names', bash, args : [files('header_names.sh'), meson.project_source_root() / 'src'],
   suite : 'source')
 

@@ -65,6 +65,14 @@ const gel_config *gel_sim_config(const gel_sim *s)
 
 int gel_sim_dimension(const gel_sim *s) { return s->film ? 2 : 1; }
 
+void gel_sim_explicit_limits(const gel_sim *s, gel_explicit_limits *lim)
+{
+    if (s->film)
+        gel2d_explicit_limits(s->film, lim);
+    else
+        gel1d_explicit_limits(s->column, lim);
+}
+
 gel_status gel_sim_reconfigure(gel_sim *s, const gel_config *cfg, gel_error *err)
 {
     return s->film ? gel2d_reconfigure(s->film, cfg, err) : gel1d_reconfigure(s->column, cfg, err);

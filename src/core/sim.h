@@ -5,6 +5,7 @@
 #ifndef SIM_H
 #define SIM_H
 
+#include "explicit_limits.h"
 #include "gel_config.h"
 #include "gel_error.h"
 #include "gel_fields.h"
@@ -22,6 +23,10 @@ void gel_sim_outputs(const gel_sim *s, gel_outputs *out);
 const gel_stats *gel_sim_stats(const gel_sim *s);
 const gel_config *gel_sim_config(const gel_sim *s);
 int gel_sim_dimension(const gel_sim *s);
+
+/* The step sizes beyond which explicit diffusion and explicit reactions are unstable on
+ * this scene's grid, the reactions' at the current state (explicit_limits.h). */
+void gel_sim_explicit_limits(const gel_sim *s, gel_explicit_limits *lim);
 
 /* Applies the GEL_APPLY_LIVE parameters of cfg from the current time on; refuses changes to
  * GEL_APPLY_RESTART parameters (recreate the simulation for those). */

@@ -13,6 +13,7 @@ physics_tests = {
   'ode_methods' : 'test_methods.c',
   'react_point' : 'test_react_point.c',
   'stability_1d' : 'test_stability.c',
+  'explicit_limits' : 'test_explicit_limits.c',
   'film_2d' : 'test_film.c',
   'stokes_mode' : 'test_stokes.c',
   'film_convergence' : 'test_film_convergence.c',
