@@ -20,11 +20,13 @@ typedef struct {
 } gel_explicit_limits;
 
 /* A volume fraction below -GEL_NEGATIVE_TOL phi* after an accepted step is an instability
- * (the models' ode_problem.check), not the undershoot an accurate step may leave: measured in
- * the default and fixed-step runs of the shipped presets, at most 5.5e-4 phi* (the Fourier
- * series of b where the copper is released over the 2D film's centre) and 1.4e-5 phi*
- * (Crank-Nicolson, BDF2 at dt = 0.03 in 1D); an unstable mode passes it within a few steps. */
+ * (the models' ode_problem.check), not the undershoot an accurate step may leave: at most
+ * 1.4e-5 phi* measured in 1D (Crank-Nicolson, BDF2 at dt = 0.03); an unstable mode passes it
+ * within a few steps. The 2D film's Fourier series undershoots by up to 9 % of a jump (Gibbs;
+ * measured -1e-2 phi* at coarse nx, -5.5e-4 phi* at the default nx), and bound species jump
+ * by at most phi*: there the bound is GEL_NEGATIVE_TOL_FOURIER. */
 #define GEL_NEGATIVE_TOL 1e-2
+#define GEL_NEGATIVE_TOL_FOURIER 0.1
 
 /* Diffusion limit of one column with lateral wavenumber k_max (0 in 1D). */
 double gel_diffusion_limit(const gel_column *col, const gel_grid1d *g, const gel_chem_coefs *co,

@@ -126,7 +126,7 @@ static double last_step(const gel2d *s)
 /* The gel cells' volume fractions and the height on the nx points. */
 static gel_status check_points(gel2d *s, double t, gel_error *err)
 {
-    double floor = -GEL_NEGATIVE_TOL * s->cfg.model.phi_star, L = s->cfg.model.Lambda;
+    double floor = -GEL_NEGATIVE_TOL_FOURIER * s->cfg.model.phi_star, L = s->cfg.model.Lambda;
     const double *top = s->pt_phys + (size_t)(n_lines(s) - 1) * s->nx;
     for (int x = 0; x < s->nx; x++)
         if (!(1.0 + top[x] > 0))
