@@ -66,7 +66,7 @@ static gel_status check_outputs(const gel_outputs *o, gel_error *err)
         if (!isfinite(v[i]))
             return gel_fail(err, GEL_ENAN, o->t, "non-finite state: %s = %g", name[i], v[i]);
     if (!(o->h > 0))
-        return gel_fail(err, GEL_EDOMAIN, o->t, "the gel collapsed: height h = %g <= 0 (outside "
+        return gel_fail(err, GEL_EHEIGHT, o->t, "the gel collapsed: height h = %g <= 0 (outside "
                         "the model)", o->h);
     return GEL_OK;
 }
@@ -105,7 +105,7 @@ static gel_status check_fields(const gel_fields *f, gel_error *err)
             for (size_t ix = 0; ix < nx; ix++)
                 mean += a[r * nx + ix] / (double)nx;
             if (mean < -NEGATIVE_FRACTION_TOL)
-                return gel_fail(err, GEL_EDOMAIN, f->t, "negative volume fraction %s = %.3g "
+                return gel_fail(err, GEL_ENEGATIVE, f->t, "negative volume fraction %s = %.3g "
                                 "(cell row %zu%s; tolerance %g): outside the model",
                                 f->chem->sp[i].name, mean, r, nx > 1 ? ", averaged over x" : "",
                                 NEGATIVE_FRACTION_TOL);
@@ -148,6 +148,14 @@ const gel_config *gel_sim_config(const gel_sim *s)
 }
 
 int gel_sim_dimension(const gel_sim *s) { return s->film ? 2 : 1; }
+
+void gel_sim_explicit_limits(const gel_sim *s, gel_explicit_limits *lim)
+{
+    if (s->film)
+        gel2d_explicit_limits(s->film, lim);
+    else
+        gel1d_explicit_limits(s->column, lim);
+}
 
 gel_status gel_sim_reconfigure(gel_sim *s, const gel_config *cfg, gel_error *err)
 {

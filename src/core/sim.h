@@ -5,6 +5,7 @@
 #ifndef SIM_H
 #define SIM_H
 
+#include "explicit_limits.h"
 #include "gel_config.h"
 #include "gel_error.h"
 #include "gel_fields.h"
@@ -21,7 +22,7 @@ void gel_sim_free(gel_sim **s);
 gel_status gel_sim_advance(gel_sim *s, double t_out, gel_error *err);
 
 /* Whether the current state is one of the model's: every output and field finite (GEL_ENAN),
- * the gel height h > 0 and no volume fraction below -1e-3 (2D: averaged over x) (GEL_EDOMAIN); err names the value,
+ * the gel height h > 0 and no volume fraction below -1e-3 (2D: averaged over x) (GEL_EHEIGHT, GEL_ENEGATIVE); err names the value,
  * the cell and the time. */
 gel_status gel_sim_check(const gel_sim *s, gel_error *err);
 double gel_sim_time(const gel_sim *s);
@@ -29,6 +30,10 @@ void gel_sim_outputs(const gel_sim *s, gel_outputs *out);
 const gel_stats *gel_sim_stats(const gel_sim *s);
 const gel_config *gel_sim_config(const gel_sim *s);
 int gel_sim_dimension(const gel_sim *s);
+
+/* The step sizes beyond which explicit diffusion and explicit reactions are unstable on
+ * this scene's grid, the reactions' at the current state (explicit_limits.h). */
+void gel_sim_explicit_limits(const gel_sim *s, gel_explicit_limits *lim);
 
 /* Applies the GEL_APPLY_LIVE parameters of cfg from the current time on; refuses changes to
  * GEL_APPLY_RESTART parameters (recreate the simulation for those). */
