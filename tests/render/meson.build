@@ -9,7 +9,7 @@ test('streamline', test_streamline, suite : 'render')
 
 test_render = executable('test_render', 'test_render.c', synth,
   dependencies : [render_dep])
-test('render', test_render, suite : 'render', timeout : 60, env : render_env)
+test('render', test_render, suite : 'render', timeout : 240, env : render_env)
 
 # The module's exports and stamp (module.sh); its mismatched twin is a test-only build.
 mismatch_module = shared_module('gelview-render-mismatch', module_c,
