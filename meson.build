@@ -161,3 +161,4 @@ gelview = executable('gelview', 'src/main.c', 'src/render_load.c',
   install : true)
 
 subdir('tests')
+subdir('src/bench')

@@ -1,0 +1,37 @@
+# gelview-bench (not installed): work-precision, convergence and stability of the
+# integrators; CVODE is an optional comparator, the application never needs SUNDIALS.
+bench_cvode_deps = []
+bench_cvode_args = []
+foreach name : ['sundials_cvode', 'sundials_sunlinsolklu', 'sundials_sunmatrixsparse',
+                'sundials_nvecserial']
+  bench_cvode_deps += cc.find_library(name, required : false)
+endforeach
+# SUNDIALS's KLU header includes <klu.h>, which Debian keeps in /usr/include/suitesparse.
+bench_klu_inc = ['-isystem', '/usr/include/suitesparse']
+bench_have_cvode = cc.has_header('cvode/cvode.h') and cc.has_header('sunlinsol/sunlinsol_klu.h',
+  args : bench_klu_inc)
+foreach d : bench_cvode_deps
+  bench_have_cvode = bench_have_cvode and d.found()
+endforeach
+if bench_have_cvode
+  bench_cvode_args = ['-DHAVE_CVODE'] + bench_klu_inc
+else
+  bench_cvode_deps = []
+  message('SUNDIALS CVODE not found (apt-get install libsundials-dev): gelview-bench without it')
+endif
+
+gelview_bench = executable('gelview-bench',
+  'main.c', 'run.c', 'cvode_run.c', 'sweep.c', 'reference.c', 'stability.c', bench_util,
+  include_directories : [inc_tests],
+  dependencies : [io_dep] + bench_cvode_deps,
+  c_args : bench_cvode_args + [
+    '-DBENCH_PRESET_DIR="' + meson.project_source_root() / 'presets' + '"',
+    '-DBENCH_GP_DIR="' + meson.current_source_dir() + '"'],
+  install : false)
+
+# Smoke test: --quick runs every path once on tiny problems and checks the CSVs (columns,
+# finite errors) and, when gnuplot is there, that the charts were made. No timing checks.
+test('bench_quick', bash,
+  args : [files('check_quick.sh'), gelview_bench, meson.current_build_dir() / 'quick'],
+  env : ['OMP_NUM_THREADS=1'],
+  suite : 'bench', timeout : 120)

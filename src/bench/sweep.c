@@ -1,0 +1,301 @@
+/* The sweeps: for every scene and method, tolerances (adaptive) or steps (fixed), grids
+ * (1D) and Fourier modes (2D), each point timed (median of in-process runs) and compared
+ * with the scene's converged reference; then the stability probes. One CSV per scene,
+ * stability.csv, reference.csv and orders.csv in the output directory. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "bench.h"
+#include "bench_util.h"
+#include "preset.h"
+#include "scenes.h"
+
+/* The methods, selected through solver.method (codes of the parameter table). Without that
+ * key (older core) only code 0 exists. cvode_bdf is the outside comparator (1D only). */
+static const bench_method METHODS[] = {
+    { "esdirk32", 0, ENGINE_CORE, 1, 0, 0 },
+    { "esdirk32_fixed", 0, ENGINE_CORE, 0, 1, 1e-3 },
+    { "bdf1", 1, ENGINE_CORE, 0, 1, 1e-3 },
+    { "bdf2", 2, ENGINE_CORE, 0, 1, 1e-3 },
+    { "cn", 3, ENGINE_CORE, 0, 1, 1e-3 },
+    { "imex", 4, ENGINE_CORE, 0, 1, 1e-5 },
+    { "strang", 5, ENGINE_CORE, 0, 1, 1e-5 },
+    { "euler", 6, ENGINE_CORE, 0, 1, 1e-7 },
+    { "cvode_bdf", -1, ENGINE_CVODE, 1, 0, 0 },
+};
+enum { N_METHODS = sizeof METHODS / sizeof METHODS[0] };
+
+static const char *const COLUMNS =
+    "scene,method,sweep,setting,value,gel_cells,sup_cells,nx,unknowns,steps,rejected,newton,"
+    "linear,factorizations,median_s,runs,err_h_max,err_bound_cu_max,status";
+
+int bench_method_available(const bench_method *m, int dimension)
+{
+    if (m->engine == ENGINE_CVODE)
+        return dimension == 1 && bench_have_cvode();
+    return m->code == 0 || gel_param_find("solver.method") != NULL;
+}
+
+const bench_method *bench_methods(int *n)
+{
+    *n = N_METHODS;
+    return METHODS;
+}
+
+/* cfg with the method and its setting (rtol, or the fixed step). */
+int bench_with_method(gel_config *cfg, const bench_method *m, double setting)
+{
+    const gel_param_desc *d = gel_param_find("solver.method");
+    gel_error err;
+    if (m->code > 0 && (!d || gel_param_set(cfg, d, m->code, &err) != GEL_OK))
+        return -1;
+    if (m->adaptive) {
+        cfg->solver.fixed_dt = 0;
+        cfg->solver.rtol = setting;
+        cfg->solver.atol = 1e-4 * setting;
+    } else {
+        cfg->solver.fixed_dt = setting;
+    }
+    return 0;
+}
+
+void bench_scale_cells(gel_config *cfg, double f)
+{
+    cfg->grid.gel_cells = (int)lround(cfg->grid.gel_cells * f);
+    cfg->grid.sup_cells = (int)lround(cfg->grid.sup_cells * f);
+    cfg->grid.sup_first /= f;
+}
+
+/* ---- errors against the reference */
+
+/* max |dh| over the run's output times (and, in 2D, its nx points, which are every k-th
+ * point of the reference's), and max |d bound copper|. NaN if the grids do not nest. */
+void bench_errors(const bench_trace *run, const bench_trace *ref, double *eh, double *eb)
+{
+    long m = lround(run->dt_out / ref->dt_out);
+    int stride = run->nx ? ref->nx / run->nx : 0;
+    *eh = *eb = NAN;
+    if (m < 1 || stride < 1 || stride * run->nx != ref->nx)
+        return;
+    *eh = *eb = 0;
+    for (long k = 0; k < run->rows && k * m < ref->rows; k++) {
+        const double *a = run->h + k * run->nx, *b = ref->h + k * m * ref->nx;
+        for (int j = 0; j < run->nx; j++)
+            *eh = fmax(*eh, fabs(a[j] - b[j * stride]));
+        *eb = fmax(*eb, fabs(run->bcu[k] - ref->bcu[k * m]));
+    }
+}
+
+/* ---- one point of a sweep */
+
+typedef struct {
+    gel_config cfg;
+    bench_engine engine;
+    bench_row row;
+} memo_entry;
+
+typedef struct {
+    const bench_scene *sc;
+    const bench_settings *set;
+    const bench_trace *ref;
+    FILE *csv;
+    memo_entry *memo;
+    int n_memo, cap_memo;
+    bench_row *rows;      /* every row written, for the orders and the summary */
+    int n_rows, cap_rows;
+} sweep_ctx;
+
+static int grow(void **p, int *cap, int n, size_t size)
+{
+    if (n < *cap)
+        return 0;
+    int c = *cap ? 2 * *cap : 64;
+    void *q = realloc(*p, size * (size_t)c);
+    if (!q)
+        return -1;
+    *p = q;
+    *cap = c;
+    return 0;
+}
+
+static const bench_row *memo_find(const sweep_ctx *x, const gel_config *cfg, bench_engine e)
+{
+    for (int i = 0; i < x->n_memo; i++)
+        if (x->memo[i].engine == e && !memcmp(&x->memo[i].cfg, cfg, sizeof *cfg))
+            return &x->memo[i].row;
+    return NULL;
+}
+
+/* The untimed run with the error measurement, then the timed runs if it succeeded. */
+static void measure(const sweep_ctx *x, const gel_config *cfg, bench_engine e, bench_row *row)
+{
+    double dt_out = fmax(x->sc->dt_out, cfg->solver.fixed_dt);
+    bench_trace tr;
+    bench_result r;
+    int rows = (int)llround(cfg->run.t_end / dt_out) + 1;
+    int nx = cfg->dimension == 2 ? cfg->grid.nx : 1;
+    if (bench_trace_alloc(&tr, rows, nx, dt_out) != 0) {
+        snprintf(row->status, sizeof row->status, "nomem");
+        return;
+    }
+    bench_run_opts o = { .cfg = cfg, .engine = e, .dt_out = dt_out, .trace = &tr, .classify = 0,
+                         .wall_limit = x->sc->wall_limit };
+    (e == ENGINE_CVODE ? bench_run_cvode : bench_run)(&o, &r);
+    row->unknowns = r.unknowns;
+    row->stats = r.stats;
+    row->err_h = row->err_bcu = NAN;
+    row->median_s = NAN;
+    snprintf(row->status, sizeof row->status, "%s", r.ok ? "ok" : r.fail);
+    if (r.ok)
+        bench_errors(&tr, x->ref, &row->err_h, &row->err_bcu);
+    bench_trace_free(&tr);
+    int runs = x->set->quick ? 1 : x->sc->runs;
+    double w[16];
+    o.trace = NULL;
+    o.classify = 0;
+    for (row->runs = 0; r.ok && row->runs < runs; row->runs++) {
+        (e == ENGINE_CVODE ? bench_run_cvode : bench_run)(&o, &r);
+        w[row->runs] = r.wall;
+    }
+    if (row->runs > 0)
+        row->median_s = bench_median(w, row->runs);
+}
+
+static void write_row(FILE *f, const bench_row *r)
+{
+    const gel_stats *s = &r->stats;
+    fprintf(f, "%s,%s,%s,%s,%.6g,%d,%d,%d,%ld,%ld,%ld,%ld,%ld,%ld,%.6g,%d,%.6e,%.6e,%s\n",
+            r->scene, r->method, r->sweep, r->setting, r->value, r->gel_cells, r->sup_cells,
+            r->nx, r->unknowns, s->steps, s->rejected, s->newton_iters, s->krylov_iters,
+            s->factorizations + s->refactorizations, r->median_s, r->runs, r->err_h, r->err_bcu,
+            r->status);
+    fflush(f);
+}
+
+static void point(sweep_ctx *x, const bench_method *m, const char *sweep, const gel_config *cfg,
+                  double setting)
+{
+    bench_row row = { 0 };
+    const bench_row *seen = memo_find(x, cfg, m->engine);
+    if (seen)
+        row = *seen;
+    else
+        measure(x, cfg, m->engine, &row);
+    snprintf(row.scene, sizeof row.scene, "%s", x->sc->name);
+    snprintf(row.method, sizeof row.method, "%s", m->name);
+    snprintf(row.sweep, sizeof row.sweep, "%s", sweep);
+    snprintf(row.setting, sizeof row.setting, "%s", m->adaptive ? "rtol" : "dt");
+    row.value = setting;
+    row.gel_cells = cfg->grid.gel_cells;
+    row.sup_cells = cfg->grid.sup_cells;
+    row.nx = cfg->dimension == 2 ? cfg->grid.nx : 1;
+    write_row(x->csv, &row);
+    printf("  %-15s %-6s %-5s %-9.3g cells %4d nx %4d: %9.4f s  steps %6ld  err_h %9.2e  err_cu %9.2e  %s\n",
+           row.method, row.sweep, row.setting, row.value, row.gel_cells, row.nx, row.median_s,
+           row.stats.steps, row.err_h, row.err_bcu, row.status);
+    fflush(stdout);
+    if (!seen && grow((void **)&x->memo, &x->cap_memo, x->n_memo, sizeof *x->memo) == 0)
+        x->memo[x->n_memo++] = (memo_entry){ .cfg = *cfg, .engine = m->engine, .row = row };
+    if (grow((void **)&x->rows, &x->cap_rows, x->n_rows, sizeof *x->rows) == 0)
+        x->rows[x->n_rows++] = row;
+}
+
+/* ---- the sweeps of one method */
+
+static void sweep_method(sweep_ctx *x, const gel_config *base, const bench_method *m)
+{
+    const bench_scene *sc = x->sc;
+    const bench_list *settings = m->adaptive ? &sc->rtols : &sc->dts;
+    for (int i = 0; i < settings->n; i++) {
+        gel_config c = *base;
+        if (bench_with_method(&c, m, settings->v[i]) == 0)
+            point(x, m, m->adaptive ? "tol" : "dt", &c, settings->v[i]);
+    }
+    if (m->engine != ENGINE_CORE || !m->adaptive)
+        return; /* grids and modes with the default method */
+    for (int i = 0; i < sc->cells.n; i++) {
+        gel_config c = *base;
+        bench_scale_cells(&c, sc->cells.v[i] / base->grid.gel_cells);
+        if (bench_with_method(&c, m, sc->conv_rtol) == 0)
+            point(x, m, "cells", &c, sc->conv_rtol);
+    }
+    for (int i = 0; i < sc->modes.n; i++) {
+        gel_config c = *base;
+        c.grid.nx = (int)sc->modes.v[i];
+        if (bench_with_method(&c, m, sc->conv_rtol) == 0)
+            point(x, m, "modes", &c, sc->conv_rtol);
+    }
+}
+
+int bench_open_out(const char *dir, const char *name, FILE **f, const char *header)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    *f = fopen(path, "w");
+    if (!*f) {
+        fprintf(stderr, "gelview-bench: cannot write %s: %s\n", path, strerror(errno));
+        return -1;
+    }
+    fprintf(*f, "%s\n", header);
+    return 0;
+}
+
+/* Least-squares slope of log err against log x over the rows of one curve (-slope for
+ * cells and modes, where the error falls as x grows). */
+static double fitted_order(const sweep_ctx *x, const char *method, const char *sweep, int *n)
+{
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    *n = 0;
+    for (int i = 0; i < x->n_rows; i++) {
+        const bench_row *r = &x->rows[i];
+        if (strcmp(r->method, method) || strcmp(r->sweep, sweep) || !(r->err_h > 0))
+            continue;
+        double xv = !strcmp(sweep, "cells") ? r->gel_cells : !strcmp(sweep, "modes") ? r->nx / 2 : r->value;
+        double lx = log(xv), ly = log(r->err_h);
+        sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
+        (*n)++;
+    }
+    if (*n < 2)
+        return NAN;
+    double slope = (*n * sxy - sx * sy) / (*n * sxx - sx * sx);
+    return strcmp(sweep, "dt") ? -slope : slope;
+}
+
+static void write_orders(const sweep_ctx *x, FILE *orders)
+{
+    int nm;
+    const bench_method *ms = bench_methods(&nm);
+    static const char *const sweeps[] = { "cells", "modes", "dt" };
+    for (int i = 0; i < nm; i++)
+        for (int s = 0; s < 3; s++) {
+            int n;
+            double p = fitted_order(x, ms[i].name, sweeps[s], &n);
+            if (n >= 2) {
+                fprintf(orders, "%s,%s,%s,%.3f,%d\n", x->sc->name, sweeps[s], ms[i].name, p, n);
+                printf("  order of %-15s over %-5s: %.2f (%d points)\n", ms[i].name, sweeps[s], p, n);
+            }
+        }
+}
+
+int bench_sweep_scene(const bench_settings *set, const bench_scene *sc, const gel_config *base,
+                      const bench_trace *ref, FILE *orders)
+{
+    char name[128];
+    snprintf(name, sizeof name, "%s.csv", sc->name);
+    sweep_ctx x = { .sc = sc, .set = set, .ref = ref };
+    if (bench_open_out(set->out_dir, name, &x.csv, COLUMNS) != 0)
+        return -1;
+    printf("%s: sweeps (median of %d runs per point, t <= %g)\n", sc->name, set->quick ? 1 : sc->runs,
+           base->run.t_end);
+    for (int i = 0; i < N_METHODS; i++)
+        if (bench_method_available(&METHODS[i], base->dimension))
+            sweep_method(&x, base, &METHODS[i]);
+    write_orders(&x, orders);
+    fclose(x.csv);
+    free(x.memo);
+    free(x.rows);
+    return 0;
+}
