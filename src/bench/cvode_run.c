@@ -141,6 +141,7 @@ typedef struct {
     SUNMatrix A;
     SUNLinearSolver LS;
     void *mem;
+    gel_stats before;    /* counters up to the event */
 } cv_solver;
 
 static int solver_init(cv_solver *c, cv_problem *p, const gel_config *cfg)
@@ -159,8 +160,6 @@ static int solver_init(cv_solver *c, cv_problem *p, const gel_config *cfg)
              CVodeSStolerances(c->mem, cfg->solver.rtol, cfg->solver.atol) |
              CVodeSetLinearSolver(c->mem, c->LS, c->A) | CVodeSetJacFn(c->mem, jacobian) |
              CVodeSetMaxNumSteps(c->mem, 1000000);
-    if (rc == 0 && !isnan(cfg->event.time))
-        rc = CVodeSetStopTime(c->mem, cfg->event.time);
     return rc == 0 ? 0 : -1;
 }
 
@@ -193,7 +192,21 @@ static void stats_of(void *mem, gel_stats *st)
                        .refactorizations = setups > 0 ? setups - 1 : 0 };
 }
 
-/* Integrates to t (through the event when it falls inside); CVODE's flag. */
+static void add_stats(gel_stats *st, const gel_stats *b)
+{
+    st->steps += b->steps;
+    st->rejected += b->rejected;
+    st->newton_iters += b->newton_iters;
+    st->newton_fails += b->newton_fails;
+    st->jac_evals += b->jac_evals;
+    st->factorizations += b->factorizations;
+    st->refactorizations += b->refactorizations;
+    st->rhs_evals += b->rhs_evals;
+}
+
+/* Integrates to t (through the event when it falls inside); CVODE's flag. CVODE may step
+ * past the event time and interpolate back: the solution before the event is smooth there
+ * (6.4's stop time cannot be cleared after a re-initialization). */
 static int advance(cv_solver *c, cv_problem *p, const gel_config *cfg, double t, int *event_done)
 {
     sunrealtype tr;
@@ -207,8 +220,9 @@ static int advance(cv_solver *c, cv_problem *p, const gel_config *cfg, double t,
         for (size_t j = (size_t)ng; j < p->len[2]; j++)
             y[p->idx[2][j]] = p->acid_after[j];
         *event_done = 1;
-        if ((flag = CVodeReInit(c->mem, te, c->y)) < 0)
-            return flag;
+        stats_of(c->mem, &c->before); /* CVodeReInit resets the counters */
+        if ((flag = CVodeReInit(c->mem, te, c->y)) < 0 || t <= te)
+            return flag; /* at t = te itself the output is the state after the event */
     }
     return CVode(c->mem, t, c->y, &tr, CV_NORMAL);
 }
@@ -277,8 +291,10 @@ void bench_run_cvode(const bench_run_opts *o, bench_result *r)
     else
         integrate(o, &p, &c, r, t0);
     r->wall = bench_seconds() - t0;
-    if (c.mem)
+    if (c.mem) {
         stats_of(c.mem, &r->stats);
+        add_stats(&r->stats, &c.before);
+    }
     r->unknowns = p.n;
     solver_free(&c);
     problem_free(&p);

@@ -45,6 +45,7 @@ typedef struct {
     long unknowns;
     gel_stats stats;
     double median_s, err_h, err_bcu;
+    double err_h_time;      /* 1D, base grid: against the same grid at the reference tolerance */
 } bench_row;
 
 const bench_method *bench_methods(int *n);

@@ -30,7 +30,7 @@ enum { N_METHODS = sizeof METHODS / sizeof METHODS[0] };
 
 static const char *const COLUMNS =
     "scene,method,sweep,setting,value,gel_cells,sup_cells,nx,unknowns,steps,rejected,newton,"
-    "linear,factorizations,median_s,runs,err_h_max,err_bound_cu_max,status";
+    "linear,factorizations,median_s,runs,err_h_max,err_bound_cu_max,status,err_h_time";
 
 int bench_method_available(const bench_method *m, int dimension)
 {
@@ -101,6 +101,8 @@ typedef struct {
     const bench_scene *sc;
     const bench_settings *set;
     const bench_trace *ref;
+    const gel_config *base;
+    bench_trace grid_ref;  /* 1D: the base grid at the reference tolerance (time error only) */
     FILE *csv;
     memo_entry *memo;
     int n_memo, cap_memo;
@@ -149,8 +151,13 @@ static void measure(const sweep_ctx *x, const gel_config *cfg, bench_engine e, b
     row->err_h = row->err_bcu = NAN;
     row->median_s = NAN;
     snprintf(row->status, sizeof row->status, "%s", r.ok ? "ok" : r.fail);
-    if (r.ok)
+    row->err_h_time = NAN;
+    if (r.ok) {
+        double unused;
         bench_errors(&tr, x->ref, &row->err_h, &row->err_bcu);
+        if (x->grid_ref.h && cfg->grid.gel_cells == x->base->grid.gel_cells)
+            bench_errors(&tr, &x->grid_ref, &row->err_h_time, &unused);
+    }
     bench_trace_free(&tr);
     int runs = x->set->quick ? 1 : x->sc->runs;
     double w[16];
@@ -167,11 +174,11 @@ static void measure(const sweep_ctx *x, const gel_config *cfg, bench_engine e, b
 static void write_row(FILE *f, const bench_row *r)
 {
     const gel_stats *s = &r->stats;
-    fprintf(f, "%s,%s,%s,%s,%.6g,%d,%d,%d,%ld,%ld,%ld,%ld,%ld,%ld,%.6g,%d,%.6e,%.6e,%s\n",
+    fprintf(f, "%s,%s,%s,%s,%.6g,%d,%d,%d,%ld,%ld,%ld,%ld,%ld,%ld,%.6g,%d,%.6e,%.6e,%s,%.6e\n",
             r->scene, r->method, r->sweep, r->setting, r->value, r->gel_cells, r->sup_cells,
             r->nx, r->unknowns, s->steps, s->rejected, s->newton_iters, s->krylov_iters,
             s->factorizations + s->refactorizations, r->median_s, r->runs, r->err_h, r->err_bcu,
-            r->status);
+            r->status, r->err_h_time);
     fflush(f);
 }
 
@@ -193,9 +200,10 @@ static void point(sweep_ctx *x, const bench_method *m, const char *sweep, const 
     row.sup_cells = cfg->grid.sup_cells;
     row.nx = cfg->dimension == 2 ? cfg->grid.nx : 1;
     write_row(x->csv, &row);
-    printf("  %-15s %-6s %-5s %-9.3g cells %4d nx %4d: %9.4f s  steps %6ld  err_h %9.2e  err_cu %9.2e  %s\n",
-           row.method, row.sweep, row.setting, row.value, row.gel_cells, row.nx, row.median_s,
-           row.stats.steps, row.err_h, row.err_bcu, row.status);
+    printf("  %-15s %-6s %-5s %-9.3g cells %4d nx %4d: %9.4f s  steps %6ld  err_h %9.2e  "
+           "err_cu %9.2e  (time only %9.2e)  %s\n", row.method, row.sweep, row.setting, row.value,
+           row.gel_cells, row.nx, row.median_s, row.stats.steps, row.err_h, row.err_bcu,
+           row.err_h_time, row.status);
     fflush(stdout);
     if (!seen && grow((void **)&x->memo, &x->cap_memo, x->n_memo, sizeof *x->memo) == 0)
         x->memo[x->n_memo++] = (memo_entry){ .cfg = *cfg, .engine = m->engine, .row = row };
@@ -244,17 +252,21 @@ int bench_open_out(const char *dir, const char *name, FILE **f, const char *head
 }
 
 /* Least-squares slope of log err against log x over the rows of one curve (-slope for
- * cells and modes, where the error falls as x grows). */
+ * cells and modes, where the error falls as x grows). In 1D the step sweeps use the error
+ * against the same grid's tight-tolerance run: the converged reference's error there is
+ * the grid's, which hides the order in time. */
 static double fitted_order(const sweep_ctx *x, const char *method, const char *sweep, int *n)
 {
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     *n = 0;
     for (int i = 0; i < x->n_rows; i++) {
         const bench_row *r = &x->rows[i];
-        if (strcmp(r->method, method) || strcmp(r->sweep, sweep) || !(r->err_h > 0))
+        int dt = !strcmp(sweep, "dt");
+        double e = dt && isfinite(r->err_h_time) ? r->err_h_time : r->err_h;
+        if (strcmp(r->method, method) || strcmp(r->sweep, sweep) || !(e > 0))
             continue;
         double xv = !strcmp(sweep, "cells") ? r->gel_cells : !strcmp(sweep, "modes") ? r->nx / 2 : r->value;
-        double lx = log(xv), ly = log(r->err_h);
+        double lx = log(xv), ly = log(e);
         sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
         (*n)++;
     }
@@ -280,14 +292,29 @@ static void write_orders(const sweep_ctx *x, FILE *orders)
         }
 }
 
+static int grid_reference(const bench_scene *sc, const gel_config *base, bench_trace *tr)
+{
+    gel_config c = *base;
+    bench_with_method(&c, &METHODS[0], sc->ref_rtol);
+    int rows = (int)llround(c.run.t_end / sc->dt_out) + 1;
+    if (bench_trace_alloc(tr, rows, 1, sc->dt_out) != 0)
+        return -1;
+    bench_run_opts o = { .cfg = &c, .engine = ENGINE_CORE, .dt_out = sc->dt_out, .trace = tr };
+    bench_result r;
+    bench_run(&o, &r);
+    return r.ok ? 0 : -1;
+}
+
 int bench_sweep_scene(const bench_settings *set, const bench_scene *sc, const gel_config *base,
                       const bench_trace *ref, FILE *orders)
 {
     char name[128];
     snprintf(name, sizeof name, "%s.csv", sc->name);
-    sweep_ctx x = { .sc = sc, .set = set, .ref = ref };
+    sweep_ctx x = { .sc = sc, .set = set, .ref = ref, .base = base };
     if (bench_open_out(set->out_dir, name, &x.csv, COLUMNS) != 0)
         return -1;
+    if (base->dimension == 1 && grid_reference(sc, base, &x.grid_ref) != 0)
+        bench_trace_free(&x.grid_ref);
     printf("%s: sweeps (median of %d runs per point, t <= %g)\n", sc->name, set->quick ? 1 : sc->runs,
            base->run.t_end);
     for (int i = 0; i < N_METHODS; i++)
@@ -295,6 +322,7 @@ int bench_sweep_scene(const bench_settings *set, const bench_scene *sc, const ge
             sweep_method(&x, base, &METHODS[i]);
     write_orders(&x, orders);
     fclose(x.csv);
+    bench_trace_free(&x.grid_ref);
     free(x.memo);
     free(x.rows);
     return 0;
