@@ -71,8 +71,7 @@ typedef struct {
     const char *only_scene;  /* NULL: all */
     int quick;
     int fresh;               /* recompute the cached references */
+    FILE *summary;           /* the closing table, printed when everything is done */
 } bench_settings;
-
-int bench_scenes(const bench_settings *set, FILE *summary);
 
 #endif

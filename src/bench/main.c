@@ -211,6 +211,21 @@ static int open_tables(const char *dir, FILE **ref, FILE **stab, FILE **orders)
            bench_open_out(dir, "orders.csv", orders, "scene,sweep,method,order,points");
 }
 
+static void print_summary(FILE *f)
+{
+    char line[512];
+    if (!f)
+        return;
+    printf("Summary (max |dh| and bound copper against the converged reference; wall time the "
+           "median of the timed runs)\n");
+    bench_summary_header(stdout);
+    rewind(f);
+    while (fgets(line, sizeof line, f))
+        fputs(line, stdout);
+    fclose(f);
+    putchar('\n');
+}
+
 int main(int argc, char **argv)
 {
     bench_settings set;
@@ -220,6 +235,7 @@ int main(int argc, char **argv)
     }
     FILE *ref, *stab, *orders;
     double t0 = bench_seconds();
+    set.summary = tmpfile();
     int rc = open_tables(set.out_dir, &ref, &stab, &orders), found = 0;
     printf("gelview-bench: %s run, CVODE %s, solver.method %s\n", set.quick ? "quick" : "full",
            bench_have_cvode() ? "on" : "not built", gel_param_find("solver.method") ? "present" :
@@ -239,6 +255,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "gelview-bench: no scene %s\n%s", set.only_scene, USAGE);
         return 2;
     }
+    print_summary(set.summary);
     if (rc == 0)
         rc = charts(&set);
     printf("gelview-bench: %.0f s in all\n", bench_seconds() - t0);

@@ -55,6 +55,7 @@ void bench_scale_cells(gel_config *cfg, double f);
 void bench_errors(const bench_trace *run, const bench_trace *ref, double *eh, double *eb);
 int bench_open_out(const char *dir, const char *name, FILE **f, const char *header);
 
+void bench_summary_header(FILE *f);
 int bench_sweep_scene(const bench_settings *set, const bench_scene *sc, const gel_config *base,
                       const bench_trace *ref, FILE *orders);
 

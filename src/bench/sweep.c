@@ -305,6 +305,59 @@ static int grid_reference(const bench_scene *sc, const gel_config *base, bench_t
     return r.ok ? 0 : -1;
 }
 
+/* The closing table: per method, the run at the preset's tolerance (or dt 0.01), and the
+ * cheapest run whose max |dh| is within SUMMARY_ERR. */
+static const double SUMMARY_ERR = 1e-4;
+
+static const bench_row *cheapest_within(const sweep_ctx *x, const char *method, double err)
+{
+    const bench_row *best = NULL;
+    for (int i = 0; i < x->n_rows; i++) {
+        const bench_row *r = &x->rows[i];
+        if (!strcmp(r->method, method) && r->err_h <= err && (!best || r->median_s < best->median_s))
+            best = r;
+    }
+    return best;
+}
+
+static const bench_row *at_default(const sweep_ctx *x, const bench_method *m)
+{
+    double v = m->adaptive ? x->base->solver.rtol : 0.01;
+    for (int i = 0; i < x->n_rows; i++) {
+        const bench_row *r = &x->rows[i];
+        if (!strcmp(r->method, m->name) && strcmp(r->sweep, "cells") && strcmp(r->sweep, "modes") &&
+            fabs(r->value - v) <= 1e-9 * v)
+            return r;
+    }
+    return NULL;
+}
+
+static void summary_line(FILE *f, const char *scene, const char *what, const bench_row *r)
+{
+    if (r)
+        fprintf(f, "%-15s %-15s %-20s %-5s %-8.3g %5d %5d %10.4f %7ld %10.2e %10.2e %s\n", scene,
+                r->method, what, r->setting, r->value, r->gel_cells, r->nx, r->median_s,
+                r->stats.steps, r->err_h, r->err_bcu, r->status);
+}
+
+static void summarize(const sweep_ctx *x, FILE *f)
+{
+    for (int i = 0; i < N_METHODS; i++) {
+        const bench_method *m = &METHODS[i];
+        if (!bench_method_available(m, x->base->dimension))
+            continue;
+        summary_line(f, x->sc->name, m->adaptive ? "preset rtol" : "dt 0.01", at_default(x, m));
+        summary_line(f, x->sc->name, "fastest, err_h<=1e-4", cheapest_within(x, m->name, SUMMARY_ERR));
+    }
+}
+
+void bench_summary_header(FILE *f)
+{
+    fprintf(f, "%-15s %-15s %-20s %-5s %-8s %5s %5s %10s %7s %10s %10s %s\n", "scene", "method",
+            "point", "set", "value", "cells", "nx", "median_s", "steps", "err_h", "err_cu",
+            "status");
+}
+
 int bench_sweep_scene(const bench_settings *set, const bench_scene *sc, const gel_config *base,
                       const bench_trace *ref, FILE *orders)
 {
@@ -321,6 +374,8 @@ int bench_sweep_scene(const bench_settings *set, const bench_scene *sc, const ge
         if (bench_method_available(&METHODS[i], base->dimension))
             sweep_method(&x, base, &METHODS[i]);
     write_orders(&x, orders);
+    if (set->summary)
+        summarize(&x, set->summary);
     fclose(x.csv);
     bench_trace_free(&x.grid_ref);
     free(x.memo);
