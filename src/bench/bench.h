@@ -42,7 +42,11 @@ typedef struct {
     gel_stats stats;      /* core counters, or CVODE's mapped onto them */
     long unknowns;
     double wall;
+    double cpu;           /* CPU time of this process over the run: what the wall time is
+                             on an idle machine (the runs are single-threaded) */
 } bench_result;
+
+double bench_cpu_seconds(void);
 
 void bench_run(const bench_run_opts *o, bench_result *r);
 /* The predicted explicit limits of cfg's grid: min over gel cells of dz^2 / (2 xi_a), and

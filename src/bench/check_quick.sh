@@ -7,7 +7,7 @@ set -u
 bench=$1 out=$2
 rm -rf "$out"
 "$bench" --quick --out "$out" > "$out.log" 2>&1 || { cat "$out.log"; echo "FAIL: gelview-bench exited $?"; exit 1; }
-header='scene,method,sweep,setting,value,gel_cells,sup_cells,nx,unknowns,steps,rejected,newton,linear,factorizations,median_s,runs,err_h_max,err_bound_cu_max,status,err_h_time'
+header='scene,method,sweep,setting,value,gel_cells,sup_cells,nx,unknowns,steps,rejected,newton,linear,factorizations,median_s,runs,err_h_max,err_bound_cu_max,status,err_h_time,median_cpu_s'
 fail=0
 for scene in strong_acid_1d weak_acid_1d strong_acid weak_acid; do
   f=$out/$scene.csv

@@ -283,7 +283,7 @@ int bench_have_cvode(void) { return 1; }
 void bench_run_cvode(const bench_run_opts *o, bench_result *r)
 {
     *r = (bench_result){ .ok = 1, .t_fail = NAN };
-    double t0 = bench_seconds();
+    double t0 = bench_seconds(), c0 = bench_cpu_seconds();
     cv_problem p = { 0 };
     cv_solver c = { 0 };
     if (o->cfg->dimension != 1 || problem_init(&p, o->cfg) != 0 || solver_init(&c, &p, o->cfg) != 0)
@@ -291,6 +291,7 @@ void bench_run_cvode(const bench_run_opts *o, bench_result *r)
     else
         integrate(o, &p, &c, r, t0);
     r->wall = bench_seconds() - t0;
+    r->cpu = bench_cpu_seconds() - c0;
     if (c.mem) {
         stats_of(c.mem, &r->stats);
         add_stats(&r->stats, &c.before);

@@ -216,8 +216,8 @@ static void print_summary(FILE *f)
     char line[512];
     if (!f)
         return;
-    printf("Summary (max |dh| and bound copper against the converged reference; wall time the "
-           "median of the timed runs)\n");
+    printf("Summary (max |dh| and bound copper against the converged reference; CPU and wall "
+           "time: medians of the timed runs; cheapest by CPU time)\n");
     bench_summary_header(stdout);
     rewind(f);
     while (fgets(line, sizeof line, f))

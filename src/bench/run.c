@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "bench.h"
 #include "bench_util.h"
@@ -17,6 +18,13 @@ static const double NEG_REL_1D = 1e-6, NEG_REL_2D = 0.2;
 static const double H_HUGE = 10.0;   /* |h| beyond this is a blow-up (h is about 1) */
 enum { OSC_ALTERNATIONS = 8 };       /* consecutive sign changes of dh that make an oscillation */
 static const double OSC_MIN_DH = 1e-7;
+
+double bench_cpu_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 int bench_trace_alloc(bench_trace *tr, int rows, int nx, double dt_out)
 {
@@ -199,7 +207,7 @@ void bench_run(const bench_run_opts *o, bench_result *r)
 {
     *r = (bench_result){ .ok = 1, .t_fail = NAN };
     int rows = (int)llround(o->cfg->run.t_end / o->dt_out) + 1;
-    double t0 = bench_seconds(), h_prev = NAN;
+    double t0 = bench_seconds(), c0 = bench_cpu_seconds(), h_prev = NAN;
     bench_osc osc = { 0 };
     gel_error err;
     sim m;
@@ -218,6 +226,7 @@ void bench_run(const bench_run_opts *o, bench_result *r)
             fail(r, "timeout", k * o->dt_out);
     }
     r->wall = bench_seconds() - t0;
+    r->cpu = bench_cpu_seconds() - c0;
     r->stats = *sim_stats(&m);
     sim_free(&m);
 }

@@ -44,7 +44,7 @@ typedef struct {
     int gel_cells, sup_cells, nx, runs;
     long unknowns;
     gel_stats stats;
-    double median_s, err_h, err_bcu;
+    double median_s, median_cpu_s, err_h, err_bcu;
     double err_h_time;      /* 1D, base grid: against the same grid at the reference tolerance */
 } bench_row;
 

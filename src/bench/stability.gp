@@ -12,7 +12,7 @@ set grid ytics
 set key outside bottom center horizontal font ",9"
 set xtics rotate by -30 font ",8" noenhanced
 set offsets 0.5, 0.5, graph 0.1, graph 0.05
-set title "largest stable fixed step (probes double dt until a run fails)"
+set title "largest fixed step that runs clean (probes double dt until a run fails)"
 f = dir."/stability.csv"
 plot f using 0:($7 > 0 ? $7 : NaN):xticlabels(strcol(1)." ".strcol(2)) with points pt 9 ps 2 lc rgb "forest-green" title "largest stable dt", \
      f using 0:($8 > 0 ? $8 : NaN) with points pt 6 ps 2 lc rgb "red" title "first failing dt", \

@@ -30,7 +30,7 @@ enum { N_METHODS = sizeof METHODS / sizeof METHODS[0] };
 
 static const char *const COLUMNS =
     "scene,method,sweep,setting,value,gel_cells,sup_cells,nx,unknowns,steps,rejected,newton,"
-    "linear,factorizations,median_s,runs,err_h_max,err_bound_cu_max,status,err_h_time";
+    "linear,factorizations,median_s,runs,err_h_max,err_bound_cu_max,status,err_h_time,median_cpu_s";
 
 int bench_method_available(const bench_method *m, int dimension)
 {
@@ -160,25 +160,29 @@ static void measure(const sweep_ctx *x, const gel_config *cfg, bench_engine e, b
     }
     bench_trace_free(&tr);
     int runs = x->set->quick ? 1 : x->sc->runs;
-    double w[16];
+    double w[16], c[16];
     o.trace = NULL;
     o.classify = 0;
+    row->median_cpu_s = NAN;
     for (row->runs = 0; r.ok && row->runs < runs; row->runs++) {
         (e == ENGINE_CVODE ? bench_run_cvode : bench_run)(&o, &r);
         w[row->runs] = r.wall;
+        c[row->runs] = r.cpu;
     }
-    if (row->runs > 0)
+    if (row->runs > 0) {
         row->median_s = bench_median(w, row->runs);
+        row->median_cpu_s = bench_median(c, row->runs);
+    }
 }
 
 static void write_row(FILE *f, const bench_row *r)
 {
     const gel_stats *s = &r->stats;
-    fprintf(f, "%s,%s,%s,%s,%.6g,%d,%d,%d,%ld,%ld,%ld,%ld,%ld,%ld,%.6g,%d,%.6e,%.6e,%s,%.6e\n",
+    fprintf(f, "%s,%s,%s,%s,%.6g,%d,%d,%d,%ld,%ld,%ld,%ld,%ld,%ld,%.6g,%d,%.6e,%.6e,%s,%.6e,%.6g\n",
             r->scene, r->method, r->sweep, r->setting, r->value, r->gel_cells, r->sup_cells,
             r->nx, r->unknowns, s->steps, s->rejected, s->newton_iters, s->krylov_iters,
             s->factorizations + s->refactorizations, r->median_s, r->runs, r->err_h, r->err_bcu,
-            r->status, r->err_h_time);
+            r->status, r->err_h_time, r->median_cpu_s);
     fflush(f);
 }
 
@@ -200,10 +204,10 @@ static void point(sweep_ctx *x, const bench_method *m, const char *sweep, const 
     row.sup_cells = cfg->grid.sup_cells;
     row.nx = cfg->dimension == 2 ? cfg->grid.nx : 1;
     write_row(x->csv, &row);
-    printf("  %-15s %-6s %-5s %-9.3g cells %4d nx %4d: %9.4f s  steps %6ld  err_h %9.2e  "
-           "err_cu %9.2e  (time only %9.2e)  %s\n", row.method, row.sweep, row.setting, row.value,
-           row.gel_cells, row.nx, row.median_s, row.stats.steps, row.err_h, row.err_bcu,
-           row.err_h_time, row.status);
+    printf("  %-15s %-6s %-5s %-9.3g cells %4d nx %4d: %9.4f s (cpu %9.4f s)  steps %6ld  "
+           "err_h %9.2e  err_cu %9.2e  (time only %9.2e)  %s\n", row.method, row.sweep,
+           row.setting, row.value, row.gel_cells, row.nx, row.median_s, row.median_cpu_s,
+           row.stats.steps, row.err_h, row.err_bcu, row.err_h_time, row.status);
     fflush(stdout);
     if (!seen && grow((void **)&x->memo, &x->cap_memo, x->n_memo, sizeof *x->memo) == 0)
         x->memo[x->n_memo++] = (memo_entry){ .cfg = *cfg, .engine = m->engine, .row = row };
@@ -314,7 +318,7 @@ static const bench_row *cheapest_within(const sweep_ctx *x, const char *method, 
     const bench_row *best = NULL;
     for (int i = 0; i < x->n_rows; i++) {
         const bench_row *r = &x->rows[i];
-        if (!strcmp(r->method, method) && r->err_h <= err && (!best || r->median_s < best->median_s))
+        if (!strcmp(r->method, method) && r->err_h <= err && (!best || r->median_cpu_s < best->median_cpu_s))
             best = r;
     }
     return best;
@@ -335,9 +339,9 @@ static const bench_row *at_default(const sweep_ctx *x, const bench_method *m)
 static void summary_line(FILE *f, const char *scene, const char *what, const bench_row *r)
 {
     if (r)
-        fprintf(f, "%-15s %-15s %-20s %-5s %-8.3g %5d %5d %10.4f %7ld %10.2e %10.2e %s\n", scene,
-                r->method, what, r->setting, r->value, r->gel_cells, r->nx, r->median_s,
-                r->stats.steps, r->err_h, r->err_bcu, r->status);
+        fprintf(f, "%-15s %-15s %-20s %-5s %-8.3g %5d %5d %10.4f %10.4f %7ld %10.2e %10.2e %s\n",
+                scene, r->method, what, r->setting, r->value, r->gel_cells, r->nx, r->median_cpu_s,
+                r->median_s, r->stats.steps, r->err_h, r->err_bcu, r->status);
 }
 
 static void summarize(const sweep_ctx *x, FILE *f)
@@ -353,9 +357,9 @@ static void summarize(const sweep_ctx *x, FILE *f)
 
 void bench_summary_header(FILE *f)
 {
-    fprintf(f, "%-15s %-15s %-20s %-5s %-8s %5s %5s %10s %7s %10s %10s %s\n", "scene", "method",
-            "point", "set", "value", "cells", "nx", "median_s", "steps", "err_h", "err_cu",
-            "status");
+    fprintf(f, "%-15s %-15s %-20s %-5s %-8s %5s %5s %10s %10s %7s %10s %10s %s\n", "scene",
+            "method", "point", "set", "value", "cells", "nx", "cpu_s", "wall_s", "steps", "err_h",
+            "err_cu", "status");
 }
 
 int bench_sweep_scene(const bench_settings *set, const bench_scene *sc, const gel_config *base,
