@@ -75,6 +75,7 @@ typedef struct {
     const char *only_scene;  /* NULL: all */
     int quick;
     int fresh;               /* recompute the cached references */
+    int charts_only;         /* redraw the charts from the CSVs already in out_dir */
     FILE *summary;           /* the closing table, printed when everything is done */
 } bench_settings;
 

@@ -1,7 +1,7 @@
 /* gelview-bench: work-precision, convergence and stability of the integrators on the
  * paper's four scenes; CSVs and a summary, then the charts with gnuplot.
  *
- *     gelview-bench [--out DIR] [--quick] [--scene NAME] [--fresh]
+ *     gelview-bench [--out DIR] [--quick] [--scene NAME] [--fresh] [--charts-only]
  *
  * DIR (default media/bench) gets SCENE.csv, stability.csv, reference.csv, orders.csv, the
  * PNG charts and cache/ (the converged references). */
@@ -170,11 +170,12 @@ static int charts(const bench_settings *set)
 /* ---- the command */
 
 static const char USAGE[] =
-    "usage: gelview-bench [--out DIR] [--quick] [--scene NAME] [--fresh]\n"
+    "usage: gelview-bench [--out DIR] [--quick] [--scene NAME] [--fresh] [--charts-only]\n"
     "  --out DIR     where the CSVs, charts and cached references go (default media/bench)\n"
     "  --quick       tiny sweeps, one timed run each (a smoke test, not a measurement)\n"
     "  --scene NAME  only this scene (strong_acid_1d, weak_acid_1d, strong_acid, weak_acid)\n"
-    "  --fresh       recompute the cached converged references\n";
+    "  --fresh       recompute the cached converged references\n"
+    "  --charts-only redraw the charts from the CSVs in DIR\n";
 
 static int parse(int argc, char **argv, bench_settings *set)
 {
@@ -189,6 +190,8 @@ static int parse(int argc, char **argv, bench_settings *set)
             set->quick = 1;
         else if (!strcmp(argv[i], "--fresh"))
             set->fresh = 1;
+        else if (!strcmp(argv[i], "--charts-only"))
+            set->charts_only = 1;
         else
             return -1;
     }
@@ -233,6 +236,8 @@ int main(int argc, char **argv)
         fputs(USAGE, stderr);
         return 2;
     }
+    if (set.charts_only)
+        return charts(&set) == 0 ? 0 : 1;
     FILE *ref, *stab, *orders;
     double t0 = bench_seconds();
     set.summary = tmpfile();
