@@ -294,6 +294,7 @@ static void write_orders(const sweep_ctx *x, FILE *orders)
                 printf("  order of %-15s over %-5s: %.2f (%d points)\n", ms[i].name, sweeps[s], p, n);
             }
         }
+    fflush(orders);
 }
 
 static int grid_reference(const bench_scene *sc, const gel_config *base, bench_trace *tr)
