@@ -161,7 +161,7 @@ static int row_1d(sim *m, double *h, double *bcu, int check_negative)
 static int row_2d(sim *m, double *h, double *bcu, int check_negative)
 {
     gel2d_height_profile(m->s, h);
-    gel_fields2d f;
+    gel_fields f;
     gel_error err;
     if (gel2d_fields(m->s, &f, &err) != GEL_OK)
         return -1;
@@ -169,14 +169,14 @@ static int row_2d(sim *m, double *h, double *bcu, int check_negative)
     double sum = 0;
     for (size_t i = 0; i < ng; i++)
         for (size_t x = 0; x < nx; x++)
-            sum += f.z.width[i] * f.b[i * nx + x];
+            sum += f.z.width[i] * f.sp[GEL_SP_B][i * nx + x];
     *bcu = sum / (double)nx;
     const gel_config *c = m->cfg;
     int neg = check_negative &&
-              (bench_negative(f.b, ng * nx, NEG_REL_2D * bench_species_scale(c, GEL_FIELD_B)) ||
-               bench_negative(f.c, n * nx, NEG_REL_2D * bench_species_scale(c, GEL_FIELD_C)) ||
-               bench_negative(f.a, n * nx, NEG_REL_2D * bench_species_scale(c, GEL_FIELD_A)));
-    gel_fields2d_free(&f);
+              (bench_negative(f.sp[GEL_SP_B], ng * nx, NEG_REL_2D * bench_species_scale(c, GEL_FIELD_B)) ||
+               bench_negative(f.sp[GEL_SP_C], n * nx, NEG_REL_2D * bench_species_scale(c, GEL_FIELD_C)) ||
+               bench_negative(f.sp[GEL_SP_A], n * nx, NEG_REL_2D * bench_species_scale(c, GEL_FIELD_A)));
+    gel_fields_free(&f);
     return neg;
 }
 
