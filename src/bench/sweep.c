@@ -131,6 +131,8 @@ static const bench_row *memo_find(const sweep_ctx *x, const gel_config *cfg, ben
     return NULL;
 }
 
+enum { SLOW_POINT_S = 20 };
+
 /* The untimed run with the error measurement, then the timed runs if it succeeded. */
 static void measure(const sweep_ctx *x, const gel_config *cfg, bench_engine e, bench_row *row)
 {
@@ -164,6 +166,15 @@ static void measure(const sweep_ctx *x, const gel_config *cfg, bench_engine e, b
     o.trace = NULL;
     o.classify = 0;
     row->median_cpu_s = NAN;
+    if (r.ok && r.wall > SLOW_POINT_S) {
+        /* Timed once, by the measuring run itself: repeating a point this slow (2D Strang,
+         * ~0.8 s a step at nx = 128) would triple the sweep for a figure already far off
+         * the chart's fast end; its trace costs well under 1 % of such a run. */
+        row->runs = 1;
+        row->median_s = r.wall;
+        row->median_cpu_s = r.cpu;
+        return;
+    }
     for (row->runs = 0; r.ok && row->runs < runs; row->runs++) {
         (e == ENGINE_CVODE ? bench_run_cvode : bench_run)(&o, &r);
         w[row->runs] = r.wall;
