@@ -22,11 +22,11 @@ static float ax_y(const axes2 *a, double y)
 void gv_column_layout_get(const gv_canvas *c, int w, int h, const gv_scale *b_scale,
                           gv_column_layout *l)
 {
-    float u = c->unit, top = 2.4f * u, bottom = (float)h - 3.3f * u;
+    float u = c->unit, top = 2.4f * u, bottom = fmaxf(top, (float)h - 3.3f * u);
     float cx0 = 3.2f * u, cw = 0.06f * (float)w > 3 * u ? 0.06f * (float)w : 3 * u;
     float bx0 = cx0 + cw + 0.8f * u, span = bottom - top;
     float px0 = bx0 + u + gv_colorbar_extra(c, b_scale) + 6.0f * u, hx1 = (float)w - 1.0f * u;
-    float pw = (hx1 - px0 - 4.5f * u) / 2;
+    float pw = fmaxf(0, (hx1 - px0 - 4.5f * u) / 2);  /* empty, never inverted, panels */
     const float r[4][4] = {
         { cx0, top, cx0 + cw, bottom },
         { bx0, top + 0.1f * span, bx0 + u, bottom - 0.1f * span },

@@ -178,6 +178,11 @@ gel_status gv_draw_font(gv_draw *d, int slot, const gv_font *f, gel_error *err)
 {
     int w, h;
     const unsigned char *atlas = gv_font_atlas(f, &w, &h);
+    GLint max = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
+    if (w > max || h > max)
+        return gel_fail(err, GEL_EINVAL, NAN, "a font atlas of %dx%d texels is beyond this "
+                        "OpenGL's GL_MAX_TEXTURE_SIZE of %d", w, h, (int)max);
     if (!d->font[slot])
         glGenTextures(1, &d->font[slot]);
     glBindTexture(GL_TEXTURE_2D, d->font[slot]);
@@ -219,8 +224,8 @@ void gv_draw_clip(gv_draw *d, const float *r)
     /* GL's scissor box counts framebuffer pixels from the bottom */
     int x0 = (int)lroundf(r[0] * d->ss), x1 = (int)lroundf(r[2] * d->ss);
     int y0 = (int)lroundf((d->h - r[3]) * d->ss), y1 = (int)lroundf((d->h - r[1]) * d->ss);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(x0, y0, x1 - x0, y1 - y0);
+    glEnable(GL_SCISSOR_TEST);  /* an inverted box clips everything (GL refuses it) */
+    glScissor(x0, y0, x1 > x0 ? x1 - x0 : 0, y1 > y0 ? y1 - y0 : 0);
 }
 
 static void draw_batch(gv_draw *d, int k, const gv_batch *b)

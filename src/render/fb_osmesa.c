@@ -39,14 +39,11 @@ static gel_status bind(gv_fb *fb, gel_error *err)
     return GEL_OK;
 }
 
-/* The multisampled framebuffer object, if the GL has ss * ss samples; 0 if not (then
- * nothing is left behind). */
+/* The multisampled framebuffer object with ss * ss samples (can_multisample says the GL
+ * allows it); 0 if the GL still refuses it (then nothing is left behind). */
 static int multisample(gv_fb *fb)
 {
-    GLint max = 0, n = fb->ss * fb->ss;
-    glGetIntegerv(GL_MAX_SAMPLES, &max);
-    if (max < n)
-        return 0;
+    GLint n = fb->ss * fb->ss;
     glGenFramebuffers(1, &fb->fbo);
     glGenRenderbuffers(1, &fb->rb);
     glBindRenderbuffer(GL_RENDERBUFFER, fb->rb);
@@ -79,12 +76,62 @@ static gel_status open_buffer(gv_fb *fb, int bw, int bh, gel_error *err)
     return bind(fb, err);
 }
 
+/* The largest buffer side this context draws into: what OSMesa accepts as a buffer and
+ * GL_MAX_VIEWPORT_DIMS; *name gets the one that binds. */
+static int max_side(const char **name)
+{
+    GLint vp[2] = { 0, 0 };
+    int mw = 0, mh = 0;
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, vp);
+    OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &mw);
+    OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &mh);
+    int m = vp[0] < vp[1] ? vp[0] : vp[1];
+    *name = "GL_MAX_VIEWPORT_DIMS";
+    if (mw < m || mh < m) {
+        m = mw < mh ? mw : mh;
+        *name = "OSMESA_MAX_WIDTH/HEIGHT";
+    }
+    return m;
+}
+
+/* Whether a frame of w x h with ss * ss samples can be multisampled here: enough samples,
+ * and a renderbuffer that large (GL_MAX_SAMPLES, GL_MAX_RENDERBUFFER_SIZE). */
+static int can_multisample(const gv_fb *fb, int side)
+{
+    GLint samples = 0, rb = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &samples);
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &rb);
+    int big = fb->w > fb->h ? fb->w : fb->h;
+    return fb->ss > 1 && samples >= fb->ss * fb->ss && big <= rb && big <= side;
+}
+
+/* The context, current first on 1 x 1 pixels to read the GL's limits, then on the buffer
+ * the frame needs; a frame beyond the limits is refused, naming the limit. */
+static gel_status open_buffers(gv_fb *fb, gel_error *err)
+{
+    gel_status st = open_buffer(fb, 1, 1, err);
+    if (st != GEL_OK)
+        return st;
+    const char *limit;
+    int side = max_side(&limit);
+    if (can_multisample(fb, side)) {
+        if ((st = open_buffer(fb, fb->w, fb->h, err)) != GEL_OK || multisample(fb))
+            return st;
+    }
+    long bw = (long)fb->w * fb->ss, bh = (long)fb->h * fb->ss;
+    if (bw > side || bh > side)
+        return gel_fail(err, GEL_EINVAL, NAN, "frame %dx%d with %d samples per axis needs "
+                        "%ldx%ld pixels, beyond this OpenGL's %s of %d", fb->w, fb->h,
+                        fb->ss, bw, bh, limit, side);
+    return open_buffer(fb, (int)bw, (int)bh, err);
+}
+
 gel_status gv_fb_create(int w, int h, int ss, gv_fb **out, gel_error *err)
 {
     *out = NULL;
-    if (w < 1 || h < 1 || ss < 1 || ss > 8 || (long)w * ss > 16384 || (long)h * ss > 16384)
-        return gel_fail(err, GEL_EINVAL, NAN, "frame %dx%d with %d samples per axis is too "
-                        "large or empty", w, h, ss);
+    if (w < 1 || h < 1 || ss < 1 || ss > 8)
+        return gel_fail(err, GEL_EINVAL, NAN, "frame %dx%d with %d samples per axis is empty "
+                        "or has too many samples", w, h, ss);
     gv_fb *fb = calloc(1, sizeof *fb);
     if (!fb)
         return gel_fail(err, GEL_ENOMEM, NAN, "framebuffer: out of memory");
@@ -95,10 +142,7 @@ gel_status gv_fb_create(int w, int h, int ss, gv_fb **out, gel_error *err)
         return gel_fail(err, GEL_EINVAL, NAN, "OSMesa could not create an OpenGL 3.3 core "
                         "profile context");
     }
-    /* first w x h, which is all a multisampled frame needs; else the supersampled size */
-    gel_status st = open_buffer(fb, w, h, err);
-    if (st == GEL_OK && ss > 1 && !multisample(fb))
-        st = open_buffer(fb, w * ss, h * ss, err);
+    gel_status st = open_buffers(fb, err);
     if (st != GEL_OK) {
         gv_fb_destroy(&fb);
         return st;

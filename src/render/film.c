@@ -98,7 +98,9 @@ void gv_film_layout_get(const gv_canvas *c, int w, int h, const gv_film_style *s
     float left = gv_label_width(c, GV_FONT_SMALL, "1000H") + 2.6f * u;
     float right = 2.0f * u + (extra_g > extra_s ? extra_g : extra_s) + 0.4f * u;
     float top = 2.4f * u, bottom = 3.3f * u;
-    *l = (gv_film_layout){ .plot = { left, top, (float)w - right, (float)h - bottom } };
+    /* a frame too small for the decorations gets an empty plot, never an inverted one */
+    float x1 = fmaxf(left, (float)w - right), y1 = fmaxf(top, (float)h - bottom);
+    *l = (gv_film_layout){ .plot = { left, top, x1, y1 } };
     l->ymid = 0.5f * (l->plot[1] + l->plot[3]);
     float half = l->ymid - l->plot[1], bx = l->plot[2] + 1.0f * u;
     float sb[4] = { bx, l->plot[1] + 0.08f * half, bx + u, l->ymid - 0.08f * half };
@@ -399,6 +401,8 @@ static void draw_streamline(const flow_ctx *fl, const gv_streamline *l, gv_batch
 static int streamlines(const film_ctx *fc, const float *plot, gv_batch *b, float unit)
 {
     flow_ctx fl = { fc, fc->st->scale[GEL_RFIELD_SPEED].lo };
+    if (plot[2] - plot[0] < 1 || plot[3] - plot[1] < 1)
+        return 0;  /* no room for a line (and a zero spacing would never end) */
     gv_sl_opts o;
     gv_sl_defaults(&o, plot[0], plot[1], plot[2], plot[3]);
     o.spacing = fc->st->spacing * (plot[3] - plot[1]);

@@ -60,10 +60,14 @@ static int place(gv_font *f, FT_GlyphSlot s, glyph *g, int *x, int *y, int *shel
 
 static gel_status rasterize(gv_font *f, FT_Face face, int px, gel_error *err)
 {
-    /* shelves of glyphs no wider than px + 2 and no taller than 1.5 px (generous) */
-    f->aw = 1024;
-    int per_row = f->aw / (px + 2), rows = N_GLYPHS / per_row + 2;
-    f->ah = rows * (3 * px / 2 + 2);
+    /* shelves of glyphs no wider than px + 2 and no taller than 1.5 px (generous; below
+     * 8 px hinting rounds glyphs up by a pixel or two, so the shelves are sized for 8 px),
+     * about as many shelves as glyphs per shelf at large sizes, so that neither side of
+     * the atlas outgrows the GL's largest texture before the other */
+    int cell = px > 8 ? px : 8, square = (int)ceil(sqrt((double)N_GLYPHS)) * (cell + 2);
+    f->aw = square > 1024 ? square : 1024;
+    int per_row = f->aw / (cell + 2), rows = N_GLYPHS / per_row + 2;
+    f->ah = rows * (3 * cell / 2 + 2);
     f->atlas = calloc((size_t)f->aw * (size_t)f->ah, 1);
     if (!f->atlas)
         return gel_fail(err, GEL_ENOMEM, NAN, "font atlas: out of memory");

@@ -15,11 +15,16 @@ struct gv_renderer {
 };
 
 /* The layout unit (small font size) grows with the frame height: 14 px at 512 px, never
- * below 7 px so that small frames stay legible. */
-static float unit_for(int h)
+ * below 7 px so that small frames stay legible; but never more than the frame holds (the
+ * 1D view's decorations take about 20 units across, the film's about 6 down), so that a
+ * small or narrow frame keeps its plots, with smaller text, down to 1 px. */
+static float unit_for(int w, int h)
 {
     float u = roundf(0.0275f * (float)h);
-    return u < 7 ? 7 : u;
+    float fit = floorf(fminf((float)w / 40, (float)h / 16));
+    u = u < 7 ? 7 : u;
+    u = u < fit ? u : fit;
+    return u < 1 ? 1 : u;
 }
 
 static gel_status open_fonts(gv_renderer *r, const gv_search *fonts, gel_error *err)
@@ -53,7 +58,7 @@ gel_status gv_renderer_create(const gv_setup *s, gv_renderer **out, gel_error *e
         return gel_fail(err, GEL_ENOMEM, NAN, "renderer: out of memory");
     r->setup = *s;
     gv_canvas_init(&r->canvas);
-    r->canvas.unit = unit_for(s->height);
+    r->canvas.unit = unit_for(s->width, s->height);
     gv_search def;
     if (!s->shaders)
         gv_search_shaders(&def);
