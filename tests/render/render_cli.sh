@@ -60,5 +60,29 @@ run --headless "$presets/strong_acid_1d" --frames "$work/g" --set render.speed_m
 [ "$status" -eq 2 ] && grep -q "render.speed_min" "$work/err" || fail "speed range: $status $(cat "$work/err")"
 [ ! -e "$work/g" ] || fail "bad input created the frame directory"
 
+# Every size in the documented range 16..8192 renders (the layout shrinks its text to fit)
+# or is refused before the run because it is beyond this OpenGL's limits (supersampling
+# multiplies the size): exit 2, one line naming the limit, nothing written. Corners and odd
+# sizes, 1D and 2D; 8192x8192 works the same and is left out for time.
+png_size() { head -c 24 "$1" | tail -c 8 | od -An -tu1 | awk '{ print $1*16777216+$2*65536+$3*256+$4 "x" $5*16777216+$6*65536+$7*256+$8 }'; }
+for p in strong_acid_1d strong_acid; do
+    for case in 16x16:2 16x8192:2 8192x16:1 17x33:4 333x77:3 8192x16:4 16x8192:4; do
+        size=${case%:*} ss=${case#*:} d="$work/sweep-$p-$size-$ss"
+        mkdir "$d"
+        run --headless "$presets/$p" --until 0.01 --set grid.nx=16 --set render.supersample="$ss" \
+            --size "$size" --frames "$d" --csv "$d.csv" --quiet
+        what="$p --size $size, supersample $ss"
+        if [ "$status" -eq 0 ]; then
+            got=$(png_size "$d/frame_00000.png" 2>/dev/null)
+            [ "$got" = "$size" ] || fail "$what: frame is '$got'"
+        elif [ "$status" -eq 2 ]; then
+            [ "$(wc -l <"$work/err")" -eq 1 ] && grep -q "beyond this OpenGL's GL_MAX_[A-Z_]* of [0-9]" "$work/err" ||
+                fail "$what: refused with: $(cat "$work/err")"
+            [ ! -e "$d.csv" ] && [ -z "$(ls -A "$d")" ] || fail "$what: refused after writing"
+        else
+            fail "$what: exit $status: $(cat "$work/err")"
+        fi
+    done
+done
 [ "$failures" -eq 0 ] && echo "render_cli: all checks passed"
 exit $((failures != 0))
