@@ -11,6 +11,10 @@ if python3.found()
   endforeach
 endif
 
+# KLU's out-of-memory is reported as such (an allocator that fails, installed for one call).
+test('faults_klu_oom', executable('test_klu_oom', 'test_klu_oom.c', dependencies : [core_dep]),
+  suite : 'faults')
+
 # The checkpoint reader's fuzzer (clang builds only, like the preset fuzzer), 20 s here.
 if cc.get_id() == 'clang'
   fuzz_checkpoint = executable('fuzz_checkpoint',
