@@ -2,7 +2,8 @@
 # The control panel, end to end, in a detached tmux session of 100x30 with a shell in it:
 # start gelview, send keys, read the screen with capture-pane, check what it shows.
 # Usage: tui.sh GELVIEW PRESETS_DIR PRESET CASE
-# Cases: advance, pause, nudge, live, invalid, restart, write, resize, quit, ctrl_c, p.
+# Cases: advance, pause, nudge, live, invalid, restart, write, resize, quit, ctrl_c, p,
+# failed, fail_start, sigterm.
 # Each run has its own tmux server and directory (tests run in parallel) and removes both.
 # Every wait polls the screen and is bounded; the run fails with the screen it last saw.
 set -u
@@ -268,8 +269,53 @@ check_p() {
     quit_clean
 }
 
+# A run that fails (here the gel collapses at t = 0.21 with chi = 1000) shows as failed with
+# the time and the reason on the message line; the view keeps the last good output: no NaN,
+# no negative height shown as a value, and time stops.
+check_failed() {
+    start --set model.chi=1000
+    expect '(✖|X) failed' 20
+    expect 'run failed at t = [0-9.]+ τ: the gel collapsed: height h = -[0-9.e-]+ <= 0'
+    ! screen | grep -Eqi 'nan|running' || fail "NaN or 'running' on the screen"
+    local h; h=$(screen | sed -n 2p | grep -Eo '[-0-9.e]+ H ╮' | cut -d' ' -f1)
+    awk -v h="$h" 'BEGIN { exit !(h > 0) }' || fail "the plot shows h = '$h', not the last good h"
+    local t1; t1=$(sim_time)
+    sleep 0.5
+    [ "$(sim_time)" = "$t1" ] || fail "t went on after the failure"
+    quit_clean
+}
+
+# A run that fails at t = 0 (a NaN initial state) does not open the panel: the headless
+# run's message and exit status 1, and the shell back.
+check_fail_start() {
+    tmx new-session -d -x 100 -y 30 -c "$work" \
+        "env PS1='$PROMPT' LANG=C.UTF-8 LC_ALL=C.UTF-8 bash --norc --noprofile -i"
+    wait_for "tui-test" 10 || fail "no shell prompt"
+    keys "'$gelview' '$preset' --set grid.sup_first=1e-16; echo \"EXIT=\$?\"" Enter
+    wait_for '^EXIT=[0-9]+' 15 || { fail "gelview did not exit"; return; }
+    screen | grep -q '^EXIT=1$' || fail "exit status not 1"
+    screen | grep -Eq '^gelview: run failed at t = 0: non-finite state: ' || fail "no reason given"
+    ! screen | grep -Eq 'ESDIRK|parameters' || fail "panel left on the screen"
+}
+
+# SIGTERM to the panel: it gives the terminal back and exits 143, as the headless run does.
+check_sigterm() {
+    start
+    wait_time_above 0.02 10 || fail "t does not advance"
+    local shell pid
+    shell=$(tmx display-message -p '#{pane_pid}')
+    pid=$(pgrep -P "$shell" | head -1)
+    [ -n "$pid" ] || { fail "no gelview process under the shell $shell"; return; }
+    kill -TERM "$pid"
+    wait_for '^EXIT=[0-9]+' 10 || { fail "gelview did not exit on SIGTERM"; return; }
+    screen | grep -q '^EXIT=143$' || fail "exit status not 143"
+    wait_for "^tui-test\\$ *\$" 5 || fail "no shell prompt after SIGTERM"
+    ! screen | grep -Eq 'ESDIRK|parameters|⠀' || fail "panel left on the screen"
+}
+
 case $case in
-advance | pause | nudge | live | invalid | restart | write | resize | quit | ctrl_c | p)
+advance | pause | nudge | live | invalid | restart | write | resize | quit | ctrl_c | p | failed | \
+    fail_start | sigterm)
     "check_$case" ;;
 *) echo "unknown case $case"; exit 2 ;;
 esac

@@ -54,10 +54,10 @@ static void draw_status(const tui_app *a)
     tui_role state_role;
     snprintf(state_box, sizeof state_box, " %s ", state_text(a, &state_role));
     snprintf(t, sizeof t, "t = %.2f %s", a->view.out.t, tui_tau(a));
-    if (a->view.stats.steps > 0)
+    if (a->view.stats.steps > 0 && isfinite(a->view.stats.dt))
         snprintf(dt, sizeof dt, "dt %.3g", a->view.stats.dt);
     else
-        snprintf(dt, sizeof dt, "dt -");  /* no step taken yet */
+        snprintf(dt, sizeof dt, "dt -");  /* no step taken yet, or a failed one */
     format_rate(a->steps_per_s, rate, sizeof rate);
     tui_rate_label(a, pace, sizeof pace);
     const char *fields[] = { t, dt, "ESDIRK3(2)", rate, pace };

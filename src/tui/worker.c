@@ -154,13 +154,17 @@ static void do_step(tui_worker *w)
     gel_status st = gel_sim_advance(w->sim, t_next, &err);
     pthread_mutex_lock(&w->mu);
     w->view.busy = 0;
-    publish(w);
-    if (st != GEL_OK) {
-        w->view.state = TUI_FAILED;
-        note(w, TUI_NOTE_ERROR, "run failed at t = %.6g %s: %s (r restarts)",
-             isnan(err.t) ? w->view.out.t : err.t, tau(w),
-             err.msg[0] ? err.msg : gel_status_name(err.code));
+    if (st == GEL_OK) {
+        publish(w);
+        return;
     }
+    /* the view keeps the last good output, as the headless CSV keeps its rows: a failed
+     * state (NaN, a collapsed gel) is named on the message line, never shown as a value */
+    w->view.stats = *gel_sim_stats(w->sim);
+    w->view.state = TUI_FAILED;
+    note(w, TUI_NOTE_ERROR, "run failed at t = %.6g %s: %s (r restarts)",
+         isnan(err.t) ? w->view.out.t : err.t, tau(w),
+         err.msg[0] ? err.msg : gel_status_name(err.code));
 }
 
 /* Only the live parameters of the request are taken, over the simulation's own values:
