@@ -64,6 +64,8 @@ run --headless "$presets/strong_acid_1d" --frames "$work/g" --set render.speed_m
 # or is refused before the run because it is beyond this OpenGL's limits (supersampling
 # multiplies the size): exit 2, one line naming the limit, nothing written. Corners and odd
 # sizes, 1D and 2D; 8192x8192 works the same and is left out for time.
+# (Under LeakSanitizer, its list of the suppressions used would add lines to stderr.)
+export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}print_suppressions=0"
 png_size() { head -c 24 "$1" | tail -c 8 | od -An -tu1 | awk '{ print $1*16777216+$2*65536+$3*256+$4 "x" $5*16777216+$6*65536+$7*256+$8 }'; }
 for p in strong_acid_1d strong_acid; do
     for case in 16x16:2 16x8192:2 8192x16:1 17x33:4 333x77:3 8192x16:4 16x8192:4; do
