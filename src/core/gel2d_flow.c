@@ -182,9 +182,13 @@ static void synth_padded(const gel2d *s, const double *coef, int times_i, double
     fftw_execute_dft_c2r(s->adv_c2r, s->adv_spec, phys);
 }
 
-/* The flow at the end of the step just accepted, for the next step's advection. */
+/* The flow at the end of the step just accepted, for the next step's advection. Without
+ * advection nothing needs it (gel2d_fields takes the flow from the dense output), unless
+ * solver.flow_every_step asks (to measure its cost: README "The model each scene needs"). */
 void gel2d_update_flow(gel2d *s)
 {
+    if (!s->cfg.model.advection && !s->cfg.solver.flow_every_step)
+        return;
     int n = s->grid.n;
     double *vt = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
     double *vz = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
@@ -243,7 +247,7 @@ static void advect_species(gel2d *s, const double *y, int k, double *f)
 
 void gel2d_advection(gel2d *s, const double *y, double *f)
 {
-    if (!s->adv_on)
+    if (!s->adv_on || !s->cfg.model.advection)
         return;
     double t0 = gel2d_clock();
     for (int k = 0; k < s->ch->n_mobile; k++)

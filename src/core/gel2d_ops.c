@@ -135,6 +135,28 @@ static void emit_momentum(const gel2d *s, int j, double k, sink *sk)
     emit_form(sk, juz(s, j), -k * W * ta, &xz_a);
 }
 
+/* ---- the reduced film (model.lateral_mechanics = 0): each gel column has the 1D column's
+ * uniaxial mechanics, u_x = 0 and d/dz sigma_zz = 0 with the strain d_z u_z alone (no
+ * sigma_xz, no sigma_xx, no d_x u_x). The columns are then coupled only through what moves
+ * between them: lateral diffusion of copper and acid (-xi k^2, emit_diffusion), lateral
+ * seepage of solvent (Darcy's -k^2 p', kept in emit_darcy: q = -grad p' stays the 2D flow)
+ * and the advection by that flow. For k = 0 every term is the full model's, so a uniform
+ * front gives the same film (and the 1D column). Same unknowns: U is pinned to 0 by an
+ * identity row. */
+static void emit_momentum_uniaxial(const gel2d *s, int j, sink *sk)
+{
+    gel2d_emit(sk, jux(s, j), jux(s, j), 1.0);
+    lform zz_b = sigma_zz(s, j - 1, 0.0);
+    emit_form(sk, juz(s, j), -1.0, &zz_b);
+    if (j < s->ng) {
+        lform zz_a = sigma_zz(s, j, 0.0);
+        emit_form(sk, juz(s, j), 1.0, &zz_a);
+    }
+}
+
+/* The k that the gel's strain sees: none in the reduced film. */
+static double strain_k(const gel2d *s, double k) { return s->cfg.model.lateral_mechanics ? k : 0.0; }
+
 /* The top value p'(1) = sum of the stress terms of the mobile species at z = 1 (-nu c(1)
  * for the default chemistry), scaled by g, into row. */
 static void emit_top_pressure(const gel2d *s, int row, double g, sink *sk)
@@ -194,8 +216,12 @@ static void emit_linear(const gel2d *s, double k, sink *sk)
     emit_diffusion(s, k, sk);
     for (int i = 0; i < s->ng; i++)
         emit_darcy(s, i, k, sk);
-    for (int j = 1; j <= s->ng; j++)
-        emit_momentum(s, j, k, sk);
+    for (int j = 1; j <= s->ng; j++) {
+        if (s->cfg.model.lateral_mechanics)
+            emit_momentum(s, j, k, sk);
+        else
+            emit_momentum_uniaxial(s, j, sk);
+    }
 }
 
 /* Mass matrix: identity on the species; the strain on the pressure rows; zero on the
@@ -208,7 +234,7 @@ static void emit_mass(const gel2d *s, double k, sink *sk)
     for (int i = 0; i < s->ng; i++) {
         for (int q = s->ch->n_mobile; q < s->ch->n; q++)
             gel2d_emit(sk, jg(s, i, q), jg(s, i, q), 1.0);
-        lform e = strain(s, i, k);
+        lform e = strain(s, i, strain_k(s, k));
         emit_form(sk, jp(s, i), 1.0, &e);
     }
 }

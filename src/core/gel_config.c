@@ -11,7 +11,7 @@ void gel_config_defaults(gel_config *cfg)
         .gamma = 5.2389, .chi = 2.6194, .nu = 225.0, .K = 1000.0, .phi_p = 0.04,
         .phi_star = 0.036, .r = 1.25e4, .xi_c = 15.0, .xi_a = 750.0,
         .xi_c_sup = 25.0, .xi_a_sup = 750.0, .alpha = 770.0, .Lambda = 2500.0,
-        .poisson = 0.25,
+        .poisson = 0.25, .advection = 1, .lateral_mechanics = 1,
     };
     cfg->front = (gel_acid_front){ .phi_i = 0.006, .Gamma = 125.0, .z0 = 1.04,
                                    .dip_depth = 0.0, .dip_width = 0.02 };
@@ -22,7 +22,7 @@ void gel_config_defaults(gel_config *cfg)
     };
     cfg->solver = (gel_solver_opts){
         .rtol = 1e-4, .atol = 1e-8, .dt_init = 0.0, .dt_max = 0.0, .dt_min = 1e-12,
-        .fixed_dt = 0.0, .method = 0,
+        .fixed_dt = 0.0, .method = 0, .flow_every_step = 0,
     };
     cfg->run = (gel_run_opts){ .t_end = 12.0, .output_dt = 0.01 };
     cfg->render = (gel_render_opts){
@@ -55,6 +55,8 @@ static const gel_param_desc table[] = {
     { "model.alpha", "H", "supernatant height", D, OFF(model.alpha), 0, 1e6, 1, RESTART, 1 },
     { "model.Lambda", "H", "periodic length (2D only)", D, OFF(model.Lambda), 0, 1e7, 1, RESTART, 1 },
     { "model.poisson", "-", "Poisson ratio of the gel (2D only)", D, OFF(model.poisson), 0, 0.499, 0, LIVE, 1 },
+    { "model.advection", "-", "2D: 1 copper and acid advected by the flow, 0 not", I, OFF(model.advection), 0, 1, 0, LIVE, 0 },
+    { "model.lateral_mechanics", "-", "2D: 1 full Biot mechanics, 0 reduced film (uniaxial columns)", I, OFF(model.lateral_mechanics), 0, 1, 0, RESTART, 0 },
 
     { "acid.phi_i", "volume fraction", "acid far from the gel at t = 0 (1 M = 0.006)", D, OFF(front.phi_i), 0, 1, 0, RESTART, 1 },
     { "acid.Gamma", "1/zeta", "steepness of the initial tanh front", D, OFF(front.Gamma), 0, 1e7, 1, RESTART, 0 },
@@ -81,6 +83,7 @@ static const gel_param_desc table[] = {
 
     { "solver.fixed_dt", "tau", "constant step without error control (0: adaptive)", D, OFF(solver.fixed_dt), 0, 1e3, 0, LIVE, 0 },
     { "solver.method", "-", "time integrator: 0 esdirk32, 1 bdf1, 2 bdf2, 3 cn, 4 imex, 5 strang, 6 euler (1-6: fixed_dt > 0)", I, OFF(solver.method), 0, 6, 0, RESTART, 0 },
+    { "solver.flow_every_step", "-", "2D: 1 flow computed after every step, 0 only when advection needs it", I, OFF(solver.flow_every_step), 0, 1, 0, LIVE, 0 },
 
     { "run.t_end", "tau", "end of the run", D, OFF(run.t_end), 0, 1e6, 1, LIVE, 0 },
     { "run.output_dt", "tau", "interval between output rows", D, OFF(run.output_dt), 0, 1e6, 1, LIVE, 0 },

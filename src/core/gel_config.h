@@ -25,6 +25,10 @@ typedef struct {
     double alpha;     /* supernatant height / H */
     double Lambda;    /* periodic length / H (2D only) */
     double poisson;   /* Poisson ratio of the gel (2D only) */
+    /* Model options (2D only; README "The model each scene needs"): terms a scene may drop */
+    int advection;          /* 1: copper and acid are advected by the flow; 0: not */
+    int lateral_mechanics;  /* 1: full Biot mechanics per mode; 0: the reduced film (uniaxial
+                               columns coupled by lateral transport and the flow) */
 } gel_model;
 
 typedef struct {
@@ -58,6 +62,9 @@ typedef struct {
                            stability studies); 0: adaptive */
     int method;         /* time integrator, an ode_method code (ode.h): 0 the adaptive
                            ESDIRK3(2); the others need fixed_dt > 0 */
+    int flow_every_step; /* 2D: 1 computes the flow after every step even if advection is
+                            off; 0 only when advection uses it (fields take it from the
+                            dense output) */
 } gel_solver_opts;
 
 typedef struct {

@@ -18,6 +18,7 @@ physics_tests = {
   'film_convergence' : 'test_film_convergence.c',
   'biot_mode' : 'test_biot_mode.c',
   'film_jacobian' : 'test_film_jacobian.c',
+  'film_options' : 'test_film_options.c',
   'tracer_1d' : 'test_tracer.c',
 }
 foreach name, src : physics_tests
@@ -39,3 +40,8 @@ bench_2d = executable('bench_2d', 'bench_2d.c', bench_util, dependencies : [io_d
 benchmark('bench_2d', bench_2d,
   args : [meson.project_source_root() / 'presets' / 'strong_acid'],
   timeout : 1200)
+
+# The model each scene needs (README): not a test, and slow (about 20 min on a busy
+# 2-core machine). OMP_NUM_THREADS=1 build/tests/physics/model_effects presets [SCENE...]
+model_effects = executable('model_effects', 'model_effects.c', bench_util,
+  dependencies : [io_dep], include_directories : inc_tests)

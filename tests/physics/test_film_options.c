@@ -1,0 +1,127 @@
+/* The 2D film's model options (README "The model each scene needs"): their keys parse and
+ * range-check; the reduced film (model.lateral_mechanics = 0) stays near the full model on
+ * the strong scene and is the full model (and the 1D column) for a uniform front; dropping
+ * advection changes h by little; computing the flow every step changes nothing without
+ * advection. Small grids and short runs: the README's numbers come from model_effects. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "film_support.h"
+#include "support.h"
+
+enum { ROWS = 10 };
+static const double DT = 0.05; /* t <= 0.5 */
+
+/* h(x, t) at every x of nx, every DT up to ROWS DT. */
+static double *film_heights(const gel_config *cfg)
+{
+    int nx = cfg->grid.nx;
+    double *h = malloc(sizeof(double) * (size_t)(ROWS * nx));
+    if (!h)
+        exit(1);
+    gel2d *s = film_create_or_die(cfg);
+    for (int k = 0; k < ROWS; k++) {
+        film_advance_or_die(s, DT * (k + 1));
+        gel2d_height_profile(s, h + (size_t)k * nx);
+    }
+    gel2d_free(&s);
+    return h;
+}
+
+static double max_diff(const double *a, const double *b, int n)
+{
+    double d = 0;
+    for (int i = 0; i < n; i++)
+        d = fmax(d, fabs(a[i] - b[i]));
+    return d;
+}
+
+static double option_effect(gel_config a, gel_config b)
+{
+    double *ha = film_heights(&a), *hb = film_heights(&b);
+    double d = max_diff(ha, hb, ROWS * a.grid.nx);
+    free(ha);
+    free(hb);
+    return d;
+}
+
+static void check_keys(void)
+{
+    const char *keys[] = { "model.advection", "model.lateral_mechanics", "solver.flow_every_step" };
+    for (int i = 0; i < 3; i++) {
+        const gel_param_desc *d = gel_param_find(keys[i]);
+        gel_config c;
+        gel_error err;
+        gel_config_defaults(&c);
+        check(d != NULL, keys[i], d ? 1 : 0, "in the parameter table");
+        if (!d)
+            continue;
+        int ok = gel_param_set(&c, d, 0, &err) == GEL_OK && gel_param_get(&c, d) == 0 &&
+                 gel_param_set(&c, d, 1, &err) == GEL_OK && gel_param_get(&c, d) == 1;
+        int rejects = gel_param_set(&c, d, 2, &err) != GEL_OK && gel_param_set(&c, d, -1, &err) != GEL_OK &&
+                      gel_param_set(&c, d, 0.5, &err) != GEL_OK && gel_param_get(&c, d) == 1;
+        check(ok && rejects, keys[i], ok + rejects, "== 2 (takes 0 and 1, rejects 2, -1, 0.5)");
+    }
+}
+
+static void check_reduced_film(void)
+{
+    gel_config full = film_strong(16), reduced = full;
+    reduced.model.lateral_mechanics = 0;
+    double d = option_effect(full, reduced);
+    printf("reduced film against the full model, strong scene, nx = 16, t <= 0.5: max |dh| = %.3g\n", d);
+    check(d > 1e-9 && d <= 1e-4, "reduced film: max |dh| against the full model", d, "in (1e-9, 1e-4]");
+}
+
+/* A uniform front excites only the mean mode, where the reduced film's equations are the
+ * full model's: the same film to round-off, and the 1D column to the integrator's error. */
+static void check_reduced_uniform(void)
+{
+    gel_config full = film_strong(8);
+    full.front.dip_depth = 0;
+    gel_config reduced = full, col = full;
+    reduced.model.lateral_mechanics = 0;
+    col.dimension = 1;
+    double same = option_effect(full, reduced);
+    printf("uniform front, nx = 8, t <= 0.5: reduced against full film max |dh| = %.3g\n", same);
+    check(same <= 1e-10, "uniform front: reduced against full film", same, "<= 1e-10 (round-off)");
+    double *h2 = film_heights(&reduced), d = 0;
+    gel1d *c;
+    gel_error err;
+    if (gel1d_create(&col, &c, &err) != GEL_OK)
+        exit(1);
+    for (int k = 0; k < ROWS; k++) {
+        gel_outputs o;
+        if (gel1d_advance(c, DT * (k + 1), &err) != GEL_OK)
+            exit(1);
+        gel1d_outputs_get(c, &o);
+        for (int x = 0; x < full.grid.nx; x++)
+            d = fmax(d, fabs(o.h - h2[k * full.grid.nx + x]));
+    }
+    check(d <= 1e-5, "uniform front: max |h_reduced - h_1D|", d, "<= 1e-5");
+    gel1d_free(&c);
+    free(h2);
+}
+
+static void check_advection(void)
+{
+    gel_config on = film_strong(16), off = on;
+    off.model.advection = 0;
+    double d = option_effect(on, off);
+    printf("advection off, strong scene, nx = 16, t <= 0.5: max |dh| = %.3g\n", d);
+    check(d > 0 && d <= 1e-5, "advection off: max |dh|", d, "in (0, 1e-5]");
+    gel_config every = off;
+    every.solver.flow_every_step = 1;
+    double same = option_effect(off, every);
+    check(same == 0, "no advection: flow every step against lazily", same, "== 0");
+}
+
+int main(void)
+{
+    check_keys();
+    check_reduced_film();
+    check_reduced_uniform();
+    check_advection();
+    return checks_result();
+}
