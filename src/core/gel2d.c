@@ -17,6 +17,7 @@
  * traction on the gel (viscous stress and P, relative size 1/Pi = 4e-9) is neglected: the gel
  * sees a traction-free top (model.md). For k = 0 these equations are exactly the 1D column's
  * (whose u equation is their time integral), so a uniform front reproduces gel1d.
+ * model.lateral_mechanics = 0 swaps in the reduced film's uniaxial columns (gel2d_ops.c).
  *
  * The species, their diffusivities, stress moduli and reactions come from the chemistry
  * (species.h); c, a, b, beta name the default one's.
