@@ -4,8 +4,10 @@
  * output row, at the x points both runs share) and the median CPU and wall time of RUNS
  * paired repetitions (each repetition runs the reference and every variant back to back).
  *
- * usage: model_effects PRESET_DIR [SCENE...]   (scenes: strong_acid, weak_acid,
- * strong_acid_1d, weak_acid_1d; default all four). Run with OMP_NUM_THREADS=1. */
+ * usage: model_effects PRESET_DIR [SCENE[:T_END]...]   (scenes: strong_acid, weak_acid,
+ * strong_acid_1d, weak_acid_1d; default all four, strong_acid over t <= 3 and the others
+ * over their whole run). SCENE:T_END runs only the model options (a) and (f) of a film,
+ * once each, over t <= T_END. Run with OMP_NUM_THREADS=1. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -124,6 +126,22 @@ static int add(variant *v, int *n, const char *name, gel_config cfg, int ref)
     return (*n)++;
 }
 
+/* The model options only: what a preset can switch off. */
+static int option_variants(const gel_config *base, variant *v)
+{
+    int n = 0;
+    gel_config c = *base;
+    add(v, &n, "full model (reference)", c, 0);
+    c.model.advection = 0;
+    add(v, &n, "(a) no advection", c, 0);
+    c = *base;
+    c.model.lateral_mechanics = 0;
+    add(v, &n, "(f) reduced film", c, 0);
+    c.model.advection = 0;
+    add(v, &n, "(f) reduced film, no advection", c, 0);
+    return n;
+}
+
 static int film_variants(const gel_config *base, variant *v)
 {
     int n = 0;
@@ -182,11 +200,14 @@ static double loadavg(void)
     return l;
 }
 
-static void scene(const char *dir, const char *name)
+/* name is SCENE or SCENE:T_END (then the model options only, one run each). */
+static void scene(const char *dir, const char *arg)
 {
-    char path[512];
+    char path[512], name[128];
     preset p;
     preset_error perr;
+    const char *colon = strchr(arg, ':');
+    snprintf(name, sizeof name, "%.*s", colon ? (int)(colon - arg) : (int)strlen(arg), arg);
     snprintf(path, sizeof path, "%s/%s", dir, name);
     if (preset_init(&p, &perr) || preset_load(&p, path, &perr) || preset_check(&p, &perr)) {
         fprintf(stderr, "model_effects: %s\n", perr.msg);
@@ -194,12 +215,13 @@ static void scene(const char *dir, const char *name)
     }
     gel_config base = full_model(p.cfg);
     int two_d = base.dimension == 2, strong = strcmp(name, "strong_acid") == 0;
-    double t_end = strong ? 3.0 : base.run.t_end; /* the strong film: its first 3 tau */
+    double t_end = colon ? atof(colon + 1) : strong ? 3.0 : base.run.t_end;
     variant v[MAX_VARIANTS];
-    int n = two_d ? film_variants(&base, v) : column_variants(&base, v);
+    int n = !two_d ? column_variants(&base, v) : colon ? option_variants(&base, v) : film_variants(&base, v);
+    int runs = colon ? 1 : RUNS;
     record first[MAX_VARIANTS];
     double cpu[MAX_VARIANTS][RUNS], wall[MAX_VARIANTS][RUNS], load0 = loadavg();
-    for (int r = 0; r < RUNS; r++)
+    for (int r = 0; r < runs; r++)
         for (int i = 0; i < n; i++) {
             record x = run(&v[i].cfg, t_end);
             cpu[i][r] = x.cpu;
@@ -209,17 +231,17 @@ static void scene(const char *dir, const char *name)
             else
                 free(x.h);
         }
-    printf("\n%s, t <= %g, rtol %g (load average %.1f -> %.1f on %s)\n\n", name, t_end,
-           base.solver.rtol, load0, loadavg(), "2 cores");
+    printf("\n%s, t <= %g, rtol %g, %d run%s each (load average %.1f -> %.1f)\n\n", name, t_end,
+           base.solver.rtol, runs, runs > 1 ? "s" : "", load0, loadavg());
     printf("| term | compared with | max abs dh | CPU s | wall s | CPU ratio | steps |\n");
     printf("|---|---|---|---|---|---|---|\n");
     for (int i = 0; i < n; i++) {
         double ratio[RUNS];
-        for (int r = 0; r < RUNS; r++)
+        for (int r = 0; r < runs; r++)
             ratio[r] = cpu[i][r] / cpu[v[i].ref][r];
         double dh = i ? max_dh(&first[i], &first[v[i].ref]) : 0;
         printf("| %s | %s | %.2g | %.3g | %.3g | %.2f | %ld |\n", v[i].name, i ? v[v[i].ref].name : "-",
-               dh, bench_median(cpu[i], RUNS), bench_median(wall[i], RUNS), bench_median(ratio, RUNS),
+               dh, bench_median(cpu[i], runs), bench_median(wall[i], runs), bench_median(ratio, runs),
                first[i].steps);
     }
     for (int i = 0; i < n; i++)
