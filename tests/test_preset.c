@@ -250,6 +250,8 @@ static void test_shipped_presets(void)
     want.front.z0 = 1.04158;
     want.front.dip_depth = 0.03158;
     want.front.dip_width = 0.02;
+    want.model.advection = 0; /* the cheapest model within 1e-4 (README) */
+    want.model.lateral_mechanics = 0;
     load_shipped("strong_acid", &p);
     compare_configs(&p.cfg, &want, "strong_acid");
     load_shipped("weak_acid", &p);

@@ -187,8 +187,10 @@ static void synth_padded(const gel2d *s, const double *coef, int times_i, double
  * solver.flow_every_step asks (to measure its cost: README "The model each scene needs"). */
 void gel2d_update_flow(gel2d *s)
 {
-    if (!s->cfg.model.advection && !s->cfg.solver.flow_every_step)
+    if (!s->cfg.model.advection && !s->cfg.solver.flow_every_step) {
+        s->adv_on = 0; /* no current flow: advection switched on live starts after a step */
         return;
+    }
     int n = s->grid.n;
     double *vt = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
     double *vz = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);

@@ -7,7 +7,7 @@
  * usage: model_effects PRESET_DIR [SCENE[:T_END]...]   (scenes: strong_acid, weak_acid,
  * strong_acid_1d, weak_acid_1d; default all four, strong_acid over t <= 3 and the others
  * over their whole run). SCENE:T_END runs only the model options (a) and (f) of a film,
- * once each, over t <= T_END. Run with OMP_NUM_THREADS=1. */
+ * over t <= T_END. Run with OMP_NUM_THREADS=1. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -200,7 +200,7 @@ static double loadavg(void)
     return l;
 }
 
-/* name is SCENE or SCENE:T_END (then the model options only, one run each). */
+/* arg is SCENE or SCENE:T_END (then the model options only). */
 static void scene(const char *dir, const char *arg)
 {
     char path[512], name[128];
@@ -218,10 +218,9 @@ static void scene(const char *dir, const char *arg)
     double t_end = colon ? atof(colon + 1) : strong ? 3.0 : base.run.t_end;
     variant v[MAX_VARIANTS];
     int n = !two_d ? column_variants(&base, v) : colon ? option_variants(&base, v) : film_variants(&base, v);
-    int runs = colon ? 1 : RUNS;
     record first[MAX_VARIANTS];
     double cpu[MAX_VARIANTS][RUNS], wall[MAX_VARIANTS][RUNS], load0 = loadavg();
-    for (int r = 0; r < runs; r++)
+    for (int r = 0; r < RUNS; r++)
         for (int i = 0; i < n; i++) {
             record x = run(&v[i].cfg, t_end);
             cpu[i][r] = x.cpu;
@@ -231,17 +230,17 @@ static void scene(const char *dir, const char *arg)
             else
                 free(x.h);
         }
-    printf("\n%s, t <= %g, rtol %g, %d run%s each (load average %.1f -> %.1f)\n\n", name, t_end,
-           base.solver.rtol, runs, runs > 1 ? "s" : "", load0, loadavg());
+    printf("\n%s, t <= %g, rtol %g, %d runs each (load average %.1f -> %.1f)\n\n", name, t_end,
+           base.solver.rtol, RUNS, load0, loadavg());
     printf("| term | compared with | max abs dh | CPU s | wall s | CPU ratio | steps |\n");
     printf("|---|---|---|---|---|---|---|\n");
     for (int i = 0; i < n; i++) {
         double ratio[RUNS];
-        for (int r = 0; r < runs; r++)
+        for (int r = 0; r < RUNS; r++)
             ratio[r] = cpu[i][r] / cpu[v[i].ref][r];
         double dh = i ? max_dh(&first[i], &first[v[i].ref]) : 0;
         printf("| %s | %s | %.2g | %.3g | %.3g | %.2f | %ld |\n", v[i].name, i ? v[v[i].ref].name : "-",
-               dh, bench_median(cpu[i], runs), bench_median(wall[i], runs), bench_median(ratio, runs),
+               dh, bench_median(cpu[i], RUNS), bench_median(wall[i], RUNS), bench_median(ratio, RUNS),
                first[i].steps);
     }
     for (int i = 0; i < n; i++)
