@@ -41,7 +41,7 @@ benchmark('bench_2d', bench_2d,
   args : [meson.project_source_root() / 'presets' / 'strong_acid'],
   timeout : 1200)
 
-# The model each scene needs (README): not a test, and slow (about 20 min on a busy
-# 2-core machine). OMP_NUM_THREADS=1 build/tests/physics/model_effects presets [SCENE...]
+# The model each scene needs (README): not a test, and slow (about 5 min of CPU, 45 min on a
+# busy 2-core machine). OMP_NUM_THREADS=1 build/tests/physics/model_effects presets [SCENE...]
 model_effects = executable('model_effects', 'model_effects.c', bench_util,
   dependencies : [io_dep], include_directories : inc_tests)
