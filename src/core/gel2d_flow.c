@@ -161,9 +161,9 @@ gel_status gel2d_fields(const gel2d *s, gel_fields *f, gel_error *err)
  * the flow is taken from the end of the last accepted step and frozen over the next one
  * (first order in that lag). It is small: the fluid speed stays below 0.02 U0, cell Peclet
  * numbers below 0.1, which is why central face values are stable and the preconditioner can
- * leave it out. Measured on the strong-acid scene (nx = 128, t <= 3): switching it off
- * changes h by at most 1.7e-6, against 1.3e-4 for halving the modes. It is kept because the
- * model has it and it costs ~10 % of a step; a scene with faster flow would need it.
+ * leave it out. Measured (README "The model each scene needs"): switching it off
+ * (model.advection = 0) changes h by at most 1.7e-6 on the strong scene (t <= 3) and 8e-8 on
+ * the weak one, and saves 9-20 % of the run time; a scene with faster flow would need it.
  * Conservative: face fluxes telescope and d/dx has no mean mode. */
 
 /* Coefficients (2 nm parts of n values, times i if asked) to the padded physical grid. */
@@ -182,9 +182,15 @@ static void synth_padded(const gel2d *s, const double *coef, int times_i, double
     fftw_execute_dft_c2r(s->adv_c2r, s->adv_spec, phys);
 }
 
-/* The flow at the end of the step just accepted, for the next step's advection. */
+/* The flow at the end of the step just accepted, for the next step's advection. Without
+ * advection nothing needs it (gel2d_fields takes the flow from the dense output), unless
+ * solver.flow_every_step asks (to measure its cost: README "The model each scene needs"). */
 void gel2d_update_flow(gel2d *s)
 {
+    if (!s->cfg.model.advection && !s->cfg.solver.flow_every_step) {
+        s->adv_on = 0; /* no current flow: advection switched on live starts after a step */
+        return;
+    }
     int n = s->grid.n;
     double *vt = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
     double *vz = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
@@ -243,7 +249,7 @@ static void advect_species(gel2d *s, const double *y, int k, double *f)
 
 void gel2d_advection(gel2d *s, const double *y, double *f)
 {
-    if (!s->adv_on)
+    if (!s->adv_on || !s->cfg.model.advection)
         return;
     double t0 = gel2d_clock();
     for (int k = 0; k < s->ch->n_mobile; k++)
