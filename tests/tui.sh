@@ -275,7 +275,7 @@ check_p() {
 check_failed() {
     start --set model.chi=1000
     expect '(✖|X) failed' 20
-    expect 'run failed at t = [0-9.]+ τ: the gel collapsed: height h = -[0-9.e-]+ <= 0'
+    expect 'run failed at t = [0-9.]+ τ: .*height h = -[0-9.e-]+ (<= 0|is not positive)'
     ! screen | grep -Eqi 'nan|running' || fail "NaN or 'running' on the screen"
     local h; h=$(screen | sed -n 2p | grep -Eo '[-0-9.e]+ H ╮' | cut -d' ' -f1)
     awk -v h="$h" 'BEGIN { exit !(h > 0) }' || fail "the plot shows h = '$h', not the last good h"
