@@ -138,18 +138,22 @@ numeric)  # 4: a failed numerical state is a failure, with the time and the reas
     check "2D sup_first=1e-15: row 0 kept" eval '[ "$(wc -l <d.csv)" -eq 2 ]'
     ;;
 resume_row0)  # 5: resume exact from a checkpoint written at row 0 (killed before row 100)
-    run "$one_d" --until 3 --csv ref.csv --checkpoint ref.ck
-    "$gelview" --headless --quiet "$one_d" --until 3 --csv a.csv --checkpoint a.ck </dev/null &
+    # A slow run (a fine grid at a tight tolerance, ~0.4 s here) checkpointed only at row 0
+    # and the end, so that the kill always lands between the two.
+    slow=(--until 3 --set solver.rtol=1e-9 --set solver.atol=1e-13 --set grid.gel_cells=144
+          --checkpoint-every 1000000)
+    run "$one_d" "${slow[@]}" --csv ref.csv --checkpoint ref.ck
+    "$gelview" --headless --quiet "$one_d" "${slow[@]}" --csv a.csv --checkpoint a.ck </dev/null &
     pid=$!
     for _ in $(seq 2000); do [ -e a.ck ] && break; sleep 0.005; done
     kill -KILL $pid 2>/dev/null
     wait $pid
     check "killed run: checkpoint at row 0" eval '[ "$(sed -n "s/^row //p" a.ck)" = 0 ]'
     cp a.ck b.ck
-    run "$one_d" --until 3 --csv a.csv --resume a.ck
+    run "$one_d" "${slow[@]}" --csv a.csv --resume a.ck
     check "resumed from row 0: exit 0" status_is 0
     check "resumed from row 0: the CSV equals the uninterrupted run's" cmp ref.csv a.csv
-    run "$one_d" --until 3 --csv new.csv --resume b.ck
+    run "$one_d" "${slow[@]}" --csv new.csv --resume b.ck
     check "resumed from row 0 into a new CSV: header and rows 1.." eval \
         '[ "$(sed 2d ref.csv | md5sum)" = "$(md5sum <new.csv)" ]'
     ;;
