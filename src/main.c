@@ -419,7 +419,13 @@ static io_status run_loop(job *j, io_error *e)
         return st;
     for (long k = k0 + 1; output_time(r, k, &t); k++) {
         gel_error gerr;
-        if (advance(j, t, &gerr) != GEL_OK) {
+        gel_status ast = advance(j, t, &gerr);
+        if (ast == GEL_EINTR) { /* a signal during a long row: checkpoint where it stopped */
+            show_progress(j, gel_sim_time(j->s), r->t_end, 1);
+            io_error herr;
+            return adopt(e, run_hooks_interrupted(j->hooks, j->s, k - 1, j->csv, &herr), &herr);
+        }
+        if (ast != GEL_OK) {
             show_progress(j, gel_sim_time(j->s), r->t_end, 1);
             double when = isnan(gerr.t) ? gel_sim_time(j->s) : gerr.t;
             return io_fail(e, IO_EFAIL, "gelview: run failed at t = %.9g: %s", when,
@@ -610,6 +616,8 @@ static io_status run_job(const options *o, const preset *p, io_error *e)
     ho.csv = o->csv;
     if ((st = run_hooks_open(&ho, p, j.s, &j.hooks, &herr)))
         adopt(e, st, &herr);
+    else
+        gel_sim_set_stop_flag(j.s, run_hooks_stop_flag(j.hooks));
     if (st == IO_OK)
         st = open_render(o, &j, e);
     j.csv = run_hooks_csv(j.hooks);  /* a resumed run's CSV, opened for appending */

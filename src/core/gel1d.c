@@ -37,6 +37,7 @@ enum { F_U_TOP, F_BOUND_CU, F_BOUND_ACID, F_FREE_CU, F_FREE_ACID, F_P_INT, F_C_I
 
 struct gel1d {
     gel_config cfg;
+    const volatile sig_atomic_t *stop; /* the driver's stop request, or NULL */
     const gel_chemistry *ch;
     gel_chem_coefs co;    /* the chemistry's parameters on cfg */
     int role[GEL_SP_DEFAULT_COUNT]; /* where c, a, b, beta are in ch */
@@ -510,9 +511,22 @@ static void keep_output_state(gel1d *s)
     }
 }
 
+void gel1d_set_stop_flag(gel1d *s, const volatile sig_atomic_t *flag) { s->stop = flag; }
+
+/* The output time moves to where the integrator stands (the end of its last step). */
+static gel_status stop_here(gel1d *s, gel_error *err)
+{
+    s->t_out = ode_get_time(s->integ);
+    s->y_out_fresh = 0;
+    update_outputs(s);
+    return gel_fail(err, GEL_EINTR, s->t_out, "stopped on request at t = %.9g", s->t_out);
+}
+
 static gel_status step_to(gel1d *s, double t_target, double t_stop, gel_error *err)
 {
     while (ode_get_time(s->integ) < t_target) {
+        if (s->stop && *s->stop && ode_get_time(s->integ) > s->t_out)
+            return stop_here(s, err);
         keep_output_state(s);
         gel_status st = ode_step(s->integ, t_stop, err);
         if (st != GEL_OK)

@@ -7,6 +7,7 @@
 #ifndef GEL1D_H
 #define GEL1D_H
 
+#include <signal.h>
 #include <stddef.h>
 
 #include "explicit_limits.h"
@@ -38,6 +39,11 @@ gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err);
 gel_status gel1d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel1d **out,
                              gel_error *err);
 void gel1d_free(gel1d **s);
+
+/* A flag the driver sets (a signal handler, say) to stop a long advance between two steps:
+ * gel1d_advance then returns GEL_EINTR with the output time moved to the integrator's time,
+ * a consistent state to save or continue from. NULL: never stop early. */
+void gel1d_set_stop_flag(gel1d *s, const volatile sig_atomic_t *flag);
 
 /* Integrates to t_out >= the current output time, applying events on the way.
  * On failure the last good output state stays readable and err says when and why. */

@@ -573,9 +573,22 @@ static void restart(gel2d *s, const double *y, double t)
     update_outputs(s);
 }
 
+void gel2d_set_stop_flag(gel2d *s, const volatile sig_atomic_t *flag) { s->stop = flag; }
+
+/* The output time moves to where the integrator stands (the end of its last step). */
+static gel_status stop_here(gel2d *s, gel_error *err)
+{
+    s->t_out = ode_get_time(s->integ);
+    ode_interpolate(s->integ, s->t_out, s->y_out);
+    update_outputs(s);
+    return gel_fail(err, GEL_EINTR, s->t_out, "stopped on request at t = %.9g", s->t_out);
+}
+
 static gel_status step_to(gel2d *s, double t_target, double t_stop, gel_error *err)
 {
     while (ode_get_time(s->integ) < t_target) {
+        if (s->stop && *s->stop && ode_get_time(s->integ) > s->t_out)
+            return stop_here(s, err);
         gel_status st = ode_step(s->integ, t_stop, err);
         if (st != GEL_OK)
             return st;

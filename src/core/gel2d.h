@@ -7,6 +7,7 @@
 #ifndef GEL2D_H
 #define GEL2D_H
 
+#include <signal.h>
 #include <stddef.h>
 
 #include "explicit_limits.h"
@@ -26,6 +27,8 @@ gel_status gel2d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel
 void gel2d_free(gel2d **s);
 
 gel_status gel2d_advance(gel2d *s, double t_out, gel_error *err);
+/* As gel1d_set_stop_flag (gel1d.h). */
+void gel2d_set_stop_flag(gel2d *s, const volatile sig_atomic_t *flag);
 double gel2d_time(const gel2d *s);
 /* h, bound_cu, p_avg and c_interface in the centre band x/Lambda = 0.5 +- 1e-4; the totals
  * over the whole film per unit length (comparable with the 1D column's). */

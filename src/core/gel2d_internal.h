@@ -33,6 +33,7 @@ typedef struct {
 } sink;
 
 struct gel2d {
+    const volatile sig_atomic_t *stop; /* the driver's stop request, or NULL */
     gel_config cfg;
     const gel_chemistry *ch;
     gel_chem_coefs co;   /* the chemistry's parameters on cfg */

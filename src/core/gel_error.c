@@ -29,6 +29,7 @@ const char *gel_status_name(gel_status code)
     case GEL_ENEGATIVE: return "negative volume fraction";
     case GEL_EHEIGHT: return "gel height not positive";
     case GEL_EOSCILLATION: return "growing oscillation";
+    case GEL_EINTR: return "stopped between steps on request";
     }
     return "unknown error";
 }

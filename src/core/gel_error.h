@@ -17,7 +17,9 @@ typedef enum {
      * state invalid: */
     GEL_ENEGATIVE = -7,    /* a volume fraction below zero beyond round-off */
     GEL_EHEIGHT = -8,      /* the gel height is not positive */
-    GEL_EOSCILLATION = -9  /* the height oscillates from step to step with growing amplitude */
+    GEL_EOSCILLATION = -9, /* the height oscillates from step to step with growing amplitude */
+    GEL_EINTR = -10        /* the driver's stop flag was set: stopped between two steps, with
+                              the output time moved to where the integrator stands */
 } gel_status;
 
 typedef struct {

@@ -41,6 +41,14 @@ void gel_sim_free(gel_sim **ps)
     *ps = NULL;
 }
 
+void gel_sim_set_stop_flag(gel_sim *s, const volatile sig_atomic_t *flag)
+{
+    if (s->film)
+        gel2d_set_stop_flag(s->film, flag);
+    else
+        gel1d_set_stop_flag(s->column, flag);
+}
+
 gel_status gel_sim_advance(gel_sim *s, double t_out, gel_error *err)
 {
     gel_status st = s->film ? gel2d_advance(s->film, t_out, err)

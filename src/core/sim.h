@@ -5,6 +5,8 @@
 #ifndef SIM_H
 #define SIM_H
 
+#include <signal.h>
+
 #include "explicit_limits.h"
 #include "gel_config.h"
 #include "gel_error.h"
@@ -20,6 +22,10 @@ void gel_sim_free(gel_sim **s);
 /* Creating and advancing end with gel_sim_check: a state that fails it is an error (the
  * simulation keeps that state, so the caller can still show it). */
 gel_status gel_sim_advance(gel_sim *s, double t_out, gel_error *err);
+/* A flag the driver owns (set by a signal handler): while it is set, an advance stops
+ * between two steps with GEL_EINTR, the output time moved to the integrator's time (a state
+ * that checkpoints and continues like any other). NULL: never stop early. */
+void gel_sim_set_stop_flag(gel_sim *s, const volatile sig_atomic_t *flag);
 
 /* Whether the current state is one of the model's: every output and field finite (GEL_ENAN),
  * the gel height h > 0 and no volume fraction below -1e-3 (2D: averaged over x) (GEL_EHEIGHT, GEL_ENEGATIVE); err names the value,

@@ -135,15 +135,17 @@ static io_status check_csv(run_hooks *h, const char *file, const checkpoint *ck,
     return IO_OK;
 }
 
-/* Whether row k of the run r is at time t: k * output_dt, or t_end for its last row. */
+/* Whether a checkpoint filed under row k of the run r may be at time t: row k's time
+ * (k * output_dt, or t_end for its last row), or later but before row k + 1 when a signal
+ * stopped the solver between two steps of a long row (run_hooks_interrupted). */
 static int row_at(const gel_run_opts *r, long k, double t)
 {
     const double slack = 1e-9 * r->output_dt;
     double rows = r->t_end / r->output_dt;
     if (k < 0 || (double)k > rows + 2)
         return 0;
-    double tk = (double)k * r->output_dt;
-    return fabs(tk - t) <= slack * fmax(1.0, (double)k) ||
+    double tk = (double)k * r->output_dt, tol = slack * fmax(1.0, (double)k);
+    return (t >= tk - tol && t < fmin(tk + r->output_dt, r->t_end)) ||
            (t == r->t_end && tk >= t - slack && tk - r->output_dt < t);
 }
 
@@ -307,6 +309,15 @@ static io_status write_checkpoint(run_hooks *h, gel_sim *s, long k, FILE *csv, i
     return IO_OK;
 }
 
+/* The status and message of a stop by signal sig, with the checkpoint of row k written. */
+static io_status stopped(const run_hooks *h, const gel_sim *s, long k, int sig, io_error *err)
+{
+    return io_fail(err, sig == SIGINT ? IO_ESIGINT : IO_ESIGTERM, "stopped by %s at t = %.9g: "
+                   "checkpoint %s written (row %ld); --resume %s continues",
+                   sig == SIGINT ? "SIGINT" : "SIGTERM", gel_sim_time(s), h->ck_path, k,
+                   h->ck_path);
+}
+
 io_status run_hooks_row(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err)
 {
     if (!h)
@@ -323,10 +334,18 @@ io_status run_hooks_row(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *e
     io_status rc = write_checkpoint(h, s, k, csv, err);
     if (rc || !sig)
         return rc;
-    return io_fail(err, sig == SIGINT ? IO_ESIGINT : IO_ESIGTERM, "stopped by %s at t = %.9g: "
-                   "checkpoint %s written (row %ld); --resume %s continues",
-                   sig == SIGINT ? "SIGINT" : "SIGTERM", gel_sim_time(s), h->ck_path, k,
-                   h->ck_path);
+    return stopped(h, s, k, sig, err);
+}
+
+const volatile sig_atomic_t *run_hooks_stop_flag(const run_hooks *h)
+{
+    return h && h->signals_installed ? &stop_signal : NULL;
+}
+
+io_status run_hooks_interrupted(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err)
+{
+    io_status rc = write_checkpoint(h, s, k, csv, err);
+    return rc ? rc : stopped(h, s, k, stop_signal, err);
 }
 
 void run_hooks_close(run_hooks **ph)

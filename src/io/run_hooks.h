@@ -30,6 +30,7 @@
 #ifndef RUN_HOOKS_H
 #define RUN_HOOKS_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -62,6 +63,15 @@ FILE *run_hooks_csv(run_hooks *h);
  * IO_ESIGINT/IO_ESIGTERM after a signal (the checkpoint written) or IO_EFAIL on a write
  * error; err says what happened. */
 io_status run_hooks_row(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err);
+
+/* The flag the signal handlers set (NULL without --checkpoint: no handlers), for
+ * gel_sim_set_stop_flag, so that a long row stops between two steps. */
+const volatile sig_atomic_t *run_hooks_stop_flag(const run_hooks *h);
+
+/* After an advance stopped on that flag (GEL_EINTR) past row k, the last row written: the
+ * checkpoint of the state where the solver stopped, filed under row k (a resumed run
+ * continues from there to row k + 1). Returns the signal's status with its message. */
+io_status run_hooks_interrupted(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err);
 
 /* Restores the signal handlers; closes nothing of the caller's (the CSV from run_hooks_csv
  * is the caller's to close). */

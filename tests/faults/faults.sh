@@ -17,6 +17,17 @@ run() { timeout 120 "$gelview" --headless --quiet "$@" </dev/null >"$work/out" 2
 one_d=$presets/strong_acid_1d
 two_d=("$presets/strong_acid" --set grid.nx=8)
 skip() { echo "faults $case: skipped: $*"; exit 77; }
+same_rows() {  # same_rows A B TOL: same header, times and row count; values within TOL
+    "$python" - "$@" <<'PY'
+import csv, sys
+a, b = (list(csv.reader(open(f))) for f in sys.argv[1:3])
+tol = float(sys.argv[3])
+ok = len(a) == len(b) > 1 and a[0] == b[0] and all(x[0] == y[0] for x, y in zip(a[1:], b[1:]))
+ok = ok and all(abs(float(u) - float(v)) <= tol * max(1.0, abs(float(u)))
+                for x, y in zip(a[1:], b[1:]) for u, v in zip(x[1:-2], y[1:-2]))
+sys.exit(0 if ok else 1)
+PY
+}
 need_root() { [ "$(id -u)" = 0 ] || skip "needs root"; }
 mount_tmpfs() {  # mount_tmpfs DIR OPTIONS: a small file system of our own, unmounted on exit
     mkdir -p "$1"
@@ -216,7 +227,27 @@ signals)  # 7: a second SIGINT stops at once; the checkpoint then resumes exactl
     check "two SIGINTs: exit 130" status_is 130
     run "${args[@]}" --csv a.csv --resume a.ck
     check "resumed after two SIGINTs: exit 0" status_is 0
-    check "resumed after two SIGINTs: the CSV equals the uninterrupted run's" cmp ref.csv a.csv
+    # The first SIGINT stops between two steps and checkpoints there, unless the second one
+    # ends the process first (then the checkpoint is the last row's): the resumed rows equal
+    # the uninterrupted run's, to the tolerance a resumed solver's fresh Jacobian allows.
+    check "resumed after two SIGINTs: the rows of the uninterrupted run" same_rows ref.csv a.csv 1e-7
+    # 7: one SIGINT in a long row stops between steps (not at the row's end) and checkpoints
+    # the state there under the last row written; resuming continues to the same rows.
+    long=("$one_d" --until 3 --set run.output_dt=1.5 --set solver.rtol=1e-10
+          --set solver.atol=1e-14 --set grid.gel_cells=288)
+    run "${long[@]}" --csv lref.csv
+    "$gelview" --headless --quiet "${long[@]}" --csv l.csv --checkpoint l.ck </dev/null 2>err &
+    pid=$!
+    for _ in $(seq 2000); do [ -e l.ck ] && break; sleep 0.005; done
+    kill -INT $pid
+    wait $pid
+    status=$?
+    check "SIGINT in a long row: exit 130" status_is 130
+    check "SIGINT in a long row: checkpoint under row 0, between rows 0 and 1" eval \
+        '[ "$(sed -n "s/^row //p" l.ck)" = 0 ] && awk "/^time /{exit !(\$2 > 0 && \$2 < 1.5)}" l.ck'
+    run "${long[@]}" --csv l.csv --resume l.ck
+    check "SIGINT in a long row: resumed, exit 0" status_is 0
+    check "SIGINT in a long row: the rows of the uninterrupted run" same_rows lref.csv l.csv 1e-7
     ;;
 input)  # 8: the preset reader and messages refuse what they would misread
     printf '[run]\rt_end = 1\r' >cr
