@@ -272,6 +272,22 @@ static void initial_state(const gel1d *s, double *y)
 
 static void update_outputs(gel1d *s);
 
+/* The error control's view of what the user reads: the local error of h = 1 + u(top). The
+ * state's WRMS norm dilutes it over every unknown, and h's error over a run is about the sum
+ * of the local errors of the ~10 steps of the burst, hence a tenth of rtol relative to h
+ * (measured, test_accuracy_1d: chi 3x went from max |dh| 1.5e-4 to 6.8e-5 for 2 more steps;
+ * 0.3 was not enough, 0.03 costs 10 % more steps). */
+static const double H_TOL_SHARE = 0.1;
+
+static double output_error(void *ctx, const double *e, const double *y1, const double *y2,
+                           double rtol, double atol)
+{
+    const gel1d *s = ctx;
+    int top = iu(s, s->ng);
+    double h = 1.0 + fmax(fabs(y1[top]), fabs(y2[top]));
+    return fabs(e[top]) / (atol + H_TOL_SHARE * rtol * h);
+}
+
 /* Restarts the integrator at (y, t), which becomes the output state. */
 static void restart(gel1d *s, const double *y, double t)
 {
@@ -343,7 +359,8 @@ gel_status gel1d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel
         st = linsys_klu_init(&s->lin, &s->pattern, s, jac, err);
     }
     if (st == GEL_OK) {
-        ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .lin = linsys_klu_view(&s->lin) };
+        ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .lin = linsys_klu_view(&s->lin),
+                          .output_error = output_error };
         ode_opts o = ode_opts_from(&cfg->solver);
         st = ode_create(&p, &o, &s->stats, &s->integ, err);
     }

@@ -124,6 +124,14 @@ double ode_wrms(const ode_integrator *it, const double *v, const double *y1, con
     return worst;
 }
 
+double ode_error_norm(const ode_integrator *it, const double *e, const double *y1, const double *y2)
+{
+    double norm = ode_wrms(it, e, y1, y2);
+    if (!it->prob.output_error || isnan(norm)) /* fmax would drop a NaN */
+        return norm;
+    return fmax(norm, it->prob.output_error(it->prob.ctx, e, y1, y2, it->opts.rtol, it->opts.atol));
+}
+
 static double initial_step(ode_integrator *it)
 {
     if (it->opts.fixed_dt > 0)

@@ -64,6 +64,13 @@ typedef struct {
     /* Norms are the largest over this many equal blocks of components (0 or 1: one). */
     int norm_blocks;
     ode_linsys lin;
+    /* Optional: the local error e measured on what the user reads (linear functionals of
+     * the state such as the height), scaled so that 1 is the tolerance atol + rtol |F(y)|;
+     * y1, y2 are the step's end states. An adaptive step's error is the larger of this and
+     * the state's WRMS norm, which dilutes the error of a single output row over all the
+     * unknowns. NULL: the state's norm alone. */
+    double (*output_error)(void *ctx, const double *e, const double *y1, const double *y2,
+                           double rtol, double atol);
     /* Optional, for solver.method = imex and strang. One part of f; the reaction part must
      * only touch differential rows (rows where M is the identity). */
     void (*rhs_part)(void *ctx, ode_part part, const double *y, double *f);

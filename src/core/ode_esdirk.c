@@ -85,7 +85,7 @@ static double error_norm(ode_integrator *it, double dt)
             e += (table.b[j] - table.bhat[j]) * it->k[j][i];
         it->err[i] = dt * e;
     }
-    return ode_wrms(it, it->err, it->y, it->Y);
+    return ode_error_norm(it, it->err, it->y, it->Y);
 }
 
 /* Why the last attempt failed, for the message when the step size collapses. */

@@ -35,6 +35,8 @@ typedef struct {
 
 void ode_eval(ode_integrator *it, int part, const double *y, double *f);
 double ode_wrms(const ode_integrator *it, const double *v, const double *y1, const double *y2);
+/* The local error estimate's norm: the WRMS norm and the problem's output error, the larger. */
+double ode_error_norm(const ode_integrator *it, const double *e, const double *y1, const double *y2);
 /* Newton from it->Y with it->z; returns 1 on convergence (*st says why not when it is an
  * error of the linear solver). */
 int ode_newton(ode_integrator *it, const ode_newton_sys *ns, double gdt, gel_error *err,

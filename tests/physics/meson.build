@@ -19,6 +19,7 @@ physics_tests = {
   'biot_mode' : 'test_biot_mode.c',
   'film_jacobian' : 'test_film_jacobian.c',
   'tracer_1d' : 'test_tracer.c',
+  'accuracy_1d' : 'test_accuracy_1d.c',
 }
 foreach name, src : physics_tests
   exe = executable('test_' + name, src, dependencies : [support_dep])
