@@ -172,7 +172,7 @@ static void reaction_jv(gel2d *s, const double *v, double *f)
 static void apply_lists(const gel2d *s, int n, const int *rows, const int *cols, const double *vals,
                         const double *x, double *out)
 {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(s->tuner.threads)
     for (int m = 0; m < s->nm; m++) {
         const double *v = vals + (size_t)m * n;
         for (int im = 0; im < 2; im++) {
@@ -225,7 +225,7 @@ static gel_status factor_modes(gel2d *s, double gdt, gel_stats *st, gel_error *e
     long fulls = 0;
     int failed = -1;
     gel_error e_m = { 0 };
-#pragma omp parallel for schedule(static) reduction(+ : fulls)
+#pragma omp parallel for schedule(dynamic) reduction(+ : fulls) num_threads(s->tuner.threads)
     for (int m = 0; m < s->nm; m++) {
         int full = 0;
         gel_error e;
@@ -295,10 +295,12 @@ static gel_status precondition(void *ctx, double *x, gel_error *err)
     gel2d *s = ctx;
     double t0 = gel2d_clock();
     int failed = 0;
-#pragma omp parallel for schedule(static) reduction(| : failed)
+#pragma omp parallel for schedule(dynamic, 2) reduction(| : failed) num_threads(s->tuner.threads)
     for (int m = 0; m < s->nm; m++)
         failed |= sp_solver_solve_many(&s->prec[m], x + (size_t)(2 * m) * s->nb, 2, NULL) != GEL_OK;
-    s->timing.linear += gel2d_clock() - t0;
+    double t1 = gel2d_clock();
+    s->timing.linear += t1 - t0;
+    thread_tuner_record(&s->tuner, t1 - t0, 1.0); /* the most frequent parallel loop */
     if (failed)
         return gel_fail(err, GEL_ESOLVE, NAN, "gel2d: a mode's preconditioner solve failed");
     return GEL_OK;
@@ -642,6 +644,7 @@ gel_status gel2d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel
     s->cfg = *cfg;
     s->ch = ch;
     memcpy(s->role, role, sizeof role);
+    thread_tuner_init(&s->tuner, 0);
     st = build(s, err);
     if (st == GEL_OK && initial_state(s, s->y_out) != GEL_OK)
         st = gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");

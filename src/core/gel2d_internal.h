@@ -13,6 +13,7 @@
 #include "gel2d.h"
 #include "gmres.h"
 #include "sparse.h"
+#include "thread_tuner.h"
 
 /* The mechanics unknowns of a gel cell, after its species: offsets from ch->n. */
 enum { MECH_P, MECH_UX, MECH_UZ, N_MECH };
@@ -62,6 +63,7 @@ struct gel2d {
     double *dR;          /* n_dr ng lines: dR at the Newton solve's state, per physical point */
     gmres_work gm;
     double gdt_solve;
+    thread_tuner tuner;  /* threads of the per-mode loops, timed per Newton solve */
     unsigned char *mask;
     ode_integrator *integ;
     gel_stats stats;
