@@ -271,7 +271,7 @@ static gel_status setup(void *ctx, const double *y, int new_jac, double gdt, gel
     return factor_modes(s, gdt, st, err);
 }
 
-/* J x at the state of the last reaction_jacobian(). */
+/* J x at the state of the last reaction_jacobian() (for the Jacobian check). */
 static void jacobian_apply(gel2d *s, const double *x, double *Jx)
 {
     memset(Jx, 0, sizeof(double) * (size_t)s->n);
@@ -280,12 +280,59 @@ static void jacobian_apply(gel2d *s, const double *x, double *Jx)
     gel2d_advection(s, x, Jx); /* linear in the species: the flow is frozen over a step */
 }
 
+/* M - gdt L_k per mode in the preconditioner's pattern (duplicates merged), rebuilt when gdt
+ * changes (once a step): the Newton product then needs one sparse product per Krylov
+ * iteration instead of two list products and their scratch (measured: the list products were
+ * 29 % of the instructions of a 2D run). */
+static void newton_linear_values(gel2d *s, double gdt)
+{
+    if (gdt == s->nl_gdt)
+        return;
+    const int *slot = s->pat.slot;
+    int nnz = s->pat.nnz;
+#pragma omp parallel for schedule(static) num_threads(s->tuner.threads)
+    for (int m = 0; m < s->nm; m++) {
+        double *v = s->nlv + (size_t)m * nnz;
+        const double *Mv = s->Mv + (size_t)m * s->nM, *Lv = s->Lv + (size_t)m * s->nL;
+        memset(v, 0, sizeof(double) * (size_t)nnz);
+        for (int q = 0; q < s->nM; q++)
+            v[slot[q]] += Mv[q];
+        for (int q = 0; q < s->nL; q++)
+            v[slot[s->nM + q]] -= gdt * Lv[q];
+    }
+    s->nl_gdt = gdt;
+}
+
+/* out = (M - nl_gdt L_k) x for both parts of every mode (compressed columns). */
+static void newton_linear_apply(const gel2d *s, const double *x, double *out)
+{
+    const int *Ap = s->pat.Ap, *Ai = s->pat.Ai;
+#pragma omp parallel for schedule(static) num_threads(s->tuner.threads)
+    for (int m = 0; m < s->nm; m++) {
+        const double *v = s->nlv + (size_t)m * s->pat.nnz;
+        const double *x0 = x + (size_t)(2 * m) * s->nb, *x1 = x0 + s->nb;
+        double *o0 = out + (size_t)(2 * m) * s->nb, *o1 = o0 + s->nb;
+        memset(o0, 0, sizeof(double) * 2 * (size_t)s->nb);
+        for (int j = 0; j < s->nb; j++)
+            for (int p = Ap[j]; p < Ap[j + 1]; p++) {
+                o0[Ai[p]] += v[p] * x0[j];
+                o1[Ai[p]] += v[p] * x1[j];
+            }
+    }
+}
+
+/* (M - gdt J) x, J at the state of the last reaction_jacobian(): the linear part per mode,
+ * then the reactions and the advection (linear in the species: the flow is frozen over a
+ * step) in physical space. */
 static void newton_matrix_apply(void *ctx, const double *x, double *Ax)
 {
     gel2d *s = ctx;
     double *Jx = s->y_work;
-    jacobian_apply(s, x, Jx);
-    mass(s, x, Ax);
+    newton_linear_values(s, s->gdt_solve);
+    newton_linear_apply(s, x, Ax);
+    memset(Jx, 0, sizeof(double) * (size_t)s->n);
+    reaction_jv(s, x, Jx);
+    gel2d_advection(s, x, Jx);
     for (int i = 0; i < s->n; i++)
         Ax[i] -= s->gdt_solve * Jx[i];
 }
@@ -344,6 +391,9 @@ static gel_status build_solvers(gel2d *s, gel_error *err)
 {
     s->prec = calloc((size_t)s->nm, sizeof(sp_solver));
     if (!s->prec)
+        return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
+    s->nlv = malloc(sizeof(double) * (size_t)s->nm * (size_t)s->pat.nnz);
+    if (!s->nlv)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
     for (int m = 0; m < s->nm; m++) {
         gel_status st = sp_solver_init(&s->prec[m], &s->pat, err);
@@ -667,6 +717,7 @@ void gel2d_free(gel2d **ps)
     for (int m = 0; s->prec && m < s->nm; m++)
         sp_solver_free(&s->prec[m]);
     free(s->prec);
+    free(s->nlv);
     sp_pattern_free(&s->pat);
     gmres_free(&s->gm);
     if (s->c2r)
@@ -710,6 +761,7 @@ gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err)
     gel_chemistry_resolve(s->ch, &s->cfg, &s->co);
     gel_column_build(&s->col, &s->grid, &s->co);
     gel2d_refill_operators(s);
+    s->nl_gdt = 0;
     ode_opts o = ode_opts_from(&cfg->solver);
     ode_set_opts(s->integ, &o);
     restart(s, s->y_out, s->t_out);
@@ -806,6 +858,23 @@ static double kind_mismatch(const gel2d *s, const double *a, const double *b)
 
 /* The reactions are quadratic and the rest is linear, so centred differences are exact
  * up to rounding for any step: the step is the whole of v. */
+/* The Newton product (M - gdt J) v against M v - gdt (J v) from the lists. */
+static double newton_product_mismatch(gel2d *s, const double *v, const double *Jv)
+{
+    size_t n = (size_t)s->n;
+    double *a = malloc(sizeof(double) * n), *b = malloc(sizeof(double) * n), worst = -1;
+    if (a && b) {
+        s->gdt_solve = 0.01;
+        newton_matrix_apply(s, v, a);
+        mass(s, v, b);
+        for (size_t i = 0; i < n; i++)
+            b[i] -= s->gdt_solve * Jv[i];
+        worst = kind_mismatch(s, a, b);
+    }
+    free(a), free(b);
+    return worst;
+}
+
 double gel2d_jacobian_check(gel2d *s)
 {
     size_t n = (size_t)s->n;
@@ -824,7 +893,8 @@ double gel2d_jacobian_check(gel2d *s)
         rhs(s, y, fm);
         for (size_t i = 0; i < n; i++)
             fp[i] = 0.5 * (fp[i] - fm[i]);
-        worst = kind_mismatch(s, Jv, fp);
+        double newton = newton_product_mismatch(s, v, Jv);
+        worst = newton < 0 ? -1 : fmax(kind_mismatch(s, Jv, fp), newton);
     }
     free(y), free(v), free(Jv), free(fp), free(fm);
     return worst;

@@ -63,6 +63,8 @@ struct gel2d {
     double *dR;          /* n_dr ng lines: dR at the Newton solve's state, per physical point */
     gmres_work gm;
     double gdt_solve;
+    double *nlv;         /* nm x pat.nnz: M - nl_gdt L_k per mode (newton_linear_values) */
+    double nl_gdt;       /* 0: nlv not built for the current operators */
     thread_tuner tuner;  /* threads of the per-mode loops, timed per Newton solve */
     unsigned char *mask;
     ode_integrator *integ;
