@@ -27,8 +27,8 @@
  * points (quadratic products de-aliased by the 3/2 rule).
  *
  * Time: the ESDIRK integrator with the mass matrix; each Newton step is solved by GMRES on
- * the exact Jacobian (linear part per mode + reaction Jacobian in physical space),
- * preconditioned per mode by KLU factors of M - gdt (L_k + R), R the x-averaged reaction
+ * the Jacobian (linear part per mode + reaction Jacobian in physical space; the slow
+ * advection only in the residual), preconditioned per mode by KLU factors of M - gdt (L_k + R), R the x-averaged reaction
  * Jacobian: exact for a uniform front, close for the weakly perturbed one.
  *
  * Files: this one (state, reactions, the Newton solves, time stepping, outputs, checkpoints),
@@ -271,13 +271,15 @@ static gel_status setup(void *ctx, const double *y, int new_jac, double gdt, gel
     return factor_modes(s, gdt, st, err);
 }
 
-/* J x at the state of the last reaction_jacobian() (for the Jacobian check). */
-static void jacobian_apply(gel2d *s, const double *x, double *Jx)
+/* J x at the state of the last reaction_jacobian(), from the lists (for the checks); the
+ * advection is linear in the species (the flow is frozen over a step). */
+static void jacobian_apply(gel2d *s, const double *x, int advection, double *Jx)
 {
     memset(Jx, 0, sizeof(double) * (size_t)s->n);
     apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, x, Jx);
     reaction_jv(s, x, Jx);
-    gel2d_advection(s, x, Jx); /* linear in the species: the flow is frozen over a step */
+    if (advection)
+        gel2d_advection(s, x, Jx);
 }
 
 /* M - gdt L_k per mode in the preconditioner's pattern (duplicates merged), rebuilt when gdt
@@ -321,9 +323,11 @@ static void newton_linear_apply(const gel2d *s, const double *x, double *out)
     }
 }
 
-/* (M - gdt J) x, J at the state of the last reaction_jacobian(): the linear part per mode,
- * then the reactions and the advection (linear in the species: the flow is frozen over a
- * step) in physical space. */
+/* (M - gdt J) x, J at the state of the last reaction_jacobian() without the advection: the
+ * linear part per mode, then the reactions in physical space. The Newton matrix need not be
+ * exact (the residual has the advection): the flow is slow (cell Peclet numbers < 0.1), and
+ * leaving its six transforms per product out saved 20 % of a run's CPU time at the same
+ * Newton and Krylov iteration counts (strong_acid to t = 0.5; h within 1.3e-8). */
 static void newton_matrix_apply(void *ctx, const double *x, double *Ax)
 {
     gel2d *s = ctx;
@@ -332,7 +336,6 @@ static void newton_matrix_apply(void *ctx, const double *x, double *Ax)
     newton_linear_apply(s, x, Ax);
     memset(Jx, 0, sizeof(double) * (size_t)s->n);
     reaction_jv(s, x, Jx);
-    gel2d_advection(s, x, Jx);
     for (int i = 0; i < s->n; i++)
         Ax[i] -= s->gdt_solve * Jx[i];
 }
@@ -859,19 +862,21 @@ static double kind_mismatch(const gel2d *s, const double *a, const double *b)
 /* The reactions are quadratic and the rest is linear, so centred differences are exact
  * up to rounding for any step: the step is the whole of v. */
 /* The Newton product (M - gdt J) v against M v - gdt (J v) from the lists. */
-static double newton_product_mismatch(gel2d *s, const double *v, const double *Jv)
+static double newton_product_mismatch(gel2d *s, const double *v)
 {
     size_t n = (size_t)s->n;
-    double *a = malloc(sizeof(double) * n), *b = malloc(sizeof(double) * n), worst = -1;
-    if (a && b) {
+    double *a = malloc(sizeof(double) * n), *b = malloc(sizeof(double) * n);
+    double *Jv = malloc(sizeof(double) * n), worst = -1;
+    if (a && b && Jv) {
         s->gdt_solve = 0.01;
         newton_matrix_apply(s, v, a);
+        jacobian_apply(s, v, 0, Jv);
         mass(s, v, b);
         for (size_t i = 0; i < n; i++)
             b[i] -= s->gdt_solve * Jv[i];
         worst = kind_mismatch(s, a, b);
     }
-    free(a), free(b);
+    free(a), free(b), free(Jv);
     return worst;
 }
 
@@ -884,7 +889,7 @@ double gel2d_jacobian_check(gel2d *s)
     if (y && v && Jv && fp && fm) {
         check_direction(s, s->y_out, v);
         reaction_jacobian(s, s->y_out);
-        jacobian_apply(s, v, Jv);
+        jacobian_apply(s, v, 1, Jv);
         for (size_t i = 0; i < n; i++)
             y[i] = s->y_out[i] + v[i];
         rhs(s, y, fp);
@@ -893,7 +898,7 @@ double gel2d_jacobian_check(gel2d *s)
         rhs(s, y, fm);
         for (size_t i = 0; i < n; i++)
             fp[i] = 0.5 * (fp[i] - fm[i]);
-        double newton = newton_product_mismatch(s, v, Jv);
+        double newton = newton_product_mismatch(s, v);
         worst = newton < 0 ? -1 : fmax(kind_mismatch(s, Jv, fp), newton);
     }
     free(y), free(v), free(Jv), free(fp), free(fm);
