@@ -1,10 +1,19 @@
 /* Benchmark of the 2D film (not a pass/fail test): a preset (presets/strong_acid) to t = 12
- * at its own resolution, outputs every run.output_dt as the command line does. Prints the
- * median wall time of 3 runs (each takes seconds), the work counters and where the time
- * goes (transforms, linear solves, reactions, the rest).  usage: bench_2d PRESET */
+ * at its own resolution, outputs every run.output_dt as the command line does. Prints paired
+ * runs, alternating one thread and the automatic choice (gel2d's thread tuner over all the
+ * cores), first on the machine as it is ("idle") and then with a competing busy process (a
+ * spinning child, killed afterwards): the median wall time of 3 pairs each, the work
+ * counters, and where the time goes (transforms, linear solves, reactions, the rest).
+ * usage: bench_2d PRESET */
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "bench_util.h"
 #include "gel2d.h"
@@ -49,6 +58,59 @@ static result run(const gel_config *cfg)
     return r;
 }
 
+/* A process that keeps one core busy until killed. */
+static pid_t start_spinner(void)
+{
+    pid_t pid = fork();
+    if (pid == 0) {
+        volatile unsigned long n = 0;
+        for (;;)
+            n++;
+    }
+    return pid;
+}
+
+static void stop_spinner(pid_t pid)
+{
+    if (pid > 0) {
+        kill(pid, SIGKILL);
+        waitpid(pid, NULL, 0);
+    }
+}
+
+static void set_threads(int n)
+{
+#ifdef _OPENMP
+    omp_set_num_threads(n);
+#else
+    (void)n;
+#endif
+}
+
+/* RUNS pairs alternating one thread and all cores; prints both medians, returns the
+ * automatic choice's median run in *best. */
+static void paired(const gel_config *cfg, const char *label, int cores, result *best)
+{
+    result r[2][RUNS];
+    double w[2][RUNS];
+    for (int i = 0; i < RUNS; i++)
+        for (int c = 0; c < 2; c++) {
+            set_threads(c ? cores : 1);
+            r[c][i] = run(cfg);
+            w[c][i] = r[c][i].wall;
+        }
+    for (int c = 0; c < 2; c++) {
+        double med = bench_median(w[c], RUNS);
+        printf("  %-5s %-10s median %.2f s (", label, c ? "auto" : "1 thread", med);
+        for (int i = 0; i < RUNS; i++)
+            printf("%s%.2f", i ? " " : "", w[c][i]);
+        printf(" s)\n");
+        for (int i = 0; c && i < RUNS; i++)
+            if (w[c][i] == med)
+                *best = r[c][i];
+    }
+}
+
 int main(int argc, char **argv)
 {
     preset p;
@@ -58,29 +120,21 @@ int main(int argc, char **argv)
         return 2;
     }
     p.cfg.run.t_end = 12.0;
-    result r[RUNS];
-    double w[RUNS];
-    for (int i = 0; i < RUNS; i++) {
-        r[i] = run(&p.cfg);
-        w[i] = r[i].wall;
-    }
-    double med = bench_median(w, RUNS);
-    const result *x = &r[0]; /* the breakdown of the median run */
-    for (int i = 0; i < RUNS; i++)
-        if (r[i].wall == med)
-            x = &r[i];
-    double other = x->wall - x->timing.transforms - x->timing.linear - x->timing.reactions;
-    printf("2D film %s: nx = %d (%d modes), %d+%d cells, rtol %g, to t = 12\n", argv[1], p.cfg.grid.nx,
-           p.cfg.grid.nx / 2, p.cfg.grid.gel_cells, p.cfg.grid.sup_cells, p.cfg.solver.rtol);
-    printf("  median wall time: %.2f s (%d runs:", med, RUNS);
-    for (int i = 0; i < RUNS; i++)
-        printf(" %.2f", r[i].wall);
-    printf(" s)\n");
+    int cores = (int)sysconf(_SC_NPROCESSORS_ONLN);
+    printf("2D film %s: nx = %d (%d modes), %d+%d cells, rtol %g, to t = 12; auto: up to %d threads\n",
+           argv[1], p.cfg.grid.nx, p.cfg.grid.nx / 2, p.cfg.grid.gel_cells, p.cfg.grid.sup_cells,
+           p.cfg.solver.rtol, cores);
+    result x = { 0 }, busy;
+    paired(&p.cfg, "idle", cores, &x);
+    pid_t spinner = start_spinner();
+    paired(&p.cfg, "busy", cores, &busy);
+    stop_spinner(spinner);
+    double other = x.wall - x.timing.transforms - x.timing.linear - x.timing.reactions;
     printf("  steps %ld (rejected %ld), Newton %ld, GMRES %ld, mode factorizations %ld + %ld refactor\n",
-           x->stats.steps, x->stats.rejected, x->stats.newton_iters, x->stats.krylov_iters,
-           x->stats.factorizations, x->stats.refactorizations);
-    printf("  breakdown of the median run (%.2f s): transforms %.2f s, linear solves %.2f s, reactions %.2f s, other %.2f s\n",
-           x->wall, x->timing.transforms, x->timing.linear, x->timing.reactions, other);
-    printf("  centre-band peak h = %.5f at t = %.2f\n", x->h_peak, x->t_peak);
+           x.stats.steps, x.stats.rejected, x.stats.newton_iters, x.stats.krylov_iters,
+           x.stats.factorizations, x.stats.refactorizations);
+    printf("  breakdown of the idle auto median run (%.2f s): transforms %.2f s, linear solves %.2f s, reactions %.2f s, other %.2f s\n",
+           x.wall, x.timing.transforms, x.timing.linear, x.timing.reactions, other);
+    printf("  centre-band peak h = %.5f at t = %.2f\n", x.h_peak, x.t_peak);
     return 0;
 }
