@@ -172,7 +172,7 @@ static void reaction_jv(gel2d *s, const double *v, double *f)
 static void apply_lists(const gel2d *s, int n, const int *rows, const int *cols, const double *vals,
                         const double *x, double *out)
 {
-#pragma omp parallel for schedule(static) num_threads(s->tuner.threads)
+#pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++) {
         const double *v = vals + (size_t)m * n;
         for (int im = 0; im < 2; im++) {
@@ -225,7 +225,7 @@ static gel_status factor_modes(gel2d *s, double gdt, gel_stats *st, gel_error *e
     long fulls = 0;
     int failed = -1;
     gel_error e_m = { 0 };
-#pragma omp parallel for schedule(dynamic) reduction(+ : fulls) num_threads(s->tuner.threads)
+#pragma omp parallel for schedule(dynamic) reduction(+ : fulls) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++) {
         int full = 0;
         gel_error e;
@@ -292,7 +292,7 @@ static void newton_linear_values(gel2d *s, double gdt)
         return;
     const int *slot = s->pat.slot;
     int nnz = s->pat.nnz;
-#pragma omp parallel for schedule(static) num_threads(s->tuner.threads)
+#pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++) {
         double *v = s->nlv + (size_t)m * nnz;
         const double *Mv = s->Mv + (size_t)m * s->nM, *Lv = s->Lv + (size_t)m * s->nL;
@@ -309,7 +309,7 @@ static void newton_linear_values(gel2d *s, double gdt)
 static void newton_linear_apply(const gel2d *s, const double *x, double *out)
 {
     const int *Ap = s->pat.Ap, *Ai = s->pat.Ai;
-#pragma omp parallel for schedule(static) num_threads(s->tuner.threads)
+#pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++) {
         const double *v = s->nlv + (size_t)m * s->pat.nnz;
         const double *x0 = x + (size_t)(2 * m) * s->nb, *x1 = x0 + s->nb;
@@ -345,7 +345,7 @@ static gel_status precondition(void *ctx, double *x, gel_error *err)
     gel2d *s = ctx;
     double t0 = gel2d_clock();
     int failed = 0;
-#pragma omp parallel for schedule(dynamic, 2) reduction(| : failed) num_threads(s->tuner.threads)
+#pragma omp parallel for schedule(dynamic, 2) reduction(| : failed) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++)
         failed |= sp_solver_solve_many(&s->prec[m], x + (size_t)(2 * m) * s->nb, 2, NULL) != GEL_OK;
     double t1 = gel2d_clock();
@@ -368,6 +368,30 @@ static gel_status solve(void *ctx, const double *Y, double gdt, double *b, gel_s
     st->solves += iters + 1;
     st->krylov_iters += iters;
     return r;
+}
+
+/* ---- the error control's view of what the user reads: the local error of the height
+ * h(x) = 1 + u_z(x, 1) at the nx points, at most a tenth of rtol relative to the mean height
+ * (as in gel1d, where that share was measured). */
+
+static const double H_TOL_SHARE = 0.1;
+
+static double output_error(void *ctx, const double *e, const double *y1, const double *y2,
+                           double rtol, double atol)
+{
+    const gel2d *s = ctx;
+    int top = juz(s, s->ng);
+    double worst = 0, h = 1.0 + fmax(fabs(y1[top]), fabs(y2[top])); /* mode 0: the mean */
+    for (int x = 0; x < s->nx; x++) {
+        double v = 0;
+        for (int m = 0; m < s->nm; m++) {
+            size_t q = (size_t)m * s->nx + x;
+            double re = e[(size_t)(2 * m) * s->nb + top], im = e[(size_t)(2 * m + 1) * s->nb + top];
+            v += (m ? 2.0 : 1.0) * (re * s->trig_cos[q] - im * s->trig_sin[q]);
+        }
+        worst = fmax(worst, fabs(v));
+    }
+    return worst / (atol + H_TOL_SHARE * rtol * h);
 }
 
 /* ---- set-up */
@@ -668,7 +692,7 @@ static gel_status build(gel2d *s, gel_error *err)
     if (st != GEL_OK)
         return st;
     ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .mass = mass, .norm_mask = s->mask,
-                      .norm_blocks = 2 * s->nm,
+                      .norm_blocks = 2 * s->nm, .output_error = output_error,
                       .lin = { .ctx = s, .setup = setup, .solve = solve } };
     ode_opts o = ode_opts_from(&s->cfg.solver);
     return ode_create(&p, &o, &s->stats, &s->integ, err);

@@ -1,6 +1,4 @@
 #include "thread_tuner.h"
-#include <stdio.h>
-#include <stdlib.h>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -33,11 +31,11 @@ void thread_tuner_init(thread_tuner *t, int max)
         start_probe(t);
 }
 
-/* After two samples of each, a factor of two settles it: the slower count's samples are
- * the measurement's cost, and under load they are ~10x the faster one's. */
+/* After two units of each, a factor of two settles it: the slower count's units are the
+ * measurement's cost, and under load they are ~10x the faster one's. */
 static int clear_winner(const thread_tuner *t)
 {
-    if (t->work[0] < 2 || t->work[1] < 2 || t->threads != t->max)
+    if (t->work[0] < 2 || t->work[1] < 2)
         return 0;
     double ratio = (t->sum[1] / t->work[1]) / (t->sum[0] / t->work[0]);
     return ratio > CLEAR || ratio < 1.0 / CLEAR;
@@ -53,7 +51,6 @@ static void finish_probe(thread_tuner *t)
     else
         t->period = PERIOD_MIN;
     t->choice = t->threads = threads;
-    if (getenv("TUNER_DEBUG")) fprintf(stderr, "tuner: one %.3g ms all %.3g ms -> %d (period %d)\n", 1e3*one, 1e3*all, threads, t->period);
     t->kept_cost = t->recent = all < one ? all : one;
     t->kept = 0;
     t->probing = 0;

@@ -3,8 +3,10 @@
  * is read once, at load), so with a competing process on a core a preempted thread stalls
  * every region and two threads ran 1-6x slower than one. The tuner times short units of
  * work (e.g. one preconditioner application) alternately with each count, keeps the one
- * with the lower mean cost, and measures again after a while or as soon as the kept count's cost per unit
- * grows, so it follows a machine whose load changes. Per-instance state, no globals. */
+ * with the lower mean cost, and measures again after a while (the interval doubles while
+ * the choice holds) or as soon as the threaded choice's cost per unit doubles, so it
+ * follows a machine whose load changes. Choosing the count never changes results when the
+ * work splits into independent pieces. Per-instance state, no globals. */
 #ifndef THREAD_TUNER_H
 #define THREAD_TUNER_H
 

@@ -105,8 +105,8 @@ static void paired(const gel_config *cfg, const char *label, int cores, result *
         for (int i = 0; i < RUNS; i++)
             printf("%s%.2f", i ? " " : "", w[c][i]);
         printf(" s)\n");
-        for (int i = 0; c && i < RUNS; i++)
-            if (w[c][i] == med)
+        for (int i = 0; c && i < RUNS; i++) /* bench_median sorts w: match the runs' own times */
+            if (r[c][i].wall == med)
                 *best = r[c][i];
     }
 }

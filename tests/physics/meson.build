@@ -20,6 +20,7 @@ physics_tests = {
   'film_jacobian' : 'test_film_jacobian.c',
   'tracer_1d' : 'test_tracer.c',
   'accuracy_1d' : 'test_accuracy_1d.c',
+  'thread_tuner' : 'test_thread_tuner.c',
 }
 foreach name, src : physics_tests
   exe = executable('test_' + name, src, dependencies : [support_dep])
