@@ -344,11 +344,17 @@ static gel_status precondition(void *ctx, double *x, gel_error *err)
 {
     gel2d *s = ctx;
     double t0 = gel2d_clock();
+    /* One unit: from the last preconditioner application to this one, a Krylov iteration
+     * with its serial parts (threads spinning between the loops slow those down: timing the
+     * loops alone chose two threads that lost 15 % on an idle machine). */
+    if (s->tuner_mark > 0)
+        thread_tuner_record(&s->tuner, t0 - s->tuner_mark, 1.0);
     int failed = 0;
 #pragma omp parallel for schedule(dynamic, 2) reduction(| : failed) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++)
         failed |= sp_solver_solve_many(&s->prec[m], x + (size_t)(2 * m) * s->nb, 2, NULL) != GEL_OK;
     s->timing.linear += gel2d_clock() - t0;
+    s->tuner_mark = t0;
     if (failed)
         return gel_fail(err, GEL_ESOLVE, NAN, "gel2d: a mode's preconditioner solve failed");
     return GEL_OK;
@@ -358,16 +364,11 @@ static gel_status solve(void *ctx, const double *Y, double gdt, double *b, gel_s
                         gel_error *err)
 {
     gel2d *s = ctx;
-    double t0 = gel2d_clock();
     reaction_jacobian(s, Y);
     s->gdt_solve = gdt;
     gmres_operator op = { .ctx = s, .apply = newton_matrix_apply, .precondition = precondition };
     int iters = 0;
     gel_status r = gmres_solve(&s->gm, &op, b, GMRES_RTOL, GMRES_RESTART, &iters, err);
-    /* The whole solve, serial parts too: threads spinning between the loops slow those down
-     * (timing the parallel loops alone chose two threads that lost 15 % on an idle machine).
-     * dR and the final product weigh about one Krylov iteration. */
-    thread_tuner_record(&s->tuner, gel2d_clock() - t0, iters + 2);
     st->solves += iters + 1;
     st->krylov_iters += iters;
     return r;

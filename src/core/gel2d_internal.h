@@ -65,7 +65,8 @@ struct gel2d {
     double gdt_solve;
     double *nlv;         /* nm x pat.nnz: M - nl_gdt L_k per mode (newton_linear_values) */
     double nl_gdt;       /* 0: nlv not built for the current operators */
-    thread_tuner tuner;  /* threads of the per-mode loops, timed per Newton solve */
+    thread_tuner tuner;  /* threads of the per-mode loops, timed per Krylov iteration */
+    double tuner_mark;   /* clock at the last preconditioner application */
     unsigned char *mask;
     ode_integrator *integ;
     gel_stats stats;

@@ -5,9 +5,9 @@
 #endif
 
 enum {
-    PERIOD_MIN = 32,   /* units between measurements after a change of choice */
-    PERIOD_MAX = 512,  /* at most (a measurement spends half its units on the slower count) */
-    DRIFT_MIN = 4,     /* units of the threaded choice before its drift counts */
+    PERIOD_MIN = 256,  /* units between measurements after a change of choice */
+    PERIOD_MAX = 4096, /* at most (a measurement spends half its units on the slower count) */
+    DRIFT_MIN = 16,    /* units of the threaded choice before its drift counts */
 };
 static const double DRIFT = 2.0;  /* re-measure when the threaded choice got this much slower */
 static const double CLEAR = 2.0;  /* a ratio of mean costs that ends a measurement early */
