@@ -378,11 +378,14 @@ static gel_status check_state(void *ctx, double t, const double *y, gel_error *e
     return st == GEL_OK ? check_oscillation(s, t, h, err) : st;
 }
 
+static double output_error(void *ctx, const double *e, const double *y1, const double *y2,
+                           double rtol, double atol);
+
 static gel_status create_integrator(gel1d *s, gel_error *err)
 {
     ode_opts o = ode_opts_from(&s->cfg.solver);
     ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .lin = linsys_klu_view(&s->lin),
-                      .check = check_state };
+                      .check = check_state, .output_error = output_error };
     if (o.method == ODE_IMEX || o.method == ODE_STRANG) {
         gel_status st = linsys_klu_init(&s->lin_transport, &s->pattern, s, jac_transport, err);
         if (st != GEL_OK)
@@ -397,6 +400,22 @@ static gel_status create_integrator(gel1d *s, gel_error *err)
 /* ---- life cycle */
 
 static void update_outputs(gel1d *s);
+
+/* The error control's view of what the user reads: the local error of h = 1 + u(top). The
+ * state's WRMS norm dilutes it over every unknown, and h's error over a run is about the sum
+ * of the local errors of the ~10 steps of the burst, hence a tenth of rtol relative to h
+ * (measured, test_accuracy_1d: chi 3x went from max |dh| 1.5e-4 to 6.8e-5 for 2 more steps;
+ * 0.3 was not enough, 0.03 costs 10 % more steps). */
+static const double H_TOL_SHARE = 0.1;
+
+static double output_error(void *ctx, const double *e, const double *y1, const double *y2,
+                           double rtol, double atol)
+{
+    const gel1d *s = ctx;
+    int top = iu(s, s->ng);
+    double h = 1.0 + fmax(fabs(y1[top]), fabs(y2[top]));
+    return fabs(e[top]) / (atol + H_TOL_SHARE * rtol * h);
+}
 
 /* Restarts the integrator at (y, t), which becomes the output state. */
 static void restart(gel1d *s, const double *y, double t)

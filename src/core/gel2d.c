@@ -28,8 +28,8 @@
  * points (quadratic products de-aliased by the 3/2 rule).
  *
  * Time: the ESDIRK integrator with the mass matrix; each Newton step is solved by GMRES on
- * the exact Jacobian (linear part per mode + reaction Jacobian in physical space),
- * preconditioned per mode by KLU factors of M - gdt (L_k + R), R the x-averaged reaction
+ * the Jacobian (linear part per mode + reaction Jacobian in physical space; the slow
+ * advection only in the residual), preconditioned per mode by KLU factors of M - gdt (L_k + R), R the x-averaged reaction
  * Jacobian: exact for a uniform front, close for the weakly perturbed one.
  *
  * Files: this one (state, reactions, the Newton solves, time stepping, outputs, checkpoints),
@@ -173,7 +173,7 @@ static void reaction_jv(gel2d *s, const double *v, double *f)
 static void apply_lists(const gel2d *s, int n, const int *rows, const int *cols, const double *vals,
                         const double *x, double *out)
 {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++) {
         const double *v = vals + (size_t)m * n;
         for (int im = 0; im < 2; im++) {
@@ -226,7 +226,7 @@ static gel_status factor_modes(gel2d *s, double gdt, gel_stats *st, gel_error *e
     long fulls = 0;
     int failed = -1;
     gel_error e_m = { 0 };
-#pragma omp parallel for schedule(static) reduction(+ : fulls)
+#pragma omp parallel for schedule(dynamic) reduction(+ : fulls) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++) {
         int full = 0;
         gel_error e;
@@ -272,22 +272,74 @@ static gel_status setup(void *ctx, const double *y, int new_jac, double gdt, gel
     return factor_modes(s, gdt, st, err);
 }
 
-/* J x at the state of the last reaction_jacobian(). */
-static void jacobian_apply(gel2d *s, const double *x, double *Jx)
+/* J x at the state of the last reaction_jacobian(), from the lists (for the checks); the
+ * advection is linear in the species (the flow is frozen over a step). */
+static void jacobian_apply(gel2d *s, const double *x, int advection, double *Jx)
 {
     memset(Jx, 0, sizeof(double) * (size_t)s->n);
     apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, x, Jx);
     if (!s->transport_only)
         reaction_jv(s, x, Jx);
-    gel2d_advection(s, x, Jx); /* linear in the species: the flow is frozen over a step */
+    if (advection)
+        gel2d_advection(s, x, Jx);
 }
 
+/* M - gdt L_k per mode in the preconditioner's pattern (duplicates merged), rebuilt when gdt
+ * changes (once a step): the Newton product then needs one sparse product per Krylov
+ * iteration instead of two list products and their scratch (measured: the list products were
+ * 29 % of the instructions of a 2D run). */
+static void newton_linear_values(gel2d *s, double gdt)
+{
+    if (gdt == s->nl_gdt)
+        return;
+    const int *slot = s->pat.slot;
+    int nnz = s->pat.nnz;
+#pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
+    for (int m = 0; m < s->nm; m++) {
+        double *v = s->nlv + (size_t)m * nnz;
+        const double *Mv = s->Mv + (size_t)m * s->nM, *Lv = s->Lv + (size_t)m * s->nL;
+        memset(v, 0, sizeof(double) * (size_t)nnz);
+        for (int q = 0; q < s->nM; q++)
+            v[slot[q]] += Mv[q];
+        for (int q = 0; q < s->nL; q++)
+            v[slot[s->nM + q]] -= gdt * Lv[q];
+    }
+    s->nl_gdt = gdt;
+}
+
+/* out = (M - nl_gdt L_k) x for both parts of every mode (compressed columns). */
+static void newton_linear_apply(const gel2d *s, const double *x, double *out)
+{
+    const int *Ap = s->pat.Ap, *Ai = s->pat.Ai;
+#pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
+    for (int m = 0; m < s->nm; m++) {
+        const double *v = s->nlv + (size_t)m * s->pat.nnz;
+        const double *x0 = x + (size_t)(2 * m) * s->nb, *x1 = x0 + s->nb;
+        double *o0 = out + (size_t)(2 * m) * s->nb, *o1 = o0 + s->nb;
+        memset(o0, 0, sizeof(double) * 2 * (size_t)s->nb);
+        for (int j = 0; j < s->nb; j++)
+            for (int p = Ap[j]; p < Ap[j + 1]; p++) {
+                o0[Ai[p]] += v[p] * x0[j];
+                o1[Ai[p]] += v[p] * x1[j];
+            }
+    }
+}
+
+/* (M - gdt J) x, J at the state of the last reaction_jacobian() without the advection: the
+ * linear part per mode, then the reactions in physical space. The Newton matrix need not be
+ * exact (the residual has the advection): the flow is slow (cell Peclet numbers < 0.1), and
+ * leaving its six transforms per product out saved 20 % of a run's CPU time at the same
+ * Newton and Krylov iteration counts (strong_acid to t = 0.5; h within 1.3e-8). */
 static void newton_matrix_apply(void *ctx, const double *x, double *Ax)
 {
     gel2d *s = ctx;
     double *Jx = s->y_work;
-    jacobian_apply(s, x, Jx);
-    mass(s, x, Ax);
+    newton_linear_values(s, s->gdt_solve);
+    newton_linear_apply(s, x, Ax);
+    if (s->transport_only) /* IMEX, Strang: M - gdt L_k alone */
+        return;
+    memset(Jx, 0, sizeof(double) * (size_t)s->n);
+    reaction_jv(s, x, Jx);
     for (int i = 0; i < s->n; i++)
         Ax[i] -= s->gdt_solve * Jx[i];
 }
@@ -296,11 +348,17 @@ static gel_status precondition(void *ctx, double *x, gel_error *err)
 {
     gel2d *s = ctx;
     double t0 = gel2d_clock();
+    /* One unit: from the last preconditioner application to this one, a Krylov iteration
+     * with its serial parts (threads spinning between the loops slow those down: timing the
+     * loops alone chose two threads that lost 15 % on an idle machine). */
+    if (s->tuner_mark > 0)
+        thread_tuner_record(&s->tuner, t0 - s->tuner_mark, 1.0);
     int failed = 0;
-#pragma omp parallel for schedule(static) reduction(| : failed)
+#pragma omp parallel for schedule(dynamic, 2) reduction(| : failed) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++)
         failed |= sp_solver_solve_many(&s->prec[m], x + (size_t)(2 * m) * s->nb, 2, NULL) != GEL_OK;
     s->timing.linear += gel2d_clock() - t0;
+    s->tuner_mark = t0;
     if (failed)
         return gel_fail(err, GEL_ESOLVE, NAN, "gel2d: a mode's preconditioner solve failed");
     return GEL_OK;
@@ -367,6 +425,30 @@ static ode_problem split_problem(gel2d *s, ode_problem p)
     return p;
 }
 
+/* ---- the error control's view of what the user reads: the local error of the height
+ * h(x) = 1 + u_z(x, 1) at the nx points, at most a tenth of rtol relative to the mean height
+ * (as in gel1d, where that share was measured). */
+
+static const double H_TOL_SHARE = 0.1;
+
+static double output_error(void *ctx, const double *e, const double *y1, const double *y2,
+                           double rtol, double atol)
+{
+    const gel2d *s = ctx;
+    int top = juz(s, s->ng);
+    double worst = 0, h = 1.0 + fmax(fabs(y1[top]), fabs(y2[top])); /* mode 0: the mean */
+    for (int x = 0; x < s->nx; x++) {
+        double v = 0;
+        for (int m = 0; m < s->nm; m++) {
+            size_t q = (size_t)m * s->nx + x;
+            double re = e[(size_t)(2 * m) * s->nb + top], im = e[(size_t)(2 * m + 1) * s->nb + top];
+            v += (m ? 2.0 : 1.0) * (re * s->trig_cos[q] - im * s->trig_sin[q]);
+        }
+        worst = fmax(worst, fabs(v));
+    }
+    return worst / (atol + H_TOL_SHARE * rtol * h);
+}
+
 /* ---- set-up */
 
 static gel_status check_config(const gel_config *cfg, gel_error *err)
@@ -391,6 +473,9 @@ static gel_status build_solvers(gel2d *s, gel_error *err)
 {
     s->prec = calloc((size_t)s->nm, sizeof(sp_solver));
     if (!s->prec)
+        return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
+    s->nlv = malloc(sizeof(double) * (size_t)s->nm * (size_t)s->pat.nnz);
+    if (!s->nlv)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
     for (int m = 0; m < s->nm; m++) {
         gel_status st = sp_solver_init(&s->prec[m], &s->pat, err);
@@ -675,7 +760,7 @@ static gel_status build(gel2d *s, gel_error *err)
     if (st != GEL_OK)
         return st;
     ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .mass = mass, .norm_mask = s->mask,
-                      .norm_blocks = 2 * s->nm,
+                      .norm_blocks = 2 * s->nm, .output_error = output_error,
                       .lin = { .ctx = s, .setup = setup, .solve = solve },
                       .check = gel2d_check_state };
     ode_opts o = ode_opts_from(&s->cfg.solver);
@@ -707,6 +792,7 @@ gel_status gel2d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel
     s->cfg = *cfg;
     s->ch = ch;
     memcpy(s->role, role, sizeof role);
+    thread_tuner_init(&s->tuner, 0);
     st = build(s, err);
     if (st == GEL_OK && initial_state(s, s->y_out) != GEL_OK)
         st = gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
@@ -729,6 +815,7 @@ void gel2d_free(gel2d **ps)
     for (int m = 0; s->prec && m < s->nm; m++)
         sp_solver_free(&s->prec[m]);
     free(s->prec);
+    free(s->nlv);
     sp_pattern_free(&s->pat);
     gmres_free(&s->gm);
     if (s->c2r)
@@ -773,6 +860,7 @@ gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err)
     gel_chemistry_resolve(s->ch, &s->cfg, &s->co);
     gel_column_build(&s->col, &s->grid, &s->co);
     gel2d_refill_operators(s);
+    s->nl_gdt = 0;
     ode_opts o = ode_opts_from(&cfg->solver);
     ode_set_opts(s->integ, &o);
     restart(s, s->y_out, s->t_out);
@@ -869,6 +957,25 @@ static double kind_mismatch(const gel2d *s, const double *a, const double *b)
 
 /* The reactions are quadratic and the rest is linear, so centred differences are exact
  * up to rounding for any step: the step is the whole of v. */
+/* The Newton product (M - gdt J) v against M v - gdt (J v) from the lists. */
+static double newton_product_mismatch(gel2d *s, const double *v)
+{
+    size_t n = (size_t)s->n;
+    double *a = malloc(sizeof(double) * n), *b = malloc(sizeof(double) * n);
+    double *Jv = malloc(sizeof(double) * n), worst = -1;
+    if (a && b && Jv) {
+        s->gdt_solve = 0.01;
+        newton_matrix_apply(s, v, a);
+        jacobian_apply(s, v, 0, Jv);
+        mass(s, v, b);
+        for (size_t i = 0; i < n; i++)
+            b[i] -= s->gdt_solve * Jv[i];
+        worst = kind_mismatch(s, a, b);
+    }
+    free(a), free(b), free(Jv);
+    return worst;
+}
+
 double gel2d_jacobian_check(gel2d *s)
 {
     size_t n = (size_t)s->n;
@@ -878,7 +985,7 @@ double gel2d_jacobian_check(gel2d *s)
     if (y && v && Jv && fp && fm) {
         check_direction(s, s->y_out, v);
         reaction_jacobian(s, s->y_out);
-        jacobian_apply(s, v, Jv);
+        jacobian_apply(s, v, 1, Jv);
         for (size_t i = 0; i < n; i++)
             y[i] = s->y_out[i] + v[i];
         rhs(s, y, fp);
@@ -887,7 +994,8 @@ double gel2d_jacobian_check(gel2d *s)
         rhs(s, y, fm);
         for (size_t i = 0; i < n; i++)
             fp[i] = 0.5 * (fp[i] - fm[i]);
-        worst = kind_mismatch(s, Jv, fp);
+        double newton = newton_product_mismatch(s, v);
+        worst = newton < 0 ? -1 : fmax(kind_mismatch(s, Jv, fp), newton);
     }
     free(y), free(v), free(Jv), free(fp), free(fm);
     return worst;

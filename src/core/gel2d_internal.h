@@ -14,6 +14,7 @@
 #include "gel2d.h"
 #include "gmres.h"
 #include "sparse.h"
+#include "thread_tuner.h"
 
 /* The mechanics unknowns of a gel cell, after its species: offsets from ch->n. */
 enum { MECH_P, MECH_UX, MECH_UZ, N_MECH };
@@ -64,6 +65,10 @@ struct gel2d {
     double *dR;          /* n_dr ng lines: dR at the Newton solve's state, per physical point */
     gmres_work gm;
     double gdt_solve;
+    double *nlv;         /* nm x pat.nnz: M - nl_gdt L_k per mode (newton_linear_values) */
+    double nl_gdt;       /* 0: nlv not built for the current operators */
+    thread_tuner tuner;  /* threads of the per-mode loops, timed per Krylov iteration */
+    double tuner_mark;   /* clock at the last preconditioner application */
     unsigned char *mask;
     ode_integrator *integ;
     gel_stats stats;

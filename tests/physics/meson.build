@@ -21,6 +21,8 @@ physics_tests = {
   'film_jacobian' : 'test_film_jacobian.c',
   'film_options' : 'test_film_options.c',
   'tracer_1d' : 'test_tracer.c',
+  'accuracy_1d' : 'test_accuracy_1d.c',
+  'thread_tuner' : 'test_thread_tuner.c',
 }
 foreach name, src : physics_tests
   exe = executable('test_' + name, src, dependencies : [support_dep])
