@@ -49,11 +49,20 @@ void gel_sim_set_stop_flag(gel_sim *s, const volatile sig_atomic_t *flag)
         gel1d_set_stop_flag(s->column, flag);
 }
 
+static gel_status check_outputs(const gel_outputs *o, gel_error *err);
+
 gel_status gel_sim_advance(gel_sim *s, double t_out, gel_error *err)
 {
     gel_status st = s->film ? gel2d_advance(s->film, t_out, err)
                             : gel1d_advance(s->column, t_out, err);
-    return st == GEL_OK ? gel_sim_check(s, err) : st;
+    if (st != GEL_OK)
+        return st;
+    /* Every accepted step has passed the solver's own state check (ode_problem.check);
+     * here only the outputs the driver writes, since the whole-field check builds a field
+     * snapshot (measured: 6 s of a 2D run's 8 s at 301 rows). */
+    gel_outputs o;
+    gel_sim_outputs(s, &o);
+    return check_outputs(&o, err);
 }
 
 /* ---- validity of a state ---- */

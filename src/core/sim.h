@@ -19,7 +19,8 @@ typedef struct gel_sim gel_sim;
 gel_status gel_sim_create(const gel_config *cfg, gel_sim **out, gel_error *err);
 void gel_sim_free(gel_sim **s);
 
-/* Creating and advancing end with gel_sim_check: a state that fails it is an error (the
+/* Creating ends with gel_sim_check and advancing with its check of the outputs (every step
+ * has passed the solver's check of its state): a state that fails is an error (the
  * simulation keeps that state, so the caller can still show it). */
 gel_status gel_sim_advance(gel_sim *s, double t_out, gel_error *err);
 /* A flag the driver owns (set by a signal handler): while it is set, an advance stops
