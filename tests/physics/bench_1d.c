@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "bench_util.h"
 #include "gel1d.h"
@@ -67,17 +68,26 @@ static gel_config refined(const gel_config *cfg)
 static double process_median(const char *gelview, const char *preset_path)
 {
     double w[RUNS];
-    char *argv[] = { (char *)gelview, "--headless", (char *)preset_path, "--csv", "/dev/null",
+    /* A regular file: gelview refuses devices as outputs (see README, faults). */
+    char csv[] = "/tmp/gelview-bench-XXXXXX";
+    int fd = mkstemp(csv);
+    if (fd < 0)
+        return NAN;
+    close(fd);
+    char *argv[] = { (char *)gelview, "--headless", (char *)preset_path, "--csv", csv,
                      "--quiet", NULL };
     for (int r = 0; r < RUNS; r++) {
         pid_t pid;
         int status;
         double t0 = bench_seconds();
         if (posix_spawn(&pid, gelview, NULL, NULL, argv, environ) != 0 ||
-            waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+            waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+            unlink(csv);
             return NAN;
+        }
         w[r] = bench_seconds() - t0;
     }
+    unlink(csv);
     return bench_median(w, RUNS);
 }
 
@@ -142,7 +152,7 @@ int main(int argc, char **argv)
            cfg.grid.gel_cells, cfg.grid.sup_cells, cfg.solver.rtol, cfg.solver.atol, cfg.run.t_end, rows + 1);
     printf("  median wall time in-process : %.2f ms (%d runs)\n", 1e3 * bench_median(w, RUNS), RUNS);
     if (argc > 2)
-        printf("  median whole gelview process: %.2f ms (%d runs, CSV to /dev/null)\n",
+        printf("  median whole gelview process: %.2f ms (%d runs, CSV to a file in /tmp)\n",
                1e3 * process_median(argv[2], argv[1]), RUNS);
     printf("  steps %ld (rejected %ld), Newton iterations %ld (failed stage solves %ld)\n", st.steps,
            st.rejected, st.newton_iters, st.newton_fails);
