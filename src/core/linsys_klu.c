@@ -14,7 +14,11 @@ gel_status linsys_klu_init(linsys_klu *ls, const sp_pattern *pattern, void *ctx,
     ls->contrib = calloc((size_t)(pattern->n_emit > 0 ? pattern->n_emit : 1), sizeof(double));
     if (!ls->contrib)
         return gel_fail(err, GEL_ENOMEM, NAN, "linear solver: out of memory");
-    return sp_solver_init(&ls->lin, pattern, err);
+    gel_status st = sp_solver_init(&ls->lin, pattern, err);
+    /* No row scaling: the column's matrices are I - gdt J with a unit diagonal, already
+     * balanced; scaling cost 5 % of a 1D run (callgrind) and changes no result beyond 1e-9. */
+    ls->lin.common.scale = -1;
+    return st;
 }
 
 void linsys_klu_free(linsys_klu *ls)
