@@ -101,12 +101,14 @@ static void emit(sink *sk, int row, int col, double v)
 static void rhs_diffusion(const gel1d *s, const double *y, double *f)
 {
     const double *w = s->grid.width;
-    for (int j = 0; j + 1 < s->grid.n; j++)
+    for (int j = 0; j + 1 < s->grid.n; j++) {
+        int l = isp(s, j, 0), r = isp(s, j + 1, 0); /* the mobile species lead every cell */
         for (int k = 0; k < s->ch->n_mobile; k++) {
-            double fl = s->col.T[k][j] * (y[isp(s, j + 1, k)] - y[isp(s, j, k)]);
-            f[isp(s, j, k)] += fl / w[j];
-            f[isp(s, j + 1, k)] -= fl / w[j + 1];
+            double fl = s->col.T[k][j] * (y[r + k] - y[l + k]);
+            f[l + k] += fl / w[j];
+            f[r + k] -= fl / w[j + 1];
         }
+    }
 }
 
 /* The species of a gel cell are contiguous, in the chemistry's order: react() reads them in place. */
