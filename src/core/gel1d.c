@@ -386,8 +386,12 @@ static double output_error(void *ctx, const double *e, const double *y1, const d
 static gel_status create_integrator(gel1d *s, gel_error *err)
 {
     ode_opts o = ode_opts_from(&s->cfg.solver);
+    /* Newton to the tolerance itself, and a fresh J after any stage needing a second
+     * iteration: 30 % fewer instructions than 0.1 and 2 (strong_acid_1d, callgrind), the
+     * accuracy test's errors unchanged within 10 %. */
     ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .lin = linsys_klu_view(&s->lin),
-                      .check = check_state, .output_error = output_error };
+                      .check = check_state, .output_error = output_error,
+                      .newton_kappa = 1.0, .slow_iters = 1 };
     if (o.method == ODE_IMEX || o.method == ODE_STRANG) {
         gel_status st = linsys_klu_init(&s->lin_transport, &s->pattern, s, jac_transport, err);
         if (st != GEL_OK)

@@ -199,6 +199,7 @@ int ode_newton(ode_integrator *it, const ode_newton_sys *ns, double gdt, gel_err
 {
     int n = it->prob.n;
     double prev = 0, eta = fmax(it->eta, 1e-10);
+    double kappa = ns->kappa > 0 ? ns->kappa : NEWTON_KAPPA;
     eta = pow(eta, 0.8);
     for (int m = 0; m < ns->max_iters; m++) {
         if (ns->full && m > 0 &&
@@ -221,7 +222,7 @@ int ode_newton(ode_integrator *it, const ode_newton_sys *ns, double gdt, gel_err
                 return 0;
             eta = theta / (1.0 - theta);
         }
-        if (eta * dn <= NEWTON_KAPPA || dn == 0.0) {
+        if (eta * dn <= kappa || dn == 0.0) {
             it->eta = eta;
             if (m + 1 > it->max_iters)
                 it->max_iters = m + 1;

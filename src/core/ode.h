@@ -84,6 +84,11 @@ typedef struct {
      * beyond its stability limit) as a failure naming t and the cause; ode_step returns it
      * (the step stays taken). */
     gel_status (*check)(void *ctx, double t, const double *y, gel_error *err);
+    /* Optional tuning of the adaptive method's Newton (0: the defaults 0.1 and 2): the
+     * iteration stops when its estimated error is this fraction of the tolerance, and a
+     * stage needing more than slow_iters iterations asks for a fresh Jacobian. */
+    double newton_kappa;
+    int slow_iters;
 } ode_problem;
 
 typedef struct {

@@ -26,7 +26,7 @@ const esdirk_table *esdirk_table_get(void) { return &table; }
 enum {
     NEWTON_MAXIT = 6,
     JAC_MAX_AGE = 20,   /* steps before a stale Jacobian is refreshed anyway */
-    SLOW_ITERS = 2,     /* a stage needing more Newton iterations asks for a fresh J: with
+    SLOW_ITERS = 2,     /* unless the problem says otherwise, a stage needing more Newton iterations asks for a fresh J: with
                            fast reactions J drifts within a few steps, and an analytic J plus a
                            refactorization costs about one extra iteration (measured) */
 };
@@ -35,7 +35,8 @@ static const double GDT_SLACK = 0.3;     /* refactor when gamma dt moved by more
 /* Makes sure M - gdt J is ready for this step; refreshes J when asked, slow or too old. */
 static gel_status prepare_matrix(ode_integrator *it, double gdt, int fresh_jac, gel_error *err)
 {
-    int stale = it->jac_age >= JAC_MAX_AGE || (it->jac_age > 0 && it->max_iters > SLOW_ITERS);
+    int slow = it->prob.slow_iters > 0 ? it->prob.slow_iters : SLOW_ITERS;
+    int stale = it->jac_age >= JAC_MAX_AGE || (it->jac_age > 0 && it->max_iters > slow);
     int new_jac = (fresh_jac && it->jac_age > 0) || !it->have_jac || stale;
     if (!new_jac && it->gdt_factored > 0 && fabs(gdt / it->gdt_factored - 1.0) <= GDT_SLACK)
         return GEL_OK;
@@ -76,7 +77,7 @@ static int run_stages(ode_integrator *it, double dt, gel_error *err, gel_status 
     int n = it->prob.n;
     double gdt = table.gamma * dt;
     const ode_newton_sys ns = { .part = ODE_PART_ALL, .lin = &it->prob.lin,
-                                .max_iters = NEWTON_MAXIT };
+                                .max_iters = NEWTON_MAXIT, .kappa = it->prob.newton_kappa };
     for (int s = 1; s < ESDIRK_STAGES; s++) {
         double w[4];
         int extra = extrapolation_weights(it, table.c[s], dt, w);

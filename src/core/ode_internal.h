@@ -31,6 +31,7 @@ typedef struct {
     const double *ex;       /* explicit term, NULL: none */
     int max_iters;
     int full;               /* 1: J re-evaluated at every iterate (after the first) */
+    double kappa;           /* stop at this fraction of the tolerance (0: NEWTON_KAPPA) */
 } ode_newton_sys;
 
 void ode_eval(ode_integrator *it, int part, const double *y, double *f);
