@@ -70,6 +70,36 @@ static int extrapolation_weights(const ode_integrator *it, double c, double dt, 
     return 1;
 }
 
+/* out = sum_{j < s} c[j] v[j], summed in j's order; one pass per term (the loops vectorize
+ * and the sums round exactly as term by term per component). */
+static void combine(double *out, const double *c, double *const *v, int s, int n)
+{
+    for (int i = 0; i < n; i++)
+        out[i] = c[0] * v[0][i];
+    for (int j = 1; j < s; j++)
+        for (int i = 0; i < n; i++)
+            out[i] += c[j] * v[j][i];
+}
+
+/* The stage's explicit part z = y + dt sum A[s][j] k[j] and the predictor of Y. */
+static void stage_start(ode_integrator *it, int s, double dt, double gdt)
+{
+    int n = it->prob.n;
+    double w[4], *z = it->z, *Y = it->Y;
+    combine(z, table.A[s], it->k, s, n);
+    for (int i = 0; i < n; i++)
+        z[i] = it->y[i] + dt * z[i];
+    if (extrapolation_weights(it, table.c[s], dt, w)) {
+        for (int i = 0; i < n; i++)
+            Y[i] = w[0] * it->y_old[i] + w[1] * it->f_old[i] + w[2] * it->y[i] +
+                   w[3] * it->k[0][i];
+    } else {
+        const double *kp = it->k[s - 1];
+        for (int i = 0; i < n; i++)
+            Y[i] = z[i] + gdt * kp[i];
+    }
+}
+
 /* Runs the implicit stages of a step of size dt. Returns 1 if every stage converged. The
  * last stage is the new state (stiffly accurate), k[3] its derivative (FSAL). */
 static int run_stages(ode_integrator *it, double dt, gel_error *err, gel_status *st)
@@ -79,17 +109,7 @@ static int run_stages(ode_integrator *it, double dt, gel_error *err, gel_status 
     const ode_newton_sys ns = { .part = ODE_PART_ALL, .lin = &it->prob.lin,
                                 .max_iters = NEWTON_MAXIT, .kappa = it->prob.newton_kappa };
     for (int s = 1; s < ESDIRK_STAGES; s++) {
-        double w[4];
-        int extra = extrapolation_weights(it, table.c[s], dt, w);
-        for (int i = 0; i < n; i++) {
-            double acc = 0;
-            for (int j = 0; j < s; j++)
-                acc += table.A[s][j] * it->k[j][i];
-            it->z[i] = it->y[i] + dt * acc;
-            it->Y[i] = extra ? w[0] * it->y_old[i] + w[1] * it->f_old[i] + w[2] * it->y[i] +
-                                   w[3] * it->k[0][i]
-                             : it->z[i] + gdt * it->k[s - 1][i];
-        }
+        stage_start(it, s, dt, gdt);
         if (!ode_newton(it, &ns, gdt, err, st))
             return 0;
         /* The stage derivative from the converged Y, not f(Y): f would amplify the Newton
@@ -103,12 +123,12 @@ static int run_stages(ode_integrator *it, double dt, gel_error *err, gel_status 
 static double error_norm(ode_integrator *it, double dt)
 {
     int n = it->prob.n;
-    for (int i = 0; i < n; i++) {
-        double e = 0;
-        for (int j = 0; j < ESDIRK_STAGES; j++)
-            e += (table.b[j] - table.bhat[j]) * it->k[j][i];
-        it->err[i] = dt * e;
-    }
+    double d[ESDIRK_STAGES];
+    for (int j = 0; j < ESDIRK_STAGES; j++)
+        d[j] = table.b[j] - table.bhat[j];
+    combine(it->err, d, it->k, ESDIRK_STAGES, n);
+    for (int i = 0; i < n; i++)
+        it->err[i] *= dt;
     return ode_error_norm(it, it->err, it->y, it->Y);
 }
 
