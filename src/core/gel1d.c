@@ -101,12 +101,15 @@ static void emit(sink *sk, int row, int col, double v)
 static void rhs_diffusion(const gel1d *s, const double *y, double *f)
 {
     const double *w = s->grid.width;
-    for (int j = 0; j + 1 < s->grid.n; j++) {
-        int l = isp(s, j, 0), r = isp(s, j + 1, 0); /* the mobile species lead every cell */
-        for (int k = 0; k < s->ch->n_mobile; k++) {
-            double fl = s->col.T[k][j] * (y[r + k] - y[l + k]);
-            f[l + k] += fl / w[j];
-            f[r + k] -= fl / w[j + 1];
+    for (int k = 0; k < s->ch->n_mobile; k++) { /* species-outer: one cell offset per face */
+        const double *T = s->col.T[k];
+        int l = isp(s, 0, k);
+        for (int j = 0; j + 1 < s->grid.n; j++) {
+            int r = isp(s, j + 1, k);
+            double fl = T[j] * (y[r] - y[l]);
+            f[l] += fl / w[j];
+            f[r] -= fl / w[j + 1];
+            l = r;
         }
     }
 }
