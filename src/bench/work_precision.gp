@@ -33,6 +33,7 @@ do for [s in "strong_acid_1d weak_acid_1d strong_acid"] {
     set xrange [*:*]
     set key inside right bottom box opaque
     if (s eq "strong_acid_1d") {
+        set key inside center top box opaque  # clear of the curves (left) and FEniCS (right)
         set xrange [*:1e5]
         set arrow from 24000, graph 0 to 24000, graph 1 nohead dashtype 2 lc rgb "gray40"
         set label "FEniCS published setting\n(12000 el., dt 1e-4): ~6.7 h" at 24000, graph 0.92 right offset -0.5,0 font ",8" noenhanced
