@@ -86,8 +86,9 @@ static void to_physical(gel2d *s, const double *y)
     s->timing.transforms += gel2d_clock() - t0;
 }
 
-/* Adds the transforms of the rate lines to the rows of their species in f, scaled by 1/nxp. */
-static void add_reaction_spectra(gel2d *s, double *f)
+/* Adds factor times the transforms of the rate lines, scaled by 1/nxp, to the rows of their
+ * species in f (each row has one rate line). */
+static void add_reaction_spectra(gel2d *s, double factor, double *f)
 {
     double t0 = gel2d_clock();
     fftw_execute_dft_r2c(s->r2c, rate_lines(s), s->spec);
@@ -97,8 +98,8 @@ static void add_reaction_spectra(gel2d *s, double *f)
             const fftw_complex *R = s->spec + (size_t)(q * s->ng + i) * nh(s);
             int idx = jg(s, i, s->rate_sp[q]);
             for (int m = 0; m < s->nm; m++) {
-                part(s, f, m, 0)[idx] += scale * creal(R[m]);
-                part(s, f, m, 1)[idx] += scale * cimag(R[m]);
+                part(s, f, m, 0)[idx] += factor * (scale * creal(R[m]));
+                part(s, f, m, 1)[idx] += factor * (scale * cimag(R[m]));
             }
         }
     s->timing.transforms += gel2d_clock() - t0;
@@ -126,7 +127,7 @@ static void reactions(gel2d *s, const double *y, double *f)
                 PHYS(R, q, i)[x] = r[s->rate_sp[q]];
         }
     s->timing.reactions += gel2d_clock() - t0;
-    add_reaction_spectra(s, f);
+    add_reaction_spectra(s, 1.0, f);
 }
 
 /* The declared entries of dR at every physical point of Y, into s->dR (line q ng + i), for
@@ -149,23 +150,29 @@ static void reaction_jacobian(gel2d *s, const double *Y)
     s->timing.reactions += gel2d_clock() - t0;
 }
 
-/* The reaction Jacobian of the last reaction_jacobian() applied to v: dR times v at each point. */
-static void reaction_jv(gel2d *s, const double *v, double *f)
+/* f += factor (dR v), dR of the last reaction_jacobian(), applied at each physical point. */
+static void reaction_jv(gel2d *s, const double *v, double factor, double *f)
 {
     if (s->n_rate == 0)
         return;
     to_physical(s, v);
     double t0 = gel2d_clock(), *R = rate_lines(s);
-    memset(R, 0, sizeof(double) * (size_t)s->n_rate * s->ng * s->nxp);
-    for (int q = 0; q < s->n_dr; q++)
+    unsigned seen = 0; /* rate lines written: the first entry of a line stores, no zeroing */
+    for (int q = 0; q < s->n_dr; q++) {
+        int first = !(seen & 1u << s->dr_row[q]);
+        seen |= 1u << s->dr_row[q];
         for (int i = 0; i < s->ng; i++) {
             double *out = PHYS(R, s->dr_row[q], i);
             const double *d = PHYS(s->dR, q, i), *dv = PHYS(s->phys, s->dr_col[q], i);
             for (int x = 0; x < s->nxp; x++)
-                out[x] += d[x] * dv[x];
+                out[x] = (first ? 0.0 : out[x]) + d[x] * dv[x];
         }
+    }
+    for (int q = 0; q < s->n_rate; q++)
+        if (!(seen & 1u << q))
+            memset(PHYS(R, q, 0), 0, sizeof(double) * (size_t)s->ng * s->nxp);
     s->timing.reactions += gel2d_clock() - t0;
-    add_reaction_spectra(s, f);
+    add_reaction_spectra(s, factor, f);
 }
 
 /* ---- the semi-discrete system M y' = F(y) */
@@ -279,7 +286,7 @@ static void jacobian_apply(gel2d *s, const double *x, int advection, double *Jx)
     memset(Jx, 0, sizeof(double) * (size_t)s->n);
     apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, x, Jx);
     if (!s->transport_only)
-        reaction_jv(s, x, Jx);
+        reaction_jv(s, x, 1.0, Jx);
     if (advection)
         gel2d_advection(s, x, Jx);
 }
@@ -300,28 +307,33 @@ static void newton_linear_values(gel2d *s, double gdt)
         const double *Mv = s->Mv + (size_t)m * s->nM, *Lv = s->Lv + (size_t)m * s->nL;
         memset(v, 0, sizeof(double) * (size_t)nnz);
         for (int q = 0; q < s->nM; q++)
-            v[slot[q]] += Mv[q];
+            v[s->nl_at[slot[q]]] += Mv[q];
         for (int q = 0; q < s->nL; q++)
-            v[slot[s->nM + q]] -= gdt * Lv[q];
+            v[s->nl_at[slot[s->nM + q]]] -= gdt * Lv[q];
     }
     s->nl_gdt = gdt;
 }
 
-/* out = (M - nl_gdt L_k) x for both parts of every mode (compressed columns). */
+/* out = (M - nl_gdt L_k) x for both parts of every mode (compressed rows: each output is
+ * written once, no zeroing and scattering; columns ascending, so the sums are those of the
+ * column-wise product). */
 static void newton_linear_apply(const gel2d *s, const double *x, double *out)
 {
-    const int *Ap = s->pat.Ap, *Ai = s->pat.Ai;
+    const int *Rp = s->nl_rp, *Ci = s->nl_ci;
 #pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++) {
         const double *v = s->nlv + (size_t)m * s->pat.nnz;
         const double *x0 = x + (size_t)(2 * m) * s->nb, *x1 = x0 + s->nb;
         double *o0 = out + (size_t)(2 * m) * s->nb, *o1 = o0 + s->nb;
-        memset(o0, 0, sizeof(double) * 2 * (size_t)s->nb);
-        for (int j = 0; j < s->nb; j++)
-            for (int p = Ap[j]; p < Ap[j + 1]; p++) {
-                o0[Ai[p]] += v[p] * x0[j];
-                o1[Ai[p]] += v[p] * x1[j];
+        for (int i = 0; i < s->nb; i++) {
+            double s0 = 0, s1 = 0;
+            for (int p = Rp[i]; p < Rp[i + 1]; p++) {
+                s0 += v[p] * x0[Ci[p]];
+                s1 += v[p] * x1[Ci[p]];
             }
+            o0[i] = s0;
+            o1[i] = s1;
+        }
     }
 }
 
@@ -333,15 +345,10 @@ static void newton_linear_apply(const gel2d *s, const double *x, double *out)
 static void newton_matrix_apply(void *ctx, const double *x, double *Ax)
 {
     gel2d *s = ctx;
-    double *Jx = s->y_work;
     newton_linear_values(s, s->gdt_solve);
     newton_linear_apply(s, x, Ax);
-    if (s->transport_only) /* IMEX, Strang: M - gdt L_k alone */
-        return;
-    memset(Jx, 0, sizeof(double) * (size_t)s->n);
-    reaction_jv(s, x, Jx);
-    for (int i = 0; i < s->n; i++)
-        Ax[i] -= s->gdt_solve * Jx[i];
+    if (!s->transport_only) /* IMEX, Strang: M - gdt L_k alone */
+        reaction_jv(s, x, -s->gdt_solve, Ax);
 }
 
 static gel_status precondition(void *ctx, double *x, gel_error *err)
@@ -469,6 +476,31 @@ static void elastic_moduli(double poisson, double *mu, double *lam)
     *lam = 1.0 - 2.0 * *mu;
 }
 
+/* The preconditioner's pattern by rows for newton_linear_apply (nl_at: CSC -> CSR index). */
+static gel_status build_row_pattern(gel2d *s, gel_error *err)
+{
+    const sp_pattern *pt = &s->pat;
+    s->nl_rp = calloc((size_t)pt->n + 1, sizeof(int));
+    s->nl_ci = malloc(sizeof(int) * (size_t)pt->nnz);
+    s->nl_at = malloc(sizeof(int) * (size_t)pt->nnz);
+    if (!s->nl_rp || !s->nl_ci || !s->nl_at)
+        return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
+    for (int p = 0; p < pt->nnz; p++)
+        s->nl_rp[pt->Ai[p] + 1]++;
+    for (int i = 0; i < pt->n; i++)
+        s->nl_rp[i + 1] += s->nl_rp[i];
+    for (int j = 0; j < pt->n; j++) /* columns in order: each row's columns ascend */
+        for (int p = pt->Ap[j]; p < pt->Ap[j + 1]; p++) {
+            int at = s->nl_rp[pt->Ai[p]]++;
+            s->nl_ci[at] = j;
+            s->nl_at[p] = at;
+        }
+    for (int i = pt->n; i > 0; i--) /* the fill advanced each start to the next row's */
+        s->nl_rp[i] = s->nl_rp[i - 1];
+    s->nl_rp[0] = 0;
+    return GEL_OK;
+}
+
 static gel_status build_solvers(gel2d *s, gel_error *err)
 {
     s->prec = calloc((size_t)s->nm, sizeof(sp_solver));
@@ -477,6 +509,9 @@ static gel_status build_solvers(gel2d *s, gel_error *err)
     s->nlv = malloc(sizeof(double) * (size_t)s->nm * (size_t)s->pat.nnz);
     if (!s->nlv)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
+    gel_status rs = build_row_pattern(s, err);
+    if (rs != GEL_OK)
+        return rs;
     for (int m = 0; m < s->nm; m++) {
         gel_status st = sp_solver_init(&s->prec[m], &s->pat, err);
         if (st != GEL_OK)
@@ -531,11 +566,10 @@ static gel_status build_transforms(gel2d *s, gel_error *err)
 static gel_status alloc_state(gel2d *s, gel_error *err)
 {
     s->y_out = calloc((size_t)s->n, sizeof(double));
-    s->y_work = calloc((size_t)s->n, sizeof(double));
     s->mask = malloc((size_t)s->n);
     s->trig_cos = malloc(sizeof(double) * (size_t)s->nm * (size_t)s->nx);
     s->trig_sin = malloc(sizeof(double) * (size_t)s->nm * (size_t)s->nx);
-    if (!s->y_out || !s->y_work || !s->mask || !s->trig_cos || !s->trig_sin)
+    if (!s->y_out || !s->mask || !s->trig_cos || !s->trig_sin)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
     for (int m = 0; m < s->nm; m++)
         for (int x = 0; x < s->nx; x++) {
@@ -837,7 +871,9 @@ void gel2d_free(gel2d **ps)
     gel2d_split_free(s);
     free(s->Lr), free(s->Lc), free(s->Lv), free(s->Mr), free(s->Mc), free(s->Mv), free(s->Rv);
     free(s->y_out);
-    free(s->y_work);
+    free(s->nl_rp);
+    free(s->nl_ci);
+    free(s->nl_at);
     free(s->mask);
     free(s->trig_cos);
     free(s->trig_sin);

@@ -65,7 +65,8 @@ struct gel2d {
     double *dR;          /* n_dr ng lines: dR at the Newton solve's state, per physical point */
     gmres_work gm;
     double gdt_solve;
-    double *nlv;         /* nm x pat.nnz: M - nl_gdt L_k per mode (newton_linear_values) */
+    double *nlv;         /* nm x pat.nnz: M - nl_gdt L_k per mode, by rows (newton_linear_values) */
+    int *nl_rp, *nl_ci, *nl_at; /* pat by rows: starts, columns, CSC index -> row-wise index */
     double nl_gdt;       /* 0: nlv not built for the current operators */
     thread_tuner tuner;  /* threads of the per-mode loops, timed per Krylov iteration */
     double tuner_mark;   /* clock at the last preconditioner application */
@@ -73,7 +74,7 @@ struct gel2d {
     ode_integrator *integ;
     gel_stats stats;
     double t_out;
-    double *y_out, *y_work;
+    double *y_out;
     double *trig_cos, *trig_sin; /* cos, sin of k_m x_j, nm x nx: the fields' synthesis */
     int event_pending;
     gel_outputs out;

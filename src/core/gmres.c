@@ -48,23 +48,32 @@ static double dot(const double *a, const double *b, int n)
 
 #define H_(i, j) w->H[(size_t)(i) * (size_t)w->restart + (size_t)(j)]
 
-/* Modified Gram-Schmidt of w->w against V_0..V_j, then the Givens rotations; returns the
- * new residual estimate |g_{j+1}|. */
+/* Modified Gram-Schmidt of v = V_{j+1} (in place) against V_0..V_j, then the Givens
+ * rotations; returns the new residual estimate |g_{j+1}|. Each pass subtracts one
+ * projection and accumulates the next dot product (the last pass: |v|^2) in the same loop:
+ * the arithmetic of the textbook two-pass form, with half the sweeps over memory. */
 static double arnoldi_step(gmres_work *w, int j)
 {
     int n = w->n;
-    double *v = w->w;
+    double *restrict v = w->V + (size_t)(j + 1) * n;
+    H_(0, j) = dot(v, w->V, n);
     for (int i = 0; i <= j; i++) {
-        double h = dot(v, w->V + (size_t)i * n, n);
-        H_(i, j) = h;
-        for (int q = 0; q < n; q++)
-            v[q] -= h * w->V[(size_t)i * n + q];
+        const double *restrict vi = w->V + (size_t)i * n;
+        const double *restrict next = i < j ? vi + n : v;
+        double h = H_(i, j), s = 0;
+        for (int q = 0; q < n; q++) {
+            v[q] -= h * vi[q];
+            s += v[q] * next[q];
+        }
+        if (i < j)
+            H_(i + 1, j) = s;
+        else
+            H_(j + 1, j) = sqrt(s);
     }
-    double hn = sqrt(dot(v, v, n));
-    H_(j + 1, j) = hn;
+    double hn = H_(j + 1, j);
     if (hn > 0)
         for (int q = 0; q < n; q++)
-            w->V[(size_t)(j + 1) * n + q] = v[q] / hn;
+            v[q] /= hn;
     for (int i = 0; i < j; i++) {
         double a = H_(i, j), b = H_(i + 1, j);
         H_(i, j) = w->cs[i] * a + w->sn[i] * b;
@@ -121,7 +130,6 @@ gel_status gmres_solve(gmres_work *w, const gmres_operator *op, double *b, doubl
             if ((st = op->precondition(op->ctx, w->w, err)) != GEL_OK)
                 break;
             op->apply(op->ctx, w->w, w->V + (size_t)(j + 1) * n);
-            memcpy(w->w, w->V + (size_t)(j + 1) * n, sizeof(double) * (size_t)n);
             double res = arnoldi_step(w, j);
             total++;
             if (res <= rtol * bnorm || j + 1 == w->restart || total >= max_iters)
