@@ -100,10 +100,12 @@ static gel_status update_solution(gmres_work *w, const gmres_operator *op, int j
             s -= H_(i, q) * w->y[q];
         w->y[i] = s / H_(i, i);
     }
-    memset(w->w, 0, sizeof(double) * (size_t)n);
-    for (int i = 0; i <= j; i++)
-        for (int q = 0; q < n; q++)
-            w->w[q] += w->y[i] * w->V[(size_t)i * n + q];
+    for (int q = 0; q < n; q++) { /* one sweep, the vectors' order per entry */
+        double s = 0;
+        for (int i = 0; i <= j; i++)
+            s += w->y[i] * w->V[(size_t)i * n + q];
+        w->w[q] = s;
+    }
     gel_status st = op->precondition(op->ctx, w->w, err);
     for (int q = 0; st == GEL_OK && q < n; q++)
         x[q] += w->w[q];
