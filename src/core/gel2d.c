@@ -378,7 +378,8 @@ static gel_status solve(void *ctx, const double *Y, double gdt, double *b, gel_s
     if (!s->transport_only)
         reaction_jacobian(s, Y);
     s->gdt_solve = gdt;
-    gmres_operator op = { .ctx = s, .apply = newton_matrix_apply, .precondition = precondition };
+    gmres_operator op = { .ctx = s, .apply = newton_matrix_apply, .precondition = precondition,
+                          .threads = thread_tuner_threads(&s->tuner) };
     int iters = 0;
     gel_status r = gmres_solve(&s->gm, &op, b, GMRES_RTOL, GMRES_RESTART, &iters, err);
     st->solves += iters + 1;

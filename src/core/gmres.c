@@ -38,12 +38,48 @@ void gmres_free(gmres_work *w)
     memset(w, 0, sizeof *w);
 }
 
-static double dot(const double *a, const double *b, int n)
+/* The sweeps run over CHUNKS fixed pieces of the vectors, in parallel; a dot product sums
+ * the pieces' partial sums in order, so the result does not depend on the thread count. */
+enum { CHUNKS = 16 };
+
+static int chunk_start(int n, int c) { return (int)((long)n * c / CHUNKS); }
+
+static double sum_parts(const double *part)
 {
     double s = 0;
-    for (int i = 0; i < n; i++)
-        s += a[i] * b[i];
+    for (int c = 0; c < CHUNKS; c++)
+        s += part[c];
     return s;
+}
+
+/* v -= h vi, then returns v . next (next may be v). */
+static double sweep(const gmres_operator *op, int n, double *v, const double *vi, double h,
+                    const double *next)
+{
+    double part[CHUNKS];
+#pragma omp parallel for schedule(static) num_threads(op->threads > 0 ? op->threads : 1)
+    for (int c = 0; c < CHUNKS; c++) {
+        double s = 0;
+        for (int q = chunk_start(n, c); q < chunk_start(n, c + 1); q++) {
+            v[q] -= h * vi[q];
+            s += v[q] * next[q];
+        }
+        part[c] = s;
+    }
+    return sum_parts(part);
+}
+
+static double dot(const gmres_operator *op, const double *a, const double *b, int n)
+{
+    double part[CHUNKS];
+#pragma omp parallel for schedule(static) num_threads(op->threads > 0 ? op->threads : 1)
+    for (int c = 0; c < CHUNKS; c++) {
+        double s = 0;
+        for (int q = chunk_start(n, c); q < chunk_start(n, c + 1); q++)
+            s += a[q] * b[q];
+        part[c] = s;
+    }
+    return sum_parts(part);
 }
 
 #define H_(i, j) w->H[(size_t)(i) * (size_t)w->restart + (size_t)(j)]
@@ -52,19 +88,14 @@ static double dot(const double *a, const double *b, int n)
  * rotations; returns the new residual estimate |g_{j+1}|. Each pass subtracts one
  * projection and accumulates the next dot product (the last pass: |v|^2) in the same loop:
  * the arithmetic of the textbook two-pass form, with half the sweeps over memory. */
-static double arnoldi_step(gmres_work *w, int j)
+static double arnoldi_step(gmres_work *w, const gmres_operator *op, int j)
 {
     int n = w->n;
-    double *restrict v = w->V + (size_t)(j + 1) * n;
-    H_(0, j) = dot(v, w->V, n);
+    double *v = w->V + (size_t)(j + 1) * n;
+    H_(0, j) = dot(op, v, w->V, n);
     for (int i = 0; i <= j; i++) {
-        const double *restrict vi = w->V + (size_t)i * n;
-        const double *restrict next = i < j ? vi + n : v;
-        double h = H_(i, j), s = 0;
-        for (int q = 0; q < n; q++) {
-            v[q] -= h * vi[q];
-            s += v[q] * next[q];
-        }
+        const double *vi = w->V + (size_t)i * n;
+        double s = sweep(op, n, v, vi, H_(i, j), i < j ? vi + n : v);
         if (i < j)
             H_(i + 1, j) = s;
         else
@@ -72,6 +103,7 @@ static double arnoldi_step(gmres_work *w, int j)
     }
     double hn = H_(j + 1, j);
     if (hn > 0)
+#pragma omp parallel for schedule(static) num_threads(op->threads > 0 ? op->threads : 1)
         for (int q = 0; q < n; q++)
             v[q] /= hn;
     for (int i = 0; i < j; i++) {
@@ -100,6 +132,7 @@ static gel_status update_solution(gmres_work *w, const gmres_operator *op, int j
             s -= H_(i, q) * w->y[q];
         w->y[i] = s / H_(i, i);
     }
+#pragma omp parallel for schedule(static) num_threads(op->threads > 0 ? op->threads : 1)
     for (int q = 0; q < n; q++) { /* one sweep, the vectors' order per entry */
         double s = 0;
         for (int i = 0; i <= j; i++)
@@ -116,7 +149,7 @@ gel_status gmres_solve(gmres_work *w, const gmres_operator *op, double *b, doubl
                        int max_iters, int *iters, gel_error *err)
 {
     int n = w->n, total = 0;
-    double *r0 = w->V, *xs = w->x, bnorm = sqrt(dot(b, b, n));
+    double *r0 = w->V, *xs = w->x, bnorm = sqrt(dot(op, b, b, n));
     gel_status st = GEL_OK;
     memset(xs, 0, sizeof(double) * (size_t)n);
     memcpy(r0, b, sizeof(double) * (size_t)n);
@@ -132,7 +165,7 @@ gel_status gmres_solve(gmres_work *w, const gmres_operator *op, double *b, doubl
             if ((st = op->precondition(op->ctx, w->w, err)) != GEL_OK)
                 break;
             op->apply(op->ctx, w->w, w->V + (size_t)(j + 1) * n);
-            double res = arnoldi_step(w, j);
+            double res = arnoldi_step(w, op, j);
             total++;
             if (res <= rtol * bnorm || j + 1 == w->restart || total >= max_iters)
                 break;
@@ -142,7 +175,7 @@ gel_status gmres_solve(gmres_work *w, const gmres_operator *op, double *b, doubl
         op->apply(op->ctx, xs, r0); /* true residual for the restart */
         for (int q = 0; q < n; q++)
             r0[q] = b[q] - r0[q];
-        beta = sqrt(dot(r0, r0, n));
+        beta = sqrt(dot(op, r0, r0, n));
     }
     *iters = total;
     if (st != GEL_OK)

@@ -16,6 +16,7 @@ typedef struct {
     void *ctx;
     void (*apply)(void *ctx, const double *x, double *Ax);     /* Ax = A x */
     gel_status (*precondition)(void *ctx, double *x, gel_error *err); /* x = P^-1 x */
+    int threads; /* of the vector sweeps (0: one); the results do not depend on it */
 } gmres_operator;
 
 gel_status gmres_alloc(gmres_work *w, int n, int restart, gel_error *err);
