@@ -50,8 +50,8 @@ static const double GMRES_RTOL = 1e-6;
 static const double BAND = 1e-4; /* half-width of the centre band, in Lambda */
 
 /* ---- physical space: the species of the gel cells on the padded x grid. Line k ng + i
- * of s->phys is species k in cell i; after the n ng species lines come the n_rate ng rate
- * lines (q ng + i: the rate of species rate_sp[q]). */
+ * of s->phys is species k in cell i; after the n ng species lines come the n_line ng rate
+ * lines (l ng + i: the rate of the species rate_sp[q] with line_of[q] = l, line_sign 1). */
 
 #define PHYS(ph, f, i) ((ph) + (size_t)((f) * s->ng + (i)) * s->nxp)
 
@@ -86,8 +86,9 @@ static void to_physical(gel2d *s, const double *y)
     s->timing.transforms += gel2d_clock() - t0;
 }
 
-/* Adds factor times the transforms of the rate lines, scaled by 1/nxp, to the rows of their
- * species in f (each row has one rate line). */
+/* Adds factor times the transforms of the rate lines, scaled by 1/nxp and by each rate's
+ * sign (exact: a negated rate's transform is the negated transform), to the rows of their
+ * species in f (each row has one rate). */
 static void add_reaction_spectra(gel2d *s, double factor, double *f)
 {
     double t0 = gel2d_clock();
@@ -95,11 +96,12 @@ static void add_reaction_spectra(gel2d *s, double factor, double *f)
     double scale = 1.0 / s->nxp;
     for (int q = 0; q < s->n_rate; q++)
         for (int i = 0; i < s->ng; i++) {
-            const fftw_complex *R = s->spec + (size_t)(q * s->ng + i) * nh(s);
+            const fftw_complex *R = s->spec + (size_t)(s->line_of[q] * s->ng + i) * nh(s);
             int idx = jg(s, i, s->rate_sp[q]);
+            double sg = s->line_sign[q];
             for (int m = 0; m < s->nm; m++) {
-                part(s, f, m, 0)[idx] += factor * (scale * creal(R[m]));
-                part(s, f, m, 1)[idx] += factor * (scale * cimag(R[m]));
+                part(s, f, m, 0)[idx] += sg * (factor * (scale * creal(R[m])));
+                part(s, f, m, 1)[idx] += sg * (factor * (scale * cimag(R[m])));
             }
         }
     s->timing.transforms += gel2d_clock() - t0;
@@ -124,7 +126,8 @@ static void reactions(gel2d *s, const double *y, double *f)
             point_values(s, i, x, v);
             s->ch->react(s->ch, &s->cfg.model, v, r, NULL);
             for (int q = 0; q < s->n_rate; q++)
-                PHYS(R, q, i)[x] = r[s->rate_sp[q]];
+                if (s->line_sign[q] > 0)
+                    PHYS(R, s->line_of[q], i)[x] = r[s->rate_sp[q]];
         }
     s->timing.reactions += gel2d_clock() - t0;
     add_reaction_spectra(s, 1.0, f);
@@ -144,8 +147,9 @@ static void reaction_jacobian(gel2d *s, const double *Y)
             double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX], dR[GEL_SPECIES_MAX * GEL_SPECIES_MAX];
             point_values(s, i, x, v);
             s->ch->react(s->ch, &s->cfg.model, v, r, dR);
-            for (int q = 0; q < s->n_dr; q++)
-                PHYS(s->dR, q, i)[x] = dR[s->rate_sp[s->dr_row[q]] * n + s->dr_col[q]];
+            for (int q = 0; q < s->n_dr; q++) /* the lines' rows only */
+                if (s->line_sign[s->dr_row[q]] > 0)
+                    PHYS(s->dR, q, i)[x] = dR[s->rate_sp[s->dr_row[q]] * n + s->dr_col[q]];
         }
     s->timing.reactions += gel2d_clock() - t0;
 }
@@ -159,18 +163,20 @@ static void reaction_jv(gel2d *s, const double *v, double factor, double *f)
     double t0 = gel2d_clock(), *R = rate_lines(s);
     unsigned seen = 0; /* rate lines written: the first entry of a line stores, no zeroing */
     for (int q = 0; q < s->n_dr; q++) {
-        int first = !(seen & 1u << s->dr_row[q]);
-        seen |= 1u << s->dr_row[q];
+        int line = s->line_of[s->dr_row[q]], first = !(seen & 1u << line);
+        if (s->line_sign[s->dr_row[q]] < 0)
+            continue; /* a negated rate: its line's */
+        seen |= 1u << line;
         for (int i = 0; i < s->ng; i++) {
-            double *out = PHYS(R, s->dr_row[q], i);
+            double *out = PHYS(R, line, i);
             const double *d = PHYS(s->dR, q, i), *dv = PHYS(s->phys, s->dr_col[q], i);
             for (int x = 0; x < s->nxp; x++)
                 out[x] = (first ? 0.0 : out[x]) + d[x] * dv[x];
         }
     }
-    for (int q = 0; q < s->n_rate; q++)
-        if (!(seen & 1u << q))
-            memset(PHYS(R, q, 0), 0, sizeof(double) * (size_t)s->ng * s->nxp);
+    for (int l = 0; l < s->n_line; l++)
+        if (!(seen & 1u << l))
+            memset(PHYS(R, l, 0), 0, sizeof(double) * (size_t)s->ng * s->nxp);
     s->timing.reactions += gel2d_clock() - t0;
     add_reaction_spectra(s, factor, f);
 }
@@ -526,7 +532,7 @@ static gel_status build_reaction_transforms(gel2d *s, gel_error *err)
 {
     if (s->n_rate == 0)
         return GEL_OK;
-    int lines = s->ch->n * s->ng, rates = s->n_rate * s->ng, half = nh(s), n = s->nxp;
+    int lines = s->ch->n * s->ng, rates = s->n_line * s->ng, half = nh(s), n = s->nxp;
     s->spec = fftw_malloc(sizeof(fftw_complex) * (size_t)(lines > rates ? lines : rates) * (size_t)half);
     s->phys = fftw_malloc(sizeof(double) * (size_t)(lines + rates) * (size_t)n);
     s->dR = fftw_malloc(sizeof(double) * (size_t)(s->n_dr > 0 ? s->n_dr : 1) * s->ng * (size_t)n);
@@ -752,6 +758,25 @@ gel_status gel2d_advance(gel2d *s, double t_out, gel_error *err)
 /* ---- life cycle */
 
 
+/* A line per rate of its own; a rate that negates another shares that one's line. */
+static void assign_rate_lines(gel2d *s)
+{
+    const gel_chemistry *ch = s->ch;
+    for (int q = 0; q < s->n_rate; q++)
+        if (!ch->sp[s->rate_sp[q]].rate_negates) {
+            s->line_sign[q] = 1;
+            s->line_of[q] = s->n_line++;
+        }
+    for (int q = 0; q < s->n_rate; q++) {
+        const char *own = ch->sp[s->rate_sp[q]].rate_negates;
+        for (int p = 0; own && p < s->n_rate; p++)
+            if (s->rate_sp[p] == gel_chemistry_find(ch, own)) {
+                s->line_sign[q] = -1;
+                s->line_of[q] = s->line_of[p];
+            }
+    }
+}
+
 /* The unknowns' layout and the reactions' pattern, from the chemistry. */
 static void layout(gel2d *s)
 {
@@ -772,6 +797,7 @@ static void layout(gel2d *s)
             }
         s->rate_sp[s->n_rate++] = r;
     }
+    assign_rate_lines(s);
 }
 
 static gel_status build(gel2d *s, gel_error *err)

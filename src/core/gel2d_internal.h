@@ -47,6 +47,10 @@ struct gel2d {
      * the chemistry declares (n_dr, as (row, col) species pairs; row as a rate index) */
     int n_rate, rate_sp[GEL_SPECIES_MAX];
     int n_dr, dr_row[GEL_SPECIES_MAX * GEL_SPECIES_MAX], dr_col[GEL_SPECIES_MAX * GEL_SPECIES_MAX];
+    /* rate q is line_sign[q] times physical rate line line_of[q] (n_line lines: the rates
+     * that negate another (gel_species.rate_negates) share its line, sign -1) */
+    int n_line, line_of[GEL_SPECIES_MAX];
+    double line_sign[GEL_SPECIES_MAX];
     int nx, nm, nxp;     /* physical points, modes, padded points */
     int n;               /* all unknowns: 2 nm nb (real and imaginary part of each mode) */
     double mu, lam;      /* m and l of model.md from the Poisson ratio, 2m + l = 1 */

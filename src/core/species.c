@@ -46,9 +46,9 @@ static const gel_chemistry copper_acid_chemistry = {
         [GEL_SP_A] = { "a", "free acid", "volume fraction", 1, "model.xi_a", "model.xi_a_sup",
                        NULL, 0.0, ACID_SITES },
         [GEL_SP_B] = { "b", "bound copper", "volume fraction", 0, NULL, NULL, "model.gamma", 1.0,
-                       ALL },
+                       ALL, "c" },
         [GEL_SP_BETA] = { "beta", "bound acid (COOH)", "volume fraction", 0, NULL, NULL,
-                          "model.chi", 1.0, ACID_SITES },
+                          "model.chi", 1.0, ACID_SITES, "a" },
     },
     .react = copper_acid,
 };
@@ -59,6 +59,13 @@ static int is_model_key(const char *key)
 {
     const gel_param_desc *d = key ? gel_param_find(key) : NULL;
     return d && d->type == GEL_PARAM_DOUBLE && strncmp(key, "model.", 6) == 0;
+}
+
+/* s's rate_negates names a species with a rate of its own and the same dR pattern. */
+static int negates_an_own_rate(const gel_chemistry *ch, const gel_species *s)
+{
+    int j = gel_chemistry_find(ch, s->rate_negates);
+    return j >= 0 && !ch->sp[j].rate_negates && ch->sp[j].depends == s->depends && s->depends;
 }
 
 gel_status gel_chemistry_check(const gel_chemistry *ch, gel_error *err)
@@ -78,6 +85,9 @@ gel_status gel_chemistry_check(const gel_chemistry *ch, gel_error *err)
         if (s->stress_key && !is_model_key(s->stress_key))
             return gel_fail(err, GEL_EINVAL, NAN, "chemistry: %s: unknown key %s", s->name,
                             s->stress_key);
+        if (s->rate_negates && !negates_an_own_rate(ch, s))
+            return gel_fail(err, GEL_EINVAL, NAN, "chemistry: %s negates %s: not a species with "
+                            "its own rate and the same dependencies", s->name, s->rate_negates);
     }
     return GEL_OK;
 }

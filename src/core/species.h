@@ -31,6 +31,9 @@ typedef struct {
     double stress_sign;      /* s = sum of sign * modulus * value: +gamma b + chi beta - nu c */
     unsigned depends;        /* bit j (GEL_SP_BIT(j)) set if this species' reaction rate
                                 depends on species j: the pattern of the rows of dR */
+    const char *rate_negates; /* NULL or the species whose rate this one's is exactly minus
+                                (a mass balance: R_b = -R_c, to the bit); the 2D film then
+                                transforms one rate line for both */
 } gel_species;
 
 #define GEL_SP_BIT(j) (1u << (j))

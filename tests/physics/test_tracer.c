@@ -48,7 +48,7 @@ static gel_chemistry tracer_chemistry(void)
     ch.sp[TR_B] = def->sp[GEL_SP_B];
     ch.sp[TR_BETA] = def->sp[GEL_SP_BETA];
     ch.sp[TR_TRACER] = (gel_species){ "tracer", "passive dye", "volume fraction", 1, "model.xi_a",
-                                      "model.xi_a_sup", NULL, 0.0, 0 };
+                                      "model.xi_a_sup", NULL, 0.0, 0, NULL };
     /* the default's dependency masks name default indices: restate them in this order */
     unsigned all = GEL_SP_BIT(TR_C) | GEL_SP_BIT(TR_A) | GEL_SP_BIT(TR_B) | GEL_SP_BIT(TR_BETA);
     unsigned sites = GEL_SP_BIT(TR_A) | GEL_SP_BIT(TR_BETA);
