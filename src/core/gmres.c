@@ -39,7 +39,8 @@ void gmres_free(gmres_work *w)
 }
 
 /* The sweeps run over CHUNKS fixed pieces of the vectors, in parallel; a dot product sums
- * the pieces' partial sums in order, so the result does not depend on the thread count. */
+ * the pieces' partial sums in order, so the result does not depend on the thread count
+ * (within a piece the SIMD lanes' order is fixed by the build). */
 enum { CHUNKS = 16 };
 
 static int chunk_start(int n, int c) { return (int)((long)n * c / CHUNKS); }
@@ -60,6 +61,7 @@ static double sweep(const gmres_operator *op, int n, double *v, const double *vi
 #pragma omp parallel for schedule(static) num_threads(op->threads > 0 ? op->threads : 1)
     for (int c = 0; c < CHUNKS; c++) {
         double s = 0;
+#pragma omp simd reduction(+ : s)
         for (int q = chunk_start(n, c); q < chunk_start(n, c + 1); q++) {
             v[q] -= h * vi[q];
             s += v[q] * next[q];
@@ -75,6 +77,7 @@ static double dot(const gmres_operator *op, const double *a, const double *b, in
 #pragma omp parallel for schedule(static) num_threads(op->threads > 0 ? op->threads : 1)
     for (int c = 0; c < CHUNKS; c++) {
         double s = 0;
+#pragma omp simd reduction(+ : s)
         for (int q = chunk_start(n, c); q < chunk_start(n, c + 1); q++)
             s += a[q] * b[q];
         part[c] = s;
