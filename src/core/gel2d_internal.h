@@ -47,6 +47,10 @@ struct gel2d {
      * the chemistry declares (n_dr, as (row, col) species pairs; row as a rate index) */
     int n_rate, rate_sp[GEL_SPECIES_MAX];
     int n_dr, dr_row[GEL_SPECIES_MAX * GEL_SPECIES_MAX], dr_col[GEL_SPECIES_MAX * GEL_SPECIES_MAX];
+    /* rate q is line_sign[q] times physical rate line line_of[q] (n_line lines: the rates
+     * that negate another (gel_species.rate_negates) share its line, sign -1) */
+    int n_line, line_of[GEL_SPECIES_MAX];
+    double line_sign[GEL_SPECIES_MAX];
     int nx, nm, nxp;     /* physical points, modes, padded points */
     int n;               /* all unknowns: 2 nm nb (real and imaginary part of each mode) */
     double mu, lam;      /* m and l of model.md from the Poisson ratio, 2m + l = 1 */
@@ -65,7 +69,8 @@ struct gel2d {
     double *dR;          /* n_dr ng lines: dR at the Newton solve's state, per physical point */
     gmres_work gm;
     double gdt_solve;
-    double *nlv;         /* nm x pat.nnz: M - nl_gdt L_k per mode (newton_linear_values) */
+    double *nlv;         /* nm x pat.nnz: M - nl_gdt L_k per mode, by rows (newton_linear_values) */
+    int *nl_rp, *nl_ci, *nl_at; /* pat by rows: starts, columns, CSC index -> row-wise index */
     double nl_gdt;       /* 0: nlv not built for the current operators */
     thread_tuner tuner;  /* threads of the per-mode loops, timed per Krylov iteration */
     double tuner_mark;   /* clock at the last preconditioner application */
@@ -73,7 +78,7 @@ struct gel2d {
     ode_integrator *integ;
     gel_stats stats;
     double t_out;
-    double *y_out, *y_work;
+    double *y_out;
     double *trig_cos, *trig_sin; /* cos, sin of k_m x_j, nm x nx: the fields' synthesis */
     int event_pending;
     gel_outputs out;
