@@ -13,6 +13,7 @@
 #include "bench_util.h"
 #include "gel1d.h"
 #include "preset.h"
+#include "support.h"
 
 extern char **environ;
 
@@ -52,17 +53,6 @@ static double max_diff(const double *a, const double *b, int n)
     for (int k = 0; k < n; k++)
         m = fmax(m, fabs(a[k] - b[k]));
     return m;
-}
-
-static gel_config refined(const gel_config *cfg)
-{
-    gel_config f = *cfg;
-    f.grid.gel_cells *= 4;
-    f.grid.sup_cells *= 4;
-    f.grid.sup_first /= 4;
-    f.solver.rtol *= 1e-3;
-    f.solver.atol *= 1e-3;
-    return f;
 }
 
 static double process_median(const char *gelview, const char *preset_path)
@@ -142,7 +132,7 @@ int main(int argc, char **argv)
     double *h = malloc(sizeof *h * (size_t)(rows + 1)), *hf = malloc(sizeof *hf * (size_t)(rows + 1));
     if (!h || !hf)
         return 1;
-    gel_config fine = refined(&cfg);
+    gel_config fine = converged_config(&cfg);
     run(&fine, hf, NULL);
     double w[RUNS];
     gel_stats st;

@@ -32,7 +32,7 @@ foreach name, src : physics_tests
 endforeach
 
 # Benchmark (not a pass/fail test): meson test -C build --benchmark -v
-bench_1d = executable('bench_1d', 'bench_1d.c', bench_util, dependencies : [io_dep],
+bench_1d = executable('bench_1d', 'bench_1d.c', bench_util, dependencies : [io_dep, support_dep],
   include_directories : inc_tests)
 benchmark('bench_1d', bench_1d,
   args : [meson.project_source_root() / 'presets' / 'strong_acid_1d', gelview],

@@ -83,3 +83,14 @@ void dense_solve(double *a, double *b, int n)
         b[c] /= a[c * n + c];
     }
 }
+
+gel_config converged_config(const gel_config *cfg)
+{
+    gel_config f = *cfg;
+    f.grid.gel_cells *= 4;
+    f.grid.sup_cells *= 4;
+    f.grid.sup_first /= 4;
+    f.solver.rtol *= 1e-3;
+    f.solver.atol *= 1e-3;
+    return f;
+}

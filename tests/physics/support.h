@@ -12,6 +12,10 @@ typedef struct {
 } series;
 
 /* Runs cfg from 0 to t_end with outputs every dt; exits the test with a message on failure. */
+/* The 1D reference: 4x the cells (the first supernatant cell 4x smaller) and 1000x tighter
+ * tolerances than cfg. */
+gel_config converged_config(const gel_config *cfg);
+
 void run_series(const gel_config *cfg, double t_end, double dt, series *out);
 void series_free(series *s);
 /* Largest |h_a - h_b| over the common rows (same dt). */

@@ -47,20 +47,9 @@ static gel_config variant_config(const variant *v)
     return c;
 }
 
-static gel_config converged(const gel_config *cfg)
-{
-    gel_config f = *cfg;
-    f.grid.gel_cells *= 4;
-    f.grid.sup_cells *= 4;
-    f.grid.sup_first /= 4;
-    f.solver.rtol *= 1e-3;
-    f.solver.atol *= 1e-3;
-    return f;
-}
-
 static void check_variant(const variant *v)
 {
-    gel_config c = variant_config(v), f = converged(&c);
+    gel_config c = variant_config(v), f = converged_config(&c);
     double t_end = v->what == V_WEAK ? 24.0 : 12.0;
     series s, ref;
     run_series(&c, t_end, 0.01, &s);
