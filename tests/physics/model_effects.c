@@ -127,6 +127,17 @@ static int add(variant *v, int *n, const char *name, gel_config cfg, int ref)
 }
 
 /* The model options only: what a preset can switch off. */
+/* (f): the reduced film, with and without advection; returns the new count. */
+static int add_reduced(const gel_config *base, variant *v, int n)
+{
+    gel_config c = *base;
+    c.model.lateral_mechanics = 0;
+    add(v, &n, "(f) reduced film", c, 0);
+    c.model.advection = 0;
+    add(v, &n, "(f) reduced film, no advection", c, 0);
+    return n;
+}
+
 static int option_variants(const gel_config *base, variant *v)
 {
     int n = 0;
@@ -134,12 +145,7 @@ static int option_variants(const gel_config *base, variant *v)
     add(v, &n, "full model (reference)", c, 0);
     c.model.advection = 0;
     add(v, &n, "(a) no advection", c, 0);
-    c = *base;
-    c.model.lateral_mechanics = 0;
-    add(v, &n, "(f) reduced film", c, 0);
-    c.model.advection = 0;
-    add(v, &n, "(f) reduced film, no advection", c, 0);
-    return n;
+    return add_reduced(base, v, n);
 }
 
 static int film_variants(const gel_config *base, variant *v)
@@ -168,12 +174,7 @@ static int film_variants(const gel_config *base, variant *v)
     c1.front.z0 -= base->front.dip_depth * base->front.dip_width * sqrt(2 * 3.14159265358979323846);
     add(v, &n, "(d) 1D column with the same acid", c1, 0);
     add(v, &n, "(e) lid at 2 alpha", double_lid(*base), 0);
-    c = *base;
-    c.model.lateral_mechanics = 0;
-    add(v, &n, "(f) reduced film", c, 0);
-    c.model.advection = 0;
-    add(v, &n, "(f) reduced film, no advection", c, 0);
-    return n;
+    return add_reduced(base, v, n);
 }
 
 static int column_variants(const gel_config *base, variant *v)
