@@ -76,25 +76,6 @@ static int isp(const gel1d *s, int cell, int k)
 }
 static int iu(const gel1d *s, int node) { return s->nf * (node - 1) + s->ch->n; } /* node >= 1 */
 
-/* ---- one assembly routine serves the pattern (rows/cols recorded) and the Jacobian
- * (values written), so the two can never disagree. */
-typedef struct {
-    int k;
-    int *rows, *cols;
-    double *vals;
-} sink;
-
-static void emit(sink *sk, int row, int col, double v)
-{
-    if (sk->rows) {
-        sk->rows[sk->k] = row;
-        sk->cols[sk->k] = col;
-    } else if (sk->vals) {
-        sk->vals[sk->k] = v;
-    }
-    sk->k++; /* with neither, the sink only counts */
-}
-
 /* ---- right-hand side */
 
 /* Transport: every mobile species diffuses through the whole column. */
@@ -170,22 +151,18 @@ static void rhs(void *ctx, const double *y, double *f)
 
 /* ---- Jacobian, same term order as the right-hand side */
 
-static void jac_diffusion(const gel1d *s, sink *sk)
+static void jac_diffusion(const gel1d *s, sp_sink *sk)
 {
     const double *w = s->grid.width;
     for (int j = 0; j + 1 < s->grid.n; j++)
         for (int k = 0; k < s->ch->n_mobile; k++) {
             int l = isp(s, j, k), r = isp(s, j + 1, k);
-            double T = s->col.T[k][j];
-            emit(sk, l, l, -T / w[j]);
-            emit(sk, l, r, T / w[j]);
-            emit(sk, r, r, -T / w[j + 1]);
-            emit(sk, r, l, T / w[j + 1]);
+            sp_emit_exchange(sk, l, r, s->col.T[k][j], w[j], w[j + 1]);
         }
 }
 
 /* dR of each gel cell on the pattern the chemistry declares (depends); y NULL: the pattern. */
-static void jac_reactions(const gel1d *s, const double *y, sink *sk)
+static void jac_reactions(const gel1d *s, const double *y, sp_sink *sk)
 {
     int n = s->ch->n;
     double R[GEL_SPECIES_MAX], dR[GEL_SPECIES_MAX * GEL_SPECIES_MAX] = { 0 };
@@ -195,22 +172,22 @@ static void jac_reactions(const gel1d *s, const double *y, sink *sk)
         for (int r = 0; r < n; r++)
             for (int c = 0; c < n; c++)
                 if (s->ch->sp[r].depends & GEL_SP_BIT(c))
-                    emit(sk, isp(s, i, r), isp(s, i, c), dR[r * n + c]);
+                    sp_emit(sk, isp(s, i, r), isp(s, i, c), dR[r * n + c]);
     }
 }
 
 /* Derivatives of S_i, sent to the rows of the nodes whose dual cells it bounds. */
-static void jac_flux_S(const gel1d *s, int i, int row, double scale, sink *sk)
+static void jac_flux_S(const gel1d *s, int i, int row, double scale, sp_sink *sk)
 {
     double inv = 1.0 / s->grid.width[i];
-    emit(sk, row, iu(s, i + 1), scale * inv);
+    sp_emit(sk, row, iu(s, i + 1), scale * inv);
     if (i > 0)
-        emit(sk, row, iu(s, i), -scale * inv);
+        sp_emit(sk, row, iu(s, i), -scale * inv);
     for (int q = 0; q < s->co.n_stress; q++)
-        emit(sk, row, isp(s, i, s->co.stress_sp[q]), scale * s->co.stress_coef[q]);
+        sp_emit(sk, row, isp(s, i, s->co.stress_sp[q]), scale * s->co.stress_coef[q]);
 }
 
-static void jac_displacement(const gel1d *s, sink *sk)
+static void jac_displacement(const gel1d *s, sp_sink *sk)
 {
     for (int i = 0; i < s->ng; i++) {
         jac_flux_S(s, i, iu(s, i + 1), -1.0 / s->col.W[i], sk);
@@ -222,12 +199,12 @@ static void jac_displacement(const gel1d *s, sink *sk)
         if (sp >= s->ch->n_mobile)
             continue;
         double k = s->co.stress_coef[q] / s->col.W[s->ng - 1];
-        emit(sk, iu(s, s->ng), isp(s, s->ng - 1, sp), k * s->col.wL[sp]);
-        emit(sk, iu(s, s->ng), isp(s, s->ng, sp), k * s->col.wR[sp]);
+        sp_emit(sk, iu(s, s->ng), isp(s, s->ng - 1, sp), k * s->col.wL[sp]);
+        sp_emit(sk, iu(s, s->ng), isp(s, s->ng, sp), k * s->col.wR[sp]);
     }
 }
 
-static void assemble(const gel1d *s, const double *y, sink *sk)
+static void assemble(const gel1d *s, const double *y, sp_sink *sk)
 {
     jac_diffusion(s, sk);
     jac_reactions(s, y, sk);
@@ -236,16 +213,16 @@ static void assemble(const gel1d *s, const double *y, sink *sk)
 
 static void jac(void *ctx, const double *y, double *contrib)
 {
-    sink sk = { .vals = contrib };
+    sp_sink sk = { .vals = contrib };
     assemble(ctx, y, &sk);
 }
 
 static gel_status build_pattern(gel1d *s, gel_error *err)
 {
-    sink count = { 0 };
+    sp_sink count = { 0 };
     assemble(s, NULL, &count);
     int n_emit = count.k;
-    count = (sink){ 0 };
+    count = (sp_sink){ 0 };
     count.rows = malloc(sizeof(int) * (size_t)n_emit);
     count.cols = malloc(sizeof(int) * (size_t)n_emit);
     if (!count.rows || !count.cols) {
@@ -300,7 +277,7 @@ static void rhs_part(void *ctx, ode_part part, const double *y, double *f)
 static void jac_transport(void *ctx, const double *y, double *contrib)
 {
     (void)y; /* transport is linear */
-    sink sk = { .vals = contrib };
+    sp_sink sk = { .vals = contrib };
     jac_diffusion(ctx, &sk);
     jac_reactions(ctx, NULL, &sk);
     jac_displacement(ctx, &sk);

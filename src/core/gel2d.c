@@ -277,7 +277,7 @@ static gel_status setup(void *ctx, const double *y, int new_jac, double gdt, gel
         for (int i = 0; i < s->ng; i++)
             for (int f = 0; f < n; f++)
                 mean[n * i + f] = y[jg(s, i, f)];
-        sink sk = { .vals = s->Rv };
+        sp_sink sk = { .vals = s->Rv };
         gel2d_emit_reactions(s, mean, &sk);
         free(mean);
         st->jac_evals++;
@@ -1095,7 +1095,7 @@ double gel2d_prec_reaction_check(const gel2d *s)
         for (int i = 0; i < s->ng; i++)
             for (int f = 0; f < n; f++)
                 mean[n * i + f] = s->y_out[jg(s, i, f)];
-        sink pat = { .rows = rows, .cols = cols }, val = { .vals = vals };
+        sp_sink pat = { .rows = rows, .cols = cols }, val = { .vals = vals };
         gel2d_emit_reactions(s, NULL, &pat);
         gel2d_emit_reactions(s, mean, &val);
         for (int q = 0; q < k; q++) {

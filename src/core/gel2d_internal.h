@@ -27,12 +27,6 @@ _Static_assert(GEL2D_C == (int)GEL_SP_C && GEL2D_A == (int)GEL_SP_A && GEL2D_B =
 enum { GMRES_RESTART = 30 };
 
 
-typedef struct {
-    int k;
-    int *rows, *cols;
-    double *vals;
-} sink;
-
 struct gel2d {
     const volatile sig_atomic_t *stop; /* the driver's stop request, or NULL */
     gel_config cfg;
@@ -122,9 +116,8 @@ static inline int nh(const gel2d *s) { return s->nxp / 2 + 1; }
 double gel2d_clock(void);
 
 /* gel2d_ops.c */
-void gel2d_emit(sink *sk, int row, int col, double v);
 /* The x-averaged reaction Jacobian of the gel cells from mean fields (NULL: the pattern). */
-void gel2d_emit_reactions(const gel2d *s, const double *mean, sink *sk);
+void gel2d_emit_reactions(const gel2d *s, const double *mean, sp_sink *sk);
 /* Lists and values of L and M for every mode, and the preconditioner's pattern. */
 gel_status gel2d_build_operators(gel2d *s, gel_error *err);
 /* The values again, after parameters changed. */

@@ -8,17 +8,6 @@
 
 #include "gel2d_internal.h"
 
-void gel2d_emit(sink *sk, int row, int col, double v)
-{
-    if (sk->rows) {
-        sk->rows[sk->k] = row;
-        sk->cols[sk->k] = col;
-    } else if (sk->vals) {
-        sk->vals[sk->k] = v;
-    }
-    sk->k++; /* with neither, the sink only counts */
-}
-
 /* ---- linear forms: the discrete stresses as lists of (unknown, coefficient) */
 typedef struct {
     int n;
@@ -38,10 +27,10 @@ static void lf_axpy(lform *dst, double a, const lform *src)
         lf_add(dst, src->idx[q], a * src->v[q]);
 }
 
-static void emit_form(sink *sk, int row, double scale, const lform *f)
+static void emit_form(sp_sink *sk, int row, double scale, const lform *f)
 {
     for (int q = 0; q < f->n; q++)
-        gel2d_emit(sk, row, f->idx[q], scale * f->v[q]);
+        sp_emit(sk, row, f->idx[q], scale * f->v[q]);
 }
 
 /* d/dz and the average over cell i of the unknown v (s->vux or s->vuz) on its two nodes. */
@@ -111,7 +100,7 @@ static lform sigma_xx(const gel2d *s, int i, double k)
 
 /* Momentum balance on the dual cell of node j (between the centres of cells j-1 and j;
  * the top one is half a cell with a traction-free top face). */
-static void emit_momentum(const gel2d *s, int j, double k, sink *sk)
+static void emit_momentum(const gel2d *s, int j, double k, sp_sink *sk)
 {
     int below = j - 1, top = j == s->ng;
     double W = s->col.W[j - 1];
@@ -143,9 +132,9 @@ static void emit_momentum(const gel2d *s, int j, double k, sink *sk)
  * and the advection by that flow. For k = 0 every term is the full model's, so a uniform
  * front gives the same film (and the 1D column). Same unknowns: U is pinned to 0 by an
  * identity row. */
-static void emit_momentum_uniaxial(const gel2d *s, int j, sink *sk)
+static void emit_momentum_uniaxial(const gel2d *s, int j, sp_sink *sk)
 {
-    gel2d_emit(sk, jux(s, j), jux(s, j), 1.0);
+    sp_emit(sk, jux(s, j), jux(s, j), 1.0);
     lform zz_b = sigma_zz(s, j - 1, 0.0);
     emit_form(sk, juz(s, j), -1.0, &zz_b);
     if (j < s->ng) {
@@ -159,59 +148,55 @@ static double strain_k(const gel2d *s, double k) { return s->cfg.model.lateral_m
 
 /* The top value p'(1) = sum of the stress terms of the mobile species at z = 1 (-nu c(1)
  * for the default chemistry), scaled by g, into row. */
-static void emit_top_pressure(const gel2d *s, int row, double g, sink *sk)
+static void emit_top_pressure(const gel2d *s, int row, double g, sp_sink *sk)
 {
     for (int q = 0; q < s->co.n_stress; q++) {
         int sp = s->co.stress_sp[q];
         if (sp >= s->ch->n_mobile)
             continue;
         double c = s->co.stress_coef[q];
-        gel2d_emit(sk, row, jsp(s, s->ng - 1, sp), c * g * s->col.wL[sp]);
-        gel2d_emit(sk, row, jsp(s, s->ng, sp), c * g * s->col.wR[sp]);
+        sp_emit(sk, row, jsp(s, s->ng - 1, sp), c * g * s->col.wL[sp]);
+        sp_emit(sk, row, jsp(s, s->ng, sp), c * g * s->col.wR[sp]);
     }
 }
 
 /* lap p' in cell i: bottom impermeable, top p'(1) from the mobile species. */
-static void emit_darcy(const gel2d *s, int i, double k, sink *sk)
+static void emit_darcy(const gel2d *s, int i, double k, sp_sink *sk)
 {
     int row = jp(s, i);
     double inv = 1.0 / s->grid.width[i];
     if (i > 0) {
         double g = inv / s->col.W[i - 1];
-        gel2d_emit(sk, row, jp(s, i), -g);
-        gel2d_emit(sk, row, jp(s, i - 1), g);
+        sp_emit(sk, row, jp(s, i), -g);
+        sp_emit(sk, row, jp(s, i - 1), g);
     }
     double g = inv / s->col.W[i];
-    gel2d_emit(sk, row, jp(s, i), -g);
+    sp_emit(sk, row, jp(s, i), -g);
     if (i + 1 < s->ng)
-        gel2d_emit(sk, row, jp(s, i + 1), g);
+        sp_emit(sk, row, jp(s, i + 1), g);
     else
         emit_top_pressure(s, row, g, sk);
-    gel2d_emit(sk, row, jp(s, i), -k * k);
+    sp_emit(sk, row, jp(s, i), -k * k);
 }
 
 /* Every mobile species diffuses: -xi k^2 in x, finite volumes in z. */
-static void emit_diffusion(const gel2d *s, double k, sink *sk)
+static void emit_diffusion(const gel2d *s, double k, sp_sink *sk)
 {
     const double *w = s->grid.width;
     int nm = s->ch->n_mobile;
     for (int j = 0; j + 1 < s->grid.n; j++)
         for (int q = 0; q < nm; q++) {
             int l = jsp(s, j, q), r = jsp(s, j + 1, q);
-            double T = s->col.T[q][j];
-            gel2d_emit(sk, l, l, -T / w[j]);
-            gel2d_emit(sk, l, r, T / w[j]);
-            gel2d_emit(sk, r, r, -T / w[j + 1]);
-            gel2d_emit(sk, r, l, T / w[j + 1]);
+            sp_emit_exchange(sk, l, r, s->col.T[q][j], w[j], w[j + 1]);
         }
     for (int j = 0; j < s->grid.n; j++)
         for (int q = 0; q < nm; q++) {
             double xi = j < s->ng ? s->co.xi_gel[q] : s->co.xi_sup[q];
-            gel2d_emit(sk, jsp(s, j, q), jsp(s, j, q), -xi * k * k);
+            sp_emit(sk, jsp(s, j, q), jsp(s, j, q), -xi * k * k);
         }
 }
 
-static void emit_linear(const gel2d *s, double k, sink *sk)
+static void emit_linear(const gel2d *s, double k, sp_sink *sk)
 {
     emit_diffusion(s, k, sk);
     for (int i = 0; i < s->ng; i++)
@@ -226,21 +211,21 @@ static void emit_linear(const gel2d *s, double k, sink *sk)
 
 /* Mass matrix: identity on the species; the strain on the pressure rows; zero on the
  * (algebraic) momentum rows. */
-static void emit_mass(const gel2d *s, double k, sink *sk)
+static void emit_mass(const gel2d *s, double k, sp_sink *sk)
 {
     for (int j = 0; j < s->grid.n; j++)
         for (int q = 0; q < s->ch->n_mobile; q++)
-            gel2d_emit(sk, jsp(s, j, q), jsp(s, j, q), 1.0);
+            sp_emit(sk, jsp(s, j, q), jsp(s, j, q), 1.0);
     for (int i = 0; i < s->ng; i++) {
         for (int q = s->ch->n_mobile; q < s->ch->n; q++)
-            gel2d_emit(sk, jg(s, i, q), jg(s, i, q), 1.0);
+            sp_emit(sk, jg(s, i, q), jg(s, i, q), 1.0);
         lform e = strain(s, i, strain_k(s, k));
         emit_form(sk, jp(s, i), 1.0, &e);
     }
 }
 
 /* Reaction Jacobian of one gel cell at the point values v[n], on the declared entries. */
-static void emit_reaction(const gel2d *s, int i, const double *v, sink *sk)
+static void emit_reaction(const gel2d *s, int i, const double *v, sp_sink *sk)
 {
     int n = s->ch->n;
     double R[GEL_SPECIES_MAX], dR[GEL_SPECIES_MAX * GEL_SPECIES_MAX] = { 0 };
@@ -248,11 +233,11 @@ static void emit_reaction(const gel2d *s, int i, const double *v, sink *sk)
         s->ch->react(s->ch, &s->cfg.model, v, R, dR);
     for (int q = 0; q < s->n_dr; q++) {
         int r = s->rate_sp[s->dr_row[q]], c = s->dr_col[q];
-        gel2d_emit(sk, jg(s, i, r), jg(s, i, c), dR[r * n + c]);
+        sp_emit(sk, jg(s, i, r), jg(s, i, c), dR[r * n + c]);
     }
 }
 
-void gel2d_emit_reactions(const gel2d *s, const double *mean, sink *sk)
+void gel2d_emit_reactions(const gel2d *s, const double *mean, sp_sink *sk)
 {
     for (int i = 0; i < s->ng; i++)
         emit_reaction(s, i, mean ? mean + s->ch->n * i : NULL, sk);
@@ -260,12 +245,12 @@ void gel2d_emit_reactions(const gel2d *s, const double *mean, sink *sk)
 
 /* ---- operators: build the (row, col) lists once and the values of every mode */
 
-typedef void (*emitter)(const gel2d *s, double k, sink *sk);
+typedef void (*emitter)(const gel2d *s, double k, sp_sink *sk);
 
 /* The entries do not depend on k (a zero coefficient is still an entry). */
 static int count_emissions(const gel2d *s, emitter e)
 {
-    sink sk = { 0 };
+    sp_sink sk = { 0 };
     e(s, 1.0, &sk);
     return sk.k;
 }
@@ -274,7 +259,7 @@ static int count_emissions(const gel2d *s, emitter e)
 static void fill_values(const gel2d *s, emitter e, int n, double *vals)
 {
     for (int m = 0; m < s->nm; m++) {
-        sink v = { .vals = vals + (size_t)m * n };
+        sp_sink v = { .vals = vals + (size_t)m * n };
         e(s, kx(s, m), &v);
     }
 }
@@ -288,13 +273,13 @@ static gel_status record(const gel2d *s, emitter e, int *n, int **rows, int **co
     *vals = malloc(sizeof(double) * (size_t)*n * (size_t)s->nm);
     if (*n == 0 || !*rows || !*cols || !*vals)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
-    sink sk = { .rows = *rows, .cols = *cols };
+    sp_sink sk = { .rows = *rows, .cols = *cols };
     e(s, 0.0, &sk);
     fill_values(s, e, *n, *vals);
     return GEL_OK;
 }
 
-static void emit_all(const gel2d *s, double k, sink *sk)
+static void emit_all(const gel2d *s, double k, sp_sink *sk)
 {
     emit_mass(s, k, sk);
     emit_linear(s, k, sk);
@@ -317,7 +302,7 @@ gel_status gel2d_build_operators(gel2d *s, gel_error *err)
         free(cols);
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
     }
-    sink sk = { .rows = rows, .cols = cols };
+    sp_sink sk = { .rows = rows, .cols = cols };
     emit_all(s, 0.0, &sk);
     st = sp_pattern_build(&s->pat, s->nb, total, rows, cols, err);
     free(rows);

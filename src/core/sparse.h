@@ -38,6 +38,20 @@ gel_status sp_solver_init(sp_solver *s, const sp_pattern *pat, gel_error *err);
 gel_status sp_solver_factor(sp_solver *s, int *full, gel_error *err);
 /* Solves M x = b in place. */
 gel_status sp_solver_solve(sp_solver *s, double *b, gel_error *err);
+/* Where assembly routines send their entries: one routine serves the pattern (rows and
+ * cols recorded), the values (vals written) and a count (neither), so pattern and values
+ * can never disagree. */
+typedef struct {
+    int k;
+    int *rows, *cols;
+    double *vals;
+} sp_sink;
+
+void sp_emit(sp_sink *sk, int row, int col, double v);
+/* The four entries of an exchange T (y_r - y_l) between unknowns l and r of cells of widths
+ * wl and wr: a conservative finite-volume flux. */
+void sp_emit_exchange(sp_sink *sk, int l, int r, double T, double wl, double wr);
+
 /* The same for nrhs right-hand sides stored one after the other. */
 gel_status sp_solver_solve_many(sp_solver *s, double *b, int nrhs, gel_error *err);
 void sp_solver_free(sp_solver *s);
