@@ -497,21 +497,6 @@ static io_status close_render(job *j, io_error *e)
     return IO_OK;
 }
 
-/* The solver, built before the CSV is opened so that a configuration it refuses leaves no
- * file behind. */
-static io_status create_sim(const preset *p, gel_sim **s, io_error *e)
-{
-    gel_error gerr;
-    if (gel_sim_create(&p->cfg, s, &gerr) == GEL_OK)
-        return IO_OK;
-    if (gerr.code == GEL_EINVAL) {
-        preset_blame(p, NULL, gerr.msg, e);
-        return IO_EINPUT;
-    }
-    return io_fail(e, IO_EFAIL, "gelview: run failed at t = 0: %s",
-                   gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
-}
-
 /* ---- before the run: every path and the output volume ---- */
 
 /* Every file the run reads or writes, before anything is created (out_paths.h), and ffmpeg
@@ -606,7 +591,7 @@ static io_status run_job(const options *o, const preset *p, io_error *e)
     job j = { .o = o, .wall0 = wall_seconds() };
     io_status st = check_paths(o, e);
     if (st == IO_OK)
-        st = create_sim(p, &j.s, e);
+        st = run_sim_create(p, "gelview: ", &j.s, e); /* before any output file */
     if (st == IO_OK && (st = check_volume(o, j.s, e)))
         gel_sim_free(&j.s);
     if (st != IO_OK)

@@ -362,3 +362,16 @@ void run_hooks_close(run_hooks **ph)
     free(h);
     *ph = NULL;
 }
+
+io_status run_sim_create(const preset *p, const char *prefix, gel_sim **s, io_error *err)
+{
+    gel_error gerr;
+    if (gel_sim_create(&p->cfg, s, &gerr) == GEL_OK)
+        return IO_OK;
+    if (gerr.code == GEL_EINVAL) {
+        preset_blame(p, NULL, gerr.msg, err);
+        return IO_EINPUT;
+    }
+    return io_fail(err, IO_EFAIL, "%srun failed at t = 0: %s", prefix,
+                   gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
+}

@@ -49,6 +49,11 @@ typedef struct {
 
 typedef struct run_hooks run_hooks;
 
+/* The simulation of p->cfg, built before any output exists: a configuration the solver
+ * refuses (GEL_EINVAL) is bad input blamed on the preset (IO_EINPUT); any other failure is
+ * "PREFIXrun failed at t = 0: reason" (IO_EFAIL). Shared by the headless run and the panel. */
+io_status run_sim_create(const preset *p, const char *prefix, gel_sim **s, io_error *err);
+
 /* Checks the options, and for --resume reads and checks the checkpoint against p->cfg (the
  * preset with --set and --until now), loads it into s and prepares the CSV. Returns IO_OK,
  * IO_EINPUT (bad input: nothing was written) or IO_EFAIL, with one line in err. */

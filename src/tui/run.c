@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "app.h"
+#include "run_hooks.h"
 
 enum { FRAME_MS = 33, HISTORY_MAX = 1 << 16 };
 
@@ -179,25 +180,10 @@ static void app_init(tui_app *a, const preset *p, const tui_opts *opts, int utf8
     tui_say(a, TUI_NOTE_INFO, "? shows the keys; + and - nudge the selected parameter");
 }
 
-/* Builds the simulation before the terminal is taken, so that a refused configuration is
- * reported like the headless run reports it. */
-static io_status create_sim(const preset *p, gel_sim **sim, io_error *err)
-{
-    gel_error gerr;
-    if (gel_sim_create(&p->cfg, sim, &gerr) == GEL_OK)
-        return IO_OK;
-    if (gerr.code == GEL_EINVAL) {
-        preset_blame(p, NULL, gerr.msg, err);
-        return IO_EINPUT;
-    }
-    return io_fail(err, IO_EFAIL, "run failed at t = 0: %s",
-                   gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
-}
-
 io_status tui_run(const preset *p, const tui_opts *opts, io_error *err)
 {
     gel_sim *sim = NULL;
-    io_status st = create_sim(p, &sim, err);
+    io_status st = run_sim_create(p, "", &sim, err); /* before the terminal is taken */
     if (st != IO_OK)
         return st;
     tui_app *a = calloc(1, sizeof *a);
