@@ -623,7 +623,7 @@ static void update_outputs(gel1d *s)
         .bound_acid = F[F_BOUND_ACID], .cu_total = F[F_BOUND_CU] + F[F_FREE_CU],
         .acid_total = F[F_BOUND_ACID] + F[F_FREE_ACID],
         .p_avg = F[F_P_INT] - pressure_offset(&s->cfg.model), /* gel depth 1 */
-        .c_interface = F[F_C_IF],
+        .c_interface = F[F_C_IF], .h_max = 1.0 + F[F_U_TOP], .x_h_max = 0.0,
     };
 }
 

@@ -679,6 +679,7 @@ static void update_outputs(gel2d *s)
     }
     o->cu_total = cu;
     o->acid_total = acid;
+    gel2d_height_max(s, &o->h_max, &o->x_h_max);
 }
 
 void gel2d_outputs_get(const gel2d *s, gel_outputs *o) { *o = s->out; }

@@ -35,6 +35,24 @@ void gel2d_height_profile(const gel2d *s, double *h)
         h[x] = 1.0 + synth(s, s->y_out, s->nb, juz(s, s->ng), x, 0);
 }
 
+void gel2d_height_max(const gel2d *s, double *h_max, double *x_at)
+{
+    const double tie = 1e-12;
+    double top = -INFINITY;
+    for (int x = 0; x < s->nx; x++)
+        top = fmax(top, 1.0 + synth(s, s->y_out, s->nb, juz(s, s->ng), x, 0));
+    for (int x = 0; x < s->nx; x++) { /* a second synthesis rather than a buffer: nm nx flops */
+        double h = 1.0 + synth(s, s->y_out, s->nb, juz(s, s->ng), x, 0);
+        if (h >= top - tie) {
+            *h_max = h;
+            *x_at = x * s->cfg.model.Lambda / s->nx;
+            return;
+        }
+    }
+    *h_max = top; /* no point (nx = 0) or a NaN: the outputs' check reports it */
+    *x_at = 0.0;
+}
+
 /* p' at the gel nodes 0..ng of one mode part: weighted cell averages; on top, the stress
  * terms of the mobile species at z = 1 (p'(1) = -nu c(1) for the default chemistry). */
 static double node_pressure(const gel2d *s, const double *yp, int j)
@@ -99,6 +117,18 @@ static void flow_part(const gel2d *s, const double *yp, const double *dyp, int m
     }
 }
 
+/* The lab-frame flux at the interface node, V = q there, of every mode part. */
+static void top_flow(const gel2d *s, const double *dy, gel_fields *f, double *qt, double *qz)
+{
+    for (int m = 0; m < 2 * s->nm; m++)
+        node_flux(s, s->y_out + (size_t)m * s->nb, dy + (size_t)m * s->nb, kx(s, m / 2), s->ng,
+                  &qt[m], &qz[m]);
+    for (int x = 0; x < s->nx; x++) {
+        f->vx_top[x] = synth(s, qt, 1, 0, x, 1);
+        f->vz_top[x] = synth(s, qz, 1, 0, x, 0);
+    }
+}
+
 static gel_status fill_flow(const gel2d *s, gel_fields *f, gel_error *err)
 {
     int n = s->grid.n;
@@ -119,6 +149,7 @@ static gel_status fill_flow(const gel2d *s, gel_fields *f, gel_error *err)
             f->vz[(size_t)j * s->nx + x] = synth(s, vz, n, j, x, 0);
         }
     }
+    top_flow(s, dy, f, vt, vz); /* vt, vz are free again: 2 nm values each suffice */
     free(dy), free(vt), free(vz);
     return GEL_OK;
 }

@@ -123,6 +123,12 @@ gel_status gel2d_build_operators(gel2d *s, gel_error *err);
 /* The values again, after parameters changed. */
 void gel2d_refill_operators(gel2d *s);
 
+/* gel2d_flow.c */
+/* The highest of the nx points of the output surface 1 + u_z(x, 1) and its x: the first
+ * (smallest x) within 1e-12 of the maximum, so that a mirror-symmetric film's two equal
+ * maxima, equal to round-off, always give the same one. */
+void gel2d_height_max(const gel2d *s, double *h_max, double *x_at);
+
 /* gel2d_split.c */
 gel_status gel2d_split_build(gel2d *s, gel_error *err);
 void gel2d_split_free(gel2d *s);

@@ -34,8 +34,11 @@ gel_status gel_fields_alloc(gel_fields *f, int nx, double Lambda, const gel_grid
     f->uz = calloc(nodes, sizeof(double));
     f->vx = calloc(all, sizeof(double));
     f->vz = calloc(all, sizeof(double));
+    f->vx_top = calloc((size_t)nx, sizeof(double));
+    f->vz_top = calloc((size_t)nx, sizeof(double));
     f->p = calloc(gel, sizeof(double));
-    int ok = f->z.face && f->z.center && f->z.width && f->ux && f->uz && f->vx && f->vz && f->p;
+    int ok = f->z.face && f->z.center && f->z.width && f->ux && f->uz && f->vx && f->vz &&
+             f->vx_top && f->vz_top && f->p;
     for (int i = 0; i < chem->n; i++)
         ok = (f->sp[i] = calloc((size_t)gel_fields_species_rows(f, i) * (size_t)nx,
                                 sizeof(double))) && ok;
@@ -48,7 +51,7 @@ gel_status gel_fields_alloc(gel_fields *f, int nx, double Lambda, const gel_grid
 
 void gel_fields_free(gel_fields *f)
 {
-    double **all[] = { &f->ux, &f->uz, &f->vx, &f->vz, &f->p };
+    double **all[] = { &f->ux, &f->uz, &f->vx, &f->vz, &f->vx_top, &f->vz_top, &f->p };
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) {
         free(*all[i]);
         *all[i] = NULL;

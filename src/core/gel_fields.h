@@ -8,6 +8,7 @@
  *   ux, uz   gel displacement at the gel's faces z = face[0..n_gel]   ((n_gel + 1) * nx)
  *   vx, vz   lab-frame fluid velocity at cell centres, all cells: q in the gel, V above (n * nx);
  *            zero in 1D, where the column has no lateral flow to show
+ *   vx_top, vz_top  the same at the interface z = 1, where V = q (nx); zero in 1D
  *   p        gel pore pressure at gel cell centres                                     (n_gel * nx)
  *   sp[i]    species i of chem (species.h) at cell centres: a mobile species in all cells
  *            (n * nx), a bound one in the gel cells (n_gel * nx) */
@@ -26,7 +27,7 @@ typedef struct {
     gel_grid1d z;      /* a copy owned by the snapshot */
     double t;
     const gel_chemistry *chem;   /* names, units and domains of sp[] (not owned) */
-    double *ux, *uz, *vx, *vz, *p;
+    double *ux, *uz, *vx, *vz, *vx_top, *vz_top, *p;
     double *sp[GEL_SPECIES_MAX];
 } gel_fields;
 

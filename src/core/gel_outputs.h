@@ -14,6 +14,9 @@ typedef struct {
     double acid_total;  /* integral of a + beta over the column (conserved between events) */
     double p_avg;       /* integral of the gel pore pressure p over the gel */
     double c_interface; /* free copper at z = 1 */
+    double h_max;       /* the film's highest point: max over the nx points of 1 + u_z(x, 1)
+                           (1D: h) */
+    double x_h_max;     /* its x, the smallest of the points within 1e-12 of h_max (1D: 0) */
 } gel_outputs;
 
 #endif

@@ -76,9 +76,10 @@ static const double NEGATIVE_FRACTION_TOL = 1e-3;
 static gel_status check_outputs(const gel_outputs *o, gel_error *err)
 {
     const double v[] = { o->t, o->h, o->bound_cu, o->bound_acid, o->cu_total, o->acid_total,
-                         o->p_avg, o->c_interface };
+                         o->p_avg, o->c_interface, o->h_max, o->x_h_max };
     static const char *const name[] = { "t", "h", "bound_cu", "bound_acid", "cu_total",
-                                        "acid_total", "p_avg", "c_interface" };
+                                        "acid_total", "p_avg", "c_interface", "h_max",
+                                        "x_h_max" };
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
         if (!isfinite(v[i]))
             return gel_fail(err, GEL_ENAN, o->t, "non-finite state: %s = %g", name[i], v[i]);
