@@ -83,7 +83,7 @@ core_lib = static_library('gelcore',
 core_dep = declare_dependency(link_with : core_lib, include_directories : inc_core,
   dependencies : [m_dep, suitesparse_dep, fftw_dep, omp_dep])
 
-# zlib (CRC-32 of checkpoints) comes with libpng-dev.
+# zlib (CRC-32 of checkpoints, compressed VTK files) comes with libpng-dev.
 zlib_dep = dependency('zlib', required : false)
 if not zlib_dep.found()
   error('dependency zlib not found: apt-get install zlib1g-dev')
@@ -92,6 +92,7 @@ io_lib = static_library('gelio',
   'src/io/io_error.c',
   'src/io/preset.c',
   'src/io/csv.c',
+  'src/io/profiles.c',
   'src/io/vtk.c',
   'src/io/checkpoint.c',
   'src/io/run_hooks.c',

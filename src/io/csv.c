@@ -10,10 +10,8 @@
 
 enum { LINE_MAX_BYTES = 4096 };  /* a row of the output table is ~150 bytes */
 
-/* Writes line to f's descriptor as one piece. A failure (a full disk) cuts a regular file
- * back to where it ended before, so that it holds whole rows only. */
-static io_status write_line(FILE *f, const char *name, const char *line, size_t len,
-                            io_error *err)
+io_status csv_write_whole(FILE *f, const char *name, const char *line, size_t len,
+                          io_error *err)
 {
     int fd = fileno(f);
     struct stat sb;
@@ -50,7 +48,7 @@ io_status csv_write_header(FILE *f, const char *name, io_error *err)
                                 i + 1 < n ? "," : "\n");
     if (len >= sizeof line)
         return io_fail(err, IO_EFAIL, "cannot write %s: header too long", name);
-    return write_line(f, name, line, len, err);
+    return csv_write_whole(f, name, line, len, err);
 }
 
 /* One value in its column's format (the table's conversions are literal printf formats). */
@@ -79,5 +77,5 @@ io_status csv_write_row(FILE *f, const char *name, const gel_outputs *o, const g
     }
     if (len == 0 || len + 1 >= sizeof line || line[len - 1] != '\n')
         return io_fail(err, IO_EFAIL, "cannot write %s: row too long", name);
-    return write_line(f, name, line, len, err);
+    return csv_write_whole(f, name, line, len, err);
 }

@@ -18,4 +18,10 @@ io_status csv_write_header(FILE *f, const char *name, io_error *err);
 io_status csv_write_row(FILE *f, const char *name, const gel_outputs *o, const gel_stats *st,
                         io_error *err);
 
+/* Writes len bytes of text to f's descriptor as one piece (what a row is written with). A
+ * failure (a full disk) cuts a regular file back to where it ended before, so that it holds
+ * whole rows only. */
+io_status csv_write_whole(FILE *f, const char *name, const char *text, size_t len,
+                          io_error *err);
+
 #endif

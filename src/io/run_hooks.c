@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "checkpoint.h"
+#include "profiles.h"
 #include "vtk.h"
 
 enum { DEFAULT_CHECKPOINT_EVERY = 100 };
@@ -27,6 +28,7 @@ static void on_signal(int sig)
 }
 
 struct run_hooks {
+    profiles *prof;        /* --profiles (NULL: none) */
     vtk_series *vtk;
     long vtk_every;
     const char *ck_path;   /* NULL: no checkpoints */
@@ -256,6 +258,10 @@ io_status run_hooks_open(const run_hooks_opts *o, const preset *p, gel_sim *s,
     else if (!rc)
         h->csv_path = o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL;
     io_error verr;
+    if (!rc && o->profiles &&
+        (rc = profiles_open(o->profiles, gel_sim_dimension(s), o->resume ? gel_sim_time(s) : -1,
+                            &h->prof, &verr)))
+        io_fail(err, rc, "--profiles %s: %s", o->profiles, verr.msg);
     if (!rc && o->vtk_dir &&
         (rc = vtk_series_open(o->vtk_dir, o->resume ? gel_sim_time(s) : -1, &h->vtk, &verr)))
         io_fail(err, rc, "--vtk %s: %s", o->vtk_dir, verr.msg);
@@ -318,6 +324,26 @@ static io_status stopped(const run_hooks *h, const gel_sim *s, long k, int sig, 
                    h->ck_path);
 }
 
+/* Row k's profiles and VTK file, from one snapshot of the fields. */
+static io_status write_fields(run_hooks *h, const gel_sim *s, long k, int last, io_error *err)
+{
+    int vtk = h->vtk && (k % h->vtk_every == 0 || last);
+    if (!vtk && !h->prof)
+        return IO_OK;
+    gel_fields f;
+    gel_error gerr;
+    io_error werr;
+    if (gel_sim_fields(s, &f, &gerr) != GEL_OK)
+        return io_fail(err, IO_EFAIL, "fields at t = %.9g: %s", gel_sim_time(s), gerr.msg);
+    io_status st = IO_OK;
+    if (h->prof && (st = profiles_write(h->prof, &f, &werr)))
+        io_fail(err, st, "--profiles: %s", werr.msg);
+    if (!st && vtk && (st = vtk_series_write(h->vtk, &f, &werr)))
+        io_fail(err, st, "--vtk: %s", werr.msg);
+    gel_fields_free(&f);
+    return st;
+}
+
 io_status run_hooks_row(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err)
 {
     if (!h)
@@ -325,13 +351,13 @@ io_status run_hooks_row(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *e
     if (csv)
         h->csv_rows++;
     int last = gel_sim_time(s) >= gel_sim_config(s)->run.t_end;
-    io_error verr;
-    if (h->vtk && (k % h->vtk_every == 0 || last) && vtk_series_write(h->vtk, s, &verr) != IO_OK)
-        return io_fail(err, IO_EFAIL, "--vtk: %s", verr.msg);
+    io_status rc = write_fields(h, s, k, last, err);
+    if (rc)
+        return rc;
     int sig = stop_signal;
     if (!h->ck_path || !(k % h->ck_every == 0 || last || sig))
         return IO_OK;
-    io_status rc = write_checkpoint(h, s, k, csv, err);
+    rc = write_checkpoint(h, s, k, csv, err);
     if (rc || !sig)
         return rc;
     return stopped(h, s, k, sig, err);
@@ -358,6 +384,8 @@ void run_hooks_close(run_hooks **ph)
         sigaction(SIGTERM, &h->old_term, NULL);
     }
     vtk_series_free(&h->vtk);
+    io_error ignored; /* every output was written whole with write(2): nothing is buffered */
+    profiles_close(&h->prof, &ignored);
     free(h->snap);
     free(h);
     *ph = NULL;

@@ -1,5 +1,5 @@
-/* What the headless run loop does besides the CSV: VTK files (--vtk), checkpoints
- * (--checkpoint, --checkpoint-every), stopping cleanly on SIGINT/SIGTERM, and continuing a
+/* What the headless run loop does besides the CSV: profiles (--profiles), VTK files (--vtk),
+ * checkpoints (--checkpoint, --checkpoint-every), stopping cleanly on SIGINT/SIGTERM, and continuing a
  * run from a checkpoint (--resume). The driver (main.c) calls, in this order:
  *
  *     run_hooks_open()       after gel_sim_create, before any output file is opened
@@ -45,6 +45,8 @@ typedef struct {
     const char *checkpoint_every;  /* --checkpoint-every N (NULL: 100) */
     const char *resume;            /* --resume FILE (NULL: a new run) */
     const char *csv;               /* --csv: a path, "-" or NULL */
+    const char *profiles;          /* --profiles FILE (NULL: none): profiles.h, at every row;
+                                      a resumed run cuts it back to the checkpoint's time */
 } run_hooks_opts;
 
 typedef struct run_hooks run_hooks;
@@ -66,7 +68,8 @@ FILE *run_hooks_csv(run_hooks *h);
 
 /* After output row k (written to csv, which may be NULL or stdout). Returns IO_OK to go on,
  * IO_ESIGINT/IO_ESIGTERM after a signal (the checkpoint written) or IO_EFAIL on a write
- * error; err says what happened. */
+ * error; err says what happened. The profiles and VTK files of row k come from one snapshot
+ * (gel_sim_fields), whole or not at all. */
 io_status run_hooks_row(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err);
 
 /* The flag the signal handlers set (NULL without --checkpoint: no handlers), for
