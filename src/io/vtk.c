@@ -7,24 +7,17 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <zlib.h>
 
 
 struct vtk_series {
     char *dir;
     long n, cap;     /* entries of the collection */
     double *times;
-    long *number;    /* file number of each entry: gel_NNNNN.vtr */
+    long *number;    /* file number of each entry: gel_NNNNN.vtm */
     long next;       /* number of the next file */
 };
 
-/* The fields on the output grid: nxp x 1 x nz points, x fastest. */
-typedef struct {
-    int nxp, nz;
-    const gel_chemistry *chem;
-    double *x, *z;
-    double *sp[GEL_SPECIES_MAX], *p, *ux, *uz;
-    double *vel;     /* 3 per point; NULL for a column one point wide (it has no flow) */
-} grid_data;
 
 static const char PVD_NAME[] = "gel.pvd";
 
@@ -65,183 +58,362 @@ static io_status finish_file(FILE *f, const char *tmp, const char *path, io_erro
     return IO_OK;
 }
 
-/* ---- base64 ---- */
+/* ---- compressed arrays: VTK XML's appended raw data, zlib, one block per array ---- */
 
+/* The bytes of the <AppendedData> section of one file, in the order of its DataArrays. */
 typedef struct {
-    FILE *f;
-    unsigned char in[3];
-    int n;
-} b64;
+    unsigned char *data;
+    size_t len, cap;
+    int failed;          /* out of memory or a zlib error: the file is not written */
+} appended;
 
-static const char B64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-
-static void b64_flush3(b64 *e)
+static unsigned char *appended_room(appended *ap, size_t more)
 {
-    unsigned char *s = e->in;
-    char out[4];
-    out[0] = B64[s[0] >> 2];
-    out[1] = B64[((s[0] & 3) << 4) | (e->n > 1 ? s[1] >> 4 : 0)];
-    out[2] = e->n > 1 ? B64[((s[1] & 15) << 2) | (e->n > 2 ? s[2] >> 6 : 0)] : '=';
-    out[3] = e->n > 2 ? B64[s[2] & 63] : '=';
-    fwrite(out, 1, 4, e->f);
-    e->n = 0;
-}
-
-static void b64_put(b64 *e, const void *data, size_t len)
-{
-    const unsigned char *d = data;
-    for (size_t i = 0; i < len; i++) {
-        e->in[e->n++] = d[i];
-        if (e->n == 3)
-            b64_flush3(e);
+    if (ap->len + more > ap->cap) {
+        size_t cap = 2 * ap->cap + more;
+        unsigned char *d = realloc(ap->data, cap);
+        if (!d)
+            return NULL;
+        ap->data = d;
+        ap->cap = cap;
     }
+    return ap->data + ap->len;
 }
 
-static void b64_end(b64 *e)
+/* count Float32 values, compressed as VTK's vtkZLibDataCompressor reads them: a UInt32
+ * header (blocks = 1, block size, last block size, compressed size), then the zlib stream.
+ * Returns the array's offset in the appended data. */
+static size_t appended_add(appended *ap, const float *v, size_t count)
 {
-    if (e->n > 0) {
-        for (int i = e->n; i < 3; i++)
-            e->in[i] = 0;
-        b64_flush3(e);
+    size_t offset = ap->len, raw = count * sizeof(float);
+    uLong bound = compressBound((uLong)raw);
+    unsigned char *d = appended_room(ap, 4 * sizeof(uint32_t) + bound);
+    uLongf packed = bound;
+    if (ap->failed || raw > UINT32_MAX || !d ||
+        compress2(d + 4 * sizeof(uint32_t), &packed, (const Bytef *)v, (uLong)raw,
+                  Z_DEFAULT_COMPRESSION) != Z_OK) {
+        ap->failed = 1;
+        return offset;
     }
+    uint32_t header[4] = { 1, (uint32_t)raw, (uint32_t)raw, (uint32_t)packed };
+    memcpy(d, header, sizeof header);
+    ap->len += sizeof header + packed;
+    return offset;
 }
 
-/* One DataArray of count tuples of ncomp Float64 values, inline binary: a UInt32 byte count,
- * then the values, encoded together as one base64 stream (VTK's own layout). */
-static void write_array(FILE *f, const char *indent, const char *name, int ncomp,
-                        const double *v, size_t count)
+/* A DataArray element whose values go to the appended data. */
+static void data_array(FILE *f, appended *ap, const char *name, int ncomp, const float *v,
+                       size_t count)
 {
-    size_t values = count * (size_t)ncomp;
-    uint32_t bytes = (uint32_t)(values * sizeof(double));
-    fprintf(f, "%s<DataArray type=\"Float64\" Name=\"%s\"", indent, name);
+    size_t offset = appended_add(ap, v, count * (size_t)ncomp);
+    fprintf(f, "        <DataArray type=\"Float32\" Name=\"%s\"", name);
     if (ncomp > 1)
         fprintf(f, " NumberOfComponents=\"%d\"", ncomp);
-    fprintf(f, " format=\"binary\">\n%s  ", indent);
-    b64 e = { .f = f };
-    b64_put(&e, &bytes, sizeof bytes);
-    b64_put(&e, v, values * sizeof(double));
-    b64_end(&e);
-    fprintf(f, "\n%s</DataArray>\n", indent);
+    fprintf(f, " format=\"appended\" offset=\"%zu\"/>\n", offset);
 }
 
-/* ---- the fields on the output grid ---- */
-
-static void grid_free(grid_data *g)
+static void file_start(FILE *f, const char *type, const char *extent, double t)
 {
-    double **all[] = { &g->x, &g->z, &g->p, &g->ux, &g->uz, &g->vel };
+    fprintf(f, "<?xml version=\"1.0\"?>\n"
+               "<VTKFile type=\"%s\" version=\"0.1\" byte_order=\"%s\" "
+               "compressor=\"vtkZLibDataCompressor\">\n", type,
+            little_endian() ? "LittleEndian" : "BigEndian");
+    fprintf(f, "  <%s WholeExtent=\"%s\">\n", type, extent);
+    fprintf(f, "    <FieldData>\n"
+               "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+               "format=\"ascii\">%.17g</DataArray>\n"
+               "    </FieldData>\n", t);
+    fprintf(f, "    <Piece Extent=\"%s\">\n", extent);
+}
+
+static void file_end(FILE *f, const char *type, const appended *ap)
+{
+    fprintf(f, "    </Piece>\n  </%s>\n  <AppendedData encoding=\"raw\">\n   _", type);
+    fwrite(ap->data, 1, ap->len, f);
+    fprintf(f, "\n  </AppendedData>\n</VTKFile>\n");
+}
+
+/* ---- the two pieces' values ---- */
+
+/* A piece: nxp = nx + 1 columns (the last repeats x = 0 at x = Lambda, closing the periodic
+ * seam) times nz rows, x fastest; the arrays in the order they are written. */
+typedef struct {
+    int nxp, nz;
+    float *sp[GEL_SPECIES_MAX], *p, *u, *vel, *points, *coord_x, *coord_y, *coord_z;
+} piece;
+
+static void piece_free(piece *pc)
+{
+    float **all[] = { &pc->p, &pc->u, &pc->vel, &pc->points, &pc->coord_x, &pc->coord_y,
+                      &pc->coord_z };
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) {
         free(*all[i]);
         *all[i] = NULL;
     }
     for (int i = 0; i < GEL_SPECIES_MAX; i++) {
-        free(g->sp[i]);
-        g->sp[i] = NULL;
+        free(pc->sp[i]);
+        pc->sp[i] = NULL;
     }
 }
 
-static io_status grid_alloc(grid_data *g, const gel_fields *f, io_error *err)
+static float *floats(size_t n, int *ok)
 {
-    /* A column one point wide is written at both edges, x = 0 and Lambda, so that ParaView
-     * shows it as a strip. */
-    int nxp = f->nx > 1 ? f->nx : 2;
-    size_t np = (size_t)nxp * (size_t)f->z.n;
-    *g = (grid_data){ .nxp = nxp, .nz = f->z.n, .chem = f->chem };
-    g->x = malloc(sizeof(double) * (size_t)nxp);
-    g->z = malloc(sizeof(double) * (size_t)f->z.n);
-    double **fields[] = { &g->p, &g->ux, &g->uz };
-    int ok = g->x && g->z;
-    for (size_t i = 0; i < sizeof fields / sizeof fields[0]; i++)
-        ok = (*fields[i] = malloc(sizeof(double) * np)) && ok;
-    for (int i = 0; i < f->chem->n; i++)
-        ok = (g->sp[i] = malloc(sizeof(double) * np)) && ok;
+    float *v = malloc(sizeof(float) * (n ? n : 1));
+    *ok = *ok && v;
+    return v;
+}
+
+/* Value (iz, ix) of a field stored row-major with nx columns. */
+static double at(const gel_fields *f, const double *v, int iz, int ix)
+{
+    return v[(size_t)iz * (size_t)f->nx + (size_t)ix];
+}
+
+/* Mobile species k at the interface z = 1: linear between the cell centres either side. */
+static double interface_value(const gel_fields *f, int k, int ix)
+{
+    int g = f->z.n_gel;
+    double z0 = f->z.center[g - 1], z1 = f->z.center[g], w = (1.0 - z0) / (z1 - z0);
+    return (1 - w) * at(f, f->sp[k], g - 1, ix) + w * at(f, f->sp[k], g, ix);
+}
+
+/* The gel's rows: r = 0 the substrate z = 0, r = 1 .. n_gel the cell centres, n_gel + 1 the
+ * surface z = 1. Species and p at the boundary rows are the adjacent cell's, except a mobile
+ * species at the surface (its interface value); u is exact at both (its faces). */
+static int gel_cell(const gel_fields *f, int r)
+{
+    return r == 0 ? 0 : r > f->z.n_gel ? f->z.n_gel - 1 : r - 1;
+}
+
+static void gel_displacement(const gel_fields *f, int r, int ix, double *ux, double *uz)
+{
+    const gel_grid1d *z = &f->z;
+    if (r == 0 || r > z->n_gel) {
+        int face = r == 0 ? 0 : z->n_gel;
+        *ux = at(f, f->ux, face, ix);
+        *uz = at(f, f->uz, face, ix);
+        return;
+    }
+    int c = r - 1;
+    double w = (z->center[c] - z->face[c]) / z->width[c];
+    *ux = (1 - w) * at(f, f->ux, c, ix) + w * at(f, f->ux, c + 1, ix);
+    *uz = (1 - w) * at(f, f->uz, c, ix) + w * at(f, f->uz, c + 1, ix);
+}
+
+/* The lab-frame velocity at gel row r: the interface's at the top, none through the
+ * impermeable substrate at the bottom. */
+static void gel_velocity(const gel_fields *f, int r, int ix, double *vx, double *vz)
+{
+    int top = r > f->z.n_gel;
+    *vx = top ? f->vx_top[ix] : at(f, f->vx, gel_cell(f, r), ix);
+    *vz = top ? f->vz_top[ix] : r == 0 ? 0.0 : at(f, f->vz, r - 1, ix);
+}
+
+static double gel_row_z(const gel_fields *f, int r)
+{
+    return r == 0 ? 0.0 : r > f->z.n_gel ? 1.0 : f->z.center[r - 1];
+}
+
+static void gel_point(const gel_fields *f, piece *pc, int r, int i, size_t q)
+{
+    int ix = i % f->nx, top = r > f->z.n_gel;
+    for (int k = 0; k < f->chem->n; k++)
+        pc->sp[k][q] = (float)(top && f->chem->sp[k].mobile
+                                   ? interface_value(f, k, ix)
+                                   : at(f, f->sp[k], gel_cell(f, r), ix));
+    pc->p[q] = (float)at(f, f->p, gel_cell(f, r), ix);
+    double ux, uz, vx, vz, x = i * f->Lambda / f->nx;
+    gel_displacement(f, r, ix, &ux, &uz);
+    float u[3] = { (float)ux, 0, (float)uz };
+    float pt[3] = { (float)(x + ux), 0, (float)(gel_row_z(f, r) + uz) };
+    memcpy(pc->u + 3 * q, u, sizeof u);
+    memcpy(pc->points + 3 * q, pt, sizeof pt);
+    if (pc->vel) {
+        gel_velocity(f, r, ix, &vx, &vz);
+        float v[3] = { (float)vx, 0, (float)vz };
+        memcpy(pc->vel + 3 * q, v, sizeof v);
+    }
+}
+
+/* The supernatant's rows: r = 0 the interface z = 1, then its cell centres. */
+static void sup_point(const gel_fields *f, piece *pc, int r, int i, size_t q)
+{
+    int ix = i % f->nx, cell = f->z.n_gel + r - 1;
+    for (int k = 0; k < f->chem->n_mobile; k++)
+        pc->sp[k][q] = (float)(r == 0 ? interface_value(f, k, ix) : at(f, f->sp[k], cell, ix));
+    if (pc->vel) {
+        float v[3] = { (float)(r == 0 ? f->vx_top[ix] : at(f, f->vx, cell, ix)), 0,
+                       (float)(r == 0 ? f->vz_top[ix] : at(f, f->vz, cell, ix)) };
+        memcpy(pc->vel + 3 * q, v, sizeof v);
+    }
+}
+
+/* The 1D column (nx = 1) has no flow: no velocity is written for it. */
+static io_status piece_alloc(piece *pc, const gel_fields *f, int gel, io_error *err)
+{
+    int ok = 1, nsp = gel ? f->chem->n : f->chem->n_mobile;
+    *pc = (piece){ .nxp = f->nx + 1, .nz = gel ? f->z.n_gel + 2 : f->z.n_sup + 1 };
+    size_t np = (size_t)pc->nxp * (size_t)pc->nz;
+    for (int k = 0; k < nsp; k++)
+        pc->sp[k] = floats(np, &ok);
     if (f->nx > 1)
-        ok = (g->vel = calloc(3 * np, sizeof(double))) && ok;
+        pc->vel = floats(3 * np, &ok);
+    if (gel) {
+        pc->p = floats(np, &ok);
+        pc->u = floats(3 * np, &ok);
+        pc->points = floats(3 * np, &ok);
+    } else {
+        pc->coord_x = floats((size_t)pc->nxp, &ok);
+        pc->coord_y = floats(1, &ok);
+        pc->coord_z = floats((size_t)pc->nz, &ok);
+    }
     if (!ok) {
-        grid_free(g);
+        piece_free(pc);
         return io_fail(err, IO_EFAIL, "vtk: out of memory");
     }
     return IO_OK;
 }
 
-/* Linear interpolation of face values uf[0..n_gel] (stride nx, column ix) to gel cell iz. */
-static double face_to_centre(const gel_grid1d *z, const double *uf, int nx, int ix, int iz)
+static io_status gather(const gel_fields *f, piece *pc, int gel, io_error *err)
 {
-    double f0 = z->face[iz], f1 = z->face[iz + 1];
-    double w = (z->center[iz] - f0) / (f1 - f0);
-    return (1 - w) * uf[(size_t)iz * (size_t)nx + (size_t)ix] +
-           w * uf[(size_t)(iz + 1) * (size_t)nx + (size_t)ix];
-}
-
-/* Output point q = (row k, x-point i) from the snapshot's column ix; NaN where the field
- * does not live (bound species, p and u above the gel). */
-static void fill_point(const gel_fields *f, grid_data *g, int k, int ix, size_t q)
-{
-    size_t src = (size_t)k * (size_t)f->nx + (size_t)ix;
-    int gel = k < f->z.n_gel;
-    for (int i = 0; i < f->chem->n; i++)
-        g->sp[i][q] = f->chem->sp[i].mobile || gel ? f->sp[i][src] : NAN;
-    g->p[q] = gel ? f->p[src] : NAN;
-    g->ux[q] = gel ? face_to_centre(&f->z, f->ux, f->nx, ix, k) : NAN;
-    g->uz[q] = gel ? face_to_centre(&f->z, f->uz, f->nx, ix, k) : NAN;
-    if (g->vel) {
-        g->vel[3 * q] = f->vx[src];
-        g->vel[3 * q + 1] = 0;
-        g->vel[3 * q + 2] = f->vz[src];
-    }
-}
-
-/* The snapshot of s on the output grid g (same point order: x fastest). */
-static io_status gather(const gel_sim *s, grid_data *g, io_error *err)
-{
-    gel_fields f;
-    gel_error gerr;
-    if (gel_sim_fields(s, &f, &gerr) != GEL_OK)
-        return io_from_gel(err, IO_EFAIL, &gerr);
-    io_status st = grid_alloc(g, &f, err);
-    if (st == IO_OK) {
-        for (int i = 0; i < g->nxp; i++)
-            g->x[i] = i * f.Lambda / (f.nx > 1 ? f.nx : 1);
-        for (int k = 0; k < g->nz; k++) {
-            g->z[k] = f.z.center[k];
-            for (int i = 0; i < g->nxp; i++)
-                fill_point(&f, g, k, i % f.nx, (size_t)k * (size_t)g->nxp + (size_t)i);
+    io_status st = piece_alloc(pc, f, gel, err);
+    if (st != IO_OK)
+        return st;
+    for (int r = 0; r < pc->nz; r++)
+        for (int i = 0; i < pc->nxp; i++) {
+            size_t q = (size_t)r * (size_t)pc->nxp + (size_t)i;
+            (gel ? gel_point : sup_point)(f, pc, r, i, q);
         }
+    if (!gel) {
+        for (int i = 0; i < pc->nxp; i++)
+            pc->coord_x[i] = (float)(i * f->Lambda / f->nx);
+        pc->coord_y[0] = 0;
+        for (int r = 0; r < pc->nz; r++)
+            pc->coord_z[r] = (float)(r == 0 ? 1.0 : f->z.center[f->z.n_gel + r - 1]);
     }
-    gel_fields_free(&f);
-    return st;
+    return IO_OK;
 }
 
 /* ---- files ---- */
 
-static void write_vtr(FILE *f, const grid_data *g, double t)
+static void write_point_data(FILE *f, appended *ap, const gel_fields *fl, const piece *pc,
+                             int gel)
 {
-    size_t np = (size_t)g->nxp * (size_t)g->nz;
-    const double y0 = 0;
-    fprintf(f, "<?xml version=\"1.0\"?>\n"
-               "<VTKFile type=\"RectilinearGrid\" version=\"0.1\" byte_order=\"%s\">\n",
-            little_endian() ? "LittleEndian" : "BigEndian");
-    fprintf(f, "  <RectilinearGrid WholeExtent=\"0 %d 0 0 0 %d\">\n", g->nxp - 1, g->nz - 1);
-    fprintf(f, "    <FieldData>\n"
-               "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
-               "format=\"ascii\">%.17g</DataArray>\n"
-               "    </FieldData>\n", t);
-    fprintf(f, "    <Piece Extent=\"0 %d 0 0 0 %d\">\n", g->nxp - 1, g->nz - 1);
-    fprintf(f, "      <PointData Scalars=\"%s\"%s>\n", g->chem->sp[0].name,
-            g->vel ? " Vectors=\"velocity\"" : "");
-    const char *in = "        ";
-    for (int i = 0; i < g->chem->n; i++)
-        write_array(f, in, g->chem->sp[i].name, 1, g->sp[i], np);
-    write_array(f, in, "p", 1, g->p, np);
-    write_array(f, in, "u_x", 1, g->ux, np);
-    write_array(f, in, "u_z", 1, g->uz, np);
-    if (g->vel)
-        write_array(f, in, "velocity", 3, g->vel, np);
-    fprintf(f, "      </PointData>\n      <CellData>\n      </CellData>\n"
-               "      <Coordinates>\n");
-    write_array(f, in, "x", 1, g->x, (size_t)g->nxp);
-    write_array(f, in, "y", 1, &y0, 1);
-    write_array(f, in, "z", 1, g->z, (size_t)g->nz);
-    fprintf(f, "      </Coordinates>\n    </Piece>\n  </RectilinearGrid>\n</VTKFile>\n");
+    size_t np = (size_t)pc->nxp * (size_t)pc->nz;
+    fprintf(f, "      <PointData Scalars=\"%s\"%s>\n", fl->chem->sp[0].name,
+            pc->vel ? " Vectors=\"velocity\"" : "");
+    for (int k = 0; k < (gel ? fl->chem->n : fl->chem->n_mobile); k++)
+        data_array(f, ap, fl->chem->sp[k].name, 1, pc->sp[k], np);
+    if (gel) {
+        data_array(f, ap, "p", 1, pc->p, np);
+        data_array(f, ap, "u", 3, pc->u, np);
+    }
+    if (pc->vel)
+        data_array(f, ap, "velocity", 3, pc->vel, np);
+    fprintf(f, "      </PointData>\n");
+}
+
+/* The gel as a StructuredGrid in deformed coordinates; the supernatant as a RectilinearGrid. */
+static void write_piece(FILE *f, appended *ap, const gel_fields *fl, const piece *pc, int gel)
+{
+    const char *type = gel ? "StructuredGrid" : "RectilinearGrid";
+    char extent[64];
+    snprintf(extent, sizeof extent, "0 %d 0 0 0 %d", pc->nxp - 1, pc->nz - 1);
+    file_start(f, type, extent, fl->t);
+    write_point_data(f, ap, fl, pc, gel);
+    if (gel) {
+        fprintf(f, "      <Points>\n");
+        data_array(f, ap, "Points", 3, pc->points, (size_t)pc->nxp * (size_t)pc->nz);
+        fprintf(f, "      </Points>\n");
+    } else {
+        fprintf(f, "      <Coordinates>\n");
+        data_array(f, ap, "x", 1, pc->coord_x, (size_t)pc->nxp);
+        data_array(f, ap, "y", 1, pc->coord_y, 1);
+        data_array(f, ap, "z", 1, pc->coord_z, (size_t)pc->nz);
+        fprintf(f, "      </Coordinates>\n");
+    }
+    file_end(f, type, ap);
+}
+
+/* DIR/name and its temporary DIR/.name.tmp, opened for writing. */
+typedef struct {
+    char *path, *tmp;
+    FILE *f;
+} out_file;
+
+static io_status out_open(out_file *o, const char *dir, const char *name, io_error *err)
+{
+    char tmpname[96];
+    snprintf(tmpname, sizeof tmpname, ".%s.tmp", name);
+    *o = (out_file){ path_in(dir, name), path_in(dir, tmpname), NULL };
+    if (!o->path || !o->tmp)
+        return io_fail(err, IO_EFAIL, "vtk: out of memory");
+    if (!(o->f = fopen(o->tmp, "w")))
+        return io_fail(err, IO_EFAIL, "cannot create %s: %s", o->tmp, strerror(errno));
+    return IO_OK;
+}
+
+/* Renames the finished file into place (ok), or removes it. */
+static io_status out_close(out_file *o, int ok, io_status st, io_error *err)
+{
+    if (o->f && ok)
+        st = finish_file(o->f, o->tmp, o->path, err);
+    else if (o->f) {
+        fclose(o->f);
+        remove(o->tmp);
+    }
+    free(o->path);
+    free(o->tmp);
+    return st;
+}
+
+static io_status write_piece_file(const char *dir, const char *name, const gel_fields *fl,
+                                  int gel, io_error *err)
+{
+    piece pc;
+    out_file o = { 0 };
+    io_status st = gather(fl, &pc, gel, err);
+    if (st != IO_OK)
+        return st;
+    appended ap = { 0 };
+    if ((st = out_open(&o, dir, name, err)) == IO_OK)
+        write_piece(o.f, &ap, fl, &pc, gel);
+    if (st == IO_OK && ap.failed)
+        st = io_fail(err, IO_EFAIL, "vtk: out of memory compressing %s", name);
+    st = out_close(&o, st == IO_OK, st, err);
+    free(ap.data);
+    piece_free(&pc);
+    return st;
+}
+
+static const char *const PIECE_NAME[2] = { "supernatant", "gel" };
+static const char *const PIECE_EXT[2] = { "vtr", "vts" };
+
+/* Output number n: gel_NNNNN_gel.vts, gel_NNNNN_supernatant.vtr, then gel_NNNNN.vtm. */
+static io_status write_output(const char *dir, long n, const gel_fields *fl, io_error *err)
+{
+    char name[2][64], vtm[32];
+    for (int gel = 1; gel >= 0; gel--) {
+        snprintf(name[gel], sizeof name[gel], "gel_%05ld_%s.%s", n, PIECE_NAME[gel],
+                 PIECE_EXT[gel]);
+        io_status st = write_piece_file(dir, name[gel], fl, gel, err);
+        if (st != IO_OK)
+            return st;
+    }
+    snprintf(vtm, sizeof vtm, "gel_%05ld.vtm", n);
+    out_file o;
+    io_status st = out_open(&o, dir, vtm, err);
+    if (st == IO_OK) {
+        fprintf(o.f, "<?xml version=\"1.0\"?>\n"
+                     "<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\" byte_order=\"%s\">\n"
+                     "  <vtkMultiBlockDataSet>\n",
+                little_endian() ? "LittleEndian" : "BigEndian");
+        for (int k = 0; k < 2; k++)
+            fprintf(o.f, "    <DataSet index=\"%d\" name=\"%s\" file=\"%s\"/>\n", k,
+                    PIECE_NAME[1 - k], name[1 - k]);
+        fprintf(o.f, "  </vtkMultiBlockDataSet>\n</VTKFile>\n");
+    }
+    return out_close(&o, st == IO_OK, st, err);
 }
 
 static io_status write_pvd(const vtk_series *v, io_error *err)
@@ -259,7 +431,7 @@ static io_status write_pvd(const vtk_series *v, io_error *err)
                    "  <Collection>\n", little_endian() ? "LittleEndian" : "BigEndian");
         for (long i = 0; i < v->n; i++)
             fprintf(f, "    <DataSet timestep=\"%.17g\" group=\"\" part=\"0\" "
-                       "file=\"gel_%05ld.vtr\"/>\n", v->times[i], v->number[i]);
+                       "file=\"gel_%05ld.vtm\"/>\n", v->times[i], v->number[i]);
         fprintf(f, "  </Collection>\n</VTKFile>\n");
         st = finish_file(f, tmp, path, err);
     }
@@ -354,32 +526,12 @@ void vtk_series_free(vtk_series **pv)
     *pv = NULL;
 }
 
-io_status vtk_series_write(vtk_series *v, const gel_sim *s, io_error *err)
+io_status vtk_series_write(vtk_series *v, const gel_fields *f, io_error *err)
 {
-    grid_data g = { 0 };
-    io_status st = gather(s, &g, err);
-    if (st != IO_OK)
-        return st;
-    char name[40], tmpname[48];
-    snprintf(name, sizeof name, "gel_%05ld.vtr", v->next);
-    snprintf(tmpname, sizeof tmpname, ".%s.tmp", name);
-    char *path = path_in(v->dir, name), *tmp = path_in(v->dir, tmpname);
-    FILE *f = path && tmp ? fopen(tmp, "w") : NULL;
-    double t = gel_sim_time(s);
-    if (!path || !tmp)
-        st = io_fail(err, IO_EFAIL, "vtk: out of memory");
-    else if (!f)
-        st = io_fail(err, IO_EFAIL, "cannot create %s: %s", tmp, strerror(errno));
-    else {
-        write_vtr(f, &g, t);
-        st = finish_file(f, tmp, path, err);
-    }
+    io_status st = write_output(v->dir, v->next, f, err);
     if (st == IO_OK)
-        st = add_entry(v, t, v->next, err);
+        st = add_entry(v, f->t, v->next, err);
     if (st == IO_OK)
         st = write_pvd(v, err);
-    free(path);
-    free(tmp);
-    grid_free(&g);
     return st;
 }

@@ -1,42 +1,46 @@
 /* VTK XML output for ParaView: `gelview --headless PRESET --vtk DIR`.
  *
- * One RectilinearGrid file per output time, DIR/gel_00000.vtr, DIR/gel_00001.vtr, ..., and
- * a collection DIR/gel.pvd that lists every file with its time. Every file is written to a
- * temporary name and renamed into place, and gel.pvd is rewritten after every new file, so
- * that a run that stops or is killed leaves a valid series of the files so far.
+ * Per output time n a multiblock DIR/gel_NNNNN.vtm of two pieces, DIR/gel_NNNNN_gel.vts and
+ * DIR/gel_NNNNN_supernatant.vtr, and a collection DIR/gel.pvd listing every .vtm with its time.
+ * Every file is written to a temporary name and renamed into place (the pieces, then the
+ * .vtm, then gel.pvd, rewritten after every output), so that a run that stops or is killed
+ * leaves a valid series of the outputs so far.
  *
- * The grid (VTK's x, y, z = the model's x, -, z; units of H):
- *   2D: the nx points x_i = i * Lambda / nx of the periodic [0, Lambda) (the point at Lambda,
- *       a copy of x = 0, is not repeated) times the n cell centres of the column grid
- *       (gel cells, then supernatant cells up to the lid): dimensions nx x 1 x n.
- *   1D: the column as a 1-cell-wide grid: x = 0 and 1 (the same values on both) times the
- *       cell centres: dimensions 2 x 1 x n.
- * Point data, Float64, base64-encoded binary (format="binary", UInt32 byte-count header,
- * little or big endian as the machine is):
- *   one array per species of the chemistry (species.h), named by it: a mobile species
- *   (c, a: free copper and acid) in every cell, a bound one (b, beta) in the gel cells, NaN above
- *   p                 pore pressure: gel cells, NaN above
- *   u_x, u_z          the gel's displacement, interpolated linearly from the gel's faces
- *                     to its cell centres: gel cells, NaN above (1D: u_x = 0 in the gel)
- *   velocity          2D only: the lab-frame fluid velocity (vx, 0, vz), every cell (q in
- *                     the gel, V above). The 1D column has no velocity field: not written.
- * Field data TimeValue holds the output time, as the .pvd does. */
+ * Both pieces span x in [0, Lambda] with nx + 1 point columns: the last repeats x = 0 at
+ * x = Lambda, closing the periodic seam (1D: the column at x = 0 and 1, a strip one unit
+ * wide). Units of H for lengths, tau for time, U0 = H/tau for velocities.
+ *   gel (StructuredGrid, "gel"): rows at the substrate z = 0, the n_gel cell centres and the
+ *     surface z = 1, each point at its deformed position (x + u_x, 0, z + u_z): the top row
+ *     is the surface h(x, t) = 1 + u_z(x, 1). Arrays: one per species of the chemistry
+ *     (species.h: c, a, b, beta), p, u = (u_x, 0, u_z) (exact at z = 0 and 1, interpolated
+ *     linearly from the faces to the centres; the points already include it, so Warp By
+ *     Vector with u and a scale factor s - 1 shows it s times), and in 2D velocity = (v_x, 0,
+ *     v_z), the lab-frame flux q. At the boundary rows the species and p are the adjacent
+ *     cell's, except c and a at the surface (their interface value, linear between the cell
+ *     centres either side), and the velocity is (v_x of the bottom cell, 0, 0) at the
+ *     impermeable substrate and the interface velocity V = q at the surface.
+ *   supernatant (RectilinearGrid, "supernatant"): rows at z = 1 (the model's fixed interface:
+ *     the deformed gel's surface is at h, below or above it by u_z) and the supernatant's
+ *     cell centres up to the lid; arrays: the mobile species (c, a) and in 2D velocity (V).
+ * The 1D column has no flow: no velocity array. Data are Float32, zlib-compressed appended
+ * raw binary (compressor="vtkZLibDataCompressor", one block per array); field data
+ * TimeValue (Float64) holds the output time, as the .pvd does. */
 #ifndef VTK_H
 #define VTK_H
 
+#include "gel_fields.h"
 #include "io_error.h"
-#include "sim.h"
 
 typedef struct vtk_series vtk_series;
 
 /* Creates DIR if it does not exist (IO_EINPUT if it cannot be, or is not a directory;
  * failures while writing are IO_EFAIL). keep_until < 0: a new series (an old gel.pvd in DIR is
- * replaced with the first file). keep_until >= 0 (a resumed run): the entries of an existing
- * DIR/gel.pvd up to that time are kept and new files are numbered after them. */
+ * replaced with the first output). keep_until >= 0 (a resumed run): the entries of an existing
+ * DIR/gel.pvd up to that time are kept and new outputs are numbered after them. */
 io_status vtk_series_open(const char *dir, double keep_until, vtk_series **out, io_error *err);
 void vtk_series_free(vtk_series **v);
 
-/* Writes the state of s at its current output time as the next file, then rewrites gel.pvd. */
-io_status vtk_series_write(vtk_series *v, const gel_sim *s, io_error *err);
+/* Writes the snapshot f (at its time f->t) as the next output, then rewrites gel.pvd. */
+io_status vtk_series_write(vtk_series *v, const gel_fields *f, io_error *err);
 
 #endif
