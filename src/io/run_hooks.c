@@ -63,6 +63,15 @@ static int parse_every(const char *text, long def, long *v)
     return 1;
 }
 
+long run_hooks_vtk_every(const run_hooks_opts *o, const gel_config *cfg)
+{
+    long n;
+    if (o && o->vtk_every)
+        return parse_every(o->vtk_every, 1, &n) ? n : 1;
+    n = lround(cfg->render.frame_every / cfg->run.output_dt);
+    return n > 1 ? n : 1;
+}
+
 static int is_regular(const char *path)
 {
     struct stat sb;
@@ -238,7 +247,7 @@ io_status run_hooks_open(const run_hooks_opts *o, const preset *p, gel_sim *s,
         return io_fail(err, IO_EFAIL, "out of memory");
     io_status rc = IO_OK;
     h->ck_path = o->checkpoint ? o->checkpoint : o->resume;
-    if (!parse_every(o->vtk_every, 1, &h->vtk_every))
+    if (!parse_every(o->vtk_every, run_hooks_vtk_every(NULL, &p->cfg), &h->vtk_every))
         rc = io_fail(err, IO_EINPUT, "--vtk-every %s: want a whole number of output rows >= 1",
                  o->vtk_every);
     else if (!parse_every(o->checkpoint_every, DEFAULT_CHECKPOINT_EVERY, &h->ck_every))

@@ -40,7 +40,8 @@
 
 typedef struct {
     const char *vtk_dir;           /* --vtk DIR (NULL: none) */
-    const char *vtk_every;         /* --vtk-every N: a file every N output rows (NULL: 1) */
+    const char *vtk_every;         /* --vtk-every N: an output every N rows (NULL: the rows
+                                      nearest render.frame_every apart, run_hooks_vtk_every) */
     const char *checkpoint;        /* --checkpoint FILE (NULL: the --resume file, if any) */
     const char *checkpoint_every;  /* --checkpoint-every N (NULL: 100) */
     const char *resume;            /* --resume FILE (NULL: a new run) */
@@ -50,6 +51,11 @@ typedef struct {
 } run_hooks_opts;
 
 typedef struct run_hooks run_hooks;
+
+/* The VTK cadence in output rows: --vtk-every N (1 if its text is bad: run_hooks_open refuses
+ * it), else (o NULL or no --vtk-every) render.frame_every / run.output_dt rounded, at least 1,
+ * so that ParaView gets the movie's frame times. */
+long run_hooks_vtk_every(const run_hooks_opts *o, const gel_config *cfg);
 
 /* The simulation of p->cfg, built before any output exists: a configuration the solver
  * refuses (GEL_EINVAL) is bad input blamed on the preset (IO_EINPUT); any other failure is

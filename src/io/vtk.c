@@ -91,7 +91,7 @@ static size_t appended_add(appended *ap, const float *v, size_t count)
     uLongf packed = bound;
     if (ap->failed || raw > UINT32_MAX || !d ||
         compress2(d + 4 * sizeof(uint32_t), &packed, (const Bytef *)v, (uLong)raw,
-                  Z_DEFAULT_COMPRESSION) != Z_OK) {
+                  Z_BEST_SPEED) != Z_OK) {
         ap->failed = 1;
         return offset;
     }
