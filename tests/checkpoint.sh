@@ -28,19 +28,29 @@ check "1D reference: checkpoint at the last row" eval '[ "$(field "$work/ref.ck"
 check "1D reference: magic line" eval '[ "$(head -1 "$work/ref.ck")" = "gelview-checkpoint 1" ]'
 check "1D reference: no temporary file left" eval '[ -z "$(ls "$work" | grep "^ref.ck.tmp")" ]'
 run "$one_d" --until 0.2 --csv "$work/a.csv" --checkpoint "$work/a.ck" --checkpoint-every 10 \
-    --vtk "$work/a_vtk"
+    --vtk "$work/a_vtk" --vtk-every 1
 check "1D to T/2: exit 0" status_is 0
 check "1D to T/2: checkpoint at row 20, 21 CSV rows" eval \
     '[ "$(field "$work/a.ck" row)" = 20 ] && [ "$(field "$work/a.ck" csv_rows)" = 21 ]'
 cp "$work/a.ck" "$work/a_first.ck"
 echo "0.3,garbage" >>"$work/a.csv"  # a row after the checkpoint: the resume cuts it off
 run "$one_d" --until 0.4 --csv "$work/a.csv" --resume "$work/a.ck" --checkpoint-every 10 \
-    --vtk "$work/a_vtk"
+    --vtk "$work/a_vtk" --vtk-every 1
 check "1D resumed: exit 0" status_is 0
 check "1D resumed: the CSV equals the uninterrupted run's, byte for byte" same "$work/ref.csv" "$work/a.csv"
 check "1D resumed: checkpoints went on into the --resume file" eval '[ "$(field "$work/a.ck" row)" = 40 ]'
-check "1D resumed: gel.pvd lists every row's time once" \
-    "$python" "$here/vtk_check.py" "$work/a_vtk" "$work/ref.csv" 2 126 36
+pvd_times() {  # pvd_times DIR CSV: DIR/gel.pvd lists the CSV's times, each once, in order
+    "$python" - "$@" <<'PY'
+import csv, os, sys, xml.etree.ElementTree as ET
+sets = ET.parse(os.path.join(sys.argv[1], "gel.pvd")).getroot().iter("DataSet")
+listed = [(float(s.get("timestep")), s.get("file")) for s in sets]
+rows = [float(r[0]) for r in list(csv.reader(open(sys.argv[2])))[1:]]
+ok = len(listed) == len(rows) and all(abs(t - r) <= 1e-12 for (t, _), r in zip(listed, rows))
+ok = ok and len({f for _, f in listed}) == len(listed)
+sys.exit(0 if ok and all(os.path.exists(os.path.join(sys.argv[1], f)) for _, f in listed) else 1)
+PY
+}
+check "1D resumed: gel.pvd lists every row's time once" pvd_times "$work/a_vtk" "$work/ref.csv"
 
 # to a new CSV: the rows after the checkpoint, under a header. (The same --checkpoint-every:
 # saving makes the solver rebuild its Jacobian, so equal rows need equal checkpoint rows.)

@@ -29,9 +29,22 @@ test('header_names', bash, args : [files('header_names.sh'), meson.project_sourc
 
 # --vtk (structure checked by vtk_check.py) and --checkpoint/--resume (byte-equal CSVs).
 python3 = find_program('python3', required : false)
-if python3.found()
-  test('vtk', bash, args : [files('vtk.sh'), gelview, presets_dir, python3.full_path()], suite : 'io',
+# The VTK test reads the files with VTK's own readers: a python3 that has them (python3-vtk9
+# installs them for Debian's /usr/bin/python3, which may not be the first python3 on PATH).
+python3_vtk = ''
+foreach candidate : (python3.found() ? [python3.full_path()] : []) + ['/usr/bin/python3']
+  if python3_vtk == '' and run_command(candidate, '-c', 'import vtkmodules.vtkIOXML',
+                                       check : false).returncode() == 0
+    python3_vtk = candidate
+  endif
+endforeach
+if python3_vtk != ''
+  test('vtk', bash, args : [files('vtk.sh'), gelview, presets_dir, python3_vtk], suite : 'io',
     timeout : 60)
+else
+  warning('no python3 with VTK (apt-get install python3-vtk9): the vtk test is left out')
+endif
+if python3.found()
   test('checkpoint', bash, args : [files('checkpoint.sh'), gelview, presets_dir, python3.full_path()],
     suite : 'io', timeout : 60)
 else

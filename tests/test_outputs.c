@@ -1,6 +1,7 @@
 /* The output table (output_table.h) against what it drives: every gel_outputs field has
  * exactly one row, the CSV header and a row come out as the project's contract fixes them,
- * and README.md holds the column table generated from it.
+ * and README.md holds the column table generated from it; the same for the profiles' table
+ * (profiles.h): a column for every species, the file it writes, README.md's list.
  * Usage: test_outputs README.md   (test_outputs --readme-block prints the block to paste) */
 #include <math.h>
 #include <stdarg.h>
@@ -10,6 +11,7 @@
 
 #include "csv.h"
 #include "output_table.h"
+#include "profiles.h"
 
 static int failures;
 
@@ -34,6 +36,17 @@ static void readme_block(FILE *f)
     fputs("| column | unit | meaning: how computed |\n|---|---|---|\n", f);
     for (size_t i = 0; i < n; i++)
         fprintf(f, "| `%s` | %s | %s: %s |\n", t[i].name, t[i].unit, t[i].meaning, t[i].computed);
+}
+
+/* The README's list of the --profiles columns, from their table. */
+static void readme_profiles_block(FILE *f)
+{
+    size_t n;
+    const profile_column *t = profiles_table(&n);
+    fputs("| scene | column | unit | meaning |\n|---|---|---|---|\n", f);
+    for (size_t i = 0; i < n; i++)
+        fprintf(f, "| %dD | `%s` | %s | %s |\n", t[i].dimension, t[i].name, t[i].unit,
+                t[i].meaning);
 }
 
 static char *slurp(FILE *f)
@@ -90,29 +103,107 @@ static void test_csv(void)
     fclose(f);
 }
 
-static void test_readme(const char *path)
+/* Every species of the default chemistry has its 1D profile column. */
+static void test_profile_columns(void)
 {
-    FILE *f = fopen(path, "r"), *g = tmpfile();
-    check(f && g, "cannot open %s", path);
-    if (!f || !g)
+    size_t n;
+    const profile_column *t = profiles_table(&n);
+    const gel_chemistry *ch = gel_chemistry_default();
+    for (int k = 0; k < ch->n; k++) {
+        int found = 0;
+        for (size_t i = 0; i < n; i++)
+            found += t[i].dimension == 1 && strcmp(t[i].name, ch->sp[k].name) == 0;
+        check(found == 1, "species %s has %d 1D profile columns, want 1", ch->sp[k].name, found);
+    }
+    for (size_t i = 0; i < n; i++)
+        check(t[i].name && t[i].unit && t[i].meaning && (t[i].dimension == 1 || t[i].dimension == 2),
+              "profile column %zu: a text is missing", i);
+}
+
+/* A snapshot of 2 x points over 2 gel cells and 1 supernatant cell, value by value. */
+static void fill_fields(gel_fields *f)
+{
+    for (int i = 0; i < 2; i++) {
+        f->uz[2 * 2 + i] = -0.1 * (i + 1);              /* h = 0.9, 0.8 */
+        f->vx_top[i] = 0.5 - i;
+        f->vz_top[i] = 0.25;
+        for (int k = 0; k < f->chem->n; k++)
+            for (int j = 0; j < gel_fields_species_rows(f, k); j++)
+                f->sp[k][2 * j + i] = 0.01 * (k + 1) + 0.001 * j;
+    }
+}
+
+static void test_profiles_file(void)
+{
+    double face[] = { 0, 0.5, 1, 2 }, center[] = { 0.25, 0.75, 1.5 }, width[] = { 0.5, 0.5, 1 };
+    gel_grid1d z = { .n_gel = 2, .n_sup = 1, .n = 3, .face = face, .center = center,
+                     .width = width };
+    gel_fields f;
+    gel_error gerr;
+    if (gel_fields_alloc(&f, 2, 8.0, &z, gel_chemistry_default(), &gerr) != GEL_OK) {
+        check(0, "fields: %s", gerr.msg);
         return;
-    char *readme = slurp(f);
-    readme_block(g);
+    }
+    fill_fields(&f);
+    f.t = 0.5;
+    char path[] = "/tmp/test_outputs_XXXXXX";
+    FILE *tmp = fdopen(mkstemp(path), "r");
+    profiles *p;
+    io_error err;
+    check(tmp && profiles_open(path, 2, -1, &p, &err) == IO_OK &&
+          profiles_write(p, &f, &err) == IO_OK && profiles_close(&p, &err) == IO_OK,
+          "profiles: %s", err.msg);
+    char *got = tmp ? slurp(tmp) : NULL;
+    /* b (species 2) 0.03, 0.031 over cells of width 0.5; beta 0.04, 0.041 */
+    const char *want = "t,x,h,bound_cu,bound_acid,vx_interface,vz_interface\n"
+                       "0.5,0,0.9,0.0305,0.0405,0.5,0.25\n"
+                       "0.5,4,0.8,0.0305,0.0405,-0.5,0.25\n";
+    check(got && strcmp(got, want) == 0, "profiles file:\n%s\nwant:\n%s", got ? got : "", want);
+    free(got);
+    if (tmp)
+        fclose(tmp);
+    remove(path);
+    gel_fields_free(&f);
+}
+
+/* README.md must hold the block that fn prints. */
+static void check_in_readme(const char *path, const char *readme, void (*fn)(FILE *),
+                            const char *what)
+{
+    FILE *g = tmpfile();
+    check(g != NULL, "tmpfile");
+    if (!g)
+        return;
+    fn(g);
     rewind(g);
     char *block = slurp(g);
     check(readme && block && strstr(readme, block),
-          "%s does not hold the column table of src/core/output_table.c; paste this "
-          "(test_outputs --readme-block):\n%s", path, block ? block : "");
-    free(readme);
+          "%s does not hold the %s; paste this (test_outputs --readme-block):\n%s", path, what,
+          block ? block : "");
     free(block);
-    fclose(f);
     fclose(g);
+}
+
+static void test_readme(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    check(f != NULL, "cannot open %s", path);
+    if (!f)
+        return;
+    char *readme = slurp(f);
+    check_in_readme(path, readme, readme_block, "column table of src/core/output_table.c");
+    check_in_readme(path, readme, readme_profiles_block,
+                    "--profiles column table of src/io/profiles.c");
+    free(readme);
+    fclose(f);
 }
 
 int main(int argc, char **argv)
 {
     if (argc == 2 && strcmp(argv[1], "--readme-block") == 0) {
         readme_block(stdout);
+        fputc('\n', stdout);
+        readme_profiles_block(stdout);
         return 0;
     }
     if (argc != 2) {
@@ -121,6 +212,8 @@ int main(int argc, char **argv)
     }
     test_coverage();
     test_csv();
+    test_profile_columns();
+    test_profiles_file();
     test_readme(argv[1]);
     printf("%d failures\n", failures);
     return failures ? 1 : 0;

@@ -1,7 +1,9 @@
 #!/bin/bash
-# gelview --vtk: the files ParaView reads. Usage: vtk.sh GELVIEW PRESETS_DIR PYTHON3
-# vtk_check.py (beside this script) checks the XML structure, the dimensions, the arrays'
-# value counts and the .pvd's times against the CSV. Exits 1 if any check failed.
+# gelview --vtk and --profiles: the files ParaView and plotting tools read.
+# Usage: vtk.sh GELVIEW PRESETS_DIR PYTHON3 (a python3 with VTK's bindings, python3-vtk9)
+# vtk_check.py (beside this script) reads the series with VTK's own readers and checks the
+# blocks, arrays, ranges, the seam, the .pvd's times against the CSV, and the gel's deformed
+# top surface against --profiles. Exits 1 if any check failed.
 set -u
 gelview=$1 presets=$2 python=$3
 here=$(cd "$(dirname "$0")" && pwd)
@@ -16,29 +18,47 @@ run() {
 }
 absent() { [ ! -e "$1" ] || { echo "  $1 exists"; false; }; }
 # The grid: 36 gel + 90 supernatant cells in both presets.
-structure() {  # structure DIR CSV NX [EVERY]
-    "$python" "$here/vtk_check.py" "$1" "$2" "$3" 126 36 "${4:-1}"
+structure() {  # structure NAME NX EVERY: DIR, CSV and profiles of one run, named NAME
+    "$python" "$here/vtk_check.py" "$work/$1" "$work/$1.csv" "$work/$1.prof" "$2" 36 90 "$3"
+}
+field() {  # field FILE NAME: the column NAME of FILE's second line (its first row)
+    awk -F, -v name="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) k = i }
+        NR == 2 { print $k; exit }' "$1"
 }
 
-# ---- 1D: the column as a 1-cell-wide grid, one file per output row ----
-run --headless "$presets/strong_acid_1d" --until 0.05 --quiet --csv "$work/1d.csv" --vtk "$work/1d"
+# ---- 1D: the column one point wide (x = 0 and 1) ----
+run --headless "$presets/strong_acid_1d" --until 0.05 --quiet --csv "$work/1d.csv" \
+    --profiles "$work/1d.prof" --vtk "$work/1d" --vtk-every 1
 check "1D: exit 0" status_is 0
-check "1D: 6 files and gel.pvd" eval '[ "$(ls "$work/1d" | wc -l)" -eq 7 ]'
+check "1D: 6 outputs of 3 files and gel.pvd" eval '[ "$(ls "$work/1d" | wc -l)" -eq 19 ]'
 check "1D: no temporary files left" eval '! ls -a "$work/1d" | grep -q tmp'
-check "1D: structure" structure "$work/1d" "$work/1d.csv" 2
+check "1D: VTK's reader" structure 1d 1 1
+check "1D profiles: the header" eval '[ "$(head -1 "$work/1d.prof")" = "t,z,b,beta,c,a,u_z,p" ]'
+check "1D profiles: 6 outputs of 126 lines" eval '[ "$(wc -l <"$work/1d.prof")" -eq $((1 + 6 * 126)) ]'
+check "1D profiles: b, beta, u_z, p empty above the gel (line 37 of an output)" eval \
+    '[ "$(sed -n 38p "$work/1d.prof" | cut -d, -f3,4,7,8)" = ",,," ]'
+check "1D CSV: h_max = h, x_h_max = 0" eval \
+    '[ "$(field "$work/1d.csv" h_max)" = "$(field "$work/1d.csv" h)" ] && [ "$(field "$work/1d.csv" x_h_max)" = 0 ]'
 
-# ---- 2D: nx x 1 x n points, velocity as a vector ----
-run --headless "$presets/strong_acid" --set grid.nx=8 --until 0.03 --quiet --csv "$work/2d.csv" \
-    --vtk "$work/2d"
+# ---- 2D: the film at t = 0.3, its bump over the centre ----
+run --headless "$presets/strong_acid" --set grid.nx=16 --until 0.3 --set run.output_dt=0.1 --quiet \
+    --csv "$work/2d.csv" --profiles "$work/2d.prof" --vtk "$work/2d"
 check "2D: exit 0" status_is 0
-check "2D: structure" structure "$work/2d" "$work/2d.csv" 8
-check "2D: velocity declared as the vectors" grep -q 'Vectors="velocity"' "$work/2d/gel_00003.vtr"
+check "2D: VTK's reader" structure 2d 16 1
+check "2D profiles: the header" eval \
+    '[ "$(head -1 "$work/2d.prof")" = "t,x,h,bound_cu,bound_acid,vx_interface,vz_interface" ]'
+check "2D: the highest point at t = 0.3 is over the centre (x = 1250)" eval \
+    '[ "$(tail -1 "$work/2d.csv" | cut -d, -f10)" = 1250 ]'
+check "2D: velocity declared as the vectors" grep -q 'Vectors="velocity"' "$work/2d/gel_00003_gel.vts"
 
-# ---- --vtk-every: every N rows and the last one ----
-run --headless "$presets/strong_acid_1d" --until 0.105 --quiet --csv "$work/ev.csv" --vtk "$work/ev" \
-    --vtk-every 4
-check "--vtk-every 4: exit 0" status_is 0
-check "--vtk-every 4: rows 0, 4, 8 and the last (0.105)" structure "$work/ev" "$work/ev.csv" 2 4
+# ---- the default cadence: the frame times (render.frame_every = 0.05: every 5th row) ----
+run --headless "$presets/strong_acid_1d" --until 0.105 --quiet --csv "$work/ev.csv" \
+    --profiles "$work/ev.prof" --vtk "$work/ev"
+check "default cadence: exit 0" status_is 0
+check "default cadence: rows 0, 5, 10 and the last (0.105)" structure ev 1 5
+run --headless "$presets/strong_acid_1d" --until 0.105 --quiet --csv "$work/ev4.csv" \
+    --profiles "$work/ev4.prof" --vtk "$work/ev4" --vtk-every 4
+check "--vtk-every 4: rows 0, 4, 8 and the last (0.105)" structure ev4 1 4
 
 # ---- bad input: one line, exit 2, nothing written ----
 : >"$work/a_file"
@@ -52,10 +72,14 @@ check "--vtk-every 0: one line" one_line_matching "^--vtk-every 0: "
 check "--vtk-every 0: no CSV, no directory" eval 'absent "$work/bad.csv" && absent "$work/v"'
 run --headless "$presets/strong_acid_1d" --until 0.05 --vtk-every 2
 check "--vtk-every without --vtk: exit 2" status_is 2
+run --headless "$presets/strong_acid_1d" --until 0.05 --csv "$work/bad.csv" --profiles -
+check "--profiles -: exit 2, one line" eval 'status_is 2 && one_line_matching "^gelview: --profiles -: "'
+check "--profiles -: no CSV" absent "$work/bad.csv"
 
-# ---- --help names the options of vtk.sh and checkpoint.sh ----
+# ---- --help names the options of vtk.sh and checkpoint.sh, and every profile column ----
 run --help
-for word in "--vtk DIR" "--vtk-every N" "--checkpoint FILE" "--checkpoint-every N" "--resume FILE" 130/143; do
+for word in "--vtk DIR" "--vtk-every N" "--profiles FILE" "--checkpoint FILE" "--checkpoint-every N" \
+    "--resume FILE" 130/143 "x/Lambda = 0.5 +- 1e-4" vx_interface vz_interface bound_acid h_max x_h_max; do
     check "--help mentions $word" grep -q -- "$word" "$work/out"
 done
 

@@ -1,22 +1,33 @@
 #!/usr/bin/env python3
-"""Structural check of a gelview --vtk series. Usage: vtk_check.py DIR CSV NX NZ NGEL [EVERY]
+"""A gelview --vtk series read with VTK's own readers (python3-vtk9).
+Usage: vtk_check.py DIR CSV PROFILES NX NGEL NSUP [EVERY]
 
-DIR/gel.pvd must be a well-formed VTK Collection whose DataSet times are the CSV's t column
-(every EVERY-th row, and the last); each listed .vtr must be well-formed XML, a
-RectilinearGrid of NX x 1 x NZ points, with coordinates of NX, 1 and NZ values, every point
-array decoding (base64, UInt32 byte count) to exactly points x components Float64 values,
-the gel-only arrays NaN exactly above the NGEL gel rows, and TimeValue equal to the .pvd's
-time. If VTK's Python bindings are importable, VTK's own reader must read the last file to
-the same dimensions and arrays. Prints FAIL lines and exits 1 on any failure."""
-import base64
+DIR/gel.pvd must list, with the CSV's times (every EVERY-th row and the last), one .vtm each,
+which vtkXMLMultiBlockDataReader reads as two blocks: "gel", a vtkStructuredGrid of
+(NX + 1) x 1 x (NGEL + 2) points (NX = 1 for a 1D column), and "supernatant", a
+vtkRectilinearGrid of (NX + 1) x 1 x (NSUP + 1) points, both zlib-compressed, with the
+arrays of vtk.h, values in the model's ranges, the periodic seam closed (the last point
+column equal to the first) and TimeValue equal to the .pvd's time. The gel's deformed top
+row must be the surface h(x, t) of PROFILES (2D) or the CSV's h (1D) at the same time.
+Prints FAIL lines and exits 1 on any failure."""
 import csv
 import math
 import os
-import struct
 import sys
 import xml.etree.ElementTree as ET
 
+from vtkmodules.vtkCommonCore import vtkVersion
+from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataReader
+
 failures = []
+PHI_STAR = 0.036     # the presets' COO- sites: bound species stay within [0, phi*]
+F32 = 2.0 ** -23     # Float32's relative precision
+FRACTION_TOL = 5e-3  # Fourier ringing at fronts, pointwise, on the tests' coarse 2D grids
+
+
+def key(t):
+    """Times as the CSVs print them (%.12g) and the .pvd (%.17g) agree to 1e-12: a common key."""
+    return round(t, 9)
 
 
 def fail(msg):
@@ -24,112 +35,158 @@ def fail(msg):
     print("FAIL: " + msg)
 
 
-def decode(text, byte_order):
-    raw = base64.b64decode("".join(text.split()))
-    end = "<" if byte_order == "LittleEndian" else ">"
-    (nbytes,) = struct.unpack(end + "I", raw[:4])
-    if nbytes != len(raw) - 4 or nbytes % 8:
-        raise ValueError("byte count %d, %d bytes of data" % (nbytes, len(raw) - 4))
-    return struct.unpack(end + "%dd" % (nbytes // 8), raw[4:])
-
-
-def check_vtr(path, t_expected, nx, nz, ngel):
-    root = ET.parse(path).getroot()
-    name = os.path.basename(path)
-    order = root.get("byte_order")
-    if root.tag != "VTKFile" or root.get("type") != "RectilinearGrid":
-        return fail("%s: not a VTKFile of type RectilinearGrid" % name)
-    extent = "0 %d 0 0 0 %d" % (nx - 1, nz - 1)
-    grid = root.find("RectilinearGrid")
-    piece = grid.find("Piece")
-    if grid.get("WholeExtent") != extent or piece.get("Extent") != extent:
-        fail("%s: extent %s / %s, want %s" % (name, grid.get("WholeExtent"), piece.get("Extent"), extent))
-    coords = piece.find("Coordinates").findall("DataArray")
-    sizes = [len(decode(a.text, order)) for a in coords]
-    if sizes != [nx, 1, nz]:
-        fail("%s: coordinates of %s values, want %s" % (name, sizes, [nx, 1, nz]))
-    points = nx * nz
-    arrays = {}
-    for a in piece.find("PointData").findall("DataArray"):
-        comps = int(a.get("NumberOfComponents", "1"))
-        values = decode(a.text, order)
-        if a.get("type") != "Float64" or len(values) != points * comps:
-            fail("%s: %s has %d values, want %d x %d" % (name, a.get("Name"), len(values), points, comps))
-        arrays[a.get("Name")] = (comps, values)
-    want = {"c", "a", "b", "beta", "p", "u_x", "u_z"} | ({"velocity"} if nx > 2 else set())
-    if set(arrays) != want:
-        fail("%s: arrays %s, want %s" % (name, sorted(arrays), sorted(want)))
-    for key in ("b", "beta", "p", "u_x", "u_z"):
-        if key not in arrays:
-            continue
-        vals = arrays[key][1]
-        gel_nan = sum(math.isnan(v) for v in vals[: ngel * nx])
-        sup_nan = sum(math.isnan(v) for v in vals[ngel * nx:])
-        if gel_nan or sup_nan != (nz - ngel) * nx:
-            fail("%s: %s has %d NaN in the gel, %d above (want 0, %d)" % (name, key, gel_nan, sup_nan, (nz - ngel) * nx))
-    for key in ("c", "a"):
-        if key in arrays and any(math.isnan(v) for v in arrays[key][1]):
-            fail("%s: %s has NaN" % (name, key))
-    tv = grid.find("FieldData/DataArray[@Name='TimeValue']")
-    if tv is None or abs(float(tv.text) - t_expected) > 1e-12:
-        fail("%s: TimeValue %s, want %r" % (name, None if tv is None else tv.text, t_expected))
-    return arrays
-
-
-def check_with_vtk(path, nx, nz, arrays):
-    try:
-        from vtkmodules.vtkIOXML import vtkXMLRectilinearGridReader
-    except ImportError:
-        print("(VTK's Python bindings not importable: VTK's reader not tried)")
-        return
-    r = vtkXMLRectilinearGridReader()
-    r.SetFileName(path)
-    r.Update()
-    g = r.GetOutput()
-    if r.GetErrorCode() or g.GetDimensions() != (nx, 1, nz):
-        return fail("VTK reads %s with error %d, dimensions %s" % (path, r.GetErrorCode(), g.GetDimensions()))
+def arrays(g):
     pd = g.GetPointData()
-    names = {pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())}
-    if names != set(arrays):
-        fail("VTK reads the arrays %s, want %s" % (sorted(names), sorted(arrays)))
-    c = pd.GetArray("c")
-    if c is None or abs(c.GetValue(nx * nz - 1) - arrays["c"][1][-1]) != 0:
-        fail("VTK reads a different value of c")
-    print("VTK %s reads %s: %s points, arrays %s" % (
-        __import__("vtkmodules.vtkCommonCore", fromlist=["x"]).vtkVersion.GetVTKVersion(),
-        os.path.basename(path), g.GetNumberOfPoints(), sorted(names)))
+    return {pd.GetArrayName(i): pd.GetArray(i) for i in range(pd.GetNumberOfArrays())}
+
+
+def values(a, comp=0):
+    return [a.GetComponent(i, comp) for i in range(a.GetNumberOfTuples())]
+
+
+def check_ranges(name, arr, t):
+    lo_hi = {"b": (-FRACTION_TOL, PHI_STAR + FRACTION_TOL), "beta": (-FRACTION_TOL, PHI_STAR + FRACTION_TOL),
+             "c": (-FRACTION_TOL, 0.02), "a": (-FRACTION_TOL, 0.02), "p": (-10.0, 10.0),
+             "u": (-0.2, 0.2), "velocity": (-1.0, 1.0)}
+    for key, a in arr.items():
+        lo, hi = lo_hi[key]
+        for comp in range(a.GetNumberOfComponents()):
+            r = a.GetRange(comp)
+            if not (lo <= r[0] <= r[1] <= hi) or any(map(math.isnan, r)):
+                fail("t = %g: %s %s[%d] ranges over %s, want within [%g, %g]" % (t, name, key, comp, r, lo, hi))
+        if a.GetNumberOfComponents() == 3 and a.GetRange(1) != (0.0, 0.0):
+            fail("t = %g: %s %s has a y component" % (t, name, key))
+
+
+def check_seam(name, g, arr, nxp):
+    nz = g.GetDimensions()[2]
+    for key, a in arr.items():
+        for k in range(nz):
+            for comp in range(a.GetNumberOfComponents()):
+                if a.GetComponent(k * nxp, comp) != a.GetComponent(k * nxp + nxp - 1, comp):
+                    return fail("%s %s: the seam is open at row %d (x = 0 and x = Lambda differ)" % (name, key, k))
+
+
+def check_block(name, g, cls, dims, want_arrays, t):
+    if g is None or g.GetClassName() != cls or g.GetDimensions() != dims:
+        return fail("t = %g: block %s is %s %s, want %s %s" % (
+            t, name, g and g.GetClassName(), g and g.GetDimensions(), cls, dims))
+    arr = arrays(g)
+    if set(arr) != set(want_arrays):
+        fail("t = %g: %s has arrays %s, want %s" % (t, name, sorted(arr), sorted(want_arrays)))
+    for key, comps in want_arrays.items():
+        if key in arr and arr[key].GetNumberOfComponents() != comps:
+            fail("t = %g: %s %s has %d components, want %d" % (t, name, key, arr[key].GetNumberOfComponents(), comps))
+    tv = g.GetFieldData().GetArray("TimeValue")
+    if tv is None or abs(tv.GetValue(0) - t) > 1e-12:
+        fail("%s: TimeValue %s, want %r" % (name, tv and tv.GetValue(0), t))
+    check_ranges(name, {k: v for k, v in arr.items() if k in want_arrays}, t)
+    check_seam(name, g, arr, dims[0])
+    return arr
+
+
+def compressed(d, vtm):
+    root = ET.parse(os.path.join(d, vtm)).getroot()
+    for ds in root.iter("DataSet"):
+        with open(os.path.join(d, ds.get("file")), "rb") as f:
+            head = f.read(400)
+        if b'compressor="vtkZLibDataCompressor"' not in head:
+            fail("%s: not zlib-compressed" % ds.get("file"))
+
+
+def top_surface(g, nxp, ngel):
+    """x and z of the gel's deformed top row."""
+    top = (ngel + 1) * nxp
+    pts = [g.GetPoint(top + i) for i in range(nxp)]
+    return [p[0] for p in pts], [p[2] for p in pts]
+
+
+def check_surface(t, g, nxp, ngel, want_h, x_ref):
+    xs, zs = top_surface(g, nxp, ngel)
+    for i, (x, z) in enumerate(zip(xs, zs)):
+        h = want_h[i % len(want_h)]
+        if abs(z - h) > 2 * F32 * max(1.0, abs(h)):
+            return fail("t = %g: the gel's top at point %d is z = %.9g, h = %.9g" % (t, i, z, h))
+        if x_ref is not None and abs(x - x_ref[i]) > 2 * F32 * max(1.0, abs(x_ref[i])):
+            return fail("t = %g: the gel's top at point %d is x = %.9g, want %.9g + u_x" % (t, i, x, x_ref[i]))
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def profiles_by_time(path, nx, ngel, nsup):
+    head, rows = read_csv(path)
+    by_t = {}
+    for r in rows:
+        by_t.setdefault(key(float(r[0])), []).append(dict(zip(head, r)))
+    want = nx if nx > 1 else ngel + nsup
+    for t, lines in by_t.items():
+        if len(lines) != want:
+            fail("profiles at t = %g: %d lines, want %d" % (t, len(lines), want))
+    return by_t
 
 
 def main():
-    d, csv_path = sys.argv[1], sys.argv[2]
-    nx, nz, ngel = (int(v) for v in sys.argv[3:6])
-    every = int(sys.argv[6]) if len(sys.argv) > 6 else 1
-    with open(csv_path) as f:
-        rows = list(csv.reader(f))[1:]
+    d, csv_path, prof_path = sys.argv[1:4]
+    nx, ngel, nsup = (int(v) for v in sys.argv[4:7])
+    every = int(sys.argv[7]) if len(sys.argv) > 7 else 1
+    head, rows = read_csv(csv_path)
+    col = {name: i for i, name in enumerate(head)}
+    csv_at = {key(float(r[0])): r for r in rows}
     times = [float(r[0]) for k, r in enumerate(rows) if k % every == 0 or k == len(rows) - 1]
+    prof = profiles_by_time(prof_path, nx, ngel, nsup)
+    if sorted(prof) != sorted(csv_at):
+        fail("profiles at %d times, the CSV has %d rows" % (len(prof), len(csv_at)))
     root = ET.parse(os.path.join(d, "gel.pvd")).getroot()
-    if root.tag != "VTKFile" or root.get("type") != "Collection":
-        fail("gel.pvd: not a VTKFile of type Collection")
-    sets = root.find("Collection").findall("DataSet")
+    sets = root.find("Collection").findall("DataSet") if root.get("type") == "Collection" else []
     listed = [float(s.get("timestep")) for s in sets]
     if len(listed) != len(times) or any(abs(a - b) > 1e-12 for a, b in zip(listed, times)):
         fail("gel.pvd lists %d times %s..., want %d %s..." % (len(listed), listed[:4], len(times), times[:4]))
     files = [s.get("file") for s in sets]
-    if len(set(files)) != len(files):
-        fail("gel.pvd lists a file twice")
-    arrays = None
-    for s in sets:
-        path = os.path.join(d, s.get("file"))
-        if not os.path.exists(path):
-            fail("gel.pvd lists %s, which does not exist" % s.get("file"))
+    if len(set(files)) != len(files) or not all(f.endswith(".vtm") for f in files):
+        fail("gel.pvd lists a file twice, or not a .vtm: %s" % files[:4])
+    two_d = nx > 1
+    gel_arrays = {"c": 1, "a": 1, "b": 1, "beta": 1, "p": 1, "u": 3}
+    sup_arrays = {"c": 1, "a": 1}
+    if two_d:
+        gel_arrays["velocity"] = sup_arrays["velocity"] = 3
+    moved = 0.0
+    for s, t in zip(sets, listed):
+        vtm = s.get("file")
+        compressed(d, vtm)
+        r = vtkXMLMultiBlockDataReader()
+        r.SetFileName(os.path.join(d, vtm))
+        r.Update()
+        mb = r.GetOutput()
+        names = [mb.GetMetaData(b).Get(mb.NAME()) for b in range(mb.GetNumberOfBlocks())]
+        if r.GetErrorCode() or names != ["gel", "supernatant"]:
+            fail("%s: read with error %d, blocks %s" % (vtm, r.GetErrorCode(), names))
             continue
-        try:
-            arrays = check_vtr(path, float(s.get("timestep")), nx, nz, ngel)
-        except (ET.ParseError, ValueError, AttributeError, struct.error) as e:
-            fail("%s: %s" % (s.get("file"), e))
-    if arrays and sets:
-        check_with_vtk(os.path.join(d, sets[-1].get("file")), nx, nz, arrays)
-    print("%d files checked, %d failures" % (len(sets), len(failures)))
+        gel = check_block("gel", mb.GetBlock(0), "vtkStructuredGrid", (nx + 1, 1, ngel + 2), gel_arrays, t)
+        check_block("supernatant", mb.GetBlock(1), "vtkRectilinearGrid", (nx + 1, 1, nsup + 1), sup_arrays, t)
+        if gel is None:
+            continue
+        if two_d:
+            lines = prof.get(key(t), [])
+            want_h = [float(p["h"]) for p in lines]
+            dx = float(lines[1]["x"]) - float(lines[0]["x"]) if len(lines) > 1 else 0.0
+            x_ref = [float(p["x"]) for p in lines] + [nx * dx]  # the seam's column at Lambda
+            h_max = csv_at[key(t)][col["h_max"]]
+            if max(want_h, default=0) != float(h_max):
+                fail("t = %g: h_max %s is not the profiles' highest h %r" % (t, h_max, max(want_h, default=0)))
+            moved = max(moved, max(want_h, default=0) - min(want_h, default=0))
+            u = gel["u"]
+            x_ref = [x + u.GetComponent((ngel + 1) * (nx + 1) + i, 0) for i, x in enumerate(x_ref)]
+        else:
+            want_h, x_ref = [float(csv_at[key(t)][col["h"]])], None
+        if want_h:
+            check_surface(t, mb.GetBlock(0), nx + 1, ngel, want_h, x_ref)
+    if two_d and len(sets) > 1 and moved < 1e-4:
+        fail("the film's surface is flat at every time (h varies by %g): no 2D structure" % moved)
+    print("VTK %s read %d outputs in %s, %d failures" % (vtkVersion.GetVTKVersion(), len(sets), d, len(failures)))
     sys.exit(1 if failures else 0)
 
 

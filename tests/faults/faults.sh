@@ -268,6 +268,50 @@ input)  # 8: the preset reader and messages refuse what they would misread
     check "path with ESC: one line, escaped, no raw ESC" eval \
         'status_is 2 && one_line_matching "x\\\\x1b\[31m" && ! grep -q $'"'"'\e'"'"' err'
     ;;
+profiles)  # 1, 3, 5: --profiles: paths refused like --csv's, whole outputs on failure, resumed
+    cp "$one_d" p
+    mkfifo fifo
+    run p --csv a.csv --profiles fifo
+    check "FIFO as --profiles: exit 2, one line" eval 'status_is 2 && one_line_matching "^--profiles fifo: is not a regular file"'
+    check "FIFO as --profiles: still a FIFO, no CSV" eval 'test -p fifo && test ! -e a.csv'
+    run p --csv a.csv --profiles ./a.csv
+    check "--profiles the --csv file: exit 2, one line" eval \
+        'status_is 2 && one_line_matching "^--profiles ./a.csv: the same file as --csv a.csv"'
+    run p --profiles p
+    check "--profiles the preset: exit 2, preset unchanged" eval 'status_is 2 && cmp -s p "$one_d"'
+    run p --csv a.csv --profiles nodir/p.csv
+    check "--profiles in a missing directory: exit 2, one line, nothing written" eval \
+        'status_is 2 && one_line_matching "^--profiles nodir/p.csv: no such directory" && test ! -e a.csv'
+    mkdir d
+    run p --csv a.csv --profiles d
+    check "--profiles a directory: exit 2" eval 'status_is 2 && one_line_matching "^--profiles d: is a directory"'
+    # a run that fails (an explicit method beyond its limit) keeps whole outputs, one per CSV row
+    run "$one_d" --set solver.method=4 --set solver.fixed_dt=0.008 --csv f.csv --profiles f.prof
+    check "failed run: exit 1" status_is 1
+    check "failed run: an output of 126 lines per CSV row" eval \
+        '[ "$(wc -l <f.prof)" -eq $(( 1 + 126 * ($(wc -l <f.csv) - 1) )) ] && [ "$(wc -l <f.csv)" -gt 1 ]'
+    check "failed run: the outputs' times are the CSV's" eval \
+        '[ "$(cut -d, -f1 f.csv | sed 1d)" = "$(cut -d, -f1 f.prof | sed 1d | uniq)" ]'
+    # resumed: cut back to the checkpoint's time (a later output left by a killed run goes)
+    args=("$one_d" --checkpoint-every 10 --profiles)
+    run "${args[@]}" ref.prof --checkpoint ref.ck --until 0.4
+    run "${args[@]}" r.prof --checkpoint r.ck --until 0.2
+    grep '^0.3,' ref.prof >>r.prof
+    run "${args[@]}" r.prof --resume r.ck --until 0.4
+    check "resumed: exit 0, the profiles equal the uninterrupted run's" eval 'status_is 0 && cmp ref.prof r.prof'
+    printf 'x,y\n' >other.prof
+    run "${args[@]}" other.prof --resume r.ck --until 0.5
+    check "resumed into another file: exit 2, one line" eval \
+        'status_is 2 && one_line_matching "other.prof is not a profiles file of this run"'
+    if [ "$(id -u)" = 0 ]; then
+        mount_tmpfs small "size=64k"
+        run "$one_d" --csv a.csv --profiles small/p.csv
+        check "full disk: exit 1, one line" eval 'status_is 1 && one_line_matching \
+            "^gelview: --profiles: cannot write small/p.csv: No space left on device \(cut back"'
+        check "full disk: whole outputs only" eval \
+            '[ "$(tail -c 1 small/p.csv | od -An -c | tr -d " ")" = "\\n" ] && [ $(( ($(wc -l <small/p.csv) - 1) % 126 )) -eq 0 ]'
+    fi
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1
