@@ -6,9 +6,11 @@
  * finished; 1 the run failed (the CSV keeps every row produced); 2 bad usage or bad input
  * (nothing written, not even an empty CSV file); 130/143 stopped by SIGINT/SIGTERM. */
 #include <errno.h>
+#include <getopt.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,19 +34,69 @@
  * 2D preset with --vtk writes ~0.3 GB), well below what fills a disk by a typo. */
 static const double DEFAULT_MAX_OUTPUT = 4e9;
 
+/* ---- the options ---- */
+
+/* Every option, in --help order, one entry each (adding an option is one entry here; its
+ * value is then o->FIELD): the field of options it sets, its long name, its short form (0:
+ * none), the name of its value (NULL: a flag, whose field is then set to its long name) and
+ * its help (wrapped by print_help). The usage line, --help and getopt_long's tables are made
+ * from it. */
+#define GELVIEW_OPTIONS(X) \
+    X(headless, "headless", 0, NULL, \
+        "run without the control panel (required when not on a terminal)") \
+    X(until, "until", 'u', "T", "end the run at time T (tau), overriding run.t_end") \
+    X(csv, "csv", 'c', "FILE", \
+        "write the time series to FILE ('-': standard output), one row per run.output_dt " \
+        "from t = 0, flushed as it is produced") \
+    X(set, "set", 's', "KEY=VALUE", "override a preset key (repeatable, applied in order)") \
+    X(frames, "frames", 'f', "DIR", \
+        "render a frame every render.frame_every to DIR/frame_00000.png, ... (a 1D preset gives " \
+        "its column view: profiles and h(t))") \
+    X(size, "size", 0, "WxH", "frame size in pixels (render.width x render.height)") \
+    X(movie, "movie", 'm', "FILE", \
+        "pipe the frames to ffmpeg, which writes FILE (e.g. movie.mp4)") \
+    X(vtk_dir, "vtk", 0, "DIR", \
+        "write VTK files for ParaView: DIR/gel_00000.vtr, ... (one per output row: the fields " \
+        "on a rectilinear grid) and DIR/gel.pvd") \
+    X(vtk_every, "vtk-every", 0, "N", "a VTK file every N output rows only (and at the end)") \
+    X(checkpoint, "checkpoint", 0, "FILE", \
+        "save the whole state to FILE every 100 output rows, at the end and on SIGINT/SIGTERM " \
+        "(then exit 130/143)") \
+    X(checkpoint_every, "checkpoint-every", 0, "N", "checkpoint every N output rows instead") \
+    X(resume, "resume", 0, "FILE", \
+        "continue the run saved in FILE (same preset and --set; --until may differ), appending " \
+        "to the CSV it was writing") \
+    X(max_output, "max-output", 0, "SIZE", \
+        "refuse a run whose CSV, frames and VTK files would exceed SIZE bytes (estimated before " \
+        "the run; default 4G; k, M, G, T suffixes)") \
+    X(quiet, "quiet", 'q', NULL, "print no progress and no summary (errors are still printed)") \
+    X(help, "help", 'h', NULL, "print this help and exit") \
+    X(version, "version", 'V', NULL, "print the version and exit")
+
 typedef struct {
-    int headless, quiet, help, version;
+#define OPTION_FIELD(field, ...) const char *field;
+    GELVIEW_OPTIONS(OPTION_FIELD)
+#undef OPTION_FIELD
     const char *preset;
-    const char *csv;        /* NULL: no CSV; "-": standard output */
-    const char *until;
     const char **sets;      /* the --set arguments in order */
-    const char *frames;     /* --frames DIR: PNG frames (NULL: none) */
-    const char *movie;      /* --movie FILE: an ffmpeg movie (NULL: none) */
-    const char *size;       /* --size WxH: overrides render.width and render.height */
-    const char *max_output; /* --max-output BYTES (NULL: DEFAULT_MAX_OUTPUT) */
-    run_hooks_opts hooks;   /* --vtk, --vtk-every, --checkpoint, --checkpoint-every, --resume */
     int n_sets;
 } options;
+
+typedef struct {
+    const char *name;
+    char short_name;
+    const char *arg;        /* NULL: a flag */
+    const char *help;
+    size_t field;           /* offset of its const char * in options */
+} option_desc;
+
+static const option_desc OPTIONS[] = {
+#define OPTION_ROW(field, name, short_name, arg, help) \
+    { name, short_name, arg, help, offsetof(options, field) },
+    GELVIEW_OPTIONS(OPTION_ROW)
+#undef OPTION_ROW
+};
+enum { N_OPTIONS = sizeof OPTIONS / sizeof OPTIONS[0] };
 
 /* ---- usage ---- */
 
@@ -119,40 +171,78 @@ static void print_columns(FILE *f)
     fputc('\n', f);
 }
 
+/* Words of text from column *col on, wrapped before column 80 to lines indented by indent;
+ * *col ends where the text ends. */
+static void print_wrapped(FILE *f, const char *text, int *col, int indent)
+{
+    while (*text) {
+        int n = (int)strcspn(text, " ");
+        if (*col > indent && *col + 1 + n > 79) {
+            fprintf(f, "\n%*s", indent, "");
+            *col = indent;
+        } else if (*col > indent) {
+            fputc(' ', f);
+            (*col)++;
+        }
+        fprintf(f, "%.*s", n, text);
+        *col += n;
+        text += n + (text[n] == ' ');
+    }
+}
+
+/* "--csv FILE" / "-c, --csv FILE" of an option. */
+static void option_form(const option_desc *d, int with_short, char *buf, size_t size)
+{
+    char s[8] = "";
+    if (with_short && d->short_name)
+        snprintf(s, sizeof s, "-%c, ", d->short_name);
+    snprintf(buf, size, "%s--%s%s%s", s, d->name, d->arg ? " " : "", d->arg ? d->arg : "");
+}
+
+/* The usage lines: the headless run with every option of a run, the panel, the rest. */
+static void print_usage(FILE *f)
+{
+    int col = fprintf(f, "Usage: gelview --headless PRESET");
+    for (int i = 0; i < N_OPTIONS; i++) {
+        const option_desc *d = &OPTIONS[i];
+        char form[64], item[80];
+        if (d->field == offsetof(options, headless) || d->field == offsetof(options, help) ||
+            d->field == offsetof(options, version))
+            continue;
+        option_form(d, 0, form, sizeof form);
+        snprintf(item, sizeof item, "[%s]%s", form,
+                 d->field == offsetof(options, set) ? "..." : "");
+        print_wrapped(f, item, &col, 15);
+    }
+    fputs("\n       gelview PRESET [OPTION]...  (on a terminal: the control panel, ? for its "
+          "keys)\n       gelview --help | --version\n", f);
+}
+
+static void print_options(FILE *f)
+{
+    fputs("Options:\n", f);
+    for (int i = 0; i < N_OPTIONS; i++) {
+        char form[64];
+        option_form(&OPTIONS[i], 1, form, sizeof form);
+        int col = fprintf(f, "  %-21s ", form);
+        if (col > 24) {
+            fprintf(f, "\n%24s", "");
+            col = 24;
+        }
+        print_wrapped(f, OPTIONS[i].help, &col, 24);
+        fputc('\n', f);
+    }
+}
+
 static void print_help(FILE *f)
 {
-    fputs("Usage: gelview --headless PRESET [--until T] [--csv FILE] [--set KEY=VALUE]... [--quiet]\n"
-          "       gelview PRESET            (on a terminal: the control panel, ? for its keys)\n"
-          "       gelview --help | --version\n"
-          "\n"
+    print_usage(f);
+    fputs("\n"
           "Simulates the swelling of a copper-loaded polyacrylate gel under acid: the 1D column\n"
           "(presets/*_1d) or the 2D periodic film (presets/strong_acid, presets/weak_acid).\n"
-          "\n"
-          "Options:\n"
-          "  --headless       run without the control panel (required when not on a terminal)\n"
-          "  --until T        end the run at time T (tau), overriding run.t_end\n"
-          "  --csv FILE       write the time series to FILE ('-': standard output), one row\n"
-          "                   per run.output_dt from t = 0, flushed as it is produced; the\n"
-          "                   columns are listed below\n"
-          "  --set KEY=VALUE  override a preset key (repeatable, applied in order)\n"
-          "  --frames DIR     render a frame every render.frame_every to DIR/frame_00000.png,\n"
-          "                   ... (a 1D preset gives its column view: profiles and h(t))\n"
-          "  --size WxH       frame size in pixels (render.width x render.height)\n"
-          "  --movie FILE     pipe the frames to ffmpeg, which writes FILE (e.g. movie.mp4)\n"
-          "  --vtk DIR        write VTK files for ParaView: DIR/gel_00000.vtr, ... (one per\n"
-          "                   output row: the fields on a rectilinear grid) and DIR/gel.pvd\n"
-          "  --vtk-every N    a VTK file every N output rows only (and at the end)\n"
-          "  --checkpoint FILE  save the whole state to FILE every 100 output rows, at the end\n"
-          "                   and on SIGINT/SIGTERM (then exit 130/143)\n"
-          "  --checkpoint-every N  checkpoint every N output rows instead\n"
-          "  --resume FILE    continue the run saved in FILE (same preset and --set; --until\n"
-          "                   may differ), appending to the CSV it was writing\n"
-          "  --max-output SIZE  refuse a run whose CSV, frames and VTK files would exceed SIZE\n"
-          "                   bytes (estimated before the run; default 4G; k, M, G, T suffixes)\n"
-          "  --quiet          print no progress and no summary (errors are still printed)\n"
-          "  --help           print this help and exit\n"
-          "  --version        print the version and exit\n"
-          "\n"
+          "\n", f);
+    print_options(f);
+    fputs("\n"
           "Exit status: 0 done; 1 the run failed (the CSV keeps the rows so far);\n"
           "2 bad usage or input (one line FILE:LINE: message on stderr, nothing written);\n"
           "130/143 stopped by SIGINT/SIGTERM with --checkpoint (the checkpoint written).\n"
@@ -168,97 +258,76 @@ static void print_help(FILE *f)
 
 /* ---- arguments ---- */
 
-/* Matches "--name VALUE" and "--name=VALUE"; returns 1 and sets *value on a match,
- * 0 if argv[*i] is another option, -1 if the value is missing. */
-static int option_value(int argc, char **argv, int *i, const char *name, const char **value)
+/* The long options for getopt_long and its option string (":" first: gelview words its own
+ * errors); an option without a short form returns 256 + its index. */
+static void getopt_tables(struct option *longs, char *shorts)
 {
-    size_t n = strlen(name);
-    if (strncmp(argv[*i], name, n) != 0)
-        return 0;
-    if (argv[*i][n] == '=') {
-        *value = argv[*i] + n + 1;
-        return 1;
-    }
-    if (argv[*i][n] != '\0')
-        return 0;
-    if (*i + 1 >= argc)
-        return -1;
-    *value = argv[++*i];
-    return 1;
-}
-
-static int parse_flag(const char *arg, options *o)
-{
-    if (strcmp(arg, "--headless") == 0)
-        o->headless = 1;
-    else if (strcmp(arg, "--quiet") == 0)
-        o->quiet = 1;
-    else if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0)
-        o->help = 1;
-    else if (strcmp(arg, "--version") == 0)
-        o->version = 1;
-    else
-        return 0;
-    return 1;
-}
-
-/* One argument (or an option and its value). */
-static io_status parse_one(int argc, char **argv, int *i, options *o, io_error *e)
-{
-    static const char *const with_value[] = { "--until", "--csv", "--set", "--frames",
-                                              "--movie", "--size", "--max-output" };
-    const char *v = NULL;
-    if (parse_flag(argv[*i], o))
-        return IO_OK;
-    static const char *const hook_names[] = { "--vtk", "--vtk-every", "--checkpoint",
-                                              "--checkpoint-every", "--resume" };
-    const char **hook_values[] = { &o->hooks.vtk_dir, &o->hooks.vtk_every, &o->hooks.checkpoint,
-                                   &o->hooks.checkpoint_every, &o->hooks.resume };
-    for (int k = 0; k < 5; k++) {
-        int m = option_value(argc, argv, i, hook_names[k], &v);
-        if (m < 0)
-            return usage_error(e, "%s needs a value", hook_names[k]);
-        if (m > 0) {
-            *hook_values[k] = v;
-            return IO_OK;
+    *shorts++ = ':';
+    for (int i = 0; i < N_OPTIONS; i++) {
+        const option_desc *d = &OPTIONS[i];
+        longs[i] = (struct option){ d->name, d->arg ? required_argument : no_argument, NULL,
+                                    d->short_name ? d->short_name : 256 + i };
+        if (d->short_name) {
+            *shorts++ = d->short_name;
+            if (d->arg)
+                *shorts++ = ':';
         }
     }
-    for (int k = 0; k < 7; k++) {
-        int m = option_value(argc, argv, i, with_value[k], &v);
-        if (m < 0)
-            return usage_error(e, "%s needs a value", with_value[k]);
-        if (m == 0)
-            continue;
-        if (k == 0)
-            o->until = v;
-        else if (k == 1)
-            o->csv = v;
-        else if (k == 2)
-            o->sets[o->n_sets++] = v;
-        else if (k == 3)
-            o->frames = v;
-        else if (k == 4)
-            o->movie = v;
-        else if (k == 5)
-            o->size = v;
-        else
-            o->max_output = v;
-        return IO_OK;
-    }
-    if (argv[*i][0] == '-' && argv[*i][1] != '\0')
-        return usage_error(e, "unknown option '%s'", argv[*i]);
-    if (o->preset)
-        return usage_error(e, "more than one preset given ('%s' and '%s')", o->preset, argv[*i]);
-    o->preset = argv[*i];
-    return IO_OK;
+    longs[N_OPTIONS] = (struct option){ 0 };
+    *shorts = '\0';
+}
+
+/* The option getopt_long returned as c, or NULL. */
+static const option_desc *option_of(int c)
+{
+    for (int i = 0; i < N_OPTIONS; i++)
+        if (c == (OPTIONS[i].short_name ? OPTIONS[i].short_name : 256 + i))
+            return &OPTIONS[i];
+    return NULL;
+}
+
+/* getopt_long's '?' (arg: the argument it stopped at) as a usage error. */
+static io_status bad_option(const char *arg, int optopt_value, io_error *e)
+{
+    const option_desc *d = optopt_value ? option_of(optopt_value) : NULL;
+    if (d)  /* a known option: a flag given a value */
+        return usage_error(e, "--%s takes no value", d->name);
+    if (optopt_value)
+        return usage_error(e, "unknown option '-%c'", optopt_value);
+    size_t n = strcspn(arg + 2, "="), matches = 0;
+    for (int i = 0; i < N_OPTIONS; i++)
+        matches += strncmp(OPTIONS[i].name, arg + 2, n) == 0;
+    if (matches > 1)
+        return usage_error(e, "ambiguous option '%s'", arg);
+    return usage_error(e, "unknown option '%s'", arg);
+}
+
+static void set_option(const option_desc *d, const char *value, options *o)
+{
+    *(const char **)((char *)o + d->field) = d->arg ? value : d->name;
+    if (d->field == offsetof(options, set))
+        o->sets[o->n_sets++] = value;
 }
 
 static io_status parse_args(int argc, char **argv, options *o, io_error *e)
 {
-    for (int i = 1; i < argc; i++) {
-        io_status st = parse_one(argc, argv, &i, o, e);
-        if (st != IO_OK)
-            return st;
+    struct option longs[N_OPTIONS + 1];
+    char shorts[2 + 2 * N_OPTIONS];
+    getopt_tables(longs, shorts);
+    opterr = 0;
+    for (int c; (c = getopt_long(argc, argv, shorts, longs, NULL)) != -1;) {
+        if (c == '?')
+            return bad_option(argv[optind - 1], optopt, e);
+        const option_desc *d = option_of(c == ':' ? optopt : c);
+        if (c == ':')
+            return usage_error(e, "--%s needs a value", d->name);
+        set_option(d, optarg, o);
+    }
+    for (int i = optind; i < argc; i++) {
+        if (o->preset)
+            return usage_error(e, "more than one preset given ('%s' and '%s')", o->preset,
+                               argv[i]);
+        o->preset = argv[i];
     }
     if (o->help || o->version)
         return IO_OK;
@@ -503,15 +572,15 @@ static io_status close_render(job *j, io_error *e)
  * with its encoder for --movie. */
 static io_status check_paths(const options *o, io_error *e)
 {
-    const char *ck = o->hooks.checkpoint ? o->hooks.checkpoint : o->hooks.resume;
+    const char *ck = o->checkpoint ? o->checkpoint : o->resume;
     const out_path paths[] = {
         { "preset", o->preset, OUT_INPUT, 0 },
-        { "--resume", o->hooks.resume, OUT_INPUT, 1 },
+        { "--resume", o->resume, OUT_INPUT, 1 },
         { "--csv", o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL, OUT_FILE, 0 },
         { "--checkpoint", ck, OUT_REPLACED, 1 },
         { "--movie", o->movie, OUT_FILE, 0 },
         { "--frames", o->frames, OUT_DIR, 0 },
-        { "--vtk", o->hooks.vtk_dir, OUT_DIR, 0 },
+        { "--vtk", o->vtk_dir, OUT_DIR, 0 },
     };
     io_error perr;
     gel_error gerr;
@@ -545,7 +614,7 @@ static int parse_bytes(const char *text, double *v)
 /* "N" of --vtk-every, 1 if absent (run_hooks refuses bad text later). */
 static double vtk_every(const options *o)
 {
-    double n = o->hooks.vtk_every ? atof(o->hooks.vtk_every) : 1;
+    double n = o->vtk_every ? atof(o->vtk_every) : 1;
     return n >= 1 ? n : 1;
 }
 
@@ -556,7 +625,7 @@ static double output_bytes(const options *o, const gel_sim *s, char *what, size_
     const gel_config *c = gel_sim_config(s);
     double rows = floor(c->run.t_end / c->run.output_dt) + 2, bytes = 0;
     double frames = o->frames ? floor(c->run.t_end / c->render.frame_every) + 2 : 0;
-    double vtk = o->hooks.vtk_dir ? rows / vtk_every(o) + 1 : 0;
+    double vtk = o->vtk_dir ? rows / vtk_every(o) + 1 : 0;
     gel_fields f;
     gel_error gerr;
     if (vtk > 0 && gel_sim_fields(s, &f, &gerr) == GEL_OK) {
@@ -597,8 +666,9 @@ static io_status run_job(const options *o, const preset *p, io_error *e)
     if (st != IO_OK)
         return st;
     io_error herr;
-    run_hooks_opts ho = o->hooks;
-    ho.csv = o->csv;
+    run_hooks_opts ho = { .vtk_dir = o->vtk_dir, .vtk_every = o->vtk_every,
+                          .checkpoint = o->checkpoint, .checkpoint_every = o->checkpoint_every,
+                          .resume = o->resume, .csv = o->csv };
     if ((st = run_hooks_open(&ho, p, j.s, &j.hooks, &herr)))
         adopt(e, st, &herr);
     else
@@ -642,7 +712,7 @@ static io_status run_panel(const options *o, const preset *p, io_error *e)
     io_error terr;
     if (o->csv)
         return usage_error(e, "--csv needs --headless (the control panel writes no CSV)");
-    if (o->hooks.vtk_dir || o->hooks.checkpoint || o->hooks.resume)
+    if (o->vtk_dir || o->checkpoint || o->resume)
         return usage_error(e, "--vtk, --checkpoint and --resume need --headless");
     io_status st = tui_run(p, &t, &terr);
     return st == IO_OK ? IO_OK : adopt(e, st, &terr);
@@ -669,6 +739,16 @@ static io_status run(const options *o, preset *p, io_error *e)
     return o->headless ? run_job(o, p, e) : run_panel(o, p, e);
 }
 
+/* Whether msg starts with "gelview: " or a preset file's "FILE:LINE: "; every other message
+ * (an option's blame, "--set KEY=VALUE: why") gets "gelview: " when printed. */
+static int has_prefix(const char *msg)
+{
+    const char *colon = strchr(msg, ':');
+    size_t digits = colon ? strspn(colon + 1, "0123456789") : 0;
+    return strncmp(msg, "gelview: ", 9) == 0 ||
+           (digits > 0 && strncmp(colon + 1 + digits, ": ", 2) == 0);
+}
+
 int main(int argc, char **argv)
 {
     options o = { .sets = calloc((size_t)argc, sizeof(const char *)) };
@@ -683,7 +763,7 @@ int main(int argc, char **argv)
     else if (st == IO_OK)
         st = run(&o, p, &e);
     if (st != IO_OK)
-        fprintf(stderr, "%s\n", e.msg);
+        fprintf(stderr, "%s%s\n", has_prefix(e.msg) ? "" : "gelview: ", e.msg);
     free(p);
     free(o.sets);
     return exit_code(st);

@@ -119,7 +119,7 @@ refused() {  # refused NAME REGEX CHECKPOINT ARGS...: exit 2, one line, the CSV 
     cp "$work/a_half.csv" "$work/r.csv"
     run "$@" --csv "$work/r.csv" --resume "$ck"
     check "$name: exit 2" status_is 2
-    check "$name: one line" one_line_matching "^--resume $ck: $regex"
+    check "$name: one line" one_line_matching "^gelview: --resume $ck: $regex"
     check "$name: CSV untouched" cmp -s "$work/a_half.csv" "$work/r.csv"
 }
 run "$one_d" --until 0.2 --csv "$work/a_half.csv" --checkpoint "$work/h.ck" --checkpoint-every 10
@@ -150,7 +150,7 @@ refused "a changed CSV" ".*r.csv does not start with the 21 rows" "$work/h.ck" "
 
 run "$one_d" --until 0.1 --csv "$work/z.csv" --checkpoint "$work/z.ck" --checkpoint-every 0
 check "--checkpoint-every 0: exit 2, one line, nothing written" eval \
-    'status_is 2 && one_line_matching "^--checkpoint-every 0: " && [ ! -e "$work/z.csv" ] && [ ! -e "$work/z.ck" ]'
+    'status_is 2 && one_line_matching "^gelview: --checkpoint-every 0: " && [ ! -e "$work/z.csv" ] && [ ! -e "$work/z.ck" ]'
 
 echo "$failures of $checks checks failed"
 [ "$failures" -eq 0 ]

@@ -42,12 +42,12 @@ check "missing preset: no CSV created" absent "$work/missing.csv"
 
 run --headless "$presets/strong_acid_1d" --set model.xi_a=-1 --csv "$work/set.csv"
 check "bad --set: exit 2" status_is 2
-check "bad --set: one line naming it" one_line_matching "^--set model.xi_a=-1: .*out of range"
+check "bad --set: one line naming it" one_line_matching "^gelview: --set model.xi_a=-1: .*out of range"
 check "bad --set: no CSV created" absent "$work/set.csv"
 
 run --headless "$presets/weak_acid_1d" --until 5 --csv "$work/until.csv"
 check "--until before the event: exit 2" status_is 2
-check "--until before the event: blamed" one_line_matching "^--until 5: event.time = 8.4"
+check "--until before the event: blamed" one_line_matching "^gelview: --until 5: event.time = 8.4"
 check "--until before the event: no CSV created" absent "$work/until.csv"
 
 printf '[scene]\n\ndimension = 2\n[grid]\nnx = 30\n' >"$work/2d.ini"
@@ -62,13 +62,38 @@ check "unknown option: one line" one_line_matching "unknown option '--frobnicate
 
 run --headless
 check "no preset: exit 2" status_is 2
+check "no preset: one line gelview:" one_line_matching "^gelview: no preset given"
+
+run --headless "$presets/strong_acid_1d" --csv
+check "missing value: exit 2 and one line" eval 'status_is 2 && one_line_matching "^gelview: --csv needs a value"'
+run --headless "$presets/strong_acid_1d" --quiet=yes
+check "a flag given a value: exit 2 and one line" eval 'status_is 2 && one_line_matching "^gelview: --quiet takes no value"'
+run --headless "$presets/strong_acid_1d" -x
+check "unknown short option: one line" eval 'status_is 2 && one_line_matching "^gelview: unknown option .-x."'
+
+# ---- getopt_long: --opt=value, short forms, --, clustered flags ----
+run --headless --until=0.02 --csv="$work/eq.csv" -q -- "$presets/strong_acid_1d"
+check "--opt=value and --: exit 0" status_is 0
+check "--opt=value and --: 3 rows" eval '[ "$(lines "$work/eq.csv")" -eq 4 ]'
+run -q --headless -u 0.02 -c - -s model.gamma=1 "$presets/strong_acid_1d"
+check "short forms: exit 0 and the CSV on stdout" eval '[ "$status" -eq 0 ] && [ "$(lines "$work/out")" -eq 4 ]'
+run -h
+check "-h: exit 0 and the usage" eval '[ "$status" -eq 0 ] && head -1 "$work/out" | grep -q "^Usage: gelview"'
+run -V
+check "-V: exit 0 and a version" eval '[ "$status" -eq 0 ] && grep -Eq "^gelview [0-9]" "$work/out"'
 
 # ---- help and version ----
 run --help
 check "--help: exit 0" status_is 0
-for word in --headless --csv --set --until --quiet --version model.gamma run.output_dt event.time; do
+for word in --headless --csv --set --until --quiet --version --frames --movie --vtk --checkpoint \
+    model.gamma run.output_dt event.time; do
     check "--help mentions $word" has "$word" "$work/out"
 done
+check "--help: the usage names --frames, --movie, --vtk, --checkpoint" eval \
+    'sed -n "/^Usage/,/^\$/p" "$work/out" | grep -q -- "--frames" &&
+     sed -n "/^Usage/,/^\$/p" "$work/out" | grep -q -- "--movie" &&
+     sed -n "/^Usage/,/^\$/p" "$work/out" | grep -q -- "--vtk" &&
+     sed -n "/^Usage/,/^\$/p" "$work/out" | grep -q -- "--checkpoint"'
 check "--help lists units and ranges" grep -Eq '^model\.xi_a +D +\(0, 1e\+06\]' "$work/out"
 run --version
 check "--version: exit 0 and a version" eval '[ "$status" -eq 0 ] && grep -Eq "^gelview [0-9]" "$work/out"'

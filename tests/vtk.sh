@@ -44,11 +44,11 @@ check "--vtk-every 4: rows 0, 4, 8 and the last (0.105)" structure "$work/ev" "$
 : >"$work/a_file"
 run --headless "$presets/strong_acid_1d" --until 0.05 --csv "$work/bad.csv" --vtk "$work/a_file"
 check "--vtk FILE: exit 2" status_is 2
-check "--vtk FILE: one line" one_line_matching "^--vtk $work/a_file: .*not a directory"
+check "--vtk FILE: one line" one_line_matching "^gelview: --vtk $work/a_file: .*not a directory"
 check "--vtk FILE: no CSV" absent "$work/bad.csv"
 run --headless "$presets/strong_acid_1d" --until 0.05 --csv "$work/bad.csv" --vtk "$work/v" --vtk-every 0
 check "--vtk-every 0: exit 2" status_is 2
-check "--vtk-every 0: one line" one_line_matching "^--vtk-every 0: "
+check "--vtk-every 0: one line" one_line_matching "^gelview: --vtk-every 0: "
 check "--vtk-every 0: no CSV, no directory" eval 'absent "$work/bad.csv" && absent "$work/v"'
 run --headless "$presets/strong_acid_1d" --until 0.05 --vtk-every 2
 check "--vtk-every without --vtk: exit 2" status_is 2

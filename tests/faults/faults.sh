@@ -46,7 +46,7 @@ paths)  # 1: never write over what is not ours; outputs distinct by identity
     ck_sum=$(md5sum p)
     mkfifo fifo
     run p --checkpoint fifo
-    check "FIFO as --checkpoint: exit 2, one line" eval 'status_is 2 && one_line_matching "^--checkpoint fifo: is not a regular file"'
+    check "FIFO as --checkpoint: exit 2, one line" eval 'status_is 2 && one_line_matching "^gelview: --checkpoint fifo: is not a regular file"'
     check "FIFO as --checkpoint: still a FIFO" test -p fifo
     run p --csv fifo
     check "FIFO as --csv: exit 2" status_is 2
@@ -175,7 +175,7 @@ crafted)  # 5: crafted checkpoints are refused (exit 2, one line), nothing writt
         "$python" "$here/faults/craft.py" a.ck "$bad.ck" "$bad"
         run "$one_d" --until 0.4 --csv a.csv --resume "$bad.ck"
         check "checkpoint with $bad: exit 2, one line" eval \
-            'status_is 2 && one_line_matching "^--resume $bad.ck: corrupt checkpoint: "'
+            'status_is 2 && one_line_matching "^gelview: --resume $bad.ck: corrupt checkpoint: "'
         check "checkpoint with $bad: the CSV untouched" cmp a.csv a_saved.csv
     done
     ;;

@@ -53,7 +53,7 @@ fi
 
 # Bad sizes and ranges are bad input (exit 2, one line naming the origin).
 run --headless "$presets/strong_acid_1d" --frames "$work/g" --size 320by128
-[ "$status" -eq 2 ] && grep -q "^--size 320by128: " "$work/err" || fail "bad --size: $status $(cat "$work/err")"
+[ "$status" -eq 2 ] && grep -q "^gelview: --size 320by128: " "$work/err" || fail "bad --size: $status $(cat "$work/err")"
 run --headless "$presets/strong_acid_1d" --frames "$work/g" --size 8x8
 [ "$status" -eq 2 ] && grep -q "render.width" "$work/err" || fail "tiny --size: $status $(cat "$work/err")"
 run --headless "$presets/strong_acid_1d" --frames "$work/g" --set render.speed_min=1
