@@ -20,6 +20,7 @@
 #include "csv.h"
 #include "out_paths.h"
 #include "output_table.h"
+#include "profiles.h"
 #include "sim.h"
 #include "preset.h"
 #include "render_load.h"
@@ -55,10 +56,16 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
     X(size, "size", 0, "WxH", "frame size in pixels (render.width x render.height)") \
     X(movie, "movie", 'm', "FILE", \
         "pipe the frames to ffmpeg, which writes FILE (e.g. movie.mp4)") \
+    X(profiles, "profiles", 0, "FILE", \
+        "write the spatial profiles to FILE at every output row, as long-form CSV (2D: a line " \
+        "per x point; 1D: per cell centre z; the columns are listed below)") \
     X(vtk_dir, "vtk", 0, "DIR", \
-        "write VTK files for ParaView: DIR/gel_00000.vtr, ... (one per output row: the fields " \
-        "on a rectilinear grid) and DIR/gel.pvd") \
-    X(vtk_every, "vtk-every", 0, "N", "a VTK file every N output rows only (and at the end)") \
+        "write VTK files for ParaView: DIR/gel.pvd (open it), the series of " \
+        "DIR/gel_00000.vtm, ... (the gel, deformed, and the supernatant as two blocks; " \
+        "zlib-compressed Float32)") \
+    X(vtk_every, "vtk-every", 0, "N", \
+        "VTK output every N output rows (and at the end); default: every render.frame_every, " \
+        "the frames' times (5 rows in the presets)") \
     X(checkpoint, "checkpoint", 0, "FILE", \
         "save the whole state to FILE every 100 output rows, at the end and on SIGINT/SIGTERM " \
         "(then exit 130/143)") \
@@ -67,7 +74,8 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
         "continue the run saved in FILE (same preset and --set; --until may differ), appending " \
         "to the CSV it was writing") \
     X(max_output, "max-output", 0, "SIZE", \
-        "refuse a run whose CSV, frames and VTK files would exceed SIZE bytes (estimated before " \
+        "refuse a run whose CSV, profiles, frames and VTK files would exceed SIZE bytes " \
+        "(estimated before " \
         "the run; default 4G; k, M, G, T suffixes)") \
     X(quiet, "quiet", 'q', NULL, "print no progress and no summary (errors are still printed)") \
     X(help, "help", 'h', NULL, "print this help and exit") \
@@ -168,6 +176,24 @@ static void print_columns(FILE *f)
     fprintf(f, "%-18s %-26s %s\n", "CSV COLUMN", "UNIT", "MEANING: HOW COMPUTED");
     for (size_t i = 0; i < count; i++)
         fprintf(f, "%-18s %-26s %s: %s\n", t[i].name, t[i].unit, t[i].meaning, t[i].computed);
+    fputs("(2D: h, bound_cu, bound_acid, p_avg and c_interface are the centre band's,\n"
+          "x/Lambda = 0.5 +- 1e-4, the paper's Fig. 2 definition of h; h_max and x_h_max are\n"
+          "the whole film's.)\n\n", f);
+}
+
+/* The --profiles columns of both scenes, from their table. */
+static void print_profile_columns(FILE *f)
+{
+    size_t count;
+    const profile_column *t = profiles_table(&count);
+    for (int dim = 1; dim <= 2; dim++) {
+        fprintf(f, "%-18s %-26s %s\n", dim == 1 ? "PROFILES 1D" : "PROFILES 2D", "UNIT",
+                dim == 1 ? "MEANING (one line per cell centre z)" : "MEANING (one line per x "
+                "point)");
+        for (size_t i = 0; i < count; i++)
+            if (t[i].dimension == dim)
+                fprintf(f, "%-18s %-26s %s\n", t[i].name, t[i].unit, t[i].meaning);
+    }
     fputc('\n', f);
 }
 
@@ -253,6 +279,7 @@ static void print_help(FILE *f)
           "thickness), time in tau, stresses in pbar, concentrations as volume fractions.\n"
           "\n", f);
     print_columns(f);
+    print_profile_columns(f);
     print_keys(f);
 }
 
@@ -577,6 +604,7 @@ static io_status check_paths(const options *o, io_error *e)
         { "preset", o->preset, OUT_INPUT, 0 },
         { "--resume", o->resume, OUT_INPUT, 1 },
         { "--csv", o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL, OUT_FILE, 0 },
+        { "--profiles", o->profiles, OUT_FILE, 0 },
         { "--checkpoint", ck, OUT_REPLACED, 1 },
         { "--movie", o->movie, OUT_FILE, 0 },
         { "--frames", o->frames, OUT_DIR, 0 },
@@ -584,6 +612,8 @@ static io_status check_paths(const options *o, io_error *e)
     };
     io_error perr;
     gel_error gerr;
+    if (o->profiles && strcmp(o->profiles, "-") == 0)
+        return usage_error(e, "--profiles -: want a file name (standard output is --csv's)");
     io_status st = out_paths_check(paths, sizeof paths / sizeof paths[0], &perr);
     if (st != IO_OK)  /* "--csv PATH: why", like a preset's "FILE:LINE: why" */
         return io_fail(e, st, "%s", perr.msg);
@@ -611,26 +641,25 @@ static int parse_bytes(const char *text, double *v)
     return errno == 0 && end != text && isfinite(x) && x > 0;
 }
 
-/* "N" of --vtk-every, 1 if absent (run_hooks refuses bad text later). */
-static double vtk_every(const options *o)
-{
-    double n = o->vtk_every ? atof(o->vtk_every) : 1;
-    return n >= 1 ? n : 1;
-}
-
-/* Bytes the run would write: CSV rows, PNG frames (~1 byte a pixel), VTK files (base64
- * doubles) and the gel.pvd rewritten after each (~80 bytes an entry). */
-static double output_bytes(const options *o, const gel_sim *s, char *what, size_t size)
+/* Bytes the run would write: CSV rows, profiles, PNG frames (~1 byte a pixel), VTK files
+ * (Float32, compressed: counted uncompressed, an upper bound) and the gel.pvd rewritten
+ * after each (~80 bytes an entry). */
+static double output_bytes(const options *o, const run_hooks_opts *ho, const gel_sim *s,
+                           char *what, size_t size)
 {
     const gel_config *c = gel_sim_config(s);
     double rows = floor(c->run.t_end / c->run.output_dt) + 2, bytes = 0;
     double frames = o->frames ? floor(c->run.t_end / c->render.frame_every) + 2 : 0;
-    double vtk = o->vtk_dir ? rows / vtk_every(o) + 1 : 0;
+    double vtk = o->vtk_dir ? rows / (double)run_hooks_vtk_every(ho, c) + 1 : 0;
     gel_fields f;
     gel_error gerr;
     if (vtk > 0 && gel_sim_fields(s, &f, &gerr) == GEL_OK) {
-        double points = (f.nx == 1 ? 2.0 : f.nx) * f.z.n;
-        bytes += vtk * (points * (f.chem->n + 6) * 8 * 4 / 3 + 2000) + 40 * vtk * vtk;
+        double points = (f.nx + 1.0) * (f.z.n + 3);
+        bytes += vtk * (points * (f.chem->n + 10) * 4 + 4000) + 40 * vtk * vtk;
+        gel_fields_free(&f);
+    }
+    if (o->profiles && gel_sim_fields(s, &f, &gerr) == GEL_OK) {  /* ~110 bytes a line */
+        bytes += rows * 110 * (f.nx > 1 ? f.nx : f.z.n);
         gel_fields_free(&f);
     }
     bytes += (o->csv ? rows * 150 : 0) + frames * c->render.width * c->render.height;
@@ -639,14 +668,15 @@ static double output_bytes(const options *o, const gel_sim *s, char *what, size_
     return bytes;
 }
 
-static io_status check_volume(const options *o, const gel_sim *s, io_error *e)
+static io_status check_volume(const options *o, const run_hooks_opts *ho, const gel_sim *s,
+                              io_error *e)
 {
     double limit = DEFAULT_MAX_OUTPUT;
     char what[160];
     if (o->max_output && !parse_bytes(o->max_output, &limit))
         return usage_error(e, "--max-output %s: want a size in bytes, e.g. 4e9 or 20G",
                            o->max_output);
-    double bytes = output_bytes(o, s, what, sizeof what);
+    double bytes = output_bytes(o, ho, s, what, sizeof what);
     if (bytes <= limit)
         return IO_OK;
     return io_fail(e, IO_EINPUT, "gelview: the run would write about %.3g GB (%s), more than "
@@ -658,17 +688,17 @@ static io_status check_volume(const options *o, const gel_sim *s, io_error *e)
 static io_status run_job(const options *o, const preset *p, io_error *e)
 {
     job j = { .o = o, .wall0 = wall_seconds() };
+    run_hooks_opts ho = { .vtk_dir = o->vtk_dir, .vtk_every = o->vtk_every,
+                          .checkpoint = o->checkpoint, .checkpoint_every = o->checkpoint_every,
+                          .resume = o->resume, .csv = o->csv, .profiles = o->profiles };
     io_status st = check_paths(o, e);
     if (st == IO_OK)
         st = run_sim_create(p, "gelview: ", &j.s, e); /* before any output file */
-    if (st == IO_OK && (st = check_volume(o, j.s, e)))
+    if (st == IO_OK && (st = check_volume(o, &ho, j.s, e)))
         gel_sim_free(&j.s);
     if (st != IO_OK)
         return st;
     io_error herr;
-    run_hooks_opts ho = { .vtk_dir = o->vtk_dir, .vtk_every = o->vtk_every,
-                          .checkpoint = o->checkpoint, .checkpoint_every = o->checkpoint_every,
-                          .resume = o->resume, .csv = o->csv };
     if ((st = run_hooks_open(&ho, p, j.s, &j.hooks, &herr)))
         adopt(e, st, &herr);
     else
@@ -712,6 +742,8 @@ static io_status run_panel(const options *o, const preset *p, io_error *e)
     io_error terr;
     if (o->csv)
         return usage_error(e, "--csv needs --headless (the control panel writes no CSV)");
+    if (o->profiles)
+        return usage_error(e, "--profiles needs --headless (the control panel writes no files)");
     if (o->vtk_dir || o->checkpoint || o->resume)
         return usage_error(e, "--vtk, --checkpoint and --resume need --headless");
     io_status st = tui_run(p, &t, &terr);
