@@ -207,7 +207,7 @@ volume)  # 6: output estimated before the run, refused beyond --max-output
     check "1e8 rows: nothing written" test ! -e a.csv
     run "$one_d" --set render.frame_every=1e-9 --frames f
     check "frame_every=1e-9: exit 2 naming the frames" eval 'status_is 2 && one_line_matching "1.2e\+10 frames"'
-    run "$one_d" --set run.output_dt=1e-5 --vtk v
+    run "$one_d" --set run.output_dt=1e-5 --vtk v --vtk-every 1
     check "VTK every 1e-5: exit 2" eval 'status_is 2 && one_line_matching "VTK files"'
     check "VTK: nothing written" test ! -e v
     run "$one_d" --csv b.csv --until 1 --max-output 10k
@@ -272,19 +272,19 @@ profiles)  # 1, 3, 5: --profiles: paths refused like --csv's, whole outputs on f
     cp "$one_d" p
     mkfifo fifo
     run p --csv a.csv --profiles fifo
-    check "FIFO as --profiles: exit 2, one line" eval 'status_is 2 && one_line_matching "^--profiles fifo: is not a regular file"'
+    check "FIFO as --profiles: exit 2, one line" eval 'status_is 2 && one_line_matching "^gelview: --profiles fifo: is not a regular file"'
     check "FIFO as --profiles: still a FIFO, no CSV" eval 'test -p fifo && test ! -e a.csv'
     run p --csv a.csv --profiles ./a.csv
     check "--profiles the --csv file: exit 2, one line" eval \
-        'status_is 2 && one_line_matching "^--profiles ./a.csv: the same file as --csv a.csv"'
+        'status_is 2 && one_line_matching "^gelview: --profiles ./a.csv: the same file as --csv a.csv"'
     run p --profiles p
     check "--profiles the preset: exit 2, preset unchanged" eval 'status_is 2 && cmp -s p "$one_d"'
     run p --csv a.csv --profiles nodir/p.csv
     check "--profiles in a missing directory: exit 2, one line, nothing written" eval \
-        'status_is 2 && one_line_matching "^--profiles nodir/p.csv: no such directory" && test ! -e a.csv'
+        'status_is 2 && one_line_matching "^gelview: --profiles nodir/p.csv: no such directory" && test ! -e a.csv'
     mkdir d
     run p --csv a.csv --profiles d
-    check "--profiles a directory: exit 2" eval 'status_is 2 && one_line_matching "^--profiles d: is a directory"'
+    check "--profiles a directory: exit 2" eval 'status_is 2 && one_line_matching "^gelview: --profiles d: is a directory"'
     # a run that fails (an explicit method beyond its limit) keeps whole outputs, one per CSV row
     run "$one_d" --set solver.method=4 --set solver.fixed_dt=0.008 --csv f.csv --profiles f.prof
     check "failed run: exit 1" status_is 1
