@@ -1,6 +1,6 @@
 /* What the headless run loop does besides the CSV: profiles (--profiles), VTK files (--vtk),
- * checkpoints (--checkpoint, --checkpoint-every), stopping cleanly on SIGINT/SIGTERM, and continuing a
- * run from a checkpoint (--resume). The driver (main.c) calls, in this order:
+ * checkpoints (--checkpoint, --checkpoint-every), stopping cleanly on SIGINT/SIGTERM, and
+ * continuing a run from a checkpoint (--resume). The driver (main.c) calls, in this order:
  *
  *     run_hooks_open()       after gel_sim_create, before any output file is opened
  *     run_hooks_resumed()    whether the run continues a checkpoint (then row first_row, even

@@ -9,7 +9,6 @@
 #include <sys/stat.h>
 #include <zlib.h>
 
-
 struct vtk_series {
     char *dir;
     long n, cap;     /* entries of the collection */
@@ -17,7 +16,6 @@ struct vtk_series {
     long *number;    /* file number of each entry: gel_NNNNN.vtm */
     long next;       /* number of the next file */
 };
-
 
 static const char PVD_NAME[] = "gel.pvd";
 
