@@ -49,6 +49,15 @@ check "2D profiles: the header" eval \
     '[ "$(head -1 "$work/2d.prof")" = "t,x,h,bound_cu,bound_acid,vx_interface,vz_interface" ]'
 check "2D: the highest point at t = 0.3 is over the centre (x = 1250)" eval \
     '[ "$(tail -1 "$work/2d.csv" | cut -d, -f10)" = 1250 ]'
+centre_matches() {  # the profiles' line at x = Lambda/2 against the CSV's centre band, every row
+    awk -F, 'FNR == 1 { for (i = 1; i <= NF; i++) col[FILENAME, $i] = i; next }
+        FILENAME ~ /csv$/ { h[$1] = $col[FILENAME, "h"]; b[$1] = $col[FILENAME, "bound_cu"]; next }
+        $col[FILENAME, "x"] == 1250 { n++; t = $1
+            if ((h[t] - $col[FILENAME, "h"]) ^ 2 > 1e-12 || (b[t] - $col[FILENAME, "bound_cu"]) ^ 2 > 1e-12) {
+                print "  t = " t ": h " h[t] " / " $col[FILENAME, "h"]; bad = 1 } }
+        END { exit bad || n != 4 }' "$work/2d.csv" "$work/2d.prof"
+}
+check "2D profiles: at x = Lambda/2, h and bound_cu of the CSV's centre band (1e-6)" centre_matches
 check "2D: velocity declared as the vectors" grep -q 'Vectors="velocity"' "$work/2d/gel_00003_gel.vts"
 
 # ---- the default cadence: the frame times (render.frame_every = 0.05: every 5th row) ----
