@@ -194,6 +194,17 @@ static io_status check_loaded(const char *file, const checkpoint *ck, gel_sim *s
     return IO_OK;
 }
 
+/* --profiles: a new file, or for a resumed run (s at the checkpoint's time) the old one cut
+ * back to that time. */
+static io_status open_profiles(run_hooks *h, const run_hooks_opts *o, const gel_sim *s,
+                               io_error *err)
+{
+    io_error perr;
+    io_status rc = profiles_open(o->profiles, gel_sim_dimension(s),
+                                 o->resume ? gel_sim_time(s) : -1, &h->prof, &perr);
+    return rc ? io_fail(err, rc, "--profiles %s: %s", o->profiles, perr.msg) : IO_OK;
+}
+
 static io_status resume(run_hooks *h, const run_hooks_opts *o, const preset *p, gel_sim *s,
                         io_error *err)
 {
@@ -227,6 +238,8 @@ static io_status resume(run_hooks *h, const run_hooks_opts *o, const preset *p, 
         rc = check_loaded(file, &ck, s, err);
     }
     checkpoint_free(&ck);
+    if (!rc && o->profiles)  /* its header checked before the CSV is touched */
+        rc = open_profiles(h, o, s, err);
     if (rc || !append)
         return rc;
     /* Everything checked: now the CSV may be cut back to the checkpoint's rows. */
@@ -267,10 +280,8 @@ io_status run_hooks_open(const run_hooks_opts *o, const preset *p, gel_sim *s,
     else if (!rc)
         h->csv_path = o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL;
     io_error verr;
-    if (!rc && o->profiles &&
-        (rc = profiles_open(o->profiles, gel_sim_dimension(s), o->resume ? gel_sim_time(s) : -1,
-                            &h->prof, &verr)))
-        io_fail(err, rc, "--profiles %s: %s", o->profiles, verr.msg);
+    if (!rc && o->profiles && !o->resume)
+        rc = open_profiles(h, o, s, err);
     if (!rc && o->vtk_dir &&
         (rc = vtk_series_open(o->vtk_dir, o->resume ? gel_sim_time(s) : -1, &h->vtk, &verr)))
         io_fail(err, rc, "--vtk %s: %s", o->vtk_dir, verr.msg);

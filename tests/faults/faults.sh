@@ -295,14 +295,17 @@ profiles)  # 1, 3, 5: --profiles: paths refused like --csv's, whole outputs on f
     # resumed: cut back to the checkpoint's time (a later output left by a killed run goes)
     args=("$one_d" --checkpoint-every 10 --profiles)
     run "${args[@]}" ref.prof --checkpoint ref.ck --until 0.4
-    run "${args[@]}" r.prof --checkpoint r.ck --until 0.2
+    run "${args[@]}" r.prof --checkpoint r.ck --until 0.2 --csv r.csv
     grep '^0.3,' ref.prof >>r.prof
-    run "${args[@]}" r.prof --resume r.ck --until 0.4
+    run "${args[@]}" r.prof --resume r.ck --until 0.4 --csv r.csv
     check "resumed: exit 0, the profiles equal the uninterrupted run's" eval 'status_is 0 && cmp ref.prof r.prof'
     printf 'x,y\n' >other.prof
-    run "${args[@]}" other.prof --resume r.ck --until 0.5
+    echo "0.5,garbage" >>r.csv  # a row the resume would cut off: it must not, on bad input
+    cp r.csv r_saved.csv
+    run "${args[@]}" other.prof --resume r.ck --until 0.5 --csv r.csv
     check "resumed into another file: exit 2, one line" eval \
         'status_is 2 && one_line_matching "other.prof is not a profiles file of this run"'
+    check "resumed into another file: the CSV untouched" cmp r.csv r_saved.csv
     if [ "$(id -u)" = 0 ]; then
         mount_tmpfs small "size=64k"
         run "$one_d" --csv a.csv --profiles small/p.csv
