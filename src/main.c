@@ -32,7 +32,8 @@
 #endif
 
 /* The output a run may write unless --max-output raises it: far beyond any real run (the
- * 2D preset with --vtk writes ~0.3 GB), well below what fills a disk by a typo. */
+ * 2D preset with --vtk at every row writes ~0.26 GB), well below what fills a disk by a
+ * typo. */
 static const double DEFAULT_MAX_OUTPUT = 4e9;
 
 /* ---- the options ---- */
