@@ -1,6 +1,6 @@
-/* What the headless run loop does besides the CSV: VTK files (--vtk), checkpoints
- * (--checkpoint, --checkpoint-every), stopping cleanly on SIGINT/SIGTERM, and continuing a
- * run from a checkpoint (--resume). The driver (main.c) calls, in this order:
+/* What the headless run loop does besides the CSV: profiles (--profiles), VTK files (--vtk),
+ * checkpoints (--checkpoint, --checkpoint-every), stopping cleanly on SIGINT/SIGTERM, and
+ * continuing a run from a checkpoint (--resume). The driver (main.c) calls, in this order:
  *
  *     run_hooks_open()       after gel_sim_create, before any output file is opened
  *     run_hooks_resumed()    whether the run continues a checkpoint (then row first_row, even
@@ -40,14 +40,22 @@
 
 typedef struct {
     const char *vtk_dir;           /* --vtk DIR (NULL: none) */
-    const char *vtk_every;         /* --vtk-every N: a file every N output rows (NULL: 1) */
+    const char *vtk_every;         /* --vtk-every N: an output every N rows (NULL: the rows
+                                      nearest render.frame_every apart, run_hooks_vtk_every) */
     const char *checkpoint;        /* --checkpoint FILE (NULL: the --resume file, if any) */
     const char *checkpoint_every;  /* --checkpoint-every N (NULL: 100) */
     const char *resume;            /* --resume FILE (NULL: a new run) */
     const char *csv;               /* --csv: a path, "-" or NULL */
+    const char *profiles;          /* --profiles FILE (NULL: none): profiles.h, at every row;
+                                      a resumed run cuts it back to the checkpoint's time */
 } run_hooks_opts;
 
 typedef struct run_hooks run_hooks;
+
+/* The VTK cadence in output rows: --vtk-every N (1 if its text is bad: run_hooks_open refuses
+ * it), else (o NULL or no --vtk-every) render.frame_every / run.output_dt rounded, at least 1,
+ * so that ParaView gets the movie's frame times. */
+long run_hooks_vtk_every(const run_hooks_opts *o, const gel_config *cfg);
 
 /* The simulation of p->cfg, built before any output exists: a configuration the solver
  * refuses (GEL_EINVAL) is bad input blamed on the preset (IO_EINPUT); any other failure is
@@ -66,7 +74,8 @@ FILE *run_hooks_csv(run_hooks *h);
 
 /* After output row k (written to csv, which may be NULL or stdout). Returns IO_OK to go on,
  * IO_ESIGINT/IO_ESIGTERM after a signal (the checkpoint written) or IO_EFAIL on a write
- * error; err says what happened. */
+ * error; err says what happened. The profiles and VTK files of row k come from one snapshot
+ * (gel_sim_fields), whole or not at all. */
 io_status run_hooks_row(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err);
 
 /* The flag the signal handlers set (NULL without --checkpoint: no handlers), for
