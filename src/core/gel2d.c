@@ -547,6 +547,24 @@ static gel_status build_reaction_transforms(gel2d *s, gel_error *err)
     return GEL_OK;
 }
 
+/* The fields' synthesis, planned on scratch lines and executed on gel2d_fields' own (FFTW's
+ * new-array execute: fftw_malloc gives both the same alignment), so that gel2d_fields stays
+ * const and reentrant. A transform per line replaced sums over the modes at every point,
+ * 15 ms a snapshot at nx = 176. */
+static gel_status build_field_transform(gel2d *s, gel_error *err)
+{
+    int n = s->nx;
+    fftw_complex *spec = fftw_malloc(sizeof(fftw_complex) * (size_t)(n / 2 + 1));
+    double *line = fftw_malloc(sizeof(double) * (size_t)n);
+    if (spec && line)
+        s->fld_c2r = fftw_plan_dft_c2r_1d(n, spec, line, FFTW_ESTIMATE);
+    fftw_free(spec);
+    fftw_free(line);
+    if (!s->fld_c2r)
+        return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: FFTW planning failed");
+    return GEL_OK;
+}
+
 static gel_status build_transforms(gel2d *s, gel_error *err)
 {
     int half = nh(s), n = s->nxp;
@@ -567,7 +585,7 @@ static gel_status build_transforms(gel2d *s, gel_error *err)
                                         half, FFTW_ESTIMATE);
     if (!s->adv_c2r || !s->adv_r2c)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: FFTW planning failed");
-    return GEL_OK;
+    return build_field_transform(s, err);
 }
 
 static gel_status alloc_state(gel2d *s, gel_error *err)
@@ -891,6 +909,8 @@ void gel2d_free(gel2d **ps)
         fftw_destroy_plan(s->adv_c2r);
     if (s->adv_r2c)
         fftw_destroy_plan(s->adv_r2c);
+    if (s->fld_c2r)
+        fftw_destroy_plan(s->fld_c2r);
     fftw_free(s->adv_spec);
     fftw_free(s->adv_vx);
     fftw_free(s->adv_vz);

@@ -29,6 +29,43 @@ static double synth(const gel2d *s, const double *coef, int stride, int idx, int
     return v;
 }
 
+/* Scratch of the line syntheses (fftw_malloc: the alignment the plan was made with). */
+typedef struct {
+    fftw_complex *spec;
+    double *line;
+} synth_buf;
+
+static int synth_buf_alloc(const gel2d *s, synth_buf *b)
+{
+    b->spec = fftw_malloc(sizeof(fftw_complex) * (size_t)(s->nx / 2 + 1));
+    b->line = fftw_malloc(sizeof(double) * (size_t)s->nx);
+    return b->spec && b->line;
+}
+
+static void synth_buf_free(synth_buf *b)
+{
+    fftw_free(b->spec);
+    fftw_free(b->line);
+}
+
+/* synth() at every x point into out[0..nx): one inverse transform. The mean's imaginary
+ * part and the Nyquist entry are zero, as synth() leaves them out. */
+static void synth_line(const gel2d *s, synth_buf *b, const double *coef, int stride, int idx,
+                       int times_i, double *out)
+{
+    for (int m = 0; m <= s->nx / 2; m++) {
+        double re = 0, im = 0;
+        if (m < s->nm) {
+            re = coef[(size_t)(2 * m) * stride + idx];
+            im = coef[(size_t)(2 * m + 1) * stride + idx];
+        }
+        double real = times_i ? -im : re, imag = m == 0 ? 0.0 : times_i ? re : im;
+        b->spec[m] = real + imag * I;
+    }
+    fftw_execute_dft_c2r(s->fld_c2r, b->spec, b->line);
+    memcpy(out, b->line, sizeof(double) * (size_t)s->nx);
+}
+
 void gel2d_height_profile(const gel2d *s, double *h)
 {
     for (int x = 0; x < s->nx; x++)
@@ -118,20 +155,19 @@ static void flow_part(const gel2d *s, const double *yp, const double *dyp, int m
 }
 
 /* The lab-frame flux at the interface node, V = q there, of every mode part. */
-static void top_flow(const gel2d *s, const double *dy, gel_fields *f, double *qt, double *qz)
+static void top_flow(const gel2d *s, synth_buf *b, const double *dy, gel_fields *f, double *qt,
+                     double *qz)
 {
     for (int m = 0; m < 2 * s->nm; m++)
         node_flux(s, s->y_out + (size_t)m * s->nb, dy + (size_t)m * s->nb, kx(s, m / 2), s->ng,
                   &qt[m], &qz[m]);
-    for (int x = 0; x < s->nx; x++) {
-        f->vx_top[x] = synth(s, qt, 1, 0, x, 1);
-        f->vz_top[x] = synth(s, qz, 1, 0, x, 0);
-    }
+    synth_line(s, b, qt, 1, 0, 1, f->vx_top);
+    synth_line(s, b, qz, 1, 0, 0, f->vz_top);
 }
 
-static gel_status fill_flow(const gel2d *s, gel_fields *f, gel_error *err)
+static gel_status fill_flow(const gel2d *s, synth_buf *b, gel_fields *f, gel_error *err)
 {
-    int n = s->grid.n;
+    int n = s->grid.n, nx = s->nx;
     double *dy = malloc(sizeof(double) * (size_t)s->n);
     double *vt = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
     double *vz = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
@@ -143,33 +179,33 @@ static gel_status fill_flow(const gel2d *s, gel_fields *f, gel_error *err)
     for (int m = 0; m < 2 * s->nm; m++)
         flow_part(s, s->y_out + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / 2,
                   vt + (size_t)m * n, vz + (size_t)m * n, NULL);
-    for (int x = 0; x < s->nx; x++) {
-        for (int j = 0; j < n; j++) {
-            f->vx[(size_t)j * s->nx + x] = synth(s, vt, n, j, x, 1);
-            f->vz[(size_t)j * s->nx + x] = synth(s, vz, n, j, x, 0);
-        }
+    for (int j = 0; j < n; j++) {
+        synth_line(s, b, vt, n, j, 1, f->vx + (size_t)j * nx);
+        synth_line(s, b, vz, n, j, 0, f->vz + (size_t)j * nx);
     }
-    top_flow(s, dy, f, vt, vz); /* vt, vz are free again: 2 nm values each suffice */
+    top_flow(s, b, dy, f, vt, vz); /* vt, vz are free again: 2 nm values each suffice */
     free(dy), free(vt), free(vz);
     return GEL_OK;
 }
 
-static void fill_gel(const gel2d *s, gel_fields *f)
+static void fill_gel(const gel2d *s, synth_buf *b, gel_fields *f)
 {
     const double *y = s->y_out;
-    int nb = s->nb;
+    int nb = s->nb, nx = s->nx;
     double off = 0.5 * s->cfg.model.K * s->cfg.model.phi_p * s->cfg.model.phi_p;
-    for (int x = 0; x < s->nx; x++) {
-        for (int j = 1; j <= s->ng; j++) {
-            f->ux[(size_t)j * s->nx + x] = synth(s, y, nb, jux(s, j), x, 1);
-            f->uz[(size_t)j * s->nx + x] = synth(s, y, nb, juz(s, j), x, 0);
-        }
-        for (int i = 0; i < s->ng; i++)
-            f->p[(size_t)i * s->nx + x] = synth(s, y, nb, jp(s, i), x, 0) - off;
-        for (int k = 0; k < s->ch->n; k++) /* mobile species in every cell, bound ones in the gel */
-            for (int j = 0; j < gel_fields_species_rows(f, k); j++)
-                f->sp[k][(size_t)j * s->nx + x] = synth(s, y, nb, jsp(s, j, k), x, 0);
+    for (int j = 1; j <= s->ng; j++) {
+        synth_line(s, b, y, nb, jux(s, j), 1, f->ux + (size_t)j * nx);
+        synth_line(s, b, y, nb, juz(s, j), 0, f->uz + (size_t)j * nx);
     }
+    for (int i = 0; i < s->ng; i++) {
+        double *row = f->p + (size_t)i * nx;
+        synth_line(s, b, y, nb, jp(s, i), 0, row);
+        for (int x = 0; x < nx; x++)
+            row[x] -= off;
+    }
+    for (int k = 0; k < s->ch->n; k++) /* mobile species in every cell, bound ones in the gel */
+        for (int j = 0; j < gel_fields_species_rows(f, k); j++)
+            synth_line(s, b, y, nb, jsp(s, j, k), 0, f->sp[k] + (size_t)j * nx);
 }
 
 gel_status gel2d_fields(const gel2d *s, gel_fields *f, gel_error *err)
@@ -177,9 +213,16 @@ gel_status gel2d_fields(const gel2d *s, gel_fields *f, gel_error *err)
     gel_status st = gel_fields_alloc(f, s->nx, s->cfg.model.Lambda, &s->grid, s->ch, err);
     if (st != GEL_OK)
         return st;
+    synth_buf b;
+    if (!synth_buf_alloc(s, &b)) {
+        synth_buf_free(&b);
+        gel_fields_free(f);
+        return gel_fail(err, GEL_ENOMEM, s->t_out, "gel2d: out of memory");
+    }
     f->t = s->t_out;
-    fill_gel(s, f);
-    st = fill_flow(s, f, err);
+    fill_gel(s, &b, f);
+    st = fill_flow(s, &b, f, err);
+    synth_buf_free(&b);
     if (st != GEL_OK)
         gel_fields_free(f);
     return st;

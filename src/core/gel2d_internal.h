@@ -73,7 +73,8 @@ struct gel2d {
     gel_stats stats;
     double t_out;
     double *y_out;
-    double *trig_cos, *trig_sin; /* cos, sin of k_m x_j, nm x nx: the fields' synthesis */
+    double *trig_cos, *trig_sin; /* cos, sin of k_m x_j, nm x nx: syntheses at a few points */
+    fftw_plan fld_c2r;           /* one line of nx points (gel2d_fields, new-array execute) */
     int event_pending;
     gel_outputs out;
     gel2d_timing timing;
