@@ -81,3 +81,12 @@ io_status csv_write_row(FILE *f, const char *name, const gel_outputs *o, const g
         return io_fail(err, IO_EFAIL, "cannot write %s: row too long", name);
     return write_line(f, name, line, len, err);
 }
+
+io_status csv_write_comment(FILE *f, const char *name, const char *text, io_error *err)
+{
+    char line[LINE_MAX_BYTES];
+    int len = snprintf(line, sizeof line, "# %s\n", text);
+    if (len < 0 || (size_t)len >= sizeof line || strchr(text, '\n'))
+        return io_fail(err, IO_EFAIL, "cannot write %s: comment too long or not one line", name);
+    return write_line(f, name, line, (size_t)len, err);
+}

@@ -17,5 +17,8 @@
 io_status csv_write_header(FILE *f, const char *name, io_error *err);
 io_status csv_write_row(FILE *f, const char *name, const gel_outputs *o, const gel_stats *st,
                         io_error *err);
+/* A comment line "# text" (one line of text): the control panel marks its restarts and live
+ * changes with them; readers skip them (pandas: comment='#'). The headless run writes none. */
+io_status csv_write_comment(FILE *f, const char *name, const char *text, io_error *err);
 
 #endif

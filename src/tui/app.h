@@ -26,6 +26,12 @@ typedef struct {
     tui_view view;              /* the solver thread's latest state */
     tui_samples history;        /* what the plots show (this generation) */
     tui_samples fresh;          /* hand-over buffer for tui_worker_poll */
+    tui_samples prev;           /* the run before the last restart, drawn faint behind */
+    tui_film film;              /* the fields at view.out.t (the worker's film_seq) */
+    tui_film film0;             /* the fields at t = 0 of this run */
+    int cursor;                 /* the x point the time plots follow (-1: the centre band) */
+    int film_x, film_w;         /* the film's columns on the screen, for the mouse (0: none) */
+    int film_y, film_h;
     unsigned long generation;   /* of the history */
     unsigned long note_seq;     /* last solver note shown */
     gel_config edit;            /* the panel's values: what the run should use; live ones
@@ -48,6 +54,14 @@ typedef struct {
 
 /* draw.c */
 void tui_draw(tui_app *a);
+void tui_draw_plots(tui_app *a, int y, int x, int h, int w);
+
+/* draw_film.c: the 2D film's box (h(x), the flow, b(x, z), the cursor) and the 1D
+ * column's profiles */
+void tui_draw_film(tui_app *a, int y, int x, int h, int w);
+void tui_draw_profiles(const tui_app *a, int y, int x, int h, int w);
+/* The x point at the centre band, and the cursor's point (the centre band's if -1). */
+int tui_cursor_point(const tui_app *a);
 
 /* keys.c */
 unsigned tui_key(tui_app *a, int key);

@@ -9,7 +9,8 @@
 #include "app.h"
 #include "plot.h"
 
-enum { MIN_W = 60, MIN_H = 16, PANEL_W = 38, PANEL_W_WIDE = 44 };
+/* The film needs room for its box above the parameters and the plots. */
+enum { MIN_W = 60, MIN_H = 16, MIN_W_FILM = 72, MIN_H_FILM = 22, PANEL_W = 38, PANEL_W_WIDE = 44 };
 
 static void put(const tui_app *a, tui_role r, const char *s)
 {
@@ -192,36 +193,69 @@ static void draw_params(const tui_app *a, int y, int x, int h, int w)
 
 /* ---- plots ---- */
 
-static double peak(const tui_samples *s, double *at)
+static double peak(const tui_samples *s, int ix, double *at)
 {
     double best = -INFINITY;
     *at = 0;
     for (size_t i = 0; i < s->n; i++)
-        if (s->v[i].h > best) {
-            best = s->v[i].h;
+        if (tui_samples_value(s, i, 0, ix) > best) {
+            best = tui_samples_value(s, i, 0, ix);
             *at = s->v[i].t;
         }
     return best;
 }
 
-static void draw_plots(const tui_app *a, int y, int x, int h, int w)
+/* "h(t)" and where it is taken: the centre band (the outputs'), or the cursor's x. */
+static void plot_title(const tui_app *a, const char *what, int with_peak, char *buf, size_t size)
+{
+    double at, top = peak(&a->history, a->cursor, &at);
+    int n = snprintf(buf, size, "%s", what);
+    if (a->cursor >= 0 && a->film.nx > 1)
+        n += snprintf(buf + n, size - (size_t)n, " at x = %.3f %s",
+                      (double)a->cursor / a->film.nx, a->utf8 ? "Λ" : "L");
+    if (with_peak && a->history.n > 1 && (size_t)n < size)
+        snprintf(buf + n, size - (size_t)n, " %s peak %.5g at t = %.3g %s",
+                 a->utf8 ? "·" : "-", top, at, tui_tau(a));
+}
+
+void tui_draw_plots(tui_app *a, int y, int x, int h, int w)
 {
     const gel_run_opts *r = &a->view.cfg.run;
     double xmax = fmin(tui_nice_ceil(fmax(a->view.out.t, 10 * r->output_dt)), r->t_end);
-    double at, top = peak(&a->history, &at);
-    char title[96];
-    if (a->history.n > 1 && w >= 60)
-        snprintf(title, sizeof title, "gel height h(t) %s peak %.5g at t = %.3g %s",
-                 a->utf8 ? "·" : "-", top, at, tui_tau(a));
-    else
-        snprintf(title, sizeof title, "gel height h(t)");
-    tui_plot_spec hs = { title, "H", 0, ROLE_PLOT_H, xmax, a->view.cfg.event.time, a->utf8 };
-    tui_plot_spec cs = { a->utf8 ? "bound copper ∫ b dz" : "bound copper, int b dz",
-                         a->utf8 ? "φ·H" : "phi*H", 1, ROLE_PLOT_CU, xmax,
-                         a->view.cfg.event.time, a->utf8 };
+    char title[128], cu_title[96];
+    plot_title(a, "gel height h(t)", w >= 60 + (a->cursor >= 0 ? 20 : 0), title, sizeof title);
+    plot_title(a, a->utf8 ? "bound copper ∫ b dz" : "bound copper, int b dz", 0, cu_title,
+               sizeof cu_title);
+    const char *acid = a->utf8 ? "◂ acid replaced" : "< acid replaced";
+    tui_plot_spec hs = { title, "H", 0, a->cursor, ROLE_PLOT_H, xmax, a->view.cfg.event.time,
+                         acid, a->utf8 };
+    tui_plot_spec cs = { cu_title, a->utf8 ? "φ·H" : "phi*H", 1, a->cursor, ROLE_PLOT_CU, xmax,
+                         a->view.cfg.event.time, acid, a->utf8 };
+    const tui_samples *prev = a->prev.n > 0 ? &a->prev : NULL;
     int top_h = h / 2 + h % 2;
-    tui_plot_draw(&a->theme, &hs, &a->history, y, x, top_h, w);
-    tui_plot_draw(&a->theme, &cs, &a->history, y + top_h, x, h - top_h, w);
+    tui_plot_draw(&a->theme, &hs, &a->history, prev, y, x, top_h, w);
+    tui_plot_draw(&a->theme, &cs, &a->history, prev, y + top_h, x, h - top_h, w);
+}
+
+/* ---- the body: the film across the top (2D) or the profiles under the plots (1D) ---- */
+
+static void draw_body_2d(tui_app *a, int y, int h, int pw)
+{
+    int fh = h * 9 / 20 > 10 ? h * 9 / 20 : 10;
+    tui_draw_film(a, y, 0, fh, COLS);
+    draw_params(a, y + fh, 0, h - fh, pw);
+    tui_draw_plots(a, y + fh, pw, h - fh, COLS - pw);
+}
+
+static void draw_body_1d(tui_app *a, int y, int h, int pw)
+{
+    int ph = h / 3 > 7 ? h / 3 : 7;
+    draw_params(a, y, 0, h, pw);
+    if (h - ph < 10)
+        ph = 0;  /* a short terminal: the plots only */
+    tui_draw_plots(a, y, pw, h - ph, COLS - pw);
+    if (ph)
+        tui_draw_profiles(a, y + h - ph, pw, ph, COLS - pw);
 }
 
 /* ---- message and hints ---- */
@@ -252,6 +286,7 @@ static const char *key_text(const tui_app *a, const char *k)
 {
     static const char *const map[][2] = {
         { "␣", "Spc" }, { "↑↓", "j/k" }, { "⏎", "Ent" }, { "↑ k", "Up k" }, { "↓ j", "Down j" },
+        { "←→", "<>" }, { "← →", "Lt Rt" },
     };
     for (size_t i = 0; !a->utf8 && i < sizeof map / sizeof map[0]; i++)
         if (strcmp(k, map[i][0]) == 0)
@@ -317,19 +352,27 @@ static void draw_help(const tui_app *a)
     attroff(tui_attr(&a->theme, ROLE_HEADING));
 }
 
+static int is_film(const tui_app *a) { return a->view.dimension == 2 && a->film.nx > 1; }
+
 void tui_draw(tui_app *a)
 {
+    int min_w = is_film(a) ? MIN_W_FILM : MIN_W, min_h = is_film(a) ? MIN_H_FILM : MIN_H;
     erase();
-    if (COLS < MIN_W || LINES < MIN_H) {
-        mvprintw(0, 0, "gelview: the terminal is %dx%d; the panel needs %dx%d (q quits)",
-                 COLS, LINES, MIN_W, MIN_H);
+    a->film_w = 0;
+    if (COLS < min_w || LINES < min_h) {
+        char line[96];
+        snprintf(line, sizeof line, "gelview: terminal %dx%d, the panel needs %dx%d (q quits)",
+                 COLS, LINES, min_w, min_h);
+        mvaddnstr(0, 0, line, COLS);
     } else if (a->mode == MODE_HELP) {
         draw_help(a);
     } else {
         int pw = COLS >= 120 ? PANEL_W_WIDE : PANEL_W, body = LINES - 3;
         draw_status(a);
-        draw_params(a, 1, 0, body, pw);
-        draw_plots(a, 1, pw, body, COLS - pw);
+        if (is_film(a))
+            draw_body_2d(a, 1, body, pw);
+        else
+            draw_body_1d(a, 1, body, pw);
         draw_message(a, LINES - 2);
         draw_hints(a, LINES - 1);
     }

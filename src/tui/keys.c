@@ -195,6 +195,62 @@ static unsigned on_png(tui_app *a, int key)
     return TUI_REDRAW;
 }
 
+/* ---- the film's x cursor ---- */
+
+static unsigned set_cursor(tui_app *a, int ix)
+{
+    int nx = a->film.nx;
+    a->cursor = ((ix % nx) + nx) % nx;  /* the period wraps around */
+    tui_say(a, TUI_NOTE_INFO, "the time plots follow x = %.3f %s (c: back to the centre band)",
+            (double)a->cursor / nx, a->utf8 ? "Λ" : "L");
+    return TUI_REDRAW;
+}
+
+static int has_film(const tui_app *a) { return a->view.dimension == 2 && a->film.nx > 1; }
+
+static unsigned no_film(tui_app *a)
+{
+    tui_say(a, TUI_NOTE_WARN, "the 1D column has no x: the cursor is for the 2D film");
+    return TUI_REDRAW;
+}
+
+/* Left and right move by about one screen column of the film, shifted by an eighth. */
+static unsigned on_cursor(tui_app *a, int key)
+{
+    if (!has_film(a))
+        return no_film(a);
+    int nx = a->film.nx, step = a->film_w > 0 && nx > a->film_w ? nx / a->film_w : 1;
+    if (key == KEY_SLEFT || key == KEY_SRIGHT)
+        step = nx / 8;
+    int dir = key == KEY_LEFT || key == KEY_SLEFT ? -1 : 1;
+    return set_cursor(a, tui_cursor_point(a) + dir * step);
+}
+
+static unsigned on_centre(tui_app *a, int key)
+{
+    (void)key;
+    if (!has_film(a))
+        return no_film(a);
+    a->cursor = -1;
+    tui_say(a, TUI_NOTE_INFO, "the time plots follow the centre band, x = 0.5 %s",
+            a->utf8 ? "Λ ± 1e-4 Λ" : "L +- 1e-4 L");
+    return TUI_REDRAW;
+}
+
+/* A click on the film's box puts the cursor on that column. */
+static unsigned on_mouse(tui_app *a, int key)
+{
+    (void)key;
+    MEVENT ev;
+    if (getmouse(&ev) != OK || !(ev.bstate & (BUTTON1_PRESSED | BUTTON1_CLICKED)))
+        return 0;
+    if (!has_film(a) || a->film_w <= 0 || ev.x < a->film_x || ev.x >= a->film_x + a->film_w ||
+        ev.y < a->film_y || ev.y >= a->film_y + a->film_h)
+        return 0;
+    int col = ev.x - a->film_x, nx = a->film.nx;
+    return set_cursor(a, (int)(((long)col * 2 + 1) * nx / (2L * a->film_w)));
+}
+
 static unsigned on_quit(tui_app *a, int key)
 {
     (void)a;
@@ -224,6 +280,11 @@ static const struct {
     { { ']' }, { "]", NULL, NULL, "faster, up to max (as fast as the solver goes)" }, on_pace },
     { { 'w' }, { "w", "w", "Write", "write the panel's values as a new preset file" }, on_write },
     { { 'p' }, { "p", "p", "PNG", "render the current frame to a PNG file" }, on_png },
+    { { KEY_LEFT, KEY_RIGHT, KEY_SLEFT, KEY_SRIGHT }, { "← →", "←→", "x",
+      "2D: move the x cursor the time plots follow (shift: by Λ/8; a click too)" }, on_cursor },
+    { { 'c' }, { "c", NULL, NULL, "2D: the time plots follow the centre band again" }, on_centre },
+    { { KEY_MOUSE }, { "click", NULL, NULL, "2D: a click on the film puts the cursor there" },
+      on_mouse },
     { { 'q', 'Q' }, { "q", "q", "Quit", "quit (Ctrl-C too); the terminal is restored" }, on_quit },
 };
 enum { BINDING_COUNT = sizeof bindings / sizeof bindings[0] };

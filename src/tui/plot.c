@@ -7,8 +7,6 @@
 
 #include "tui_text.h"
 
-enum { YLABEL_W = 9 };  /* "-2.6e-11" and the axis */
-
 double tui_nice_ceil(double v)
 {
     double p = pow(10, floor(log10(v)));
@@ -60,39 +58,54 @@ void tui_box_title(const tui_theme *th, int y, int x, const char *title, int max
     attroff(tui_attr(th, ROLE_HEADING));
 }
 
-typedef struct {
-    unsigned char *dots;  /* one byte of braille bits per cell */
-    int cw, ch;           /* cells */
-    double x0, x1, y0, y1;
-    double ystep;         /* the y labels' spacing */
-} canvas;
+/* ---- the canvas ---- */
 
-static double value(const tui_sample *s, int series) { return series ? s->bound_cu : s->h; }
+int tui_canvas_init(tui_canvas *c, int cw, int ch, double x0, double x1, double y0, double y1)
+{
+    *c = (tui_canvas){ .cw = cw, .ch = ch, .x0 = x0, .x1 = x1, .y0 = y0, .y1 = y1 };
+    if (cw < 1 || ch < 1)
+        return -1;
+    for (int l = 0; l < TUI_LAYERS; l++)
+        if (!(c->dots[l] = calloc((size_t)cw * (size_t)ch, 1))) {
+            tui_canvas_free(c);
+            return -1;
+        }
+    return 0;
+}
 
-static void set_dot(canvas *c, int px, int py)
+void tui_canvas_free(tui_canvas *c)
+{
+    for (int l = 0; l < TUI_LAYERS; l++) {
+        free(c->dots[l]);
+        c->dots[l] = NULL;
+    }
+}
+
+static void set_dot(tui_canvas *c, int layer, int px, int py)
 {
     /* Braille dot numbering: columns of 1-2-3-7 and 4-5-6-8, top to bottom. */
     static const unsigned char bit[2][4] = { { 0x01, 0x02, 0x04, 0x40 },
                                              { 0x08, 0x10, 0x20, 0x80 } };
     if (px < 0 || py < 0 || px >= 2 * c->cw || py >= 4 * c->ch)
         return;
-    c->dots[(py / 4) * c->cw + px / 2] |= bit[px % 2][py % 4];
+    c->dots[layer][(py / 4) * c->cw + px / 2] |= bit[px % 2][py % 4];
 }
 
-static void to_dots(const canvas *c, double t, double v, int *px, int *py)
+static void to_dots(const tui_canvas *c, double x, double v, int *px, int *py)
 {
-    double fx = (t - c->x0) / (c->x1 - c->x0), fy = (v - c->y0) / (c->y1 - c->y0);
-    *px = (int)lround(fx * (2 * c->cw - 1));
-    *py = (int)lround((1 - fy) * (4 * c->ch - 1));
+    double fx = (x - c->x0) / (c->x1 - c->x0), fy = (v - c->y0) / (c->y1 - c->y0);
+    /* clamped far outside, so that lround and the line below stay within int */
+    *px = (int)lround(fmax(-1e6, fmin(1e6, fx * (2 * c->cw - 1))));
+    *py = (int)lround(fmax(-1e6, fmin(1e6, (1 - fy) * (4 * c->ch - 1))));
 }
 
 /* Bresenham between dots, so that steep parts of the curve stay connected. */
-static void dot_line(canvas *c, int xa, int ya, int xb, int yb)
+static void dot_line(tui_canvas *c, int layer, int xa, int ya, int xb, int yb)
 {
     int dx = abs(xb - xa), dy = -abs(yb - ya), sx = xa < xb ? 1 : -1, sy = ya < yb ? 1 : -1;
     int e = dx + dy;
     for (;;) {
-        set_dot(c, xa, ya);
+        set_dot(c, layer, xa, ya);
         if (xa == xb && ya == yb)
             return;
         int e2 = 2 * e;
@@ -107,47 +120,20 @@ static void dot_line(canvas *c, int xa, int ya, int xb, int yb)
     }
 }
 
-/* The data's range widened to multiples of a nice step (about four per axis), so that the
- * labels read 0.9, 0.95, 1 rather than 0.9054, 0.9443, 0.9832. Values within 2% of a step
- * of a multiple count as on it: the copper's round-off noise around zero reads 0, and the
- * line may overshoot the frame by less than a dot. */
-static void y_range(const tui_samples *s, int series, double *lo, double *hi, double *step)
-{
-    double a = INFINITY, b = -INFINITY;
-    for (size_t i = 0; i < s->n; i++) {
-        double v = value(&s->v[i], series);
-        if (isfinite(v)) {
-            a = fmin(a, v);
-            b = fmax(b, v);
-        }
-    }
-    if (a > b) {
-        a = 0;
-        b = 1;
-    }
-    double span = fmax(b - a, fmax(1e-3 * fmax(fabs(a), fabs(b)), 1e-12));
-    *step = tui_nice_ceil(span / 4);
-    *lo = *step * floor(a / *step + 0.02);
-    *hi = *step * ceil(b / *step - 0.02);
-    if (*hi <= *lo)
-        *hi = *lo + *step;
-}
-
-static void draw_series(canvas *c, const tui_samples *s, int series)
+void tui_canvas_series(tui_canvas *c, int layer, const double *x, const double *y, int n)
 {
     int have = 0, lx = 0, ly = 0;
-    for (size_t i = 0; i < s->n; i++) {
-        double v = value(&s->v[i], series);
-        if (!isfinite(v)) {
+    for (int i = 0; i < n; i++) {
+        if (!isfinite(x[i]) || !isfinite(y[i])) {
             have = 0;
             continue;
         }
         int px, py;
-        to_dots(c, s->v[i].t, v, &px, &py);
+        to_dots(c, x[i], y[i], &px, &py);
         if (have)
-            dot_line(c, lx, ly, px, py);
+            dot_line(c, layer, lx, ly, px, py);
         else
-            set_dot(c, px, py);
+            set_dot(c, layer, px, py);
         lx = px;
         ly = py;
         have = 1;
@@ -165,54 +151,83 @@ static void put_cell(unsigned char bits, int utf8)
     addch(top && bottom ? ':' : top ? '\'' : bottom ? '.' : ' ');
 }
 
-static void draw_canvas(const tui_theme *th, const canvas *c, const tui_plot_spec *sp, int y,
-                        int x)
+void tui_canvas_draw(const tui_theme *th, const tui_canvas *c, const tui_role roles[TUI_LAYERS],
+                     int y, int x, int utf8, int mark_col, const char *mark, tui_role mark_role)
 {
-    int mark = -1;
-    if (isfinite(sp->marker_t) && sp->marker_t > c->x0 && sp->marker_t < c->x1)
-        mark = (int)lround((sp->marker_t - c->x0) / (c->x1 - c->x0) * (c->cw - 1));
     for (int j = 0; j < c->ch; j++) {
         move(y + j, x);
         for (int i = 0; i < c->cw; i++) {
-            unsigned char b = c->dots[j * c->cw + i];
-            if (b == 0 && i == mark) {
-                attron(tui_attr(th, ROLE_DIM));
-                addstr(sp->utf8 ? "┊" : ":");
-                attroff(tui_attr(th, ROLE_DIM));
-                continue;
-            }
-            attron(tui_attr(th, sp->role));
-            put_cell(b, sp->utf8);
-            attroff(tui_attr(th, sp->role));
+            int l = 0;
+            while (l < TUI_LAYERS && !c->dots[l][j * c->cw + i])
+                l++;
+            attr_t a = l < TUI_LAYERS ? tui_attr(th, roles[l])
+                                      : tui_attr(th, i == mark_col ? mark_role : ROLE_NORMAL);
+            attron(a);
+            if (l == TUI_LAYERS && i == mark_col)
+                addstr(mark);
+            else
+                put_cell(l < TUI_LAYERS ? c->dots[l][j * c->cw + i] : 0, utf8);
+            attroff(a);
         }
     }
+}
+
+/* ---- axes ---- */
+
+/* Values within 2% of a step of a multiple count as on it: the copper's round-off noise
+ * around zero reads 0, and the line may overshoot the frame by less than a dot. */
+void tui_nice_range(double a, double b, double *lo, double *hi, double *step)
+{
+    if (!(a <= b)) {
+        a = 0;
+        b = 1;
+    }
+    double span = fmax(b - a, fmax(1e-3 * fmax(fabs(a), fabs(b)), 1e-12));
+    *step = tui_nice_ceil(span / 4);
+    *lo = *step * floor(a / *step + 0.02);
+    *hi = *step * ceil(b / *step - 0.02);
+    if (*hi <= *lo)
+        *hi = *lo + *step;
 }
 
 /* Labels the top row with the range's top, the bottom row with its bottom and the middle
  * row with the middle, with as many decimals as the step needs. */
-static void y_axis(const tui_theme *th, const canvas *c, int y, int x, int utf8)
+void tui_y_axis(const tui_theme *th, int rows, double y0, double y1, double step, int y, int x,
+                int utf8)
 {
-    int decimals = (int)fmax(0, -floor(log10(c->ystep / 2) + 1e-9));
-    int fixed = decimals <= 5 && fmax(fabs(c->y0), fabs(c->y1)) < 1e5;
-    for (int j = 0; j < c->ch; j++) {
-        int mid = c->ch >= 5 && j == c->ch / 2;
-        int labelled = j == 0 || j == c->ch - 1 || mid;
+    int decimals = (int)fmax(0, -floor(log10(step / 2) + 1e-9));
+    int fixed = decimals <= 5 && fmax(fabs(y0), fabs(y1)) < 1e5;
+    for (int j = 0; j < rows; j++) {
+        int mid = rows >= 5 && j == rows / 2;
+        int labelled = j == 0 || j == rows - 1 || mid;
         if (labelled) {
-            double v = j == 0 ? c->y1 : mid ? 0.5 * (c->y0 + c->y1) : c->y0;
+            double v = j == 0 ? y1 : mid ? 0.5 * (y0 + y1) : y0;
             attron(tui_attr(th, ROLE_DIM));
             if (fixed)
-                mvprintw(y + j, x, "%*.*f", YLABEL_W - 1, decimals, v);
+                mvprintw(y + j, x, "%*.*f", TUI_YLABEL_W - 1, decimals, v);
             else
-                mvprintw(y + j, x, "%*.2g", YLABEL_W - 1, v);
+                mvprintw(y + j, x, "%*.2g", TUI_YLABEL_W - 1, v);
             attroff(tui_attr(th, ROLE_DIM));
         }
         attron(tui_attr(th, ROLE_FRAME));
-        mvaddstr(y + j, x + YLABEL_W - 1, labelled ? (utf8 ? "┤" : "+") : (utf8 ? "│" : "|"));
+        mvaddstr(y + j, x + TUI_YLABEL_W - 1,
+                 labelled ? (utf8 ? "┤" : "+") : (utf8 ? "│" : "|"));
         attroff(tui_attr(th, ROLE_FRAME));
     }
 }
 
-static void x_axis(const tui_theme *th, const canvas *c, int y, int x, int utf8)
+static void x_labels(const tui_theme *th, const tui_canvas *c, int y, int x, int utf8)
+{
+    char right[32];
+    snprintf(right, sizeof right, "%g %s", c->x1, utf8 ? "τ" : "tau");
+    attron(tui_attr(th, ROLE_DIM));
+    mvprintw(y, x, "%g", c->x0);
+    mvprintw(y, x + c->cw / 2 - 1, "%g", 0.5 * (c->x0 + c->x1));
+    mvaddstr(y, x + c->cw - tui_text_width(right), right);
+    attroff(tui_attr(th, ROLE_DIM));
+}
+
+static void x_axis(const tui_theme *th, const tui_canvas *c, int y, int x, int utf8)
 {
     attron(tui_attr(th, ROLE_FRAME));
     mvaddstr(y, x - 1, utf8 ? "└" : "+");
@@ -220,14 +235,10 @@ static void x_axis(const tui_theme *th, const canvas *c, int y, int x, int utf8)
         addstr(i == 0 || i == c->cw - 1 || i == c->cw / 2 ? (utf8 ? "┬" : "+")
                                                             : (utf8 ? "─" : "-"));
     attroff(tui_attr(th, ROLE_FRAME));
-    attron(tui_attr(th, ROLE_DIM));
-    char right[32];
-    snprintf(right, sizeof right, "%g %s", c->x1, utf8 ? "τ" : "tau");
-    mvprintw(y + 1, x, "%g", c->x0);
-    mvprintw(y + 1, x + c->cw / 2 - 1, "%g", 0.5 * (c->x0 + c->x1));
-    mvaddstr(y + 1, x + c->cw - tui_text_width(right), right);
-    attroff(tui_attr(th, ROLE_DIM));
+    x_labels(th, c, y + 1, x, utf8);
 }
+
+/* ---- the time plot ---- */
 
 /* The latest value right-aligned in the top border, and the title in what is left. */
 static void top_border(const tui_theme *th, const tui_plot_spec *sp, const tui_samples *s,
@@ -235,7 +246,8 @@ static void top_border(const tui_theme *th, const tui_plot_spec *sp, const tui_s
 {
     char buf[48] = "";
     if (s->n > 0)
-        snprintf(buf, sizeof buf, " %.6g %s ", value(&s->v[s->n - 1], sp->series), sp->unit);
+        snprintf(buf, sizeof buf, " %.6g %s ",
+                 tui_samples_value(s, s->n - 1, sp->series, sp->column), sp->unit);
     int vw = tui_text_width(buf);
     attron(tui_attr(th, sp->role));
     mvaddstr(y, x + w - 1 - vw, buf);
@@ -243,21 +255,91 @@ static void top_border(const tui_theme *th, const tui_plot_spec *sp, const tui_s
     tui_box_title(th, y, x, sp->title, w - vw - 6);
 }
 
-void tui_plot_draw(const tui_theme *th, const tui_plot_spec *sp, const tui_samples *s, int y,
-                   int x, int h, int w)
+static void value_range(const tui_samples *s, const tui_plot_spec *sp, double *lo, double *hi)
+{
+    for (size_t i = 0; s && i < s->n; i++) {
+        double v = tui_samples_value(s, i, sp->series, sp->column);
+        if (isfinite(v) && s->v[i].t <= sp->xmax) {
+            *lo = fmin(*lo, v);
+            *hi = fmax(*hi, v);
+        }
+    }
+}
+
+/* The samples' series on a layer; returns -1 if out of memory. */
+static int plot_samples(tui_canvas *c, int layer, const tui_samples *s, const tui_plot_spec *sp)
+{
+    if (!s || s->n == 0)
+        return 0;
+    double *t = malloc(2 * s->n * sizeof(double));
+    if (!t)
+        return -1;
+    double *v = t + s->n;
+    for (size_t i = 0; i < s->n; i++) {
+        t[i] = s->v[i].t;
+        v[i] = tui_samples_value(s, i, sp->series, sp->column);
+    }
+    tui_canvas_series(c, layer, t, v, (int)s->n);
+    free(t);
+    return 0;
+}
+
+static int marker_column(const tui_canvas *c, double t)
+{
+    if (!isfinite(t) || t <= c->x0 || t >= c->x1)
+        return -1;
+    return (int)lround((t - c->x0) / (c->x1 - c->x0) * (c->cw - 1));
+}
+
+/* The top or the bottom row, whichever has room for label from column i on without
+ * covering a curve; -1 if neither has. */
+static int label_row(const tui_canvas *c, int i, const char *label)
+{
+    int n = tui_text_width(label);
+    if (i + n > c->cw)
+        return -1;
+    for (int pass = 0; pass < 2; pass++) {
+        int row = pass ? c->ch - 1 : 0, empty = 1;
+        for (int l = 0; l < TUI_LAYERS; l++)
+            for (int k = i; k < i + n; k++)
+                empty = empty && !c->dots[l][row * c->cw + k];
+        if (empty)
+            return row;
+    }
+    return -1;
+}
+
+void tui_plot_draw(const tui_theme *th, const tui_plot_spec *sp, const tui_samples *s,
+                   const tui_samples *prev, int y, int x, int h, int w)
 {
     tui_box(th, y, x, h, w, NULL, sp->utf8);
-    if (h < 6 || w < 24)
+    if (h < 5 || w < 24)
         return;
-    canvas c = { .cw = w - 2 - YLABEL_W - 1, .ch = h - 4, .x0 = 0, .x1 = sp->xmax };
-    c.dots = calloc((size_t)(c.cw * c.ch), 1);
-    if (!c.dots)
+    int compact = h < 7;  /* the t labels in the bottom border */
+    double lo = INFINITY, hi = -INFINITY, step;
+    tui_canvas c;
+    value_range(s, sp, &lo, &hi);
+    value_range(prev, sp, &lo, &hi);
+    tui_nice_range(lo, hi, &lo, &hi, &step);
+    if (tui_canvas_init(&c, w - 2 - TUI_YLABEL_W, compact ? h - 2 : h - 4, 0, sp->xmax, lo, hi))
         return;
-    y_range(s, sp->series, &c.y0, &c.y1, &c.ystep);
-    draw_series(&c, s, sp->series);
-    y_axis(th, &c, y + 1, x + 1, sp->utf8);
-    draw_canvas(th, &c, sp, y + 1, x + 1 + YLABEL_W);
-    x_axis(th, &c, y + 1 + c.ch, x + 1 + YLABEL_W, sp->utf8);
-    top_border(th, sp, s, y, x, w);
-    free(c.dots);
+    if (plot_samples(&c, 0, s, sp) == 0 && plot_samples(&c, 1, prev, sp) == 0) {
+        tui_role roles[TUI_LAYERS] = { sp->role, ROLE_PREV, ROLE_NORMAL };
+        int mark = marker_column(&c, sp->marker_t), cx = x + 1 + TUI_YLABEL_W;
+        tui_y_axis(th, c.ch, lo, hi, step, y + 1, x + 1, sp->utf8);
+        tui_canvas_draw(th, &c, roles, y + 1, cx, sp->utf8, mark, sp->utf8 ? "┊" : ":",
+                        ROLE_CURSOR);
+        if (compact)
+            x_labels(th, &c, y + h - 1, cx, sp->utf8);
+        else
+            x_axis(th, &c, y + 1 + c.ch, cx, sp->utf8);
+        int row = mark >= 0 && sp->marker_label ? label_row(&c, mark + 1, sp->marker_label) : -1;
+        if (row >= 0) {
+            attron(tui_attr(th, ROLE_CURSOR));
+            mvaddstr(y + 1 + row, cx + mark + 1, sp->marker_label);
+            attroff(tui_attr(th, ROLE_CURSOR));
+        }
+        top_border(th, sp, s, y, x, w);
+    }
+    tui_canvas_free(&c);
 }

@@ -15,7 +15,8 @@
 #include "app.h"
 #include "run_hooks.h"
 
-enum { FRAME_MS = 33, HISTORY_MAX = 1 << 16 };
+/* The film keeps two numbers per point and sample: 4096 samples of 160 points are 10 MB. */
+enum { FRAME_MS = 33, HISTORY_MAX = 1 << 16, HISTORY_MAX_FILM = 1 << 12 };
 
 /* ---- signals ---- */
 
@@ -87,6 +88,8 @@ static SCREEN *open_terminal(void)
     keypad(stdscr, TRUE);
     curs_set(0);
     set_escdelay(25);  /* Esc cancels an edit at once, not after a second */
+    mousemask(BUTTON1_PRESSED | BUTTON1_CLICKED, NULL);  /* a click on the film moves the cursor */
+    mouseinterval(0);
     timeout(FRAME_MS);
     return scr;
 }
@@ -125,18 +128,25 @@ static void measure_speed(tui_app *a)
 static int take_news(tui_app *a)
 {
     tui_view old = a->view;
-    tui_worker_poll(a->worker, &a->view, &a->fresh);
-    if (a->view.generation != a->generation) {  /* a restart: new history, new values */
+    tui_worker_poll(a->worker, &a->view, &a->fresh, &a->film);
+    if (a->view.generation != a->generation) {  /* a restart: this run is the one to compare */
         a->generation = a->view.generation;
+        tui_samples tmp = a->prev;
+        a->prev = a->history;
+        a->history = tmp;
         tui_samples_clear(&a->history);
     }
+    if (a->view.film_seq != old.film_seq && a->film.t == 0 && tui_film_copy(&a->film0, &a->film))
+        tui_say(a, TUI_NOTE_WARN, "out of memory: no t = 0 profile");
+    if (a->cursor >= a->film.nx)  /* a restart with fewer points */
+        a->cursor = -1;
     if (a->view.refusals != a->refusals) {  /* show the values the run really uses */
         a->refusals = a->view.refusals;
         tui_params_take_live(&a->edit, &a->view.cfg);
     }
     if (tui_samples_append(&a->history, &a->fresh))
         tui_say(a, TUI_NOTE_WARN, "out of memory: the plots miss samples");
-    if (a->history.n > HISTORY_MAX)
+    if (a->history.n > (a->history.nx > 0 ? HISTORY_MAX_FILM : HISTORY_MAX))
         tui_samples_thin(&a->history);
     if (a->view.note.seq != a->note_seq) {
         a->note_seq = a->view.note.seq;
@@ -144,7 +154,8 @@ static int take_news(tui_app *a)
     }
     measure_speed(a);
     return a->fresh.n > 0 || old.state != a->view.state || old.note.seq != a->view.note.seq ||
-           old.busy != a->view.busy || old.generation != a->view.generation;
+           old.busy != a->view.busy || old.generation != a->view.generation ||
+           old.film_seq != a->view.film_seq;
 }
 
 static void run_loop(tui_app *a)
@@ -176,25 +187,38 @@ static void app_init(tui_app *a, const preset *p, const tui_opts *opts, int utf8
     a->edit = p->cfg;
     a->utf8 = utf8;
     a->rate_index = tui_rate_default();
+    a->cursor = -1;
     tui_params_list(&a->params);
     tui_say(a, TUI_NOTE_INFO, "? shows the keys; + and - nudge the selected parameter");
+}
+
+/* After the terminal is given back: a CSV that could not be written in full is an error. */
+static io_status close_record(tui_record **rec, io_status st, io_error *err)
+{
+    char msg[TUI_NOTE_MAX];
+    if (tui_record_close(rec, msg, sizeof msg) && st == IO_OK)
+        return io_fail(err, IO_EFAIL, "gelview: %s", msg);
+    return st;
 }
 
 io_status tui_run(const preset *p, const tui_opts *opts, io_error *err)
 {
     gel_sim *sim = NULL;
+    tui_record *rec = NULL;
     io_status st = run_sim_create(p, "", &sim, err); /* before the terminal is taken */
+    if (st == IO_OK && opts->csv && (st = tui_record_open(opts->csv, &rec, err)) != IO_OK)
+        gel_sim_free(&sim);
     if (st != IO_OK)
         return st;
     tui_app *a = calloc(1, sizeof *a);
     if (!a) {
         gel_sim_free(&sim);
-        return io_fail(err, IO_EFAIL, "out of memory");
+        return close_record(&rec, io_fail(err, IO_EFAIL, "out of memory"), err);
     }
     app_init(a, p, opts, set_locale());
     install_signals();
     SCREEN *scr = open_terminal();
-    if (scr && tui_worker_start(sim, opts, tui_rate(a), 0, a->utf8, &a->worker) == 0) {
+    if (scr && tui_worker_start(sim, opts, rec, tui_rate(a), 0, a->utf8, &a->worker) == 0) {
         tui_theme_init(&a->theme);
         run_loop(a);
     }
@@ -214,6 +238,9 @@ io_status tui_run(const preset *p, const tui_opts *opts, io_error *err)
         gel_sim_free(&sim);
     tui_samples_free(&a->history);
     tui_samples_free(&a->fresh);
+    tui_samples_free(&a->prev);
+    tui_film_free(&a->film);
+    tui_film_free(&a->film0);
     free(a);
-    return st;
+    return close_record(&rec, st, err);
 }

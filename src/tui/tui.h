@@ -18,12 +18,14 @@ typedef int (*tui_render_fn)(void *ctx, const gel_sim *sim, const char *path, ch
 typedef struct {
     tui_render_fn render;  /* NULL: 'p' says rendering is not available yet */
     void *render_ctx;
+    const char *csv;       /* --csv FILE: the run the panel shows, restarts marked (record.h) */
 } tui_opts;
 
 /* Opens the panel on the terminal for the configuration in p (already checked), runs until
  * the user quits, restores the terminal. Returns IO_OK after q or Ctrl-C; IO_EFAIL if the
- * terminal or the solver could not be started; IO_EINPUT if the solver refuses the
- * configuration (one line "ORIGIN: message"); err says why. */
+ * terminal or the solver could not be started, or the CSV not written in full; IO_EINPUT if
+ * the solver refuses the configuration (one line "ORIGIN: message") or the CSV cannot be
+ * created; err says why. */
 io_status tui_run(const preset *p, const tui_opts *opts, io_error *err);
 
 #endif

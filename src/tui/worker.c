@@ -30,11 +30,14 @@ struct tui_worker {
     int reconf_wanted, restart_wanted, render_wanted;
     gel_config reconf_cfg, restart_cfg;
     char render_path[TUI_PATH_MAX];
+    tui_record *rec;        /* --csv (NULL: none, or stopped after a failed write) */
+    tui_film scratch;       /* the fields being taken, outside the lock */
     /* pacing, under mu: simulated time anchor_t was current at wall time anchor_wall */
     double anchor_wall, anchor_t;
     /* published under mu */
     tui_view view;
     tui_samples queue;
+    tui_film film;          /* the fields at view.out.t (view.film_seq counts them) */
 };
 
 static double wall_now(void)
@@ -64,6 +67,41 @@ static void restart_pacing(tui_worker *w)
     w->anchor_t = w->view.out.t;
 }
 
+/* Takes the fields for the view into the scratch film; outside mu (it reads only the
+ * simulation, which this thread alone touches). Returns 0, or -1 with a note pending. */
+static int take_film(tui_worker *w, gel_error *err)
+{
+    return tui_film_take(&w->scratch, w->sim, err) == GEL_OK ? 0 : -1;
+}
+
+/* The film just taken becomes the view's; under mu. */
+static void swap_film(tui_worker *w, int took, const gel_error *err)
+{
+    if (!took) {
+        note(w, TUI_NOTE_WARN, "the film view is not updated: %s", err->msg);
+        return;
+    }
+    tui_film tmp = w->film;
+    w->film = w->scratch;
+    w->scratch = tmp;
+    w->view.film_seq++;
+}
+
+/* The CSV row of the current state (--csv), or a comment; a failed write stops the CSV with
+ * a note, and the run goes on. Under mu. */
+static void record(tui_worker *w, const char *comment)
+{
+    char msg[TUI_NOTE_MAX - 64];
+    if (!w->rec)
+        return;
+    int rc = comment ? tui_record_comment(w->rec, comment, msg, sizeof msg)
+                     : tui_record_row(w->rec, w->sim, msg, sizeof msg);
+    if (rc) {
+        note(w, TUI_NOTE_ERROR, "--csv stopped: %s", msg);
+        w->rec = NULL;
+    }
+}
+
 /* Copies the simulation's state into the view and queues a sample; under mu. */
 static void publish(tui_worker *w)
 {
@@ -72,7 +110,7 @@ static void publish(tui_worker *w)
     w->view.cfg = *gel_sim_config(w->sim);
     w->view.dimension = gel_sim_dimension(w->sim);
     tui_sample x = { w->view.out.t, w->view.out.h, w->view.out.bound_cu };
-    if (tui_samples_push(&w->queue, &x))
+    if (tui_samples_push(&w->queue, &x, w->film.t == x.t ? &w->film : NULL))
         note(w, TUI_NOTE_WARN, "out of memory: the plots miss a sample at t = %g", x.t);
 }
 
@@ -150,12 +188,15 @@ static void do_step(tui_worker *w)
         w->steps_wanted--;
     w->view.busy = 1;
     pthread_mutex_unlock(&w->mu);
-    gel_error err;
+    gel_error err, ferr;
     gel_status st = gel_sim_advance(w->sim, t_next, &err);
+    int took = st == GEL_OK && take_film(w, &ferr) == 0;
     pthread_mutex_lock(&w->mu);
     w->view.busy = 0;
     if (st == GEL_OK) {
+        swap_film(w, took, &ferr);
         publish(w);
+        record(w, NULL);
         return;
     }
     /* the view keeps the last good output, as the headless CSV keeps its rows: a failed
@@ -191,6 +232,9 @@ static void do_reconfigure(tui_worker *w)
     if (w->view.state == TUI_FAILED)  /* the last good state is kept: it may go on from it */
         w->view.state = TUI_PAUSED;
     set_state(w);
+    char line[TUI_NOTE_MAX];
+    snprintf(line, sizeof line, "t = %.9g: %s applied live", w->view.out.t, what);
+    record(w, line);
     note(w, TUI_NOTE_OK, "%s applied from t = %.4g %s", what, w->view.out.t, tau(w));
 }
 
@@ -201,28 +245,38 @@ static void do_restart(tui_worker *w)
     w->view.busy = 1;
     pthread_mutex_unlock(&w->mu);
     gel_sim *fresh = NULL;
-    gel_error err;
+    gel_error err, ferr;
     gel_status st = gel_sim_create(&cfg, &fresh, &err);
-    if (st == GEL_OK)
+    int took = 0;
+    if (st == GEL_OK) {
         gel_sim_free(&w->sim);
+        w->sim = fresh;
+        took = take_film(w, &ferr) == 0;
+    }
     pthread_mutex_lock(&w->mu);
     w->view.busy = 0;
     if (st != GEL_OK) {
         note(w, TUI_NOTE_ERROR, "restart refused: %s", err.msg);
         return;
     }
-    w->sim = fresh;
     w->view.generation++;
     tui_samples_clear(&w->queue);
     w->view.state = TUI_PAUSED;
     set_state(w);
+    swap_film(w, took, &ferr);
     publish(w);
     restart_pacing(w);
-    char what[200];
-    if (tui_params_diff(&old, &cfg, w->utf8, what, sizeof what) > 0)
-        note(w, TUI_NOTE_OK, "restarted from t = 0 with %s", what);
-    else
-        note(w, TUI_NOTE_OK, "restarted from t = 0");
+    char what[200], line[TUI_NOTE_MAX];
+    int changed = tui_params_diff(&old, &cfg, w->utf8, what, sizeof what) > 0;
+    snprintf(line, sizeof line, "restarted from t = 0%s%s", changed ? " with " : "",
+             changed ? what : "");
+    if (w->rec) {
+        char comment[TUI_NOTE_MAX + 32];
+        snprintf(comment, sizeof comment, "run %d: %s", tui_record_next_run(w->rec), line);
+        record(w, comment);
+        record(w, NULL);
+    }
+    note(w, TUI_NOTE_OK, "%s", line);
 }
 
 static void do_render(tui_worker *w)
@@ -292,8 +346,8 @@ static int spawn(tui_worker *w)
     return rc ? -1 : 0;
 }
 
-int tui_worker_start(gel_sim *sim, const tui_opts *opts, double rate, int paused, int utf8,
-                     tui_worker **out)
+int tui_worker_start(gel_sim *sim, const tui_opts *opts, tui_record *rec, double rate,
+                     int paused, int utf8, tui_worker **out)
 {
     tui_worker *w = calloc(1, sizeof *w);
     *out = NULL;
@@ -307,13 +361,19 @@ int tui_worker_start(gel_sim *sim, const tui_opts *opts, double rate, int paused
     w->utf8 = utf8;
     w->rate = rate;
     w->paused = paused;
+    w->rec = rec;
     set_state(w);
+    gel_error ferr;
+    swap_film(w, take_film(w, &ferr) == 0, &ferr);
     publish(w);
+    record(w, NULL);
     restart_pacing(w);
     if (spawn(w)) {
         pthread_mutex_destroy(&w->mu);
         pthread_cond_destroy(&w->wake);
         tui_samples_free(&w->queue);
+        tui_film_free(&w->film);
+        tui_film_free(&w->scratch);
         free(w);
         return -1;
     }
@@ -335,6 +395,8 @@ void tui_worker_free(tui_worker **pw)
     pthread_cond_destroy(&w->wake);
     gel_sim_free(&w->sim);
     tui_samples_free(&w->queue);
+    tui_film_free(&w->film);
+    tui_film_free(&w->scratch);
     free(w);
     *pw = NULL;
 }
@@ -401,10 +463,13 @@ void tui_worker_render(tui_worker *w, const char *path)
     end(w);
 }
 
-void tui_worker_poll(tui_worker *w, tui_view *v, tui_samples *fresh)
+void tui_worker_poll(tui_worker *w, tui_view *v, tui_samples *fresh, tui_film *film)
 {
     pthread_mutex_lock(&w->mu);
+    int stale = v->film_seq != w->view.film_seq && tui_film_copy(film, &w->film);
     *v = w->view;
+    if (stale)
+        v->film_seq--;  /* out of memory: no film shown; the next poll tries again */
     tui_samples_clear(fresh);
     tui_samples tmp = *fresh;
     *fresh = w->queue;

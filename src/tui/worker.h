@@ -6,6 +6,8 @@
 #ifndef TUI_WORKER_H
 #define TUI_WORKER_H
 
+#include "film.h"
+#include "record.h"
 #include "samples.h"
 #include "sim.h"
 #include "tui.h"
@@ -31,6 +33,7 @@ typedef struct {
     int busy;                   /* 1 while the solver thread is inside a step or a restart */
     unsigned long generation;   /* bumped by each restart: earlier samples are stale */
     unsigned long refusals;     /* bumped when the solver refuses a live change */
+    unsigned long film_seq;     /* bumped by each new film (the fields at out.t) */
     tui_note note;              /* the latest report from the solver thread */
 } tui_view;
 
@@ -38,9 +41,10 @@ typedef struct tui_worker tui_worker;
 
 /* Starts the solver thread on sim (taken over: freed by tui_worker_free), paused or not, at
  * rate tau per wall second (<= 0: as fast as possible). utf8 picks the messages' symbols.
- * Returns 0, or -1 (no thread; sim is still the caller's). */
-int tui_worker_start(gel_sim *sim, const tui_opts *opts, double rate, int paused, int utf8,
-                     tui_worker **out);
+ * rec (NULL: none; the caller's, to close after tui_worker_free) gets a row at every output,
+ * restarts and live changes marked. Returns 0, or -1 (no thread; sim is still the caller's). */
+int tui_worker_start(gel_sim *sim, const tui_opts *opts, tui_record *rec, double rate,
+                     int paused, int utf8, tui_worker **out);
 /* Stops the thread after its current step and frees everything. */
 void tui_worker_free(tui_worker **w);
 
@@ -58,7 +62,8 @@ void tui_worker_restart(tui_worker *w, const gel_config *cfg);
 void tui_worker_render(tui_worker *w, const char *path);
 
 /* Copies the view into *v and hands over the samples produced since the last call: fresh is
- * emptied and swapped with the thread's queue (no copying under the lock). */
-void tui_worker_poll(tui_worker *w, tui_view *v, tui_samples *fresh);
+ * emptied and swapped with the thread's queue (no copying under the lock); film gets the
+ * latest fields if v->film_seq says it has older ones. */
+void tui_worker_poll(tui_worker *w, tui_view *v, tui_samples *fresh, tui_film *film);
 
 #endif
