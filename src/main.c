@@ -122,7 +122,7 @@ static void print_columns(FILE *f)
 static void print_help(FILE *f)
 {
     fputs("Usage: gelview --headless PRESET [--until T] [--csv FILE] [--set KEY=VALUE]... [--quiet]\n"
-          "       gelview PRESET            (on a terminal: the control panel, ? for its keys)\n"
+          "       gelview PRESET [--csv FILE] (on a terminal: the control panel, ? for its keys)\n"
           "       gelview --help | --version\n"
           "\n"
           "Simulates the swelling of a copper-loaded polyacrylate gel under acid: the 1D column\n"
@@ -133,7 +133,8 @@ static void print_help(FILE *f)
           "  --until T        end the run at time T (tau), overriding run.t_end\n"
           "  --csv FILE       write the time series to FILE ('-': standard output), one row\n"
           "                   per run.output_dt from t = 0, flushed as it is produced; the\n"
-          "                   columns are listed below\n"
+          "                   columns are listed below. With the panel: the run it shows,\n"
+          "                   each restart and live change marked by a '# ...' line\n"
           "  --set KEY=VALUE  override a preset key (repeatable, applied in order)\n"
           "  --frames DIR     render a frame every render.frame_every to DIR/frame_00000.png,\n"
           "                   ... (a 1D preset gives its column view: profiles and h(t))\n"
@@ -635,13 +636,12 @@ static int panel_render(void *ctx, const gel_sim *sim, const char *path, char *m
     return -1;
 }
 
-/* On a terminal, without --headless: the control panel (src/tui), which writes no CSV. */
+/* On a terminal, without --headless: the control panel (src/tui); --csv records its runs.
+ * (--profiles: the hook is tui_opts and src/tui/record.h.) */
 static io_status run_panel(const options *o, const preset *p, io_error *e)
 {
-    tui_opts t = { .render = panel_render, .render_ctx = (void *)o };
+    tui_opts t = { .render = panel_render, .render_ctx = (void *)o, .csv = o->csv };
     io_error terr;
-    if (o->csv)
-        return usage_error(e, "--csv needs --headless (the control panel writes no CSV)");
     if (o->hooks.vtk_dir || o->hooks.checkpoint || o->hooks.resume)
         return usage_error(e, "--vtk, --checkpoint and --resume need --headless");
     io_status st = tui_run(p, &t, &terr);

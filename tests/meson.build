@@ -51,10 +51,21 @@ if tmux.found()
     'weak_acid_1d' : ['advance', 'pause', 'nudge'],
     'strong_acid' : ['advance', 'pause', 'live', 'restart', 'p'],
   }
+  # The film, the profiles and the comparison of runs read the screen with python3
+  # (tui_screen.py decodes the braille of the h(x) plot).
+  if python3.found()
+    tui_cases += {
+      'strong_acid_1d' : tui_cases['strong_acid_1d'] + ['profiles', 'compare', 'csv'],
+      'weak_acid_1d' : tui_cases['weak_acid_1d'] + ['event'],
+      'strong_acid' : tui_cases['strong_acid'] + ['film_bump', 'film_fronts', 'cursor', 'mouse',
+                                                  'fit80', 'small', 'no_color'],
+    }
+  endif
+  tui_python = python3.found() ? python3.full_path() : 'python3'
   foreach preset_name, cases : tui_cases
     foreach c : cases
       test('tui_' + preset_name + '_' + c, bash,
-        args : [files('tui.sh'), gelview, presets_dir, preset_name, c],
+        args : [files('tui.sh'), gelview, presets_dir, preset_name, c, tui_python],
         suite : 'tui', timeout : 60,
         # 'p' renders with OSMesa, whose internal allocations LeakSanitizer would report
         env : ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'render' / 'lsan.supp'])

@@ -1,13 +1,16 @@
 #!/bin/bash
 # The control panel, end to end, in a detached tmux session of 100x30 with a shell in it:
 # start gelview, send keys, read the screen with capture-pane, check what it shows.
-# Usage: tui.sh GELVIEW PRESETS_DIR PRESET CASE
+# Usage: tui.sh GELVIEW PRESETS_DIR PRESET CASE [PYTHON3]
 # Cases: advance, pause, nudge, live, invalid, restart, write, resize, quit, ctrl_c, p,
-# failed, fail_start, sigterm.
+# failed, fail_start, sigterm; the film and the comparison of runs: film_bump, film_fronts
+# (need PYTHON3 for tui_screen.py), cursor, mouse, fit80, small, no_color, profiles, event,
+# compare, csv.
 # Each run has its own tmux server and directory (tests run in parallel) and removes both.
 # Every wait polls the screen and is bounded; the run fails with the screen it last saw.
 set -u
-gelview=$(realpath "$1") presets=$(realpath "$2") preset_name=$3 case=$4
+gelview=$(realpath "$1") presets=$(realpath "$2") preset_name=$3 case=$4 python3=${5:-python3}
+here=$(dirname "$(realpath "$0")")
 preset=$presets/$preset_name
 work=$(mktemp -d)
 sock=$work/tmux.sock  # a tmux server of its own, whose socket goes with the directory
@@ -59,7 +62,9 @@ keys() { tmx send-keys "$@"; }
 # The 2D film takes seconds per tau: its runs stop early (no case needs the end of one).
 is_2d() { grep -q '^dimension = 2' "$preset"; }
 
-# start [ARGS...]: a shell in the session, gelview PRESET ARGS in it, until the panel shows.
+# start [ARGS...]: a shell in the session, gelview PRESET ARGS in it, until the panel shows;
+# with the environment variables of $run_env (e.g. NO_COLOR=1).
+run_env=
 start() {
     is_2d && set -- --until 1 "$@"
     tmx new-session -d -x 100 -y 30 -c "$work" \
@@ -68,7 +73,7 @@ start() {
         exit 1
     }
     wait_for "tui-test" 10 || fail "no shell prompt"
-    keys "'$gelview' '$preset' $*; echo \"EXIT=\$?\"" Enter
+    keys "env $run_env '$gelview' '$preset' $*; echo \"EXIT=\$?\"" Enter
     wait_for 'ESDIRK3\(2\)|^EXIT=' 15 && ! screen | grep -q '^EXIT=' ||
         { fail "the panel did not open"; exit 1; }
 }
@@ -313,9 +318,190 @@ check_sigterm() {
     ! screen | grep -Eq 'ESDIRK|parameters|⠀' || fail "panel left on the screen"
 }
 
+# ---- the film (2D) and the profiles (1D) ----
+
+# The number of braille cells with dots on standard input.
+dots() { "$python3" -c 'import sys; print(sum(0x2801 <= ord(c) <= 0x28ff for c in sys.stdin.read()))'; }
+# Those of them drawn in magenta (SGR 35: the previous run), in a capture with escapes (-e).
+magenta_dots() {
+    "$python3" -c '
+import re, sys
+n, fg = 0, None
+for m in re.finditer(r"\x1b\[([0-9;]*)m([^\x1b]*)", sys.stdin.read()):
+    for code in m.group(1).split(";"):
+        fg = None if code in ("", "0", "39") else code if code.startswith("3") else fg
+    if fg == "35":
+        n += sum(0x2801 <= ord(c) <= 0x28ff for c in m.group(2))
+print(n)'
+}
+
+# The run ends at T (as fast as it goes) and shows 'done'.
+run_to() {
+    start --until "$1"
+    pace_max
+    expect '(■|#) done' 40
+}
+
+# At t = 0.3 the film has one bump, over the centre (tui_screen.py reads the braille).
+check_film_bump() {
+    run_to 0.3
+    screen | "$python3" "$here/tui_screen.py" bump || fail "no single bump over the centre at t = 0.3"
+    quit_clean
+}
+
+# At t = 0.7 the bump has split into two fronts, either side of the centre.
+check_film_fronts() {
+    run_to 0.7
+    screen | "$python3" "$here/tui_screen.py" fronts || fail "no two maxima either side of the centre at t = 0.7"
+    quit_clean
+}
+
+# The value at the right end of the h(t) plot's top border.
+h_plot_value() { screen | grep -Eo '─ [0-9.]+ H ╮$' | tail -1 | grep -Eo '[0-9.]+'; }
+cursor_x() { screen | grep -Eo 'cursor x = [0-9.]+' | head -1 | cut -d' ' -f4; }
+
+# The arrows move the cursor, and the time plots follow its column (their title names it,
+# their value is the film's h there); c goes back to the centre band.
+check_cursor() {
+    run_to 0.3
+    local centre_h x1 h1; centre_h=$(h_plot_value)
+    [ "$(cursor_x)" = 0.500 ] || fail "the cursor does not start at the centre ($(cursor_x))"
+    keys S-Left
+    expect 'cursor x = 0\.3[0-9]+'
+    x1=$(cursor_x)
+    expect "gel height h\(t\) at x = $x1 Λ"
+    h1=$(h_plot_value)
+    screen | grep -q "cursor x = $x1 Λ: h = $h1 H" || fail "h(t) shows $h1, not the film's h at x = $x1"
+    awk -v a="$h1" -v b="$centre_h" 'BEGIN { exit !(a < b - 0.01) }' ||
+        fail "h(t) at x = $x1 is $h1, not below the bump's $centre_h"
+    keys Right
+    expect "cursor x = $(awk -v x="$x1" 'BEGIN { printf "%.3f", x + 1 / 160 }')"
+    keys c
+    expect 'time plots follow the centre band'
+    [ "$(h_plot_value)" = "$centre_h" ] || fail "back at the centre, h(t) shows $(h_plot_value)"
+    ! screen | grep -q 'h(t) at x =' || fail "h(t) still names a column"
+    quit_clean
+}
+
+# A click on the film (an X10 mouse report, as a terminal sends it) moves the cursor there.
+check_mouse() {
+    run_to 0.3
+    # column 32 of the 100-column screen is x = 0.25: the canvas starts at 10 and is 89 wide
+    keys -l $'\e[M A$'
+    keys -l $'\e[M#A$'
+    expect 'cursor x = 0\.2[45][0-9]'
+    expect 'gel height h\(t\) at x = 0\.2[45][0-9] Λ'
+    quit_clean
+}
+
+# The 2D panel at 80x24: the film, the parameters and both plots, nothing wider than 80.
+check_fit80() {
+    start
+    tmx resize-window -x 80 -y 24
+    expect 'film h\(x\)'
+    local width; width=$(screen | wc -L)
+    [ "$width" -le 80 ] || fail "a line $width wide in 80 columns"
+    screen | grep -q 'flow┤' || fail "no flow row"
+    screen | grep -q '▀' || fail "no colour map"
+    screen | grep -q '▸ gamma' || fail "no parameters"
+    screen | grep -q 'gel height h(t)' || fail "no h(t) plot"
+    screen | grep -q 'bound copper' || fail "no copper plot"
+    screen | grep -q 'b 0 .* 0.018 φ' || fail "no colour legend"
+    screen | grep -q '^?Help' || fail "no hint line"
+    quit_clean
+}
+
+# Too small for the film: one line says so, and the panel comes back when it fits again.
+check_small() {
+    start
+    tmx resize-window -x 70 -y 20
+    expect '^gelview: terminal 70x20, the panel needs [0-9]+x[0-9]+ \(q quits\)$'
+    [ "$(screen | grep -c .)" -eq 1 ] || fail "more than one line on the small screen"
+    tmx resize-window -x 100 -y 30
+    expect 'film h\(x\)'
+    quit_clean
+}
+
+# NO_COLOR: no colour codes at all, the map in shades.
+check_no_color() {
+    run_env=NO_COLOR=1
+    start
+    expect 'film h\(x\)'
+    tmx capture-pane -p -e | grep -Eq $'\e\\[[0-9;]*(3[0-7]|4[0-7]|38;|48;)' &&
+        fail "colour codes with NO_COLOR set"
+    screen | grep -Eq '│  b  z=1│[█▓▒░· ]+│' || fail "the map is not drawn in shades"
+    quit_clean
+}
+
+# The 1D column: the z-profiles of b, beta, c and a, each with dots.
+check_profiles() {
+    start
+    expect 'z-profiles in the gel'
+    local heads; heads=$(screen | grep -E '│b [0-9.e-]+ +β [0-9.e-]+ +c [0-9.e-]+ +a [0-9.e-]+ *│')
+    [ -n "$heads" ] || fail "no headings b, β, c, a"
+    local row; row=$(screen | grep -A1 -E '│b [0-9.e-]+ +β' | tail -1)
+    [ "$(echo "$row" | dots)" -ge 4 ] || fail "the profiles have no dots: $row"
+    quit_clean
+}
+
+# The acid replacement (event.time) is marked on the time plots when the run passes it.
+check_event() {
+    start
+    pace_max
+    expect '(■|#) done' 30
+    [ "$(screen | grep -c '┊◂ acid replaced')" -eq 2 ] || fail "the event is not marked on both plots"
+    quit_clean
+}
+
+# After r the previous run's curves stay on the plots, faint (in their own colour, magenta),
+# where the new run with a changed value differs from them.
+check_compare() {
+    start --until 2  # the burst across the plot, not in its first columns
+    pace_max
+    expect '(■|#) done' 30
+    local peak1; peak1=$(peak_h)
+    keys k
+    expect '▸ phi_i'
+    keys + + + + +  # 1.6 times the acid: a run that differs at a glance
+    expect 'acid.phi_i = 0.0096.* needs a restart'
+    [ "$(tmx capture-pane -p -e | magenta_dots)" -eq 0 ] || fail "faint curves before any restart"
+    keys r
+    wait_for "peak [0-9.]+ at" 10 && expect '(■|#) done' 30
+    [ "$(peak_h)" != "$peak1" ] || fail "the restarted run's peak is the first one's, $peak1"
+    local faint; faint=$(tmx capture-pane -p -e | magenta_dots)
+    echo "previous run: $faint faint cells"
+    [ "$faint" -ge 10 ] || fail "no faint previous run on the plots"
+    quit_clean
+}
+
+# --csv with the panel: the run it shows, a live change and the restart marked by comment
+# lines; each run's rows are the headless run's with the same values.
+check_csv() {
+    start --csv "$work/panel.csv"
+    keys Space
+    keys j j +
+    expect 'model.nu = [0-9.]+ .* applied from t = 0'
+    keys r
+    expect 'restarted from t = 0'
+    pace_max
+    keys Space
+    expect '(■|#) done' 30
+    quit_clean
+    local csv=$work/panel.csv nu
+    grep -Eq '^# t = [0-9.]+: model.nu = 247.5 pbar applied live$' "$csv" || fail "no live-change line"
+    grep -q "^# run 2: restarted from t = 0 with the preset's values but model.nu=247.5$" "$csv" ||
+        fail "no restart line"
+    "$gelview" --headless "$preset" --quiet --csv "$work/ref.csv" --set model.nu=247.5
+    sed -n '/^# run 2/,$p' "$csv" | tail -n +2 > "$work/run2.csv"
+    tail -n +2 "$work/ref.csv" | cmp -s - "$work/run2.csv" ||
+        fail "run 2's rows differ from the headless run with model.nu = 247.5"
+    [ "$(head -1 "$csv")" = "$(head -1 "$work/ref.csv")" ] || fail "header differs from the headless one"
+}
+
 case $case in
 advance | pause | nudge | live | invalid | restart | write | resize | quit | ctrl_c | p | failed | \
-    fail_start | sigterm)
+    fail_start | sigterm | film_bump | film_fronts | cursor | mouse | fit80 | small | no_color | \
+    profiles | event | compare | csv)
     "check_$case" ;;
 *) echo "unknown case $case"; exit 2 ;;
 esac

@@ -213,7 +213,7 @@ static void draw_legend(const tui_app *a, int y, int x, int w, double vmax)
     attroff(tui_attr(&a->theme, ROLE_DIM));
 }
 
-/* "film at t = 0.30 τ" on the left, the cursor's x and h on the right. */
+/* "film h(x), ... at t = 0.30 τ" on the left, the cursor's x and h on the right. */
 static void draw_title(const tui_app *a, int y, int x, int w)
 {
     char left[96], right[96];

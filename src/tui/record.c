@@ -1,6 +1,7 @@
 #include "record.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -62,7 +63,29 @@ int tui_record_comment(tui_record *r, const char *text, char *msg, size_t size)
     return csv_write_comment(r->f, r->name, text, &e) ? failed(&e, msg, size) : 0;
 }
 
-int tui_record_next_run(tui_record *r) { return ++r->run; }
+/* ", key=value" for every table key whose value differs between a and b. */
+static void differences(const gel_config *a, const gel_config *b, char *buf, size_t size)
+{
+    size_t count, len = 0;
+    const gel_param_desc *t = gel_param_table(&count);
+    buf[0] = '\0';
+    for (size_t i = 0; i < count && len < size; i++) {
+        double va = gel_param_get(a, &t[i]), vb = gel_param_get(b, &t[i]);
+        if (va != vb && !(isnan(va) && isnan(vb)))
+            len += (size_t)snprintf(buf + len, size - len, "%s%s=%.10g", len ? ", " : "",
+                                    t[i].key, vb);
+    }
+}
+
+int tui_record_restart(tui_record *r, const gel_config *preset, const gel_config *cfg,
+                       char *msg, size_t size)
+{
+    char diff[1024], line[1200];
+    differences(preset, cfg, diff, sizeof diff);
+    snprintf(line, sizeof line, "run %d: restarted from t = 0 with %s%s", ++r->run,
+             diff[0] ? "the preset's values but " : "the preset's values", diff);
+    return tui_record_comment(r, line, msg, size);
+}
 
 int tui_record_close(tui_record **pr, char *msg, size_t size)
 {

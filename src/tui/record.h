@@ -1,8 +1,8 @@
 /* --csv FILE with the panel: the time series of the run the panel shows, restarts included.
  * The header and rows are the headless run's (csv.h); each restart and each live change is
  * marked by a comment line before the rows it concerns:
- *     # run 2: restarted from t = 0 with model.nu = 247.5
- *     # t = 0.31: model.nu = 247.5 applied live
+ *     # t = 0.31: model.nu = 247.5 pbar applied live
+ *     # run 2: restarted from t = 0 with the preset's values but model.nu=247.5
  * so a reader that skips comments (pandas: comment='#') sees every run, and t going back to
  * 0 starts the next one. Written on the solver thread, a whole line per write (csv.h).
  * Other per-row outputs (--profiles) belong here too: open them in tui_record_open and write
@@ -24,8 +24,11 @@ io_status tui_record_open(const char *path, tui_record **out, io_error *err);
 int tui_record_row(tui_record *r, const gel_sim *s, char *msg, size_t size);
 /* A comment line; returns 0 or -1 with the reason in msg. */
 int tui_record_comment(tui_record *r, const char *text, char *msg, size_t size);
-/* The number of the run rows now belong to: 1, then one more per restart. */
-int tui_record_next_run(tui_record *r);
+/* The comment that starts the next run (2, 3, ...): the keys whose values differ from the
+ * preset's ("run 2: restarted from t = 0 with the preset's values but model.nu=247.5").
+ * Returns 0 or -1 with the reason in msg. */
+int tui_record_restart(tui_record *r, const gel_config *preset, const gel_config *cfg,
+                       char *msg, size_t size);
 /* Closes the file; -1 with the reason in msg if the last writes failed. */
 int tui_record_close(tui_record **r, char *msg, size_t size);
 

@@ -6,7 +6,7 @@
 
 #include <stddef.h>
 
-#include "film.h"
+#include "film_view.h"
 
 typedef struct {
     double t, h, bound_cu;  /* the run's outputs: the centre band in 2D */

@@ -36,7 +36,7 @@ static const role_style styles[ROLE_COUNT] = {
     [ROLE_FLOW_DOWN] = { COLOR_CYAN, -1, A_BOLD, A_NORMAL },
     [ROLE_PROF_BETA] = { COLOR_GREEN, -1, A_BOLD, A_BOLD },
     [ROLE_PROF_C] = { COLOR_YELLOW, -1, A_BOLD, A_BOLD },
-    [ROLE_PROF_A] = { COLOR_MAGENTA, -1, A_BOLD, A_BOLD },
+    [ROLE_PROF_A] = { COLOR_RED, -1, A_BOLD, A_BOLD },
 };
 
 /* viridis at 0, 1/4, 1/2, 3/4 and 1: dark to bright, readable by the colour-blind */

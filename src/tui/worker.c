@@ -31,6 +31,7 @@ struct tui_worker {
     gel_config reconf_cfg, restart_cfg;
     char render_path[TUI_PATH_MAX];
     tui_record *rec;        /* --csv (NULL: none, or stopped after a failed write) */
+    gel_config first_cfg;   /* the first run's (the preset's), which restarts are told from */
     tui_film scratch;       /* the fields being taken, outside the lock */
     /* pacing, under mu: simulated time anchor_t was current at wall time anchor_wall */
     double anchor_wall, anchor_t;
@@ -87,15 +88,19 @@ static void swap_film(tui_worker *w, int took, const gel_error *err)
     w->view.film_seq++;
 }
 
-/* The CSV row of the current state (--csv), or a comment; a failed write stops the CSV with
- * a note, and the run goes on. Under mu. */
-static void record(tui_worker *w, const char *comment)
+/* What --csv gets (record.h); a failed write stops the CSV with a note, and the run goes
+ * on. Under mu. */
+typedef enum { RECORD_ROW, RECORD_COMMENT, RECORD_RESTART } record_what;
+
+static void record(tui_worker *w, record_what what, const char *comment)
 {
     char msg[TUI_NOTE_MAX - 64];
     if (!w->rec)
         return;
-    int rc = comment ? tui_record_comment(w->rec, comment, msg, sizeof msg)
-                     : tui_record_row(w->rec, w->sim, msg, sizeof msg);
+    int rc = what == RECORD_COMMENT ? tui_record_comment(w->rec, comment, msg, sizeof msg)
+           : what == RECORD_RESTART ? tui_record_restart(w->rec, &w->first_cfg,
+                                                         gel_sim_config(w->sim), msg, sizeof msg)
+                                    : tui_record_row(w->rec, w->sim, msg, sizeof msg);
     if (rc) {
         note(w, TUI_NOTE_ERROR, "--csv stopped: %s", msg);
         w->rec = NULL;
@@ -196,7 +201,7 @@ static void do_step(tui_worker *w)
     if (st == GEL_OK) {
         swap_film(w, took, &ferr);
         publish(w);
-        record(w, NULL);
+        record(w, RECORD_ROW, NULL);
         return;
     }
     /* the view keeps the last good output, as the headless CSV keeps its rows: a failed
@@ -233,8 +238,11 @@ static void do_reconfigure(tui_worker *w)
         w->view.state = TUI_PAUSED;
     set_state(w);
     char line[TUI_NOTE_MAX];
-    snprintf(line, sizeof line, "t = %.9g: %s applied live", w->view.out.t, what);
-    record(w, line);
+    tui_params_diff(&old, &cfg, 0, line, sizeof line);  /* ASCII units in the file */
+    snprintf(line + strlen(line), sizeof line - strlen(line), " applied live");
+    char comment[TUI_NOTE_MAX + 32];
+    snprintf(comment, sizeof comment, "t = %.9g: %s", w->view.out.t, line);
+    record(w, RECORD_COMMENT, comment);
     note(w, TUI_NOTE_OK, "%s applied from t = %.4g %s", what, w->view.out.t, tau(w));
 }
 
@@ -266,17 +274,13 @@ static void do_restart(tui_worker *w)
     swap_film(w, took, &ferr);
     publish(w);
     restart_pacing(w);
-    char what[200], line[TUI_NOTE_MAX];
-    int changed = tui_params_diff(&old, &cfg, w->utf8, what, sizeof what) > 0;
-    snprintf(line, sizeof line, "restarted from t = 0%s%s", changed ? " with " : "",
-             changed ? what : "");
-    if (w->rec) {
-        char comment[TUI_NOTE_MAX + 32];
-        snprintf(comment, sizeof comment, "run %d: %s", tui_record_next_run(w->rec), line);
-        record(w, comment);
-        record(w, NULL);
-    }
-    note(w, TUI_NOTE_OK, "%s", line);
+    record(w, RECORD_RESTART, NULL);
+    record(w, RECORD_ROW, NULL);
+    char what[200];
+    if (tui_params_diff(&old, &cfg, w->utf8, what, sizeof what) > 0)
+        note(w, TUI_NOTE_OK, "restarted from t = 0 with %s", what);
+    else
+        note(w, TUI_NOTE_OK, "restarted from t = 0");
 }
 
 static void do_render(tui_worker *w)
@@ -366,7 +370,8 @@ int tui_worker_start(gel_sim *sim, const tui_opts *opts, tui_record *rec, double
     gel_error ferr;
     swap_film(w, take_film(w, &ferr) == 0, &ferr);
     publish(w);
-    record(w, NULL);
+    w->first_cfg = *gel_sim_config(sim);
+    record(w, RECORD_ROW, NULL);
     restart_pacing(w);
     if (spawn(w)) {
         pthread_mutex_destroy(&w->mu);

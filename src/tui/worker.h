@@ -6,7 +6,7 @@
 #ifndef TUI_WORKER_H
 #define TUI_WORKER_H
 
-#include "film.h"
+#include "film_view.h"
 #include "record.h"
 #include "samples.h"
 #include "sim.h"
