@@ -4,7 +4,7 @@
 # Usage: tui.sh GELVIEW PRESETS_DIR PRESET CASE [PYTHON3]
 # Cases: advance, pause, nudge, live, invalid, restart, write, resize, quit, ctrl_c, p,
 # failed, fail_start, sigterm; the film and the comparison of runs: film_bump, film_fronts
-# (need PYTHON3 for tui_screen.py), cursor, mouse, fit80, small, no_color, profiles, event,
+# (need PYTHON3 for tui_screen.py), cursor, mouse, fit80, small, colours, profiles, event,
 # compare, csv.
 # Each run has its own tmux server and directory (tests run in parallel) and removes both.
 # Every wait polls the screen and is bounded; the run fails with the screen it last saw.
@@ -422,15 +422,47 @@ check_small() {
     quit_clean
 }
 
-# NO_COLOR: no colour codes at all, the map in shades.
-check_no_color() {
-    run_env=NO_COLOR=1
+# map_row_with ENV... REGEX: the colour map's top row, with gelview run under ENV, matches
+# REGEX (extended; in the capture with escapes if REGEX has one). With NO_COLOR no colour
+# code at all is on the screen.
+map_row_with() {
+    local regex=${*: -1} e=$'\e' row
+    run_env="${*:1:$#-1}"
     start
-    expect 'film h\(x\)'
-    tmx capture-pane -p -e | grep -Eq $'\e\\[[0-9;]*(3[0-7]|4[0-7]|38;|48;)' &&
-        fail "colour codes with NO_COLOR set"
-    screen | grep -Eq '│  b  z=1│[█▓▒░· ]+│' || fail "the map is not drawn in shades"
+    expect 'film h\(x\)|film h.x., flow'
+    if [[ $regex == *$e* ]]; then
+        row=$(tmx capture-pane -p -e | grep -a 'b  z=1')
+    else
+        row=$(screen | grep -a 'b  z=1')
+    fi
+    echo "$row" | grep -Eqa -- "$regex" ||
+        fail "with $run_env the map's row does not match $regex: $(echo "$row" | cat -v | cut -c 1-200)"
+    if [[ $run_env == *NO_COLOR=1* ]] &&
+        tmx capture-pane -p -e | grep -Eqa "$e\[([0-9;]*;)?(3[0-7]|4[0-7]|38|48)[;m]"; then
+        fail "colour codes on the screen with NO_COLOR set"
+    fi
     quit_clean
+    keys clear Enter
+}
+
+# The colour map in the best the terminal has: true colour (a terminfo entry with RGB, built
+# with tic), 256 colours, 8 colours, shades without colours (NO_COLOR) and ASCII ones.
+check_colours() {
+    local e=$'\e'
+    if command -v tic > /dev/null; then
+        printf '%s\n' 'xterm-direct-test|xterm with direct colour,' \
+            '  use=xterm-256color, RGB, colors#0x1000000, pairs#0x10000,' \
+            '  setab=\E[%?%p1%{8}%<%t4%p1%d%e48\:2\:\:%p1%{65536}%/%d\:%p1%{256}%/%{255}%&%d\:%p1%{255}%&%d%;m,' \
+            '  setaf=\E[%?%p1%{8}%<%t3%p1%d%e38\:2\:\:%p1%{65536}%/%d\:%p1%{256}%/%{255}%&%d\:%p1%{255}%&%d%;m,' \
+            > "$work/direct.src"
+        tic -x -o "$work/terminfo" "$work/direct.src" ||  fail "tic cannot build the test entry"
+        map_row_with TERMINFO="$work/terminfo" TERM=xterm-direct-test "$e\\[38;2;[0-9;]+m$e\\[48;2;[0-9;]+m▀"
+    fi
+    map_row_with TERM=xterm-256color "$e\\[38;5;[0-9]+m$e\\[48;5;[0-9]+m▀"
+    map_row_with TERM=xterm "$e\\[3[0-7]m$e\\[4[0-7]m▀"
+    map_row_with TERM=xterm LANG=C LC_ALL=C "$e\\[4[0-7]m +"
+    map_row_with NO_COLOR=1 '│  b  z=1│[█▓▒░· ]+│'
+    map_row_with NO_COLOR=1 LANG=C LC_ALL=C '\|  b  z=1\|[ .:=+*#-]+\|'
 }
 
 # The 1D column: the z-profiles of b, beta, c and a, each with dots.
@@ -500,7 +532,7 @@ check_csv() {
 
 case $case in
 advance | pause | nudge | live | invalid | restart | write | resize | quit | ctrl_c | p | failed | \
-    fail_start | sigterm | film_bump | film_fronts | cursor | mouse | fit80 | small | no_color | \
+    fail_start | sigterm | film_bump | film_fronts | cursor | mouse | fit80 | small | colours | \
     profiles | event | compare | csv)
     "check_$case" ;;
 *) echo "unknown case $case"; exit 2 ;;

@@ -100,8 +100,8 @@ static double max_abs(const double *v, int n)
 /* Up or down, in three sizes relative to the largest |flow| along x; a dot below 5%. */
 static void flow_glyph(const tui_theme *th, double v, double vmax, int utf8)
 {
-    static const char *const up[2][3] = { { ".", "'", "^" }, { "╵", "↑", "⇑" } };
-    static const char *const down[2][3] = { { ".", ",", "v" }, { "╷", "↓", "⇓" } };
+    static const char *const up[2][3] = { { "'", "^", "A" }, { "╵", "↑", "⇑" } };
+    static const char *const down[2][3] = { { ",", "v", "V" }, { "╷", "↓", "⇓" } };
     double r = vmax > 0 ? fabs(v) / vmax : 0;
     if (r < 0.05) {
         attron(tui_attr(th, ROLE_DIM));
@@ -195,7 +195,7 @@ static void draw_legend(const tui_app *a, int y, int x, int w, double vmax)
 {
     char flow[64], lo[16], hi[32];
     int n = a->theme.map_levels;
-    snprintf(flow, sizeof flow, " flow: arrow %s %.2g U0 ", a->utf8 ? "⇑ ≥" : "^ >=", 0.7 * vmax);
+    snprintf(flow, sizeof flow, " flow: arrow %s %.2g U0 ", a->utf8 ? "⇑ ≥" : "A >=", 0.7 * vmax);
     snprintf(lo, sizeof lo, " b 0 ");
     snprintf(hi, sizeof hi, " %.3g %s ", 0.5 * a->film.phi_star, a->utf8 ? "φ" : "phi");
     int need = (int)strlen(flow) + (int)strlen(lo) + n + (int)strlen(hi) + 2;
