@@ -58,7 +58,7 @@ if tmux.found()
       'strong_acid_1d' : tui_cases['strong_acid_1d'] + ['profiles', 'compare', 'csv'],
       'weak_acid_1d' : tui_cases['weak_acid_1d'] + ['event'],
       'strong_acid' : tui_cases['strong_acid'] + ['film_bump', 'film_fronts', 'cursor', 'mouse',
-                                                  'fit80', 'small', 'colours'],
+                                                  'fit80', 'small', 'colours', 'compare'],
     }
   endif
   tui_python = python3.found() ? python3.full_path() : 'python3'

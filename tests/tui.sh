@@ -488,7 +488,9 @@ check_event() {
 # After r the previous run's curves stay on the plots, faint (in their own colour, magenta),
 # where the new run with a changed value differs from them.
 check_compare() {
-    start --until 2  # the burst across the plot, not in its first columns
+    local until=2  # the 1D burst across the plot, not in its first columns
+    is_2d && until=0.3  # the film's bump, on h(x) too
+    start --until $until
     pace_max
     expect '(■|#) done' 30
     local peak1; peak1=$(peak_h)

@@ -19,15 +19,18 @@ static int column_of(int ix, int cw, int nx) { return (int)(((long)ix * 2 + 1) *
 
 /* ---- h(x) ---- */
 
-/* The previous run's h(x) at this time, if it got this far (NULL: none). */
+/* The previous run's h(x) at this time, if it got this far (NULL: none): its latest
+ * profile kept at or before it, if within a few output steps (not every sample keeps one). */
 static const double *prev_profile(const tui_app *a)
 {
     const tui_samples *p = &a->prev;
     if (p->n == 0 || p->nx != a->film.nx)
         return NULL;
     size_t i = tui_samples_at(p, a->film.t);
-    return fabs(p->v[i].t - a->film.t) <= 0.5 * a->view.cfg.run.output_dt ? p->hx + i * p->nx
-                                                                          : NULL;
+    while (i > 0 && !p->v[i].columns)
+        i--;
+    int near = fabs(p->v[i].t - a->film.t) <= 5 * a->view.cfg.run.output_dt;
+    return p->v[i].columns && near ? p->hx + i * (size_t)p->nx : NULL;
 }
 
 /* One period of h, closed at x = Lambda, on a layer. */

@@ -245,9 +245,12 @@ static void top_border(const tui_theme *th, const tui_plot_spec *sp, const tui_s
                        int y, int x, int w)
 {
     char buf[48] = "";
-    if (s->n > 0)
-        snprintf(buf, sizeof buf, " %.6g %s ",
-                 tui_samples_value(s, s->n - 1, sp->series, sp->column), sp->unit);
+    size_t i = s->n;
+    while (i > 0 && !isfinite(tui_samples_value(s, i - 1, sp->series, sp->column)))
+        i--;  /* the latest sample with this column */
+    if (i > 0)
+        snprintf(buf, sizeof buf, " %.6g %s ", tui_samples_value(s, i - 1, sp->series, sp->column),
+                 sp->unit);
     int vw = tui_text_width(buf);
     attron(tui_attr(th, sp->role));
     mvaddstr(y, x + w - 1 - vw, buf);
@@ -266,7 +269,8 @@ static void value_range(const tui_samples *s, const tui_plot_spec *sp, double *l
     }
 }
 
-/* The samples' series on a layer; returns -1 if out of memory. */
+/* The samples' series on a layer, through the samples that have a value there (a column is
+ * kept only with some of them); returns -1 if out of memory. */
 static int plot_samples(tui_canvas *c, int layer, const tui_samples *s, const tui_plot_spec *sp)
 {
     if (!s || s->n == 0)
@@ -275,11 +279,13 @@ static int plot_samples(tui_canvas *c, int layer, const tui_samples *s, const tu
     if (!t)
         return -1;
     double *v = t + s->n;
+    int n = 0;
     for (size_t i = 0; i < s->n; i++) {
-        t[i] = s->v[i].t;
-        v[i] = tui_samples_value(s, i, sp->series, sp->column);
+        t[n] = s->v[i].t;
+        v[n] = tui_samples_value(s, i, sp->series, sp->column);
+        n += isfinite(v[n]) != 0;
     }
-    tui_canvas_series(c, layer, t, v, (int)s->n);
+    tui_canvas_series(c, layer, t, v, n);
     free(t);
     return 0;
 }

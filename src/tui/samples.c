@@ -1,5 +1,6 @@
 #include "samples.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -23,44 +24,66 @@ static int grow(tui_samples *s, int nx)
     return 0;
 }
 
-/* Columns are kept only if every sample has them: the first sample decides. */
-static int push_columns(tui_samples *s, const double *h, const double *cu, int nx)
+/* Columns of nx points from now on (the samples so far have none, or the series is empty). */
+static int set_columns(tui_samples *s, int nx)
 {
-    if (s->n == 0 && s->nx != nx) {
-        free(s->hx);
-        free(s->cux);
-        s->hx = s->cux = NULL;
-        s->cap = 0;
-        s->nx = nx;
-    }
-    if (s->nx != nx)
+    size_t cap = s->cap ? s->cap : 1;
+    double *h = malloc(cap * (size_t)nx * sizeof(double));
+    double *cu = malloc(cap * (size_t)nx * sizeof(double));
+    if (!h || !cu) {
+        free(h);
+        free(cu);
         return -1;
-    if (s->n == s->cap && grow(s, nx))
-        return -1;
-    if (nx > 0) {
-        memcpy(s->hx + s->n * (size_t)nx, h, (size_t)nx * sizeof(double));
-        memcpy(s->cux + s->n * (size_t)nx, cu, (size_t)nx * sizeof(double));
     }
+    free(s->hx);
+    free(s->cux);
+    s->hx = h;
+    s->cux = cu;
+    s->nx = nx;
+    for (size_t i = 0; i < s->n; i++)
+        s->v[i].columns = 0;
+    return 0;
+}
+
+/* Room for one more sample, with nx columns (0: none). */
+static int make_room(tui_samples *s, int nx)
+{
+    if (nx > 0 && s->nx != nx && ((s->nx > 0 && s->n > 0) || set_columns(s, nx)))
+        return -1;  /* another grid's columns: only an emptied series takes them */
+    return s->n == s->cap ? grow(s, s->nx) : 0;
+}
+
+/* x with columns h and cu (NULL: none) of nx points. */
+static int push_one(tui_samples *s, const tui_sample *x, const double *h, const double *cu,
+                    int nx)
+{
+    if (make_room(s, h ? nx : 0))
+        return -1;
+    size_t k = (size_t)s->nx;
+    s->v[s->n] = *x;
+    s->v[s->n].columns = h != NULL;
+    if (h) {
+        memcpy(s->hx + s->n * k, h, k * sizeof(double));
+        memcpy(s->cux + s->n * k, cu, k * sizeof(double));
+    }
+    s->n++;
     return 0;
 }
 
 int tui_samples_push(tui_samples *s, const tui_sample *x, const tui_film *f)
 {
     int film = f && f->h && f->nx > 1;
-    if (push_columns(s, film ? f->h : NULL, film ? f->cu : NULL, film ? f->nx : 0))
-        return -1;
-    s->v[s->n++] = *x;
-    return 0;
+    return push_one(s, x, film ? f->h : NULL, film ? f->cu : NULL, film ? f->nx : 0);
 }
 
 int tui_samples_append(tui_samples *s, const tui_samples *from)
 {
     size_t nx = (size_t)from->nx;
     for (size_t i = 0; i < from->n; i++) {
-        const double *h = nx ? from->hx + i * nx : NULL, *cu = nx ? from->cux + i * nx : NULL;
-        if (push_columns(s, h, cu, from->nx))
+        int c = from->v[i].columns;
+        if (push_one(s, &from->v[i], c ? from->hx + i * nx : NULL, c ? from->cux + i * nx : NULL,
+                     from->nx))
             return -1;
-        s->v[s->n++] = from->v[i];
     }
     return 0;
 }
@@ -100,6 +123,8 @@ double tui_samples_value(const tui_samples *s, size_t i, int series, int ix)
 {
     if (ix < 0 || ix >= s->nx)
         return series ? s->v[i].bound_cu : s->v[i].h;
+    if (!s->v[i].columns)
+        return NAN;
     return (series ? s->cux : s->hx)[i * (size_t)s->nx + (size_t)ix];
 }
 

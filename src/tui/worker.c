@@ -15,6 +15,11 @@
 /* Behind its pacing schedule by more than this (a slow step, a restart), the thread starts
  * the schedule afresh instead of rushing to catch up. */
 static const double MAX_LAG = 0.25;  /* wall seconds */
+/* The film (gel_sim_fields synthesises every field on the grid) costs about a third of a 2D
+ * output step (18 ms for strong_acid), so while the run goes on it is taken only once this
+ * many times its cost has passed since the last one; when the run stops (a pause, a step,
+ * the end) the film catches up with the state shown. The panel redraws no faster anyway. */
+static const double FILM_BUDGET = 9;  /* at most a tenth of the solver thread's time */
 
 struct tui_worker {
     pthread_mutex_t mu;
@@ -33,6 +38,8 @@ struct tui_worker {
     tui_record *rec;        /* --csv (NULL: none, or stopped after a failed write) */
     gel_config first_cfg;   /* the first run's (the preset's), which restarts are told from */
     tui_film scratch;       /* the fields being taken, outside the lock */
+    double film_for;        /* view.out.t of the last film taken or tried (NaN: none yet) */
+    double film_wall, film_cost;  /* when the last film was taken, and its wall time */
     /* pacing, under mu: simulated time anchor_t was current at wall time anchor_wall */
     double anchor_wall, anchor_t;
     /* published under mu */
@@ -69,10 +76,28 @@ static void restart_pacing(tui_worker *w)
 }
 
 /* Takes the fields for the view into the scratch film; outside mu (it reads only the
- * simulation, which this thread alone touches). Returns 0, or -1 with a note pending. */
+ * simulation and fields only this thread writes). Returns 0, or -1 with a note pending. */
 static int take_film(tui_worker *w, gel_error *err)
 {
-    return tui_film_take(&w->scratch, w->sim, err) == GEL_OK ? 0 : -1;
+    double start = wall_now();
+    int rc = tui_film_take(&w->scratch, w->sim, err) == GEL_OK ? 0 : -1;
+    w->film_wall = wall_now();
+    w->film_cost = w->film_wall - start;
+    gel_outputs out;  /* the output time the view gets for this state */
+    gel_sim_outputs(w->sim, &out);
+    w->film_for = out.t;
+    return rc;
+}
+
+static int film_due(const tui_worker *w)
+{
+    return wall_now() - w->film_wall >= FILM_BUDGET * w->film_cost;
+}
+
+/* The run has stopped (paused, done) on a state the film does not show yet. */
+static int film_stale(const tui_worker *w)
+{
+    return w->view.state != TUI_FAILED && w->film_for != w->view.out.t;
 }
 
 /* The film just taken becomes the view's; under mu. */
@@ -114,7 +139,7 @@ static void publish(tui_worker *w)
     w->view.stats = *gel_sim_stats(w->sim);
     w->view.cfg = *gel_sim_config(w->sim);
     w->view.dimension = gel_sim_dimension(w->sim);
-    tui_sample x = { w->view.out.t, w->view.out.h, w->view.out.bound_cu };
+    tui_sample x = { w->view.out.t, w->view.out.h, w->view.out.bound_cu, 0 };  /* push sets columns */
     if (tui_samples_push(&w->queue, &x, w->film.t == x.t ? &w->film : NULL))
         note(w, TUI_NOTE_WARN, "out of memory: the plots miss a sample at t = %g", x.t);
 }
@@ -192,14 +217,17 @@ static void do_step(tui_worker *w)
     if (w->steps_wanted > 0)
         w->steps_wanted--;
     w->view.busy = 1;
+    int want = film_due(w);
     pthread_mutex_unlock(&w->mu);
     gel_error err, ferr;
     gel_status st = gel_sim_advance(w->sim, t_next, &err);
-    int took = st == GEL_OK && take_film(w, &ferr) == 0;
+    want = want && st == GEL_OK;
+    int took = want && take_film(w, &ferr) == 0;
     pthread_mutex_lock(&w->mu);
     w->view.busy = 0;
     if (st == GEL_OK) {
-        swap_film(w, took, &ferr);
+        if (want)
+            swap_film(w, took, &ferr);
         publish(w);
         record(w, RECORD_ROW, NULL);
         return;
@@ -283,6 +311,18 @@ static void do_restart(tui_worker *w)
         note(w, TUI_NOTE_OK, "restarted from t = 0");
 }
 
+/* The film of the state the stopped run shows, with a sample that carries its columns. */
+static void do_film(tui_worker *w)
+{
+    gel_error ferr;
+    pthread_mutex_unlock(&w->mu);
+    int took = take_film(w, &ferr) == 0;
+    pthread_mutex_lock(&w->mu);
+    swap_film(w, took, &ferr);
+    if (took)
+        publish(w);
+}
+
 static void do_render(tui_worker *w)
 {
     char path[TUI_PATH_MAX], msg[200];
@@ -301,7 +341,8 @@ static void do_render(tui_worker *w)
 }
 
 /* Requests first, in the order that keeps them meaningful: a restart supersedes live
- * changes; a render shows the state the panel shows; then steps. */
+ * changes; a render shows the state the panel shows; then steps; then the film of a
+ * stopped run. */
 static void *worker_main(void *arg)
 {
     tui_worker *w = arg;
@@ -315,6 +356,8 @@ static void *worker_main(void *arg)
             do_render(w);
         else if (can_step(w))
             do_step(w);
+        else if (film_stale(w))
+            do_film(w);
         else
             wait_until(w, 0);
     }
@@ -366,6 +409,7 @@ int tui_worker_start(gel_sim *sim, const tui_opts *opts, tui_record *rec, double
     w->rate = rate;
     w->paused = paused;
     w->rec = rec;
+    w->film_for = NAN;
     set_state(w);
     gel_error ferr;
     swap_film(w, take_film(w, &ferr) == 0, &ferr);
