@@ -326,7 +326,7 @@ static void draw_help(const tui_app *a)
     int h = LINES;
     tui_box(&a->theme, y, x, h, w, "gelview control panel: keys", a->utf8);
     int row = y + 2;
-    for (size_t i = 0; i < tui_key_count() && row < y + h - 8; i++, row++) {
+    for (size_t i = 0; i < tui_key_count() && row < y + h - 3; i++, row++) {  /* keys first */
         const tui_key_help *k = tui_key_help_at(i);
         attron(tui_attr(&a->theme, ROLE_KEY));
         move(row, x + 3);

@@ -281,9 +281,9 @@ static const struct {
     { { 'w' }, { "w", "w", "Write", "write the panel's values as a new preset file" }, on_write },
     { { 'p' }, { "p", "p", "PNG", "render the current frame to a PNG file" }, on_png },
     { { KEY_LEFT, KEY_RIGHT, KEY_SLEFT, KEY_SRIGHT }, { "← →", "←→", "x",
-      "2D: move the x cursor the time plots follow (shift: by Λ/8; a click too)" }, on_cursor },
+      "2D: move the x cursor the time plots follow (shift: by Λ/8)" }, on_cursor },
     { { 'c' }, { "c", NULL, NULL, "2D: the time plots follow the centre band again" }, on_centre },
-    { { KEY_MOUSE }, { "click", NULL, NULL, "2D: a click on the film puts the cursor there" },
+    { { KEY_MOUSE }, { "click", NULL, NULL, "2D: a click on the film moves the x cursor there" },
       on_mouse },
     { { 'q', 'Q' }, { "q", "q", "Quit", "quit (Ctrl-C too); the terminal is restored" }, on_quit },
 };
