@@ -335,11 +335,12 @@ for m in re.finditer(r"\x1b\[([0-9;]*)m([^\x1b]*)", sys.stdin.read()):
 print(n)'
 }
 
-# The run ends at T (as fast as it goes) and shows 'done'.
+# The run ends at T (as fast as it goes) and shows 'done', and the film that time.
 run_to() {
     start --until "$1"
     pace_max
     expect '(■|#) done' 40
+    if is_2d; then expect "film h\\(x\\), .* at t = $(printf %.2f "$1") "; fi
 }
 
 # At t = 0.3 the film has one bump, over the centre (tui_screen.py reads the braille).
@@ -500,8 +501,12 @@ check_compare() {
     expect 'acid.phi_i = 0.0096.* needs a restart'
     [ "$(tmx capture-pane -p -e | magenta_dots)" -eq 0 ] || fail "faint curves before any restart"
     keys r
-    wait_for "peak [0-9.]+ at" 10 && expect '(■|#) done' 30
-    [ "$(peak_h)" != "$peak1" ] || fail "the restarted run's peak is the first one's, $peak1"
+    # the new run is over when it shows its own peak (the restart may be missed: 1D is quick)
+    local deadline=$((SECONDS + 40))
+    until [ "$(peak_h)" != "$peak1" ] && screen | grep -Eq '(■|#) done'; do
+        [ $SECONDS -le $deadline ] || { fail "no new run to the end with another peak than $peak1"; break; }
+        sleep 0.1
+    done
     local faint; faint=$(tmx capture-pane -p -e | magenta_dots)
     echo "previous run: $faint faint cells"
     [ "$faint" -ge 10 ] || fail "no faint previous run on the plots"
