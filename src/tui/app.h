@@ -54,7 +54,6 @@ typedef struct {
 
 /* draw.c */
 void tui_draw(tui_app *a);
-void tui_draw_plots(tui_app *a, int y, int x, int h, int w);
 
 /* draw_film.c: the 2D film's box (h(x), the flow, b(x, z), the cursor) and the 1D
  * column's profiles */

@@ -218,7 +218,7 @@ static void plot_title(const tui_app *a, const char *what, int with_peak, char *
                  a->utf8 ? "·" : "-", top, at, tui_tau(a));
 }
 
-void tui_draw_plots(tui_app *a, int y, int x, int h, int w)
+static void draw_plots(const tui_app *a, int y, int x, int h, int w)
 {
     const gel_run_opts *r = &a->view.cfg.run;
     double xmax = fmin(tui_nice_ceil(fmax(a->view.out.t, 10 * r->output_dt)), r->t_end);
@@ -244,7 +244,7 @@ static void draw_body_2d(tui_app *a, int y, int h, int pw)
     int fh = h * 9 / 20 > 10 ? h * 9 / 20 : 10;
     tui_draw_film(a, y, 0, fh, COLS);
     draw_params(a, y + fh, 0, h - fh, pw);
-    tui_draw_plots(a, y + fh, pw, h - fh, COLS - pw);
+    draw_plots(a, y + fh, pw, h - fh, COLS - pw);
 }
 
 static void draw_body_1d(tui_app *a, int y, int h, int pw)
@@ -253,7 +253,7 @@ static void draw_body_1d(tui_app *a, int y, int h, int pw)
     draw_params(a, y, 0, h, pw);
     if (h - ph < 10)
         ph = 0;  /* a short terminal: the plots only */
-    tui_draw_plots(a, y, pw, h - ph, COLS - pw);
+    draw_plots(a, y, pw, h - ph, COLS - pw);
     if (ph)
         tui_draw_profiles(a, y + h - ph, pw, ph, COLS - pw);
 }

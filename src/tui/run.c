@@ -193,6 +193,21 @@ static void app_init(tui_app *a, const preset *p, const tui_opts *opts, int utf8
 }
 
 /* After the terminal is given back: a CSV that could not be written in full is an error. */
+/* The solver thread (which owns sim once started) and the panel's buffers. */
+static void app_free(tui_app *a, gel_sim *sim)
+{
+    if (a->worker)
+        tui_worker_free(&a->worker);  /* frees sim */
+    else
+        gel_sim_free(&sim);
+    tui_samples_free(&a->history);
+    tui_samples_free(&a->fresh);
+    tui_samples_free(&a->prev);
+    tui_film_free(&a->film);
+    tui_film_free(&a->film0);
+    free(a);
+}
+
 static io_status close_record(tui_record **rec, io_status st, io_error *err)
 {
     char msg[TUI_NOTE_MAX];
@@ -232,15 +247,6 @@ io_status tui_run(const preset *p, const tui_opts *opts, io_error *err)
         st = io_fail(err, IO_EFAIL, "cannot start the solver thread");
     else if (quit_signal == SIGTERM)  /* exit 143 like the headless run; Ctrl-C is a quit key */
         st = io_fail(err, IO_ESIGTERM, "stopped by SIGTERM");
-    if (a->worker)
-        tui_worker_free(&a->worker);  /* frees sim */
-    else
-        gel_sim_free(&sim);
-    tui_samples_free(&a->history);
-    tui_samples_free(&a->fresh);
-    tui_samples_free(&a->prev);
-    tui_film_free(&a->film);
-    tui_film_free(&a->film0);
-    free(a);
+    app_free(a, sim);
     return close_record(&rec, st, err);
 }

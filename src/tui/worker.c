@@ -198,6 +198,17 @@ static double due_time(tui_worker *w, double t)
     return due > now ? due : 0;
 }
 
+/* The view keeps the last good output, as the headless CSV keeps its rows: a failed state
+ * (NaN, a collapsed gel) is named on the message line, never shown as a value. Under mu. */
+static void failed_step(tui_worker *w, const gel_error *err)
+{
+    w->view.stats = *gel_sim_stats(w->sim);
+    w->view.state = TUI_FAILED;
+    note(w, TUI_NOTE_ERROR, "run failed at t = %.6g %s: %s (r restarts)",
+         isnan(err->t) ? w->view.out.t : err->t, tau(w),
+         err->msg[0] ? err->msg : gel_status_name(err->code));
+}
+
 /* One output step, or a wait until it is due; under mu, released while computing. */
 static void do_step(tui_worker *w)
 {
@@ -225,20 +236,14 @@ static void do_step(tui_worker *w)
     int took = want && take_film(w, &ferr) == 0;
     pthread_mutex_lock(&w->mu);
     w->view.busy = 0;
-    if (st == GEL_OK) {
-        if (want)
-            swap_film(w, took, &ferr);
-        publish(w);
-        record(w, RECORD_ROW, NULL);
+    if (st != GEL_OK) {
+        failed_step(w, &err);
         return;
     }
-    /* the view keeps the last good output, as the headless CSV keeps its rows: a failed
-     * state (NaN, a collapsed gel) is named on the message line, never shown as a value */
-    w->view.stats = *gel_sim_stats(w->sim);
-    w->view.state = TUI_FAILED;
-    note(w, TUI_NOTE_ERROR, "run failed at t = %.6g %s: %s (r restarts)",
-         isnan(err.t) ? w->view.out.t : err.t, tau(w),
-         err.msg[0] ? err.msg : gel_status_name(err.code));
+    if (want)
+        swap_film(w, took, &ferr);
+    publish(w);
+    record(w, RECORD_ROW, NULL);
 }
 
 /* Only the live parameters of the request are taken, over the simulation's own values:
