@@ -416,7 +416,7 @@ check_fit80() {
 check_small() {
     start
     tmx resize-window -x 70 -y 20
-    expect '^gelview: terminal 70x20, the panel needs [0-9]+x[0-9]+ \(q quits\)$'
+    expect '^terminal 70x20 too small: gelview needs [0-9]+x[0-9]+ \(q quits\)$'
     [ "$(screen | grep -c .)" -eq 1 ] || fail "more than one line on the small screen"
     tmx resize-window -x 100 -y 30
     expect 'film h\(x\)'
@@ -483,6 +483,10 @@ check_event() {
     pace_max
     expect '(■|#) done' 30
     [ "$(screen | grep -c '┊◂ acid replaced')" -eq 2 ] || fail "the event is not marked on both plots"
+    tmx resize-window -x 80 -y 24  # narrower: the short label, at the top or the bottom
+    expect '◂ acid[^ ]'
+    [ "$(screen | grep -c '◂ acid')" -eq 2 ] && [ "$(screen | grep -c '┊')" -ge 2 ] ||
+        fail "the event is not marked on both plots at 80x24"
     quit_clean
 }
 

@@ -227,10 +227,11 @@ static void draw_plots(const tui_app *a, int y, int x, int h, int w)
     plot_title(a, a->utf8 ? "bound copper ∫ b dz" : "bound copper, int b dz", 0, cu_title,
                sizeof cu_title);
     const char *acid = a->utf8 ? "◂ acid replaced" : "< acid replaced";
+    const char *acid_short = a->utf8 ? "◂ acid" : "< acid";
     tui_plot_spec hs = { title, "H", 0, a->cursor, ROLE_PLOT_H, xmax, a->view.cfg.event.time,
-                         acid, a->utf8 };
+                         { acid, acid_short }, a->utf8 };
     tui_plot_spec cs = { cu_title, a->utf8 ? "φ·H" : "phi*H", 1, a->cursor, ROLE_PLOT_CU, xmax,
-                         a->view.cfg.event.time, acid, a->utf8 };
+                         a->view.cfg.event.time, { acid, acid_short }, a->utf8 };
     const tui_samples *prev = a->prev.n > 0 ? &a->prev : NULL;
     int top_h = h / 2 + h % 2;
     tui_plot_draw(&a->theme, &hs, &a->history, prev, y, x, top_h, w);
@@ -361,7 +362,7 @@ void tui_draw(tui_app *a)
     a->film_w = 0;
     if (COLS < min_w || LINES < min_h) {
         char line[96];
-        snprintf(line, sizeof line, "gelview: terminal %dx%d, the panel needs %dx%d (q quits)",
+        snprintf(line, sizeof line, "terminal %dx%d too small: gelview needs %dx%d (q quits)",
                  COLS, LINES, min_w, min_h);
         mvaddnstr(0, 0, line, COLS);
     } else if (a->mode == MODE_HELP) {

@@ -315,6 +315,23 @@ static int label_row(const tui_canvas *c, int i, const char *label)
     return -1;
 }
 
+/* The event's label to the right of its line at canvas column i (screen (y, x) for row 0),
+ * long or short, where it covers no curve. */
+static void marker_label(const tui_theme *th, const tui_canvas *c, const tui_plot_spec *sp,
+                         int y, int x, int i)
+{
+    for (int k = 0; k < 2; k++) {
+        const char *label = sp->marker_label[k];
+        int row = label ? label_row(c, i, label) : -1;
+        if (row < 0)
+            continue;
+        attron(tui_attr(th, ROLE_CURSOR));
+        mvaddstr(y + row, x, label);
+        attroff(tui_attr(th, ROLE_CURSOR));
+        return;
+    }
+}
+
 void tui_plot_draw(const tui_theme *th, const tui_plot_spec *sp, const tui_samples *s,
                    const tui_samples *prev, int y, int x, int h, int w)
 {
@@ -339,12 +356,8 @@ void tui_plot_draw(const tui_theme *th, const tui_plot_spec *sp, const tui_sampl
             x_labels(th, &c, y + h - 1, cx, sp->utf8);
         else
             x_axis(th, &c, y + 1 + c.ch, cx, sp->utf8);
-        int row = mark >= 0 && sp->marker_label ? label_row(&c, mark + 1, sp->marker_label) : -1;
-        if (row >= 0) {
-            attron(tui_attr(th, ROLE_CURSOR));
-            mvaddstr(y + 1 + row, cx + mark + 1, sp->marker_label);
-            attroff(tui_attr(th, ROLE_CURSOR));
-        }
+        if (mark >= 0)
+            marker_label(th, &c, sp, y + 1, cx + mark + 1, mark + 1);
         top_border(th, sp, s, y, x, w);
     }
     tui_canvas_free(&c);

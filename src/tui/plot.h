@@ -42,7 +42,8 @@ typedef struct {
     tui_role role;         /* colour of the line */
     double xmax;           /* right end of the t axis */
     double marker_t;       /* a dotted vertical line here (the acid event); NaN: none */
-    const char *marker_label;  /* written at the top of that line, if it fits */
+    const char *marker_label[2];  /* written by that line if it fits: the long one, or the
+                                     short one (NULL: none) */
     int utf8;
 } tui_plot_spec;
 
