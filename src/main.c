@@ -6,9 +6,11 @@
  * finished; 1 the run failed (the CSV keeps every row produced); 2 bad usage or bad input
  * (nothing written, not even an empty CSV file); 130/143 stopped by SIGINT/SIGTERM. */
 #include <errno.h>
+#include <getopt.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,6 +20,7 @@
 #include "csv.h"
 #include "out_paths.h"
 #include "output_table.h"
+#include "profiles.h"
 #include "sim.h"
 #include "preset.h"
 #include "render_load.h"
@@ -29,22 +32,81 @@
 #endif
 
 /* The output a run may write unless --max-output raises it: far beyond any real run (the
- * 2D preset with --vtk writes ~0.3 GB), well below what fills a disk by a typo. */
+ * 2D preset with --vtk at every row writes ~0.26 GB), well below what fills a disk by a
+ * typo. */
 static const double DEFAULT_MAX_OUTPUT = 4e9;
 
+/* ---- the options ---- */
+
+/* Every option, in --help order, one entry each (adding an option is one entry here; its
+ * value is then o->FIELD): the field of options it sets, its long name, its short form (0:
+ * none), the name of its value (NULL: a flag, whose field is then set to its long name) and
+ * its help (wrapped by print_help). The usage line, --help and getopt_long's tables are made
+ * from it. */
+#define GELVIEW_OPTIONS(X) \
+    X(headless, "headless", 0, NULL, \
+        "run without the control panel (required when not on a terminal)") \
+    X(until, "until", 'u', "T", "end the run at time T (tau), overriding run.t_end") \
+    X(csv, "csv", 'c', "FILE", \
+        "write the time series to FILE ('-': standard output), one row per run.output_dt " \
+        "from t = 0, flushed as it is produced; with the panel (a file): the runs it shows, " \
+        "each restart and live change marked by a '# ...' line") \
+    X(set, "set", 's', "KEY=VALUE", "override a preset key (repeatable, applied in order)") \
+    X(frames, "frames", 'f', "DIR", \
+        "render a frame every render.frame_every to DIR/frame_00000.png, ... (a 1D preset gives " \
+        "its column view: profiles and h(t))") \
+    X(size, "size", 0, "WxH", "frame size in pixels (render.width x render.height)") \
+    X(movie, "movie", 'm', "FILE", \
+        "pipe the frames to ffmpeg, which writes FILE (e.g. movie.mp4)") \
+    X(profiles, "profiles", 0, "FILE", \
+        "write the spatial profiles to FILE at every output row, as long-form CSV (2D: a line " \
+        "per x point; 1D: per cell centre z; the columns are listed below)") \
+    X(vtk_dir, "vtk", 0, "DIR", \
+        "write VTK files for ParaView: DIR/gel.pvd (open it), the series of " \
+        "DIR/gel_00000.vtm, ... (the gel, deformed, and the supernatant as two blocks; " \
+        "zlib-compressed Float32)") \
+    X(vtk_every, "vtk-every", 0, "N", \
+        "VTK output every N output rows (and at the end); default: every render.frame_every, " \
+        "the frames' times (5 rows in the presets)") \
+    X(checkpoint, "checkpoint", 0, "FILE", \
+        "save the whole state to FILE every 100 output rows, at the end and on SIGINT/SIGTERM " \
+        "(then exit 130/143)") \
+    X(checkpoint_every, "checkpoint-every", 0, "N", "checkpoint every N output rows instead") \
+    X(resume, "resume", 0, "FILE", \
+        "continue the run saved in FILE (same preset and --set; --until may differ), appending " \
+        "to the CSV it was writing") \
+    X(max_output, "max-output", 0, "SIZE", \
+        "refuse a run whose CSV, profiles, frames and VTK files would exceed SIZE bytes " \
+        "(estimated before " \
+        "the run; default 4G; k, M, G, T suffixes)") \
+    X(quiet, "quiet", 'q', NULL, "print no progress and no summary (errors are still printed)") \
+    X(help, "help", 'h', NULL, "print this help and exit") \
+    X(version, "version", 'V', NULL, "print the version and exit")
+
 typedef struct {
-    int headless, quiet, help, version;
+#define OPTION_FIELD(field, ...) const char *field;
+    GELVIEW_OPTIONS(OPTION_FIELD)
+#undef OPTION_FIELD
     const char *preset;
-    const char *csv;        /* NULL: no CSV; "-": standard output */
-    const char *until;
     const char **sets;      /* the --set arguments in order */
-    const char *frames;     /* --frames DIR: PNG frames (NULL: none) */
-    const char *movie;      /* --movie FILE: an ffmpeg movie (NULL: none) */
-    const char *size;       /* --size WxH: overrides render.width and render.height */
-    const char *max_output; /* --max-output BYTES (NULL: DEFAULT_MAX_OUTPUT) */
-    run_hooks_opts hooks;   /* --vtk, --vtk-every, --checkpoint, --checkpoint-every, --resume */
     int n_sets;
 } options;
+
+typedef struct {
+    const char *name;
+    char short_name;
+    const char *arg;        /* NULL: a flag */
+    const char *help;
+    size_t field;           /* offset of its const char * in options */
+} option_desc;
+
+static const option_desc OPTIONS[] = {
+#define OPTION_ROW(field, name, short_name, arg, help) \
+    { name, short_name, arg, help, offsetof(options, field) },
+    GELVIEW_OPTIONS(OPTION_ROW)
+#undef OPTION_ROW
+};
+enum { N_OPTIONS = sizeof OPTIONS / sizeof OPTIONS[0] };
 
 /* ---- usage ---- */
 
@@ -116,44 +178,99 @@ static void print_columns(FILE *f)
     fprintf(f, "%-18s %-26s %s\n", "CSV COLUMN", "UNIT", "MEANING: HOW COMPUTED");
     for (size_t i = 0; i < count; i++)
         fprintf(f, "%-18s %-26s %s: %s\n", t[i].name, t[i].unit, t[i].meaning, t[i].computed);
+    fputs("(2D: h, bound_cu, bound_acid, p_avg and c_interface are the centre band's,\n"
+          "x/Lambda = 0.5 +- 1e-4, the paper's Fig. 2 definition of h; h_max and x_h_max are\n"
+          "the whole film's.)\n\n", f);
+}
+
+/* The --profiles columns of both scenes, from their table. */
+static void print_profile_columns(FILE *f)
+{
+    size_t count;
+    const profile_column *t = profiles_table(&count);
+    for (int dim = 1; dim <= 2; dim++) {
+        fprintf(f, "%-18s %-26s %s\n", dim == 1 ? "PROFILES 1D" : "PROFILES 2D", "UNIT",
+                dim == 1 ? "MEANING (one line per cell centre z)" : "MEANING (one line per x "
+                "point)");
+        for (size_t i = 0; i < count; i++)
+            if (t[i].dimension == dim)
+                fprintf(f, "%-18s %-26s %s\n", t[i].name, t[i].unit, t[i].meaning);
+    }
     fputc('\n', f);
+}
+
+/* Words of text from column *col on, wrapped before column 80 to lines indented by indent;
+ * *col ends where the text ends. */
+static void print_wrapped(FILE *f, const char *text, int *col, int indent)
+{
+    while (*text) {
+        int n = (int)strcspn(text, " ");
+        if (*col > indent && *col + 1 + n > 79) {
+            fprintf(f, "\n%*s", indent, "");
+            *col = indent;
+        } else if (*col > indent) {
+            fputc(' ', f);
+            (*col)++;
+        }
+        fprintf(f, "%.*s", n, text);
+        *col += n;
+        text += n + (text[n] == ' ');
+    }
+}
+
+/* "--csv FILE" / "-c, --csv FILE" of an option. */
+static void option_form(const option_desc *d, int with_short, char *buf, size_t size)
+{
+    char s[8] = "";
+    if (with_short && d->short_name)
+        snprintf(s, sizeof s, "-%c, ", d->short_name);
+    snprintf(buf, size, "%s--%s%s%s", s, d->name, d->arg ? " " : "", d->arg ? d->arg : "");
+}
+
+/* The usage lines: the headless run with every option of a run, the panel, the rest. */
+static void print_usage(FILE *f)
+{
+    int col = fprintf(f, "Usage: gelview --headless PRESET");
+    for (int i = 0; i < N_OPTIONS; i++) {
+        const option_desc *d = &OPTIONS[i];
+        char form[64], item[80];
+        if (d->field == offsetof(options, headless) || d->field == offsetof(options, help) ||
+            d->field == offsetof(options, version))
+            continue;
+        option_form(d, 0, form, sizeof form);
+        snprintf(item, sizeof item, "[%s]%s", form,
+                 d->field == offsetof(options, set) ? "..." : "");
+        print_wrapped(f, item, &col, 15);
+    }
+    fputs("\n       gelview PRESET [OPTION]...  (on a terminal: the control panel, ? for its "
+          "keys)\n       gelview --help | --version\n", f);
+}
+
+static void print_options(FILE *f)
+{
+    fputs("Options:\n", f);
+    for (int i = 0; i < N_OPTIONS; i++) {
+        char form[64];
+        option_form(&OPTIONS[i], 1, form, sizeof form);
+        int col = fprintf(f, "  %-21s ", form);
+        if (col > 24) {
+            fprintf(f, "\n%24s", "");
+            col = 24;
+        }
+        print_wrapped(f, OPTIONS[i].help, &col, 24);
+        fputc('\n', f);
+    }
 }
 
 static void print_help(FILE *f)
 {
-    fputs("Usage: gelview --headless PRESET [--until T] [--csv FILE] [--set KEY=VALUE]... [--quiet]\n"
-          "       gelview PRESET [--csv FILE] (on a terminal: the control panel, ? for its keys)\n"
-          "       gelview --help | --version\n"
-          "\n"
+    print_usage(f);
+    fputs("\n"
           "Simulates the swelling of a copper-loaded polyacrylate gel under acid: the 1D column\n"
           "(presets/*_1d) or the 2D periodic film (presets/strong_acid, presets/weak_acid).\n"
-          "\n"
-          "Options:\n"
-          "  --headless       run without the control panel (required when not on a terminal)\n"
-          "  --until T        end the run at time T (tau), overriding run.t_end\n"
-          "  --csv FILE       write the time series to FILE ('-': standard output), one row\n"
-          "                   per run.output_dt from t = 0, flushed as it is produced; the\n"
-          "                   columns are listed below. With the panel: the run it shows,\n"
-          "                   each restart and live change marked by a '# ...' line\n"
-          "  --set KEY=VALUE  override a preset key (repeatable, applied in order)\n"
-          "  --frames DIR     render a frame every render.frame_every to DIR/frame_00000.png,\n"
-          "                   ... (a 1D preset gives its column view: profiles and h(t))\n"
-          "  --size WxH       frame size in pixels (render.width x render.height)\n"
-          "  --movie FILE     pipe the frames to ffmpeg, which writes FILE (e.g. movie.mp4)\n"
-          "  --vtk DIR        write VTK files for ParaView: DIR/gel_00000.vtr, ... (one per\n"
-          "                   output row: the fields on a rectilinear grid) and DIR/gel.pvd\n"
-          "  --vtk-every N    a VTK file every N output rows only (and at the end)\n"
-          "  --checkpoint FILE  save the whole state to FILE every 100 output rows, at the end\n"
-          "                   and on SIGINT/SIGTERM (then exit 130/143)\n"
-          "  --checkpoint-every N  checkpoint every N output rows instead\n"
-          "  --resume FILE    continue the run saved in FILE (same preset and --set; --until\n"
-          "                   may differ), appending to the CSV it was writing\n"
-          "  --max-output SIZE  refuse a run whose CSV, frames and VTK files would exceed SIZE\n"
-          "                   bytes (estimated before the run; default 4G; k, M, G, T suffixes)\n"
-          "  --quiet          print no progress and no summary (errors are still printed)\n"
-          "  --help           print this help and exit\n"
-          "  --version        print the version and exit\n"
-          "\n"
+          "\n", f);
+    print_options(f);
+    fputs("\n"
           "Exit status: 0 done; 1 the run failed (the CSV keeps the rows so far);\n"
           "2 bad usage or input (one line FILE:LINE: message on stderr, nothing written);\n"
           "130/143 stopped by SIGINT/SIGTERM with --checkpoint (the checkpoint written).\n"
@@ -164,102 +281,82 @@ static void print_help(FILE *f)
           "thickness), time in tau, stresses in pbar, concentrations as volume fractions.\n"
           "\n", f);
     print_columns(f);
+    print_profile_columns(f);
     print_keys(f);
 }
 
 /* ---- arguments ---- */
 
-/* Matches "--name VALUE" and "--name=VALUE"; returns 1 and sets *value on a match,
- * 0 if argv[*i] is another option, -1 if the value is missing. */
-static int option_value(int argc, char **argv, int *i, const char *name, const char **value)
+/* The long options for getopt_long and its option string (":" first: gelview words its own
+ * errors); an option without a short form returns 256 + its index. */
+static void getopt_tables(struct option *longs, char *shorts)
 {
-    size_t n = strlen(name);
-    if (strncmp(argv[*i], name, n) != 0)
-        return 0;
-    if (argv[*i][n] == '=') {
-        *value = argv[*i] + n + 1;
-        return 1;
-    }
-    if (argv[*i][n] != '\0')
-        return 0;
-    if (*i + 1 >= argc)
-        return -1;
-    *value = argv[++*i];
-    return 1;
-}
-
-static int parse_flag(const char *arg, options *o)
-{
-    if (strcmp(arg, "--headless") == 0)
-        o->headless = 1;
-    else if (strcmp(arg, "--quiet") == 0)
-        o->quiet = 1;
-    else if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0)
-        o->help = 1;
-    else if (strcmp(arg, "--version") == 0)
-        o->version = 1;
-    else
-        return 0;
-    return 1;
-}
-
-/* One argument (or an option and its value). */
-static io_status parse_one(int argc, char **argv, int *i, options *o, io_error *e)
-{
-    static const char *const with_value[] = { "--until", "--csv", "--set", "--frames",
-                                              "--movie", "--size", "--max-output" };
-    const char *v = NULL;
-    if (parse_flag(argv[*i], o))
-        return IO_OK;
-    static const char *const hook_names[] = { "--vtk", "--vtk-every", "--checkpoint",
-                                              "--checkpoint-every", "--resume" };
-    const char **hook_values[] = { &o->hooks.vtk_dir, &o->hooks.vtk_every, &o->hooks.checkpoint,
-                                   &o->hooks.checkpoint_every, &o->hooks.resume };
-    for (int k = 0; k < 5; k++) {
-        int m = option_value(argc, argv, i, hook_names[k], &v);
-        if (m < 0)
-            return usage_error(e, "%s needs a value", hook_names[k]);
-        if (m > 0) {
-            *hook_values[k] = v;
-            return IO_OK;
+    *shorts++ = ':';
+    for (int i = 0; i < N_OPTIONS; i++) {
+        const option_desc *d = &OPTIONS[i];
+        longs[i] = (struct option){ d->name, d->arg ? required_argument : no_argument, NULL,
+                                    d->short_name ? d->short_name : 256 + i };
+        if (d->short_name) {
+            *shorts++ = d->short_name;
+            if (d->arg)
+                *shorts++ = ':';
         }
     }
-    for (int k = 0; k < 7; k++) {
-        int m = option_value(argc, argv, i, with_value[k], &v);
-        if (m < 0)
-            return usage_error(e, "%s needs a value", with_value[k]);
-        if (m == 0)
-            continue;
-        if (k == 0)
-            o->until = v;
-        else if (k == 1)
-            o->csv = v;
-        else if (k == 2)
-            o->sets[o->n_sets++] = v;
-        else if (k == 3)
-            o->frames = v;
-        else if (k == 4)
-            o->movie = v;
-        else if (k == 5)
-            o->size = v;
-        else
-            o->max_output = v;
-        return IO_OK;
-    }
-    if (argv[*i][0] == '-' && argv[*i][1] != '\0')
-        return usage_error(e, "unknown option '%s'", argv[*i]);
-    if (o->preset)
-        return usage_error(e, "more than one preset given ('%s' and '%s')", o->preset, argv[*i]);
-    o->preset = argv[*i];
-    return IO_OK;
+    longs[N_OPTIONS] = (struct option){ 0 };
+    *shorts = '\0';
+}
+
+/* The option getopt_long returned as c, or NULL. */
+static const option_desc *option_of(int c)
+{
+    for (int i = 0; i < N_OPTIONS; i++)
+        if (c == (OPTIONS[i].short_name ? OPTIONS[i].short_name : 256 + i))
+            return &OPTIONS[i];
+    return NULL;
+}
+
+/* getopt_long's '?' (arg: the argument it stopped at) as a usage error. */
+static io_status bad_option(const char *arg, int optopt_value, io_error *e)
+{
+    const option_desc *d = optopt_value ? option_of(optopt_value) : NULL;
+    if (d)  /* a known option: a flag given a value */
+        return usage_error(e, "--%s takes no value", d->name);
+    if (optopt_value)
+        return usage_error(e, "unknown option '-%c'", optopt_value);
+    size_t n = strcspn(arg + 2, "="), matches = 0;
+    for (int i = 0; i < N_OPTIONS; i++)
+        matches += strncmp(OPTIONS[i].name, arg + 2, n) == 0;
+    if (matches > 1)
+        return usage_error(e, "ambiguous option '%s'", arg);
+    return usage_error(e, "unknown option '%s'", arg);
+}
+
+static void set_option(const option_desc *d, const char *value, options *o)
+{
+    *(const char **)((char *)o + d->field) = d->arg ? value : d->name;
+    if (d->field == offsetof(options, set))
+        o->sets[o->n_sets++] = value;
 }
 
 static io_status parse_args(int argc, char **argv, options *o, io_error *e)
 {
-    for (int i = 1; i < argc; i++) {
-        io_status st = parse_one(argc, argv, &i, o, e);
-        if (st != IO_OK)
-            return st;
+    struct option longs[N_OPTIONS + 1];
+    char shorts[2 + 2 * N_OPTIONS];
+    getopt_tables(longs, shorts);
+    opterr = 0;
+    for (int c; (c = getopt_long(argc, argv, shorts, longs, NULL)) != -1;) {
+        if (c == '?')
+            return bad_option(argv[optind - 1], optopt, e);
+        const option_desc *d = option_of(c == ':' ? optopt : c);
+        if (c == ':')
+            return usage_error(e, "--%s needs a value", d->name);
+        set_option(d, optarg, o);
+    }
+    for (int i = optind; i < argc; i++) {
+        if (o->preset)
+            return usage_error(e, "more than one preset given ('%s' and '%s')", o->preset,
+                               argv[i]);
+        o->preset = argv[i];
     }
     if (o->help || o->version)
         return IO_OK;
@@ -504,18 +601,21 @@ static io_status close_render(job *j, io_error *e)
  * with its encoder for --movie. */
 static io_status check_paths(const options *o, io_error *e)
 {
-    const char *ck = o->hooks.checkpoint ? o->hooks.checkpoint : o->hooks.resume;
+    const char *ck = o->checkpoint ? o->checkpoint : o->resume;
     const out_path paths[] = {
         { "preset", o->preset, OUT_INPUT, 0 },
-        { "--resume", o->hooks.resume, OUT_INPUT, 1 },
+        { "--resume", o->resume, OUT_INPUT, 1 },
         { "--csv", o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL, OUT_FILE, 0 },
+        { "--profiles", o->profiles, OUT_FILE, 0 },
         { "--checkpoint", ck, OUT_REPLACED, 1 },
         { "--movie", o->movie, OUT_FILE, 0 },
         { "--frames", o->frames, OUT_DIR, 0 },
-        { "--vtk", o->hooks.vtk_dir, OUT_DIR, 0 },
+        { "--vtk", o->vtk_dir, OUT_DIR, 0 },
     };
     io_error perr;
     gel_error gerr;
+    if (o->profiles && strcmp(o->profiles, "-") == 0)
+        return usage_error(e, "--profiles -: want a file name (standard output is --csv's)");
     io_status st = out_paths_check(paths, sizeof paths / sizeof paths[0], &perr);
     if (st != IO_OK)  /* "--csv PATH: why", like a preset's "FILE:LINE: why" */
         return io_fail(e, st, "%s", perr.msg);
@@ -543,26 +643,25 @@ static int parse_bytes(const char *text, double *v)
     return errno == 0 && end != text && isfinite(x) && x > 0;
 }
 
-/* "N" of --vtk-every, 1 if absent (run_hooks refuses bad text later). */
-static double vtk_every(const options *o)
-{
-    double n = o->hooks.vtk_every ? atof(o->hooks.vtk_every) : 1;
-    return n >= 1 ? n : 1;
-}
-
-/* Bytes the run would write: CSV rows, PNG frames (~1 byte a pixel), VTK files (base64
- * doubles) and the gel.pvd rewritten after each (~80 bytes an entry). */
-static double output_bytes(const options *o, const gel_sim *s, char *what, size_t size)
+/* Bytes the run would write: CSV rows, profiles, PNG frames (~1 byte a pixel), VTK files
+ * (Float32, compressed: counted uncompressed, an upper bound) and the gel.pvd rewritten
+ * after each (~80 bytes an entry). */
+static double output_bytes(const options *o, const run_hooks_opts *ho, const gel_sim *s,
+                           char *what, size_t size)
 {
     const gel_config *c = gel_sim_config(s);
     double rows = floor(c->run.t_end / c->run.output_dt) + 2, bytes = 0;
     double frames = o->frames ? floor(c->run.t_end / c->render.frame_every) + 2 : 0;
-    double vtk = o->hooks.vtk_dir ? rows / vtk_every(o) + 1 : 0;
+    double vtk = o->vtk_dir ? rows / (double)run_hooks_vtk_every(ho, c) + 1 : 0;
     gel_fields f;
     gel_error gerr;
     if (vtk > 0 && gel_sim_fields(s, &f, &gerr) == GEL_OK) {
-        double points = (f.nx == 1 ? 2.0 : f.nx) * f.z.n;
-        bytes += vtk * (points * (f.chem->n + 6) * 8 * 4 / 3 + 2000) + 40 * vtk * vtk;
+        double points = (f.nx + 1.0) * (f.z.n + 3);
+        bytes += vtk * (points * (f.chem->n + 10) * 4 + 4000) + 40 * vtk * vtk;
+        gel_fields_free(&f);
+    }
+    if (o->profiles && gel_sim_fields(s, &f, &gerr) == GEL_OK) {  /* ~110 bytes a line */
+        bytes += rows * 110 * (f.nx > 1 ? f.nx : f.z.n);
         gel_fields_free(&f);
     }
     bytes += (o->csv ? rows * 150 : 0) + frames * c->render.width * c->render.height;
@@ -571,14 +670,15 @@ static double output_bytes(const options *o, const gel_sim *s, char *what, size_
     return bytes;
 }
 
-static io_status check_volume(const options *o, const gel_sim *s, io_error *e)
+static io_status check_volume(const options *o, const run_hooks_opts *ho, const gel_sim *s,
+                              io_error *e)
 {
     double limit = DEFAULT_MAX_OUTPUT;
     char what[160];
     if (o->max_output && !parse_bytes(o->max_output, &limit))
         return usage_error(e, "--max-output %s: want a size in bytes, e.g. 4e9 or 20G",
                            o->max_output);
-    double bytes = output_bytes(o, s, what, sizeof what);
+    double bytes = output_bytes(o, ho, s, what, sizeof what);
     if (bytes <= limit)
         return IO_OK;
     return io_fail(e, IO_EINPUT, "gelview: the run would write about %.3g GB (%s), more than "
@@ -590,16 +690,17 @@ static io_status check_volume(const options *o, const gel_sim *s, io_error *e)
 static io_status run_job(const options *o, const preset *p, io_error *e)
 {
     job j = { .o = o, .wall0 = wall_seconds() };
+    run_hooks_opts ho = { .vtk_dir = o->vtk_dir, .vtk_every = o->vtk_every,
+                          .checkpoint = o->checkpoint, .checkpoint_every = o->checkpoint_every,
+                          .resume = o->resume, .csv = o->csv, .profiles = o->profiles };
     io_status st = check_paths(o, e);
     if (st == IO_OK)
         st = run_sim_create(p, "gelview: ", &j.s, e); /* before any output file */
-    if (st == IO_OK && (st = check_volume(o, j.s, e)))
+    if (st == IO_OK && (st = check_volume(o, &ho, j.s, e)))
         gel_sim_free(&j.s);
     if (st != IO_OK)
         return st;
     io_error herr;
-    run_hooks_opts ho = o->hooks;
-    ho.csv = o->csv;
     if ((st = run_hooks_open(&ho, p, j.s, &j.hooks, &herr)))
         adopt(e, st, &herr);
     else
@@ -642,7 +743,9 @@ static io_status run_panel(const options *o, const preset *p, io_error *e)
 {
     tui_opts t = { .render = panel_render, .render_ctx = (void *)o, .csv = o->csv };
     io_error terr;
-    if (o->hooks.vtk_dir || o->hooks.checkpoint || o->hooks.resume)
+    if (o->profiles)
+        return usage_error(e, "--profiles needs --headless (the control panel writes no files)");
+    if (o->vtk_dir || o->checkpoint || o->resume)
         return usage_error(e, "--vtk, --checkpoint and --resume need --headless");
     io_status st = tui_run(p, &t, &terr);
     return st == IO_OK ? IO_OK : adopt(e, st, &terr);
@@ -669,6 +772,16 @@ static io_status run(const options *o, preset *p, io_error *e)
     return o->headless ? run_job(o, p, e) : run_panel(o, p, e);
 }
 
+/* Whether msg starts with "gelview: " or a preset file's "FILE:LINE: "; every other message
+ * (an option's blame, "--set KEY=VALUE: why") gets "gelview: " when printed. */
+static int has_prefix(const char *msg)
+{
+    const char *colon = strchr(msg, ':');
+    size_t digits = colon ? strspn(colon + 1, "0123456789") : 0;
+    return strncmp(msg, "gelview: ", 9) == 0 ||
+           (digits > 0 && strncmp(colon + 1 + digits, ": ", 2) == 0);
+}
+
 int main(int argc, char **argv)
 {
     options o = { .sets = calloc((size_t)argc, sizeof(const char *)) };
@@ -683,7 +796,7 @@ int main(int argc, char **argv)
     else if (st == IO_OK)
         st = run(&o, p, &e);
     if (st != IO_OK)
-        fprintf(stderr, "%s\n", e.msg);
+        fprintf(stderr, "%s%s\n", has_prefix(e.msg) ? "" : "gelview: ", e.msg);
     free(p);
     free(o.sets);
     return exit_code(st);

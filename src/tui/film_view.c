@@ -41,16 +41,6 @@ static int film_alloc(tui_film *f, int nx, int nz)
     return ok ? 0 : -1;
 }
 
-/* The flow at the face z = 1, interpolated between the cell centres on either side. */
-static double interface_flow(const gel_fields *g, int ix)
-{
-    int ng = g->z.n_gel, nx = g->nx;
-    if (ng >= g->z.n)
-        return g->vz[(size_t)(ng - 1) * nx + ix];
-    double zg = g->z.center[ng - 1], zs = g->z.center[ng], w = (1.0 - zg) / (zs - zg);
-    return (1 - w) * g->vz[(size_t)(ng - 1) * nx + ix] + w * g->vz[(size_t)ng * nx + ix];
-}
-
 static void fill(tui_film *f, const gel_fields *g, const int sp[TUI_PROFILES])
 {
     int nx = g->nx, nz = g->z.n_gel;
@@ -61,7 +51,7 @@ static void fill(tui_film *f, const gel_fields *g, const int sp[TUI_PROFILES])
             cu += g->z.width[iz] * b[(size_t)iz * nx + ix];
         f->h[ix] = 1.0 + g->uz[(size_t)nz * nx + ix];
         f->cu[ix] = cu;
-        f->flow[ix] = interface_flow(g, ix);
+        f->flow[ix] = g->vz_top[ix];
     }
     memcpy(f->b, b, sizeof(double) * (size_t)nx * nz);
     memcpy(f->zc, g->z.center, sizeof(double) * (size_t)nz);

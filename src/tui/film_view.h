@@ -17,7 +17,7 @@ typedef struct {
     double t;
     double *h;       /* nx: 1 + u_z at the gel's top */
     double *cu;      /* nx: integral of b over the gel's depth */
-    double *flow;    /* nx: lab-frame vertical fluid velocity at z = 1 (U0; > 0 upward) */
+    double *flow;    /* nx: lab-frame vertical fluid velocity at z = 1 (vz_top: U0, > 0 out of the gel) */
     double *b;       /* nz * nx, row-major in z from the bottom: b in the gel */
     double *prof[TUI_PROFILES];  /* nz each, at x = Lambda / 2: b, beta, c, a */
     double *zc;      /* nz: gel cell centres (reference coordinates, 0..1) */
