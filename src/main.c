@@ -737,14 +737,13 @@ static int panel_render(void *ctx, const gel_sim *sim, const char *path, char *m
     return -1;
 }
 
-/* On a terminal, without --headless: the control panel (src/tui); --csv records its runs.
- * (--profiles: the hook is tui_opts and src/tui/record.h.) */
+/* On a terminal, without --headless: the control panel (src/tui); --csv and --profiles
+ * record its runs. */
 static io_status run_panel(const options *o, const preset *p, io_error *e)
 {
-    tui_opts t = { .render = panel_render, .render_ctx = (void *)o, .csv = o->csv };
+    tui_opts t = { .render = panel_render, .render_ctx = (void *)o, .csv = o->csv,
+                   .profiles = o->profiles };
     io_error terr;
-    if (o->profiles)
-        return usage_error(e, "--profiles needs --headless (the control panel writes no files)");
     if (o->vtk_dir || o->checkpoint || o->resume)
         return usage_error(e, "--vtk, --checkpoint and --resume need --headless");
     io_status st = tui_run(p, &t, &terr);

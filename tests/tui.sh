@@ -517,10 +517,10 @@ check_compare() {
     quit_clean
 }
 
-# --csv with the panel: the run it shows, a live change and the restart marked by comment
-# lines; each run's rows are the headless run's with the same values.
+# --csv and --profiles with the panel: the run it shows, a live change and the restart marked
+# by comment lines; the second run's rows are the headless run's with the same values.
 check_csv() {
-    start --csv "$work/panel.csv"
+    start --csv "$work/panel.csv" --profiles "$work/panel_prof.csv"
     keys Space
     keys j j +
     expect 'model.nu = [0-9.]+ .* applied from t = 0'
@@ -539,6 +539,12 @@ check_csv() {
     tail -n +2 "$work/ref.csv" | cmp -s - "$work/run2.csv" ||
         fail "run 2's rows differ from the headless run with model.nu = 247.5"
     [ "$(head -1 "$csv")" = "$(head -1 "$work/ref.csv")" ] || fail "header differs from the headless one"
+    local prof=$work/panel_prof.csv
+    [ "$(grep -c '^# ' "$prof")" -eq 2 ] || fail "the profiles do not mark the live change and the restart"
+    "$gelview" --headless "$preset" --quiet --profiles "$work/ref_prof.csv" --set model.nu=247.5
+    sed -n '/^# run 2/,$p' "$prof" | tail -n +2 > "$work/run2_prof.csv"
+    tail -n +2 "$work/ref_prof.csv" | cmp -s - "$work/run2_prof.csv" ||
+        fail "run 2's profiles differ from the headless run's with model.nu = 247.5"
 }
 
 case $case in

@@ -230,6 +230,11 @@ io_status profiles_write(profiles *p, const gel_fields *f, io_error *err)
     return csv_write_whole(p->f, p->path, p->buf, p->len, err);
 }
 
+io_status profiles_comment(profiles *p, const char *text, io_error *err)
+{
+    return csv_write_comment(p->f, p->path, text, err);
+}
+
 io_status profiles_close(profiles **pp, io_error *err)
 {
     profiles *p = *pp;

@@ -38,6 +38,9 @@ io_status profiles_open(const char *path, int dimension, double keep_until, prof
 /* One output: every point of the snapshot f (of the dimension opened with). */
 io_status profiles_write(profiles *p, const gel_fields *f, io_error *err);
 
+/* A comment line "# text" (one line), as the control panel marks its restarts (csv.h). */
+io_status profiles_comment(profiles *p, const char *text, io_error *err);
+
 /* Closes the file (NULL is fine); IO_EFAIL if closing fails. */
 io_status profiles_close(profiles **p, io_error *err);
 

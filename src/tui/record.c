@@ -5,37 +5,60 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "csv.h"
+#include "profiles.h"
 
 struct tui_record {
-    FILE *f;
+    FILE *f;           /* --csv (NULL: none) */
     char name[1024];
+    profiles *prof;    /* --profiles (NULL: none) */
     int run;
 };
 
-io_status tui_record_open(const char *path, tui_record **out, io_error *err)
+static io_status open_csv(tui_record *r, const char *path, io_error *err)
+{
+    io_error werr;
+    snprintf(r->name, sizeof r->name, "%s", path);
+    if (!(r->f = fopen(path, "w")))
+        return io_fail(err, IO_EINPUT, "--csv %s: cannot create it: %s", path, strerror(errno));
+    if (csv_write_header(r->f, path, &werr))
+        return io_fail(err, IO_EINPUT, "--csv %s: %s", path, werr.msg);
+    return IO_OK;
+}
+
+static io_status open_profiles(tui_record *r, const char *path, int dimension, io_error *err)
+{
+    io_error perr;
+    if (profiles_open(path, dimension, -1, &r->prof, &perr) != IO_OK)
+        return io_fail(err, IO_EINPUT, "--profiles %s: %s", path, perr.msg);
+    return IO_OK;
+}
+
+io_status tui_record_open(const char *csv, const char *profiles, int dimension,
+                          tui_record **out, io_error *err)
 {
     *out = NULL;
-    if (strcmp(path, "-") == 0)
-        return io_fail(err, IO_EINPUT, "--csv -: the control panel owns the terminal; give a "
-                       "file, or use --headless for standard output");
+    const char *dash = csv && strcmp(csv, "-") == 0 ? "--csv" :
+                       profiles && strcmp(profiles, "-") == 0 ? "--profiles" : NULL;
+    if (dash)
+        return io_fail(err, IO_EINPUT, "%s -: the control panel owns the terminal; give a "
+                       "file, or use --headless for standard output", dash);
     tui_record *r = calloc(1, sizeof *r);
     if (!r)
         return io_fail(err, IO_EFAIL, "out of memory");
-    snprintf(r->name, sizeof r->name, "%s", path);
     r->run = 1;
-    io_error werr;
-    if (!(r->f = fopen(path, "w"))) {
-        io_fail(err, IO_EINPUT, "--csv %s: cannot create it: %s", path, strerror(errno));
-        free(r);
-        return IO_EINPUT;
-    }
-    if (csv_write_header(r->f, path, &werr)) {
-        io_fail(err, IO_EINPUT, "--csv %s: %s", path, werr.msg);
-        fclose(r->f);
-        free(r);
-        return IO_EINPUT;
+    io_status st = csv ? open_csv(r, csv, err) : IO_OK;
+    if (st == IO_OK && profiles)
+        st = open_profiles(r, profiles, dimension, err);
+    if (st != IO_OK) {  /* bad input leaves no file behind, as in the headless run */
+        char ignored[8];
+        int made = r->f != NULL;
+        tui_record_close(&r, ignored, sizeof ignored);
+        if (made)
+            unlink(csv);
+        return st;
     }
     *out = r;
     return IO_OK;
@@ -47,20 +70,38 @@ static int failed(const io_error *e, char *msg, size_t size)
     return -1;
 }
 
+static int profiles_row(tui_record *r, const gel_sim *s, char *msg, size_t size)
+{
+    gel_fields f;
+    gel_error gerr;
+    io_error e;
+    if (gel_sim_fields(s, &f, &gerr) != GEL_OK) {
+        snprintf(msg, size, "--profiles: %s", gerr.msg);
+        return -1;
+    }
+    io_status st = profiles_write(r->prof, &f, &e);
+    gel_fields_free(&f);
+    return st == IO_OK ? 0 : failed(&e, msg, size);
+}
+
 int tui_record_row(tui_record *r, const gel_sim *s, char *msg, size_t size)
 {
     gel_outputs out;
     io_error e;
     gel_sim_outputs(s, &out);
-    if (csv_write_row(r->f, r->name, &out, gel_sim_stats(s), &e))
+    if (r->f && csv_write_row(r->f, r->name, &out, gel_sim_stats(s), &e))
         return failed(&e, msg, size);
-    return 0;
+    return r->prof ? profiles_row(r, s, msg, size) : 0;
 }
 
 int tui_record_comment(tui_record *r, const char *text, char *msg, size_t size)
 {
     io_error e;
-    return csv_write_comment(r->f, r->name, text, &e) ? failed(&e, msg, size) : 0;
+    if (r->f && csv_write_comment(r->f, r->name, text, &e))
+        return failed(&e, msg, size);
+    if (r->prof && profiles_comment(r->prof, text, &e))
+        return failed(&e, msg, size);
+    return 0;
 }
 
 /* ", key=value" for every table key whose value differs between a and b. */
@@ -91,12 +132,15 @@ int tui_record_close(tui_record **pr, char *msg, size_t size)
 {
     tui_record *r = *pr;
     int rc = 0;
+    io_error e;
     if (!r)
         return 0;
-    if (fclose(r->f) != 0) {
+    if (r->f && fclose(r->f) != 0) {
         snprintf(msg, size, "cannot write %s: %s", r->name, strerror(errno));
         rc = -1;
     }
+    if (profiles_close(&r->prof, &e) != IO_OK && rc == 0)
+        rc = failed(&e, msg, size);
     free(r);
     *pr = NULL;
     return rc;

@@ -1,12 +1,11 @@
-/* --csv FILE with the panel: the time series of the run the panel shows, restarts included.
- * The header and rows are the headless run's (csv.h); each restart and each live change is
- * marked by a comment line before the rows it concerns:
+/* --csv FILE and --profiles FILE with the panel: the run the panel shows, restarts included.
+ * The header and rows are the headless run's (csv.h, profiles.h); each restart and each live
+ * change is marked in both files by a comment line before the rows it concerns:
  *     # t = 0.31: model.nu = 247.5 pbar applied live
  *     # run 2: restarted from t = 0 with the preset's values but model.nu=247.5
  * so a reader that skips comments (pandas: comment='#') sees every run, and t going back to
- * 0 starts the next one. Written on the solver thread, a whole line per write (csv.h).
- * Other per-row outputs (--profiles) belong here too: open them in tui_record_open and write
- * their rows in tui_record_row. */
+ * 0 starts the next one. Written on the solver thread, a whole line (an output's lines) per
+ * write (csv.h). */
 #ifndef TUI_RECORD_H
 #define TUI_RECORD_H
 
@@ -17,10 +16,12 @@
 
 typedef struct tui_record tui_record;
 
-/* Creates path and writes the header; IO_EINPUT with "--csv PATH: reason" if it cannot.
- * path "-" is refused: standard output is the panel's terminal. */
-io_status tui_record_open(const char *path, tui_record **out, io_error *err);
-/* One row of s's current outputs. Returns 0, or -1 with the reason in msg. */
+/* Creates the files given (csv, profiles: paths or NULL, at least one) with their headers,
+ * for a run of the given dimension; IO_EINPUT with "--csv PATH: reason" if one cannot be
+ * created. "-" is refused: standard output is the panel's terminal. */
+io_status tui_record_open(const char *csv, const char *profiles, int dimension,
+                          tui_record **out, io_error *err);
+/* One row of s's current outputs (and its profiles). Returns 0, or -1 with the reason in msg. */
 int tui_record_row(tui_record *r, const gel_sim *s, char *msg, size_t size);
 /* A comment line; returns 0 or -1 with the reason in msg. */
 int tui_record_comment(tui_record *r, const char *text, char *msg, size_t size);
@@ -29,7 +30,7 @@ int tui_record_comment(tui_record *r, const char *text, char *msg, size_t size);
  * Returns 0 or -1 with the reason in msg. */
 int tui_record_restart(tui_record *r, const gel_config *preset, const gel_config *cfg,
                        char *msg, size_t size);
-/* Closes the file; -1 with the reason in msg if the last writes failed. */
+/* Closes the files; -1 with the reason in msg if the last writes failed. */
 int tui_record_close(tui_record **r, char *msg, size_t size);
 
 #endif

@@ -221,7 +221,8 @@ io_status tui_run(const preset *p, const tui_opts *opts, io_error *err)
     gel_sim *sim = NULL;
     tui_record *rec = NULL;
     io_status st = run_sim_create(p, "", &sim, err); /* before the terminal is taken */
-    if (st == IO_OK && opts->csv && (st = tui_record_open(opts->csv, &rec, err)) != IO_OK)
+    if (st == IO_OK && (opts->csv || opts->profiles) &&
+        (st = tui_record_open(opts->csv, opts->profiles, gel_sim_dimension(sim), &rec, err)))
         gel_sim_free(&sim);
     if (st != IO_OK)
         return st;

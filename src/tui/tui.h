@@ -19,6 +19,7 @@ typedef struct {
     tui_render_fn render;  /* NULL: 'p' says rendering is not available yet */
     void *render_ctx;
     const char *csv;       /* --csv FILE: the run the panel shows, restarts marked (record.h) */
+    const char *profiles;  /* --profiles FILE: the same for the spatial profiles */
 } tui_opts;
 
 /* Opens the panel on the terminal for the configuration in p (already checked), runs until
