@@ -192,7 +192,6 @@ static void app_init(tui_app *a, const preset *p, const tui_opts *opts, int utf8
     tui_say(a, TUI_NOTE_INFO, "? shows the keys; + and - nudge the selected parameter");
 }
 
-/* After the terminal is given back: a CSV that could not be written in full is an error. */
 /* The solver thread (which owns sim once started) and the panel's buffers. */
 static void app_free(tui_app *a, gel_sim *sim)
 {
@@ -208,6 +207,7 @@ static void app_free(tui_app *a, gel_sim *sim)
     free(a);
 }
 
+/* After the terminal is given back: a file that could not be written in full is an error. */
 static io_status close_record(tui_record **rec, io_status st, io_error *err)
 {
     char msg[TUI_NOTE_MAX];

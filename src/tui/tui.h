@@ -1,6 +1,8 @@
 /* The ncurses control panel: runs a simulation behind a live view (status, parameters, plots
- * of h(t) and the bound copper) and lets the user pause, step, tweak parameters, restart,
- * write presets and render frames. One entry point; main.c calls it on a terminal. */
+ * of h(t) and the bound copper; the 2D film's h(x), interface flow and b(x, z), or the 1D
+ * column's profiles) and lets the user pause, step, tweak parameters, restart and compare,
+ * write presets and render frames, and record its runs (--csv, --profiles). One entry point;
+ * main.c calls it on a terminal. */
 #ifndef TUI_H
 #define TUI_H
 
