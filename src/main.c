@@ -49,7 +49,8 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
     X(until, "until", 'u', "T", "end the run at time T (tau), overriding run.t_end") \
     X(csv, "csv", 'c', "FILE", \
         "write the time series to FILE ('-': standard output), one row per run.output_dt " \
-        "from t = 0, flushed as it is produced") \
+        "from t = 0, flushed as it is produced; with the panel (a file): the runs it shows, " \
+        "each restart and live change marked by a '# ...' line") \
     X(set, "set", 's', "KEY=VALUE", "override a preset key (repeatable, applied in order)") \
     X(frames, "frames", 'f', "DIR", \
         "render a frame every render.frame_every to DIR/frame_00000.png, ... (a 1D preset gives " \
@@ -736,15 +737,13 @@ static int panel_render(void *ctx, const gel_sim *sim, const char *path, char *m
     return -1;
 }
 
-/* On a terminal, without --headless: the control panel (src/tui), which writes no CSV. */
+/* On a terminal, without --headless: the control panel (src/tui); --csv and --profiles
+ * record its runs. */
 static io_status run_panel(const options *o, const preset *p, io_error *e)
 {
-    tui_opts t = { .render = panel_render, .render_ctx = (void *)o };
+    tui_opts t = { .render = panel_render, .render_ctx = (void *)o, .csv = o->csv,
+                   .profiles = o->profiles };
     io_error terr;
-    if (o->csv)
-        return usage_error(e, "--csv needs --headless (the control panel writes no CSV)");
-    if (o->profiles)
-        return usage_error(e, "--profiles needs --headless (the control panel writes no files)");
     if (o->vtk_dir || o->checkpoint || o->resume)
         return usage_error(e, "--vtk, --checkpoint and --resume need --headless");
     io_status st = tui_run(p, &t, &terr);
