@@ -73,7 +73,10 @@ start() {
         exit 1
     }
     wait_for "tui-test" 10 || fail "no shell prompt"
-    keys "env $run_env '$gelview' '$preset' $*; echo \"EXIT=\$?\"" Enter
+    # A short command line: a long one wraps, and after a resize (fit80, small) the restored
+    # screen puts EXIT= in the middle of the wrapped line.
+    printf '%s\n' "exec env $run_env '$gelview' '$preset' $*" > "$work/run"
+    keys "bash ./run; echo \"EXIT=\$?\"" Enter
     wait_for 'ESDIRK3\(2\)|^EXIT=' 15 && ! screen | grep -q '^EXIT=' ||
         { fail "the panel did not open"; exit 1; }
 }
