@@ -19,6 +19,7 @@
 #include "out_paths.h"
 #include "output_table.h"
 #include "sim.h"
+#include "summary.h"
 #include "preset.h"
 #include "render_load.h"
 #include "run_hooks.h"
@@ -42,6 +43,7 @@ typedef struct {
     const char *movie;      /* --movie FILE: an ffmpeg movie (NULL: none) */
     const char *size;       /* --size WxH: overrides render.width and render.height */
     const char *max_output; /* --max-output BYTES (NULL: DEFAULT_MAX_OUTPUT) */
+    const char *summary;    /* --summary FILE: the derived quantities as JSON (NULL: none) */
     run_hooks_opts hooks;   /* --vtk, --vtk-every, --checkpoint, --checkpoint-every, --resume */
     int n_sets;
 } options;
@@ -149,6 +151,8 @@ static void print_help(FILE *f)
           "                   may differ), appending to the CSV it was writing\n"
           "  --max-output SIZE  refuse a run whose CSV, frames and VTK files would exceed SIZE\n"
           "                   bytes (estimated before the run; default 4G; k, M, G, T suffixes)\n"
+          "  --summary FILE   write the derived quantities (peak, time scales, hysteresis work,\n"
+          "                   strain rates; 2D: flow reversal, fronts) to FILE as JSON\n"
           "  --quiet          print no progress and no summary (errors are still printed)\n"
           "  --help           print this help and exit\n"
           "  --version        print the version and exit\n"
@@ -206,7 +210,7 @@ static int parse_flag(const char *arg, options *o)
 static io_status parse_one(int argc, char **argv, int *i, options *o, io_error *e)
 {
     static const char *const with_value[] = { "--until", "--csv", "--set", "--frames",
-                                              "--movie", "--size", "--max-output" };
+                                              "--movie", "--size", "--max-output", "--summary" };
     const char *v = NULL;
     if (parse_flag(argv[*i], o))
         return IO_OK;
@@ -223,7 +227,7 @@ static io_status parse_one(int argc, char **argv, int *i, options *o, io_error *
             return IO_OK;
         }
     }
-    for (int k = 0; k < 7; k++) {
+    for (int k = 0; k < 8; k++) {
         int m = option_value(argc, argv, i, with_value[k], &v);
         if (m < 0)
             return usage_error(e, "%s needs a value", with_value[k]);
@@ -241,8 +245,10 @@ static io_status parse_one(int argc, char **argv, int *i, options *o, io_error *
             o->movie = v;
         else if (k == 5)
             o->size = v;
-        else
+        else if (k == 6)
             o->max_output = v;
+        else
+            o->summary = v;
         return IO_OK;
     }
     if (argv[*i][0] == '-' && argv[*i][1] != '\0')
@@ -317,7 +323,8 @@ typedef struct {
     render_job *render;   /* --frames / --movie (NULL: none) */
     const gv_render_api *rapi; /* the loaded renderer module, when rendering */
     run_hooks *hooks;     /* --vtk, --checkpoint, --resume */
-    double peak_h, peak_t, h0, last_h;
+    gel_derived *derived; /* the derived quantities, tracked unless resumed */
+    double last_h;
     long rows;
     double wall0, last_progress;
 } job;
@@ -346,12 +353,7 @@ static io_status write_row(job *j, io_error *e)
 {
     gel_outputs out;
     gel_sim_outputs(j->s, &out);
-    if (j->rows == 0 || out.h > j->peak_h) {
-        j->peak_h = out.h;
-        j->peak_t = out.t;
-    }
-    if (j->rows++ == 0)
-        j->h0 = out.h;
+    j->rows++;
     j->last_h = out.h;
     io_error werr;
     io_status st = j->csv ? csv_write_row(j->csv, j->o->csv, &out, gel_sim_stats(j->s), &werr)
@@ -382,8 +384,41 @@ static void print_summary(const job *j)
     fprintf(j->report, "gelview: %s: t = %g reached, %ld output rows, %ld steps (%ld rejected), "
             "%.2f s wall\n", j->o->preset, gel_sim_time(j->s), j->rows, st->steps, st->rejected,
             wall_seconds() - j->wall0);
-    fprintf(j->report, "  h(0) = %.6f   final h = %.6f   peak h = %.6f at t = %g\n", j->h0,
-            j->last_h, j->peak_h, j->peak_t);
+    if (!j->derived)
+        return;
+    derived_result r;
+    char text[1024];
+    gel_derived_result(j->derived, &r);
+    summary_text(&r, text, sizeof text);
+    fputs(text, j->report);
+}
+
+/* The derived quantities from t = 0 (a resumed run has not seen its start). */
+static io_status track(job *j, io_error *e)
+{
+    gel_error gerr;
+    if (run_hooks_resumed(j->hooks))
+        return IO_OK;
+    if (gel_derived_create(gel_sim_config(j->s), &j->derived, &gerr) == GEL_OK &&
+        gel_sim_track(j->s, j->derived, &gerr) == GEL_OK)
+        return IO_OK;
+    return io_from_gel(e, IO_EFAIL, &gerr);
+}
+
+static io_status write_summary(job *j, io_error *e)
+{
+    if (!j->o->summary || !j->derived)
+        return IO_OK;
+    derived_result r;
+    gel_derived_result(j->derived, &r);
+    FILE *f = fopen(j->o->summary, "w");
+    if (!f)
+        return io_fail(e, IO_EFAIL, "gelview: cannot create %s: %s", j->o->summary, strerror(errno));
+    io_error werr;
+    io_status st = summary_write_json(f, j->o->summary, j->o->preset, &r, &werr);
+    if (fclose(f) != 0 && st == IO_OK)
+        return io_fail(e, IO_EFAIL, "gelview: cannot write %s: %s", j->o->summary, strerror(errno));
+    return st == IO_OK ? IO_OK : adopt(e, st, &werr);
 }
 
 /* To the next output time; the render job stops at frame times on the way. */
@@ -437,7 +472,7 @@ static io_status run_loop(job *j, io_error *e)
     }
     show_progress(j, gel_sim_time(j->s), r->t_end, 1);
     print_summary(j);
-    return IO_OK;
+    return write_summary(j, e);
 }
 
 /* Opens the CSV ("-": standard output) and writes its header; a failure is bad input (the
@@ -510,6 +545,7 @@ static io_status check_paths(const options *o, io_error *e)
         { "--csv", o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL, OUT_FILE, 0 },
         { "--checkpoint", ck, OUT_REPLACED, 1 },
         { "--movie", o->movie, OUT_FILE, 0 },
+        { "--summary", o->summary, OUT_FILE, 0 },
         { "--frames", o->frames, OUT_DIR, 0 },
         { "--vtk", o->hooks.vtk_dir, OUT_DIR, 0 },
     };
@@ -589,6 +625,8 @@ static io_status check_volume(const options *o, const gel_sim *s, io_error *e)
 static io_status run_job(const options *o, const preset *p, io_error *e)
 {
     job j = { .o = o, .wall0 = wall_seconds() };
+    if (o->summary && o->hooks.resume)  /* its quantities need the run from t = 0 */
+        return usage_error(e, "--summary cannot be used with --resume");
     io_status st = check_paths(o, e);
     if (st == IO_OK)
         st = run_sim_create(p, "gelview: ", &j.s, e); /* before any output file */
@@ -610,12 +648,15 @@ static io_status run_job(const options *o, const preset *p, io_error *e)
         st = IO_EINPUT;
     j.report = o->quiet ? NULL : j.csv == stdout ? stderr : stdout;
     if (st == IO_OK)
+        st = track(&j, e);
+    if (st == IO_OK)
         st = run_loop(&j, e);
     io_error later[2];  /* closing errors count only after a run that went well */
     io_status cst = close_csv(o, j.csv, &later[0]);
     io_status rst = close_render(&j, &later[1]);
     run_hooks_close(&j.hooks);
     gel_sim_free(&j.s);
+    gel_derived_free(&j.derived);
     if (st == IO_OK && (cst || rst)) {
         *e = later[cst ? 0 : 1];
         st = cst ? cst : rst;
@@ -642,8 +683,8 @@ static io_status run_panel(const options *o, const preset *p, io_error *e)
     io_error terr;
     if (o->csv)
         return usage_error(e, "--csv needs --headless (the control panel writes no CSV)");
-    if (o->hooks.vtk_dir || o->hooks.checkpoint || o->hooks.resume)
-        return usage_error(e, "--vtk, --checkpoint and --resume need --headless");
+    if (o->hooks.vtk_dir || o->hooks.checkpoint || o->hooks.resume || o->summary)
+        return usage_error(e, "--vtk, --checkpoint, --resume and --summary need --headless");
     io_status st = tui_run(p, &t, &terr);
     return st == IO_OK ? IO_OK : adopt(e, st, &terr);
 }

@@ -62,6 +62,8 @@ struct gel1d {
     double fun[4][GEL1D_N_FUN]; /* functionals of y_old, f_old, y, f of the current step */
     int fun_fresh;
     int event_pending;
+    gel_step_hook hook;   /* called after every accepted step, or NULL */
+    void *hook_ctx;
     /* the accepted steps' heights, for check_state's oscillation test */
     double h_prev, dh_prev;
     int n_growing;
@@ -537,6 +539,10 @@ static gel_status step_to(gel1d *s, double t_target, double t_stop, gel_error *e
         if (st != GEL_OK)
             return st;
         s->fun_fresh = 0;
+        if (s->hook) {
+            ode_step_points p = ode_get_last_step(s->integ);
+            s->hook(s->hook_ctx, p.t_old, p.t);
+        }
     }
     return GEL_OK;
 }
@@ -604,20 +610,33 @@ static void functionals(const gel1d *s, const double *y, double *F)
     }
 }
 
+/* The functionals of the last step's end points, once per step. */
+static void step_functionals(gel1d *s)
+{
+    if (s->fun_fresh)
+        return;
+    ode_step_points p = ode_get_last_step(s->integ);
+    const double *v[4] = { p.y_old, p.f_old, p.y, p.f };
+    for (int q = 0; q < 4; q++)
+        functionals(s, v[q], s->fun[q]);
+    s->fun_fresh = 1;
+}
+
+/* The functionals at t in the last step: w holds Hermite weights (ode_hermite_weights, or
+ * their derivatives for the rates). */
+static void combine(const gel1d *s, const double w[4], double *F)
+{
+    for (int q = 0; q < GEL1D_N_FUN; q++)
+        F[q] = w[0] * s->fun[0][q] + w[1] * s->fun[1][q] + w[2] * s->fun[2][q] + w[3] * s->fun[3][q];
+}
+
 static void update_outputs(gel1d *s)
 {
     const ode_integrator *it = s->integ;
-    if (!s->fun_fresh) {
-        ode_step_points p = ode_get_last_step(it);
-        const double *v[4] = { p.y_old, p.f_old, p.y, p.f };
-        for (int q = 0; q < 4; q++)
-            functionals(s, v[q], s->fun[q]);
-        s->fun_fresh = 1;
-    }
+    step_functionals(s);
     double w[4], F[GEL1D_N_FUN];
     ode_hermite_weights(it, s->t_out, w);
-    for (int q = 0; q < GEL1D_N_FUN; q++)
-        F[q] = w[0] * s->fun[0][q] + w[1] * s->fun[1][q] + w[2] * s->fun[2][q] + w[3] * s->fun[3][q];
+    combine(s, w, F);
     s->out = (gel_outputs){
         .t = s->t_out, .h = 1.0 + F[F_U_TOP], .bound_cu = F[F_BOUND_CU],
         .bound_acid = F[F_BOUND_ACID], .cu_total = F[F_BOUND_CU] + F[F_FREE_CU],
@@ -628,6 +647,25 @@ static void update_outputs(gel1d *s)
 }
 
 void gel1d_outputs_get(const gel1d *s, gel_outputs *o) { *o = s->out; }
+
+void gel1d_set_step_hook(gel1d *s, gel_step_hook hook, void *ctx)
+{
+    s->hook = hook;
+    s->hook_ctx = ctx;
+}
+
+void gel1d_probe(gel1d *s, double t, gel_probe *p)
+{
+    step_functionals(s);
+    double w[4], dw[4], F[GEL1D_N_FUN], dF[GEL1D_N_FUN];
+    ode_hermite_weights(s->integ, t, w);
+    ode_hermite_derivative_weights(s->integ, t, dw);
+    combine(s, w, F);
+    combine(s, dw, dF);
+    *p = (gel_probe){ .t = t, .h = 1.0 + F[F_U_TOP], .dhdt = dF[F_U_TOP],
+                      .bound_cu = F[F_BOUND_CU],
+                      .p_avg = F[F_P_INT] - pressure_offset(&s->cfg.model) };
+}
 
 /* The species behind a field, or -1 (U and P are not species). */
 static int field_species(const gel1d *s, gel_field f)

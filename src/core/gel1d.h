@@ -14,6 +14,7 @@
 #include "gel_config.h"
 #include "gel_error.h"
 #include "gel_outputs.h"
+#include "gel_probe.h"
 #include "gel_stats.h"
 #include "grid1d.h"
 #include "species.h"
@@ -50,6 +51,13 @@ void gel1d_set_stop_flag(gel1d *s, const volatile sig_atomic_t *flag);
 gel_status gel1d_advance(gel1d *s, double t_out, gel_error *err);
 
 double gel1d_time(const gel1d *s);
+
+/* Called after every accepted step with its interval [t_old, t] (an accumulator reads the
+ * step through gel1d_probe there); NULL: none. It must not change the solver. */
+void gel1d_set_step_hook(gel1d *s, gel_step_hook hook, void *ctx);
+/* h, dh/dt, bound_cu and p_avg at t within the last accepted step, from its dense output
+ * (the CSV's values at an output time); qz = 0: the column has no flow. */
+void gel1d_probe(gel1d *s, double t, gel_probe *p);
 void gel1d_outputs_get(const gel1d *s, gel_outputs *out);
 const gel_stats *gel1d_stats(const gel1d *s);
 const gel_config *gel1d_config(const gel1d *s);

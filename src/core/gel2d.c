@@ -47,7 +47,6 @@
  * asymmetry into the odd modes, which then grows to ~atol (measured: mirror asymmetry 5e-9
  * at 1e-3, 1e-12 at 1e-6, at the same run time: fewer Newton iterations make up for it). */
 static const double GMRES_RTOL = 1e-6;
-static const double BAND = 1e-4; /* half-width of the centre band, in Lambda */
 
 /* ---- physical space: the species of the gel cells on the padded x grid. Line k ng + i
  * of s->phys is species k in cell i; after the n ng species lines come the n_line ng rate
@@ -576,7 +575,9 @@ static gel_status alloc_state(gel2d *s, gel_error *err)
     s->mask = malloc((size_t)s->n);
     s->trig_cos = malloc(sizeof(double) * (size_t)s->nm * (size_t)s->nx);
     s->trig_sin = malloc(sizeof(double) * (size_t)s->nm * (size_t)s->nx);
-    if (!s->y_out || !s->mask || !s->trig_cos || !s->trig_sin)
+    s->probe_fun = malloc(sizeof(double) * 4 * PF_N * 2 * (size_t)s->nm);
+    s->probe_h = malloc(sizeof(double) * 2 * (size_t)s->nm);
+    if (!s->y_out || !s->mask || !s->trig_cos || !s->trig_sin || !s->probe_fun || !s->probe_h)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
     for (int m = 0; m < s->nm; m++)
         for (int x = 0; x < s->nx; x++) {
@@ -644,10 +645,10 @@ static gel_status initial_state(const gel2d *s, double *y)
 
 /* ---- outputs */
 
-/* Average over the centre band x/Lambda = 0.5 +- BAND of the field with index idx. */
+/* Average over the centre band x/Lambda = 0.5 +- BAND_HALF_WIDTH of the field with index idx. */
 static double band_value(const gel2d *s, const double *y, int idx)
 {
-    double v = 0, w = BAND * s->cfg.model.Lambda;
+    double v = 0, w = BAND_HALF_WIDTH * s->cfg.model.Lambda;
     for (int m = 0; m < s->nm; m++) {
         double k = kx(s, m), sinc = m ? sin(k * w) / (k * w) : 1.0;
         v += (m ? 2.0 : 1.0) * sinc * ((m % 2) ? -1.0 : 1.0) * part(s, (double *)y, m, 0)[idx];
@@ -679,9 +680,18 @@ static void update_outputs(gel2d *s)
     }
     o->cu_total = cu;
     o->acid_total = acid;
+    gel_probe p;
+    gel2d_probe(s, s->t_out, &p);
+    o->qz_interface = p.qz;
 }
 
 void gel2d_outputs_get(const gel2d *s, gel_outputs *o) { *o = s->out; }
+
+void gel2d_set_step_hook(gel2d *s, gel_step_hook hook, void *ctx)
+{
+    s->hook = hook;
+    s->hook_ctx = ctx;
+}
 double gel2d_time(const gel2d *s) { return s->t_out; }
 const gel_stats *gel2d_stats(const gel2d *s) { return &s->stats; }
 const gel_config *gel2d_config(const gel2d *s) { return &s->cfg; }
@@ -693,6 +703,7 @@ const gel2d_timing *gel2d_timing_get(const gel2d *s) { return &s->timing; }
 static void restart(gel2d *s, const double *y, double t)
 {
     ode_restart(s->integ, y, t);
+    s->probe_fresh = 0;
     if (y != s->y_out)
         memcpy(s->y_out, y, sizeof(double) * (size_t)s->n);
     s->t_out = t;
@@ -716,9 +727,14 @@ static gel_status step_to(gel2d *s, double t_target, double t_stop, gel_error *e
         if (s->stop && *s->stop && ode_get_time(s->integ) > s->t_out)
             return stop_here(s, err);
         gel_status st = ode_step(s->integ, t_stop, err);
+        s->probe_fresh = 0;
         if (st != GEL_OK)
             return st;
         gel2d_update_flow(s);
+        if (s->hook) {
+            ode_step_points p = ode_get_last_step(s->integ);
+            s->hook(s->hook_ctx, p.t_old, p.t);
+        }
     }
     return GEL_OK;
 }
@@ -904,6 +920,8 @@ void gel2d_free(gel2d **ps)
     free(s->mask);
     free(s->trig_cos);
     free(s->trig_sin);
+    free(s->probe_fun);
+    free(s->probe_h);
     gel_column_free(&s->col);
     gel_grid1d_free(&s->grid);
     free(s);
@@ -969,6 +987,7 @@ void gel2d_snapshot_load(gel2d *s, const double *buf)
     s->adv_on = buf[2] != 0;
     gel_stats_unpack(&s->stats, buf + 3);
     ode_snapshot_load(s->integ, buf + SNAP_HEAD);
+    s->probe_fresh = 0;
     memcpy(s->adv_vx, flow, sizeof(double) * nf);
     memcpy(s->adv_vz, flow + nf, sizeof(double) * nf);
     ode_interpolate(s->integ, s->t_out, s->y_out);

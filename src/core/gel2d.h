@@ -15,6 +15,7 @@
 #include "gel_config.h"
 #include "gel_error.h"
 #include "gel_outputs.h"
+#include "gel_probe.h"
 #include "gel_stats.h"
 #include "grid1d.h"
 
@@ -34,6 +35,12 @@ double gel2d_time(const gel2d *s);
  * over the whole film per unit length (comparable with the 1D column's). */
 void gel2d_outputs_get(const gel2d *s, gel_outputs *out);
 const gel_stats *gel2d_stats(const gel2d *s);
+/* As gel1d_set_step_hook (gel1d.h). */
+void gel2d_set_step_hook(gel2d *s, gel_step_hook hook, void *ctx);
+/* The centre band's h, dh/dt, bound_cu, p_avg and vertical interface flux q_z, and the
+ * height's modes, at t within the last accepted step, from its dense output. q_z follows
+ * from the discrete mass balance (gel2d_flow.c), not from differencing du_z/dt. */
+void gel2d_probe(gel2d *s, double t, gel_probe *p);
 const gel_config *gel2d_config(const gel2d *s);
 const gel_grid1d *gel2d_grid(const gel2d *s);
 gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err);

@@ -52,18 +52,30 @@ static double node_pressure(const gel2d *s, const double *yp, int j)
     return tb * yp[jp(s, j - 1)] + (1 - tb) * yp[jp(s, j)];
 }
 
-/* Lab-frame flux q = -grad p' + du/dt at gel node j of one mode part (qt: q_x = i qt). */
-static void node_flux(const gel2d *s, const double *yp, const double *dyp, double k, int j,
-                      double *qt, double *qz)
+/* Lateral lab-frame flux at gel node j of one mode part (q_x = i qt): -d_x p' + du_x/dt. */
+static double node_qt(const gel2d *s, const double *yp, const double *dyp, double k, int j)
 {
-    double pn = node_pressure(s, yp, j);
-    *qt = -k * pn + (j > 0 ? dyp[jux(s, j)] : 0.0);
-    if (j == 0) {
-        *qz = 0.0; /* impermeable substrate, fixed gel */
-        return;
-    }
-    double below = yp[jp(s, j - 1)], above = j < s->ng ? yp[jp(s, j)] : pn;
-    *qz = -(above - below) / s->col.W[j - 1] + dyp[juz(s, j)];
+    return -k * node_pressure(s, yp, j) + (j > 0 ? dyp[jux(s, j)] : 0.0);
+}
+
+/* Cell i's mean of U (u_x = i U) on its two nodes; u = 0 at the substrate. */
+static double cell_mean_u(const gel2d *s, const double *yp, int i)
+{
+    return 0.5 * (yp[jux(s, i + 1)] + (i > 0 ? yp[jux(s, i)] : 0.0));
+}
+
+/* Cell i's share of q_z at its top node. The pressure rows are the discrete mass balance,
+ * d/dt (d_z u_z - k_s U) = lap p' (k_s = k; 0 in the reduced film). Summed over the cells
+ * below node j (q_z = 0 at the substrate), the Darcy gradient cancels against du_z/dt
+ * exactly and leaves the lateral seepage: q_z(j) = sum over those cells of
+ * w (-k^2 p' + k_s dU/dt). So q_z is not formed as -d_z p' + du_z/dt, a difference of two
+ * terms ~100x larger than it whose du_z/dt comes from the dense output's derivative. */
+static double seepage(const gel2d *s, const double *yp, const double *dyp, double k, int i)
+{
+    double v = -k * k * yp[jp(s, i)];
+    if (s->cfg.model.lateral_mechanics)
+        v += k * cell_mean_u(s, dyp, i);
+    return s->grid.width[i] * v;
 }
 
 /* Velocity coefficients (vt: V_x = i vt) at every cell centre of one mode part: q in the
@@ -72,10 +84,10 @@ static void node_flux(const gel2d *s, const double *yp, const double *dyp, doubl
 static void flow_part(const gel2d *s, const double *yp, const double *dyp, int m, double *vt,
                       double *vz, double *vzf)
 {
-    double k = kx(s, m), qt[2] = { 0 }, qz[2] = { 0 };
-    node_flux(s, yp, dyp, k, 0, &qt[0], &qz[0]);
+    double k = kx(s, m), qt[2] = { node_qt(s, yp, dyp, k, 0), 0 }, qz[2] = { 0 };
     for (int i = 0; i < s->ng; i++) {
-        node_flux(s, yp, dyp, k, i + 1, &qt[1], &qz[1]);
+        qt[1] = node_qt(s, yp, dyp, k, i + 1);
+        qz[1] = qz[0] + seepage(s, yp, dyp, k, i);
         vt[i] = 0.5 * (qt[0] + qt[1]);
         vz[i] = 0.5 * (qz[0] + qz[1]);
         if (vzf)
@@ -97,6 +109,73 @@ static void flow_part(const gel2d *s, const double *yp, const double *dyp, int m
                 stokes_mode_eval(&sm, s->grid.face[j + 1] - 1.0, &unused, &vzf[j]);
         }
     }
+}
+
+/* ---- the probe: linear functionals of the last step's end points, interpolated */
+
+/* The column functionals PF_* of one mode part of v (a state or its derivative). */
+static void part_functionals(const gel2d *s, const double *v, double *F)
+{
+    const double *w = s->grid.width;
+    int B = s->role[GEL_SP_B];
+    F[PF_UZ_TOP] = v[juz(s, s->ng)];
+    F[PF_BOUND_CU] = F[PF_P_INT] = F[PF_U_INT] = 0;
+    for (int i = 0; i < s->ng; i++) {
+        F[PF_BOUND_CU] += w[i] * v[jg(s, i, B)];
+        F[PF_P_INT] += w[i] * v[jp(s, i)];
+        F[PF_U_INT] += w[i] * cell_mean_u(s, v, i);
+    }
+}
+
+static double *probe_at(const gel2d *s, int point, int f) { return s->probe_fun + ((size_t)point * PF_N + f) * 2 * s->nm; }
+
+static void probe_functionals(gel2d *s)
+{
+    if (s->probe_fresh)
+        return;
+    ode_step_points p = ode_get_last_step(s->integ);
+    const double *v[4] = { p.y_old, p.f_old, p.y, p.f };
+    for (int q = 0; q < 4; q++)
+        for (int mp = 0; mp < 2 * s->nm; mp++) {
+            double F[PF_N];
+            part_functionals(s, v[q] + (size_t)mp * s->nb, F);
+            for (int f = 0; f < PF_N; f++)
+                probe_at(s, q, f)[mp] = F[f];
+        }
+    s->probe_fresh = 1;
+}
+
+static double hermite(const gel2d *s, const double w[4], int f, int mp)
+{
+    double v = 0;
+    for (int q = 0; q < 4; q++)
+        v += w[q] * probe_at(s, q, f)[mp];
+    return v;
+}
+
+void gel2d_probe(gel2d *s, double t, gel_probe *p)
+{
+    probe_functionals(s);
+    double w[4], dw[4], band = BAND_HALF_WIDTH * s->cfg.model.Lambda;
+    ode_hermite_weights(s->integ, t, w);
+    ode_hermite_derivative_weights(s->integ, t, dw);
+    *p = (gel_probe){ .t = t, .h = 1.0, .nm = s->nm, .Lambda = s->cfg.model.Lambda,
+                      .h_re = s->probe_h, .h_im = s->probe_h + s->nm };
+    for (int m = 0; m < s->nm; m++) {
+        s->probe_h[m] = hermite(s, w, PF_UZ_TOP, 2 * m);
+        s->probe_h[s->nm + m] = hermite(s, w, PF_UZ_TOP, 2 * m + 1);
+        /* the band average of the real parts (the imaginary ones are odd about the centre) */
+        double k = kx(s, m), sinc = m ? sin(k * band) / (k * band) : 1.0;
+        double bw = (m ? 2.0 : 1.0) * sinc * ((m % 2) ? -1.0 : 1.0);
+        double pint = hermite(s, w, PF_P_INT, 2 * m);
+        p->h += bw * s->probe_h[m];
+        p->dhdt += bw * hermite(s, dw, PF_UZ_TOP, 2 * m);
+        p->bound_cu += bw * hermite(s, w, PF_BOUND_CU, 2 * m);
+        p->p_avg += bw * pint;
+        p->qz += bw * (-k * k * pint +
+                       (s->cfg.model.lateral_mechanics ? k * hermite(s, dw, PF_U_INT, 2 * m) : 0.0));
+    }
+    p->p_avg -= 0.5 * s->cfg.model.K * s->cfg.model.phi_p * s->cfg.model.phi_p;
 }
 
 static gel_status fill_flow(const gel2d *s, gel_fields *f, gel_error *err)

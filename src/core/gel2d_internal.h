@@ -25,6 +25,7 @@ _Static_assert(GEL2D_C == (int)GEL_SP_C && GEL2D_A == (int)GEL_SP_A && GEL2D_B =
                    GEL2D_BETA == (int)GEL_SP_BETA,
                "gel2d_var's species are the default chemistry's, in its order");
 enum { GMRES_RESTART = 30 };
+static const double BAND_HALF_WIDTH = 1e-4; /* of the centre band, in Lambda */
 
 
 struct gel2d {
@@ -83,6 +84,13 @@ struct gel2d {
     fftw_complex *adv_spec;
     double *adv_vx, *adv_vz;     /* physical V_x at cell centres, V_z at inner faces */
     double *adv_c, *adv_flux;
+    /* the probe (gel2d_flow.c): per mode part, at the last step's four end points (y_old,
+     * f_old, y, f), the column functionals PF_*; the height's modes at the last probe */
+    double *probe_fun;           /* 4 x PF_N x 2 nm */
+    int probe_fresh;
+    double *probe_h;             /* nm real parts, then nm imaginary parts */
+    gel_step_hook hook;          /* after every accepted step, or NULL */
+    void *hook_ctx;
     /* the split methods and the step check (gel2d_split.c) */
     int transport_only;          /* the Newton matrix and its preconditioner leave out R */
     fftw_plan pt_c2r, pt_r2c;    /* the gel's species and top u_z on the nx points, and back */
@@ -136,5 +144,7 @@ gel_status gel2d_check_state(void *ctx, double t, const double *y, gel_error *er
 void gel2d_advection(gel2d *s, const double *y, double *f);
 /* Freezes the flow at the end of the step just accepted. */
 void gel2d_update_flow(gel2d *s);
+/* The column functionals of the probe (gel2d_probe), per mode part. */
+enum { PF_UZ_TOP, PF_BOUND_CU, PF_P_INT, PF_U_INT, PF_N };
 
 #endif

@@ -14,6 +14,7 @@ typedef struct {
     double acid_total;  /* integral of a + beta over the column (conserved between events) */
     double p_avg;       /* integral of the gel pore pressure p over the gel */
     double c_interface; /* free copper at z = 1 */
+    double qz_interface; /* vertical lab-frame fluid flux at z = 1 (2D; the column: 0) */
 } gel_outputs;
 
 #endif

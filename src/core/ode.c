@@ -328,6 +328,21 @@ double ode_interpolate_component(const ode_integrator *it, double t_out, int i)
     return w[0] * it->y_old[i] + w[1] * it->f_old[i] + w[2] * it->y[i] + w[3] * it->k[0][i];
 }
 
+void ode_hermite_derivative_weights(const ode_integrator *it, double t_out, double w[4])
+{
+    double h = it->t - it->t_old;
+    if (h <= 0) { /* just after a restart: the stored derivative */
+        w[0] = w[1] = w[2] = 0;
+        w[3] = 1;
+        return;
+    }
+    double s = fmin(fmax((t_out - it->t_old) / h, 0.0), 1.0);
+    w[0] = (6 * s * s - 6 * s) / h;
+    w[1] = 3 * s * s - 4 * s + 1;
+    w[2] = -w[0];
+    w[3] = 3 * s * s - 2 * s;
+}
+
 void ode_interpolate_derivative(const ode_integrator *it, double t_out, double *dy)
 {
     double h = it->t - it->t_old;
@@ -336,11 +351,10 @@ void ode_interpolate_derivative(const ode_integrator *it, double t_out, double *
         memcpy(dy, it->k[0], sizeof(double) * (size_t)n);
         return;
     }
-    double s = fmin(fmax((t_out - it->t_old) / h, 0.0), 1.0);
-    double d00 = (6 * s * s - 6 * s) / h, d10 = 3 * s * s - 4 * s + 1;
-    double d01 = -d00, d11 = 3 * s * s - 2 * s;
+    double w[4];
+    ode_hermite_derivative_weights(it, t_out, w);
     for (int i = 0; i < n; i++)
-        dy[i] = d00 * it->y_old[i] + d10 * it->f_old[i] + d01 * it->y[i] + d11 * it->k[0][i];
+        dy[i] = w[0] * it->y_old[i] + w[1] * it->f_old[i] + w[2] * it->y[i] + w[3] * it->k[0][i];
 }
 
 /* ---- snapshots: every method's history is the last step's end points */

@@ -153,6 +153,8 @@ void ode_interpolate_derivative(const ode_integrator *it, double t_out, double *
 /* Weights w with y(t_out) = w0 y_old + w1 f_old + w2 y + w3 f (f: derivatives), so that
  * linear functionals of the state can be interpolated without forming it. */
 void ode_hermite_weights(const ode_integrator *it, double t_out, double w[4]);
+/* The same for dy/dt at t_out (ode_interpolate_derivative's weights). */
+void ode_hermite_derivative_weights(const ode_integrator *it, double t_out, double w[4]);
 
 /* ---- snapshots of the integrator's whole state (for checkpoints): the last step's end
  * points and derivatives, the step size and the Newton memory, as a flat array of doubles.

@@ -25,6 +25,9 @@ static const gel_output_desc table[] = {
       "integral of beta over 0 < z < 1 (2D: the centre band)", "%.12g", FROM_OUT(bound_acid) },
     { "c_interface", "volume fraction", "free copper at the gel's surface",
       "c interpolated to z = 1 (2D: the centre band)", "%.12g", FROM_OUT(c_interface) },
+    { "qz_interface", "U0", "vertical fluid flux at the gel's surface (up > 0)",
+      "q_z at z = 1 from the discrete mass balance, the lateral seepage of the gel below "
+      "(2D: the centre band; the column has no flow: 0)", "%.12g", FROM_OUT(qz_interface) },
     { "steps", "count", "accepted time steps so far", "the integrator's counter", "%ld",
       GEL_OUT_FROM_STATS, GEL_OUT_LONG, offsetof(gel_stats, steps) },
     { "dt", "tau", "last accepted step size", "the integrator's last step", "%.6e",
@@ -33,9 +36,9 @@ static const gel_output_desc table[] = {
 
 /* Every field of gel_outputs is a double with a row above: a new field without its row (or
  * the other way round) fails here or in tests/test_outputs.c. */
-_Static_assert(sizeof(gel_outputs) == 8 * sizeof(double),
+_Static_assert(sizeof(gel_outputs) == 9 * sizeof(double),
                "gel_outputs changed: update the output table");
-_Static_assert(sizeof table / sizeof table[0] == 8 + 2,
+_Static_assert(sizeof table / sizeof table[0] == 9 + 2,
                "the table has a row per gel_outputs field plus steps and dt");
 
 const gel_output_desc *gel_output_table(size_t *count)

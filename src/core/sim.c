@@ -11,6 +11,9 @@
 struct gel_sim {
     gel1d *column;   /* dimension 1 */
     gel2d *film;     /* dimension 2 */
+    gel_derived *track;  /* fed every accepted step, or NULL */
+    gel_status track_st; /* its first failure (out of memory), reported by the next advance */
+    gel_error track_err;
 };
 
 gel_status gel_sim_create(const gel_config *cfg, gel_sim **out, gel_error *err)
@@ -51,10 +54,43 @@ void gel_sim_set_stop_flag(gel_sim *s, const volatile sig_atomic_t *flag)
 
 static gel_status check_outputs(const gel_outputs *o, gel_error *err);
 
+static void probe(void *ctx, double t, gel_probe *p)
+{
+    gel_sim *s = ctx;
+    if (s->film)
+        gel2d_probe(s->film, t, p);
+    else
+        gel1d_probe(s->column, t, p);
+}
+
+static void on_step(void *ctx, double t0, double t1)
+{
+    gel_sim *s = ctx;
+    if (s->track_st == GEL_OK)
+        s->track_st = gel_derived_step(s->track, t0, t1, probe, s, &s->track_err);
+}
+
+gel_status gel_sim_track(gel_sim *s, gel_derived *d, gel_error *err)
+{
+    s->track = d;
+    s->track_st = GEL_OK;
+    gel_step_hook hook = d ? on_step : NULL;
+    if (s->film)
+        gel2d_set_step_hook(s->film, hook, s);
+    else
+        gel1d_set_step_hook(s->column, hook, s);
+    double t = gel_sim_time(s);
+    return d ? gel_derived_step(d, t, t, probe, s, err) : GEL_OK;
+}
+
 gel_status gel_sim_advance(gel_sim *s, double t_out, gel_error *err)
 {
     gel_status st = s->film ? gel2d_advance(s->film, t_out, err)
                             : gel1d_advance(s->column, t_out, err);
+    if (st == GEL_OK && s->track_st != GEL_OK) {
+        *err = s->track_err;
+        st = s->track_st;
+    }
     if (st != GEL_OK)
         return st;
     /* Every accepted step has passed the solver's own state check (ode_problem.check);
@@ -76,9 +112,9 @@ static const double NEGATIVE_FRACTION_TOL = 1e-3;
 static gel_status check_outputs(const gel_outputs *o, gel_error *err)
 {
     const double v[] = { o->t, o->h, o->bound_cu, o->bound_acid, o->cu_total, o->acid_total,
-                         o->p_avg, o->c_interface };
+                         o->p_avg, o->c_interface, o->qz_interface };
     static const char *const name[] = { "t", "h", "bound_cu", "bound_acid", "cu_total",
-                                        "acid_total", "p_avg", "c_interface" };
+                                        "acid_total", "p_avg", "c_interface", "qz_interface" };
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
         if (!isfinite(v[i]))
             return gel_fail(err, GEL_ENAN, o->t, "non-finite state: %s = %g", name[i], v[i]);

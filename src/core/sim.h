@@ -7,6 +7,7 @@
 
 #include <signal.h>
 
+#include "derived.h"
 #include "explicit_limits.h"
 #include "gel_config.h"
 #include "gel_error.h"
@@ -27,6 +28,11 @@ gel_status gel_sim_advance(gel_sim *s, double t_out, gel_error *err);
  * between two steps with GEL_EINTR, the output time moved to the integrator's time (a state
  * that checkpoints and continues like any other). NULL: never stop early. */
 void gel_sim_set_stop_flag(gel_sim *s, const volatile sig_atomic_t *flag);
+
+/* Feeds d (derived.h) the current state and then every accepted step, read from the dense
+ * output (NULL: stop). The sim does not own d. A failure of d (out of memory) is returned
+ * by the next advance. */
+gel_status gel_sim_track(gel_sim *s, gel_derived *d, gel_error *err);
 
 /* Whether the current state is one of the model's: every output and field finite (GEL_ENAN),
  * the gel height h > 0 and no volume fraction below -1e-3 (2D: averaged over x) (GEL_EHEIGHT, GEL_ENEGATIVE); err names the value,
