@@ -4,12 +4,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Fit windows (tau), chosen from the local time scale -(h - h0)/(dh/dt) of strong_acid_1d
- * (README "Paper against gelview"): tau_r1 after the copper is released and before the
- * paper's "diffusive contribution ceases at t ~ 4", tau_r2 from there to the run's end. */
+/* Fit windows (tau): tau_r1 after the copper is released (t > 1) and before the paper's
+ * "diffusive contribution ceases at t ~ 4", tau_r2 over the last half of the run. Neither
+ * is a straight section of ln(h - h0): the local time scale -(h - h0)/(dh/dt) moves by
+ * 30 % over the first window and doubles over the second (README "Paper against
+ * gelview"), so the fitted values depend on these windows. */
 static const double PI = 3.14159265358979323846;
 
-static const double FIT_WINDOW[DERIVED_FITS][2] = { { 1.0, 2.0 }, { 4.0, 12.0 } };
+static const double FIT_WINDOW[DERIVED_FITS][2] = { { 1.2, 2.5 }, { 6.0, 12.0 } };
 static const double RELEASED[DERIVED_RELEASE] = { 0.5, 0.9, 0.99 };
 static const double FRONT_WINDOW[2] = { 0.5, 1.0 };
 static const double FRONT_TIMES[3] = DERIVED_FRONT_TIMES;
@@ -68,6 +70,7 @@ gel_status gel_derived_create(const gel_config *cfg, gel_derived **out, gel_erro
     r->dimension = d->dim;
     r->h_peak = -INFINITY;
     r->t_leave_centre = NAN;
+    r->t_flow_reversal = NAN;
     for (int i = 0; i < DERIVED_RELEASE; i++) {
         r->release_fraction[i] = RELEASED[i];
         r->t_release[i] = NAN;
@@ -252,6 +255,14 @@ static void take_flow_sign(gel_derived *d, const gel_probe *p)
     if (!(fabs(p->qz) > QZ_FLOOR))
         return;
     int sign = p->qz > 0 ? 1 : -1;
+    if (p->qz > r->qz_up_max) {
+        r->qz_up_max = p->qz;
+        r->t_flow_reversal = NAN; /* a new upward maximum: the reversal is after it */
+    }
+    if (!d->qz_sign)
+        r->flow_first_sign = sign;
+    if (d->qz_sign > 0 && sign < 0 && isnan(r->t_flow_reversal) && r->qz_up_max > 0)
+        r->t_flow_reversal = crossing(d->qz_last_t, d->qz_last, p->t, p->qz);
     if (d->qz_sign && sign != d->qz_sign) {
         if (r->n_flow_signs < DERIVED_SIGNS)
             r->t_flow_sign[r->n_flow_signs] = crossing(d->qz_last_t, d->qz_last, p->t, p->qz);

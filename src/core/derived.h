@@ -57,9 +57,11 @@ typedef struct {
     double strain_rate_max;       /* max (dh/dt) / h0, 1/s */
     /* 2D film (NaN or 0 in 1D) */
     double t_leave_centre;        /* h_xx at x = Lambda/2 first turns from < 0 to >= 0 */
-    int n_flow_signs;             /* sign changes of q_z(Lambda/2, 1) */
+    int n_flow_signs;             /* sign changes of q_z(Lambda/2, 1), |q_z| > 1e-9 U0 */
     double t_flow_sign[DERIVED_SIGNS];
-    double qz_max_abs;
+    int flow_first_sign;          /* +1 up, -1 down: the sign before the first change */
+    double qz_max_abs, qz_up_max; /* largest |q_z|, largest upward q_z */
+    double t_flow_reversal;       /* q_z turns from up to down after its upward maximum */
     double front_window[2];       /* tau: where the front speeds are fitted */
     double front_speed_left, front_speed_right; /* d x_max / dt of the two maxima, H/tau */
     double front_x_right_at[3];   /* x/Lambda of the right maximum at t = 0.5, 0.7, 1.0 */

@@ -138,6 +138,9 @@ static void write_film(json *j, const derived_result *r)
     static const double at[3] = DERIVED_FRONT_TIMES;
     open_(j, "film", '{');
     num(j, "t_max_leaves_centre", r->t_leave_centre);
+    num(j, "t_flow_reversal", r->t_flow_reversal);
+    num(j, "qz_up_max", r->qz_up_max);
+    num(j, "flow_first_sign", r->flow_first_sign);
     num(j, "flow_sign_changes", r->n_flow_signs);
     open_(j, "t_flow_sign_change", '[');
     for (int i = 0; i < r->n_flow_signs && i < DERIVED_SIGNS; i++)
@@ -197,10 +200,8 @@ void summary_text(const derived_result *r, char *buf, size_t size)
     if (r->dimension != 2 || n < 0 || (size_t)n >= size)
         return;
     n += snprintf(buf + n, size - (size_t)n, "  film: maximum leaves the centre at t = %.4g; "
-                  "interface flow at x = L/2 changes sign %d time(s)", r->t_leave_centre,
-                  r->n_flow_signs);
-    if (r->n_flow_signs > 0 && n >= 0 && (size_t)n < size)
-        n += snprintf(buf + n, size - (size_t)n, ", first at t = %.4g", r->t_flow_sign[0]);
+                  "interface flow at x = L/2 turns down at t = %.4g (%d sign changes)",
+                  r->t_leave_centre, r->t_flow_reversal, r->n_flow_signs);
     if (n >= 0 && (size_t)n < size)
         snprintf(buf + n, size - (size_t)n, "\n  film: fronts %.3g H/tau (t %g-%g); lateral "
                  "range max %.3g at t = %.4g\n", r->front_speed_right, r->front_window[0],

@@ -23,6 +23,7 @@ physics_tests = {
   'tracer_1d' : 'test_tracer.c',
   'accuracy_1d' : 'test_accuracy_1d.c',
   'thread_tuner' : 'test_thread_tuner.c',
+  'interface_flow' : 'test_interface_flow.c',
 }
 foreach name, src : physics_tests
   exe = executable('test_' + name, src, dependencies : [support_dep])
