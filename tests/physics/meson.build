@@ -24,6 +24,7 @@ physics_tests = {
   'accuracy_1d' : 'test_accuracy_1d.c',
   'thread_tuner' : 'test_thread_tuner.c',
   'interface_flow' : 'test_interface_flow.c',
+  'derived' : 'test_derived.c',
 }
 foreach name, src : physics_tests
   exe = executable('test_' + name, src, dependencies : [support_dep])
