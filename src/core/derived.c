@@ -49,8 +49,9 @@ struct gel_derived {
     lsq fit[DERIVED_FITS], front[2];
     int qz_sign, kappa_was_negative;
     double qz_last_t, qz_last;
-    int have_coarse;
-    double coarse_h, coarse_p;
+    int have_coarse[DERIVED_PHASES];  /* the coarse loops, started DERIVED_COARSE_DT / */
+    double coarse_h[DERIVED_PHASES];  /* DERIVED_PHASES apart */
+    double coarse_p[DERIVED_PHASES], dw_phase[DERIVED_PHASES];
     /* 2D: the profile on np = 2 nm points, and its trigonometric tables */
     int nm, np;
     double *cs, *sn, *prof;
@@ -238,13 +239,15 @@ static void take_grid(gel_derived *d, const gel_probe *p, long k)
         f->tau_local_max = fmax(f->tau_local_max, loc);
         f->samples++;
     }
-    long every = lround(DERIVED_COARSE_DT / DERIVED_DT);
-    if (k % every == 0) {
-        if (d->have_coarse)
-            r->dw_coarse -= 0.5 * (d->coarse_p + p->p_avg) * (p->h - d->coarse_h);
-        d->have_coarse = 1;
-        d->coarse_h = p->h;
-        d->coarse_p = p->p_avg;
+    long every = lround(DERIVED_COARSE_DT / DERIVED_DT), shift = every / DERIVED_PHASES;
+    for (int q = 0; q < DERIVED_PHASES; q++) {
+        if (k % every != q * shift)
+            continue;
+        if (d->have_coarse[q])
+            d->dw_phase[q] -= 0.5 * (d->coarse_p[q] + p->p_avg) * (p->h - d->coarse_h[q]);
+        d->have_coarse[q] = 1;
+        d->coarse_h[q] = p->h;
+        d->coarse_p[q] = p->p_avg;
     }
 }
 
@@ -369,6 +372,12 @@ void gel_derived_result(const gel_derived *d, derived_result *out)
     for (int q = 0; q < DERIVED_FITS; q++) {
         r.fit[q].tau = -1.0 / lsq_slope(&d->fit[q]);
         r.fit[q].t_to = fmin(r.fit[q].t_to, r.t_end);
+    }
+    r.dw_coarse = d->dw_phase[0];
+    r.dw_coarse_min = r.dw_coarse_max = d->dw_phase[0];
+    for (int q = 1; q < DERIVED_PHASES; q++) {
+        r.dw_coarse_min = fmin(r.dw_coarse_min, d->dw_phase[q]);
+        r.dw_coarse_max = fmax(r.dw_coarse_max, d->dw_phase[q]);
     }
     for (int q = 0; q < r.n_segments; q++)
         r.seg[q].swelling = r.seg[q].h_peak - r.seg[q].h_start;

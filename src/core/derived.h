@@ -49,7 +49,8 @@ typedef struct {
     derived_fit fit[DERIVED_FITS];            /* tau_r1, tau_r2 */
     double dw;                    /* Delta w = -integral of p_avg dh over the run (SI S6) */
     double dw_without_offset;     /* the same with p' = p + K phi_p^2/2 in place of p */
-    double dw_coarse;             /* trapezoids on samples DERIVED_COARSE_DT apart */
+    double dw_coarse;             /* trapezoids on samples DERIVED_COARSE_DT apart from t = 0 */
+    double dw_coarse_min, dw_coarse_max; /* the same over DERIVED_PHASES starting times */
     double dW_uJ;                 /* Delta w H pbar L^2, microjoules */
     double power_mW_per_kg;       /* Delta W / (dry mass x 4 tau) */
     double strain_peak;           /* (h_peak - h0) / h0 */
@@ -69,6 +70,7 @@ typedef struct {
 } derived_result;
 
 #define DERIVED_COARSE_DT 0.12
+#define DERIVED_PHASES 4          /* coarse loops starting at 0, 0.03, 0.06, 0.09 */
 #define DERIVED_FRONT_TIMES { 0.5, 0.7, 1.0 }
 
 typedef struct gel_derived gel_derived;

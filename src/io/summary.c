@@ -122,6 +122,8 @@ static void write_work(json *j, const derived_result *r)
     num(j, "dw", r->dw);
     num(j, "dw_without_offset", r->dw_without_offset);
     num(j, "dw_coarse", r->dw_coarse);
+    num(j, "dw_coarse_min", r->dw_coarse_min);
+    num(j, "dw_coarse_max", r->dw_coarse_max);
     num(j, "coarse_dt", DERIVED_COARSE_DT);
     num(j, "dW_uJ", r->dW_uJ);
     num(j, "power_mW_per_kg", r->power_mW_per_kg);
