@@ -25,6 +25,7 @@ physics_tests = {
   'thread_tuner' : 'test_thread_tuner.c',
   'interface_flow' : 'test_interface_flow.c',
   'derived' : 'test_derived.c',
+  'derived_film' : 'test_derived_film.c',
 }
 foreach name, src : physics_tests
   exe = executable('test_' + name, src, dependencies : [support_dep])
