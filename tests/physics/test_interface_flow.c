@@ -2,8 +2,9 @@
  * which the README's flow reversal rests on: at the default tolerance it must follow a
  * tight-tolerance run to within 5 % of its largest value, with the same sign changes and the
  * same reversal (up, then down).
- * Formed from the derivative of the dense output (-d_z p' + du_z/dt) it changed sign nine
- * times at the default tolerance; from the discrete mass balance it needs no derivative.
+ * Formed from the derivative of the dense output (-d_z p' + du_z/dt) it missed the tight
+ * run by half its largest value at the default tolerance (README); from the discrete mass
+ * balance it needs no such difference.
  * A coarse film (nx = 64) to t = 0.5 keeps this fast; both mechanics are checked, the full
  * Biot film (whose flux has a du_x/dt term) and the reduced film the presets run. */
 #include <math.h>
