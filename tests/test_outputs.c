@@ -72,16 +72,17 @@ static void test_csv(void)
 {
     FILE *f = tmpfile();
     gel_outputs o = { .t = 0.25, .h = 0.9057123456789, .bound_cu = 0.0123, .bound_acid = 1.0 / 3,
-                      .cu_total = 0.0181, .acid_total = 2.5e-3, .p_avg = -0.8, .c_interface = 1e-7 };
+                      .cu_total = 0.0181, .acid_total = 2.5e-3, .p_avg = -0.8, .c_interface = 1e-7,
+                      .qz_interface = -2.5e-5 };
     gel_stats st = { .steps = 1234, .dt = 1.0 / 7 };
     io_error err;
     check(f && csv_write_header(f, "tmp", &err) == IO_OK &&
           csv_write_row(f, "tmp", &o, &st, &err) == IO_OK, "csv write");
     char want[512];
     snprintf(want, sizeof want, "t,h,bound_cu,cu_total,acid_total,p_avg,bound_acid,c_interface,"
-             "steps,dt\n%.12g,%.12g,%.12g,%.12e,%.12e,%.12g,%.12g,%.12g,%ld,%.6e\n", o.t, o.h,
-             o.bound_cu, o.cu_total, o.acid_total, o.p_avg, o.bound_acid, o.c_interface,
-             st.steps, st.dt);
+             "steps,dt,qz_interface\n%.12g,%.12g,%.12g,%.12e,%.12e,%.12g,%.12g,%.12g,%ld,%.6e,%.12g\n",
+             o.t, o.h, o.bound_cu, o.cu_total, o.acid_total, o.p_avg, o.bound_acid,
+             o.c_interface, st.steps, st.dt, o.qz_interface);
     rewind(f);
     char *got = slurp(f);
     check(got && strcmp(got, want) == 0, "CSV:\n%s\nwant:\n%s", got ? got : "", want);

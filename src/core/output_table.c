@@ -4,7 +4,8 @@
 
 /* %.12g keeps h and the profiles' integrals well past their accuracy; the conserved totals
  * get %.12e so that drifts of 1e-10 relative stay visible in every row. The first six
- * columns' names and order are fixed by the project's contract. */
+ * columns' names and order are fixed by the project's contract; qz_interface came last, after
+ * the columns that existed before it. */
 static const gel_output_desc table[] = {
     { "t", "tau", "time", "the output time", "%.12g", FROM_OUT(t) },
     { "h", "H", "gel height",
@@ -25,13 +26,13 @@ static const gel_output_desc table[] = {
       "integral of beta over 0 < z < 1 (2D: the centre band)", "%.12g", FROM_OUT(bound_acid) },
     { "c_interface", "volume fraction", "free copper at the gel's surface",
       "c interpolated to z = 1 (2D: the centre band)", "%.12g", FROM_OUT(c_interface) },
-    { "qz_interface", "U0", "vertical fluid flux at the gel's surface (up > 0)",
-      "q_z at z = 1 from the discrete mass balance, the lateral seepage of the gel below "
-      "(2D: the centre band; the column has no flow: 0)", "%.12g", FROM_OUT(qz_interface) },
     { "steps", "count", "accepted time steps so far", "the integrator's counter", "%ld",
       GEL_OUT_FROM_STATS, GEL_OUT_LONG, offsetof(gel_stats, steps) },
     { "dt", "tau", "last accepted step size", "the integrator's last step", "%.6e",
       GEL_OUT_FROM_STATS, GEL_OUT_DOUBLE, offsetof(gel_stats, dt) },
+    { "qz_interface", "U0", "vertical fluid flux at the gel's surface (up > 0)",
+      "q_z at z = 1 from the discrete mass balance, the lateral seepage of the gel below "
+      "(2D: the centre band; the column has no flow: 0)", "%.12g", FROM_OUT(qz_interface) },
 };
 
 /* Every field of gel_outputs is a double with a row above: a new field without its row (or
