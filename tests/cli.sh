@@ -88,7 +88,7 @@ check "run: 11 rows for t = 0..0.1" eval '[ "$(lines "$csv")" -eq 12 ]'
 check "run: first row at t = 0" eval '[ "$(sed -n 2p "$csv" | cut -d, -f1)" = 0 ]'
 check "run: rows every 0.01 without drift" awk -F, 'NR > 1 { k = NR - 2; d = $1 - k * 0.01;
     if (d > 1e-12 || d < -1e-12) { print "  row " NR ": t = " $1; bad = 1 } } END { exit bad }' "$csv"
-check "run: 10 columns in every row" awk -F, 'NF != 10 { bad = 1 } END { exit bad }' "$csv"
+check "run: 11 columns in every row" awk -F, 'NF != 11 { bad = 1 } END { exit bad }' "$csv"
 check "run: h(0) = 1 - gamma phi*/2" awk -F, 'NR == 2 { d = $2 - 0.9057; exit !(d < 1e-3 && d > -1e-3) }' "$csv"
 check "run: summary with peak h on stdout" has "peak h" "$work/out"
 

@@ -1,0 +1,41 @@
+#!/bin/bash
+# --summary FILE and the block a headless run ends with. Usage: summary.sh GELVIEW PRESETS_DIR
+set -u
+gelview=$1 presets=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+. "$(cd "$(dirname "$0")" && pwd)/checks.sh"
+: >"$work/null"
+run() {
+    "$gelview" "$@" <"$work/null" >"$work/out" 2>"$work/err"
+    status=$?
+}
+json_value() {  # json_value FILE PYTHON-EXPRESSION-ON-d: prints it
+    python3 -c "import json, sys; d = json.load(open(sys.argv[1])); print($2)" "$1"
+}
+
+run --headless "$presets/strong_acid_1d" --until 2 --summary "$work/s.json"
+check "summary: exit 0" status_is 0
+check "summary: valid JSON" json_value "$work/s.json" 'd["preset"]'
+check "summary: read to --until, not past it" eval '[ "$(json_value "$work/s.json" "d[\"t_end\"]")" = 2 ]'
+check "summary: peak h 0.98505 at t = 0.819" json_value "$work/s.json" \
+    'exit(not (abs(d["h_peak"] - 0.98505) < 1e-4 and abs(d["t_peak"] - 0.819) < 2e-3))'
+check "summary: the 1D run has no film block" json_value "$work/s.json" 'exit("film" in d)'
+check "summary: block on stdout" grep -q "peak h = 0.98505" "$work/out"
+check "summary: the block's tau_r1" grep -q "tau_r1 = " "$work/out"
+
+run --headless "$presets/strong_acid" --until 0.02 --set grid.nx=16 --summary "$work/f.json"
+check "summary 2D: exit 0" status_is 0
+check "summary 2D: film block with null for what has not happened" json_value "$work/f.json" \
+    'exit(d["film"]["t_max_leaves_centre"] is not None)'
+
+run --headless "$presets/strong_acid_1d" --resume "$work/none.ck" --summary "$work/r.json"
+check "summary with --resume: exit 2" status_is 2
+check "summary with --resume: one line" one_line_matching "summary cannot be used with --resume"
+check "summary with --resume: nothing written" eval '[ ! -e "$work/r.json" ]'
+
+run --headless "$presets/strong_acid_1d" --summary "$work/s.json" --csv "$work/s.json"
+check "summary and CSV the same file: exit 2" status_is 2
+
+echo "$failures of $checks checks failed"
+[ "$failures" -eq 0 ]
