@@ -1,7 +1,7 @@
 #!/bin/bash
 # Redraws the paper's figures in media/paper/ from gelview's own outputs (by hand, not in CI;
 # needs gnuplot and python3): the four presets' CSVs and summaries, the columns' VTK profiles
-# every 0.05 tau. About 15 s. Usage: bash media/paper/make_figures.sh [BUILD_DIR]
+# every 0.05 tau. About 8 s of CPU. Usage: bash media/paper/make_figures.sh [BUILD_DIR]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)

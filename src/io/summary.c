@@ -189,13 +189,17 @@ io_status summary_write_json(FILE *f, const char *name, const char *preset,
 
 void summary_text(const derived_result *r, char *buf, size_t size)
 {
-    int n = snprintf(buf, size,
-                     "  h(0) = %.6f   peak h = %.6f at t = %.4g   bound copper 90%% released at t = %.4g\n"
-                     "  tau_r1 = %.3g (t %g-%g)   tau_r2 = %.3g (t %g-%g)   strain rate mean %.3g, max %.3g 1/s\n"
-                     "  hysteresis work dw = %.4g (%.3g uJ, %.3g mW/kg with the SI's sample)\n",
-                     r->h0, r->h_peak, r->t_peak, r->t_release[1], r->fit[0].tau, r->fit[0].t_from,
-                     r->fit[0].t_to, r->fit[1].tau, r->fit[1].t_from, r->fit[1].t_to,
-                     r->strain_rate_mean, r->strain_rate_max, r->dw, r->dW_uJ, r->power_mW_per_kg);
+    int n = snprintf(buf, size, "  h(0) = %.6f   peak h = %.6f at t = %.4g   bound copper 50 %% / 90 %% "
+                     "released at t = %.4g / %.4g\n", r->h0, r->h_peak, r->t_peak,
+                     r->t_release[0], r->t_release[1]);
+    if (r->n_segments == 1 && n >= 0 && (size_t)n < size) /* the decay after one burst */
+        n += snprintf(buf + n, size - (size_t)n, "  tau_r1 = %.3g (fit over t = %g-%g)   tau_r2 = "
+                      "%.3g (t = %g-%g)\n", r->fit[0].tau, r->fit[0].t_from, r->fit[0].t_to,
+                      r->fit[1].tau, r->fit[1].t_from, r->fit[1].t_to);
+    if (n >= 0 && (size_t)n < size)
+        n += snprintf(buf + n, size - (size_t)n, "  strain rate mean %.3g, max %.3g 1/s   hysteresis "
+                      "work dw = %.4g (%.3g uJ, %.3g mW/kg with the SI's sample)\n",
+                      r->strain_rate_mean, r->strain_rate_max, r->dw, r->dW_uJ, r->power_mW_per_kg);
     for (int s = 0; r->n_segments > 1 && s < r->n_segments && n >= 0 && (size_t)n < size; s++)
         n += snprintf(buf + n, size - (size_t)n, "  acid step %d (t >= %g): swelling %.3g %% H\n",
                       s + 1, r->seg[s].t_start, 100 * r->seg[s].swelling);
