@@ -2,7 +2,8 @@
  * 160, the reduced film without advection) and, for the flow, the full Biot film, against
  * the values README's "Paper against gelview" table gives: the time the height maximum
  * leaves the centre, the reversal of the interface flow at x = Lambda/2, the right front's
- * position and speed, the lateral height range, and the mirror symmetry of the fronts. */
+ * position and speed, the lateral height range (also the weak preset's), and the mirror
+ * symmetry of the fronts. */
 #include <math.h>
 #include <stdio.h>
 
@@ -11,9 +12,9 @@
 #include "sim.h"
 #include "support.h"
 
-static derived_result run_film(int full, double t_end)
+static derived_result run_film(int full, int weak, double t_end)
 {
-    gel_config cfg = film_strong(160);
+    gel_config cfg = weak ? film_weak(128) : film_strong(160);
     cfg.model.lateral_mechanics = cfg.model.advection = full;
     cfg.run.t_end = t_end;
     gel_sim *s;
@@ -41,7 +42,7 @@ static void near(const char *what, double got, double want, double tol)
 
 int main(void)
 {
-    derived_result r = run_film(0, 1.0);
+    derived_result r = run_film(0, 0, 1.0);
     near("reduced film: centre-band peak h", r.h_peak, 1.01323, 1e-4);
     near("reduced film: t of the peak", r.t_peak, 0.3136, 2e-3);
     near("reduced film: maximum leaves the centre at", r.t_leave_centre, 0.342, 3e-3);
@@ -53,8 +54,11 @@ int main(void)
           "reduced film: fronts mirror-symmetric (left + right speed)",
           r.front_speed_left + r.front_speed_right, "0");
     near("reduced film: lateral range max", r.range_max, 0.0932, 3e-4);
-    r = run_film(1, 0.4);
+    r = run_film(1, 0, 0.4);
     near("full film: interface flow turns down at", r.t_flow_reversal, 0.310, 4e-3);
     near("full film: maximum leaves the centre at", r.t_leave_centre, 0.342, 3e-3);
+    r = run_film(0, 1, 9.5); /* the weak preset (nx = 128) past its largest lateral range */
+    near("weak film: lateral range max", r.range_max, 0.00745, 5e-5);
+    near("weak film: its time", r.t_range_max, 8.89, 0.02);
     return checks_result();
 }
