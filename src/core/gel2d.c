@@ -680,6 +680,7 @@ static void update_outputs(gel2d *s)
     }
     o->cu_total = cu;
     o->acid_total = acid;
+    gel2d_height_max(s, &o->h_max, &o->x_h_max);
     gel_probe p;
     gel2d_probe(s, s->t_out, &p);
     o->qz_interface = p.qz;

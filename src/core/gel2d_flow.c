@@ -35,6 +35,24 @@ void gel2d_height_profile(const gel2d *s, double *h)
         h[x] = 1.0 + synth(s, s->y_out, s->nb, juz(s, s->ng), x, 0);
 }
 
+void gel2d_height_max(const gel2d *s, double *h_max, double *x_at)
+{
+    const double tie = 1e-12;
+    double top = -INFINITY;
+    for (int x = 0; x < s->nx; x++)
+        top = fmax(top, 1.0 + synth(s, s->y_out, s->nb, juz(s, s->ng), x, 0));
+    for (int x = 0; x < s->nx; x++) { /* a second synthesis rather than a buffer: nm nx flops */
+        double h = 1.0 + synth(s, s->y_out, s->nb, juz(s, s->ng), x, 0);
+        if (h >= top - tie) {
+            *h_max = h;
+            *x_at = x * s->cfg.model.Lambda / s->nx;
+            return;
+        }
+    }
+    *h_max = top; /* no point (nx = 0) or a NaN: the outputs' check reports it */
+    *x_at = 0.0;
+}
+
 /* p' at the gel nodes 0..ng of one mode part: weighted cell averages; on top, the stress
  * terms of the mobile species at z = 1 (p'(1) = -nu c(1) for the default chemistry). */
 static double node_pressure(const gel2d *s, const double *yp, int j)
@@ -178,6 +196,23 @@ void gel2d_probe(gel2d *s, double t, gel_probe *p)
     p->p_avg -= 0.5 * s->cfg.model.K * s->cfg.model.phi_p * s->cfg.model.phi_p;
 }
 
+/* The lab-frame flux at the interface node, V = q there, of every mode part. */
+static void top_flow(const gel2d *s, const double *dy, gel_fields *f, double *qt, double *qz)
+{
+    for (int m = 0; m < 2 * s->nm; m++) {
+        const double *yp = s->y_out + (size_t)m * s->nb, *dyp = dy + (size_t)m * s->nb;
+        double k = kx(s, m / 2);
+        qt[m] = node_qt(s, yp, dyp, k, s->ng);
+        qz[m] = 0;
+        for (int i = 0; i < s->ng; i++)
+            qz[m] += seepage(s, yp, dyp, k, i);
+    }
+    for (int x = 0; x < s->nx; x++) {
+        f->vx_top[x] = synth(s, qt, 1, 0, x, 1);
+        f->vz_top[x] = synth(s, qz, 1, 0, x, 0);
+    }
+}
+
 static gel_status fill_flow(const gel2d *s, gel_fields *f, gel_error *err)
 {
     int n = s->grid.n;
@@ -198,6 +233,7 @@ static gel_status fill_flow(const gel2d *s, gel_fields *f, gel_error *err)
             f->vz[(size_t)j * s->nx + x] = synth(s, vz, n, j, x, 0);
         }
     }
+    top_flow(s, dy, f, vt, vz); /* vt, vz are free again: 2 nm values each suffice */
     free(dy), free(vt), free(vz);
     return GEL_OK;
 }
