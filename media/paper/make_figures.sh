@@ -1,7 +1,7 @@
 #!/bin/bash
 # Redraws the paper's figures in media/paper/ from gelview's own outputs (by hand, not in CI;
-# needs gnuplot and python3): the four presets' CSVs and summaries, the columns' VTK profiles
-# every 0.05 tau. About 8 s of CPU. Usage: bash media/paper/make_figures.sh [BUILD_DIR]
+# needs gnuplot and python3) from the four presets' CSVs and summaries and the columns'
+# --profiles. About 10 s of CPU. Usage: bash media/paper/make_figures.sh [BUILD_DIR]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -10,8 +10,8 @@ run=$(mktemp -d)
 trap 'rm -rf "$run"' EXIT
 export OMP_NUM_THREADS=1
 g() { "$build/gelview" --headless "$@" --quiet; }
-g "$root/presets/strong_acid_1d" --csv "$run/s1.csv" --summary "$run/s1.json" --vtk "$run/s1_vtk" --vtk-every 5
-g "$root/presets/weak_acid_1d" --csv "$run/w1.csv" --summary "$run/w1.json" --vtk "$run/w1_vtk" --vtk-every 5
+g "$root/presets/strong_acid_1d" --csv "$run/s1.csv" --summary "$run/s1.json" --profiles "$run/s1_prof.csv"
+g "$root/presets/weak_acid_1d" --csv "$run/w1.csv" --summary "$run/w1.json" --profiles "$run/w1_prof.csv"
 g "$root/presets/strong_acid" --csv "$run/s2.csv"
 g "$root/presets/weak_acid" --csv "$run/w2.csv"
 python3 "$here/tables.py" "$run" "$root/presets/strong_acid_1d"

@@ -1,60 +1,45 @@
 #!/usr/bin/env python3
-"""Tables for figures.gp from a make_figures.sh run directory: profiles across the column at
+"""Tables for figures.gp from a make_figures.sh run directory (the columns' --profiles CSVs,
+the strong column's CSV and --summary): profiles across the column at
 the figures' times (Figs. S2-S4), the terms of Eq. 13 over (t, z) (Fig. S5) and the fitted
 decay lines (the time-scale figure). Usage: tables.py RUN_DIR PRESET_1D (its gamma, chi, nu)"""
-import base64
 import configparser
 import csv
 import json
 import math
 import os
-import struct
 import sys
-import xml.etree.ElementTree as ET
 
 RUN = sys.argv[1]
 TIMES = {"s1": [0.1, 0.3, 0.5, 0.8, 1.5, 4.0], "w1": [8.5, 9.0, 10.0, 12.0, 16.0, 24.0]}
 
 
-def decode(text):
-    raw = base64.b64decode("".join(text.split()))
-    (n,) = struct.unpack("<I", raw[:4])
-    return struct.unpack("<%dd" % (n // 8), raw[4:])
+def read_profiles(scene):
+    """{t: (z list, {column: list})} from the scene's --profiles CSV (gel-only fields empty
+    above the gel: NaN)."""
+    out = {}
+    with open(os.path.join(RUN, scene + "_prof.csv")) as f:
+        for row in csv.DictReader(f):
+            t = float(row["t"])
+            z, a = out.setdefault(t, ([], {}))
+            z.append(float(row["z"]))
+            for k in ("u_z", "b", "beta", "c", "a"):
+                a.setdefault(k, []).append(float(row[k]) if row[k] != "" else float("nan"))
+    return out
 
 
-def read_vtr(path):
-    """z of the cell centres and the point arrays at x = 0 (the column is two points wide)."""
-    piece = ET.parse(path).getroot().find("RectilinearGrid").find("Piece")
-    z = decode(piece.find("Coordinates").findall("DataArray")[2].text)
-    arrays = {}
-    for a in piece.find("PointData").findall("DataArray"):
-        comps = int(a.get("NumberOfComponents", "1"))
-        v = decode(a.text)
-        nx = len(v) // (comps * len(z))
-        arrays[a.get("Name")] = [v[(j * nx) * comps] for j in range(len(z))]
-    return z, arrays
-
-
-def series(scene):
-    """(t, file) of the scene's .pvd collection."""
-    root = ET.parse(os.path.join(RUN, scene + "_vtk", "gel.pvd")).getroot()
-    return [(float(d.get("timestep")), os.path.join(RUN, scene + "_vtk", d.get("file")))
-            for d in root.find("Collection").findall("DataSet")]
-
-
-def nearest(files, t):
-    return min(files, key=lambda f: abs(f[0] - t))
+def nearest(series, t):
+    return min(series, key=lambda s: abs(s - t))
 
 
 def finite(x):
     return x if math.isfinite(x) else float("nan")
 
 
-def profiles(scene):
-    files = series(scene)
+def profiles(scene, data):
     for t in TIMES[scene]:
-        tt, path = nearest(files, t)
-        z, a = read_vtr(path)
+        tt = nearest(data, t)
+        z, a = data[tt]
         with open(os.path.join(RUN, "%s_prof_%g.dat" % (scene, t)), "w") as f:
             f.write("# t = %g: z u_z b beta c a\n" % tt)
             for j, zj in enumerate(z):
@@ -66,15 +51,15 @@ def derivative(z, v, j):
     return (v[j + 1] - v[j - 1]) / (z[j + 1] - z[j - 1])
 
 
-def eq13_terms(model):
+def eq13_terms(model, data):
     """log10 |gamma db/dz + chi dbeta/dz| / |du/dt| over (t, z) in the gel, du/dt being the
     sum of Eq. 13's right-hand side (every term from the same profile)."""
     g, chi, nu = model
     out = open(os.path.join(RUN, "s1_eq13.dat"), "w")
-    for t, path in series("s1"):
-        if t > 4.0 + 1e-9 or t < 0.05 - 1e-9:
+    for t in sorted(data):
+        if t > 4.0 + 1e-9 or t < 0.05 - 1e-9 or abs(t / 0.05 - round(t / 0.05)) > 1e-6:
             continue
-        z, a = read_vtr(path)
+        z, a = data[t]
         gel = [j for j in range(len(z)) if math.isfinite(a["b"][j])]
         for j in gel[1:-1]:
             uzz = (a["u_z"][j + 1] - 2 * a["u_z"][j] + a["u_z"][j - 1]) / ((z[j + 1] - z[j - 1]) / 2) ** 2
@@ -106,9 +91,10 @@ def fit_lines():
         f.write("h0s = %.10g; h0w = %.10g\n" % (h0, json.load(open(os.path.join(RUN, "w1.json")))["h0"]))
 
 
-profiles("s1")
-profiles("w1")
+strong, weak = read_profiles("s1"), read_profiles("w1")
+profiles("s1", strong)
+profiles("w1", weak)
 preset = configparser.ConfigParser(inline_comment_prefixes=(";",))
 preset.read(sys.argv[2])
-eq13_terms(tuple(float(preset["model"][k]) for k in ("gamma", "chi", "nu")))
+eq13_terms(tuple(float(preset["model"][k]) for k in ("gamma", "chi", "nu")), strong)
 fit_lines()
