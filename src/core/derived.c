@@ -371,7 +371,8 @@ void gel_derived_result(const gel_derived *d, derived_result *out)
     derived_result r = d->r;
     for (int q = 0; q < DERIVED_FITS; q++) {
         r.fit[q].tau = -1.0 / lsq_slope(&d->fit[q]);
-        r.fit[q].t_to = fmin(r.fit[q].t_to, r.t_end);
+        if (r.t_end > r.fit[q].t_from)
+            r.fit[q].t_to = fmin(r.fit[q].t_to, r.t_end);
     }
     r.dw_coarse = d->dw_phase[0];
     r.dw_coarse_min = r.dw_coarse_max = d->dw_phase[0];

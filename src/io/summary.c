@@ -187,12 +187,23 @@ io_status summary_write_json(FILE *f, const char *name, const char *preset,
     return IO_OK;
 }
 
+/* A time, or "never" for one that did not come (NaN). */
+static const char *when(double t, char *buf, size_t size)
+{
+    if (isnan(t))
+        return "never";
+    snprintf(buf, size, "%.4g", t);
+    return buf;
+}
+
 void summary_text(const derived_result *r, char *buf, size_t size)
 {
+    char t50[32], t90[32];
     int n = snprintf(buf, size, "  h(0) = %.6f   peak h = %.6f at t = %.4g   bound copper 50 %% / 90 %% "
-                     "released at t = %.4g / %.4g\n", r->h0, r->h_peak, r->t_peak,
-                     r->t_release[0], r->t_release[1]);
-    if (r->n_segments == 1 && n >= 0 && (size_t)n < size) /* the decay after one burst */
+                     "released at t = %s / %s\n", r->h0, r->h_peak, r->t_peak,
+                     when(r->t_release[0], t50, sizeof t50), when(r->t_release[1], t90, sizeof t90));
+    /* the decay after one burst, once its first window is reached */
+    if (r->n_segments == 1 && r->fit[0].samples > 1 && n >= 0 && (size_t)n < size)
         n += snprintf(buf + n, size - (size_t)n, "  tau_r1 = %.3g (fit over t = %g-%g)   tau_r2 = "
                       "%.3g (t = %g-%g)\n", r->fit[0].tau, r->fit[0].t_from, r->fit[0].t_to,
                       r->fit[1].tau, r->fit[1].t_from, r->fit[1].t_to);
@@ -205,9 +216,11 @@ void summary_text(const derived_result *r, char *buf, size_t size)
                       s + 1, r->seg[s].t_start, 100 * r->seg[s].swelling);
     if (r->dimension != 2 || n < 0 || (size_t)n >= size)
         return;
-    n += snprintf(buf + n, size - (size_t)n, "  film: maximum leaves the centre at t = %.4g; "
-                  "interface flow at x = L/2 turns down at t = %.4g (%d sign changes)",
-                  r->t_leave_centre, r->t_flow_reversal, r->n_flow_signs);
+    char tl[32], tr[32];
+    n += snprintf(buf + n, size - (size_t)n, "  film: maximum leaves the centre at t = %s; "
+                  "interface flow at x = L/2 turns down at t = %s (%d sign changes)",
+                  when(r->t_leave_centre, tl, sizeof tl), when(r->t_flow_reversal, tr, sizeof tr),
+                  r->n_flow_signs);
     if (n >= 0 && (size_t)n < size)
         snprintf(buf + n, size - (size_t)n, "\n  film: fronts %.3g H/tau (t %g-%g); lateral "
                  "range max %.3g at t = %.4g\n", r->front_speed_right, r->front_window[0],
