@@ -22,6 +22,7 @@
 #include "output_table.h"
 #include "profiles.h"
 #include "sim.h"
+#include "summary.h"
 #include "preset.h"
 #include "render_load.h"
 #include "run_hooks.h"
@@ -79,6 +80,9 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
         "refuse a run whose CSV, profiles, frames and VTK files would exceed SIZE bytes " \
         "(estimated before " \
         "the run; default 4G; k, M, G, T suffixes)") \
+    X(summary, "summary", 0, "FILE", \
+        "write the derived quantities (peak, time scales, hysteresis work, strain rates; 2D: " \
+        "flow reversal, fronts) to FILE as JSON") \
     X(quiet, "quiet", 'q', NULL, "print no progress and no summary (errors are still printed)") \
     X(help, "help", 'h', NULL, "print this help and exit") \
     X(version, "version", 'V', NULL, "print the version and exit")
@@ -415,7 +419,8 @@ typedef struct {
     render_job *render;   /* --frames / --movie (NULL: none) */
     const gv_render_api *rapi; /* the loaded renderer module, when rendering */
     run_hooks *hooks;     /* --vtk, --checkpoint, --resume */
-    double peak_h, peak_t, h0, last_h;
+    gel_derived *derived; /* the derived quantities, tracked unless resumed */
+    double last_h;
     long rows;
     double wall0, last_progress;
 } job;
@@ -444,12 +449,7 @@ static io_status write_row(job *j, io_error *e)
 {
     gel_outputs out;
     gel_sim_outputs(j->s, &out);
-    if (j->rows == 0 || out.h > j->peak_h) {
-        j->peak_h = out.h;
-        j->peak_t = out.t;
-    }
-    if (j->rows++ == 0)
-        j->h0 = out.h;
+    j->rows++;
     j->last_h = out.h;
     io_error werr;
     io_status st = j->csv ? csv_write_row(j->csv, j->o->csv, &out, gel_sim_stats(j->s), &werr)
@@ -480,8 +480,41 @@ static void print_summary(const job *j)
     fprintf(j->report, "gelview: %s: t = %g reached, %ld output rows, %ld steps (%ld rejected), "
             "%.2f s wall\n", j->o->preset, gel_sim_time(j->s), j->rows, st->steps, st->rejected,
             wall_seconds() - j->wall0);
-    fprintf(j->report, "  h(0) = %.6f   final h = %.6f   peak h = %.6f at t = %g\n", j->h0,
-            j->last_h, j->peak_h, j->peak_t);
+    if (!j->derived)
+        return;
+    derived_result r;
+    char text[1024];
+    gel_derived_result(j->derived, &r);
+    summary_text(&r, text, sizeof text);
+    fputs(text, j->report);
+}
+
+/* The derived quantities from t = 0 (a resumed run has not seen its start). */
+static io_status track(job *j, io_error *e)
+{
+    gel_error gerr;
+    if (run_hooks_resumed(j->hooks))
+        return IO_OK;
+    if (gel_derived_create(gel_sim_config(j->s), &j->derived, &gerr) == GEL_OK &&
+        gel_sim_track(j->s, j->derived, &gerr) == GEL_OK)
+        return IO_OK;
+    return io_from_gel(e, IO_EFAIL, &gerr);
+}
+
+static io_status write_summary(job *j, io_error *e)
+{
+    if (!j->o->summary || !j->derived)
+        return IO_OK;
+    derived_result r;
+    gel_derived_result(j->derived, &r);
+    FILE *f = fopen(j->o->summary, "w");
+    if (!f)
+        return io_fail(e, IO_EFAIL, "gelview: cannot create %s: %s", j->o->summary, strerror(errno));
+    io_error werr;
+    io_status st = summary_write_json(f, j->o->summary, j->o->preset, &r, &werr);
+    if (fclose(f) != 0 && st == IO_OK)
+        return io_fail(e, IO_EFAIL, "gelview: cannot write %s: %s", j->o->summary, strerror(errno));
+    return st == IO_OK ? IO_OK : adopt(e, st, &werr);
 }
 
 /* To the next output time; the render job stops at frame times on the way. */
@@ -535,7 +568,7 @@ static io_status run_loop(job *j, io_error *e)
     }
     show_progress(j, gel_sim_time(j->s), r->t_end, 1);
     print_summary(j);
-    return IO_OK;
+    return write_summary(j, e);
 }
 
 /* Opens the CSV ("-": standard output) and writes its header; a failure is bad input (the
@@ -609,6 +642,7 @@ static io_status check_paths(const options *o, io_error *e)
         { "--profiles", o->profiles, OUT_FILE, 0 },
         { "--checkpoint", ck, OUT_REPLACED, 1 },
         { "--movie", o->movie, OUT_FILE, 0 },
+        { "--summary", o->summary, OUT_FILE, 0 },
         { "--frames", o->frames, OUT_DIR, 0 },
         { "--vtk", o->vtk_dir, OUT_DIR, 0 },
     };
@@ -690,6 +724,8 @@ static io_status check_volume(const options *o, const run_hooks_opts *ho, const 
 static io_status run_job(const options *o, const preset *p, io_error *e)
 {
     job j = { .o = o, .wall0 = wall_seconds() };
+    if (o->summary && o->resume)  /* its quantities need the run from t = 0 */
+        return usage_error(e, "--summary cannot be used with --resume");
     run_hooks_opts ho = { .vtk_dir = o->vtk_dir, .vtk_every = o->vtk_every,
                           .checkpoint = o->checkpoint, .checkpoint_every = o->checkpoint_every,
                           .resume = o->resume, .csv = o->csv, .profiles = o->profiles };
@@ -712,12 +748,15 @@ static io_status run_job(const options *o, const preset *p, io_error *e)
         st = IO_EINPUT;
     j.report = o->quiet ? NULL : j.csv == stdout ? stderr : stdout;
     if (st == IO_OK)
+        st = track(&j, e);
+    if (st == IO_OK)
         st = run_loop(&j, e);
     io_error later[2];  /* closing errors count only after a run that went well */
     io_status cst = close_csv(o, j.csv, &later[0]);
     io_status rst = close_render(&j, &later[1]);
     run_hooks_close(&j.hooks);
     gel_sim_free(&j.s);
+    gel_derived_free(&j.derived);
     if (st == IO_OK && (cst || rst)) {
         *e = later[cst ? 0 : 1];
         st = cst ? cst : rst;
@@ -744,8 +783,8 @@ static io_status run_panel(const options *o, const preset *p, io_error *e)
     tui_opts t = { .render = panel_render, .render_ctx = (void *)o, .csv = o->csv,
                    .profiles = o->profiles };
     io_error terr;
-    if (o->vtk_dir || o->checkpoint || o->resume)
-        return usage_error(e, "--vtk, --checkpoint and --resume need --headless");
+    if (o->vtk_dir || o->checkpoint || o->resume || o->summary)
+        return usage_error(e, "--vtk, --checkpoint, --resume and --summary need --headless");
     io_status st = tui_run(p, &t, &terr);
     return st == IO_OK ? IO_OK : adopt(e, st, &terr);
 }

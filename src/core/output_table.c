@@ -31,6 +31,9 @@ static const gel_output_desc table[] = {
     { "x_h_max", "H", "where the film is highest",
       "the smallest x_i with 1 + u_z within 1e-12 of h_max (1D: 0)", "%.12g",
       FROM_OUT(x_h_max) },
+    { "qz_interface", "U0", "vertical fluid flux at the gel's surface (up > 0)",
+      "q_z at z = 1 from the discrete mass balance, the lateral seepage of the gel below "
+      "(2D: the centre band; the column has no flow: 0)", "%.12g", FROM_OUT(qz_interface) },
     { "steps", "count", "accepted time steps so far", "the integrator's counter", "%ld",
       GEL_OUT_FROM_STATS, GEL_OUT_LONG, offsetof(gel_stats, steps) },
     { "dt", "tau", "last accepted step size", "the integrator's last step", "%.6e",
@@ -39,9 +42,9 @@ static const gel_output_desc table[] = {
 
 /* Every field of gel_outputs is a double with a row above: a new field without its row (or
  * the other way round) fails here or in tests/test_outputs.c. */
-_Static_assert(sizeof(gel_outputs) == 10 * sizeof(double),
+_Static_assert(sizeof(gel_outputs) == 11 * sizeof(double),
                "gel_outputs changed: update the output table");
-_Static_assert(sizeof table / sizeof table[0] == 10 + 2,
+_Static_assert(sizeof table / sizeof table[0] == 11 + 2,
                "the table has a row per gel_outputs field plus steps and dt");
 
 const gel_output_desc *gel_output_table(size_t *count)
