@@ -17,7 +17,7 @@ static void start_probe(thread_tuner *t)
 {
     t->sum[0] = t->sum[1] = t->work[0] = t->work[1] = 0;
     t->probing = 2 * TUNER_SAMPLES;
-    t->threads = t->max;
+    t->threads = 1; /* one thread first, so the first threaded unit has a cost to beat */
 }
 
 void thread_tuner_init(thread_tuner *t, int max)
@@ -39,6 +39,14 @@ static int clear_winner(const thread_tuner *t)
         return 0;
     double ratio = (t->sum[1] / t->work[1]) / (t->sum[0] / t->work[0]);
     return ratio > CLEAR || ratio < 1.0 / CLEAR;
+}
+
+/* One threaded unit that costs CLEAR times one thread's mean settles it at once: under load
+ * each such unit waits for a preempted thread (~10-40x the cost), so a probe that went on to
+ * its second threaded unit doubled its price (measured: 40 threaded units, 10 % of a busy run). */
+static int threaded_lost(const thread_tuner *t, int slot, double cost)
+{
+    return slot == 1 && t->work[0] > 0 && cost > CLEAR * t->sum[0] / t->work[0];
 }
 
 /* Means, not medians: a preempted thread stalls a few units badly, and that is the cost. */
@@ -65,7 +73,7 @@ void thread_tuner_record(thread_tuner *t, double seconds, double work)
         t->sum[slot] += seconds;
         t->work[slot] += work;
         t->threads = t->threads == 1 ? t->max : 1; /* alternate: both see the same load */
-        if (--t->probing == 0 || clear_winner(t))
+        if (--t->probing == 0 || clear_winner(t) || threaded_lost(t, slot, seconds / work))
             finish_probe(t);
         return;
     }

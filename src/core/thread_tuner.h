@@ -2,7 +2,8 @@
  * workload, by timing it. Why: libgomp's threads spin-wait at every barrier (its wait policy
  * is read once, at load), so with a competing process on a core a preempted thread stalls
  * every region and two threads ran 1-6x slower than one. The tuner times short units of
- * work (e.g. one Krylov iteration) alternately with each count, keeps the one
+ * work (e.g. one Krylov iteration) alternately with each count (one thread first; a threaded
+ * unit twice as dear as one thread's ends the measurement at once), keeps the one
  * with the lower mean cost, and measures again after a while (the interval doubles while
  * the choice holds) or as soon as the threaded choice's cost per unit doubles, so it
  * follows a machine whose load changes. Choosing the count never changes results when the

@@ -19,6 +19,16 @@ int main(void)
     feed(&t, 1.0, 1.0, 10);
     check(thread_tuner_threads(&t) == 1, "threads with max 1", thread_tuner_threads(&t), "1");
 
+    /* a busy machine from the start: the first measurement runs one threaded unit */
+    thread_tuner_init(&t, 2);
+    int first = 0;
+    for (int i = 0; i < 2 * TUNER_SAMPLES; i++) {
+        first += thread_tuner_threads(&t) == 2;
+        feed(&t, 1.5, 6.0, 1);
+    }
+    check(first == 1, "threaded units in a busy start", first, "1");
+    check(thread_tuner_threads(&t) == 1, "busy start: threads", thread_tuner_threads(&t), "1");
+
     thread_tuner_init(&t, 2);
     feed(&t, 1.0, 0.6, 2 * TUNER_SAMPLES);
     check(thread_tuner_threads(&t) == 2, "idle machine: threads", thread_tuner_threads(&t), "2");
@@ -33,7 +43,8 @@ int main(void)
         probes += thread_tuner_threads(&t) == 2;
         feed(&t, 1.5, 6.0, 1);
     }
-    check(probes <= 40, "threaded units in 4000 busy units (re-measurements)", probes, "<= 40");
+    /* each re-measurement spends one threaded unit (the interval doubles: 256 .. 4096) */
+    check(probes <= 5, "threaded units in 4000 busy units (re-measurements)", probes, "<= 5");
 
     /* the load leaves: a later measurement takes the threads back */
     feed(&t, 1.0, 0.6, 5000);
