@@ -48,3 +48,12 @@ benchmark('bench_2d', bench_2d,
 # busy 2-core machine). OMP_NUM_THREADS=1 build/tests/physics/model_effects presets [SCENE...]
 model_effects = executable('model_effects', 'model_effects.c', bench_util,
   dependencies : [io_dep], include_directories : inc_tests)
+
+# The 2D film's accuracy on variants of the shipped preset (README "Speed and accuracy"): each
+# variant costs a converged 2D run (~40 s of one core), so the test takes the variant nearest
+# the bound; `test_accuracy_2d PRESET all` measures them all.
+accuracy_2d = executable('test_accuracy_2d', 'test_accuracy_2d.c',
+  dependencies : [io_dep, support_dep])
+test('accuracy_2d', accuracy_2d,
+  args : [meson.project_source_root() / 'presets' / 'strong_acid'],
+  suite : ['physics', 'accuracy'], timeout : 600, env : ['OMP_NUM_THREADS=1'])
