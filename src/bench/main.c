@@ -27,8 +27,8 @@ extern char **environ;
 
 /* Full sweeps: about 15 minutes on 2 cores. The 2D runs stop after the burst (strong acid:
  * peak at t = 0.3, relaxed by t = 1) or just after the acid replacement (weak acid, event at
- * 8.4): a 2D step costs ~0.15 s at nx = 128, and these windows hold the features that decide
- * the step size. */
+ * 8.4): a 2D step costs ~0.15-0.2 s at nx = 128-176, and these windows hold the features
+ * that decide the step size. */
 static const bench_scene FULL[] = {
     { "strong_acid_1d", 12, 0.01, 0, L(1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7),
       L(0.04, 0.02, 0.01, 0.005, 0.0025, 0.00125), L(18, 36, 72, 144), NONE, 1e-7,
@@ -36,8 +36,8 @@ static const bench_scene FULL[] = {
     { "weak_acid_1d", 24, 0.01, 0, L(1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7),
       L(0.04, 0.02, 0.01, 0.005, 0.0025, 0.00125), L(18, 36, 72, 144), NONE, 1e-7,
       8, 1, 1e-9, 5, 60, 0, 200000, 2.56 },
-    { "strong_acid", 1, 0.02, 128, L(1e-2, 1e-3, 1e-4, 1e-5), L(0.04, 0.02, 0.01), NONE,
-      L(16, 32, 64, 128), 1e-5, 2, 256, 1e-6, 3, 120, 32, 200, 0.512 },
+    { "strong_acid", 1, 0.02, 176, L(1e-2, 1e-3, 1e-4, 1e-5), L(0.04, 0.02, 0.01), NONE,
+      L(16, 32, 88, 176), 1e-5, 2, 352, 1e-6, 3, 120, 32, 200, 0.512 },
     { "weak_acid", 10, 0.1, 128, L(1e-2, 1e-3, 1e-4, 1e-5), L(0.2, 0.1), NONE,
       L(16, 32, 64, 128), 1e-5, 2, 256, 1e-6, 3, 120, 32, 200, 2.048 },
 };
@@ -198,7 +198,8 @@ static int parse(int argc, char **argv, bench_settings *set)
     return 0;
 }
 
-static int open_tables(const char *dir, FILE **ref, FILE **stab, FILE **orders)
+static int open_tables(const char *dir, const char *scene, FILE **ref, FILE **stab,
+                       FILE **orders)
 {
     *ref = *stab = *orders = NULL;
     if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
@@ -207,11 +208,12 @@ static int open_tables(const char *dir, FILE **ref, FILE **stab, FILE **orders)
     }
     return bench_open_out(dir, "reference.csv", ref,
                           "scene,t_end,gel_cells,sup_cells,nx,rtol,check_gel_cells,"
-                          "check_sup_cells,check_nx,check_rtol,check_err_h,check_err_bound_cu") ||
+                          "check_sup_cells,check_nx,check_rtol,check_err_h,check_err_bound_cu",
+                          scene) ||
            bench_open_out(dir, "stability.csv", stab,
                           "scene,method,gel_cells,nx,probe_steps,dt_first,largest_stable_dt,"
-                          "failed_dt,failure,t_fail,pred_diffusion,pred_reaction") ||
-           bench_open_out(dir, "orders.csv", orders, "scene,sweep,method,order,points");
+                          "failed_dt,failure,t_fail,pred_diffusion,pred_reaction", scene) ||
+           bench_open_out(dir, "orders.csv", orders, "scene,sweep,method,order,points", scene);
 }
 
 static void print_summary(FILE *f)
@@ -241,7 +243,7 @@ int main(int argc, char **argv)
     FILE *ref, *stab, *orders;
     double t0 = bench_seconds();
     set.summary = tmpfile();
-    int rc = open_tables(set.out_dir, &ref, &stab, &orders), found = 0;
+    int rc = open_tables(set.out_dir, set.only_scene, &ref, &stab, &orders), found = 0;
     printf("gelview-bench: %s run, CVODE %s, solver.method %s\n", set.quick ? "quick" : "full",
            bench_have_cvode() ? "on" : "not built", gel_param_find("solver.method") ? "present" :
            "absent (only esdirk32)");

@@ -53,7 +53,10 @@ int bench_method_available(const bench_method *m, int dimension);
 int bench_with_method(gel_config *cfg, const bench_method *m, double setting);
 void bench_scale_cells(gel_config *cfg, double f);
 void bench_errors(const bench_trace *run, const bench_trace *ref, double *eh, double *eb);
-int bench_open_out(const char *dir, const char *name, FILE **f, const char *header);
+/* Creates DIR/NAME with header; with only_scene, the rows of the other scenes already there
+ * are kept (a --scene run replaces its own rows of the shared tables). */
+int bench_open_out(const char *dir, const char *name, FILE **f, const char *header,
+                   const char *only_scene);
 
 void bench_summary_header(FILE *f);
 int bench_sweep_scene(const bench_settings *set, const bench_scene *sc, const gel_config *base,

@@ -253,16 +253,46 @@ static void sweep_method(sweep_ctx *x, const gel_config *base, const bench_metho
     }
 }
 
-int bench_open_out(const char *dir, const char *name, FILE **f, const char *header)
+/* The rows of an existing table whose first field is not scene (all rows when scene is
+ * NULL: none kept), as one malloc'd string, or NULL. */
+static char *rows_of_other_scenes(const char *path, const char *scene)
+{
+    FILE *in = scene ? fopen(path, "r") : NULL;
+    if (!in)
+        return NULL;
+    char *kept = NULL, line[1024];
+    size_t len = 0, cap = 0, n = strlen(scene);
+    for (int first = 1; fgets(line, sizeof line, in); first = 0) {
+        size_t l = strlen(line);
+        if (first || (strncmp(line, scene, n) == 0 && line[n] == ','))
+            continue; /* the header, or a row the run writes again */
+        if (len + l + 1 > cap) {
+            char *grown = realloc(kept, cap = 2 * (len + l + 1));
+            if (!grown)
+                break;
+            kept = grown;
+        }
+        memcpy(kept + len, line, l + 1);
+        len += l;
+    }
+    fclose(in);
+    return kept;
+}
+
+int bench_open_out(const char *dir, const char *name, FILE **f, const char *header,
+                   const char *only_scene)
 {
     char path[1024];
     snprintf(path, sizeof path, "%s/%s", dir, name);
+    char *kept = rows_of_other_scenes(path, only_scene);
     *f = fopen(path, "w");
     if (!*f) {
         fprintf(stderr, "gelview-bench: cannot write %s: %s\n", path, strerror(errno));
+        free(kept);
         return -1;
     }
-    fprintf(*f, "%s\n", header);
+    fprintf(*f, "%s\n%s", header, kept ? kept : "");
+    free(kept);
     return 0;
 }
 
@@ -380,7 +410,7 @@ int bench_sweep_scene(const bench_settings *set, const bench_scene *sc, const ge
     char name[128];
     snprintf(name, sizeof name, "%s.csv", sc->name);
     sweep_ctx x = { .sc = sc, .set = set, .ref = ref, .base = base };
-    if (bench_open_out(set->out_dir, name, &x.csv, COLUMNS) != 0)
+    if (bench_open_out(set->out_dir, name, &x.csv, COLUMNS, NULL) != 0)
         return -1;
     if (base->dimension == 1 && grid_reference(sc, base, &x.grid_ref) != 0)
         bench_trace_free(&x.grid_ref);

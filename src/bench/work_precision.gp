@@ -48,6 +48,6 @@ do for [s in "strong_acid_1d weak_acid_1d strong_acid"] {
     } else {
         set key inside right top box opaque
         plot for [m in ms] f using (ok(m) ? $21 : NaN):17 with linespoints pt 7 ps 0.8 title m noenhanced, \
-             f using (modes("esdirk32") ? $21 : NaN):17 with linespoints pt 4 dashtype 2 lc rgb "gray30" title "esdirk32, nx 16-128"
+             f using (modes("esdirk32") ? $21 : NaN):17 with linespoints pt 4 dashtype 2 lc rgb "gray30" title "esdirk32, nx 16-176"
     } }
 }
