@@ -252,7 +252,7 @@ static void test_shipped_presets(void)
     want.front.dip_width = 0.02;
     want.model.advection = 0; /* the cheapest model within 1e-4 (README) */
     want.model.lateral_mechanics = 0;
-    want.grid.nx = 160; /* within 1e-4 in h of a converged run (the preset's comment) */
+    want.grid.nx = 176; /* within 1e-4 in h of a converged run (the preset's comment) */
     load_shipped("strong_acid", &p);
     compare_configs(&p.cfg, &want, "strong_acid");
     want.grid.nx = 128;

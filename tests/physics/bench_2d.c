@@ -2,7 +2,7 @@
  * at its own resolution, outputs every run.output_dt as the command line does. Prints paired
  * runs, alternating one thread and the automatic choice (gel2d's thread tuner over all the
  * cores), first on the machine as it is ("idle") and then with a competing busy process (a
- * spinning child, killed afterwards): the median wall time of 3 pairs each, the work
+ * spinning child, killed afterwards): the median wall time of 5 pairs each, the work
  * counters, and where the time goes (transforms, linear solves, reactions, the rest).
  * usage: bench_2d PRESET */
 #include <math.h>
@@ -19,7 +19,7 @@
 #include "gel2d.h"
 #include "preset.h"
 
-enum { RUNS = 3 };
+enum { RUNS = 5 };
 
 typedef struct {
     double wall;
