@@ -237,12 +237,12 @@ io_status preset_check(const preset *p, preset_error *err)
 /* ---- reading ---- */
 
 typedef struct {
-    preset *p;
     FILE *f;
     const char *name;
     int line;          /* lines returned by the reader so far = the line being handled */
-    int seen[PRESET_MAX_KEYS];  /* line where this file set each key */
     int err_line;      /* line of the first error, -1 while none */
+    preset_ini_fn fn;
+    void *user;
     preset_error *err;
 } load_state;
 
@@ -327,57 +327,23 @@ static char *read_line(char *str, int num, void *stream)
     return str;
 }
 
-/* Which table entry section/name is, or NULL after reporting why there is none. */
-static const gel_param_desc *find_entry(load_state *st, const char *section, const char *name)
-{
-    char key[128];
-    if (section[0] == '\0') {
-        fail_at(st, st->line, "'%s' is outside any [section]", show(name).s);
-        return NULL;
-    }
-    if (name[0] == '\0') {
-        fail_at(st, st->line, "missing key name before '='");
-        return NULL;
-    }
-    snprintf(key, sizeof key, "%s.%s", section, name);
-    const gel_param_desc *d = gel_param_find(key);
-    if (d)
-        return d;
-    if (!section_known(section))
-        fail_at(st, st->line, "unknown section [%s]", show(section).s);
-    else
-        fail_at(st, st->line, "unknown key '%s' in [%s]", show(name).s, section);
-    return NULL;
-}
-
 static int on_pair(void *user, const char *section, const char *name, const char *value)
 {
     load_state *st = user;
     if (st->err_line >= 0)
         return 1;  /* keep inih going quietly; only the first error counts */
-    const gel_param_desc *d = find_entry(st, section, name);
-    if (!d)
-        return 1;
-    size_t i = table_index(d);
-    if (st->seen[i])
-        fail_at(st, st->line, "duplicate key '%s' in [%s] (first set on line %d)", name,
-                section, st->seen[i]);
-    if (st->err_line >= 0)
-        return 1;
     char origin[PRESET_ORIGIN_MAX];
     snprintf(origin, sizeof origin, "%s:%d", st->name, st->line);
-    st->seen[i] = st->line;
-    if (set_key(st->p, d, value, origin, 0, st->err) != 0)
+    if (st->fn(st->user, section, name, value, origin, st->line, st->err) != IO_OK)
         st->err_line = st->line;
-    else
-        st->p->line[i] = st->line;
     return 1;
 }
 
-io_status preset_load_stream(preset *p, FILE *f, const char *name, preset_error *err)
+io_status preset_read_ini(FILE *f, const char *name, preset_ini_fn fn, void *user,
+                          preset_error *err)
 {
-    load_state st = { .p = p, .f = f, .name = name, .err_line = -1, .err = err };
-    snprintf(p->file, sizeof p->file, "%s", name);
+    load_state st = { .f = f, .name = name, .err_line = -1, .fn = fn, .user = user,
+                      .err = err };
     int ret = ini_parse_stream(read_line, &st, on_pair, &st);
     if (ret > 0 && (st.err_line < 0 || ret < st.err_line)) {
         st.err_line = -1;  /* the syntax error comes first */
@@ -386,6 +352,63 @@ io_status preset_load_stream(preset *p, FILE *f, const char *name, preset_error 
         fail_at(&st, 0, "cannot read: out of memory");
     }
     return st.err_line >= 0 ? IO_EINPUT : IO_OK;
+}
+
+/* ---- presets over the INI reader ---- */
+
+typedef struct {
+    preset *p;
+    int seen[PRESET_MAX_KEYS];  /* line where this file set each key */
+} preset_reading;
+
+/* Which table entry section/name is, or NULL after reporting why there is none. */
+static const gel_param_desc *find_entry(const char *section, const char *name,
+                                        const char *origin, preset_error *err)
+{
+    char key[128];
+    if (section[0] == '\0') {
+        report(err, origin, "'%s' is outside any [section]", show(name).s);
+        return NULL;
+    }
+    if (name[0] == '\0') {
+        report(err, origin, "missing key name before '='");
+        return NULL;
+    }
+    snprintf(key, sizeof key, "%s.%s", section, name);
+    const gel_param_desc *d = gel_param_find(key);
+    if (d)
+        return d;
+    if (!section_known(section))
+        report(err, origin, "unknown section [%s]", show(section).s);
+    else
+        report(err, origin, "unknown key '%s' in [%s]", show(name).s, section);
+    return NULL;
+}
+
+static io_status preset_pair(void *user, const char *section, const char *name,
+                             const char *value, const char *origin, int line,
+                             preset_error *err)
+{
+    preset_reading *r = user;
+    const gel_param_desc *d = find_entry(section, name, origin, err);
+    if (!d)
+        return IO_EINPUT;
+    size_t i = table_index(d);
+    if (r->seen[i])
+        return report(err, origin, "duplicate key '%s' in [%s] (first set on line %d)", name,
+                      section, r->seen[i]);
+    r->seen[i] = line;
+    if (set_key(r->p, d, value, origin, 0, err) != 0)
+        return IO_EINPUT;
+    r->p->line[i] = line;
+    return IO_OK;
+}
+
+io_status preset_load_stream(preset *p, FILE *f, const char *name, preset_error *err)
+{
+    preset_reading r = { .p = p };
+    snprintf(p->file, sizeof p->file, "%s", name);
+    return preset_read_ini(f, name, preset_pair, &r, err);
 }
 
 io_status preset_load(preset *p, const char *path, preset_error *err)

@@ -51,6 +51,18 @@ io_status preset_load(preset *p, const char *path, preset_error *err);
 /* The same from an open stream; name is used in messages. */
 io_status preset_load_stream(preset *p, FILE *f, const char *name, preset_error *err);
 
+/* One 'name = value' of section (section "" before any header) at origin "FILE:LINE". Returns
+ * IO_OK, or IO_EINPUT with "ORIGIN: message" in err. */
+typedef io_status (*preset_ini_fn)(void *user, const char *section, const char *name,
+                                   const char *value, const char *origin, int line,
+                                   preset_error *err);
+
+/* The preset reader (inih with its line checks: over-long lines, NUL bytes, stray CRs,
+ * indentation, syntax) for other files in the preset syntax (sweep files): fn is called for
+ * every pair in order. Returns IO_OK, or IO_EINPUT with the first error by line. */
+io_status preset_read_ini(FILE *f, const char *name, preset_ini_fn fn, void *user,
+                          preset_error *err);
+
 /* Sets one table key from its text; origin ("FILE:LINE", "--until 5") prefixes any error
  * message and is remembered for blame. Returns 0 or -1. */
 io_status preset_set(preset *p, const char *key, const char *value, const char *origin,
