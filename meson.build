@@ -98,6 +98,9 @@ io_lib = static_library('gelio',
   'src/io/run_hooks.c',
   'src/io/out_paths.c',
   'src/io/summary.c',
+  'src/io/sweep_plan.c',
+  'src/io/sweep_point.c',
+  'src/io/sweep_rows.c',
   include_directories : [inc_io],
   dependencies : [core_dep, inih_dep, zlib_dep])
 io_dep = declare_dependency(link_with : io_lib, include_directories : inc_io,
@@ -172,9 +175,17 @@ render_module = shared_module('gelview-render', module_c,
   name_prefix : 'lib', name_suffix : 'so',
   install : true, install_dir : module_install_dir)
 
+# Sweeps run 2D solvers on several threads at once: FFTW's planner is made thread-safe
+# (fftw_make_planner_thread_safe, in libfftw3_threads).
+fftw_threads_dep = cc.find_library('fftw3_threads', required : false)
+if not fftw_threads_dep.found()
+  error('libfftw3_threads not found: apt-get install libfftw3-dev')
+endif
 gelview = executable('gelview', 'src/main.c', 'src/render_load.c',
-  dependencies : [io_dep, tui_dep, cc.find_library('dl', required : false)],
-  include_directories : [inc_render],
+  'src/sweep/sweep_cli.c', 'src/sweep/sweep_local.c', 'src/sweep/sweep_jobs.c',
+  dependencies : [io_dep, tui_dep, fftw_threads_dep, threads_dep,
+                  cc.find_library('dl', required : false)],
+  include_directories : [inc_render, include_directories('src/sweep')],
   c_args : [version_arg, '-DGELVIEW_MODULE_INSTALL_DIR="' + module_install_dir + '"'],
   install : true)
 

@@ -20,6 +20,7 @@
 #include "output_table.h"
 #include "sim.h"
 #include "summary.h"
+#include "sweep_cli.h"
 #include "preset.h"
 #include "render_load.h"
 #include "run_hooks.h"
@@ -712,6 +713,8 @@ static io_status run(const options *o, preset *p, io_error *e)
 
 int main(int argc, char **argv)
 {
+    if (argc > 1 && strcmp(argv[1], "sweep") == 0)
+        return sweep_main(argc - 1, argv + 1);
     options o = { .sets = calloc((size_t)argc, sizeof(const char *)) };
     preset *p = malloc(sizeof *p);
     io_error e = { "" };

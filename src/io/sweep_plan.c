@@ -1,0 +1,317 @@
+#include "sweep_plan.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { MAX_SETS = PRESET_MAX_KEYS, VALUE_MAX = 128 };
+
+/* What the reader collects before the base preset can be loaded. */
+typedef struct {
+    sweep_plan *pl;
+    char preset_origin[PRESET_ORIGIN_MAX];
+    int n_sets;
+    const gel_param_desc *set_key[MAX_SETS];
+    char set_value[MAX_SETS][VALUE_MAX];
+    char set_origin[MAX_SETS][PRESET_ORIGIN_MAX];
+} reading;
+
+void sweep_format_exact(double v, char *buf, size_t size)
+{
+    if (v == floor(v) && fabs(v) < 1e15) {
+        snprintf(buf, size, "%.0f", v);
+        return;
+    }
+    for (int prec = 1; prec <= 17; prec++) {
+        snprintf(buf, size, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v)
+            return;
+    }
+}
+
+/* A grid value rounded to 12 digits, so that it reads as written ("6e-4", not
+ * "0.0005999999999999997") and stays exact as the point's key. */
+static double tidy(double v)
+{
+    char buf[32];
+    snprintf(buf, sizeof buf, "%.12g", v);
+    return strtod(buf, NULL);
+}
+
+/* ---- axis specifications ---- */
+
+static io_status number(const char *text, double *v, const char *origin, const char *key,
+                        io_error *err)
+{
+    char buf[VALUE_MAX];
+    size_t n = strlen(text);
+    while (n > 0 && isspace((unsigned char)text[n - 1]))
+        n--;
+    while (n > 0 && isspace((unsigned char)*text)) {
+        text++;
+        n--;
+    }
+    snprintf(buf, sizeof buf, "%.*s", (int)n, text);
+    preset_error perr;
+    if (preset_parse_number(buf, v, &perr) != IO_OK)
+        return io_fail(err, IO_EINPUT, "%s: %s: %s", origin, key, perr.msg);
+    return IO_OK;
+}
+
+/* "start:stop:count" or "start:stop:count log": count values, the ends exact. */
+static io_status parse_range(sweep_axis *a, const char *spec, io_error *err)
+{
+    char buf[VALUE_MAX], *f[3], *save = NULL;
+    snprintf(buf, sizeof buf, "%s", spec);
+    char *logw = strstr(buf, "log");
+    int is_log = logw != NULL;
+    if (logw && logw[3 + strspn(logw + 3, " \t")] != '\0')
+        return io_fail(err, IO_EINPUT, "%s: %s: text after 'log'", a->origin, a->d->key);
+    if (logw)
+        *logw = '\0';
+    int nf = 0;
+    for (char *t = strtok_r(buf, ":", &save); t && nf < 3; t = strtok_r(NULL, ":", &save))
+        f[nf++] = t;
+    if (nf != 3 || strtok_r(NULL, ":", &save))
+        return io_fail(err, IO_EINPUT, "%s: %s: expected start:stop:count [log], or a list "
+                       "a, b, c", a->origin, a->d->key);
+    double lo, hi, cnt;
+    io_status st = number(f[0], &lo, a->origin, a->d->key, err);
+    if (st == IO_OK && (st = number(f[1], &hi, a->origin, a->d->key, err)) == IO_OK)
+        st = number(f[2], &cnt, a->origin, a->d->key, err);
+    if (st != IO_OK)
+        return st;
+    if (cnt != floor(cnt) || cnt < 1 || cnt > SWEEP_MAX_POINTS || (cnt == 1 && lo != hi))
+        return io_fail(err, IO_EINPUT, "%s: %s: the count must be a whole number >= 2 (1 if "
+                       "start = stop)", a->origin, a->d->key);
+    if (is_log && (lo <= 0 || hi <= 0))
+        return io_fail(err, IO_EINPUT, "%s: %s: a log axis needs start and stop > 0", a->origin,
+                       a->d->key);
+    a->n = (int)cnt;
+    if (!(a->v = malloc((size_t)a->n * sizeof *a->v)))
+        return io_fail(err, IO_EFAIL, "%s: out of memory", a->origin);
+    for (int i = 0; i < a->n; i++) {
+        double s = a->n > 1 ? (double)i / (a->n - 1) : 0;
+        a->v[i] = tidy(is_log ? exp(log(lo) + s * (log(hi) - log(lo))) : lo + s * (hi - lo));
+    }
+    a->v[0] = lo;
+    a->v[a->n - 1] = hi;
+    return IO_OK;
+}
+
+static io_status parse_list(sweep_axis *a, const char *spec, io_error *err)
+{
+    int n = 1;
+    for (const char *s = spec; *s; s++)
+        n += *s == ',';
+    if (!(a->v = malloc((size_t)n * sizeof *a->v)))
+        return io_fail(err, IO_EFAIL, "%s: out of memory", a->origin);
+    a->n = n;
+    char buf[VALUE_MAX], *save = NULL, *t = buf;
+    snprintf(buf, sizeof buf, "%s", spec);
+    for (int i = 0; i < n; i++, t = NULL) {
+        char *item = strtok_r(t, ",", &save);
+        if (number(item ? item : "", &a->v[i], a->origin, a->d->key, err) != IO_OK)
+            return IO_EINPUT;
+        for (int j = 0; j < i; j++)
+            if (a->v[j] == a->v[i])
+                return io_fail(err, IO_EINPUT, "%s: %s: the value %g is listed twice",
+                               a->origin, a->d->key, a->v[i]);
+    }
+    return IO_OK;
+}
+
+/* ---- the file's sections ---- */
+
+static int key_taken(const reading *r, const gel_param_desc *d)
+{
+    for (int i = 0; i < r->n_sets; i++)
+        if (r->set_key[i] == d)
+            return 1;
+    for (int i = 0; i < r->pl->n_axes; i++)
+        if (r->pl->axis[i].d == d)
+            return 1;
+    return 0;
+}
+
+static io_status table_key(const reading *r, const char *name, const char *origin,
+                           const gel_param_desc **d, io_error *err)
+{
+    *d = gel_param_find(name);
+    if (!*d)
+        return io_fail(err, IO_EINPUT, "%s: unknown preset key '%s' (write section.name, e.g. "
+                       "acid.phi_i; gelview --help lists them)", origin, name);
+    if (key_taken(r, *d))
+        return io_fail(err, IO_EINPUT, "%s: %s is set twice", origin, name);
+    return IO_OK;
+}
+
+static io_status on_axis(reading *r, const char *name, const char *value, const char *origin,
+                         io_error *err)
+{
+    const gel_param_desc *d;
+    sweep_plan *pl = r->pl;
+    if (table_key(r, name, origin, &d, err) != IO_OK)
+        return IO_EINPUT;
+    if (pl->n_axes == SWEEP_MAX_AXES)
+        return io_fail(err, IO_EINPUT, "%s: more than %d axes", origin, SWEEP_MAX_AXES);
+    sweep_axis *a = &pl->axis[pl->n_axes++];
+    a->d = d;
+    snprintf(a->origin, sizeof a->origin, "%s", origin);
+    return strchr(value, ':') ? parse_range(a, value, err) : parse_list(a, value, err);
+}
+
+static io_status on_set(reading *r, const char *name, const char *value, const char *origin,
+                        io_error *err)
+{
+    const gel_param_desc *d;
+    if (table_key(r, name, origin, &d, err) != IO_OK)
+        return IO_EINPUT;
+    int i = r->n_sets++;  /* fewer keys than the table has: key_taken refuses repeats */
+    r->set_key[i] = d;
+    snprintf(r->set_value[i], sizeof r->set_value[i], "%s", value);
+    snprintf(r->set_origin[i], sizeof r->set_origin[i], "%s", origin);
+    return IO_OK;
+}
+
+/* The base preset, relative to the sweep file's folder unless absolute. */
+static io_status on_sweep(reading *r, const char *name, const char *value, const char *origin,
+                          io_error *err)
+{
+    sweep_plan *pl = r->pl;
+    if (strcmp(name, "preset") != 0)
+        return io_fail(err, IO_EINPUT, "%s: unknown key '%s' in [sweep] (known: preset)",
+                       origin, name);
+    if (r->preset_origin[0])
+        return io_fail(err, IO_EINPUT, "%s: preset is set twice", origin);
+    if (value[0] == '\0')
+        return io_fail(err, IO_EINPUT, "%s: preset: missing value", origin);
+    const char *slash = strrchr(pl->path, '/');
+    int dir = value[0] == '/' || !slash ? 0 : (int)(slash - pl->path + 1);
+    snprintf(pl->preset_path, sizeof pl->preset_path, "%.*s%s", dir, pl->path, value);
+    snprintf(r->preset_origin, sizeof r->preset_origin, "%s", origin);
+    return IO_OK;
+}
+
+static io_status on_pair(void *user, const char *section, const char *name, const char *value,
+                         const char *origin, int line, preset_error *err)
+{
+    (void)line;
+    reading *r = user;
+    if (strcmp(section, "sweep") == 0)
+        return on_sweep(r, name, value, origin, err);
+    if (strcmp(section, "set") == 0)
+        return on_set(r, name, value, origin, err);
+    if (strcmp(section, "axes") == 0)
+        return on_axis(r, name, value, origin, err);
+    return io_fail(err, IO_EINPUT, "%s: unknown section [%s] (a sweep file has [sweep], [set] "
+                   "and [axes])", origin, section[0] ? section : "(none)");
+}
+
+/* ---- checks once the base preset is known ---- */
+
+static io_status load_base(sweep_plan *pl, const reading *r, io_error *err)
+{
+    if (!r->preset_origin[0])
+        return io_fail(err, IO_EINPUT, "%s:0: no 'preset = FILE' in [sweep]", pl->path);
+    if (pl->n_axes == 0)
+        return io_fail(err, IO_EINPUT, "%s:0: no axis in [axes]", pl->path);
+    io_status st = preset_init(&pl->base, err);
+    if (st == IO_OK && (st = preset_load(&pl->base, pl->preset_path, err)) != IO_OK)
+        return io_fail(err, st, "%s: base preset: %.600s", r->preset_origin, err->msg);
+    for (int i = 0; st == IO_OK && i < r->n_sets; i++)
+        st = preset_set(&pl->base, r->set_key[i]->key, r->set_value[i], r->set_origin[i], err);
+    return st;
+}
+
+io_status sweep_point_preset(const sweep_plan *pl, const double *v, preset *out, io_error *err)
+{
+    *out = pl->base;
+    for (int k = 0; k < pl->n_axes; k++) {
+        char num[40];
+        sweep_format_exact(v[k], num, sizeof num);
+        if (preset_set(out, pl->axis[k].d->key, num, pl->axis[k].origin, err) != IO_OK)
+            return IO_EINPUT;
+    }
+    return preset_check(out, err);
+}
+
+/* Every value in range, then every point's cross-key checks, before anything runs. */
+static io_status check_points(sweep_plan *pl, io_error *err)
+{
+    preset *p = malloc(sizeof *p);
+    double v[SWEEP_MAX_AXES];
+    io_status st = p ? IO_OK : io_fail(err, IO_EFAIL, "%s: out of memory", pl->path);
+    for (int k = 0; st == IO_OK && k < pl->n_axes; k++)
+        for (int i = 0; st == IO_OK && i < pl->axis[k].n; i++) {
+            *p = pl->base;
+            char num[40];
+            sweep_format_exact(pl->axis[k].v[i], num, sizeof num);
+            st = preset_set(p, pl->axis[k].d->key, num, pl->axis[k].origin, err);
+        }
+    for (long i = 0; st == IO_OK && i < pl->n_points; i++) {
+        sweep_point_values(pl, i, v);
+        st = sweep_point_preset(pl, v, p, err);
+    }
+    free(p);
+    return st;
+}
+
+io_status sweep_plan_load(sweep_plan *pl, const char *path, io_error *err)
+{
+    memset(pl, 0, sizeof *pl);
+    snprintf(pl->path, sizeof pl->path, "%s", path);
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return io_fail(err, IO_EINPUT, "%s:0: cannot open: %s", path, strerror(errno));
+    reading *r = calloc(1, sizeof *r);
+    io_status st = r ? IO_OK : io_fail(err, IO_EFAIL, "%s: out of memory", path);
+    if (st == IO_OK) {
+        r->pl = pl;
+        st = preset_read_ini(f, path, on_pair, r, err);
+    }
+    fclose(f);
+    if (st == IO_OK)
+        st = load_base(pl, r, err);
+    free(r);
+    pl->n_points = 1;
+    for (int k = 0; k < pl->n_axes; k++)
+        pl->n_points *= pl->axis[k].n;
+    if (st == IO_OK && pl->n_points > SWEEP_MAX_POINTS)
+        return io_fail(err, IO_EINPUT, "%s:0: %ld points, more than %ld", path, pl->n_points,
+                       SWEEP_MAX_POINTS);
+    return st == IO_OK ? check_points(pl, err) : st;
+}
+
+void sweep_plan_free(sweep_plan *pl)
+{
+    for (int k = 0; k < pl->n_axes; k++) {
+        free(pl->axis[k].v);
+        pl->axis[k].v = NULL;
+    }
+    pl->n_axes = 0;
+}
+
+void sweep_point_values(const sweep_plan *pl, long i, double *v)
+{
+    for (int k = pl->n_axes - 1; k >= 0; k--) {
+        v[k] = pl->axis[k].v[i % pl->axis[k].n];
+        i /= pl->axis[k].n;
+    }
+}
+
+long sweep_point_index(const sweep_plan *pl, const double *v)
+{
+    long i = 0;
+    for (int k = 0; k < pl->n_axes; k++) {
+        int j = 0;
+        while (j < pl->axis[k].n && pl->axis[k].v[j] != v[k])
+            j++;
+        if (j == pl->axis[k].n)
+            return -1;
+        i = i * pl->axis[k].n + j;
+    }
+    return i;
+}

@@ -1,0 +1,42 @@
+/* One point of a sweep: a full run of its configuration in the calling thread (the core has
+ * no global state, so threads may run points side by side), and its row of the sweep's CSV:
+ *
+ *   the axis values (exact: the shortest text that reads back to the same double), status
+ *   (ok or failed), h0, h_peak, t_peak, swelling = h_peak - h0, t_release_50/90/99 (bound
+ *   copper 50/90/99 % released), h_end, dw (hysteresis work), swelling_2 and t_peak_2 (the
+ *   second acid step after an event: its h_peak - h at the event), steps, rejected, reason
+ *
+ * with the derived quantities of derived.h (the definitions of --summary) at 10 significant
+ * digits, an undefined one empty, and the reason of a failed point quoted. */
+#ifndef SWEEP_POINT_H
+#define SWEEP_POINT_H
+
+#include <signal.h>
+
+#include "derived.h"
+#include "io_error.h"
+#include "sweep_plan.h"
+
+enum { SWEEP_ROW_MAX = 2048 };
+
+typedef struct {
+    int failed;
+    derived_result r;
+    long steps, rejected;
+    char reason[IO_MSG_MAX];
+} sweep_outcome;
+
+/* Runs the point with values v to run.t_end through the same output times as a headless
+ * run. IO_OK: *o is its result (a failed run included); IO_ESIGINT: *stop was set and the
+ * run stopped early (no result). */
+io_status sweep_run_point(const sweep_plan *pl, const double *v,
+                          const volatile sig_atomic_t *stop, sweep_outcome *o);
+
+/* The header line and one row, each ending in a newline. */
+void sweep_row_header(const sweep_plan *pl, char *buf, size_t size);
+void sweep_row_format(const sweep_plan *pl, const double *v, const sweep_outcome *o,
+                      char *buf, size_t size);
+/* The point a row (one line) belongs to: its index, or -1 if it is none of pl's. */
+long sweep_row_point(const sweep_plan *pl, const char *row);
+
+#endif

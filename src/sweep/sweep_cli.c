@@ -1,0 +1,208 @@
+#include "sweep_cli.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "sweep_internal.h"
+
+/* ---- signals ---- */
+
+/* Set by the handler, read by the queue and every solver between two steps. */
+static volatile sig_atomic_t stop_signal;
+static struct sigaction old_int, old_term;
+
+static void on_signal(int sig)
+{
+    if (stop_signal)
+        _exit(128 + sig);  /* a second Ctrl-C: at once (the rows on disk are whole) */
+    stop_signal = sig;
+}
+
+const volatile sig_atomic_t *sweep_signals_install(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    stop_signal = 0;
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+    return &stop_signal;
+}
+
+void sweep_signals_restore(void)
+{
+    sigaction(SIGINT, &old_int, NULL);
+    sigaction(SIGTERM, &old_term, NULL);
+}
+
+io_status sweep_signal_status(io_error *err)
+{
+    int sig = stop_signal;
+    return io_fail(err, sig == SIGTERM ? IO_ESIGTERM : IO_ESIGINT, "gelview: sweep: stopped by "
+                   "%s; the rows written are kept: run the same command again to go on",
+                   sig == SIGTERM ? "SIGTERM" : "SIGINT");
+}
+
+/* ---- the command line ---- */
+
+static void print_help(FILE *f)
+{
+    fputs("Usage: gelview sweep [--output FILE] [--threads N] [--quiet] SWEEPFILE\n"
+          "       gelview sweep --jobs | --sbatch | --collect [--output FILE] SWEEPFILE\n"
+          "       gelview sweep --point --set KEY=VALUE... --result FILE SWEEPFILE\n"
+          "\n"
+          "Runs every point of a sweep file (a base preset and axes over preset keys; README\n"
+          "\"Sweeps\") and writes one CSV row per point: the point's values, its derived\n"
+          "quantities (those of --summary) and, for a failed run, the reason. Points that\n"
+          "have a row already are skipped, so the same command resumes a stopped sweep.\n"
+          "\n"
+          "Options:\n"
+          "  -o, --output FILE  the CSV (default: the sweep file's name with .csv, here)\n"
+          "  -j, --threads N    points run at once, one solver each (default: every core)\n"
+          "  -q, --quiet        no progress line and no timing\n"
+          "      --jobs         print one self-contained command line per point without a\n"
+          "                     result; each writes FILE.parts/point_N.csv (for GNU parallel)\n"
+          "      --sbatch       print a Slurm array job script running those lines\n"
+          "      --collect      merge FILE.parts/ into the CSV (exit 1 while points miss)\n"
+          "      --point        run the one point that --set gives, write it to --result\n"
+          "  -h, --help         print this help and exit\n", f);
+}
+
+static int usage(const char *msg)
+{
+    fprintf(stderr, "gelview: sweep: %s (see gelview sweep --help)\n", msg);
+    return 2;
+}
+
+static const struct option LONG_OPTIONS[] = {
+    { "output", required_argument, NULL, 'o' },  { "threads", required_argument, NULL, 'j' },
+    { "quiet", no_argument, NULL, 'q' },         { "help", no_argument, NULL, 'h' },
+    { "jobs", no_argument, NULL, 'J' },          { "sbatch", no_argument, NULL, 'S' },
+    { "collect", no_argument, NULL, 'C' },       { "point", no_argument, NULL, 'P' },
+    { "set", required_argument, NULL, 's' },     { "result", required_argument, NULL, 'r' },
+    { NULL, 0, NULL, 0 }
+};
+
+/* The default CSV: the sweep file's name, its extension replaced by .csv, here. */
+static void default_csv(sweep_opts *o)
+{
+    const char *base = strrchr(o->file, '/') ? strrchr(o->file, '/') + 1 : o->file;
+    const char *dot = strrchr(base, '.');
+    int n = dot && dot != base ? (int)(dot - base) : (int)strlen(base);
+    snprintf(o->csv, sizeof o->csv, "%.*s.csv", n, base);
+}
+
+static int set_mode(sweep_opts *o, sweep_mode m)
+{
+    if (o->mode != MODE_RUN && o->mode != m)
+        return usage("--jobs, --sbatch, --collect and --point exclude each other");
+    o->mode = m;
+    return 0;
+}
+
+static int parse_threads(sweep_opts *o, const char *text)
+{
+    char *end;
+    errno = 0;
+    long n = strtol(text, &end, 10);
+    if (errno || end == text || *end || n < 1 || n > 1024)
+        return usage("--threads needs a whole number from 1 to 1024");
+    o->threads = (int)n;
+    return 0;
+}
+
+static int parse_option(sweep_opts *o, int c)
+{
+    switch (c) {
+    case 'o': snprintf(o->csv, sizeof o->csv, "%s", optarg); return 0;
+    case 'j': return parse_threads(o, optarg);
+    case 'q': o->quiet = 1; return 0;
+    case 'J': return set_mode(o, MODE_JOBS);
+    case 'S': return set_mode(o, MODE_SBATCH);
+    case 'C': return set_mode(o, MODE_COLLECT);
+    case 'P': return set_mode(o, MODE_POINT);
+    case 's':
+        if (o->n_sets == SWEEP_MAX_AXES)
+            return usage("more --set than axes");
+        o->sets[o->n_sets++] = optarg;
+        return 0;
+    case 'r': o->result = optarg; return 0;
+    default: return 2;  /* getopt_long has said what is wrong */
+    }
+}
+
+/* 0, 1 for --help, or the exit status of a usage error. */
+static int parse_args(int argc, char **argv, sweep_opts *o)
+{
+    int c;
+    optind = 1;
+    opterr = 1;
+    while ((c = getopt_long(argc, argv, "+o:j:qh", LONG_OPTIONS, NULL)) != -1) {
+        if (c == 'h')
+            return 1;
+        if (c == '?')
+            return usage("bad option");
+        int st = parse_option(o, c);
+        if (st)
+            return st;
+    }
+    if (optind != argc - 1)
+        return usage(optind == argc ? "no sweep file given" : "more than one sweep file");
+    o->file = argv[optind];
+    if (!o->csv[0])
+        default_csv(o);
+    snprintf(o->parts, sizeof o->parts, "%s.parts", o->csv);
+    if ((o->mode == MODE_POINT) != (o->result != NULL) || (o->mode != MODE_POINT && o->n_sets))
+        return usage("--point goes with --set and --result, they with it only");
+    return 0;
+}
+
+static int exit_code(io_status st)
+{
+    switch (st) {
+    case IO_OK: return 0;
+    case IO_EINPUT: return 2;
+    case IO_ESIGINT: return 128 + SIGINT;
+    case IO_ESIGTERM: return 128 + SIGTERM;
+    default: return 1;
+    }
+}
+
+static io_status dispatch(const sweep_opts *o, const sweep_plan *pl, io_error *err)
+{
+    switch (o->mode) {
+    case MODE_JOBS:
+    case MODE_SBATCH: return sweep_jobs(o, pl, err);
+    case MODE_COLLECT: return sweep_collect(o, pl, err);
+    case MODE_POINT: return sweep_point_job(o, pl, err);
+    default: return sweep_local(o, pl, err);
+    }
+}
+
+int sweep_main(int argc, char **argv)
+{
+    sweep_opts o = { .mode = MODE_RUN };
+    int st = parse_args(argc, argv, &o);
+    if (st == 1)
+        print_help(stdout);
+    if (st)
+        return st == 1 ? 0 : st;
+    sweep_plan *pl = malloc(sizeof *pl);
+    io_error err = { "" };
+    io_status ist = pl ? sweep_plan_load(pl, o.file, &err)
+                       : io_fail(&err, IO_EFAIL, "gelview: sweep: out of memory");
+    if (ist == IO_OK)
+        ist = dispatch(&o, pl, &err);
+    if (ist != IO_OK)
+        fprintf(stderr, "%s\n", err.msg);
+    if (pl)
+        sweep_plan_free(pl);
+    free(pl);
+    return exit_code(ist);
+}

@@ -1,0 +1,205 @@
+/* The in-process engine: one solver per thread, the threads sharing only the queue of
+ * points and the CSV behind one mutex. */
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <fftw3.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "sweep_internal.h"
+#include "sweep_point.h"
+
+typedef struct {
+    const sweep_opts *o;
+    const sweep_plan *pl;
+    sweep_rows *rows;
+    const volatile sig_atomic_t *stop;
+    long *todo, n_todo, next;
+    pthread_mutex_t mu;
+    int fd;                /* the CSV, appended */
+    long done, failed;     /* this run's */
+    double run_seconds;    /* wall time inside the runs, summed over threads */
+    double t0, last_shown;
+    io_status st;          /* the first write failure */
+    io_error err;
+} engine;
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static double cpu_seconds(void)
+{
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
+           (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
+}
+
+/* "points done, failures, ETA": redrawn on a terminal twice a second, else every 10 s. */
+static void progress(engine *e, int last)
+{
+    int tty = isatty(STDERR_FILENO);
+    double t = now();
+    if (e->o->quiet || (!last && t - e->last_shown < (tty ? 0.5 : 10.0)))
+        return;
+    e->last_shown = t;
+    long total = e->rows->n, have = e->rows->n_done;
+    double eta = e->done > 0 ? (t - e->t0) / (double)e->done * (double)(e->n_todo - e->done) : NAN;
+    fprintf(stderr, "%ssweep: %ld of %ld points, %ld failed, %.1f s", tty ? "\r" : "", have,
+            total, e->failed, t - e->t0);
+    if (!last && isfinite(eta))
+        fprintf(stderr, ", ETA %.0f s   ", eta);
+    fputs(tty && !last ? "" : "\n", stderr);
+}
+
+/* Called with the mutex held. */
+static void record(engine *e, long i, const char *row, int failed)
+{
+    if (e->st == IO_OK)
+        e->st = sweep_write_all(e->fd, row, strlen(row), e->o->csv, &e->err);
+    if (e->st == IO_OK)
+        e->st = sweep_rows_put(e->rows, i, row, &e->err);
+    e->done++;
+    e->failed += failed;
+    progress(e, 0);
+}
+
+static long take(engine *e)
+{
+    pthread_mutex_lock(&e->mu);
+    long i = *e->stop || e->st != IO_OK || e->next == e->n_todo ? -1 : e->todo[e->next++];
+    pthread_mutex_unlock(&e->mu);
+    return i;
+}
+
+static void *worker(void *arg)
+{
+    engine *e = arg;
+#ifdef _OPENMP
+    omp_set_num_threads(1);  /* this thread's 2D solver: one core per point */
+#endif
+    for (long i; (i = take(e)) >= 0;) {
+        double v[SWEEP_MAX_AXES], t = now();
+        sweep_outcome out;
+        char row[SWEEP_ROW_MAX];
+        sweep_point_values(e->pl, i, v);
+        if (sweep_run_point(e->pl, v, e->stop, &out) != IO_OK)
+            break;  /* stopped: the point has no row and runs again on resume */
+        sweep_row_format(e->pl, v, &out, row, sizeof row);
+        pthread_mutex_lock(&e->mu);
+        e->run_seconds += now() - t;
+        record(e, i, row, out.failed);
+        pthread_mutex_unlock(&e->mu);
+    }
+    return NULL;
+}
+
+static int core_count(const sweep_opts *o)
+{
+    long n = o->threads > 0 ? o->threads : sysconf(_SC_NPROCESSORS_ONLN);
+    return n < 1 ? 1 : (int)n;
+}
+
+/* Runs the queue on n threads (fewer if some cannot be started, at least this one). */
+static void run_threads(engine *e, int n)
+{
+    pthread_t *tid = calloc((size_t)n, sizeof *tid);
+    int started = 0;
+    fftw_make_planner_thread_safe();  /* 2D solvers plan their transforms concurrently */
+    while (tid && started < n - 1 && pthread_create(&tid[started], NULL, worker, e) == 0)
+        started++;
+    worker(e);
+    for (int k = 0; k < started; k++)
+        pthread_join(tid[k], NULL);
+    free(tid);
+}
+
+/* The CSV opened for appending, its header written if it is new or empty. */
+static io_status open_csv(engine *e, io_error *err)
+{
+    e->fd = open(e->o->csv, O_WRONLY | O_APPEND | O_CREAT, 0666);
+    struct stat sb;
+    if (e->fd < 0 || fstat(e->fd, &sb) != 0)
+        return io_fail(err, IO_EFAIL, "gelview: sweep: cannot open %s: %s", e->o->csv,
+                       strerror(errno));
+    char header[SWEEP_ROW_MAX];
+    sweep_row_header(e->pl, header, sizeof header);
+    return sb.st_size > 0 ? IO_OK
+                          : sweep_write_all(e->fd, header, strlen(header), e->o->csv, err);
+}
+
+/* Per run: its wall time (inflated when other work shares the cores) and the process's CPU
+ * time per run; the efficiency is the runs' summed wall time over the threads' wall time. */
+static void report(const engine *e, int threads, double wall, double cpu)
+{
+    if (e->o->quiet || e->done == 0)
+        return;
+    double runs = (double)e->done;
+    fprintf(stderr, "sweep: %ld runs in %.2f s wall, %.2f s CPU on %d threads: %.2f ms wall and "
+            "%.2f ms CPU per run, parallel efficiency %.0f%%\n", e->done, wall, cpu, threads,
+            1e3 * e->run_seconds / runs, 1e3 * cpu / runs, 100 * e->run_seconds / (wall * threads));
+}
+
+static io_status finish(engine *e, io_error *err)
+{
+    io_status st = e->st;
+    if (st != IO_OK)
+        *err = e->err;
+    else if (fsync(e->fd) != 0)
+        st = io_fail(err, IO_EFAIL, "gelview: sweep: cannot sync %s: %s", e->o->csv,
+                     strerror(errno));
+    close(e->fd);
+    if (st == IO_OK && *e->stop)
+        return sweep_signal_status(err);
+    if (st == IO_OK && e->rows->n_done == e->rows->n)
+        st = sweep_rows_write(e->rows, e->pl, e->o->csv, err);  /* in point order */
+    return st;
+}
+
+io_status sweep_local(const sweep_opts *o, const sweep_plan *pl, io_error *err)
+{
+    sweep_rows rows;
+    engine e = { .o = o, .pl = pl, .rows = &rows, .fd = -1 };
+    io_status st = sweep_rows_init(&rows, pl, err);
+    if (st == IO_OK)
+        st = sweep_rows_read(&rows, pl, o->csv, 1, err);
+    if (st == IO_OK && !(e.todo = malloc((size_t)pl->n_points * sizeof *e.todo)))
+        st = io_fail(err, IO_EFAIL, "gelview: sweep: out of memory");
+    for (long i = 0; st == IO_OK && i < pl->n_points; i++)
+        if (!rows.row[i])
+            e.todo[e.n_todo++] = i;
+    if (st == IO_OK)
+        st = open_csv(&e, err);
+    if (st == IO_OK) {
+        int threads = core_count(o) < e.n_todo ? core_count(o) : (e.n_todo > 0 ? (int)e.n_todo : 1);
+        pthread_mutex_init(&e.mu, NULL);
+        e.stop = sweep_signals_install();
+        e.t0 = now();
+        double cpu0 = cpu_seconds();
+        run_threads(&e, threads);
+        progress(&e, 1);
+        report(&e, threads, now() - e.t0, cpu_seconds() - cpu0);
+        st = finish(&e, err);
+        sweep_signals_restore();
+        pthread_mutex_destroy(&e.mu);
+    } else if (e.fd >= 0)
+        close(e.fd);
+    free(e.todo);
+    sweep_rows_free(&rows);
+    return st;
+}
