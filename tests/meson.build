@@ -19,6 +19,8 @@ test_outputs = executable('test_outputs', 'test_outputs.c', dependencies : [io_d
 test('outputs', test_outputs, args : [meson.project_source_root() / 'README.md'], suite : 'io')
 
 test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
+test('sweep', bash, args : [files('sweep.sh'), gelview, presets_dir], suite : 'cli',
+  timeout : 120)
 test('summary', bash, args : [files('summary.sh'), gelview, presets_dir], suite : 'cli',
   timeout : 120)
 
