@@ -21,6 +21,10 @@ test('outputs', test_outputs, args : [meson.project_source_root() / 'README.md']
 test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
 test('sweep', bash, args : [files('sweep.sh'), gelview, presets_dir], suite : 'cli',
   timeout : 120)
+# The same through a Slurm array job on a one-node cluster the test starts (root only, else
+# skipped).
+test('sweep_slurm', bash, args : [files('sweep_slurm.sh'), gelview, presets_dir], suite : 'cli',
+  timeout : 180)
 test('summary', bash, args : [files('summary.sh'), gelview, presets_dir], suite : 'cli',
   timeout : 120)
 

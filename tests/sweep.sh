@@ -81,6 +81,15 @@ run --threads 1 --output one.csv small.ini
 check "one thread: exit 0" status_is 0
 check "one thread: the same CSV" cmp small.csv one.csv
 
+# ---- 2D points, one per thread (one core each): the same rows on 1 and 2 threads
+printf '[sweep]\npreset = %s\n[set]\nrun.t_end = 0.01\ngrid.nx = 16\n[axes]\nmodel.nu = 0, 225\n' \
+    "$presets/strong_acid" >film.ini
+run film.ini
+check "film: exit 0" status_is 0
+check "film: two points ok" eval '[ "$(grep -c ",ok," film.csv)" -eq 2 ]'
+run --threads 1 --output film1.csv film.ini
+check "film on one thread: the same CSV" cmp film.csv film1.csv
+
 # ---- resume: the rows there are kept, a torn last row is cut, the rest run
 head -n 6 small.csv >resumed.csv
 printf '0.006,1250,ok,0.9' >>resumed.csv

@@ -48,7 +48,8 @@ static io_status resolve(const sweep_opts *o, job_paths *jp, io_error *err)
     return IO_OK;
 }
 
-static void print_line(FILE *f, const sweep_plan *pl, const job_paths *jp, long i)
+static void print_line(FILE *f, const sweep_plan *pl, const job_paths *jp, long i,
+                       const char *end)
 {
     double v[SWEEP_MAX_AXES];
     sweep_point_values(pl, i, v);
@@ -67,7 +68,7 @@ static void print_line(FILE *f, const sweep_plan *pl, const job_paths *jp, long 
     put_quoted(f, result);
     fputc(' ', f);
     put_quoted(f, jp->file);
-    fputc('\n', f);
+    fprintf(f, "%s\n", end);
 }
 
 static void print_sbatch_head(FILE *f, const sweep_opts *o, const job_paths *jp, long n)
@@ -108,7 +109,7 @@ io_status sweep_jobs(const sweep_opts *o, const sweep_plan *pl, io_error *err)
             print_sbatch_head(stdout, o, &jp, pl->n_points - rs.n_done);
         if (o->mode == MODE_SBATCH)
             printf("%ld) exec ", n + 1);
-        print_line(stdout, pl, &jp, i);
+        print_line(stdout, pl, &jp, i, o->mode == MODE_SBATCH ? " ;;" : "");
         n++;
     }
     if (st == IO_OK && o->mode == MODE_SBATCH && n > 0)
