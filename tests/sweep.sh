@@ -57,7 +57,7 @@ check "small: header and 9 rows" eval '[ "$(wc -l <small.csv)" -eq 10 ]'
 check "small: every point ok" eval '[ "$(grep -c ",ok," small.csv)" -eq 9 ]'
 check "small: the middle axis value is tidy" grep -q '^0.0006,12500,ok,' small.csv
 check "small: progress on stderr" grep -q "9 of 9 points, 0 failed" err
-check "small: timing on stderr" grep -q "parallel efficiency" err
+check "small: timing on stderr" grep -q "ms CPU per run, threads busy" err
 "$gelview" --headless "$presets/strong_acid_1d" --until 1.5 --set acid.phi_i=0.006 \
     --set model.r=1250 --summary s.json --quiet </dev/null
 check "small: the row has --summary's h0, h_peak, t_peak, release, h_end, dw" python3 - <<'PY'

@@ -1,5 +1,6 @@
 /* The in-process engine: one solver per thread, the threads sharing only the queue of
- * points and the CSV behind one mutex. */
+ * points and the CSV behind one mutex. Rows go to the file only, so that memory stays flat
+ * however many points run; a finished sweep's CSV is read back once to sort it. */
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -23,7 +24,7 @@
 typedef struct {
     const sweep_opts *o;
     const sweep_plan *pl;
-    sweep_rows *rows;
+    long n_have;           /* points with a row in the CSV */
     const volatile sig_atomic_t *stop;
     long *todo, n_todo, next;
     pthread_mutex_t mu;
@@ -58,7 +59,7 @@ static void progress(engine *e, int last)
     if (e->o->quiet || (!last && t - e->last_shown < (tty ? 0.5 : 10.0)))
         return;
     e->last_shown = t;
-    long total = e->rows->n, have = e->rows->n_done;
+    long total = e->pl->n_points, have = e->n_have;
     double eta = e->done > 0 ? (t - e->t0) / (double)e->done * (double)(e->n_todo - e->done) : NAN;
     fprintf(stderr, "%ssweep: %ld of %ld points, %ld failed, %.1f s", tty ? "\r" : "", have,
             total, e->failed, t - e->t0);
@@ -68,12 +69,11 @@ static void progress(engine *e, int last)
 }
 
 /* Called with the mutex held. */
-static void record(engine *e, long i, const char *row, int failed)
+static void record(engine *e, const char *row, int failed)
 {
     if (e->st == IO_OK)
         e->st = sweep_write_all(e->fd, row, strlen(row), e->o->csv, &e->err);
-    if (e->st == IO_OK)
-        e->st = sweep_rows_put(e->rows, i, row, &e->err);
+    e->n_have += e->st == IO_OK;
     e->done++;
     e->failed += failed;
     progress(e, 0);
@@ -103,7 +103,7 @@ static void *worker(void *arg)
         sweep_row_format(e->pl, v, &out, row, sizeof row);
         pthread_mutex_lock(&e->mu);
         e->run_seconds += now() - t;
-        record(e, i, row, out.failed);
+        record(e, row, out.failed);
         pthread_mutex_unlock(&e->mu);
     }
     return NULL;
@@ -144,15 +144,29 @@ static io_status open_csv(engine *e, io_error *err)
 }
 
 /* Per run: its wall time (inflated when other work shares the cores) and the process's CPU
- * time per run; the efficiency is the runs' summed wall time over the threads' wall time. */
+ * time per run; and how busy the threads were (the runs' summed wall time over threads x
+ * wall: the queue's overhead, not the speed-up, which src/bench/sweep_bench.sh measures). */
 static void report(const engine *e, int threads, double wall, double cpu)
 {
     if (e->o->quiet || e->done == 0)
         return;
     double runs = (double)e->done;
     fprintf(stderr, "sweep: %ld runs in %.2f s wall, %.2f s CPU on %d threads: %.2f ms wall and "
-            "%.2f ms CPU per run, parallel efficiency %.0f%%\n", e->done, wall, cpu, threads,
+            "%.2f ms CPU per run, threads busy %.0f%%\n", e->done, wall, cpu, threads,
             1e3 * e->run_seconds / runs, 1e3 * cpu / runs, 100 * e->run_seconds / (wall * threads));
+}
+
+/* The CSV in point order: read back and rewritten through a temporary file. */
+static io_status sort_csv(const engine *e, io_error *err)
+{
+    sweep_rows rows;
+    io_status st = sweep_rows_init(&rows, e->pl, err);
+    if (st == IO_OK)
+        st = sweep_rows_read(&rows, e->pl, e->o->csv, 0, err);
+    if (st == IO_OK)
+        st = sweep_rows_write(&rows, e->pl, e->o->csv, err);
+    sweep_rows_free(&rows);
+    return st;
 }
 
 static io_status finish(engine *e, io_error *err)
@@ -166,23 +180,30 @@ static io_status finish(engine *e, io_error *err)
     close(e->fd);
     if (st == IO_OK && *e->stop)
         return sweep_signal_status(err);
-    if (st == IO_OK && e->rows->n_done == e->rows->n)
-        st = sweep_rows_write(e->rows, e->pl, e->o->csv, err);  /* in point order */
+    return st == IO_OK && e->n_have == e->pl->n_points ? sort_csv(e, err) : st;
+}
+
+/* The points without a row in the CSV (whose torn last row, if any, is cut off). */
+static io_status find_todo(engine *e, io_error *err)
+{
+    sweep_rows rows;
+    io_status st = sweep_rows_init(&rows, e->pl, err);
+    if (st == IO_OK)
+        st = sweep_rows_read(&rows, e->pl, e->o->csv, 1, err);
+    if (st == IO_OK && !(e->todo = malloc((size_t)e->pl->n_points * sizeof *e->todo)))
+        st = io_fail(err, IO_EFAIL, "gelview: sweep: out of memory");
+    for (long i = 0; st == IO_OK && i < e->pl->n_points; i++)
+        if (!rows.row[i])
+            e->todo[e->n_todo++] = i;
+    e->n_have = rows.n_done;
+    sweep_rows_free(&rows);
     return st;
 }
 
 io_status sweep_local(const sweep_opts *o, const sweep_plan *pl, io_error *err)
 {
-    sweep_rows rows;
-    engine e = { .o = o, .pl = pl, .rows = &rows, .fd = -1 };
-    io_status st = sweep_rows_init(&rows, pl, err);
-    if (st == IO_OK)
-        st = sweep_rows_read(&rows, pl, o->csv, 1, err);
-    if (st == IO_OK && !(e.todo = malloc((size_t)pl->n_points * sizeof *e.todo)))
-        st = io_fail(err, IO_EFAIL, "gelview: sweep: out of memory");
-    for (long i = 0; st == IO_OK && i < pl->n_points; i++)
-        if (!rows.row[i])
-            e.todo[e.n_todo++] = i;
+    engine e = { .o = o, .pl = pl, .fd = -1 };
+    io_status st = find_todo(&e, err);
     if (st == IO_OK)
         st = open_csv(&e, err);
     if (st == IO_OK) {
@@ -197,9 +218,7 @@ io_status sweep_local(const sweep_opts *o, const sweep_plan *pl, io_error *err)
         st = finish(&e, err);
         sweep_signals_restore();
         pthread_mutex_destroy(&e.mu);
-    } else if (e.fd >= 0)
-        close(e.fd);
+    }
     free(e.todo);
-    sweep_rows_free(&rows);
     return st;
 }
