@@ -126,6 +126,7 @@ static void print_help(FILE *f)
 {
     fputs("Usage: gelview --headless PRESET [--until T] [--csv FILE] [--set KEY=VALUE]... [--quiet]\n"
           "       gelview PRESET            (on a terminal: the control panel, ? for its keys)\n"
+          "       gelview sweep SWEEPFILE   (one CSV row per run: gelview sweep --help)\n"
           "       gelview --help | --version\n"
           "\n"
           "Simulates the swelling of a copper-loaded polyacrylate gel under acid: the 1D column\n"
