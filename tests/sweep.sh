@@ -3,7 +3,7 @@
 # included), thread counts, a failed point, Ctrl-C, --jobs under GNU parallel and --collect.
 # Usage: sweep.sh GELVIEW PRESETS_DIR
 set -u
-gelview=$1 presets=$2
+gelview=$(cd "$(dirname "$1")" && pwd)/$(basename "$1") presets=$(cd "$2" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$(cd "$(dirname "$0")" && pwd)/checks.sh"

@@ -4,7 +4,7 @@
 # equals the in-process sweep's. Skipped (exit 77) unless root with slurm-wlm and munge.
 # Usage: sweep_slurm.sh GELVIEW PRESETS_DIR
 set -u
-gelview=$1 presets=$2
+gelview=$(cd "$(dirname "$1")" && pwd)/$(basename "$1") presets=$(cd "$2" && pwd)
 for tool in munged slurmctld slurmd sbatch sinfo; do
     command -v $tool >/dev/null || { echo "$tool not found (apt-get install slurm-wlm munge)"; exit 77; }
 done
