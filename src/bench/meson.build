@@ -35,3 +35,10 @@ test('bench_quick', bash,
   args : [files('check_quick.sh'), gelview_bench, meson.current_build_dir() / 'quick'],
   env : ['OMP_NUM_THREADS=1'],
   suite : 'bench', timeout : 120)
+
+# The sweep measurements (meson test --benchmark, not in the test suite): the 32 x 32 map
+# on one thread and on every core, and the resident set over 1000 runs.
+benchmark('sweep_map', bash, args : [files('sweep_bench.sh'), gelview, presets_dir],
+  timeout : 300)
+benchmark('sweep_memory', bash, args : [files('sweep_memory.sh'), gelview, presets_dir],
+  timeout : 300)
