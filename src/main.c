@@ -23,6 +23,7 @@
 #include "profiles.h"
 #include "sim.h"
 #include "summary.h"
+#include "sweep_cli.h"
 #include "preset.h"
 #include "render_load.h"
 #include "run_hooks.h"
@@ -247,7 +248,8 @@ static void print_usage(FILE *f)
         print_wrapped(f, item, &col, 15);
     }
     fputs("\n       gelview PRESET [OPTION]...  (on a terminal: the control panel, ? for its "
-          "keys)\n       gelview --help | --version\n", f);
+          "keys)\n       gelview sweep SWEEPFILE  (one CSV row per run: gelview sweep --help)\n"
+          "       gelview --help | --version\n", f);
 }
 
 static void print_options(FILE *f)
@@ -822,6 +824,8 @@ static int has_prefix(const char *msg)
 
 int main(int argc, char **argv)
 {
+    if (argc > 1 && strcmp(argv[1], "sweep") == 0)
+        return sweep_main(argc - 1, argv + 1);
     options o = { .sets = calloc((size_t)argc, sizeof(const char *)) };
     preset *p = malloc(sizeof *p);
     io_error e = { "" };
