@@ -30,6 +30,7 @@ deps_by_package = {
   'libpng' : 'libpng-dev',
   'osmesa' : 'libosmesa6-dev',
   'freetype2' : 'libfreetype-dev',
+  'fontconfig' : 'libfontconfig-dev',
   'ncursesw' : 'libncurses-dev',
 }
 found = {}
@@ -88,6 +89,30 @@ zlib_dep = dependency('zlib', required : false)
 if not zlib_dep.found()
   error('dependency zlib not found: apt-get install zlib1g-dev')
 endif
+# Where the installed files are (src/io/data_dirs.h): the configured directories, and the same
+# relative to bindir so that a staged or relocated copy finds its own (fs.relative_to needs
+# meson 1.3; Debian 12 has 1.0).
+data_dir = get_option('prefix') / get_option('datadir') / 'gelview'
+module_install_dir = get_option('prefix') / get_option('libdir') / 'gelview'
+doc_dir = get_option('prefix') / get_option('datadir') / 'doc' / 'gelview'
+bin_up = ''
+foreach part : get_option('bindir').split('/')
+  bin_up += '../'
+endforeach
+rel_data_dir = get_option('datadir').startswith('/') ? '' : bin_up + get_option('datadir') / 'gelview'
+rel_module_dir = get_option('libdir').startswith('/') ? '' : bin_up + get_option('libdir') / 'gelview'
+if get_option('bindir').startswith('/')
+  rel_data_dir = ''
+  rel_module_dir = ''
+endif
+dirs_args = ['-DGELVIEW_DATA_DIR="' + data_dir + '"', '-DGELVIEW_MODULE_DIR="' + module_install_dir + '"',
+  '-DGELVIEW_REL_DATA_DIR="' + rel_data_dir + '"', '-DGELVIEW_REL_MODULE_DIR="' + rel_module_dir + '"']
+# The build tree's marker (never installed): this is the uninstalled build, its data is here.
+configure_file(input : 'src/gelview-uninstalled.in', output : 'gelview-uninstalled',
+  configuration : {'SOURCE_ROOT' : meson.project_source_root()})
+paths_lib = static_library('gelpaths', 'src/io/data_dirs.c', c_args : dirs_args)
+paths_dep = declare_dependency(link_with : paths_lib, include_directories : inc_io)
+
 io_lib = static_library('gelio',
   'src/io/io_error.c',
   'src/io/preset.c',
@@ -120,14 +145,19 @@ tui_lib = static_library('geltui',
 tui_dep = declare_dependency(link_with : tui_lib, include_directories : inc_tui,
   dependencies : [io_dep, found['ncursesw'], threads_dep])
 
-# Off-screen rendering (src/render): OSMesa, FreeType, libpng and a writer thread, over
-# core only. Shaders are files in shaders/, found at run time ($GELVIEW_SHADERS, then this
-# source tree, then the install directory).
-shader_install_dir = get_option('prefix') / get_option('datadir') / 'gelview' / 'shaders'
+# Off-screen rendering (src/render): OSMesa, FreeType, fontconfig, libpng and a writer
+# thread, over core only. Shaders are files in shaders/, found at run time
+# ($GELVIEW_SHADERS, then data_dirs.h).
 install_data(files('shaders/solid.vert', 'shaders/solid.frag', 'shaders/field.vert',
   'shaders/field.frag', 'shaders/text.vert', 'shaders/text.frag', 'shaders/grid.vert',
   'shaders/grid.frag'),
-  install_dir : shader_install_dir)
+  install_dir : data_dir / 'shaders')
+install_data(files('presets/strong_acid', 'presets/strong_acid_1d', 'presets/weak_acid',
+  'presets/weak_acid_1d'),
+  install_dir : data_dir / 'presets')
+install_data(files('README.md', 'LICENSE'), install_dir : doc_dir)
+render_deps = [core_dep, paths_dep, found['osmesa'], found['freetype2'], found['fontconfig'],
+               found['libpng'], dependency('threads')]
 inc_render = include_directories('src/render')
 render_lib = static_library('gelrender',
   'src/render/fb_osmesa.c',
@@ -146,17 +176,12 @@ render_lib = static_library('gelrender',
   'src/render/sink.c',
   'src/render/render_job.c',
   include_directories : [inc_render],
-  c_args : ['-DGELVIEW_SHADER_DIR="' + meson.project_source_root() / 'shaders' + '"',
-            '-DGELVIEW_SHADER_INSTALL_DIR="' + shader_install_dir + '"'],
-  dependencies : [core_dep, found['osmesa'], found['freetype2'], found['libpng'],
-                  dependency('threads')])
+  dependencies : render_deps)
 render_dep = declare_dependency(link_with : render_lib, include_directories : inc_render,
-  dependencies : [core_dep, found['osmesa'], found['freetype2'], found['libpng'],
-                  dependency('threads')])
+  dependencies : render_deps)
 
 # The renderer is a module that gelview loads only when a run renders (render_api.h): OSMesa
 # brings LLVM, whose start-up would cost every CSV-only run ~50 ms.
-module_install_dir = get_option('prefix') / get_option('libdir') / 'gelview'
 # It exports only its entry point (module.map): the core and renderer linked into it stay
 # private, so they cannot bind to, or be bound by, the executable's copies.
 version_arg = '-DGELVIEW_VERSION="' + meson.project_version() + '"'
@@ -170,11 +195,16 @@ render_module = shared_module('gelview-render', module_c,
   name_prefix : 'lib', name_suffix : 'so',
   install : true, install_dir : module_install_dir)
 
-gelview = executable('gelview', 'src/main.c', 'src/render_load.c',
-  dependencies : [io_dep, tui_dep, cc.find_library('dl', required : false)],
+gelview = executable('gelview', 'src/main.c', 'src/cli_help.c', 'src/shipped_presets.c',
+  'src/render_load.c',
+  dependencies : [io_dep, tui_dep, paths_dep, cc.find_library('dl', required : false)],
   include_directories : [inc_render],
-  c_args : [version_arg, '-DGELVIEW_MODULE_INSTALL_DIR="' + module_install_dir + '"'],
+  c_args : [version_arg] + dirs_args + ['-DGELVIEW_DOC_DIR="' + doc_dir + '"'],
   install : true)
+
+# The manual page, from the same tables as --help (cli_help.h).
+custom_target('gelview.1', output : 'gelview.1', command : [gelview, '--man'], capture : true,
+  install : true, install_dir : get_option('mandir') / 'man1')
 
 subdir('tests')
 subdir('src/bench')

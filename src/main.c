@@ -6,6 +6,7 @@
  * finished; 1 the run failed (the CSV keeps every row produced); 2 bad usage or bad input
  * (nothing written, not even an empty CSV file); 130/143 stopped by SIGINT/SIGTERM. */
 #include <errno.h>
+#include <limits.h>
 #include <getopt.h>
 #include <math.h>
 #include <signal.h>
@@ -17,6 +18,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "cli_help.h"
 #include "csv.h"
 #include "out_paths.h"
 #include "output_table.h"
@@ -24,6 +26,7 @@
 #include "preset.h"
 #include "render_load.h"
 #include "run_hooks.h"
+#include "shipped_presets.h"
 #include "tui.h"
 
 #ifndef GELVIEW_VERSION
@@ -39,7 +42,7 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
 /* Every option, in --help order, one entry each (adding an option is one entry here; its
  * value is then o->FIELD): the field of options it sets, its long name, its short form (0:
  * none), the name of its value (NULL: a flag, whose field is then set to its long name) and
- * its help (wrapped by print_help). The usage line, --help and getopt_long's tables are made
+ * its help (wrapped by cli_help.c). The usage line, --help and getopt_long's tables are made
  * from it. */
 #define GELVIEW_OPTIONS(X) \
     X(headless, "headless", 0, NULL, \
@@ -71,6 +74,10 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
         "the run; default 4G; k, M, G, T suffixes)") \
     X(quiet, "quiet", 'q', NULL, "print no progress and no summary (errors are still printed)") \
     X(help, "help", 'h', NULL, "print this help and exit") \
+    X(help_keys, "help-keys", 0, NULL, \
+        "print every preset key with its unit, range, default and meaning, and exit") \
+    X(man, "man", 0, NULL, "print the manual page gelview(1) as roff and exit (gelview --man | man -l -)") \
+    X(list_presets, "list-presets", 0, NULL, "print the names of the shipped presets and exit") \
     X(version, "version", 'V', NULL, "print the version and exit")
 
 typedef struct {
@@ -82,15 +89,7 @@ typedef struct {
     int n_sets;
 } options;
 
-typedef struct {
-    const char *name;
-    char short_name;
-    const char *arg;        /* NULL: a flag */
-    const char *help;
-    size_t field;           /* offset of its const char * in options */
-} option_desc;
-
-static const option_desc OPTIONS[] = {
+static const cli_option OPTIONS[] = {
 #define OPTION_ROW(field, name, short_name, arg, help) \
     { name, short_name, arg, help, offsetof(options, field) },
     GELVIEW_OPTIONS(OPTION_ROW)
@@ -132,130 +131,6 @@ static io_status usage_error(io_error *e, const char *fmt, ...)
     return io_fail(e, IO_EINPUT, "gelview: %s (see gelview --help)", what);
 }
 
-static void print_range(FILE *f, const gel_param_desc *d)
-{
-    char buf[64];
-    if (d->type == GEL_PARAM_INT)
-        snprintf(buf, sizeof buf, "integer %g..%g", d->min, d->max);
-    else
-        snprintf(buf, sizeof buf, "%s%g, %g]", d->min_exclusive ? "(" : "[", d->min, d->max);
-    fprintf(f, "%-20s", buf);
-}
-
-static void print_keys(FILE *f)
-{
-    size_t count;
-    const gel_param_desc *t = gel_param_table(&count);
-    gel_config def;
-    gel_config_defaults(&def);
-    fprintf(f, "%-18s %-26s %-20s %-10s %s\n", "KEY", "UNIT", "RANGE", "DEFAULT", "MEANING");
-    for (size_t i = 0; i < count; i++) {
-        fprintf(f, "%-18s %-26s ", t[i].key, t[i].unit);
-        print_range(f, &t[i]);
-        double v = gel_param_get(&def, &t[i]);
-        if (isnan(v))
-            fprintf(f, " %-10s %s\n", "unset", t[i].help);
-        else
-            fprintf(f, " %-10g %s\n", v, t[i].help);
-    }
-}
-
-/* The CSV columns, from the output table. */
-static void print_columns(FILE *f)
-{
-    size_t count;
-    const gel_output_desc *t = gel_output_table(&count);
-    fprintf(f, "%-18s %-26s %s\n", "CSV COLUMN", "UNIT", "MEANING: HOW COMPUTED");
-    for (size_t i = 0; i < count; i++)
-        fprintf(f, "%-18s %-26s %s: %s\n", t[i].name, t[i].unit, t[i].meaning, t[i].computed);
-    fputc('\n', f);
-}
-
-/* Words of text from column *col on, wrapped before column 80 to lines indented by indent;
- * *col ends where the text ends. */
-static void print_wrapped(FILE *f, const char *text, int *col, int indent)
-{
-    while (*text) {
-        int n = (int)strcspn(text, " ");
-        if (*col > indent && *col + 1 + n > 79) {
-            fprintf(f, "\n%*s", indent, "");
-            *col = indent;
-        } else if (*col > indent) {
-            fputc(' ', f);
-            (*col)++;
-        }
-        fprintf(f, "%.*s", n, text);
-        *col += n;
-        text += n + (text[n] == ' ');
-    }
-}
-
-/* "--csv FILE" / "-c, --csv FILE" of an option. */
-static void option_form(const option_desc *d, int with_short, char *buf, size_t size)
-{
-    char s[8] = "";
-    if (with_short && d->short_name)
-        snprintf(s, sizeof s, "-%c, ", d->short_name);
-    snprintf(buf, size, "%s--%s%s%s", s, d->name, d->arg ? " " : "", d->arg ? d->arg : "");
-}
-
-/* The usage lines: the headless run with every option of a run, the panel, the rest. */
-static void print_usage(FILE *f)
-{
-    int col = fprintf(f, "Usage: gelview --headless PRESET");
-    for (int i = 0; i < N_OPTIONS; i++) {
-        const option_desc *d = &OPTIONS[i];
-        char form[64], item[80];
-        if (d->field == offsetof(options, headless) || d->field == offsetof(options, help) ||
-            d->field == offsetof(options, version))
-            continue;
-        option_form(d, 0, form, sizeof form);
-        snprintf(item, sizeof item, "[%s]%s", form,
-                 d->field == offsetof(options, set) ? "..." : "");
-        print_wrapped(f, item, &col, 15);
-    }
-    fputs("\n       gelview PRESET [OPTION]...  (on a terminal: the control panel, ? for its "
-          "keys)\n       gelview --help | --version\n", f);
-}
-
-static void print_options(FILE *f)
-{
-    fputs("Options:\n", f);
-    for (int i = 0; i < N_OPTIONS; i++) {
-        char form[64];
-        option_form(&OPTIONS[i], 1, form, sizeof form);
-        int col = fprintf(f, "  %-21s ", form);
-        if (col > 24) {
-            fprintf(f, "\n%24s", "");
-            col = 24;
-        }
-        print_wrapped(f, OPTIONS[i].help, &col, 24);
-        fputc('\n', f);
-    }
-}
-
-static void print_help(FILE *f)
-{
-    print_usage(f);
-    fputs("\n"
-          "Simulates the swelling of a copper-loaded polyacrylate gel under acid: the 1D column\n"
-          "(presets/*_1d) or the 2D periodic film (presets/strong_acid, presets/weak_acid).\n"
-          "\n", f);
-    print_options(f);
-    fputs("\n"
-          "Exit status: 0 done; 1 the run failed (the CSV keeps the rows so far);\n"
-          "2 bad usage or input (one line FILE:LINE: message on stderr, nothing written);\n"
-          "130/143 stopped by SIGINT/SIGTERM with --checkpoint (the checkpoint written).\n"
-          "\n"
-          "A preset is an INI file: '[section]' headers, then 'name = value ; comment'.\n"
-          "Key 'name' in section [sec] is KEY sec.name below; absent keys keep their default.\n"
-          "Without event.time there is no acid-replacement event. Units: lengths in H (gel\n"
-          "thickness), time in tau, stresses in pbar, concentrations as volume fractions.\n"
-          "\n", f);
-    print_columns(f);
-    print_keys(f);
-}
-
 /* ---- arguments ---- */
 
 /* The long options for getopt_long and its option string (":" first: gelview words its own
@@ -264,7 +139,7 @@ static void getopt_tables(struct option *longs, char *shorts)
 {
     *shorts++ = ':';
     for (int i = 0; i < N_OPTIONS; i++) {
-        const option_desc *d = &OPTIONS[i];
+        const cli_option *d = &OPTIONS[i];
         longs[i] = (struct option){ d->name, d->arg ? required_argument : no_argument, NULL,
                                     d->short_name ? d->short_name : 256 + i };
         if (d->short_name) {
@@ -278,7 +153,7 @@ static void getopt_tables(struct option *longs, char *shorts)
 }
 
 /* The option getopt_long returned as c, or NULL. */
-static const option_desc *option_of(int c)
+static const cli_option *option_of(int c)
 {
     for (int i = 0; i < N_OPTIONS; i++)
         if (c == (OPTIONS[i].short_name ? OPTIONS[i].short_name : 256 + i))
@@ -289,7 +164,7 @@ static const option_desc *option_of(int c)
 /* getopt_long's '?' (arg: the argument it stopped at) as a usage error. */
 static io_status bad_option(const char *arg, int optopt_value, io_error *e)
 {
-    const option_desc *d = optopt_value ? option_of(optopt_value) : NULL;
+    const cli_option *d = optopt_value ? option_of(optopt_value) : NULL;
     if (d)  /* a known option: a flag given a value */
         return usage_error(e, "--%s takes no value", d->name);
     if (optopt_value)
@@ -302,11 +177,17 @@ static io_status bad_option(const char *arg, int optopt_value, io_error *e)
     return usage_error(e, "unknown option '%s'", arg);
 }
 
-static void set_option(const option_desc *d, const char *value, options *o)
+static void set_option(const cli_option *d, const char *value, options *o)
 {
     *(const char **)((char *)o + d->field) = d->arg ? value : d->name;
     if (d->field == offsetof(options, set))
         o->sets[o->n_sets++] = value;
+}
+
+/* Whether an option that prints something and exits was given. */
+static int is_query(const options *o)
+{
+    return o->help || o->help_keys || o->man || o->list_presets || o->version;
 }
 
 static io_status parse_args(int argc, char **argv, options *o, io_error *e)
@@ -318,7 +199,7 @@ static io_status parse_args(int argc, char **argv, options *o, io_error *e)
     for (int c; (c = getopt_long(argc, argv, shorts, longs, NULL)) != -1;) {
         if (c == '?')
             return bad_option(argv[optind - 1], optopt, e);
-        const option_desc *d = option_of(c == ':' ? optopt : c);
+        const cli_option *d = option_of(c == ':' ? optopt : c);
         if (c == ':')
             return usage_error(e, "--%s needs a value", d->name);
         set_option(d, optarg, o);
@@ -329,7 +210,7 @@ static io_status parse_args(int argc, char **argv, options *o, io_error *e)
                                argv[i]);
         o->preset = argv[i];
     }
-    if (o->help || o->version)
+    if (is_query(o))
         return IO_OK;
     if (!o->preset)
         return usage_error(e, "no preset given");
@@ -727,16 +608,41 @@ static io_status needs_headless(const options *o, io_error *e)
                    "[--csv FILE]", o->preset);
 }
 
-/* The preset, then the panel or the headless run. */
-static io_status run(const options *o, preset *p, io_error *e)
+/* The preset (a file, or a shipped preset's name), then the panel or the headless run. */
+static io_status run(const options *given, preset *p, io_error *e)
 {
     io_error perr;
-    io_status st = needs_headless(o, e);
-    if (st == IO_OK && (st = load_preset(o, p, &perr)))
-        adopt(e, st, &perr);
+    char path[PATH_MAX];
+    options o = *given;
+    io_status st = needs_headless(&o, e);
     if (st != IO_OK)
         return st;
-    return o->headless ? run_job(o, p, e) : run_panel(o, p, e);
+    if ((st = shipped_preset_path(given->preset, path, &perr)) == IO_OK) {
+        o.preset = path;
+        st = load_preset(&o, p, &perr);
+    }
+    if (st != IO_OK)
+        return adopt(e, st, &perr);
+    return o.headless ? run_job(&o, p, e) : run_panel(&o, p, e);
+}
+
+/* --help, --help-keys, --man, --list-presets and --version; IO_OK for none of them. */
+static io_status query(const options *o, io_error *e)
+{
+    const cli_doc doc = { .options = OPTIONS, .n_options = N_OPTIONS, .version = GELVIEW_VERSION,
+                          .data_dir = GELVIEW_DATA_DIR, .module_dir = GELVIEW_MODULE_DIR,
+                          .doc_dir = GELVIEW_DOC_DIR };
+    if (o->help)
+        cli_print_help(stdout, &doc);
+    else if (o->help_keys)
+        cli_print_keys(stdout);
+    else if (o->man)
+        cli_print_man(stdout, &doc);
+    else if (o->list_presets)
+        return shipped_presets_list(stdout, e);
+    else if (o->version)
+        printf("gelview %s\n", GELVIEW_VERSION);
+    return IO_OK;
 }
 
 /* Whether msg starts with "gelview: " or a preset file's "FILE:LINE: "; every other message
@@ -756,12 +662,8 @@ int main(int argc, char **argv)
     io_error e = { "" };
     io_status st = (!o.sets || !p) ? io_fail(&e, IO_EFAIL, "gelview: out of memory")
                                    : parse_args(argc, argv, &o, &e);
-    if (st == IO_OK && o.help)
-        print_help(stdout);
-    else if (st == IO_OK && o.version)
-        printf("gelview %s\n", GELVIEW_VERSION);
-    else if (st == IO_OK)
-        st = run(&o, p, &e);
+    if (st == IO_OK)
+        st = is_query(&o) ? query(&o, &e) : run(&o, p, &e);
     if (st != IO_OK)
         fprintf(stderr, "%s%s\n", has_prefix(e.msg) ? "" : "gelview: ", e.msg);
     free(p);

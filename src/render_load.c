@@ -9,9 +9,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#ifndef GELVIEW_MODULE_INSTALL_DIR
-#define GELVIEW_MODULE_INSTALL_DIR "/usr/local/lib/gelview"
-#endif
+#include "data_dirs.h"
 
 static const char MODULE[] = "libgelview-render.so";
 
@@ -23,20 +21,6 @@ static const gv_render_stamp driver_stamp = {
     .n_layout = (int)(sizeof driver_layout / sizeof driver_layout[0]),
     .layout = driver_layout,
 };
-
-/* Directory of the running executable, from /proc/self/exe. */
-static int exe_dir(char *buf, size_t size)
-{
-    ssize_t n = readlink("/proc/self/exe", buf, size - 1);
-    if (n <= 0)
-        return -1;
-    buf[n] = '\0';
-    char *slash = strrchr(buf, '/');
-    if (!slash)
-        return -1;
-    *slash = '\0';
-    return 0;
-}
 
 static int stamps_equal(const gv_render_stamp *a, const gv_render_stamp *b)
 {
@@ -102,21 +86,20 @@ static const gv_render_api *try_load(const char *path, char *why, size_t why_siz
     return api; /* kept loaded for the life of the process */
 }
 
-/* The paths to try: $GELVIEW_RENDER_MODULE alone if set, else beside the executable and in
- * the install directory. Returns their count. */
-static int candidates(char paths[2][PATH_MAX + 64])
+/* The paths to try: $GELVIEW_RENDER_MODULE alone if set, else the module directories
+ * (data_dirs.h). Returns their count. */
+static int candidates(char paths[GV_DIRS_MAX][PATH_MAX + 64])
 {
     const char *env = getenv("GELVIEW_RENDER_MODULE");
     if (env && *env) {
         snprintf(paths[0], sizeof paths[0], "%s", env);
         return 1;
     }
-    char dir[PATH_MAX];
-    int n = 0;
-    if (exe_dir(dir, sizeof dir) == 0)
-        snprintf(paths[n++], sizeof paths[0], "%s/%s", dir, MODULE);
-    snprintf(paths[n++], sizeof paths[0], "%s/%s", GELVIEW_MODULE_INSTALL_DIR, MODULE);
-    return n;
+    char dirs[GV_DIRS_MAX][PATH_MAX];
+    int n = gv_data_dirs(GV_DIR_MODULE, NULL, dirs), k = 0;
+    for (int i = 0; i < n; i++)
+        k += snprintf(paths[k], sizeof paths[k], "%s/%s", dirs[i], MODULE) < (int)sizeof paths[k];
+    return k;
 }
 
 const gv_render_api *render_load(gel_error *err)
@@ -124,7 +107,7 @@ const gv_render_api *render_load(gel_error *err)
     static const gv_render_api *loaded; /* the driver's cache, not solver state */
     if (loaded)
         return loaded;
-    char paths[2][PATH_MAX + 64], why[2][512];
+    char paths[GV_DIRS_MAX][PATH_MAX + 64], why[GV_DIRS_MAX][512];
     int n = candidates(paths);
     for (int i = 0; i < n; i++)
         if ((loaded = try_load(paths[i], why[i], sizeof why[i])))

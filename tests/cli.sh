@@ -86,17 +86,48 @@ check "-V: exit 0 and a version" eval '[ "$status" -eq 0 ] && grep -Eq "^gelview
 run --help
 check "--help: exit 0" status_is 0
 for word in --headless --csv --set --until --quiet --version --frames --movie --vtk --checkpoint \
-    model.gamma run.output_dt event.time; do
+    --help-keys --man --list-presets bound_cu c_interface; do
     check "--help mentions $word" has "$word" "$work/out"
 done
+check "--help: within 80 columns" awk 'length > 80 { print "  " length ": " $0; bad = 1 } END { exit bad }' "$work/out"
 check "--help: the usage names --frames, --movie, --vtk, --checkpoint" eval \
     'sed -n "/^Usage/,/^\$/p" "$work/out" | grep -q -- "--frames" &&
      sed -n "/^Usage/,/^\$/p" "$work/out" | grep -q -- "--movie" &&
      sed -n "/^Usage/,/^\$/p" "$work/out" | grep -q -- "--vtk" &&
      sed -n "/^Usage/,/^\$/p" "$work/out" | grep -q -- "--checkpoint"'
-check "--help lists units and ranges" grep -Eq '^model\.xi_a +D +\(0, 1e\+06\]' "$work/out"
+run --help-keys
+check "--help-keys: exit 0" status_is 0
+for word in model.gamma run.output_dt event.time; do
+    check "--help-keys mentions $word" has "$word" "$work/out"
+done
+check "--help-keys lists units and ranges" grep -Eq '^model\.xi_a +D +\(0, 1e\+06\]' "$work/out"
+
+# ---- the manual page: every option, preset key, CSV column and panel key, valid roff ----
+run --man
+man_page=$work/out
+check "--man: exit 0 and a .TH header" eval '[ "$status" -eq 0 ] && head -1 "$man_page" | grep -q "^\.TH GELVIEW 1"'
+check "--man: every option" eval '"$gelview" --help | grep -Eo -- "--[a-z-]+" | sort -u | sed "s/-/\\\\-/g" |
+    while read -r o; do grep -qF -- "$o" "$man_page" || { echo "  missing $o"; exit 1; }; done'
+check "--man: the preset keys, CSV columns and panel keys" eval 'grep -q "^\.B model\.xi_a\$" "$man_page" &&
+    grep -q "^\.B c_interface\$" "$man_page" && grep -q "^\.B space\$" "$man_page"'
+if command -v groff >/dev/null; then
+    check "--man: groff reads it without a warning" eval '[ -z "$(groff -man -ww -z -Tutf8 "$man_page" 2>&1)" ]'
+fi
 run --version
 check "--version: exit 0 and a version" eval '[ "$status" -eq 0 ] && grep -Eq "^gelview [0-9]" "$work/out"'
+
+# ---- shipped presets by name (here the source tree's, this being the uninstalled build) ----
+run --list-presets
+check "--list-presets: names with descriptions" eval '[ "$status" -eq 0 ] && grep -q "^strong_acid_1d  *strong acid, 1D" "$work/out"'
+cd "$work" || exit 1
+run --headless strong_acid_1d --until 0.02 --quiet --csv "$work/byname.csv"
+check "a preset by name from another directory" eval '[ -f "$work/byname.csv" ] && [ "$(lines "$work/byname.csv")" -eq 4 ]'
+printf '[run]\nt_end = 0.01\n' >"$work/strong_acid_1d"
+run --headless strong_acid_1d --quiet --csv "$work/local.csv"
+check "a file in the working directory wins over the shipped preset" eval '[ "$(lines "$work/local.csv")" -eq 3 ]'
+run --headless no_such_preset
+check "an unknown name: exit 2, one line" eval 'status_is 2 && one_line_matching "^no_such_preset:0: .*--list-presets"'
+cd - >/dev/null || exit 1
 
 # ---- without --headless and without a terminal: a hint, exit 2, nothing written ----
 run "$presets/strong_acid_1d" --csv "$work/tty.csv"

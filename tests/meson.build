@@ -20,6 +20,11 @@ test('outputs', test_outputs, args : [meson.project_source_root() / 'README.md']
 
 test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
 
+# meson install into a temporary DESTDIR; the staged copy renders from elsewhere (install.sh).
+test('install', bash, args : [files('install.sh'), meson.project_build_root(), get_option('prefix')], suite : 'cli',
+  timeout : 120, depends : [gelview, render_module],
+  env : ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'render' / 'lsan.supp'])
+
 # Explicit methods beyond their stability limits stop with a reason, rows kept.
 test('stability', bash, args : [files('stability.sh'), gelview, presets_dir], suite : 'cli',
   timeout : 120)

@@ -1,29 +1,55 @@
 #include "findfile.h"
 
 #include <errno.h>
+#include <fontconfig/fontconfig.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
-#ifndef GELVIEW_SHADER_DIR
-#define GELVIEW_SHADER_DIR NULL
-#endif
-#ifndef GELVIEW_SHADER_INSTALL_DIR
-#define GELVIEW_SHADER_INSTALL_DIR NULL
-#endif
+#include "data_dirs.h"
 
 void gv_search_shaders(gv_search *s)
 {
-    *s = (gv_search){ .dir = { getenv("GELVIEW_SHADERS"), GELVIEW_SHADER_DIR,
-                               GELVIEW_SHADER_INSTALL_DIR }, .n = 3 };
+    char dirs[GV_DIRS_MAX][PATH_MAX];
+    int n = gv_data_dirs(GV_DIR_DATA, "shaders", dirs);
+    s->n = 0;
+    s->dir[s->n++] = getenv("GELVIEW_SHADERS");
+    for (int i = 0; i < n; i++)
+        if (snprintf(s->store[i], sizeof s->store[i], "%s", dirs[i]) < (int)sizeof s->store[i])
+            s->dir[s->n++] = s->store[i];
+}
+
+/* The file of fontconfig's best match for family into path; 0, or -1 if it has none. */
+static int fontconfig_match(const char *family, char *path, size_t size)
+{
+    FcConfig *config = FcInitLoadConfigAndFonts();
+    FcPattern *want = FcNameParse((const FcChar8 *)family), *got = NULL;
+    FcResult result;
+    FcChar8 *file = NULL;
+    if (config && want && FcConfigSubstitute(config, want, FcMatchPattern)) {
+        FcDefaultSubstitute(want);
+        got = FcFontMatch(config, want, &result);
+    }
+    int found = got && FcPatternGetString(got, FC_FILE, 0, &file) == FcResultMatch;
+    if (found)
+        snprintf(path, size, "%s", (const char *)file);
+    if (got)
+        FcPatternDestroy(got);
+    if (want)
+        FcPatternDestroy(want);
+    if (config)
+        FcConfigDestroy(config);
+    return found ? 0 : -1;
 }
 
 void gv_search_fonts(gv_search *s)
 {
-    *s = (gv_search){ .dir = { getenv("GELVIEW_FONT"),
-                               "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" }, .n = 2 };
+    s->n = 0;
+    s->dir[s->n++] = getenv("GELVIEW_FONT");
+    if (fontconfig_match("DejaVu Sans", s->store[0], sizeof s->store[0]) == 0)
+        s->dir[s->n++] = s->store[0];
 }
 
 static void join(const char *dir, const char *name, char *path, size_t size)

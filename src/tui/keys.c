@@ -231,6 +231,15 @@ enum { BINDING_COUNT = sizeof bindings / sizeof bindings[0] };
 size_t tui_key_count(void) { return BINDING_COUNT; }
 const tui_key_help *tui_key_help_at(size_t i) { return &bindings[i].help; }
 
+int tui_key_doc(size_t i, const char **keys, const char **help)
+{
+    if (i >= BINDING_COUNT)
+        return 0;
+    *keys = bindings[i].help.label;
+    *help = bindings[i].help.help;
+    return 1;
+}
+
 static unsigned normal_key(tui_app *a, int key)
 {
     for (int i = 0; i < BINDING_COUNT; i++)

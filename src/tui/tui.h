@@ -26,4 +26,8 @@ typedef struct {
  * configuration (one line "ORIGIN: message"); err says why. */
 io_status tui_run(const preset *p, const tui_opts *opts, io_error *err);
 
+/* The panel's keys for gelview's manual: binding i's keys, as the help screen shows them, and
+ * what they do. Returns 0 past the last binding. */
+int tui_key_doc(size_t i, const char **keys, const char **help);
+
 #endif

@@ -1,7 +1,9 @@
 # The renderer (suite 'render'): headless on small frames, against synthetic 2D fields and
 # the real 1D solver; the streamline integration alone; the --frames/--movie command line.
 synth = files('synth.c')
-render_env = ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'lsan.supp']
+# The test programs are not gelview: they find the shaders through $GELVIEW_SHADERS.
+render_env = ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'lsan.supp',
+              'GELVIEW_SHADERS=' + meson.project_source_root() / 'shaders']
 
 test_streamline = executable('test_streamline', 'test_streamline.c',
   dependencies : [render_dep])

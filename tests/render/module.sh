@@ -29,12 +29,13 @@ stamp='gelview [^ ]+, render API [0-9]+, layout [0-9a-f]{8} \([0-9]+ entries\)'
 $mismatch \(built for $stamp; this is $stamp\)$" ||
     fail "mismatched stamp: exit $status, stderr: $(cat "$work/err")"
 
-# No module at all: every path tried is named in full, with why it failed.
+# No module at all (a copy outside the build tree looks relative to itself, then in the
+# install directory): every path tried is named in full, with why it failed.
 mkdir "$work/bin" && cp "$gelview" "$work/bin/gelview"
 run env -u GELVIEW_RENDER_MODULE "$work/bin/gelview" "${frames[@]}" --frames "$work/h"
 missing='cannot open shared object file: No such file or directory'
 [ "$status" -eq 1 ] && one_line "^gelview: cannot render: no usable renderer module, tried: \
-$work/bin/libgelview-render.so \($missing\); /.+/libgelview-render.so \($missing\)$" ||
+$work/bin/\.\./[^ ]+/gelview/libgelview-render.so \($missing\); /[^ ]+/libgelview-render.so \($missing\)$" ||
     fail "no module: exit $status, stderr: $(cat "$work/err")"
 
 [ "$failures" -eq 0 ] && echo "module: all checks passed"
