@@ -121,6 +121,7 @@ io_lib = static_library('gelio',
   'src/io/checkpoint.c',
   'src/io/run_hooks.c',
   'src/io/out_paths.c',
+  'src/io/progress.c',
   include_directories : [inc_io],
   dependencies : [core_dep, inih_dep, zlib_dep])
 io_dep = declare_dependency(link_with : io_lib, include_directories : inc_io,

@@ -24,6 +24,7 @@
 #include "output_table.h"
 #include "sim.h"
 #include "preset.h"
+#include "progress.h"
 #include "render_load.h"
 #include "run_hooks.h"
 #include "shipped_presets.h"
@@ -263,13 +264,14 @@ typedef struct {
     const options *o;
     gel_sim *s;
     FILE *csv;
-    FILE *report;         /* where the progress and the summary go (NULL: nowhere) */
+    FILE *report;         /* where the summary goes: stderr (NULL: --quiet) */
+    progress progress;    /* the progress line on stderr (progress.h) */
     render_job *render;   /* --frames / --movie (NULL: none) */
     const gv_render_api *rapi; /* the loaded renderer module, when rendering */
     run_hooks *hooks;     /* --vtk, --checkpoint, --resume */
     double peak_h, peak_t, h0, last_h;
     long rows;
-    double wall0, last_progress;
+    double wall0;
 } job;
 
 static double wall_seconds(void)
@@ -309,19 +311,24 @@ static io_status write_row(job *j, io_error *e)
     return st == IO_OK ? IO_OK : adopt(e, st, &werr);
 }
 
-/* A one-line progress display, redrawn at most twice a second on a terminal. */
-static void show_progress(job *j, double t, double t_end, int last)
+/* Where the run is, for the progress line. */
+static progress_state progress_now(const job *j)
 {
-    if (!j->report || !isatty(fileno(j->report)))
-        return;
-    double now = wall_seconds();
-    if (!last && now - j->last_progress < 0.5)
-        return;
-    j->last_progress = now;
-    fprintf(j->report, "\rt = %-10.4g of %g  h = %.6f  steps = %ld%s", t, t_end,
-            j->last_h, gel_sim_stats(j->s)->steps,
-            last ? "\n" : "");
-    fflush(j->report);
+    return (progress_state){ .t = gel_sim_time(j->s), .steps = gel_sim_stats(j->s)->steps,
+                             .frames = j->render ? j->rapi->job_frames(j->render) : -1 };
+}
+
+static void show_progress(job *j)
+{
+    progress_state now = progress_now(j);
+    progress_update(&j->progress, &now, wall_seconds());
+}
+
+/* The progress line ended, before a message or the summary. */
+static void end_progress(job *j)
+{
+    progress_state now = progress_now(j);
+    progress_end(&j->progress, &now, wall_seconds());
 }
 
 static void print_summary(const job *j)
@@ -351,7 +358,7 @@ static io_status hooks_row(job *j, long k, io_error *e)
     io_status st = run_hooks_row(j->hooks, j->s, k, j->csv, &herr);
     if (st == IO_OK)
         return IO_OK;
-    show_progress(j, gel_sim_time(j->s), gel_sim_config(j->s)->run.t_end, 1);
+    end_progress(j);
     return adopt(e, st, &herr);
 }
 
@@ -371,21 +378,21 @@ static io_status run_loop(job *j, io_error *e)
         gel_error gerr;
         gel_status ast = advance(j, t, &gerr);
         if (ast == GEL_EINTR) { /* a signal during a long row: checkpoint where it stopped */
-            show_progress(j, gel_sim_time(j->s), r->t_end, 1);
+            end_progress(j);
             io_error herr;
             return adopt(e, run_hooks_interrupted(j->hooks, j->s, k - 1, j->csv, &herr), &herr);
         }
         if (ast != GEL_OK) {
-            show_progress(j, gel_sim_time(j->s), r->t_end, 1);
+            end_progress(j);
             double when = isnan(gerr.t) ? gel_sim_time(j->s) : gerr.t;
             return io_fail(e, IO_EFAIL, "gelview: run failed at t = %.9g: %s", when,
                            gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
         }
         if ((st = write_row(j, e)) || (st = hooks_row(j, k, e)))
             return st;
-        show_progress(j, t, r->t_end, 0);
+        show_progress(j);
     }
-    show_progress(j, gel_sim_time(j->s), r->t_end, 1);
+    end_progress(j);
     print_summary(j);
     return IO_OK;
 }
@@ -559,7 +566,9 @@ static io_status run_job(const options *o, const preset *p, io_error *e)
     j.csv = run_hooks_csv(j.hooks);  /* a resumed run's CSV, opened for appending */
     if (st == IO_OK && o->csv && !j.csv && !(j.csv = open_csv(o->csv, e)))
         st = IO_EINPUT;
-    j.report = o->quiet ? NULL : j.csv == stdout ? stderr : stdout;
+    j.report = o->quiet ? NULL : stderr;
+    progress_start(&j.progress, j.report, j.report && isatty(fileno(j.report)),
+                   gel_sim_time(j.s), gel_sim_config(j.s)->run.t_end, j.wall0);
     if (st == IO_OK)
         st = run_loop(&j, e);
     io_error later[2];  /* closing errors count only after a run that went well */

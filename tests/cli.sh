@@ -2,7 +2,7 @@
 # The gelview command line, end to end. Usage: cli.sh GELVIEW PRESETS_DIR
 # Each check prints FAIL with what it saw; the script exits 1 if any check failed.
 set -u
-gelview=$1 presets=$2
+gelview=$(realpath "$1") presets=$(realpath "$2")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$(cd "$(dirname "$0")" && pwd)/checks.sh"
@@ -146,13 +146,13 @@ check "run: rows every 0.01 without drift" awk -F, 'NR > 1 { k = NR - 2; d = $1 
     if (d > 1e-12 || d < -1e-12) { print "  row " NR ": t = " $1; bad = 1 } } END { exit bad }' "$csv"
 check "run: 10 columns in every row" awk -F, 'NF != 10 { bad = 1 } END { exit bad }' "$csv"
 check "run: h(0) = 1 - gamma phi*/2" awk -F, 'NR == 2 { d = $2 - 0.9057; exit !(d < 1e-3 && d > -1e-3) }' "$csv"
-check "run: summary with peak h on stdout" has "peak h" "$work/out"
+check "run: summary with peak h on stderr, nothing on stdout" eval 'has "peak h" "$work/err" && [ ! -s "$work/out" ]'
 
 run --headless "$presets/strong_acid_1d" --until 0.105 --quiet --csv "$work/b.csv"
 check "odd end time: exit 0" status_is 0
 check "odd end time: last row at t = 0.105" eval '[ "$(tail -1 "$work/b.csv" | cut -d, -f1)" = 0.105 ]'
 check "odd end time: 12 rows" eval '[ "$(lines "$work/b.csv")" -eq 13 ]'
-check "--quiet: nothing on stdout" eval '[ ! -s "$work/out" ]'
+check "--quiet: nothing on stdout or stderr" eval '[ ! -s "$work/out" ] && [ ! -s "$work/err" ]'
 
 run --headless "$presets/strong_acid_1d" --until 0.02 --quiet --csv -
 check "--csv -: header and 3 rows on stdout" eval '[ "$status" -eq 0 ] && [ "$(lines "$work/out")" -eq 4 ] && head -1 "$work/out" | grep -q "^t,h,"'

@@ -18,6 +18,10 @@ test('preset', test_preset, suite : 'io')
 test_outputs = executable('test_outputs', 'test_outputs.c', dependencies : [io_dep])
 test('outputs', test_outputs, args : [meson.project_source_root() / 'README.md'], suite : 'io')
 
+# The progress report on stderr (progress.h), with a made-up clock.
+test_progress = executable('test_progress', 'test_progress.c', dependencies : [io_dep])
+test('progress', test_progress, suite : 'io')
+
 test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
 
 # meson install into a temporary DESTDIR; the staged copy renders from elsewhere (install.sh).
