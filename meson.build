@@ -31,6 +31,7 @@ deps_by_package = {
   'osmesa' : 'libosmesa6-dev',
   'freetype2' : 'libfreetype-dev',
   'fontconfig' : 'libfontconfig-dev',
+  'jansson' : 'libjansson-dev',
   'ncursesw' : 'libncurses-dev',
 }
 found = {}
@@ -122,10 +123,11 @@ io_lib = static_library('gelio',
   'src/io/run_hooks.c',
   'src/io/out_paths.c',
   'src/io/progress.c',
+  'src/io/provenance.c',
   include_directories : [inc_io],
-  dependencies : [core_dep, inih_dep, zlib_dep])
+  dependencies : [core_dep, inih_dep, zlib_dep, found['jansson']])
 io_dep = declare_dependency(link_with : io_lib, include_directories : inc_io,
-  dependencies : [core_dep, inih_dep, zlib_dep])
+  dependencies : [core_dep, inih_dep, zlib_dep, found['jansson']])
 
 # The control panel (src/tui): ncursesw and a solver thread, over core and io.
 threads_dep = dependency('threads')

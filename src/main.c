@@ -25,6 +25,7 @@
 #include "sim.h"
 #include "preset.h"
 #include "progress.h"
+#include "provenance.h"
 #include "render_load.h"
 #include "run_hooks.h"
 #include "shipped_presets.h"
@@ -70,6 +71,9 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
     X(resume, "resume", 0, "FILE", \
         "continue the run saved in FILE (same preset and --set; --until may differ), appending " \
         "to the CSV it was writing") \
+    X(replay, "replay", 0, "FILE", \
+        "rerun the configuration recorded in FILE, the OUTPUT.meta.json beside an earlier " \
+        "run's CSV (in place of PRESET; --set and --until apply over it)") \
     X(max_output, "max-output", 0, "SIZE", \
         "refuse a run whose CSV, frames and VTK files would exceed SIZE bytes (estimated before " \
         "the run; default 4G; k, M, G, T suffixes)") \
@@ -88,6 +92,8 @@ typedef struct {
     const char *preset;
     const char **sets;      /* the --set arguments in order */
     int n_sets;
+    int argc;               /* the command line, for the provenance record */
+    char **argv;
 } options;
 
 static const cli_option OPTIONS[] = {
@@ -206,6 +212,9 @@ static io_status parse_args(int argc, char **argv, options *o, io_error *e)
         set_option(d, optarg, o);
     }
     for (int i = optind; i < argc; i++) {
+        if (o->replay)
+            return usage_error(e, "--replay %s takes the place of a preset ('%s')", o->replay,
+                               argv[i]);
         if (o->preset)
             return usage_error(e, "more than one preset given ('%s' and '%s')", o->preset,
                                argv[i]);
@@ -213,7 +222,7 @@ static io_status parse_args(int argc, char **argv, options *o, io_error *e)
     }
     if (is_query(o))
         return IO_OK;
-    if (!o->preset)
+    if (!o->preset && !o->replay)
         return usage_error(e, "no preset given");
     return IO_OK;
 }
@@ -243,7 +252,7 @@ static io_status load_preset(const options *o, preset *p, preset_error *err)
 {
     io_status st = preset_init(p, err);
     if (st == IO_OK)
-        st = preset_load(p, o->preset, err);
+        st = o->replay ? provenance_load(p, o->replay, err) : preset_load(p, o->preset, err);
     for (int i = 0; st == IO_OK && i < o->n_sets; i++)
         st = preset_apply_override(p, o->sets[i], err);
     if (st == IO_OK && o->until) {
@@ -269,6 +278,8 @@ typedef struct {
     render_job *render;   /* --frames / --movie (NULL: none) */
     const gv_render_api *rapi; /* the loaded renderer module, when rendering */
     run_hooks *hooks;     /* --vtk, --checkpoint, --resume */
+    char *record;         /* the provenance record of every output (provenance.h) */
+    char *sets_line;      /* the --set values on one line, for the PNG text */
     double peak_h, peak_t, h0, last_h;
     long rows;
     double wall0;
@@ -428,7 +439,8 @@ static io_status open_render(const options *o, job *j, io_error *e)
 {
     gel_error gerr;
     render_job_opts ro = { .frames_dir = o->frames, .movie = o->movie, .preset = o->preset,
-                           .version = GELVIEW_VERSION };
+                           .version = GELVIEW_VERSION, .settings = j->sets_line,
+                           .provenance = j->record };
     if (!o->frames && !o->movie)
         return IO_OK;
     if (!(j->rapi = render_load(&gerr)))  /* an installation problem, not bad input */
@@ -456,15 +468,20 @@ static io_status close_render(job *j, io_error *e)
 
 /* ---- before the run: every path and the output volume ---- */
 
-/* Every file the run reads or writes, before anything is created (out_paths.h), and ffmpeg
- * with its encoder for --movie. */
+/* Every file the run reads or writes (the CSV's provenance record too), before anything is
+ * created (out_paths.h), and ffmpeg with its encoder for --movie. */
 static io_status check_paths(const options *o, io_error *e)
 {
     const char *ck = o->checkpoint ? o->checkpoint : o->resume;
+    const char *csv = o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL;
+    char *sidecar = csv ? provenance_path(csv) : NULL;
+    if (csv && !sidecar)
+        return io_fail(e, IO_EFAIL, "gelview: out of memory");
     const out_path paths[] = {
         { "preset", o->preset, OUT_INPUT, 0 },
         { "--resume", o->resume, OUT_INPUT, 1 },
-        { "--csv", o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL, OUT_FILE, 0 },
+        { "--csv", csv, OUT_FILE, 0 },
+        { "--csv", sidecar, OUT_REPLACED, 0 },
         { "--checkpoint", ck, OUT_REPLACED, 1 },
         { "--movie", o->movie, OUT_FILE, 0 },
         { "--frames", o->frames, OUT_DIR, 0 },
@@ -473,6 +490,7 @@ static io_status check_paths(const options *o, io_error *e)
     io_error perr;
     gel_error gerr;
     io_status st = out_paths_check(paths, sizeof paths / sizeof paths[0], &perr);
+    free(sidecar);
     if (st != IO_OK)  /* "--csv PATH: why", like a preset's "FILE:LINE: why" */
         return io_fail(e, st, "%s", perr.msg);
     const gv_render_api *api = o->movie ? render_load(&gerr) : NULL;
@@ -542,6 +560,59 @@ static io_status check_volume(const options *o, const gel_sim *s, io_error *e)
                    "--vtk-every, or raise --max-output", bytes / 1e9, what, limit / 1e9);
 }
 
+/* The provenance record of this run (provenance.h), for every output it writes. */
+static io_status make_record(const options *o, const preset *p, job *j, io_error *e)
+{
+    const char *outs[][2] = { { "csv", o->csv }, { "frames", o->frames }, { "movie", o->movie },
+                              { "vtk", o->vtk_dir }, { "checkpoint", o->checkpoint } };
+    const char *given[sizeof outs / sizeof outs[0]][2];
+    int n = 0;
+    for (size_t k = 0; k < sizeof outs / sizeof outs[0]; k++)
+        if (outs[k][1]) {
+            given[n][0] = outs[k][0];
+            given[n++][1] = outs[k][1];
+        }
+    prov_info info = { .version = GELVIEW_VERSION, .argc = o->argc, .argv = o->argv,
+                       .preset_file = o->preset, .sets = o->sets, .n_sets = o->n_sets,
+                       .outputs = given, .n_outputs = n };
+    io_error perr;
+    if (!(j->record = provenance_record(&info, p, &perr)) ||
+        !(j->sets_line = provenance_sets(&info)))
+        return io_fail(e, IO_EFAIL, "gelview: out of memory");
+    return IO_OK;
+}
+
+/* The record beside the CSV (not for standard output), before the CSV itself. */
+static io_status write_sidecar(const options *o, const job *j, io_error *e)
+{
+    io_error perr;
+    if (!o->csv || strcmp(o->csv, "-") == 0 || provenance_write(o->csv, j->record, &perr) == 0)
+        return IO_OK;
+    return io_fail(e, IO_EINPUT, "gelview: %s", perr.msg);
+}
+
+/* VTK, checkpoints, frames, the movie, the CSV and its record, before the first step. */
+static io_status open_outputs(const options *o, const preset *p, job *j, io_error *e)
+{
+    io_error herr;
+    io_status st = make_record(o, p, j, e);
+    run_hooks_opts ho = { .vtk_dir = o->vtk_dir, .vtk_every = o->vtk_every,
+                          .checkpoint = o->checkpoint, .checkpoint_every = o->checkpoint_every,
+                          .resume = o->resume, .csv = o->csv, .provenance = j->record };
+    if (st == IO_OK && (st = run_hooks_open(&ho, p, j->s, &j->hooks, &herr)))
+        adopt(e, st, &herr);
+    else if (st == IO_OK)
+        gel_sim_set_stop_flag(j->s, run_hooks_stop_flag(j->hooks));
+    if (st == IO_OK)
+        st = open_render(o, j, e);
+    if (st == IO_OK)
+        st = write_sidecar(o, j, e);
+    j->csv = run_hooks_csv(j->hooks);  /* a resumed run's CSV, opened for appending */
+    if (st == IO_OK && o->csv && !j->csv && !(j->csv = open_csv(o->csv, e)))
+        st = IO_EINPUT;
+    return st;
+}
+
 /* The headless run; the first error is the one reported. */
 static io_status run_job(const options *o, const preset *p, io_error *e)
 {
@@ -553,19 +624,7 @@ static io_status run_job(const options *o, const preset *p, io_error *e)
         gel_sim_free(&j.s);
     if (st != IO_OK)
         return st;
-    io_error herr;
-    run_hooks_opts ho = { .vtk_dir = o->vtk_dir, .vtk_every = o->vtk_every,
-                          .checkpoint = o->checkpoint, .checkpoint_every = o->checkpoint_every,
-                          .resume = o->resume, .csv = o->csv };
-    if ((st = run_hooks_open(&ho, p, j.s, &j.hooks, &herr)))
-        adopt(e, st, &herr);
-    else
-        gel_sim_set_stop_flag(j.s, run_hooks_stop_flag(j.hooks));
-    if (st == IO_OK)
-        st = open_render(o, &j, e);
-    j.csv = run_hooks_csv(j.hooks);  /* a resumed run's CSV, opened for appending */
-    if (st == IO_OK && o->csv && !j.csv && !(j.csv = open_csv(o->csv, e)))
-        st = IO_EINPUT;
+    st = open_outputs(o, p, &j, e);
     j.report = o->quiet ? NULL : stderr;
     progress_start(&j.progress, j.report, j.report && isatty(fileno(j.report)),
                    gel_sim_time(j.s), gel_sim_config(j.s)->run.t_end, j.wall0);
@@ -576,6 +635,8 @@ static io_status run_job(const options *o, const preset *p, io_error *e)
     io_status rst = close_render(&j, &later[1]);
     run_hooks_close(&j.hooks);
     gel_sim_free(&j.s);
+    free(j.record);
+    free(j.sets_line);
     if (st == IO_OK && (cst || rst)) {
         *e = later[cst ? 0 : 1];
         st = cst ? cst : rst;
@@ -626,10 +687,12 @@ static io_status run(const options *given, preset *p, io_error *e)
     io_status st = needs_headless(&o, e);
     if (st != IO_OK)
         return st;
-    if ((st = shipped_preset_path(given->preset, path, &perr)) == IO_OK) {
+    if (o.replay)
+        o.preset = o.replay;  /* the record is the input */
+    else if ((st = shipped_preset_path(given->preset, path, &perr)) == IO_OK)
         o.preset = path;
+    if (st == IO_OK)
         st = load_preset(&o, p, &perr);
-    }
     if (st != IO_OK)
         return adopt(e, st, &perr);
     return o.headless ? run_job(&o, p, e) : run_panel(&o, p, e);
@@ -666,7 +729,8 @@ static int has_prefix(const char *msg)
 
 int main(int argc, char **argv)
 {
-    options o = { .sets = calloc((size_t)argc, sizeof(const char *)) };
+    options o = { .sets = calloc((size_t)argc, sizeof(const char *)), .argc = argc,
+                  .argv = argv };
     preset *p = malloc(sizeof *p);
     io_error e = { "" };
     io_status st = (!o.sets || !p) ? io_fail(&e, IO_EFAIL, "gelview: out of memory")

@@ -157,6 +157,27 @@ check "--quiet: nothing on stdout or stderr" eval '[ ! -s "$work/out" ] && [ ! -
 run --headless "$presets/strong_acid_1d" --until 0.02 --quiet --csv -
 check "--csv -: header and 3 rows on stdout" eval '[ "$status" -eq 0 ] && [ "$(lines "$work/out")" -eq 4 ] && head -1 "$work/out" | grep -q "^t,h,"'
 
+# ---- provenance: the record beside the CSV, and --replay from it ----
+run --headless "$presets/strong_acid_1d" --until 0.05 --set model.xi_a=500 --quiet --csv "$work/p.csv"
+meta=$work/p.csv.meta.json
+check "provenance: a record beside the CSV" [ -f "$meta" ]
+for field in '"format": "gelview provenance 1"' '"gelview_version": "' '"date": "' '"model.xi_a=500"' \
+    '"solver.rtol": ' '"name": "bound_cu"' '"unit": "volume fraction x H"' 'xi_a = 500 ' 't_end = 0.05 '; do
+    check "provenance: the record has $field" grep -qF -- "$field" "$meta"
+done
+run --headless --replay "$meta" --quiet --csv "$work/replay.csv"
+check "--replay: exit 0 and the same CSV byte for byte" eval 'status_is 0 && cmp "$work/p.csv" "$work/replay.csv"'
+run --headless --replay "$meta" --quiet --csv "$work/p.csv"
+check "--replay over its own record's CSV: refused" eval 'status_is 2 && one_line_matching "^gelview: --csv .*p\.csv\.meta\.json"'
+printf '{"format": "something else"}\n' >"$work/other.json"
+run --headless --replay "$work/other.json" --csv "$work/other.csv"
+check "--replay of another JSON: exit 2, one line, no CSV" eval 'status_is 2 &&
+    one_line_matching "^$work/other.json:0: not a gelview record" && [ ! -e "$work/other.csv" ]'
+run --headless --replay "$meta" "$presets/strong_acid_1d"
+check "--replay and a preset: exit 2" status_is 2
+run --headless "$presets/strong_acid_1d" --until 0.02 --quiet --csv -
+check "--csv -: no record written" eval '[ ! -e "$work/-.meta.json" ] && [ ! -e "./-.meta.json" ]'
+
 # ---- a failing run: exit 1, when and why on stderr, the rows before the failure kept ----
 # The step floor is raised above what the integrator needs; which values make it collapse
 # depends on the solver, so each case first checks that it did fail.

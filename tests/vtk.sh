@@ -26,6 +26,14 @@ check "1D: exit 0" status_is 0
 check "1D: 6 files and gel.pvd" eval '[ "$(ls "$work/1d" | wc -l)" -eq 7 ]'
 check "1D: no temporary files left" eval '! ls -a "$work/1d" | grep -q tmp'
 check "1D: structure" structure "$work/1d" "$work/1d.csv" 2
+check "1D: field data provenance, the run's record" "$python" -c '
+import base64, json, struct, sys, xml.etree.ElementTree as ET
+a = ET.parse(sys.argv[1]).find("RectilinearGrid/FieldData/DataArray[@Name=\"provenance\"]")
+raw = base64.b64decode("".join(a.text.split()))
+n, = struct.unpack("<I", raw[:4])
+r = json.loads(raw[4:4 + n].rstrip(b"\0"))
+sys.exit(r["format"] != "gelview provenance 1" or r["outputs"]["vtk"] != sys.argv[2])' \
+    "$work/1d/gel_00002.vtr" "$work/1d"
 
 # ---- 2D: nx x 1 x n points, velocity as a vector ----
 run --headless "$presets/strong_acid" --set grid.nx=8 --until 0.03 --quiet --csv "$work/2d.csv" \

@@ -259,6 +259,8 @@ io_status run_hooks_open(const run_hooks_opts *o, const preset *p, gel_sim *s,
     if (!rc && o->vtk_dir &&
         (rc = vtk_series_open(o->vtk_dir, o->resume ? gel_sim_time(s) : -1, &h->vtk, &verr)))
         io_fail(err, rc, "--vtk %s: %s", o->vtk_dir, verr.msg);
+    if (!rc && h->vtk && o->provenance)
+        vtk_series_set_provenance(h->vtk, o->provenance);
     if (!rc && h->ck_path) {
         struct sigaction sa;
         memset(&sa, 0, sizeof sa);

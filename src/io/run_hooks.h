@@ -45,6 +45,7 @@ typedef struct {
     const char *checkpoint_every;  /* --checkpoint-every N (NULL: 100) */
     const char *resume;            /* --resume FILE (NULL: a new run) */
     const char *csv;               /* --csv: a path, "-" or NULL */
+    const char *provenance;        /* the run's record for the VTK field data (NULL: none) */
 } run_hooks_opts;
 
 typedef struct run_hooks run_hooks;

@@ -15,6 +15,7 @@ struct vtk_series {
     double *times;
     long *number;    /* file number of each entry: gel_NNNNN.vtr */
     long next;       /* number of the next file */
+    const char *provenance;  /* field data of every file (NULL: none) */
 };
 
 /* The fields on the output grid: nxp x 1 x nz points, x fastest. */
@@ -213,7 +214,20 @@ static io_status gather(const gel_sim *s, grid_data *g, io_error *err)
 
 /* ---- files ---- */
 
-static void write_vtr(FILE *f, const grid_data *g, double t)
+/* A String DataArray of one string, binary like the others: VTK stores it NUL-terminated. */
+static void write_text(FILE *f, const char *indent, const char *name, const char *text)
+{
+    uint32_t bytes = (uint32_t)strlen(text) + 1;
+    fprintf(f, "%s<DataArray type=\"String\" Name=\"%s\" NumberOfTuples=\"1\" "
+               "format=\"binary\">\n%s  ", indent, name, indent);
+    b64 e = { .f = f };
+    b64_put(&e, &bytes, sizeof bytes);
+    b64_put(&e, text, bytes);
+    b64_end(&e);
+    fprintf(f, "\n%s</DataArray>\n", indent);
+}
+
+static void write_vtr(FILE *f, const grid_data *g, double t, const char *provenance)
 {
     size_t np = (size_t)g->nxp * (size_t)g->nz;
     const double y0 = 0;
@@ -223,8 +237,10 @@ static void write_vtr(FILE *f, const grid_data *g, double t)
     fprintf(f, "  <RectilinearGrid WholeExtent=\"0 %d 0 0 0 %d\">\n", g->nxp - 1, g->nz - 1);
     fprintf(f, "    <FieldData>\n"
                "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
-               "format=\"ascii\">%.17g</DataArray>\n"
-               "    </FieldData>\n", t);
+               "format=\"ascii\">%.17g</DataArray>\n", t);
+    if (provenance)
+        write_text(f, "      ", "provenance", provenance);
+    fprintf(f, "    </FieldData>\n");
     fprintf(f, "    <Piece Extent=\"0 %d 0 0 0 %d\">\n", g->nxp - 1, g->nz - 1);
     fprintf(f, "      <PointData Scalars=\"%s\"%s>\n", g->chem->sp[0].name,
             g->vel ? " Vectors=\"velocity\"" : "");
@@ -342,6 +358,11 @@ io_status vtk_series_open(const char *dir, double keep_until, vtk_series **out, 
     return IO_OK;
 }
 
+void vtk_series_set_provenance(vtk_series *v, const char *text)
+{
+    v->provenance = text;
+}
+
 void vtk_series_free(vtk_series **pv)
 {
     vtk_series *v = *pv;
@@ -371,7 +392,7 @@ io_status vtk_series_write(vtk_series *v, const gel_sim *s, io_error *err)
     else if (!f)
         st = io_fail(err, IO_EFAIL, "cannot create %s: %s", tmp, strerror(errno));
     else {
-        write_vtr(f, &g, t);
+        write_vtr(f, &g, t, v->provenance);
         st = finish_file(f, tmp, path, err);
     }
     if (st == IO_OK)

@@ -36,6 +36,10 @@ typedef struct vtk_series vtk_series;
 io_status vtk_series_open(const char *dir, double keep_until, vtk_series **out, io_error *err);
 void vtk_series_free(vtk_series **v);
 
+/* Field data "provenance" (a String array) in every later file: the run's record
+ * (provenance.h). text must outlive the series. */
+void vtk_series_set_provenance(vtk_series *v, const char *text);
+
 /* Writes the state of s at its current output time as the next file, then rewrites gel.pvd. */
 io_status vtk_series_write(vtk_series *v, const gel_sim *s, io_error *err);
 

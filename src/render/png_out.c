@@ -7,6 +7,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Texts longer than this (the provenance record, a few kB) are stored compressed (zTXt). */
+enum { ZTXT_FROM = 1000 };
+
 /* libpng reports errors by longjmp; each function keeps the jump inside itself and
  * touches no automatic variable that changes after setjmp. */
 
@@ -31,7 +34,9 @@ static int encode(FILE *f, const unsigned char *rgb, int w, int h, const gv_png_
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_text text[8];
     for (int i = 0; i < n_meta && i < 8; i++)
-        text[i] = (png_text){ .compression = PNG_TEXT_COMPRESSION_NONE,
+        text[i] = (png_text){ .compression = strlen(meta[i].text) > ZTXT_FROM
+                                           ? PNG_TEXT_COMPRESSION_zTXt
+                                           : PNG_TEXT_COMPRESSION_NONE,
                               .key = (png_charp)meta[i].key, .text = (png_charp)meta[i].text };
     png_set_text(png, info, text, n_meta < 8 ? n_meta : 8);
     png_write_info(png, info);

@@ -1,4 +1,4 @@
-/* PNG files with libpng: RGB, tEXt metadata, written to a temporary name in the same
+/* PNG files with libpng: RGB, tEXt (long texts zTXt) metadata, written to a temporary name in the same
  * directory and renamed into place, so that a reader never sees half a frame. */
 #ifndef GV_PNG_OUT_H
 #define GV_PNG_OUT_H

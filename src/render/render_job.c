@@ -59,7 +59,8 @@ gel_status render_job_open(const render_job_opts *o, const gel_sim *s, render_jo
                        .supersample = ro->supersample };
     gv_sink_opts so = { .dir = o->frames_dir, .movie = o->movie, .width = ro->width,
                         .height = ro->height, .fps = MOVIE_FPS, .preset = o->preset,
-                        .version = o->version };
+                        .version = o->version, .settings = o->settings,
+                        .provenance = o->provenance };
     if (gv_renderer_create(&setup, &j->r, err) || gv_sink_open(&so, &j->sink, err) ||
         (push_h(j, s) && gel_fail(err, GEL_ENOMEM, NAN, "render: out of memory"))) {
         gel_error ignored;

@@ -13,6 +13,8 @@ typedef struct {
     const char *movie;        /* NULL: no movie */
     const char *preset;       /* for the PNG metadata */
     const char *version;
+    const char *settings;     /* the --set values on one line, for the PNG metadata */
+    const char *provenance;   /* the run's record (provenance.h), for the PNG metadata */
 } render_job_opts;
 
 typedef struct render_job render_job;

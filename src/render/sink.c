@@ -157,8 +157,10 @@ static gel_status write_png(gv_sink *s, const unsigned char *rgb, long index, do
     snprintf(soft, sizeof soft, "gelview %s", s->o.version ? s->o.version : "unknown");
     const gv_png_text meta[] = {
         { "Software", soft }, { "preset", s->o.preset ? s->o.preset : "" }, { "t", tbuf },
+        { "set", s->o.settings ? s->o.settings : "" },
+        { "provenance", s->o.provenance ? s->o.provenance : "" },
     };
-    return gv_png_write(path, rgb, s->o.width, s->o.height, meta, 3, err);
+    return gv_png_write(path, rgb, s->o.width, s->o.height, meta, 5, err);
 }
 
 static void write_frame(gv_sink *s, int b, long index, double t)

@@ -15,6 +15,8 @@ typedef struct {
     double fps;               /* movie frame rate */
     const char *preset;       /* PNG metadata */
     const char *version;
+    const char *settings;     /* PNG metadata: the --set values (NULL: none) */
+    const char *provenance;   /* PNG metadata: the run's record (NULL: none) */
 } gv_sink_opts;
 
 typedef struct gv_sink gv_sink;

@@ -10,7 +10,8 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 run() { "$gelview" "$@" </dev/null >"$work/out" 2>"$work/err"; status=$?; }
 
 # Frames of the 1D column view: one per render.frame_every from t = 0, PNG, 320x128.
-run --headless "$presets/strong_acid_1d" --frames "$work/f" --size 320x128 --until 0.5 --quiet
+run --headless "$presets/strong_acid_1d" --frames "$work/f" --size 320x128 --until 0.5 --quiet \
+    --set model.nu=226
 [ "$status" -eq 0 ] || fail "frames: exit $status: $(cat "$work/err")"
 n=$(ls "$work/f" | grep -c '^frame_[0-9]\{5\}\.png$')
 [ "$n" -eq 11 ] || fail "frames: $n frames for t = 0..0.5 every 0.05, want 11"
@@ -21,6 +22,8 @@ ihdr=$(head -c 24 "$work/f/frame_00010.png" | tail -c 8 | od -An -tx1 | tr -d ' 
 [ "$ihdr" = "0000014000000080" ] || fail "frames: frame_00010.png is not 320x128 ($ihdr)"
 grep -aq "gelview" "$work/f/frame_00003.png" && grep -aq "strong_acid_1d" "$work/f/frame_00003.png" ||
     fail "frames: no tEXt metadata (Software, preset)"
+grep -aq "model.nu=226" "$work/f/frame_00003.png" || fail "frames: no --set in the tEXt metadata"
+grep -aq "provenance" "$work/f/frame_00003.png" || fail "frames: no provenance record (zTXt)"
 
 # --movie without ffmpeg on PATH: found before the run: a clear message, exit 2, nothing written.
 PATH=/nonexistent run --headless "$presets/strong_acid_1d" --movie "$work/m.mp4" --until 0.1

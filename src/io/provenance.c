@@ -1,0 +1,169 @@
+#include "provenance.h"
+
+#include <errno.h>
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "output_table.h"
+
+static const char FORMAT[] = "gelview provenance 1";
+static const char SUFFIX[] = ".meta.json";
+
+/* The configuration as preset text, as preset_write() writes it (free() it). */
+static char *preset_text(const preset *p)
+{
+    char *text = NULL;
+    size_t size = 0;
+    FILE *f = open_memstream(&text, &size);
+    if (!f)
+        return NULL;
+    int bad = preset_write(f, &p->cfg, "the configuration as applied (preset, --set, --until)");
+    if (fclose(f) || bad) {
+        free(text);
+        return NULL;
+    }
+    return text;
+}
+
+static json_t *string_array(const char *const *s, int n)
+{
+    json_t *a = json_array();
+    for (int i = 0; i < n; i++)
+        json_array_append_new(a, json_string(s[i]));
+    return a;
+}
+
+/* The solver.* keys with their values (an unset one as null). */
+static json_t *solver_settings(const preset *p)
+{
+    size_t count;
+    const gel_param_desc *t = gel_param_table(&count);
+    json_t *o = json_object();
+    for (size_t i = 0; i < count; i++) {
+        double v = gel_param_get(&p->cfg, &t[i]);
+        if (strncmp(t[i].key, "solver.", 7) != 0)
+            continue;
+        json_t *value = !isfinite(v) ? json_null()
+                      : t[i].type == GEL_PARAM_INT ? json_integer((json_int_t)v) : json_real(v);
+        json_object_set_new(o, t[i].key, value);
+    }
+    return o;
+}
+
+static json_t *columns(void)
+{
+    size_t count;
+    const gel_output_desc *t = gel_output_table(&count);
+    json_t *a = json_array();
+    for (size_t i = 0; i < count; i++)
+        json_array_append_new(a, json_pack("{s:s, s:s, s:s}", "name", t[i].name, "unit",
+                                           t[i].unit, "meaning", t[i].meaning));
+    return a;
+}
+
+static json_t *outputs(const prov_info *info)
+{
+    json_t *o = json_object();
+    for (int i = 0; i < info->n_outputs; i++)
+        json_object_set_new(o, info->outputs[i][0], json_string(info->outputs[i][1]));
+    return o;
+}
+
+char *provenance_record(const prov_info *info, const preset *p, io_error *err)
+{
+    char date[32];
+    time_t now = time(NULL);
+    struct tm utc;
+    strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", gmtime_r(&now, &utc));
+    char *text = preset_text(p);
+    json_t *r = json_pack("{s:s, s:s, s:s, s:o, s:s, s:o, s:o, s:s, s:o, s:o}",
+                          "format", FORMAT, "gelview_version", info->version, "date", date,
+                          "command", string_array((const char *const *)info->argv, info->argc),
+                          "preset_file", info->preset_file ? info->preset_file : "",
+                          "set", string_array(info->sets, info->n_sets),
+                          "solver", solver_settings(p), "preset", text ? text : "",
+                          "outputs", outputs(info), "columns", columns());
+    char *out = r && text ? json_dumps(r, JSON_INDENT(2)) : NULL;
+    json_decref(r);
+    free(text);
+    if (!out)
+        io_fail(err, IO_EFAIL, "provenance: out of memory");
+    return out;
+}
+
+char *provenance_sets(const prov_info *info)
+{
+    size_t n = 1;
+    for (int i = 0; i < info->n_sets; i++)
+        n += strlen(info->sets[i]) + 1;
+    char *s = malloc(n);
+    if (!s)
+        return NULL;
+    s[0] = '\0';
+    for (int i = 0; i < info->n_sets; i++) {
+        if (i)
+            strcat(s, " ");
+        strcat(s, info->sets[i]);
+    }
+    return s;
+}
+
+char *provenance_path(const char *data_path)
+{
+    size_t n = strlen(data_path);
+    char *path = malloc(n + sizeof SUFFIX);
+    if (path) {
+        memcpy(path, data_path, n);
+        memcpy(path + n, SUFFIX, sizeof SUFFIX);
+    }
+    return path;
+}
+
+io_status provenance_write(const char *data_path, const char *record, io_error *err)
+{
+    char *path = provenance_path(data_path), *tmp = path ? provenance_path(path) : NULL;
+    if (!tmp) {
+        free(path);
+        return io_fail(err, IO_EFAIL, "provenance: out of memory");
+    }
+    FILE *f = fopen(tmp, "w");
+    int bad = !f || fputs(record, f) < 0 || fputc('\n', f) < 0;
+    bad |= f && fclose(f) != 0;
+    bad = bad || rename(tmp, path) != 0;
+    io_status st = IO_OK;
+    if (bad) {
+        st = io_fail(err, IO_EFAIL, "cannot write %s: %s", path, strerror(errno ? errno : EIO));
+        remove(tmp);
+    }
+    free(tmp);
+    free(path);
+    return st;
+}
+
+io_status provenance_load(preset *p, const char *meta_path, io_error *err)
+{
+    json_error_t jerr;
+    json_t *r = json_load_file(meta_path, 0, &jerr);
+    const char *format = json_string_value(json_object_get(r, "format"));
+    const char *text = json_string_value(json_object_get(r, "preset"));
+    io_status st = IO_OK;
+    if (!r)
+        st = io_fail(err, IO_EINPUT, "%s:%d: not a gelview record: %s", meta_path,
+                     jerr.line > 0 ? jerr.line : 0, jerr.text);
+    else if (!format || strcmp(format, FORMAT) != 0 || !text)
+        st = io_fail(err, IO_EINPUT, "%s:0: not a gelview record (want \"format\": \"%s\" and "
+                     "\"preset\")", meta_path, FORMAT);
+    FILE *f = st == IO_OK ? fmemopen((void *)text, strlen(text), "r") : NULL;
+    if (st == IO_OK && !f)
+        st = io_fail(err, IO_EFAIL, "%s: %s", meta_path, strerror(errno));
+    if (f) {
+        st = preset_load_stream(p, f, meta_path, err);
+        fclose(f);
+    }
+    json_decref(r);
+    return st;
+}
