@@ -59,7 +59,10 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
         "its column view: profiles and h(t))") \
     X(size, "size", 0, "WxH", "frame size in pixels (render.width x render.height)") \
     X(movie, "movie", 'm', "FILE", \
-        "pipe the frames to ffmpeg, which writes FILE (e.g. movie.mp4)") \
+        "pipe the frames to ffmpeg, which writes FILE: .mp4 (H.264), .webm (VP9) or .gif") \
+    X(fps, "fps", 0, "N", "the movie's frame rate in frames per second (default 20)") \
+    X(keep_partial, "keep-partial", 0, NULL, \
+        "keep a movie whose encoding failed (normally removed)") \
     X(vtk_dir, "vtk", 0, "DIR", \
         "write VTK files for ParaView: DIR/gel_00000.vtr, ... (one per output row: the fields " \
         "on a rectilinear grid) and DIR/gel.pvd") \
@@ -434,13 +437,24 @@ static io_status close_csv(const options *o, FILE *f, io_error *e)
     return io_fail(e, IO_EFAIL, "gelview: cannot write %s: %s", o->csv, strerror(errno));
 }
 
+/* --fps as a number of frames per second (0 if not given); 0 if it is not one. */
+static int parse_fps(const options *o, double *fps)
+{
+    char *end;
+    *fps = o->fps ? strtod(o->fps, &end) : 0;
+    return !o->fps || (end != o->fps && *end == '\0' && *fps > 0 && *fps <= 1000);
+}
+
 /* --frames / --movie: the renderer, the frame directory and ffmpeg, before any CSV. */
 static io_status open_render(const options *o, job *j, io_error *e)
 {
     gel_error gerr;
+    double fps;
+    parse_fps(o, &fps);  /* checked before the run (check_paths) */
     render_job_opts ro = { .frames_dir = o->frames, .movie = o->movie, .preset = o->preset,
                            .version = GELVIEW_VERSION, .settings = j->sets_line,
-                           .provenance = j->record };
+                           .provenance = j->record, .fps = fps,
+                           .keep_partial = o->keep_partial != NULL };
     if (!o->frames && !o->movie)
         return IO_OK;
     if (!(j->rapi = render_load(&gerr)))  /* an installation problem, not bad input */
@@ -474,6 +488,11 @@ static io_status check_paths(const options *o, io_error *e)
 {
     const char *ck = o->checkpoint ? o->checkpoint : o->resume;
     const char *csv = o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL;
+    double fps;
+    if ((o->fps || o->keep_partial) && !o->movie)
+        return usage_error(e, "--fps and --keep-partial need --movie");
+    if (!parse_fps(o, &fps))
+        return usage_error(e, "--fps %s: want frames per second, e.g. 30 (at most 1000)", o->fps);
     char *sidecar = csv ? provenance_path(csv) : NULL;
     if (csv && !sidecar)
         return io_fail(e, IO_EFAIL, "gelview: out of memory");

@@ -58,7 +58,8 @@ gel_status render_job_open(const render_job_opts *o, const gel_sim *s, render_jo
     gv_setup setup = { .width = ro->width, .height = ro->height,
                        .supersample = ro->supersample };
     gv_sink_opts so = { .dir = o->frames_dir, .movie = o->movie, .width = ro->width,
-                        .height = ro->height, .fps = MOVIE_FPS, .preset = o->preset,
+                        .height = ro->height, .fps = o->fps > 0 ? o->fps : MOVIE_FPS,
+                        .keep_partial = o->keep_partial, .preset = o->preset,
                         .version = o->version, .settings = o->settings,
                         .provenance = o->provenance };
     if (gv_renderer_create(&setup, &j->r, err) || gv_sink_open(&so, &j->sink, err) ||

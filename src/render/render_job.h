@@ -15,6 +15,8 @@ typedef struct {
     const char *version;
     const char *settings;     /* the --set values on one line, for the PNG metadata */
     const char *provenance;   /* the run's record (provenance.h), for the PNG metadata */
+    double fps;               /* movie frame rate (0: 20) */
+    int keep_partial;         /* keep a movie whose encoding failed */
 } render_job_opts;
 
 typedef struct render_job render_job;

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -16,7 +17,43 @@
 
 extern char **environ;
 
-#define MOVIE_ENCODER "libx264"
+/* The movie kinds, by the file's extension. H.264 and VP9 get 4:2:0 video converted with
+ * the BT.709 matrix (the filter) and tagged so (the colour options), so that players show the
+ * frames' colours; MP4 moves its index to the front (+faststart) for playback while loading.
+ * A GIF gets a palette made from the whole movie (palettegen, then paletteuse). */
+#define YUV_FILTER "pad=ceil(iw/2)*2:ceil(ih/2)*2,scale=out_color_matrix=bt709:out_range=tv," \
+                   "format=yuv420p"
+#define COLOUR_TAGS "-color_primaries", "bt709", "-color_trc", "bt709", "-colorspace", "bt709", \
+                    "-color_range", "tv"
+static const char *const MP4_ARGS[] = { "-vf", YUV_FILTER, "-c:v", "libx264", "-crf", "18",
+                                        COLOUR_TAGS, "-movflags", "+faststart", "-f", "mp4",
+                                        NULL };
+static const char *const WEBM_ARGS[] = { "-vf", YUV_FILTER, "-c:v", "libvpx-vp9", "-crf", "31",
+                                         "-b:v", "0", "-row-mt", "1", COLOUR_TAGS, "-f", "webm",
+                                         NULL };
+static const char *const GIF_ARGS[] = { "-filter_complex",
+                                        "split[a][b];[a]palettegen[p];[b][p]paletteuse",
+                                        "-c:v", "gif", "-f", "gif", NULL };
+static const struct movie_kind {
+    const char *ext, *encoder;
+    const char *const *args;
+} KINDS[] = {
+    { ".mp4", "libx264", MP4_ARGS },
+    { ".webm", "libvpx-vp9", WEBM_ARGS },
+    { ".gif", "gif", GIF_ARGS },
+};
+enum { N_KINDS = sizeof KINDS / sizeof KINDS[0], MOVIE_ARGS_MAX = 48 };
+static const char PARTIAL[] = ".partial";  /* ffmpeg writes NAME.partial, renamed when done */
+
+/* The kind of movie the name asks for (by its extension, in any case), or NULL. */
+static const struct movie_kind *movie_kind_of(const char *movie)
+{
+    const char *dot = strrchr(movie, '.');
+    for (int i = 0; dot && i < N_KINDS; i++)
+        if (strcasecmp(dot, KINDS[i].ext) == 0)
+            return &KINDS[i];
+    return NULL;
+}
 
 struct gv_sink {
     gv_sink_opts o;
@@ -34,6 +71,7 @@ struct gv_sink {
     pthread_cond_t cond;
     int movie_fd;             /* our end of ffmpeg's standard input, -1 if none */
     pid_t ffmpeg;
+    char *partial;            /* the file ffmpeg writes, renamed to the movie when done */
 };
 
 int gv_find_ffmpeg(char *path, size_t size)
@@ -88,15 +126,35 @@ static int has_encoder(const char *exe, const char *encoder)
 gel_status gv_movie_check(const char *movie, gel_error *err)
 {
     char exe[1024];
+    const struct movie_kind *k = movie_kind_of(movie);
+    if (!k)
+        return gel_fail(err, GEL_EINVAL, NAN, "--movie %s: the name must end in .mp4 (H.264), "
+                        ".webm (VP9) or .gif", movie);
     if (gv_find_ffmpeg(exe, sizeof exe))
         return gel_fail(err, GEL_EINVAL, NAN, "--movie %s: ffmpeg is not installed (not found "
                         "on PATH); install it (apt-get install ffmpeg) or use --frames DIR",
                         movie);
-    if (!has_encoder(exe, MOVIE_ENCODER))
+    if (!has_encoder(exe, k->encoder))
         return gel_fail(err, GEL_EINVAL, NAN, "--movie %s: %s has no %s encoder (ffmpeg -h "
                         "encoder=%s); install a full ffmpeg or use --frames DIR", movie, exe,
-                        MOVIE_ENCODER, MOVIE_ENCODER);
+                        k->encoder, k->encoder);
     return GEL_OK;
+}
+
+/* ffmpeg's arguments for the movie: raw RGB frames of the sink's size and rate on its
+ * standard input, the kind's encoder, out as the output file. */
+static void movie_argv(const gv_sink *s, char *exe, char *size, char *fps, char *out,
+                       char *argv[MOVIE_ARGS_MAX])
+{
+    char *const head[] = { exe, "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt",
+                           "rgb24", "-s", size, "-r", fps, "-i", "-" };
+    int n = 0;
+    for (size_t i = 0; i < sizeof head / sizeof head[0]; i++)
+        argv[n++] = head[i];
+    for (const char *const *a = movie_kind_of(s->o.movie)->args; *a; a++)
+        argv[n++] = (char *)*a;
+    argv[n++] = out;
+    argv[n] = NULL;
 }
 
 /* ffmpeg reads raw RGB frames on its standard input: an argument vector, no shell. Its stdin
@@ -104,18 +162,17 @@ gel_status gv_movie_check(const char *movie, gel_error *err)
  * (send with MSG_NOSIGNAL) instead of killing gelview with SIGPIPE. */
 static gel_status start_ffmpeg(gv_sink *s, gel_error *err)
 {
-    char exe[1024], size[32], fps[32];
+    char exe[1024], size[32], fps[32], *argv[MOVIE_ARGS_MAX];
     gel_status st = gv_movie_check(s->o.movie, err);
     if (st != GEL_OK)
         return st;
+    if (!(s->partial = malloc(strlen(s->o.movie) + sizeof PARTIAL)))
+        return gel_fail(err, GEL_ENOMEM, NAN, "--movie: out of memory");
+    strcat(strcpy(s->partial, s->o.movie), PARTIAL);
     gv_find_ffmpeg(exe, sizeof exe);
     snprintf(size, sizeof size, "%dx%d", s->o.width, s->o.height);
     snprintf(fps, sizeof fps, "%g", s->o.fps);
-    char *const argv[] = {
-        exe, "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size,
-        "-r", fps, "-i", "-", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", MOVIE_ENCODER,
-        "-pix_fmt", "yuv420p", "-crf", "18", (char *)s->o.movie, NULL,
-    };
+    movie_argv(s, exe, size, fps, s->partial, argv);
     int sv[2];
     if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv))
         return gel_fail(err, GEL_EINVAL, NAN, "--movie: socketpair: %s", strerror(errno));
@@ -273,7 +330,7 @@ gel_status gv_sink_submit(gv_sink *s, double t, gel_error *err)
 }
 
 /* Closes ffmpeg's input and waits for it; its exit status decides. */
-static gel_status finish_ffmpeg(gv_sink *s, gel_error *err)
+static gel_status wait_ffmpeg(gv_sink *s, gel_error *err)
 {
     int status = 0;
     if (s->movie_fd >= 0)
@@ -286,9 +343,28 @@ static gel_status finish_ffmpeg(gv_sink *s, gel_error *err)
     s->ffmpeg = -1;
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
         return GEL_OK;
-    return gel_fail(err, GEL_EINVAL, NAN, "--movie %s: ffmpeg failed (%s %d)", s->o.movie,
+    return gel_fail(err, GEL_EINVAL, NAN, "--movie %s: ffmpeg failed (%s %d)%s", s->o.movie,
                     WIFEXITED(status) ? "exit status" : "signal",
-                    WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status));
+                    WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status),
+                    s->o.keep_partial ? "; the partial movie is kept" : "");
+}
+
+/* The finished movie renamed into place; a failed one removed, or kept if asked
+ * (keep_partial). */
+static gel_status finish_ffmpeg(gv_sink *s, int failed, gel_error *err)
+{
+    gel_status st = wait_ffmpeg(s, err);
+    if (!s->partial)
+        return st;
+    if (st == GEL_OK && !failed && rename(s->partial, s->o.movie) != 0)
+        st = gel_fail(err, GEL_EINVAL, NAN, "--movie %s: cannot rename %s into place: %s",
+                      s->o.movie, s->partial, strerror(errno));
+    else if ((st != GEL_OK || failed) && s->o.keep_partial)
+        rename(s->partial, s->o.movie);
+    remove(s->partial);  /* nothing left when renamed */
+    free(s->partial);
+    s->partial = NULL;
+    return st;
 }
 
 gel_status gv_sink_close(gv_sink **ps, gel_error *err)
@@ -307,7 +383,7 @@ gel_status gv_sink_close(gv_sink **ps, gel_error *err)
     if (st != GEL_OK && err)
         *err = s->first_err;
     gel_error ferr;
-    if (finish_ffmpeg(s, &ferr) != GEL_OK && st == GEL_OK) {
+    if (finish_ffmpeg(s, st != GEL_OK, &ferr) != GEL_OK && st == GEL_OK) {
         st = ferr.code;
         if (err)
             *err = ferr;

@@ -13,6 +13,7 @@ typedef struct {
     const char *movie;        /* NULL: no movie; else the file ffmpeg writes */
     int width, height;
     double fps;               /* movie frame rate */
+    int keep_partial;         /* keep a movie whose encoding failed (else it is removed) */
     const char *preset;       /* PNG metadata */
     const char *version;
     const char *settings;     /* PNG metadata: the --set values (NULL: none) */
@@ -37,8 +38,9 @@ long gv_sink_frames(const gv_sink *s);
 /* The ffmpeg executable on PATH, into path; 0 if found. */
 int gv_find_ffmpeg(char *path, size_t size);
 
-/* Whether --movie can work: ffmpeg on PATH with the encoder the movie is written with
- * (GEL_EINVAL naming what is missing). Starts ffmpeg once, writes nothing. */
+/* Whether --movie can work: a name ending in .mp4 (H.264), .webm (VP9) or .gif, and ffmpeg
+ * on PATH with that encoder (GEL_EINVAL naming what is missing). Starts ffmpeg once, writes
+ * nothing. ffmpeg writes MOVIE.partial, renamed to MOVIE when it succeeded. */
 gel_status gv_movie_check(const char *movie, gel_error *err);
 
 #endif

@@ -36,20 +36,51 @@ grep -q "ffmpeg is not installed" "$work/err" || fail "no ffmpeg: stderr: $(cat 
 mkdir "$work/bin"
 printf '#!/bin/sh\ncase "$*" in *encoder=libx264*) echo "Encoder libx264 [stand-in]:"; exit 0;; esac\nfor a; do out=$a; done\ncat > "$out"\n' >"$work/bin/ffmpeg"
 chmod +x "$work/bin/ffmpeg"
-PATH="$work/bin:$PATH" run --headless "$presets/strong_acid_1d" --movie "$work/m.raw" \
+PATH="$work/bin:$PATH" run --headless "$presets/strong_acid_1d" --movie "$work/m.mp4" \
     --size 64x32 --until 0.2 --quiet
 [ "$status" -eq 0 ] || fail "movie: exit $status: $(cat "$work/err")"
-bytes=$(stat -c %s "$work/m.raw" 2>/dev/null || echo 0)
+bytes=$(stat -c %s "$work/m.mp4" 2>/dev/null || echo 0)
 [ "$bytes" -eq $((5 * 64 * 32 * 3)) ] || fail "movie: $bytes bytes, want 5 raw 64x32 frames"
+[ ! -e "$work/m.mp4.partial" ] || fail "movie: the partial file is left"
 
-# --movie with the real ffmpeg where it is installed (CI does not need it): an H.264 file
-# with every frame, an odd size padded to even.
+# An unknown kind of movie is refused before the run: exit 2, one line, nothing written.
+PATH="$work/bin:$PATH" run --headless "$presets/strong_acid_1d" --movie "$work/m.avi" --csv "$work/avi.csv"
+[ "$status" -eq 2 ] && [ "$(wc -l <"$work/err")" -eq 1 ] && grep -q "^gelview: --movie .*m.avi: the name must end in .mp4" "$work/err" ||
+    fail "movie .avi: exit $status: $(cat "$work/err")"
+[ ! -e "$work/m.avi" ] && [ ! -e "$work/avi.csv" ] || fail "movie .avi: files written"
+
+# A failed encoding (a stand-in ffmpeg that fails part way) leaves no movie, unless asked.
+mkdir "$work/badbin"
+printf '#!/bin/sh
+case "$*" in *encoder=*) echo "Encoder libx264 [stand-in]:"; exit 0;; esac
+for a; do out=$a; done
+head -c 100 > "$out"
+exit 1
+' >"$work/badbin/ffmpeg"
+chmod +x "$work/badbin/ffmpeg"
+PATH="$work/badbin:$PATH" run --headless "$presets/strong_acid_1d" --movie "$work/bad.mp4" --size 64x32 --until 0.2 --quiet
+[ "$status" -eq 1 ] || fail "failed movie: exit $status, want 1"
+[ ! -e "$work/bad.mp4" ] && [ ! -e "$work/bad.mp4.partial" ] || fail "failed movie: a file is left: $(ls "$work")"
+PATH="$work/badbin:$PATH" run --headless "$presets/strong_acid_1d" --movie "$work/bad.mp4" --size 64x32 --until 0.2 --quiet --keep-partial
+[ "$status" -eq 1 ] && [ -s "$work/bad.mp4" ] && [ ! -e "$work/bad.mp4.partial" ] || fail "--keep-partial: exit $status, $(ls "$work")"
+
+# --movie with the real ffmpeg where it is installed (.ci/setup installs it): every frame at
+# --fps; H.264 and VP9 padded to even sizes, 4:2:0 tagged BT.709, the MP4's index first; a
+# GIF at its own size.
 if command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null; then
-    run --headless "$presets/strong_acid_1d" --movie "$work/m.mp4" --size 65x33 --until 0.2 --quiet
-    [ "$status" -eq 0 ] || fail "ffmpeg movie: exit $status: $(cat "$work/err")"
-    got=$(ffprobe -v error -count_frames -select_streams v:0 -of csv=p=0 \
-        -show_entries stream=codec_name,width,height,nb_read_frames "$work/m.mp4" 2>&1)
-    [ "$got" = "h264,66,34,5" ] || fail "ffmpeg movie: '$got', want h264,66,34,5"
+    for kind in mp4:h264,66,34,yuv420p,bt709,bt709,bt709,25/1,5 webm:vp9,66,34,yuv420p,bt709,bt709,bt709,25/1,5 \
+        gif:gif,65,33,bgra,unknown,unknown,unknown,25/1,5; do
+        ext=${kind%%:*} want=${kind#*:}
+        run --headless "$presets/strong_acid_1d" --movie "$work/m.$ext" --size 65x33 --until 0.2 --fps 25 --quiet
+        [ "$status" -eq 0 ] || fail "ffmpeg $ext movie: exit $status: $(cat "$work/err")"
+        got=$(ffprobe -v error -count_frames -select_streams v:0 -of csv=p=0 -show_entries \
+            stream=codec_name,width,height,pix_fmt,color_space,color_primaries,color_transfer,r_frame_rate,nb_read_frames \
+            "$work/m.$ext" 2>&1)
+        [ "$got" = "$want" ] || fail "ffmpeg $ext movie: '$got', want $want"
+    done
+    moov=$(grep -boa moov "$work/m.mp4" | head -1 | cut -d: -f1)
+    mdat=$(grep -boa mdat "$work/m.mp4" | head -1 | cut -d: -f1)
+    [ -n "$moov" ] && [ -n "$mdat" ] && [ "$moov" -lt "$mdat" ] || fail "mp4: the index (moov $moov) not before the data (mdat $mdat)"
 else
     echo "render_cli: ffmpeg or ffprobe not installed: the real --movie check is skipped"
 fi
