@@ -77,6 +77,8 @@ typedef struct {
     int fresh;               /* recompute the cached references */
     int charts_only;         /* redraw the charts from the CSVs already in out_dir */
     FILE *summary;           /* the closing table, printed when everything is done */
+    int argc;                /* the command line, for the results' provenance records */
+    char **argv;
 } bench_settings;
 
 #endif

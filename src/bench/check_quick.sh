@@ -1,7 +1,8 @@
 #!/bin/bash
 # gelview-bench --quick, then: every scene's CSV has the documented columns and at least one
 # successful row, and every successful row has finite, non-negative errors; the stability and
-# reference tables have a row per scene; with gnuplot, every chart exists.
+# reference tables have a row per scene; every scene's CSV has its provenance record beside it;
+# with gnuplot, every chart exists.
 # usage: check_quick.sh GELVIEW_BENCH OUT_DIR
 set -u
 bench=$1 out=$2
@@ -14,6 +15,8 @@ for scene in strong_acid_1d weak_acid_1d strong_acid weak_acid; do
   [ "$(head -1 "$f")" = "$header" ] || { echo "FAIL: $f header: $(head -1 "$f")"; fail=1; continue; }
   awk -F, -v f="$f" 'NR > 1 && $19 == "ok" { ok++; if (!($17 >= 0 && $17 < 1 && $18 >= 0 && $18 < 1 && $15 > 0)) { print "FAIL: " f ": row " NR ": " $0; bad = 1 } }
     END { if (!ok) { print "FAIL: " f ": no successful row"; bad = 1 } exit bad }' "$f" || fail=1
+  grep -q '"format": "gelview provenance 1"' "$f.meta.json" && grep -q '"name": "median_cpu_s"' "$f.meta.json" ||
+    { echo "FAIL: $f.meta.json: no provenance record with the columns"; fail=1; }
   grep -q "^$scene," "$out/stability.csv" || { echo "FAIL: no stability row for $scene"; fail=1; }
   grep -q "^$scene," "$out/reference.csv" || { echo "FAIL: no reference row for $scene"; fail=1; }
 done

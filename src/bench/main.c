@@ -236,6 +236,8 @@ int main(int argc, char **argv)
         fputs(USAGE, stderr);
         return 2;
     }
+    set.argc = argc;
+    set.argv = argv;
     if (set.charts_only)
         return charts(&set) == 0 ? 0 : 1;
     FILE *ref, *stab, *orders;

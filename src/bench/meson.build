@@ -24,7 +24,7 @@ gelview_bench = executable('gelview-bench',
   'main.c', 'run.c', 'cvode_run.c', 'sweep.c', 'reference.c', 'stability.c', bench_util,
   include_directories : [inc_tests],
   dependencies : [io_dep] + bench_cvode_deps,
-  c_args : bench_cvode_args + [
+  c_args : bench_cvode_args + [version_arg,
     '-DBENCH_PRESET_DIR="' + meson.project_source_root() / 'presets' + '"',
     '-DBENCH_GP_DIR="' + meson.current_source_dir() + '"'],
   install : false)

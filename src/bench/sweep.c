@@ -11,6 +11,7 @@
 #include "bench.h"
 #include "bench_util.h"
 #include "preset.h"
+#include "provenance.h"
 #include "scenes.h"
 
 /* The methods, selected through solver.method (codes of the parameter table). Without that
@@ -374,13 +375,35 @@ void bench_summary_header(FILE *f)
             "err_cu", "status");
 }
 
+/* DIR/NAME.meta.json beside the scene's results: its base configuration (provenance.h). */
+static int write_record(const bench_settings *set, const gel_config *base, const char *name)
+{
+    char path[1024];
+    const char *outs[][2] = { { "csv", path } };
+    prov_info info = { .version = GELVIEW_VERSION, .argc = set->argc, .argv = set->argv,
+                       .outputs = outs, .n_outputs = 1, .columns = COLUMNS };
+    preset p;
+    io_error err;
+    snprintf(path, sizeof path, "%s/%s", set->out_dir, name);
+    if (preset_init(&p, &err) != IO_OK)
+        return -1;
+    p.cfg = *base;
+    char *record = provenance_record(&info, &p, &err);
+    int bad = !record || provenance_write(path, record, &err) != IO_OK;
+    if (bad)
+        fprintf(stderr, "gelview-bench: %s\n", err.msg);
+    free(record);
+    return bad ? -1 : 0;
+}
+
 int bench_sweep_scene(const bench_settings *set, const bench_scene *sc, const gel_config *base,
                       const bench_trace *ref, FILE *orders)
 {
     char name[128];
     snprintf(name, sizeof name, "%s.csv", sc->name);
     sweep_ctx x = { .sc = sc, .set = set, .ref = ref, .base = base };
-    if (bench_open_out(set->out_dir, name, &x.csv, COLUMNS) != 0)
+    if (write_record(set, base, name) != 0 ||
+        bench_open_out(set->out_dir, name, &x.csv, COLUMNS) != 0)
         return -1;
     if (base->dimension == 1 && grid_reference(sc, base, &x.grid_ref) != 0)
         bench_trace_free(&x.grid_ref);

@@ -54,8 +54,22 @@ static json_t *solver_settings(const preset *p)
     return o;
 }
 
-static json_t *columns(void)
+/* The columns of a header "a,b,c" (names only). */
+static json_t *header_columns(const char *header)
 {
+    json_t *a = json_array();
+    while (*header) {
+        size_t n = strcspn(header, ",");
+        json_array_append_new(a, json_pack("{s:s%}", "name", header, n));
+        header += n + (header[n] == ',');
+    }
+    return a;
+}
+
+static json_t *columns(const prov_info *info)
+{
+    if (info->columns)
+        return header_columns(info->columns);
     size_t count;
     const gel_output_desc *t = gel_output_table(&count);
     json_t *a = json_array();
@@ -86,7 +100,7 @@ char *provenance_record(const prov_info *info, const preset *p, io_error *err)
                           "preset_file", info->preset_file ? info->preset_file : "",
                           "set", string_array(info->sets, info->n_sets),
                           "solver", solver_settings(p), "preset", text ? text : "",
-                          "outputs", outputs(info), "columns", columns());
+                          "outputs", outputs(info), "columns", columns(info));
     char *out = r && text ? json_dumps(r, JSON_INDENT(2)) : NULL;
     json_decref(r);
     free(text);

@@ -19,6 +19,8 @@ typedef struct {
     int n_sets;
     const char *(*outputs)[2];     /* { option, path } of each output written */
     int n_outputs;
+    const char *columns;           /* the data's CSV header, for a file other than gelview's
+                                      CSV (names only); NULL: gelview's columns with units */
 } prov_info;
 
 /* The record for the configuration p as JSON text (free() it); NULL and err (IO_EFAIL) when
