@@ -1,13 +1,15 @@
-/* The command line: reads a preset, applies --set/--until, runs the simulation and writes the
- * CSV time series. The only file that sees every layer; the only function that exits is main.
+/* The command line: reads a preset (or a provenance record, --replay), applies --set/--until,
+ * runs the simulation and writes the CSV time series with its record (provenance.h), frames,
+ * movies and VTK files. The only file that sees every layer; the only function that exits is
+ * main.
  *
  * Every step returns an io_status with its one-line message in an io_error (io_error.h);
  * main prints the message and exit_code() turns the status into the exit status: 0 the run
  * finished; 1 the run failed (the CSV keeps every row produced); 2 bad usage or bad input
  * (nothing written, not even an empty CSV file); 130/143 stopped by SIGINT/SIGTERM. */
 #include <errno.h>
-#include <limits.h>
 #include <getopt.h>
+#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -21,7 +23,6 @@
 #include "cli_help.h"
 #include "csv.h"
 #include "out_paths.h"
-#include "output_table.h"
 #include "sim.h"
 #include "preset.h"
 #include "progress.h"
@@ -353,7 +354,7 @@ static void print_summary(const job *j)
     fprintf(j->report, "gelview: %s: t = %g reached, %ld output rows, %ld steps (%ld rejected), "
             "%.2f s wall\n", j->o->preset, gel_sim_time(j->s), j->rows, st->steps, st->rejected,
             wall_seconds() - j->wall0);
-    fprintf(j->report, "  h(0) = %.6f   final h = %.6f   peak h = %.6f at t = %g\n", j->h0,
+    fprintf(j->report, "gelview: h(0) = %.6f, final h = %.6f, peak h = %.6f at t = %g\n", j->h0,
             j->last_h, j->peak_h, j->peak_t);
 }
 
@@ -474,7 +475,7 @@ static io_status close_render(job *j, io_error *e)
     if (j->rapi->job_close(&j->render, &gerr) != GEL_OK)
         return io_fail(e, IO_EFAIL, "gelview: %s", gerr.msg);
     if (j->report)
-        fprintf(j->report, "  %ld frames%s%s%s%s\n", frames, j->o->frames ? " in " : "",
+        fprintf(j->report, "gelview: %ld frames%s%s%s%s\n", frames, j->o->frames ? " in " : "",
                 j->o->frames ? j->o->frames : "", j->o->movie ? ", movie " : "",
                 j->o->movie ? j->o->movie : "");
     return IO_OK;

@@ -147,6 +147,7 @@ check "run: rows every 0.01 without drift" awk -F, 'NR > 1 { k = NR - 2; d = $1 
 check "run: 10 columns in every row" awk -F, 'NF != 10 { bad = 1 } END { exit bad }' "$csv"
 check "run: h(0) = 1 - gamma phi*/2" awk -F, 'NR == 2 { d = $2 - 0.9057; exit !(d < 1e-3 && d > -1e-3) }' "$csv"
 check "run: summary with peak h on stderr, nothing on stdout" eval 'has "peak h" "$work/err" && [ ! -s "$work/out" ]'
+check "run: every line on stderr starts with gelview:" eval '! grep -v "^gelview: " "$work/err"'
 
 run --headless "$presets/strong_acid_1d" --until 0.105 --quiet --csv "$work/b.csv"
 check "odd end time: exit 0" status_is 0
