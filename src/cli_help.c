@@ -5,6 +5,7 @@
 
 #include "gel_config.h"
 #include "output_table.h"
+#include "profiles.h"
 #include "tui.h"
 
 /* The options that print something and exit: the usage's last line rather than its first. */
@@ -22,6 +23,12 @@ static const char *const EXIT_STATUS[][2] = {
     { "2", "bad usage or input (one line FILE:LINE: message on stderr, nothing written)" },
     { "130, 143", "stopped by SIGINT/SIGTERM with --checkpoint (the checkpoint written)" },
 };
+static const char CENTRE_BAND[] =
+    "In 2D, h, bound_cu, bound_acid, p_avg and c_interface are the centre band's, x/Lambda = "
+    "0.5 +- 1e-4 (the paper's Fig. 2 definition of h); h_max and x_h_max are the whole "
+    "film's.";
+static const char *const PROFILE_SCENES[] = { "", "1D, one line per cell centre z",
+                                              "2D, one line per x point" };
 static const char PRESETS[] =
     "A preset is an INI file: '[section]' headers, then 'name = value ; comment'. Key 'name' "
     "in section [sec] is the key sec.name of --set; absent keys keep their default. Without "
@@ -132,6 +139,23 @@ static void print_columns(FILE *f)
     }
 }
 
+/* The --profiles columns of one dimension: name, unit and meaning. */
+static void print_profile_columns(FILE *f, int dimension)
+{
+    size_t count;
+    const profile_column *t = profiles_table(&count);
+    fprintf(f, "Profile columns (--profiles), %s:\n", PROFILE_SCENES[dimension]);
+    for (size_t i = 0; i < count; i++) {
+        if (t[i].dimension != dimension)
+            continue;
+        char head[64];
+        snprintf(head, sizeof head, "  %-12s %s", t[i].name, t[i].unit);
+        int col = fprintf(f, "%-36s", head);
+        print_wrapped(f, t[i].meaning, &col, 36);
+        fputc('\n', f);
+    }
+}
+
 void cli_print_help(FILE *f, const cli_doc *d)
 {
     print_usage(f, d);
@@ -147,6 +171,11 @@ void cli_print_help(FILE *f, const cli_doc *d)
     fputc('\n', f);
     print_paragraph(f, PRESETS);
     print_columns(f);
+    fputc('\n', f);
+    print_paragraph(f, CENTRE_BAND);
+    print_profile_columns(f, 1);
+    fputc('\n', f);
+    print_profile_columns(f, 2);
     fputs("\nEvery preset key with its unit, range and default: gelview --help-keys.\n", f);
 }
 
@@ -301,6 +330,23 @@ static void man_columns(FILE *f)
     }
 }
 
+static void man_profiles(FILE *f)
+{
+    size_t count;
+    const profile_column *t = profiles_table(&count);
+    fputs(".SH PROFILE COLUMNS\nWith \\-\\-profiles FILE, every output row adds one line per "
+          "point, each starting with the output's time t.\n", f);
+    for (int dim = 1; dim <= 2; dim++)
+        for (size_t i = 0; i < count; i++) {
+            char tag[64], text[512];
+            if (t[i].dimension != dim)
+                continue;
+            snprintf(tag, sizeof tag, "%s (%dD)", t[i].name, dim);
+            snprintf(text, sizeof text, "%s [%s].", t[i].meaning, t[i].unit);
+            man_item(f, tag, text);
+        }
+}
+
 static void man_panel(FILE *f)
 {
     const char *keys, *help;
@@ -355,6 +401,10 @@ void cli_print_man(FILE *f, const cli_doc *d)
         man_item(f, EXIT_STATUS[i][0], EXIT_STATUS[i][1]);
     man_keys(f);
     man_columns(f);
+    fputs(".PP\n", f);
+    roff(f, CENTRE_BAND);
+    fputc('\n', f);
+    man_profiles(f);
     man_panel(f);
     man_files(f, d);
     man_environment(f);

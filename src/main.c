@@ -23,6 +23,7 @@
 #include "cli_help.h"
 #include "csv.h"
 #include "out_paths.h"
+#include "profiles.h"
 #include "sim.h"
 #include "preset.h"
 #include "progress.h"
@@ -37,7 +38,8 @@
 #endif
 
 /* The output a run may write unless --max-output raises it: far beyond any real run (the
- * 2D preset with --vtk writes ~0.3 GB), well below what fills a disk by a typo. */
+ * 2D preset with --vtk at every row writes ~0.26 GB), well below what fills a disk by a
+ * typo. */
 static const double DEFAULT_MAX_OUTPUT = 4e9;
 
 /* ---- the options ---- */
@@ -64,10 +66,16 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
     X(fps, "fps", 0, "N", "the movie's frame rate in frames per second (default 20)") \
     X(keep_partial, "keep-partial", 0, NULL, \
         "keep a movie whose encoding failed (normally removed)") \
+    X(profiles, "profiles", 0, "FILE", \
+        "write the spatial profiles to FILE at every output row, as long-form CSV (2D: a line " \
+        "per x point; 1D: per cell centre z; the columns are listed below)") \
     X(vtk_dir, "vtk", 0, "DIR", \
-        "write VTK files for ParaView: DIR/gel_00000.vtr, ... (one per output row: the fields " \
-        "on a rectilinear grid) and DIR/gel.pvd") \
-    X(vtk_every, "vtk-every", 0, "N", "a VTK file every N output rows only (and at the end)") \
+        "write VTK files for ParaView: DIR/gel.pvd (open it), the series of " \
+        "DIR/gel_00000.vtm, ... (the gel, deformed, and the supernatant as two blocks; " \
+        "zlib-compressed Float32)") \
+    X(vtk_every, "vtk-every", 0, "N", \
+        "VTK output every N output rows (and at the end); default: every render.frame_every, " \
+        "the frames' times (5 rows in the presets)") \
     X(checkpoint, "checkpoint", 0, "FILE", \
         "save the whole state to FILE every 100 output rows, at the end and on SIGINT/SIGTERM " \
         "(then exit 130/143)") \
@@ -79,7 +87,8 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
         "rerun the configuration recorded in FILE, the OUTPUT.meta.json beside an earlier " \
         "run's CSV (in place of PRESET; --set and --until apply over it)") \
     X(max_output, "max-output", 0, "SIZE", \
-        "refuse a run whose CSV, frames and VTK files would exceed SIZE bytes (estimated before " \
+        "refuse a run whose CSV, profiles, frames and VTK files would exceed SIZE bytes " \
+        "(estimated before " \
         "the run; default 4G; k, M, G, T suffixes)") \
     X(quiet, "quiet", 'q', NULL, "print no progress and no summary (errors are still printed)") \
     X(help, "help", 'h', NULL, "print this help and exit") \
@@ -494,14 +503,21 @@ static io_status check_paths(const options *o, io_error *e)
         return usage_error(e, "--fps and --keep-partial need --movie");
     if (!parse_fps(o, &fps))
         return usage_error(e, "--fps %s: want frames per second, e.g. 30 (at most 1000)", o->fps);
+    if (o->profiles && strcmp(o->profiles, "-") == 0)
+        return usage_error(e, "--profiles -: want a file name (standard output is --csv's)");
     char *sidecar = csv ? provenance_path(csv) : NULL;
-    if (csv && !sidecar)
+    char *prof_sidecar = o->profiles ? provenance_path(o->profiles) : NULL;
+    if ((csv && !sidecar) || (o->profiles && !prof_sidecar)) {
+        free(sidecar);
         return io_fail(e, IO_EFAIL, "gelview: out of memory");
+    }
     const out_path paths[] = {
         { "preset", o->preset, OUT_INPUT, 0 },
         { "--resume", o->resume, OUT_INPUT, 1 },
         { "--csv", csv, OUT_FILE, 0 },
         { "--csv", sidecar, OUT_REPLACED, 0 },
+        { "--profiles", o->profiles, OUT_FILE, 0 },
+        { "--profiles", prof_sidecar, OUT_REPLACED, 0 },
         { "--checkpoint", ck, OUT_REPLACED, 1 },
         { "--movie", o->movie, OUT_FILE, 0 },
         { "--frames", o->frames, OUT_DIR, 0 },
@@ -511,6 +527,7 @@ static io_status check_paths(const options *o, io_error *e)
     gel_error gerr;
     io_status st = out_paths_check(paths, sizeof paths / sizeof paths[0], &perr);
     free(sidecar);
+    free(prof_sidecar);
     if (st != IO_OK)  /* "--csv PATH: why", like a preset's "FILE:LINE: why" */
         return io_fail(e, st, "%s", perr.msg);
     const gv_render_api *api = o->movie ? render_load(&gerr) : NULL;
@@ -537,26 +554,25 @@ static int parse_bytes(const char *text, double *v)
     return errno == 0 && end != text && isfinite(x) && x > 0;
 }
 
-/* "N" of --vtk-every, 1 if absent (run_hooks refuses bad text later). */
-static double vtk_every(const options *o)
-{
-    double n = o->vtk_every ? atof(o->vtk_every) : 1;
-    return n >= 1 ? n : 1;
-}
-
-/* Bytes the run would write: CSV rows, PNG frames (~1 byte a pixel), VTK files (base64
- * doubles) and the gel.pvd rewritten after each (~80 bytes an entry). */
-static double output_bytes(const options *o, const gel_sim *s, char *what, size_t size)
+/* Bytes the run would write: CSV rows, profiles, PNG frames (~1 byte a pixel), VTK files
+ * (Float32, compressed: counted uncompressed, an upper bound) and the gel.pvd rewritten
+ * after each (~80 bytes an entry). */
+static double output_bytes(const options *o, const run_hooks_opts *ho, const gel_sim *s,
+                           char *what, size_t size)
 {
     const gel_config *c = gel_sim_config(s);
     double rows = floor(c->run.t_end / c->run.output_dt) + 2, bytes = 0;
     double frames = o->frames ? floor(c->run.t_end / c->render.frame_every) + 2 : 0;
-    double vtk = o->vtk_dir ? rows / vtk_every(o) + 1 : 0;
+    double vtk = o->vtk_dir ? rows / (double)run_hooks_vtk_every(ho, c) + 1 : 0;
     gel_fields f;
     gel_error gerr;
     if (vtk > 0 && gel_sim_fields(s, &f, &gerr) == GEL_OK) {
-        double points = (f.nx == 1 ? 2.0 : f.nx) * f.z.n;
-        bytes += vtk * (points * (f.chem->n + 6) * 8 * 4 / 3 + 2000) + 40 * vtk * vtk;
+        double points = (f.nx + 1.0) * (f.z.n + 3);
+        bytes += vtk * (points * (f.chem->n + 10) * 4 + 4000) + 40 * vtk * vtk;
+        gel_fields_free(&f);
+    }
+    if (o->profiles && gel_sim_fields(s, &f, &gerr) == GEL_OK) {  /* ~110 bytes a line */
+        bytes += rows * 110 * (f.nx > 1 ? f.nx : f.z.n);
         gel_fields_free(&f);
     }
     bytes += (o->csv ? rows * 150 : 0) + frames * c->render.width * c->render.height;
@@ -565,14 +581,15 @@ static double output_bytes(const options *o, const gel_sim *s, char *what, size_
     return bytes;
 }
 
-static io_status check_volume(const options *o, const gel_sim *s, io_error *e)
+static io_status check_volume(const options *o, const run_hooks_opts *ho, const gel_sim *s,
+                              io_error *e)
 {
     double limit = DEFAULT_MAX_OUTPUT;
     char what[160];
     if (o->max_output && !parse_bytes(o->max_output, &limit))
         return usage_error(e, "--max-output %s: want a size in bytes, e.g. 4e9 or 20G",
                            o->max_output);
-    double bytes = output_bytes(o, s, what, sizeof what);
+    double bytes = output_bytes(o, ho, s, what, sizeof what);
     if (bytes <= limit)
         return IO_OK;
     return io_fail(e, IO_EINPUT, "gelview: the run would write about %.3g GB (%s), more than "
@@ -583,7 +600,8 @@ static io_status check_volume(const options *o, const gel_sim *s, io_error *e)
 /* The provenance record of this run (provenance.h), for every output it writes. */
 static io_status make_record(const options *o, const preset *p, job *j, io_error *e)
 {
-    const char *outs[][2] = { { "csv", o->csv }, { "frames", o->frames }, { "movie", o->movie },
+    const char *outs[][2] = { { "csv", o->csv }, { "profiles", o->profiles },
+                              { "frames", o->frames }, { "movie", o->movie },
                               { "vtk", o->vtk_dir }, { "checkpoint", o->checkpoint } };
     const char *given[sizeof outs / sizeof outs[0]][2];
     int n = 0;
@@ -611,14 +629,34 @@ static io_status write_sidecar(const options *o, const job *j, io_error *e)
     return io_fail(e, IO_EINPUT, "gelview: %s", perr.msg);
 }
 
+/* The record beside --profiles: the run's, with the profile columns of its dimension. */
+static io_status write_profiles_sidecar(const options *o, const preset *p, io_error *e)
+{
+    size_t count;
+    const profile_column *t = profiles_table(&count);
+    prov_column cols[64];
+    int n = 0;
+    for (size_t i = 0; i < count && n < 64; i++)
+        if (t[i].dimension == p->cfg.dimension)
+            cols[n++] = (prov_column){ t[i].name, t[i].unit };
+    const char *outs[][2] = { { "profiles", o->profiles } };
+    prov_info info = { .version = GELVIEW_VERSION, .argc = o->argc, .argv = o->argv,
+                       .preset_file = o->preset, .sets = o->sets, .n_sets = o->n_sets,
+                       .outputs = outs, .n_outputs = 1, .columns = cols, .n_columns = n };
+    io_error perr;
+    char *record = provenance_record(&info, p, &perr);
+    io_status st = record ? provenance_write(o->profiles, record, &perr) : IO_EFAIL;
+    free(record);
+    return st == IO_OK ? IO_OK : io_fail(e, IO_EINPUT, "gelview: %s", perr.msg);
+}
+
 /* VTK, checkpoints, frames, the movie, the CSV and its record, before the first step. */
-static io_status open_outputs(const options *o, const preset *p, job *j, io_error *e)
+static io_status open_outputs(const options *o, run_hooks_opts ho, const preset *p, job *j,
+                              io_error *e)
 {
     io_error herr;
     io_status st = make_record(o, p, j, e);
-    run_hooks_opts ho = { .vtk_dir = o->vtk_dir, .vtk_every = o->vtk_every,
-                          .checkpoint = o->checkpoint, .checkpoint_every = o->checkpoint_every,
-                          .resume = o->resume, .csv = o->csv, .provenance = j->record };
+    ho.provenance = j->record;
     if (st == IO_OK && (st = run_hooks_open(&ho, p, j->s, &j->hooks, &herr)))
         adopt(e, st, &herr);
     else if (st == IO_OK)
@@ -627,6 +665,8 @@ static io_status open_outputs(const options *o, const preset *p, job *j, io_erro
         st = open_render(o, j, e);
     if (st == IO_OK)
         st = write_sidecar(o, j, e);
+    if (st == IO_OK && o->profiles)
+        st = write_profiles_sidecar(o, p, e);
     j->csv = run_hooks_csv(j->hooks);  /* a resumed run's CSV, opened for appending */
     if (st == IO_OK && o->csv && !j->csv && !(j->csv = open_csv(o->csv, e)))
         st = IO_EINPUT;
@@ -637,14 +677,17 @@ static io_status open_outputs(const options *o, const preset *p, job *j, io_erro
 static io_status run_job(const options *o, const preset *p, io_error *e)
 {
     job j = { .o = o, .wall0 = wall_seconds() };
+    run_hooks_opts ho = { .vtk_dir = o->vtk_dir, .vtk_every = o->vtk_every,
+                          .checkpoint = o->checkpoint, .checkpoint_every = o->checkpoint_every,
+                          .resume = o->resume, .csv = o->csv, .profiles = o->profiles };
     io_status st = check_paths(o, e);
     if (st == IO_OK)
         st = run_sim_create(p, "gelview: ", &j.s, e); /* before any output file */
-    if (st == IO_OK && (st = check_volume(o, j.s, e)))
+    if (st == IO_OK && (st = check_volume(o, &ho, j.s, e)))
         gel_sim_free(&j.s);
     if (st != IO_OK)
         return st;
-    st = open_outputs(o, p, &j, e);
+    st = open_outputs(o, ho, p, &j, e);
     j.report = o->quiet ? NULL : stderr;
     progress_start(&j.progress, j.report, j.report && isatty(fileno(j.report)),
                    gel_sim_time(j.s), gel_sim_config(j.s)->run.t_end, j.wall0);
@@ -683,6 +726,8 @@ static io_status run_panel(const options *o, const preset *p, io_error *e)
     io_error terr;
     if (o->csv)
         return usage_error(e, "--csv needs --headless (the control panel writes no CSV)");
+    if (o->profiles)
+        return usage_error(e, "--profiles needs --headless (the control panel writes no files)");
     if (o->vtk_dir || o->checkpoint || o->resume)
         return usage_error(e, "--vtk, --checkpoint and --resume need --headless");
     io_status st = tui_run(p, &t, &terr);

@@ -144,7 +144,7 @@ check "run: 11 rows for t = 0..0.1" eval '[ "$(lines "$csv")" -eq 12 ]'
 check "run: first row at t = 0" eval '[ "$(sed -n 2p "$csv" | cut -d, -f1)" = 0 ]'
 check "run: rows every 0.01 without drift" awk -F, 'NR > 1 { k = NR - 2; d = $1 - k * 0.01;
     if (d > 1e-12 || d < -1e-12) { print "  row " NR ": t = " $1; bad = 1 } } END { exit bad }' "$csv"
-check "run: 10 columns in every row" awk -F, 'NF != 10 { bad = 1 } END { exit bad }' "$csv"
+check "run: 12 columns in every row" awk -F, 'NF != 12 { bad = 1 } END { exit bad }' "$csv"
 check "run: h(0) = 1 - gamma phi*/2" awk -F, 'NR == 2 { d = $2 - 0.9057; exit !(d < 1e-3 && d > -1e-3) }' "$csv"
 check "run: summary with peak h on stderr, nothing on stdout" eval 'has "peak h" "$work/err" && [ ! -s "$work/out" ]'
 check "run: every line on stderr starts with gelview:" eval '! grep -v "^gelview: " "$work/err"'
@@ -176,6 +176,9 @@ check "--replay of another JSON: exit 2, one line, no CSV" eval 'status_is 2 &&
     one_line_matching "^$work/other.json:0: not a gelview record" && [ ! -e "$work/other.csv" ]'
 run --headless --replay "$meta" "$presets/strong_acid_1d"
 check "--replay and a preset: exit 2" status_is 2
+run --headless "$presets/strong_acid_1d" --until 0.05 --quiet --profiles "$work/p.prof"
+check "provenance: a record beside --profiles, with the profile columns and units" eval \
+    'grep -q "\"name\": \"beta\"" "$work/p.prof.meta.json" && grep -q "\"unit\": \"pbar\"" "$work/p.prof.meta.json"'
 run --headless "$presets/strong_acid_1d" --until 0.02 --quiet --csv -
 check "--csv -: no record written" eval '[ ! -e "$work/-.meta.json" ] && [ ! -e "./-.meta.json" ]'
 

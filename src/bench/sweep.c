@@ -381,7 +381,7 @@ static int write_record(const bench_settings *set, const gel_config *base, const
     char path[1024];
     const char *outs[][2] = { { "csv", path } };
     prov_info info = { .version = GELVIEW_VERSION, .argc = set->argc, .argv = set->argv,
-                       .outputs = outs, .n_outputs = 1, .columns = COLUMNS };
+                       .outputs = outs, .n_outputs = 1, .header = COLUMNS };
     preset p;
     io_error err;
     snprintf(path, sizeof path, "%s/%s", set->out_dir, name);

@@ -73,7 +73,8 @@ struct gel2d {
     gel_stats stats;
     double t_out;
     double *y_out;
-    double *trig_cos, *trig_sin; /* cos, sin of k_m x_j, nm x nx: the fields' synthesis */
+    double *trig_cos, *trig_sin; /* cos, sin of k_m x_j, nm x nx: syntheses at a few points */
+    fftw_plan fld_c2r;           /* one line of nx points (gel2d_fields, new-array execute) */
     int event_pending;
     gel_outputs out;
     gel2d_timing timing;
@@ -122,6 +123,12 @@ void gel2d_emit_reactions(const gel2d *s, const double *mean, sp_sink *sk);
 gel_status gel2d_build_operators(gel2d *s, gel_error *err);
 /* The values again, after parameters changed. */
 void gel2d_refill_operators(gel2d *s);
+
+/* gel2d_flow.c */
+/* The highest of the nx points of the output surface 1 + u_z(x, 1) and its x: the first
+ * (smallest x) within 1e-12 of the maximum, so that a mirror-symmetric film's two equal
+ * maxima, equal to round-off, always give the same one. */
+void gel2d_height_max(const gel2d *s, double *h_max, double *x_at);
 
 /* gel2d_split.c */
 gel_status gel2d_split_build(gel2d *s, gel_error *err);

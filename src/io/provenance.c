@@ -68,11 +68,16 @@ static json_t *header_columns(const char *header)
 
 static json_t *columns(const prov_info *info)
 {
+    if (info->header)
+        return header_columns(info->header);
+    json_t *a = json_array();
+    for (int i = 0; info->columns && i < info->n_columns; i++)
+        json_array_append_new(a, json_pack("{s:s, s:s}", "name", info->columns[i].name, "unit",
+                                           info->columns[i].unit));
     if (info->columns)
-        return header_columns(info->columns);
+        return a;
     size_t count;
     const gel_output_desc *t = gel_output_table(&count);
-    json_t *a = json_array();
     for (size_t i = 0; i < count; i++)
         json_array_append_new(a, json_pack("{s:s, s:s, s:s}", "name", t[i].name, "unit",
                                            t[i].unit, "meaning", t[i].meaning));

@@ -11,6 +11,10 @@
 #include "preset.h"
 
 typedef struct {
+    const char *name, *unit;
+} prov_column;
+
+typedef struct {
     const char *version;
     int argc;
     char *const *argv;             /* the command line as given */
@@ -19,8 +23,11 @@ typedef struct {
     int n_sets;
     const char *(*outputs)[2];     /* { option, path } of each output written */
     int n_outputs;
-    const char *columns;           /* the data's CSV header, for a file other than gelview's
-                                      CSV (names only); NULL: gelview's columns with units */
+    /* The data's columns when it is not gelview's CSV (whose columns come from the output
+     * table): with units (columns, n_columns), or names only (header, "a,b,c"). */
+    const prov_column *columns;
+    int n_columns;
+    const char *header;
 } prov_info;
 
 /* The record for the configuration p as JSON text (free() it); NULL and err (IO_EFAIL) when

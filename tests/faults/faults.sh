@@ -207,7 +207,7 @@ volume)  # 6: output estimated before the run, refused beyond --max-output
     check "1e8 rows: nothing written" test ! -e a.csv
     run "$one_d" --set render.frame_every=1e-9 --frames f
     check "frame_every=1e-9: exit 2 naming the frames" eval 'status_is 2 && one_line_matching "1.2e\+10 frames"'
-    run "$one_d" --set run.output_dt=1e-5 --vtk v
+    run "$one_d" --set run.output_dt=1e-5 --vtk v --vtk-every 1
     check "VTK every 1e-5: exit 2" eval 'status_is 2 && one_line_matching "VTK files"'
     check "VTK: nothing written" test ! -e v
     run "$one_d" --csv b.csv --until 1 --max-output 10k
@@ -267,6 +267,53 @@ input)  # 8: the preset reader and messages refuse what they would misread
     run "$one_d" --csv $'x\e[31m/a.csv'
     check "path with ESC: one line, escaped, no raw ESC" eval \
         'status_is 2 && one_line_matching "x\\\\x1b\[31m" && ! grep -q $'"'"'\e'"'"' err'
+    ;;
+profiles)  # 1, 3, 5: --profiles: paths refused like --csv's, whole outputs on failure, resumed
+    cp "$one_d" p
+    mkfifo fifo
+    run p --csv a.csv --profiles fifo
+    check "FIFO as --profiles: exit 2, one line" eval 'status_is 2 && one_line_matching "^gelview: --profiles fifo: is not a regular file"'
+    check "FIFO as --profiles: still a FIFO, no CSV" eval 'test -p fifo && test ! -e a.csv'
+    run p --csv a.csv --profiles ./a.csv
+    check "--profiles the --csv file: exit 2, one line" eval \
+        'status_is 2 && one_line_matching "^gelview: --profiles ./a.csv: the same file as --csv a.csv"'
+    run p --profiles p
+    check "--profiles the preset: exit 2, preset unchanged" eval 'status_is 2 && cmp -s p "$one_d"'
+    run p --csv a.csv --profiles nodir/p.csv
+    check "--profiles in a missing directory: exit 2, one line, nothing written" eval \
+        'status_is 2 && one_line_matching "^gelview: --profiles nodir/p.csv: no such directory" && test ! -e a.csv'
+    mkdir d
+    run p --csv a.csv --profiles d
+    check "--profiles a directory: exit 2" eval 'status_is 2 && one_line_matching "^gelview: --profiles d: is a directory"'
+    # a run that fails (an explicit method beyond its limit) keeps whole outputs, one per CSV row
+    run "$one_d" --set solver.method=4 --set solver.fixed_dt=0.008 --csv f.csv --profiles f.prof
+    check "failed run: exit 1" status_is 1
+    check "failed run: an output of 126 lines per CSV row" eval \
+        '[ "$(wc -l <f.prof)" -eq $(( 1 + 126 * ($(wc -l <f.csv) - 1) )) ] && [ "$(wc -l <f.csv)" -gt 1 ]'
+    check "failed run: the outputs' times are the CSV's" eval \
+        '[ "$(cut -d, -f1 f.csv | sed 1d)" = "$(cut -d, -f1 f.prof | sed 1d | uniq)" ]'
+    # resumed: cut back to the checkpoint's time (a later output left by a killed run goes)
+    args=("$one_d" --checkpoint-every 10 --profiles)
+    run "${args[@]}" ref.prof --checkpoint ref.ck --until 0.4
+    run "${args[@]}" r.prof --checkpoint r.ck --until 0.2 --csv r.csv
+    grep '^0.3,' ref.prof >>r.prof
+    run "${args[@]}" r.prof --resume r.ck --until 0.4 --csv r.csv
+    check "resumed: exit 0, the profiles equal the uninterrupted run's" eval 'status_is 0 && cmp ref.prof r.prof'
+    printf 'x,y\n' >other.prof
+    echo "0.5,garbage" >>r.csv  # a row the resume would cut off: it must not, on bad input
+    cp r.csv r_saved.csv
+    run "${args[@]}" other.prof --resume r.ck --until 0.5 --csv r.csv
+    check "resumed into another file: exit 2, one line" eval \
+        'status_is 2 && one_line_matching "other.prof is not a profiles file of this run"'
+    check "resumed into another file: the CSV untouched" cmp r.csv r_saved.csv
+    if [ "$(id -u)" = 0 ]; then
+        mount_tmpfs small "size=64k"
+        run "$one_d" --csv a.csv --profiles small/p.csv
+        check "full disk: exit 1, one line" eval 'status_is 1 && one_line_matching \
+            "^gelview: --profiles: cannot write small/p.csv: No space left on device \(cut back"'
+        check "full disk: whole outputs only" eval \
+            '[ "$(tail -c 1 small/p.csv | od -An -c | tr -d " ")" = "\\n" ] && [ $(( ($(wc -l <small/p.csv) - 1) % 126 )) -eq 0 ]'
+    fi
     ;;
 *)
     echo "faults.sh: unknown case $case"
