@@ -17,6 +17,9 @@
 io_status csv_write_header(FILE *f, const char *name, io_error *err);
 io_status csv_write_row(FILE *f, const char *name, const gel_outputs *o, const gel_stats *st,
                         io_error *err);
+/* A comment line "# text" (one line of text): the control panel marks its restarts and live
+ * changes with them; readers skip them (pandas: comment='#'). The headless run writes none. */
+io_status csv_write_comment(FILE *f, const char *name, const char *text, io_error *err);
 
 /* Writes len bytes of text to f's descriptor as one piece (what a row is written with). A
  * failure (a full disk) cuts a regular file back to where it ended before, so that it holds

@@ -15,6 +15,11 @@
 /* Behind its pacing schedule by more than this (a slow step, a restart), the thread starts
  * the schedule afresh instead of rushing to catch up. */
 static const double MAX_LAG = 0.25;  /* wall seconds */
+/* The film (gel_sim_fields synthesises every field on the grid) costs about a third of a 2D
+ * output step (18 ms for strong_acid), so while the run goes on it is taken only once this
+ * many times its cost has passed since the last one; when the run stops (a pause, a step,
+ * the end) the film catches up with the state shown. The panel redraws no faster anyway. */
+static const double FILM_BUDGET = 9;  /* at most a tenth of the solver thread's time */
 
 struct tui_worker {
     pthread_mutex_t mu;
@@ -30,11 +35,17 @@ struct tui_worker {
     int reconf_wanted, restart_wanted, render_wanted;
     gel_config reconf_cfg, restart_cfg;
     char render_path[TUI_PATH_MAX];
+    tui_record *rec;        /* --csv (NULL: none, or stopped after a failed write) */
+    gel_config first_cfg;   /* the first run's (the preset's), which restarts are told from */
+    tui_film scratch;       /* the fields being taken, outside the lock */
+    double film_for;        /* view.out.t of the last film taken or tried (NaN: none yet) */
+    double film_wall, film_cost;  /* when the last film was taken, and its wall time */
     /* pacing, under mu: simulated time anchor_t was current at wall time anchor_wall */
     double anchor_wall, anchor_t;
     /* published under mu */
     tui_view view;
     tui_samples queue;
+    tui_film film;          /* the fields at view.out.t (view.film_seq counts them) */
 };
 
 static double wall_now(void)
@@ -64,6 +75,63 @@ static void restart_pacing(tui_worker *w)
     w->anchor_t = w->view.out.t;
 }
 
+/* Takes the fields for the view into the scratch film; outside mu (it reads only the
+ * simulation and fields only this thread writes). Returns 0, or -1 with a note pending. */
+static int take_film(tui_worker *w, gel_error *err)
+{
+    double start = wall_now();
+    int rc = tui_film_take(&w->scratch, w->sim, err) == GEL_OK ? 0 : -1;
+    w->film_wall = wall_now();
+    w->film_cost = w->film_wall - start;
+    gel_outputs out;  /* the output time the view gets for this state */
+    gel_sim_outputs(w->sim, &out);
+    w->film_for = out.t;
+    return rc;
+}
+
+static int film_due(const tui_worker *w)
+{
+    return wall_now() - w->film_wall >= FILM_BUDGET * w->film_cost;
+}
+
+/* The run has stopped (paused, done) on a state the film does not show yet. */
+static int film_stale(const tui_worker *w)
+{
+    return w->view.state != TUI_FAILED && w->film_for != w->view.out.t;
+}
+
+/* The film just taken becomes the view's; under mu. */
+static void swap_film(tui_worker *w, int took, const gel_error *err)
+{
+    if (!took) {
+        note(w, TUI_NOTE_WARN, "the film view is not updated: %s", err->msg);
+        return;
+    }
+    tui_film tmp = w->film;
+    w->film = w->scratch;
+    w->scratch = tmp;
+    w->view.film_seq++;
+}
+
+/* What --csv gets (record.h); a failed write stops the CSV with a note, and the run goes
+ * on. Under mu. */
+typedef enum { RECORD_ROW, RECORD_COMMENT, RECORD_RESTART } record_what;
+
+static void record(tui_worker *w, record_what what, const char *comment)
+{
+    char msg[TUI_NOTE_MAX - 64];
+    if (!w->rec)
+        return;
+    int rc = what == RECORD_COMMENT ? tui_record_comment(w->rec, comment, msg, sizeof msg)
+           : what == RECORD_RESTART ? tui_record_restart(w->rec, &w->first_cfg,
+                                                         gel_sim_config(w->sim), msg, sizeof msg)
+                                    : tui_record_row(w->rec, w->sim, msg, sizeof msg);
+    if (rc) {
+        note(w, TUI_NOTE_ERROR, "--csv stopped: %s", msg);
+        w->rec = NULL;
+    }
+}
+
 /* Copies the simulation's state into the view and queues a sample; under mu. */
 static void publish(tui_worker *w)
 {
@@ -71,8 +139,8 @@ static void publish(tui_worker *w)
     w->view.stats = *gel_sim_stats(w->sim);
     w->view.cfg = *gel_sim_config(w->sim);
     w->view.dimension = gel_sim_dimension(w->sim);
-    tui_sample x = { w->view.out.t, w->view.out.h, w->view.out.bound_cu };
-    if (tui_samples_push(&w->queue, &x))
+    tui_sample x = { w->view.out.t, w->view.out.h, w->view.out.bound_cu, 0 };  /* push sets columns */
+    if (tui_samples_push(&w->queue, &x, w->film.t == x.t ? &w->film : NULL))
         note(w, TUI_NOTE_WARN, "out of memory: the plots miss a sample at t = %g", x.t);
 }
 
@@ -130,6 +198,17 @@ static double due_time(tui_worker *w, double t)
     return due > now ? due : 0;
 }
 
+/* The view keeps the last good output, as the headless CSV keeps its rows: a failed state
+ * (NaN, a collapsed gel) is named on the message line, never shown as a value. Under mu. */
+static void failed_step(tui_worker *w, const gel_error *err)
+{
+    w->view.stats = *gel_sim_stats(w->sim);
+    w->view.state = TUI_FAILED;
+    note(w, TUI_NOTE_ERROR, "run failed at t = %.6g %s: %s (r restarts)",
+         isnan(err->t) ? w->view.out.t : err->t, tau(w),
+         err->msg[0] ? err->msg : gel_status_name(err->code));
+}
+
 /* One output step, or a wait until it is due; under mu, released while computing. */
 static void do_step(tui_worker *w)
 {
@@ -149,22 +228,22 @@ static void do_step(tui_worker *w)
     if (w->steps_wanted > 0)
         w->steps_wanted--;
     w->view.busy = 1;
+    int want = film_due(w);
     pthread_mutex_unlock(&w->mu);
-    gel_error err;
+    gel_error err, ferr;
     gel_status st = gel_sim_advance(w->sim, t_next, &err);
+    want = want && st == GEL_OK;
+    int took = want && take_film(w, &ferr) == 0;
     pthread_mutex_lock(&w->mu);
     w->view.busy = 0;
-    if (st == GEL_OK) {
-        publish(w);
+    if (st != GEL_OK) {
+        failed_step(w, &err);
         return;
     }
-    /* the view keeps the last good output, as the headless CSV keeps its rows: a failed
-     * state (NaN, a collapsed gel) is named on the message line, never shown as a value */
-    w->view.stats = *gel_sim_stats(w->sim);
-    w->view.state = TUI_FAILED;
-    note(w, TUI_NOTE_ERROR, "run failed at t = %.6g %s: %s (r restarts)",
-         isnan(err.t) ? w->view.out.t : err.t, tau(w),
-         err.msg[0] ? err.msg : gel_status_name(err.code));
+    if (want)
+        swap_film(w, took, &ferr);
+    publish(w);
+    record(w, RECORD_ROW, NULL);
 }
 
 /* Only the live parameters of the request are taken, over the simulation's own values:
@@ -191,6 +270,12 @@ static void do_reconfigure(tui_worker *w)
     if (w->view.state == TUI_FAILED)  /* the last good state is kept: it may go on from it */
         w->view.state = TUI_PAUSED;
     set_state(w);
+    char line[TUI_NOTE_MAX];
+    tui_params_diff(&old, &cfg, 0, line, sizeof line);  /* ASCII units in the file */
+    snprintf(line + strlen(line), sizeof line - strlen(line), " applied live");
+    char comment[TUI_NOTE_MAX + 32];
+    snprintf(comment, sizeof comment, "t = %.9g: %s", w->view.out.t, line);
+    record(w, RECORD_COMMENT, comment);
     note(w, TUI_NOTE_OK, "%s applied from t = %.4g %s", what, w->view.out.t, tau(w));
 }
 
@@ -201,28 +286,46 @@ static void do_restart(tui_worker *w)
     w->view.busy = 1;
     pthread_mutex_unlock(&w->mu);
     gel_sim *fresh = NULL;
-    gel_error err;
+    gel_error err, ferr;
     gel_status st = gel_sim_create(&cfg, &fresh, &err);
-    if (st == GEL_OK)
+    int took = 0;
+    if (st == GEL_OK) {
         gel_sim_free(&w->sim);
+        w->sim = fresh;
+        took = take_film(w, &ferr) == 0;
+    }
     pthread_mutex_lock(&w->mu);
     w->view.busy = 0;
     if (st != GEL_OK) {
         note(w, TUI_NOTE_ERROR, "restart refused: %s", err.msg);
         return;
     }
-    w->sim = fresh;
     w->view.generation++;
     tui_samples_clear(&w->queue);
     w->view.state = TUI_PAUSED;
     set_state(w);
+    swap_film(w, took, &ferr);
     publish(w);
     restart_pacing(w);
+    record(w, RECORD_RESTART, NULL);
+    record(w, RECORD_ROW, NULL);
     char what[200];
     if (tui_params_diff(&old, &cfg, w->utf8, what, sizeof what) > 0)
         note(w, TUI_NOTE_OK, "restarted from t = 0 with %s", what);
     else
         note(w, TUI_NOTE_OK, "restarted from t = 0");
+}
+
+/* The film of the state the stopped run shows, with a sample that carries its columns. */
+static void do_film(tui_worker *w)
+{
+    gel_error ferr;
+    pthread_mutex_unlock(&w->mu);
+    int took = take_film(w, &ferr) == 0;
+    pthread_mutex_lock(&w->mu);
+    swap_film(w, took, &ferr);
+    if (took)
+        publish(w);
 }
 
 static void do_render(tui_worker *w)
@@ -243,7 +346,8 @@ static void do_render(tui_worker *w)
 }
 
 /* Requests first, in the order that keeps them meaningful: a restart supersedes live
- * changes; a render shows the state the panel shows; then steps. */
+ * changes; a render shows the state the panel shows; then steps; then the film of a
+ * stopped run. */
 static void *worker_main(void *arg)
 {
     tui_worker *w = arg;
@@ -257,6 +361,8 @@ static void *worker_main(void *arg)
             do_render(w);
         else if (can_step(w))
             do_step(w);
+        else if (film_stale(w))
+            do_film(w);
         else
             wait_until(w, 0);
     }
@@ -292,8 +398,8 @@ static int spawn(tui_worker *w)
     return rc ? -1 : 0;
 }
 
-int tui_worker_start(gel_sim *sim, const tui_opts *opts, double rate, int paused, int utf8,
-                     tui_worker **out)
+int tui_worker_start(gel_sim *sim, const tui_opts *opts, tui_record *rec, double rate,
+                     int paused, int utf8, tui_worker **out)
 {
     tui_worker *w = calloc(1, sizeof *w);
     *out = NULL;
@@ -307,13 +413,21 @@ int tui_worker_start(gel_sim *sim, const tui_opts *opts, double rate, int paused
     w->utf8 = utf8;
     w->rate = rate;
     w->paused = paused;
+    w->rec = rec;
+    w->film_for = NAN;
     set_state(w);
+    gel_error ferr;
+    swap_film(w, take_film(w, &ferr) == 0, &ferr);
     publish(w);
+    w->first_cfg = *gel_sim_config(sim);
+    record(w, RECORD_ROW, NULL);
     restart_pacing(w);
     if (spawn(w)) {
         pthread_mutex_destroy(&w->mu);
         pthread_cond_destroy(&w->wake);
         tui_samples_free(&w->queue);
+        tui_film_free(&w->film);
+        tui_film_free(&w->scratch);
         free(w);
         return -1;
     }
@@ -335,6 +449,8 @@ void tui_worker_free(tui_worker **pw)
     pthread_cond_destroy(&w->wake);
     gel_sim_free(&w->sim);
     tui_samples_free(&w->queue);
+    tui_film_free(&w->film);
+    tui_film_free(&w->scratch);
     free(w);
     *pw = NULL;
 }
@@ -401,10 +517,13 @@ void tui_worker_render(tui_worker *w, const char *path)
     end(w);
 }
 
-void tui_worker_poll(tui_worker *w, tui_view *v, tui_samples *fresh)
+void tui_worker_poll(tui_worker *w, tui_view *v, tui_samples *fresh, tui_film *film)
 {
     pthread_mutex_lock(&w->mu);
+    int stale = v->film_seq != w->view.film_seq && tui_film_copy(film, &w->film);
     *v = w->view;
+    if (stale)
+        v->film_seq--;  /* out of memory: no film shown; the next poll tries again */
     tui_samples_clear(fresh);
     tui_samples tmp = *fresh;
     *fresh = w->queue;
