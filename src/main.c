@@ -1,5 +1,7 @@
-/* The command line: reads a preset, applies --set/--until, runs the simulation and writes the
- * CSV time series. The only file that sees every layer; the only function that exits is main.
+/* The command line: reads a preset (or a provenance record, --replay), applies --set/--until,
+ * runs the simulation and writes the CSV time series with its record (provenance.h), frames,
+ * movies and VTK files. The only file that sees every layer; the only function that exits is
+ * main.
  *
  * Every step returns an io_status with its one-line message in an io_error (io_error.h);
  * main prints the message and exit_code() turns the status into the exit status: 0 the run
@@ -7,6 +9,7 @@
  * (nothing written, not even an empty CSV file); 130/143 stopped by SIGINT/SIGTERM. */
 #include <errno.h>
 #include <getopt.h>
+#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -17,16 +20,19 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "cli_help.h"
 #include "csv.h"
 #include "out_paths.h"
-#include "output_table.h"
 #include "profiles.h"
 #include "sim.h"
 #include "summary.h"
 #include "sweep_cli.h"
 #include "preset.h"
+#include "progress.h"
+#include "provenance.h"
 #include "render_load.h"
 #include "run_hooks.h"
+#include "shipped_presets.h"
 #include "tui.h"
 
 #ifndef GELVIEW_VERSION
@@ -43,7 +49,7 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
 /* Every option, in --help order, one entry each (adding an option is one entry here; its
  * value is then o->FIELD): the field of options it sets, its long name, its short form (0:
  * none), the name of its value (NULL: a flag, whose field is then set to its long name) and
- * its help (wrapped by print_help). The usage line, --help and getopt_long's tables are made
+ * its help (wrapped by cli_help.c). The usage line, --help and getopt_long's tables are made
  * from it. */
 #define GELVIEW_OPTIONS(X) \
     X(headless, "headless", 0, NULL, \
@@ -59,7 +65,10 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
         "its column view: profiles and h(t))") \
     X(size, "size", 0, "WxH", "frame size in pixels (render.width x render.height)") \
     X(movie, "movie", 'm', "FILE", \
-        "pipe the frames to ffmpeg, which writes FILE (e.g. movie.mp4)") \
+        "pipe the frames to ffmpeg, which writes FILE: .mp4 (H.264), .webm (VP9) or .gif") \
+    X(fps, "fps", 0, "N", "the movie's frame rate in frames per second (default 20)") \
+    X(keep_partial, "keep-partial", 0, NULL, \
+        "keep a movie whose encoding failed (normally removed)") \
     X(profiles, "profiles", 0, "FILE", \
         "write the spatial profiles to FILE at every output row, as long-form CSV (2D: a line " \
         "per x point; 1D: per cell centre z; the columns are listed below)") \
@@ -77,6 +86,9 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
     X(resume, "resume", 0, "FILE", \
         "continue the run saved in FILE (same preset and --set; --until may differ), appending " \
         "to the CSV it was writing") \
+    X(replay, "replay", 0, "FILE", \
+        "rerun the configuration recorded in FILE, the OUTPUT.meta.json beside an earlier " \
+        "run's CSV (in place of PRESET; --set and --until apply over it)") \
     X(max_output, "max-output", 0, "SIZE", \
         "refuse a run whose CSV, profiles, frames and VTK files would exceed SIZE bytes " \
         "(estimated before " \
@@ -86,6 +98,10 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
         "flow reversal, fronts) to FILE as JSON") \
     X(quiet, "quiet", 'q', NULL, "print no progress and no summary (errors are still printed)") \
     X(help, "help", 'h', NULL, "print this help and exit") \
+    X(help_keys, "help-keys", 0, NULL, \
+        "print every preset key with its unit, range, default and meaning, and exit") \
+    X(man, "man", 0, NULL, "print the manual page gelview(1) as roff and exit (gelview --man | man -l -)") \
+    X(list_presets, "list-presets", 0, NULL, "print the names of the shipped presets and exit") \
     X(version, "version", 'V', NULL, "print the version and exit")
 
 typedef struct {
@@ -95,17 +111,11 @@ typedef struct {
     const char *preset;
     const char **sets;      /* the --set arguments in order */
     int n_sets;
+    int argc;               /* the command line, for the provenance record */
+    char **argv;
 } options;
 
-typedef struct {
-    const char *name;
-    char short_name;
-    const char *arg;        /* NULL: a flag */
-    const char *help;
-    size_t field;           /* offset of its const char * in options */
-} option_desc;
-
-static const option_desc OPTIONS[] = {
+static const cli_option OPTIONS[] = {
 #define OPTION_ROW(field, name, short_name, arg, help) \
     { name, short_name, arg, help, offsetof(options, field) },
     GELVIEW_OPTIONS(OPTION_ROW)
@@ -147,150 +157,6 @@ static io_status usage_error(io_error *e, const char *fmt, ...)
     return io_fail(e, IO_EINPUT, "gelview: %s (see gelview --help)", what);
 }
 
-static void print_range(FILE *f, const gel_param_desc *d)
-{
-    char buf[64];
-    if (d->type == GEL_PARAM_INT)
-        snprintf(buf, sizeof buf, "integer %g..%g", d->min, d->max);
-    else
-        snprintf(buf, sizeof buf, "%s%g, %g]", d->min_exclusive ? "(" : "[", d->min, d->max);
-    fprintf(f, "%-20s", buf);
-}
-
-static void print_keys(FILE *f)
-{
-    size_t count;
-    const gel_param_desc *t = gel_param_table(&count);
-    gel_config def;
-    gel_config_defaults(&def);
-    fprintf(f, "%-18s %-26s %-20s %-10s %s\n", "KEY", "UNIT", "RANGE", "DEFAULT", "MEANING");
-    for (size_t i = 0; i < count; i++) {
-        fprintf(f, "%-18s %-26s ", t[i].key, t[i].unit);
-        print_range(f, &t[i]);
-        double v = gel_param_get(&def, &t[i]);
-        if (isnan(v))
-            fprintf(f, " %-10s %s\n", "unset", t[i].help);
-        else
-            fprintf(f, " %-10g %s\n", v, t[i].help);
-    }
-}
-
-/* The CSV columns, from the output table. */
-static void print_columns(FILE *f)
-{
-    size_t count;
-    const gel_output_desc *t = gel_output_table(&count);
-    fprintf(f, "%-18s %-26s %s\n", "CSV COLUMN", "UNIT", "MEANING: HOW COMPUTED");
-    for (size_t i = 0; i < count; i++)
-        fprintf(f, "%-18s %-26s %s: %s\n", t[i].name, t[i].unit, t[i].meaning, t[i].computed);
-    fputs("(2D: h, bound_cu, bound_acid, p_avg and c_interface are the centre band's,\n"
-          "x/Lambda = 0.5 +- 1e-4, the paper's Fig. 2 definition of h; h_max and x_h_max are\n"
-          "the whole film's.)\n\n", f);
-}
-
-/* The --profiles columns of both scenes, from their table. */
-static void print_profile_columns(FILE *f)
-{
-    size_t count;
-    const profile_column *t = profiles_table(&count);
-    for (int dim = 1; dim <= 2; dim++) {
-        fprintf(f, "%-18s %-26s %s\n", dim == 1 ? "PROFILES 1D" : "PROFILES 2D", "UNIT",
-                dim == 1 ? "MEANING (one line per cell centre z)" : "MEANING (one line per x "
-                "point)");
-        for (size_t i = 0; i < count; i++)
-            if (t[i].dimension == dim)
-                fprintf(f, "%-18s %-26s %s\n", t[i].name, t[i].unit, t[i].meaning);
-    }
-    fputc('\n', f);
-}
-
-/* Words of text from column *col on, wrapped before column 80 to lines indented by indent;
- * *col ends where the text ends. */
-static void print_wrapped(FILE *f, const char *text, int *col, int indent)
-{
-    while (*text) {
-        int n = (int)strcspn(text, " ");
-        if (*col > indent && *col + 1 + n > 79) {
-            fprintf(f, "\n%*s", indent, "");
-            *col = indent;
-        } else if (*col > indent) {
-            fputc(' ', f);
-            (*col)++;
-        }
-        fprintf(f, "%.*s", n, text);
-        *col += n;
-        text += n + (text[n] == ' ');
-    }
-}
-
-/* "--csv FILE" / "-c, --csv FILE" of an option. */
-static void option_form(const option_desc *d, int with_short, char *buf, size_t size)
-{
-    char s[8] = "";
-    if (with_short && d->short_name)
-        snprintf(s, sizeof s, "-%c, ", d->short_name);
-    snprintf(buf, size, "%s--%s%s%s", s, d->name, d->arg ? " " : "", d->arg ? d->arg : "");
-}
-
-/* The usage lines: the headless run with every option of a run, the panel, the rest. */
-static void print_usage(FILE *f)
-{
-    int col = fprintf(f, "Usage: gelview --headless PRESET");
-    for (int i = 0; i < N_OPTIONS; i++) {
-        const option_desc *d = &OPTIONS[i];
-        char form[64], item[80];
-        if (d->field == offsetof(options, headless) || d->field == offsetof(options, help) ||
-            d->field == offsetof(options, version))
-            continue;
-        option_form(d, 0, form, sizeof form);
-        snprintf(item, sizeof item, "[%s]%s", form,
-                 d->field == offsetof(options, set) ? "..." : "");
-        print_wrapped(f, item, &col, 15);
-    }
-    fputs("\n       gelview PRESET [OPTION]...  (on a terminal: the control panel, ? for its "
-          "keys)\n       gelview sweep SWEEPFILE  (one CSV row per run: gelview sweep --help)\n"
-          "       gelview --help | --version\n", f);
-}
-
-static void print_options(FILE *f)
-{
-    fputs("Options:\n", f);
-    for (int i = 0; i < N_OPTIONS; i++) {
-        char form[64];
-        option_form(&OPTIONS[i], 1, form, sizeof form);
-        int col = fprintf(f, "  %-21s ", form);
-        if (col > 24) {
-            fprintf(f, "\n%24s", "");
-            col = 24;
-        }
-        print_wrapped(f, OPTIONS[i].help, &col, 24);
-        fputc('\n', f);
-    }
-}
-
-static void print_help(FILE *f)
-{
-    print_usage(f);
-    fputs("\n"
-          "Simulates the swelling of a copper-loaded polyacrylate gel under acid: the 1D column\n"
-          "(presets/*_1d) or the 2D periodic film (presets/strong_acid, presets/weak_acid).\n"
-          "\n", f);
-    print_options(f);
-    fputs("\n"
-          "Exit status: 0 done; 1 the run failed (the CSV keeps the rows so far);\n"
-          "2 bad usage or input (one line FILE:LINE: message on stderr, nothing written);\n"
-          "130/143 stopped by SIGINT/SIGTERM with --checkpoint (the checkpoint written).\n"
-          "\n"
-          "A preset is an INI file: '[section]' headers, then 'name = value ; comment'.\n"
-          "Key 'name' in section [sec] is KEY sec.name below; absent keys keep their default.\n"
-          "Without event.time there is no acid-replacement event. Units: lengths in H (gel\n"
-          "thickness), time in tau, stresses in pbar, concentrations as volume fractions.\n"
-          "\n", f);
-    print_columns(f);
-    print_profile_columns(f);
-    print_keys(f);
-}
-
 /* ---- arguments ---- */
 
 /* The long options for getopt_long and its option string (":" first: gelview words its own
@@ -299,7 +165,7 @@ static void getopt_tables(struct option *longs, char *shorts)
 {
     *shorts++ = ':';
     for (int i = 0; i < N_OPTIONS; i++) {
-        const option_desc *d = &OPTIONS[i];
+        const cli_option *d = &OPTIONS[i];
         longs[i] = (struct option){ d->name, d->arg ? required_argument : no_argument, NULL,
                                     d->short_name ? d->short_name : 256 + i };
         if (d->short_name) {
@@ -313,7 +179,7 @@ static void getopt_tables(struct option *longs, char *shorts)
 }
 
 /* The option getopt_long returned as c, or NULL. */
-static const option_desc *option_of(int c)
+static const cli_option *option_of(int c)
 {
     for (int i = 0; i < N_OPTIONS; i++)
         if (c == (OPTIONS[i].short_name ? OPTIONS[i].short_name : 256 + i))
@@ -324,7 +190,7 @@ static const option_desc *option_of(int c)
 /* getopt_long's '?' (arg: the argument it stopped at) as a usage error. */
 static io_status bad_option(const char *arg, int optopt_value, io_error *e)
 {
-    const option_desc *d = optopt_value ? option_of(optopt_value) : NULL;
+    const cli_option *d = optopt_value ? option_of(optopt_value) : NULL;
     if (d)  /* a known option: a flag given a value */
         return usage_error(e, "--%s takes no value", d->name);
     if (optopt_value)
@@ -337,11 +203,17 @@ static io_status bad_option(const char *arg, int optopt_value, io_error *e)
     return usage_error(e, "unknown option '%s'", arg);
 }
 
-static void set_option(const option_desc *d, const char *value, options *o)
+static void set_option(const cli_option *d, const char *value, options *o)
 {
     *(const char **)((char *)o + d->field) = d->arg ? value : d->name;
     if (d->field == offsetof(options, set))
         o->sets[o->n_sets++] = value;
+}
+
+/* Whether an option that prints something and exits was given. */
+static int is_query(const options *o)
+{
+    return o->help || o->help_keys || o->man || o->list_presets || o->version;
 }
 
 static io_status parse_args(int argc, char **argv, options *o, io_error *e)
@@ -353,20 +225,23 @@ static io_status parse_args(int argc, char **argv, options *o, io_error *e)
     for (int c; (c = getopt_long(argc, argv, shorts, longs, NULL)) != -1;) {
         if (c == '?')
             return bad_option(argv[optind - 1], optopt, e);
-        const option_desc *d = option_of(c == ':' ? optopt : c);
+        const cli_option *d = option_of(c == ':' ? optopt : c);
         if (c == ':')
             return usage_error(e, "--%s needs a value", d->name);
         set_option(d, optarg, o);
     }
     for (int i = optind; i < argc; i++) {
+        if (o->replay)
+            return usage_error(e, "--replay %s takes the place of a preset ('%s')", o->replay,
+                               argv[i]);
         if (o->preset)
             return usage_error(e, "more than one preset given ('%s' and '%s')", o->preset,
                                argv[i]);
         o->preset = argv[i];
     }
-    if (o->help || o->version)
+    if (is_query(o))
         return IO_OK;
-    if (!o->preset)
+    if (!o->preset && !o->replay)
         return usage_error(e, "no preset given");
     return IO_OK;
 }
@@ -396,7 +271,7 @@ static io_status load_preset(const options *o, preset *p, preset_error *err)
 {
     io_status st = preset_init(p, err);
     if (st == IO_OK)
-        st = preset_load(p, o->preset, err);
+        st = o->replay ? provenance_load(p, o->replay, err) : preset_load(p, o->preset, err);
     for (int i = 0; st == IO_OK && i < o->n_sets; i++)
         st = preset_apply_override(p, o->sets[i], err);
     if (st == IO_OK && o->until) {
@@ -417,14 +292,17 @@ typedef struct {
     const options *o;
     gel_sim *s;
     FILE *csv;
-    FILE *report;         /* where the progress and the summary go (NULL: nowhere) */
+    FILE *report;         /* where the summary goes: stderr (NULL: --quiet) */
+    progress progress;    /* the progress line on stderr (progress.h) */
     render_job *render;   /* --frames / --movie (NULL: none) */
     const gv_render_api *rapi; /* the loaded renderer module, when rendering */
     run_hooks *hooks;     /* --vtk, --checkpoint, --resume */
     gel_derived *derived; /* the derived quantities, tracked unless resumed */
+    char *record;         /* the provenance record of every output (provenance.h) */
+    char *sets_line;      /* the --set values on one line, for the PNG text */
     double last_h;
     long rows;
-    double wall0, last_progress;
+    double wall0;
 } job;
 
 static double wall_seconds(void)
@@ -459,19 +337,24 @@ static io_status write_row(job *j, io_error *e)
     return st == IO_OK ? IO_OK : adopt(e, st, &werr);
 }
 
-/* A one-line progress display, redrawn at most twice a second on a terminal. */
-static void show_progress(job *j, double t, double t_end, int last)
+/* Where the run is, for the progress line. */
+static progress_state progress_now(const job *j)
 {
-    if (!j->report || !isatty(fileno(j->report)))
-        return;
-    double now = wall_seconds();
-    if (!last && now - j->last_progress < 0.5)
-        return;
-    j->last_progress = now;
-    fprintf(j->report, "\rt = %-10.4g of %g  h = %.6f  steps = %ld%s", t, t_end,
-            j->last_h, gel_sim_stats(j->s)->steps,
-            last ? "\n" : "");
-    fflush(j->report);
+    return (progress_state){ .t = gel_sim_time(j->s), .steps = gel_sim_stats(j->s)->steps,
+                             .frames = j->render ? j->rapi->job_frames(j->render) : -1 };
+}
+
+static void show_progress(job *j)
+{
+    progress_state now = progress_now(j);
+    progress_update(&j->progress, &now, wall_seconds());
+}
+
+/* The progress line ended, before a message or the summary. */
+static void end_progress(job *j)
+{
+    progress_state now = progress_now(j);
+    progress_end(&j->progress, &now, wall_seconds());
 }
 
 static void print_summary(const job *j)
@@ -488,7 +371,11 @@ static void print_summary(const job *j)
     char text[1024];
     gel_derived_result(j->derived, &r);
     summary_text(&r, text, sizeof text);
-    fputs(text, j->report);
+    for (const char *line = text; *line;) { /* every line on stderr starts with gelview: */
+        size_t n = strcspn(line, "\n");
+        fprintf(j->report, "gelview: %.*s\n", (int)n, line + strspn(line, " "));
+        line += n + (line[n] == '\n');
+    }
 }
 
 /* The derived quantities from t = 0 (a resumed run has not seen its start). */
@@ -534,7 +421,7 @@ static io_status hooks_row(job *j, long k, io_error *e)
     io_status st = run_hooks_row(j->hooks, j->s, k, j->csv, &herr);
     if (st == IO_OK)
         return IO_OK;
-    show_progress(j, gel_sim_time(j->s), gel_sim_config(j->s)->run.t_end, 1);
+    end_progress(j);
     return adopt(e, st, &herr);
 }
 
@@ -554,21 +441,21 @@ static io_status run_loop(job *j, io_error *e)
         gel_error gerr;
         gel_status ast = advance(j, t, &gerr);
         if (ast == GEL_EINTR) { /* a signal during a long row: checkpoint where it stopped */
-            show_progress(j, gel_sim_time(j->s), r->t_end, 1);
+            end_progress(j);
             io_error herr;
             return adopt(e, run_hooks_interrupted(j->hooks, j->s, k - 1, j->csv, &herr), &herr);
         }
         if (ast != GEL_OK) {
-            show_progress(j, gel_sim_time(j->s), r->t_end, 1);
+            end_progress(j);
             double when = isnan(gerr.t) ? gel_sim_time(j->s) : gerr.t;
             return io_fail(e, IO_EFAIL, "gelview: run failed at t = %.9g: %s", when,
                            gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
         }
         if ((st = write_row(j, e)) || (st = hooks_row(j, k, e)))
             return st;
-        show_progress(j, t, r->t_end, 0);
+        show_progress(j);
     }
-    show_progress(j, gel_sim_time(j->s), r->t_end, 1);
+    end_progress(j);
     print_summary(j);
     return write_summary(j, e);
 }
@@ -599,12 +486,24 @@ static io_status close_csv(const options *o, FILE *f, io_error *e)
     return io_fail(e, IO_EFAIL, "gelview: cannot write %s: %s", o->csv, strerror(errno));
 }
 
+/* --fps as a number of frames per second (0 if not given); 0 if it is not one. */
+static int parse_fps(const options *o, double *fps)
+{
+    char *end;
+    *fps = o->fps ? strtod(o->fps, &end) : 0;
+    return !o->fps || (end != o->fps && *end == '\0' && *fps > 0 && *fps <= 1000);
+}
+
 /* --frames / --movie: the renderer, the frame directory and ffmpeg, before any CSV. */
 static io_status open_render(const options *o, job *j, io_error *e)
 {
     gel_error gerr;
+    double fps;
+    parse_fps(o, &fps);  /* checked before the run (check_paths) */
     render_job_opts ro = { .frames_dir = o->frames, .movie = o->movie, .preset = o->preset,
-                           .version = GELVIEW_VERSION };
+                           .version = GELVIEW_VERSION, .settings = j->sets_line,
+                           .provenance = j->record, .fps = fps,
+                           .keep_partial = o->keep_partial != NULL };
     if (!o->frames && !o->movie)
         return IO_OK;
     if (!(j->rapi = render_load(&gerr)))  /* an installation problem, not bad input */
@@ -624,7 +523,7 @@ static io_status close_render(job *j, io_error *e)
     if (j->rapi->job_close(&j->render, &gerr) != GEL_OK)
         return io_fail(e, IO_EFAIL, "gelview: %s", gerr.msg);
     if (j->report)
-        fprintf(j->report, "  %ld frames%s%s%s%s\n", frames, j->o->frames ? " in " : "",
+        fprintf(j->report, "gelview: %ld frames%s%s%s%s\n", frames, j->o->frames ? " in " : "",
                 j->o->frames ? j->o->frames : "", j->o->movie ? ", movie " : "",
                 j->o->movie ? j->o->movie : "");
     return IO_OK;
@@ -632,16 +531,32 @@ static io_status close_render(job *j, io_error *e)
 
 /* ---- before the run: every path and the output volume ---- */
 
-/* Every file the run reads or writes, before anything is created (out_paths.h), and ffmpeg
- * with its encoder for --movie. */
+/* Every file the run reads or writes (the CSV's provenance record too), before anything is
+ * created (out_paths.h), and ffmpeg with its encoder for --movie. */
 static io_status check_paths(const options *o, io_error *e)
 {
     const char *ck = o->checkpoint ? o->checkpoint : o->resume;
+    const char *csv = o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL;
+    double fps;
+    if ((o->fps || o->keep_partial) && !o->movie)
+        return usage_error(e, "--fps and --keep-partial need --movie");
+    if (!parse_fps(o, &fps))
+        return usage_error(e, "--fps %s: want frames per second, e.g. 30 (at most 1000)", o->fps);
+    if (o->profiles && strcmp(o->profiles, "-") == 0)
+        return usage_error(e, "--profiles -: want a file name (standard output is --csv's)");
+    char *sidecar = csv ? provenance_path(csv) : NULL;
+    char *prof_sidecar = o->profiles ? provenance_path(o->profiles) : NULL;
+    if ((csv && !sidecar) || (o->profiles && !prof_sidecar)) {
+        free(sidecar);
+        return io_fail(e, IO_EFAIL, "gelview: out of memory");
+    }
     const out_path paths[] = {
         { "preset", o->preset, OUT_INPUT, 0 },
         { "--resume", o->resume, OUT_INPUT, 1 },
-        { "--csv", o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL, OUT_FILE, 0 },
+        { "--csv", csv, OUT_FILE, 0 },
+        { "--csv", sidecar, OUT_REPLACED, 0 },
         { "--profiles", o->profiles, OUT_FILE, 0 },
+        { "--profiles", prof_sidecar, OUT_REPLACED, 0 },
         { "--checkpoint", ck, OUT_REPLACED, 1 },
         { "--movie", o->movie, OUT_FILE, 0 },
         { "--summary", o->summary, OUT_FILE, 0 },
@@ -650,9 +565,9 @@ static io_status check_paths(const options *o, io_error *e)
     };
     io_error perr;
     gel_error gerr;
-    if (o->profiles && strcmp(o->profiles, "-") == 0)
-        return usage_error(e, "--profiles -: want a file name (standard output is --csv's)");
     io_status st = out_paths_check(paths, sizeof paths / sizeof paths[0], &perr);
+    free(sidecar);
+    free(prof_sidecar);
     if (st != IO_OK)  /* "--csv PATH: why", like a preset's "FILE:LINE: why" */
         return io_fail(e, st, "%s", perr.msg);
     const gv_render_api *api = o->movie ? render_load(&gerr) : NULL;
@@ -722,6 +637,82 @@ static io_status check_volume(const options *o, const run_hooks_opts *ho, const 
                    "--vtk-every, or raise --max-output", bytes / 1e9, what, limit / 1e9);
 }
 
+/* The provenance record of this run (provenance.h), for every output it writes. */
+static io_status make_record(const options *o, const preset *p, job *j, io_error *e)
+{
+    const char *outs[][2] = { { "csv", o->csv }, { "profiles", o->profiles },
+                              { "frames", o->frames }, { "movie", o->movie },
+                              { "vtk", o->vtk_dir }, { "checkpoint", o->checkpoint } };
+    const char *given[sizeof outs / sizeof outs[0]][2];
+    int n = 0;
+    for (size_t k = 0; k < sizeof outs / sizeof outs[0]; k++)
+        if (outs[k][1]) {
+            given[n][0] = outs[k][0];
+            given[n++][1] = outs[k][1];
+        }
+    prov_info info = { .version = GELVIEW_VERSION, .argc = o->argc, .argv = o->argv,
+                       .preset_file = o->preset, .sets = o->sets, .n_sets = o->n_sets,
+                       .outputs = given, .n_outputs = n };
+    io_error perr;
+    if (!(j->record = provenance_record(&info, p, &perr)) ||
+        !(j->sets_line = provenance_sets(&info)))
+        return io_fail(e, IO_EFAIL, "gelview: out of memory");
+    return IO_OK;
+}
+
+/* The record beside the CSV (not for standard output), before the CSV itself. */
+static io_status write_sidecar(const options *o, const job *j, io_error *e)
+{
+    io_error perr;
+    if (!o->csv || strcmp(o->csv, "-") == 0 || provenance_write(o->csv, j->record, &perr) == 0)
+        return IO_OK;
+    return io_fail(e, IO_EINPUT, "gelview: %s", perr.msg);
+}
+
+/* The record beside --profiles: the run's, with the profile columns of its dimension. */
+static io_status write_profiles_sidecar(const options *o, const preset *p, io_error *e)
+{
+    size_t count;
+    const profile_column *t = profiles_table(&count);
+    prov_column cols[64];
+    int n = 0;
+    for (size_t i = 0; i < count && n < 64; i++)
+        if (t[i].dimension == p->cfg.dimension)
+            cols[n++] = (prov_column){ t[i].name, t[i].unit };
+    const char *outs[][2] = { { "profiles", o->profiles } };
+    prov_info info = { .version = GELVIEW_VERSION, .argc = o->argc, .argv = o->argv,
+                       .preset_file = o->preset, .sets = o->sets, .n_sets = o->n_sets,
+                       .outputs = outs, .n_outputs = 1, .columns = cols, .n_columns = n };
+    io_error perr;
+    char *record = provenance_record(&info, p, &perr);
+    io_status st = record ? provenance_write(o->profiles, record, &perr) : IO_EFAIL;
+    free(record);
+    return st == IO_OK ? IO_OK : io_fail(e, IO_EINPUT, "gelview: %s", perr.msg);
+}
+
+/* VTK, checkpoints, frames, the movie, the CSV and its record, before the first step. */
+static io_status open_outputs(const options *o, run_hooks_opts ho, const preset *p, job *j,
+                              io_error *e)
+{
+    io_error herr;
+    io_status st = make_record(o, p, j, e);
+    ho.provenance = j->record;
+    if (st == IO_OK && (st = run_hooks_open(&ho, p, j->s, &j->hooks, &herr)))
+        adopt(e, st, &herr);
+    else if (st == IO_OK)
+        gel_sim_set_stop_flag(j->s, run_hooks_stop_flag(j->hooks));
+    if (st == IO_OK)
+        st = open_render(o, j, e);
+    if (st == IO_OK)
+        st = write_sidecar(o, j, e);
+    if (st == IO_OK && o->profiles)
+        st = write_profiles_sidecar(o, p, e);
+    j->csv = run_hooks_csv(j->hooks);  /* a resumed run's CSV, opened for appending */
+    if (st == IO_OK && o->csv && !j->csv && !(j->csv = open_csv(o->csv, e)))
+        st = IO_EINPUT;
+    return st;
+}
+
 /* The headless run; the first error is the one reported. */
 static io_status run_job(const options *o, const preset *p, io_error *e)
 {
@@ -738,17 +729,10 @@ static io_status run_job(const options *o, const preset *p, io_error *e)
         gel_sim_free(&j.s);
     if (st != IO_OK)
         return st;
-    io_error herr;
-    if ((st = run_hooks_open(&ho, p, j.s, &j.hooks, &herr)))
-        adopt(e, st, &herr);
-    else
-        gel_sim_set_stop_flag(j.s, run_hooks_stop_flag(j.hooks));
-    if (st == IO_OK)
-        st = open_render(o, &j, e);
-    j.csv = run_hooks_csv(j.hooks);  /* a resumed run's CSV, opened for appending */
-    if (st == IO_OK && o->csv && !j.csv && !(j.csv = open_csv(o->csv, e)))
-        st = IO_EINPUT;
-    j.report = o->quiet ? NULL : j.csv == stdout ? stderr : stdout;
+    st = open_outputs(o, ho, p, &j, e);
+    j.report = o->quiet ? NULL : stderr;
+    progress_start(&j.progress, j.report, j.report && isatty(fileno(j.report)),
+                   gel_sim_time(j.s), gel_sim_config(j.s)->run.t_end, j.wall0);
     if (st == IO_OK)
         st = track(&j, e);
     if (st == IO_OK)
@@ -759,6 +743,8 @@ static io_status run_job(const options *o, const preset *p, io_error *e)
     run_hooks_close(&j.hooks);
     gel_sim_free(&j.s);
     gel_derived_free(&j.derived);
+    free(j.record);
+    free(j.sets_line);
     if (st == IO_OK && (cst || rst)) {
         *e = later[cst ? 0 : 1];
         st = cst ? cst : rst;
@@ -800,16 +786,43 @@ static io_status needs_headless(const options *o, io_error *e)
                    "[--csv FILE]", o->preset);
 }
 
-/* The preset, then the panel or the headless run. */
-static io_status run(const options *o, preset *p, io_error *e)
+/* The preset (a file, or a shipped preset's name), then the panel or the headless run. */
+static io_status run(const options *given, preset *p, io_error *e)
 {
     io_error perr;
-    io_status st = needs_headless(o, e);
-    if (st == IO_OK && (st = load_preset(o, p, &perr)))
-        adopt(e, st, &perr);
+    char path[PATH_MAX];
+    options o = *given;
+    io_status st = needs_headless(&o, e);
     if (st != IO_OK)
         return st;
-    return o->headless ? run_job(o, p, e) : run_panel(o, p, e);
+    if (o.replay)
+        o.preset = o.replay;  /* the record is the input */
+    else if ((st = shipped_preset_path(given->preset, path, &perr)) == IO_OK)
+        o.preset = path;
+    if (st == IO_OK)
+        st = load_preset(&o, p, &perr);
+    if (st != IO_OK)
+        return adopt(e, st, &perr);
+    return o.headless ? run_job(&o, p, e) : run_panel(&o, p, e);
+}
+
+/* --help, --help-keys, --man, --list-presets and --version; IO_OK for none of them. */
+static io_status query(const options *o, io_error *e)
+{
+    const cli_doc doc = { .options = OPTIONS, .n_options = N_OPTIONS, .version = GELVIEW_VERSION,
+                          .data_dir = GELVIEW_DATA_DIR, .module_dir = GELVIEW_MODULE_DIR,
+                          .doc_dir = GELVIEW_DOC_DIR };
+    if (o->help)
+        cli_print_help(stdout, &doc);
+    else if (o->help_keys)
+        cli_print_keys(stdout);
+    else if (o->man)
+        cli_print_man(stdout, &doc);
+    else if (o->list_presets)
+        return shipped_presets_list(stdout, e);
+    else if (o->version)
+        printf("gelview %s\n", GELVIEW_VERSION);
+    return IO_OK;
 }
 
 /* Whether msg starts with "gelview: " or a preset file's "FILE:LINE: "; every other message
@@ -826,17 +839,14 @@ int main(int argc, char **argv)
 {
     if (argc > 1 && strcmp(argv[1], "sweep") == 0)
         return sweep_main(argc - 1, argv + 1);
-    options o = { .sets = calloc((size_t)argc, sizeof(const char *)) };
+    options o = { .sets = calloc((size_t)argc, sizeof(const char *)), .argc = argc,
+                  .argv = argv };
     preset *p = malloc(sizeof *p);
     io_error e = { "" };
     io_status st = (!o.sets || !p) ? io_fail(&e, IO_EFAIL, "gelview: out of memory")
                                    : parse_args(argc, argv, &o, &e);
-    if (st == IO_OK && o.help)
-        print_help(stdout);
-    else if (st == IO_OK && o.version)
-        printf("gelview %s\n", GELVIEW_VERSION);
-    else if (st == IO_OK)
-        st = run(&o, p, &e);
+    if (st == IO_OK)
+        st = is_query(&o) ? query(&o, &e) : run(&o, p, &e);
     if (st != IO_OK)
         fprintf(stderr, "%s%s\n", has_prefix(e.msg) ? "" : "gelview: ", e.msg);
     free(p);

@@ -2,7 +2,7 @@
 # The gelview command line, end to end. Usage: cli.sh GELVIEW PRESETS_DIR
 # Each check prints FAIL with what it saw; the script exits 1 if any check failed.
 set -u
-gelview=$1 presets=$2
+gelview=$(realpath "$1") presets=$(realpath "$2")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$(cd "$(dirname "$0")" && pwd)/checks.sh"
@@ -86,17 +86,48 @@ check "-V: exit 0 and a version" eval '[ "$status" -eq 0 ] && grep -Eq "^gelview
 run --help
 check "--help: exit 0" status_is 0
 for word in --headless --csv --set --until --quiet --version --frames --movie --vtk --checkpoint \
-    model.gamma run.output_dt event.time; do
+    --help-keys --man --list-presets bound_cu c_interface; do
     check "--help mentions $word" has "$word" "$work/out"
 done
+check "--help: within 80 columns" awk 'length > 80 { print "  " length ": " $0; bad = 1 } END { exit bad }' "$work/out"
 check "--help: the usage names --frames, --movie, --vtk, --checkpoint" eval \
     'sed -n "/^Usage/,/^\$/p" "$work/out" | grep -q -- "--frames" &&
      sed -n "/^Usage/,/^\$/p" "$work/out" | grep -q -- "--movie" &&
      sed -n "/^Usage/,/^\$/p" "$work/out" | grep -q -- "--vtk" &&
      sed -n "/^Usage/,/^\$/p" "$work/out" | grep -q -- "--checkpoint"'
-check "--help lists units and ranges" grep -Eq '^model\.xi_a +D +\(0, 1e\+06\]' "$work/out"
+run --help-keys
+check "--help-keys: exit 0" status_is 0
+for word in model.gamma run.output_dt event.time; do
+    check "--help-keys mentions $word" has "$word" "$work/out"
+done
+check "--help-keys lists units and ranges" grep -Eq '^model\.xi_a +D +\(0, 1e\+06\]' "$work/out"
+
+# ---- the manual page: every option, preset key, CSV column and panel key, valid roff ----
+run --man
+man_page=$work/out
+check "--man: exit 0 and a .TH header" eval '[ "$status" -eq 0 ] && head -1 "$man_page" | grep -q "^\.TH GELVIEW 1"'
+check "--man: every option" eval '"$gelview" --help | grep -Eo -- "--[a-z-]+" | sort -u | sed "s/-/\\\\-/g" |
+    while read -r o; do grep -qF -- "$o" "$man_page" || { echo "  missing $o"; exit 1; }; done'
+check "--man: the preset keys, CSV columns and panel keys" eval 'grep -q "^\.B model\.xi_a\$" "$man_page" &&
+    grep -q "^\.B c_interface\$" "$man_page" && grep -q "^\.B space\$" "$man_page"'
+if command -v groff >/dev/null; then
+    check "--man: groff reads it without a warning" eval '[ -z "$(groff -man -ww -z -Tutf8 "$man_page" 2>&1)" ]'
+fi
 run --version
 check "--version: exit 0 and a version" eval '[ "$status" -eq 0 ] && grep -Eq "^gelview [0-9]" "$work/out"'
+
+# ---- shipped presets by name (here the source tree's, this being the uninstalled build) ----
+run --list-presets
+check "--list-presets: names with descriptions" eval '[ "$status" -eq 0 ] && grep -q "^strong_acid_1d  *strong acid, 1D" "$work/out"'
+cd "$work" || exit 1
+run --headless strong_acid_1d --until 0.02 --quiet --csv "$work/byname.csv"
+check "a preset by name from another directory" eval '[ -f "$work/byname.csv" ] && [ "$(lines "$work/byname.csv")" -eq 4 ]'
+printf '[run]\nt_end = 0.01\n' >"$work/strong_acid_1d"
+run --headless strong_acid_1d --quiet --csv "$work/local.csv"
+check "a file in the working directory wins over the shipped preset" eval '[ "$(lines "$work/local.csv")" -eq 3 ]'
+run --headless no_such_preset
+check "an unknown name: exit 2, one line" eval 'status_is 2 && one_line_matching "^no_such_preset:0: .*--list-presets"'
+cd - >/dev/null || exit 1
 
 # ---- without --headless and without a terminal: a hint, exit 2, nothing written ----
 run "$presets/strong_acid_1d" --csv "$work/tty.csv"
@@ -115,16 +146,41 @@ check "run: rows every 0.01 without drift" awk -F, 'NR > 1 { k = NR - 2; d = $1 
     if (d > 1e-12 || d < -1e-12) { print "  row " NR ": t = " $1; bad = 1 } } END { exit bad }' "$csv"
 check "run: 13 columns in every row" awk -F, 'NF != 13 { bad = 1 } END { exit bad }' "$csv"
 check "run: h(0) = 1 - gamma phi*/2" awk -F, 'NR == 2 { d = $2 - 0.9057; exit !(d < 1e-3 && d > -1e-3) }' "$csv"
-check "run: summary with peak h on stdout" has "peak h" "$work/out"
+check "run: summary with peak h on stderr, nothing on stdout" eval 'has "peak h" "$work/err" && [ ! -s "$work/out" ]'
+check "run: every line on stderr starts with gelview:" eval '! grep -v "^gelview: " "$work/err"'
 
 run --headless "$presets/strong_acid_1d" --until 0.105 --quiet --csv "$work/b.csv"
 check "odd end time: exit 0" status_is 0
 check "odd end time: last row at t = 0.105" eval '[ "$(tail -1 "$work/b.csv" | cut -d, -f1)" = 0.105 ]'
 check "odd end time: 12 rows" eval '[ "$(lines "$work/b.csv")" -eq 13 ]'
-check "--quiet: nothing on stdout" eval '[ ! -s "$work/out" ]'
+check "--quiet: nothing on stdout or stderr" eval '[ ! -s "$work/out" ] && [ ! -s "$work/err" ]'
 
 run --headless "$presets/strong_acid_1d" --until 0.02 --quiet --csv -
 check "--csv -: header and 3 rows on stdout" eval '[ "$status" -eq 0 ] && [ "$(lines "$work/out")" -eq 4 ] && head -1 "$work/out" | grep -q "^t,h,"'
+
+# ---- provenance: the record beside the CSV, and --replay from it ----
+run --headless "$presets/strong_acid_1d" --until 0.05 --set model.xi_a=500 --quiet --csv "$work/p.csv"
+meta=$work/p.csv.meta.json
+check "provenance: a record beside the CSV" [ -f "$meta" ]
+for field in '"format": "gelview provenance 1"' '"gelview_version": "' '"date": "' '"model.xi_a=500"' \
+    '"solver.rtol": ' '"name": "bound_cu"' '"unit": "volume fraction x H"' 'xi_a = 500 ' 't_end = 0.05 '; do
+    check "provenance: the record has $field" grep -qF -- "$field" "$meta"
+done
+run --headless --replay "$meta" --quiet --csv "$work/replay.csv"
+check "--replay: exit 0 and the same CSV byte for byte" eval 'status_is 0 && cmp "$work/p.csv" "$work/replay.csv"'
+run --headless --replay "$meta" --quiet --csv "$work/p.csv"
+check "--replay over its own record's CSV: refused" eval 'status_is 2 && one_line_matching "^gelview: --csv .*p\.csv\.meta\.json"'
+printf '{"format": "something else"}\n' >"$work/other.json"
+run --headless --replay "$work/other.json" --csv "$work/other.csv"
+check "--replay of another JSON: exit 2, one line, no CSV" eval 'status_is 2 &&
+    one_line_matching "^$work/other.json:0: not a gelview record" && [ ! -e "$work/other.csv" ]'
+run --headless --replay "$meta" "$presets/strong_acid_1d"
+check "--replay and a preset: exit 2" status_is 2
+run --headless "$presets/strong_acid_1d" --until 0.05 --quiet --profiles "$work/p.prof"
+check "provenance: a record beside --profiles, with the profile columns and units" eval \
+    'grep -q "\"name\": \"beta\"" "$work/p.prof.meta.json" && grep -q "\"unit\": \"pbar\"" "$work/p.prof.meta.json"'
+run --headless "$presets/strong_acid_1d" --until 0.02 --quiet --csv -
+check "--csv -: no record written" eval '[ ! -e "$work/-.meta.json" ] && [ ! -e "./-.meta.json" ]'
 
 # ---- a failing run: exit 1, when and why on stderr, the rows before the failure kept ----
 # The step floor is raised above what the integrator needs; which values make it collapse

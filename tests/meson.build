@@ -18,6 +18,10 @@ test('preset', test_preset, suite : 'io')
 test_outputs = executable('test_outputs', 'test_outputs.c', dependencies : [io_dep])
 test('outputs', test_outputs, args : [meson.project_source_root() / 'README.md'], suite : 'io')
 
+# The progress report on stderr (progress.h), with a made-up clock.
+test_progress = executable('test_progress', 'test_progress.c', dependencies : [io_dep])
+test('progress', test_progress, suite : 'io')
+
 test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
 test('sweep', bash, args : [files('sweep.sh'), gelview, presets_dir], suite : 'cli',
   timeout : 120)
@@ -27,6 +31,11 @@ test('sweep_slurm', bash, args : [files('sweep_slurm.sh'), gelview, presets_dir]
   timeout : 180)
 test('summary', bash, args : [files('summary.sh'), gelview, presets_dir], suite : 'cli',
   timeout : 120)
+
+# meson install into a temporary DESTDIR; the staged copy renders from elsewhere (install.sh).
+test('install', bash, args : [files('install.sh'), meson.project_build_root(), get_option('prefix')], suite : 'cli',
+  timeout : 120, depends : [gelview, render_module],
+  env : ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'render' / 'lsan.supp'])
 
 # Explicit methods beyond their stability limits stop with a reason, rows kept.
 test('stability', bash, args : [files('stability.sh'), gelview, presets_dir], suite : 'cli',

@@ -39,6 +39,16 @@ check "1D profiles: b, beta, u_z, p empty above the gel (line 37 of an output)" 
     '[ "$(sed -n 38p "$work/1d.prof" | cut -d, -f3,4,7,8)" = ",,," ]'
 check "1D CSV: h_max = h, x_h_max = 0" eval \
     '[ "$(field "$work/1d.csv" h_max)" = "$(field "$work/1d.csv" h)" ] && [ "$(field "$work/1d.csv" x_h_max)" = 0 ]'
+check "1D: field data provenance, the run's record" "$python" -c '
+import json, re, struct, sys, zlib
+d = open(sys.argv[1], "rb").read()
+off = int(re.search(rb"Name=\"provenance\"[^>]*offset=\"([0-9]+)\"", d).group(1))
+raw = d[d.index(b"<AppendedData encoding=\"raw\">"):]
+raw = raw[raw.index(b"_") + 1 + off:]
+n = struct.unpack("<4I", raw[:16])[3]
+r = json.loads(zlib.decompress(raw[16:16 + n]).rstrip(b"\0"))
+sys.exit(r["format"] != "gelview provenance 1" or r["outputs"]["vtk"] != sys.argv[2])' \
+    "$work/1d/gel_00002_gel.vts" "$work/1d"
 
 # ---- 2D: the film at t = 0.3, its bump over the centre ----
 run --headless "$presets/strong_acid" --set grid.nx=16 --until 0.3 --set run.output_dt=0.1 --quiet \

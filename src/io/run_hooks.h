@@ -48,6 +48,7 @@ typedef struct {
     const char *csv;               /* --csv: a path, "-" or NULL */
     const char *profiles;          /* --profiles FILE (NULL: none): profiles.h, at every row;
                                       a resumed run cuts it back to the checkpoint's time */
+    const char *provenance;        /* the run's record for the VTK field data (NULL: none) */
 } run_hooks_opts;
 
 typedef struct run_hooks run_hooks;

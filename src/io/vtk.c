@@ -15,6 +15,7 @@ struct vtk_series {
     double *times;
     long *number;    /* file number of each entry: gel_NNNNN.vtm */
     long next;       /* number of the next file */
+    const char *provenance;  /* field data of every file (NULL: none) */
 };
 
 static const char PVD_NAME[] = "gel.pvd";
@@ -78,12 +79,12 @@ static unsigned char *appended_room(appended *ap, size_t more)
     return ap->data + ap->len;
 }
 
-/* count Float32 values, compressed as VTK's vtkZLibDataCompressor reads them: a UInt32
- * header (blocks = 1, block size, last block size, compressed size), then the zlib stream.
+/* raw bytes, compressed as VTK's vtkZLibDataCompressor reads them: a UInt32 header
+ * (blocks = 1, block size, last block size, compressed size), then the zlib stream.
  * Returns the array's offset in the appended data. */
-static size_t appended_add(appended *ap, const float *v, size_t count)
+static size_t appended_add(appended *ap, const void *v, size_t raw)
 {
-    size_t offset = ap->len, raw = count * sizeof(float);
+    size_t offset = ap->len;
     uLong bound = compressBound((uLong)raw);
     unsigned char *d = appended_room(ap, 4 * sizeof(uint32_t) + bound);
     uLongf packed = bound;
@@ -103,24 +104,36 @@ static size_t appended_add(appended *ap, const float *v, size_t count)
 static void data_array(FILE *f, appended *ap, const char *name, int ncomp, const float *v,
                        size_t count)
 {
-    size_t offset = appended_add(ap, v, count * (size_t)ncomp);
+    size_t offset = appended_add(ap, v, count * (size_t)ncomp * sizeof(float));
     fprintf(f, "        <DataArray type=\"Float32\" Name=\"%s\"", name);
     if (ncomp > 1)
         fprintf(f, " NumberOfComponents=\"%d\"", ncomp);
     fprintf(f, " format=\"appended\" offset=\"%zu\"/>\n", offset);
 }
 
-static void file_start(FILE *f, const char *type, const char *extent, double t)
+/* The field data: the time, and the run's record (provenance.h) as a String array (VTK's
+ * strings end with a NUL). */
+static void field_data(FILE *f, appended *ap, double t, const char *provenance)
+{
+    fprintf(f, "    <FieldData>\n"
+               "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+               "format=\"ascii\">%.17g</DataArray>\n", t);
+    if (provenance)
+        fprintf(f, "      <DataArray type=\"String\" Name=\"provenance\" NumberOfTuples=\"1\" "
+                   "format=\"appended\" offset=\"%zu\"/>\n",
+                appended_add(ap, provenance, strlen(provenance) + 1));
+    fprintf(f, "    </FieldData>\n");
+}
+
+static void file_start(FILE *f, appended *ap, const char *type, const char *extent, double t,
+                       const char *provenance)
 {
     fprintf(f, "<?xml version=\"1.0\"?>\n"
                "<VTKFile type=\"%s\" version=\"0.1\" byte_order=\"%s\" "
                "compressor=\"vtkZLibDataCompressor\">\n", type,
             little_endian() ? "LittleEndian" : "BigEndian");
     fprintf(f, "  <%s WholeExtent=\"%s\">\n", type, extent);
-    fprintf(f, "    <FieldData>\n"
-               "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
-               "format=\"ascii\">%.17g</DataArray>\n"
-               "    </FieldData>\n", t);
+    field_data(f, ap, t, provenance);
     fprintf(f, "    <Piece Extent=\"%s\">\n", extent);
 }
 
@@ -312,12 +325,13 @@ static void write_point_data(FILE *f, appended *ap, const gel_fields *fl, const 
 }
 
 /* The gel as a StructuredGrid in deformed coordinates; the supernatant as a RectilinearGrid. */
-static void write_piece(FILE *f, appended *ap, const gel_fields *fl, const piece *pc, int gel)
+static void write_piece(FILE *f, appended *ap, const gel_fields *fl, const piece *pc, int gel,
+                        const char *provenance)
 {
     const char *type = gel ? "StructuredGrid" : "RectilinearGrid";
     char extent[64];
     snprintf(extent, sizeof extent, "0 %d 0 0 0 %d", pc->nxp - 1, pc->nz - 1);
-    file_start(f, type, extent, fl->t);
+    file_start(f, ap, type, extent, fl->t, provenance);
     write_point_data(f, ap, fl, pc, gel);
     if (gel) {
         fprintf(f, "      <Points>\n");
@@ -365,7 +379,7 @@ static io_status out_close(out_file *o, int ok, io_status st, io_error *err)
     return st;
 }
 
-static io_status write_piece_file(const char *dir, const char *name, const gel_fields *fl,
+static io_status write_piece_file(const vtk_series *v, const char *name, const gel_fields *fl,
                                   int gel, io_error *err)
 {
     piece pc;
@@ -374,8 +388,8 @@ static io_status write_piece_file(const char *dir, const char *name, const gel_f
     if (st != IO_OK)
         return st;
     appended ap = { 0 };
-    if ((st = out_open(&o, dir, name, err)) == IO_OK)
-        write_piece(o.f, &ap, fl, &pc, gel);
+    if ((st = out_open(&o, v->dir, name, err)) == IO_OK)
+        write_piece(o.f, &ap, fl, &pc, gel, v->provenance);
     if (st == IO_OK && ap.failed)
         st = io_fail(err, IO_EFAIL, "vtk: out of memory compressing %s", name);
     st = out_close(&o, st == IO_OK, st, err);
@@ -388,13 +402,14 @@ static const char *const PIECE_NAME[2] = { "supernatant", "gel" };
 static const char *const PIECE_EXT[2] = { "vtr", "vts" };
 
 /* Output number n: gel_NNNNN_gel.vts, gel_NNNNN_supernatant.vtr, then gel_NNNNN.vtm. */
-static io_status write_output(const char *dir, long n, const gel_fields *fl, io_error *err)
+static io_status write_output(const vtk_series *v, long n, const gel_fields *fl, io_error *err)
 {
+    const char *dir = v->dir;
     char name[2][64], vtm[32];
     for (int gel = 1; gel >= 0; gel--) {
         snprintf(name[gel], sizeof name[gel], "gel_%05ld_%s.%s", n, PIECE_NAME[gel],
                  PIECE_EXT[gel]);
-        io_status st = write_piece_file(dir, name[gel], fl, gel, err);
+        io_status st = write_piece_file(v, name[gel], fl, gel, err);
         if (st != IO_OK)
             return st;
     }
@@ -512,6 +527,11 @@ io_status vtk_series_open(const char *dir, double keep_until, vtk_series **out, 
     return IO_OK;
 }
 
+void vtk_series_set_provenance(vtk_series *v, const char *text)
+{
+    v->provenance = text;
+}
+
 void vtk_series_free(vtk_series **pv)
 {
     vtk_series *v = *pv;
@@ -526,7 +546,7 @@ void vtk_series_free(vtk_series **pv)
 
 io_status vtk_series_write(vtk_series *v, const gel_fields *f, io_error *err)
 {
-    io_status st = write_output(v->dir, v->next, f, err);
+    io_status st = write_output(v, v->next, f, err);
     if (st == IO_OK)
         st = add_entry(v, f->t, v->next, err);
     if (st == IO_OK)

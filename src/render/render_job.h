@@ -13,6 +13,10 @@ typedef struct {
     const char *movie;        /* NULL: no movie */
     const char *preset;       /* for the PNG metadata */
     const char *version;
+    const char *settings;     /* the --set values on one line, for the PNG metadata */
+    const char *provenance;   /* the run's record (provenance.h), for the PNG metadata */
+    double fps;               /* movie frame rate (0: 20) */
+    int keep_partial;         /* keep a movie whose encoding failed */
 } render_job_opts;
 
 typedef struct render_job render_job;
