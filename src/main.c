@@ -372,8 +372,9 @@ static void print_summary(const job *j)
     gel_derived_result(j->derived, &r);
     summary_text(&r, text, sizeof text);
     for (const char *line = text; *line;) { /* every line on stderr starts with gelview: */
+        line += strspn(line, " ");
         size_t n = strcspn(line, "\n");
-        fprintf(j->report, "gelview: %.*s\n", (int)n, line + strspn(line, " "));
+        fprintf(j->report, "gelview: %.*s\n", (int)n, line);
         line += n + (line[n] == '\n');
     }
 }
@@ -835,8 +836,22 @@ static int has_prefix(const char *msg)
            (digits > 0 && strncmp(colon + 1 + digits, ": ", 2) == 0);
 }
 
+/* libgomp reads its wait policy once, as it loads, and by default its idle threads spin.
+ * With another process on the cores a spinning thread takes the core the solver needs: the
+ * 2D film with its threads ran 4-14 % slower than on one thread beside a busy process, and
+ * within 1 % of it with passive waits, which cost 0-7 % of the threads' gain on an idle
+ * machine (README "Timings of the defaults"). So gelview restarts itself once with
+ * OMP_WAIT_POLICY=passive, unless the user chose a policy; if the restart fails it runs on. */
+static void prefer_passive_waits(char **argv)
+{
+    if (getenv("OMP_WAIT_POLICY") || setenv("OMP_WAIT_POLICY", "passive", 1) != 0)
+        return;
+    execv("/proc/self/exe", argv);
+}
+
 int main(int argc, char **argv)
 {
+    prefer_passive_waits(argv);
     if (argc > 1 && strcmp(argv[1], "sweep") == 0)
         return sweep_main(argc - 1, argv + 1);
     options o = { .sets = calloc((size_t)argc, sizeof(const char *)), .argc = argc,

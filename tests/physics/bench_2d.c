@@ -121,9 +121,11 @@ int main(int argc, char **argv)
     }
     p.cfg.run.t_end = 12.0;
     int cores = (int)sysconf(_SC_NPROCESSORS_ONLN);
-    printf("2D film %s: nx = %d (%d modes), %d+%d cells, rtol %g, to t = 12; auto: up to %d threads\n",
-           argv[1], p.cfg.grid.nx, p.cfg.grid.nx / 2, p.cfg.grid.gel_cells, p.cfg.grid.sup_cells,
-           p.cfg.solver.rtol, cores);
+    const char *policy = getenv("OMP_WAIT_POLICY"); /* gelview sets passive (src/main.c) */
+    printf("2D film %s: nx = %d (%d modes), %d+%d cells, rtol %g, to t = 12; auto: up to %d "
+           "threads, OMP_WAIT_POLICY %s\n", argv[1], p.cfg.grid.nx, p.cfg.grid.nx / 2,
+           p.cfg.grid.gel_cells, p.cfg.grid.sup_cells, p.cfg.solver.rtol, cores,
+           policy ? policy : "unset (libgomp spins)");
     result x = { 0 }, busy;
     paired(&p.cfg, "idle", cores, &x);
     pid_t spinner = start_spinner();
