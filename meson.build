@@ -216,6 +216,7 @@ endif
 gelview = executable('gelview', 'src/main.c', 'src/cli_help.c', 'src/shipped_presets.c',
   'src/render_load.c',
   'src/sweep/sweep_cli.c', 'src/sweep/sweep_local.c', 'src/sweep/sweep_jobs.c',
+  'src/sweep/sweep_meta.c',
   dependencies : [io_dep, tui_dep, paths_dep, fftw_threads_dep, threads_dep,
                   cc.find_library('dl', required : false)],
   include_directories : [inc_render, include_directories('src/sweep')],

@@ -76,6 +76,27 @@ if abs(float(row["swelling"]) - (d["h_peak"] - d["h0"])) > 1e-9:
     raise SystemExit("swelling is not h_peak - h0")
 PY
 
+# ---- the record beside the CSV: version, the sweep file, the preset as applied, the columns
+meta_ok() {  # meta_ok CSV SWEEPFILE: CSV.meta.json is the sweep's record
+    python3 - "$1" "$2" "$("$gelview" --version)" <<'PY'
+import csv, json, sys
+path, sweep, version = sys.argv[1:]
+m = json.load(open(path + ".meta.json"))
+fail = lambda why: sys.exit(f"{path}.meta.json: {why}")
+if "gelview " + m["gelview_version"] != version: fail(f"version {m['gelview_version']}")
+if m["sweep"] != open(sweep).read(): fail("not the sweep file's text")
+if m["command"][:2] != ["gelview", "sweep"]: fail(f"command {m['command']}")
+header = next(csv.reader(open(path)))
+if [c["name"] for c in m["columns"]] != header: fail(f"columns {m['columns']}")
+if not all(c["unit"] for c in m["columns"]): fail("a column without its unit")
+if "\nt_end = 1.5 " not in m["preset"]: fail("the preset text lacks [set]'s run.t_end")
+if [a["key"] for a in m["axes"]] != header[:len(m["axes"])]: fail(f"axes {m['axes']}")
+if "solver.rtol" not in m["solver"] or not m["date"]: fail("no solver settings or date")
+PY
+}
+check "small: its record" meta_ok small.csv small.ini
+check "small: no temporary record left" eval '[ -z "$(ls | grep "meta.json.meta.json")" ]'
+
 # ---- thread counts give the same file
 run --threads 1 --output one.csv small.ini
 check "one thread: exit 0" status_is 0
@@ -93,8 +114,10 @@ check "film on one thread: the same CSV" cmp film.csv film1.csv
 # ---- resume: the rows there are kept, a torn last row is cut, the rest run
 head -n 6 small.csv >resumed.csv
 printf '0.006,1250,ok,0.9' >>resumed.csv
+echo stale >resumed.csv.meta.json
 run --output resumed.csv small.ini
 check "resume: exit 0" status_is 0
+check "resume: the record rewritten" meta_ok resumed.csv small.ini
 check "resume: 4 runs" grep -q "sweep: 4 runs in" err
 check "resume: the same CSV" cmp small.csv resumed.csv
 run --output resumed.csv small.ini
@@ -103,6 +126,7 @@ sweep_file other 'run.t_end = 1.5' -- 'acid.phi_i = 6e-5:6e-3:3 log' 'model.nu =
 run --output small.csv other.ini
 check "another sweep's CSV: exit 2" status_is 2
 check "another sweep's CSV: one line" one_line_matching "^small.csv:1: not the header"
+check "another sweep's CSV: its record kept" meta_ok small.csv small.ini
 
 # ---- a failed point is a row with its reason, the sweep goes on
 sweep_file failing 'run.t_end = 0.002' 'run.output_dt = 0.0005' 'solver.method = 6' -- \
@@ -148,6 +172,7 @@ if command -v parallel >/dev/null; then
     run --collect --output jobs.csv small.ini
     check "collect: exit 0" status_is 0
     check "collect: the in-process sweep's CSV" cmp small.csv jobs.csv
+    check "collect: the record" meta_ok jobs.csv small.ini
     rm jobs.csv jobs.csv.parts/point_0000004.csv
     run --collect --output jobs.csv small.ini
     check "collect with a point missing: exit 1" status_is 1

@@ -84,9 +84,21 @@ io_status sweep_run_point(const sweep_plan *pl, const double *v,
 
 /* ---- rows ---- */
 
-static const char *const QUANTITIES =
-    "status,h0,h_peak,t_peak,swelling,t_release_50,t_release_90,t_release_99,h_end,dw,"
-    "swelling_2,t_peak_2,steps,rejected,reason";
+/* The columns after the axes, in CSV order: H the gel thickness, tau the time unit
+ * (docs/model.md); dw in units of H pbar L^2. */
+static const sweep_column QUANTITIES[] = {
+    { "status", "ok or failed" }, { "h0", "H" }, { "h_peak", "H" }, { "t_peak", "tau" },
+    { "swelling", "H" }, { "t_release_50", "tau" }, { "t_release_90", "tau" },
+    { "t_release_99", "tau" }, { "h_end", "H" }, { "dw", "H pbar L^2" },
+    { "swelling_2", "H" }, { "t_peak_2", "tau" }, { "steps", "1" }, { "rejected", "1" },
+    { "reason", "text" }
+};
+
+const sweep_column *sweep_quantities(size_t *count)
+{
+    *count = sizeof QUANTITIES / sizeof QUANTITIES[0];
+    return QUANTITIES;
+}
 
 typedef struct {
     char *s;
@@ -118,7 +130,9 @@ void sweep_row_header(const sweep_plan *pl, char *buf, size_t size)
     text t = { buf, size, 0 };
     for (int k = 0; k < pl->n_axes; k++)
         put(&t, "%s,", pl->axis[k].d->key);
-    put(&t, "%s\n", QUANTITIES);
+    for (size_t i = 0; i < sizeof QUANTITIES / sizeof QUANTITIES[0]; i++)
+        put(&t, "%s%s", i ? "," : "", QUANTITIES[i].name);
+    put(&t, "\n");
 }
 
 static void put_reason(text *t, const char *reason)

@@ -32,6 +32,13 @@ typedef struct {
 io_status sweep_run_point(const sweep_plan *pl, const double *v,
                           const volatile sig_atomic_t *stop, sweep_outcome *o);
 
+typedef struct {
+    const char *name, *unit;
+} sweep_column;
+
+/* The columns after the axes (status ... reason) with their units, in CSV order. */
+const sweep_column *sweep_quantities(size_t *count);
+
 /* The header line and one row, each ending in a newline. */
 void sweep_row_header(const sweep_plan *pl, char *buf, size_t size);
 void sweep_row_format(const sweep_plan *pl, const double *v, const sweep_outcome *o,

@@ -187,7 +187,7 @@ static io_status dispatch(const sweep_opts *o, const sweep_plan *pl, io_error *e
 
 int sweep_main(int argc, char **argv)
 {
-    sweep_opts o = { .mode = MODE_RUN };
+    sweep_opts o = { .mode = MODE_RUN, .argc = argc, .argv = argv };
     int st = parse_args(argc, argv, &o);
     if (st == 1)
         print_help(stdout);

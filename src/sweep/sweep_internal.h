@@ -12,6 +12,8 @@ typedef enum { MODE_RUN, MODE_JOBS, MODE_SBATCH, MODE_COLLECT, MODE_POINT } swee
 
 typedef struct {
     sweep_mode mode;
+    int argc;                  /* the command line after "gelview", for the record */
+    char **argv;
     const char *file;          /* the sweep file */
     const char *result;        /* --point: its result file */
     const char *sets[SWEEP_MAX_AXES];  /* --point: KEY=VALUE of every axis */
@@ -30,6 +32,11 @@ io_status sweep_local(const sweep_opts *o, const sweep_plan *pl, io_error *err);
 io_status sweep_jobs(const sweep_opts *o, const sweep_plan *pl, io_error *err);
 io_status sweep_point_job(const sweep_opts *o, const sweep_plan *pl, io_error *err);
 io_status sweep_collect(const sweep_opts *o, const sweep_plan *pl, io_error *err);
+
+/* The sweep's record (provenance.h) beside its CSV, CSV.meta.json: the version, date,
+ * command line, the sweep file's text, the base preset as applied ([set] included), the
+ * axes, the solver settings and the columns with their units. */
+io_status sweep_write_meta(const sweep_opts *o, const sweep_plan *pl, io_error *err);
 
 /* SIGINT/SIGTERM set the flag (a second one exits at once: rows on disk are whole). */
 const volatile sig_atomic_t *sweep_signals_install(void);

@@ -200,6 +200,8 @@ io_status sweep_collect(const sweep_opts *o, const sweep_plan *pl, io_error *err
     sweep_rows rs;
     io_status st = known_rows(o, pl, &rs, err);
     if (st == IO_OK)
+        st = sweep_write_meta(o, pl, err);
+    if (st == IO_OK)
         st = sweep_rows_write(&rs, pl, o->csv, err);
     if (st == IO_OK && rs.n_done < rs.n)
         st = io_fail(err, IO_EFAIL, "gelview: sweep: %s has %ld of %ld points: %ld have no "

@@ -204,6 +204,8 @@ io_status sweep_local(const sweep_opts *o, const sweep_plan *pl, io_error *err)
 {
     engine e = { .o = o, .pl = pl, .fd = -1 };
     io_status st = find_todo(&e, err);
+    if (st == IO_OK)  /* after find_todo: another sweep's CSV keeps its record */
+        st = sweep_write_meta(o, pl, err);
     if (st == IO_OK)
         st = open_csv(&e, err);
     if (st == IO_OK) {
