@@ -77,9 +77,9 @@ tmux = find_program('tmux', required : false)
 if tmux.found()
   tui_cases = {
     'strong_acid_1d' : ['advance', 'pause', 'nudge', 'invalid', 'restart', 'write', 'resize',
-                        'ctrl_c', 'p', 'failed', 'fail_start', 'sigterm'],
+                        'ctrl_c', 'p', 'failed', 'fail_start', 'sigterm', 'mouse_params'],
     'weak_acid_1d' : ['advance', 'pause', 'nudge'],
-    'strong_acid' : ['advance', 'pause', 'live', 'restart', 'p'],
+    'strong_acid' : ['advance', 'pause', 'live', 'restart', 'p', 'mouse_params'],
   }
   # The film, the profiles and the comparison of runs read the screen with python3
   # (tui_screen.py decodes the braille of the h(x) plot).

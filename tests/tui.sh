@@ -3,9 +3,9 @@
 # start gelview, send keys, read the screen with capture-pane, check what it shows.
 # Usage: tui.sh GELVIEW PRESETS_DIR PRESET CASE [PYTHON3]
 # Cases: advance, pause, nudge, live, invalid, restart, write, resize, quit, ctrl_c, p,
-# failed, fail_start, sigterm; the film and the comparison of runs: film_bump, film_fronts
-# (need PYTHON3 for tui_screen.py), cursor, mouse, fit80, small, colours, profiles, event,
-# compare, csv.
+# failed, fail_start, sigterm, mouse_params; the film and the comparison of runs: film_bump,
+# film_fronts (need PYTHON3 for tui_screen.py), cursor, mouse, fit80, small, colours, profiles,
+# event, compare, csv.
 # Each run has its own tmux server and directory (tests run in parallel) and removes both.
 # Every wait polls the screen and is bounded; the run fails with the screen it last saw.
 set -u
@@ -398,6 +398,42 @@ check_mouse() {
     quit_clean
 }
 
+# x10 BUTTON X Y: an X10 mouse report of BUTTON (0 press, 3 release, 64 wheel up, 65 wheel
+# down) at the screen's 0-based column X and row Y, each byte 32 + value (+1 for X and Y).
+x10() {
+    local b; b=$(printf '\\%o\\%o\\%o' $((32 + $1)) $((33 + $2)) $((33 + $3)))
+    keys -l "$(printf "\e[M$b")"
+}
+# The 0-based screen row of the parameter NAME.
+param_row() { screen | grep -nE "^│..$1 " | head -1 | cut -d: -f1 | awk '{ print $1 - 1 }'; }
+
+# A click on the row of nu selects it (the ▸ moves there); the wheel over the parameters
+# nudges it like + (up) and - (down), back to the value it had.
+check_mouse_params() {
+    start
+    keys Space
+    expect 'paused'
+    screen | grep -q '▸ nu ' && fail "nu is selected before the click"
+    local row before up down; row=$(param_row nu)
+    [ -n "$row" ] || fail "no row of nu"
+    x10 0 4 "$row"
+    x10 3 4 "$row"
+    expect '▸ nu '
+    before=$(param_value nu)
+    x10 64 4 "$row"
+    expect 'model.nu = [0-9.]+ '
+    up=$(param_value nu)
+    [ -n "$up" ] && [ "$up" != "$before" ] || fail "nu shows $up after the wheel, was $before"
+    awk -v u="$up" -v b="$before" 'BEGIN { r = u / b; exit !(r > 1.09 && r < 1.11) }' ||
+        fail "wheel up took nu from $before to $up, not x 1.1"
+    x10 65 4 $((row + 1))  # anywhere in the box: the selected parameter, not the row's
+    wait_for "^│..nu +$before " 5 || fail "wheel down did not bring nu back to $before"
+    down=$(param_value nu)
+    echo "click on row $row selects nu; wheel: $before -> $up -> $down"
+    screen | grep -q '▸ nu ' || fail "the wheel moved the selection"
+    quit_clean
+}
+
 # The 2D panel at 80x24: the film, the parameters and both plots, nothing wider than 80.
 check_fit80() {
     start
@@ -552,7 +588,7 @@ check_csv() {
 
 case $case in
 advance | pause | nudge | live | invalid | restart | write | resize | quit | ctrl_c | p | failed | \
-    fail_start | sigterm | film_bump | film_fronts | cursor | mouse | fit80 | small | colours | \
+    fail_start | sigterm | film_bump | film_fronts | cursor | mouse | mouse_params | fit80 | small | colours | \
     profiles | event | compare | csv)
     "check_$case" ;;
 *) echo "unknown case $case"; exit 2 ;;

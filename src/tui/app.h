@@ -32,6 +32,8 @@ typedef struct {
     int cursor;                 /* the x point the time plots follow (-1: the centre band) */
     int film_x, film_w;         /* the film's columns on the screen, for the mouse (0: none) */
     int film_y, film_h;
+    int params_y, params_x, params_h, params_w;  /* the parameters' box, for the mouse */
+    int params_first, params_rows;  /* the first parameter shown and how many (0: no box) */
     unsigned long generation;   /* of the history */
     unsigned long note_seq;     /* last solver note shown */
     gel_config edit;            /* the panel's values: what the run should use; live ones

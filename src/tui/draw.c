@@ -176,7 +176,8 @@ static void draw_detail(const tui_app *a, int y, int x, int w, int h)
     }
 }
 
-static void draw_params(const tui_app *a, int y, int x, int h, int w)
+/* Keeps where the rows are, so that the mouse can find the parameter under it. */
+static void draw_params(tui_app *a, int y, int x, int h, int w)
 {
     tui_box(&a->theme, y, x, h, w, "parameters", a->utf8);
     int spare = h - 2 - a->params.n;  /* the detail goes below the list, if there is room */
@@ -187,6 +188,9 @@ static void draw_params(const tui_app *a, int y, int x, int h, int w)
         first = a->selected - rows + 1;
     for (int i = first; i < a->params.n && i - first < rows; i++)
         draw_param_row(a, i, y + 1 + i - first, x + 1, w - 2);
+    a->params_y = y, a->params_x = x, a->params_h = h, a->params_w = w;
+    a->params_first = first;
+    a->params_rows = rows < a->params.n - first ? rows : a->params.n - first;
     if (detail)
         draw_detail(a, y + h - 1 - detail, x + 2, w - 4, detail);
 }
@@ -360,6 +364,7 @@ void tui_draw(tui_app *a)
     int min_w = is_film(a) ? MIN_W_FILM : MIN_W, min_h = is_film(a) ? MIN_H_FILM : MIN_H;
     erase();
     a->film_w = 0;
+    a->params_rows = 0;
     if (COLS < min_w || LINES < min_h) {
         char line[96];
         snprintf(line, sizeof line, "terminal %dx%d too small: gelview needs %dx%d (q quits)",

@@ -237,18 +237,49 @@ static unsigned on_centre(tui_app *a, int key)
     return TUI_REDRAW;
 }
 
+static int inside(const MEVENT *ev, int y, int x, int h, int w)
+{
+    return ev->y >= y && ev->y < y + h && ev->x >= x && ev->x < x + w;
+}
+
 /* A click on the film's box puts the cursor on that column. */
+static unsigned film_click(tui_app *a, const MEVENT *ev)
+{
+    if (!has_film(a) || a->film_w <= 0 ||
+        !inside(ev, a->film_y, a->film_x, a->film_h, a->film_w))
+        return 0;
+    int col = ev->x - a->film_x, nx = a->film.nx;
+    return set_cursor(a, (int)(((long)col * 2 + 1) * nx / (2L * a->film_w)));
+}
+
+/* Over the parameters' box the wheel nudges the selected parameter (as + and -, wherever
+ * the pointer is in the box, so that a wheel never changes a parameter the ▸ is not on),
+ * and a click on a row selects that row's parameter. */
+static unsigned params_mouse(tui_app *a, const MEVENT *ev)
+{
+    if (ev->bstate & BUTTON4_PRESSED)
+        return nudge(a, 1);
+    if (ev->bstate & BUTTON5_PRESSED)
+        return nudge(a, -1);
+    int row = ev->y - a->params_y - 1;
+    if (!(ev->bstate & (BUTTON1_PRESSED | BUTTON1_CLICKED)) || row < 0 || row >= a->params_rows ||
+        !inside(ev, a->params_y, a->params_x + 1, a->params_h, a->params_w - 2))
+        return 0;
+    a->selected = a->params_first + row;
+    return TUI_REDRAW;
+}
+
 static unsigned on_mouse(tui_app *a, int key)
 {
     (void)key;
     MEVENT ev;
-    if (getmouse(&ev) != OK || !(ev.bstate & (BUTTON1_PRESSED | BUTTON1_CLICKED)))
+    if (getmouse(&ev) != OK)
         return 0;
-    if (!has_film(a) || a->film_w <= 0 || ev.x < a->film_x || ev.x >= a->film_x + a->film_w ||
-        ev.y < a->film_y || ev.y >= a->film_y + a->film_h)
-        return 0;
-    int col = ev.x - a->film_x, nx = a->film.nx;
-    return set_cursor(a, (int)(((long)col * 2 + 1) * nx / (2L * a->film_w)));
+    if (a->params_rows > 0 && inside(&ev, a->params_y, a->params_x, a->params_h, a->params_w))
+        return params_mouse(a, &ev);
+    if (ev.bstate & (BUTTON1_PRESSED | BUTTON1_CLICKED))
+        return film_click(a, &ev);
+    return 0;
 }
 
 static unsigned on_quit(tui_app *a, int key)
@@ -283,7 +314,9 @@ static const struct {
     { { KEY_LEFT, KEY_RIGHT, KEY_SLEFT, KEY_SRIGHT }, { "← →", "←→", "x",
       "2D: move the x cursor the time plots follow (shift: by Λ/8)" }, on_cursor },
     { { 'c' }, { "c", NULL, NULL, "2D: the time plots follow the centre band again" }, on_centre },
-    { { KEY_MOUSE }, { "click", NULL, NULL, "2D: a click on the film moves the x cursor there" },
+    { { KEY_MOUSE }, { "click", NULL, NULL,
+      "on a parameter selects it; 2D: on the film, moves the x cursor" }, on_mouse },
+    { { 0 }, { "wheel", NULL, NULL, "over the parameters: nudges the selected one, as + and -" },
       on_mouse },
     { { 'q', 'Q' }, { "q", "q", "Quit", "quit (Ctrl-C too); the terminal is restored" }, on_quit },
 };

@@ -88,7 +88,8 @@ static SCREEN *open_terminal(void)
     keypad(stdscr, TRUE);
     curs_set(0);
     set_escdelay(25);  /* Esc cancels an edit at once, not after a second */
-    mousemask(BUTTON1_PRESSED | BUTTON1_CLICKED, NULL);  /* a click on the film moves the cursor */
+    /* a click selects a parameter or moves the film's cursor; the wheel nudges a parameter */
+    mousemask(BUTTON1_PRESSED | BUTTON1_CLICKED | BUTTON4_PRESSED | BUTTON5_PRESSED, NULL);
     mouseinterval(0);
     timeout(FRAME_MS);
     return scr;
