@@ -442,8 +442,7 @@ static void tidy_exponent(char *buf)
     memmove(dst, src, strlen(src) + 1);
 }
 
-/* The shortest form that reads back to exactly v, so written presets stay readable. */
-static void format_number(double v, char *buf, size_t size)
+void preset_format_exact(double v, char *buf, size_t size)
 {
     if (v == floor(v) && fabs(v) < 1e15) {
         snprintf(buf, size, "%.0f", v);
@@ -452,9 +451,16 @@ static void format_number(double v, char *buf, size_t size)
     for (int prec = 1; prec <= 17; prec++) {
         snprintf(buf, size, "%.*g", prec, v);
         if (strtod(buf, NULL) == v)
-            break;
+            return;
     }
-    tidy_exponent(buf);
+}
+
+/* The shortest form that reads back to exactly v, so written presets stay readable. */
+static void format_number(double v, char *buf, size_t size)
+{
+    preset_format_exact(v, buf, size);
+    if (!(v == floor(v) && fabs(v) < 1e15))
+        tidy_exponent(buf);
 }
 
 static void write_title(FILE *f, const char *title)

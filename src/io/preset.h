@@ -48,6 +48,8 @@ io_status preset_init(preset *p, preset_error *err);
  * first error by line in err; on error p may be partly updated. Cross-key checks are left to
  * preset_check(), so that command-line overrides can still be applied. */
 io_status preset_load(preset *p, const char *path, preset_error *err);
+/* The shortest text that reads back to exactly v (strtod): integers without a point. */
+void preset_format_exact(double v, char *buf, size_t size);
 /* The same from an open stream; name is used in messages. */
 io_status preset_load_stream(preset *p, FILE *f, const char *name, preset_error *err);
 

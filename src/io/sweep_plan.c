@@ -20,15 +20,7 @@ typedef struct {
 
 void sweep_format_exact(double v, char *buf, size_t size)
 {
-    if (v == floor(v) && fabs(v) < 1e15) {
-        snprintf(buf, size, "%.0f", v);
-        return;
-    }
-    for (int prec = 1; prec <= 17; prec++) {
-        snprintf(buf, size, "%.*g", prec, v);
-        if (strtod(buf, NULL) == v)
-            return;
-    }
+    preset_format_exact(v, buf, size);
 }
 
 /* A grid value rounded to 12 digits, so that it reads as written ("6e-4", not

@@ -3,6 +3,9 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+
+#include "sim.h"
 
 static int failures;
 
@@ -55,6 +58,13 @@ int check(int ok, const char *what, double got, const char *bound)
 
 int checks_result(void) { return failures ? 1 : 0; }
 
+void check_near(const char *what, double got, double want, double tol)
+{
+    char bound[64];
+    snprintf(bound, sizeof bound, "%.6g +- %.2g", want, tol);
+    check(fabs(got - want) <= tol, what, got, bound);
+}
+
 void dense_solve(double *a, double *b, int n)
 {
     for (int c = 0; c < n; c++) {
@@ -93,4 +103,23 @@ gel_config converged_config(const gel_config *cfg)
     f.solver.rtol *= 1e-3;
     f.solver.atol *= 1e-3;
     return f;
+}
+
+derived_result run_derived(const gel_config *cfg)
+{
+    gel_sim *s;
+    gel_derived *d;
+    gel_error err;
+    derived_result r;
+    memset(&r, 0, sizeof r);
+    if (gel_sim_create(cfg, &s, &err) != GEL_OK || gel_derived_create(cfg, &d, &err) != GEL_OK) {
+        check(0, "create", 0, err.msg);
+        return r;
+    }
+    if (gel_sim_track(s, d, &err) != GEL_OK || gel_sim_advance(s, cfg->run.t_end, &err) != GEL_OK)
+        check(0, "run", 0, err.msg);
+    gel_derived_result(d, &r);
+    gel_derived_free(&d);
+    gel_sim_free(&s);
+    return r;
 }

@@ -2,6 +2,7 @@
 #ifndef TEST_SUPPORT_H
 #define TEST_SUPPORT_H
 
+#include "derived.h"
 #include "gel1d.h"
 
 typedef struct {
@@ -29,5 +30,10 @@ void dense_solve(double *a, double *b, int n);
 int check(int ok, const char *what, double got, const char *bound);
 /* Exit status for main: 0 when every check passed. */
 int checks_result(void);
+/* check(|got - want| <= tol), the bound printed as "want +- tol". */
+void check_near(const char *what, double got, double want, double tol);
+/* The derived quantities of cfg run from 0 to cfg->run.t_end (1D or 2D); a failure is a
+ * failed check and zeros. */
+derived_result run_derived(const gel_config *cfg);
 
 #endif

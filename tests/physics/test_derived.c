@@ -86,58 +86,36 @@ static derived_result run_scene(int weak)
         cfg.event.phi_i = 3e-4;
         cfg.run.t_end = 24;
     }
-    gel_sim *s;
-    gel_derived *d;
-    gel_error err;
-    derived_result r;
-    memset(&r, 0, sizeof r);
-    if (gel_sim_create(&cfg, &s, &err) != GEL_OK || gel_derived_create(&cfg, &d, &err) != GEL_OK) {
-        check(0, "create", 0, err.msg);
-        return r;
-    }
-    if (gel_sim_track(s, d, &err) != GEL_OK || gel_sim_advance(s, cfg.run.t_end, &err) != GEL_OK)
-        check(0, "run", 0, err.msg);
-    gel_derived_result(d, &r);
-    gel_derived_free(&d);
-    gel_sim_free(&s);
-    return r;
-}
-
-/* |got - want| <= tol, named. */
-static void near(const char *what, double got, double want, double tol)
-{
-    char bound[64];
-    snprintf(bound, sizeof bound, "%.6g +- %.2g", want, tol);
-    check(fabs(got - want) <= tol, what, got, bound);
+    return run_derived(&cfg);
 }
 
 static void check_strong(void)
 {
     derived_result r = run_scene(0);
-    near("strong 1D: h(0)", r.h0, 0.9057, 1e-4);
-    near("strong 1D: peak h", r.h_peak, 0.98507, 5e-5);
-    near("strong 1D: t of the peak", r.t_peak, 0.819, 1e-3);
-    near("strong 1D: 90 % of the bound copper released at", r.t_release[1], 0.793, 1e-3);
-    near("strong 1D: tau_r1 (1.2 - 2.5)", r.fit[0].tau, 0.543, 2e-3);
-    near("strong 1D: tau_r2 (6 - 12)", r.fit[1].tau, 5.22, 0.03);
+    check_near("strong 1D: h(0)", r.h0, 0.9057, 1e-4);
+    check_near("strong 1D: peak h", r.h_peak, 0.98507, 5e-5);
+    check_near("strong 1D: t of the peak", r.t_peak, 0.819, 1e-3);
+    check_near("strong 1D: 90 % of the bound copper released at", r.t_release[1], 0.793, 1e-3);
+    check_near("strong 1D: tau_r1 (1.2 - 2.5)", r.fit[0].tau, 0.543, 2e-3);
+    check_near("strong 1D: tau_r2 (6 - 12)", r.fit[1].tau, 5.22, 0.03);
     check(r.fit[1].tau_local_max > 2 * r.fit[1].tau_local_min, "strong 1D: no straight section "
           "late (local time scale max / min)", r.fit[1].tau_local_max / r.fit[1].tau_local_min,
           "> 2");
-    near("strong 1D: dw", r.dw, 1.172e-3, 1e-5);
-    near("strong 1D: dw, loop sampled 0.12 apart", r.dw_coarse, 6.82e-4, 1e-5);
-    near("strong 1D: power density, mW/kg", r.power_mW_per_kg, 22.9, 0.2);
-    near("strong 1D: mean strain rate, 1/s", r.strain_rate_mean, 0.0428, 2e-4);
-    near("strong 1D: max strain rate, 1/s", r.strain_rate_max, 0.0713, 3e-4);
+    check_near("strong 1D: dw", r.dw, 1.172e-3, 1e-5);
+    check_near("strong 1D: dw, loop sampled 0.12 apart", r.dw_coarse, 6.82e-4, 1e-5);
+    check_near("strong 1D: power density, mW/kg", r.power_mW_per_kg, 22.9, 0.2);
+    check_near("strong 1D: mean strain rate, 1/s", r.strain_rate_mean, 0.0428, 2e-4);
+    check_near("strong 1D: max strain rate, 1/s", r.strain_rate_max, 0.0713, 3e-4);
 }
 
 static void check_weak(void)
 {
     derived_result r = run_scene(1);
     check(r.n_segments == 2, "weak 1D: acid steps", r.n_segments, "2");
-    near("weak 1D: swelling of the first step, H", r.seg[0].swelling, 1.275e-3, 1e-5);
-    near("weak 1D: swelling of the second step, H", r.seg[1].swelling, 5.732e-3, 2e-5);
-    near("weak 1D: dw", r.dw, 1.984e-3, 1e-5);
-    near("weak 1D: dw without K phi_p^2/2 in p_avg", r.dw_without_offset, -1.582e-4, 2e-6);
+    check_near("weak 1D: swelling of the first step, H", r.seg[0].swelling, 1.275e-3, 1e-5);
+    check_near("weak 1D: swelling of the second step, H", r.seg[1].swelling, 5.732e-3, 2e-5);
+    check_near("weak 1D: dw", r.dw, 1.984e-3, 1e-5);
+    check_near("weak 1D: dw without K phi_p^2/2 in p_avg", r.dw_without_offset, -1.582e-4, 2e-6);
 }
 
 int main(void)

@@ -1,5 +1,5 @@
 /* The 2D film's derived quantities (derived.h) at the strong-acid preset's settings (nx =
- * 160, the reduced film without advection) and, for the flow, the full Biot film, against
+ * 176, the reduced film without advection) and, for the flow, the full Biot film, against
  * the values README's "Paper against gelview" table gives: the time the height maximum
  * leaves the centre, the reversal of the interface flow at x = Lambda/2, the right front's
  * position and speed, the lateral height range (also the weak preset's), and the mirror
@@ -14,51 +14,31 @@
 
 static derived_result run_film(int full, int weak, double t_end)
 {
-    gel_config cfg = weak ? film_weak(128) : film_strong(160);
+    gel_config cfg = weak ? film_weak(128) : film_strong(176);
     cfg.model.lateral_mechanics = cfg.model.advection = full;
     cfg.run.t_end = t_end;
-    gel_sim *s;
-    gel_derived *d;
-    gel_error err;
-    derived_result r = { 0 };
-    if (gel_sim_create(&cfg, &s, &err) != GEL_OK || gel_derived_create(&cfg, &d, &err) != GEL_OK) {
-        check(0, "create", 0, err.msg);
-        return r;
-    }
-    if (gel_sim_track(s, d, &err) != GEL_OK || gel_sim_advance(s, t_end, &err) != GEL_OK)
-        check(0, "run", 0, err.msg);
-    gel_derived_result(d, &r);
-    gel_derived_free(&d);
-    gel_sim_free(&s);
-    return r;
-}
-
-static void near(const char *what, double got, double want, double tol)
-{
-    char bound[64];
-    snprintf(bound, sizeof bound, "%.6g +- %.2g", want, tol);
-    check(fabs(got - want) <= tol, what, got, bound);
+    return run_derived(&cfg);
 }
 
 int main(void)
 {
     derived_result r = run_film(0, 0, 1.0);
-    near("reduced film: centre-band peak h", r.h_peak, 1.01323, 1e-4);
-    near("reduced film: t of the peak", r.t_peak, 0.3136, 2e-3);
-    near("reduced film: maximum leaves the centre at", r.t_leave_centre, 0.342, 3e-3);
-    near("reduced film: interface flow turns down at", r.t_flow_reversal, 0.240, 3e-3);
-    near("reduced film: right front at t = 0.5, x/Lambda", r.front_x_right_at[0], 0.5181, 5e-4);
-    near("reduced film: right front at t = 1, x/Lambda", r.front_x_right_at[2], 0.589, 2e-3);
-    near("reduced film: front speed over 0.5-1, H/tau", r.front_speed_right, 269, 4);
+    check_near("reduced film: centre-band peak h", r.h_peak, 1.01323, 1e-4);
+    check_near("reduced film: t of the peak", r.t_peak, 0.3136, 2e-3);
+    check_near("reduced film: maximum leaves the centre at", r.t_leave_centre, 0.345, 3e-3);
+    check_near("reduced film: interface flow turns down at", r.t_flow_reversal, 0.241, 3e-3);
+    check_near("reduced film: right front at t = 0.5, x/Lambda", r.front_x_right_at[0], 0.5181, 5e-4);
+    check_near("reduced film: right front at t = 1, x/Lambda", r.front_x_right_at[2], 0.591, 2e-3);
+    check_near("reduced film: front speed over 0.5-1, H/tau", r.front_speed_right, 269, 4);
     check(fabs(r.front_speed_left + r.front_speed_right) < 1e-6 * r.front_speed_right,
           "reduced film: fronts mirror-symmetric (left + right speed)",
           r.front_speed_left + r.front_speed_right, "0");
-    near("reduced film: lateral range max", r.range_max, 0.0932, 3e-4);
+    check_near("reduced film: lateral range max", r.range_max, 0.0932, 3e-4);
     r = run_film(1, 0, 0.4);
-    near("full film: interface flow turns down at", r.t_flow_reversal, 0.310, 4e-3);
-    near("full film: maximum leaves the centre at", r.t_leave_centre, 0.342, 3e-3);
+    check_near("full film: interface flow turns down at", r.t_flow_reversal, 0.311, 4e-3);
+    check_near("full film: maximum leaves the centre at", r.t_leave_centre, 0.345, 3e-3);
     r = run_film(0, 1, 9.5); /* the weak preset (nx = 128) past its largest lateral range */
-    near("weak film: lateral range max", r.range_max, 0.00745, 5e-5);
-    near("weak film: its time", r.t_range_max, 8.89, 0.02);
+    check_near("weak film: lateral range max", r.range_max, 0.00745, 5e-5);
+    check_near("weak film: its time", r.t_range_max, 8.89, 0.02);
     return checks_result();
 }
