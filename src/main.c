@@ -300,7 +300,6 @@ typedef struct {
     gel_derived *derived; /* the derived quantities, tracked unless resumed */
     char *record;         /* the provenance record of every output (provenance.h) */
     char *sets_line;      /* the --set values on one line, for the PNG text */
-    double last_h;
     long rows;
     double wall0;
 } job;
@@ -330,7 +329,6 @@ static io_status write_row(job *j, io_error *e)
     gel_outputs out;
     gel_sim_outputs(j->s, &out);
     j->rows++;
-    j->last_h = out.h;
     io_error werr;
     io_status st = j->csv ? csv_write_row(j->csv, j->o->csv, &out, gel_sim_stats(j->s), &werr)
                           : IO_OK;
@@ -368,15 +366,8 @@ static void print_summary(const job *j)
     if (!j->derived)
         return;
     derived_result r;
-    char text[1024];
     gel_derived_result(j->derived, &r);
-    summary_text(&r, text, sizeof text);
-    for (const char *line = text; *line;) { /* every line on stderr starts with gelview: */
-        line += strspn(line, " ");
-        size_t n = strcspn(line, "\n");
-        fprintf(j->report, "gelview: %.*s\n", (int)n, line);
-        line += n + (line[n] == '\n');
-    }
+    summary_print(j->report, "gelview: ", &r); /* every line on stderr starts with gelview: */
 }
 
 /* The derived quantities from t = 0 (a resumed run has not seen its start). */

@@ -196,33 +196,30 @@ static const char *when(double t, char *buf, size_t size)
     return buf;
 }
 
-void summary_text(const derived_result *r, char *buf, size_t size)
+void summary_print(FILE *f, const char *prefix, const derived_result *r)
 {
     char t50[32], t90[32];
-    int n = snprintf(buf, size, "  h(0) = %.6f   peak h = %.6f at t = %.4g   bound copper 50 %% / 90 %% "
-                     "released at t = %s / %s\n", r->h0, r->h_peak, r->t_peak,
-                     when(r->t_release[0], t50, sizeof t50), when(r->t_release[1], t90, sizeof t90));
+    fprintf(f, "%sh(0) = %.6f   peak h = %.6f at t = %.4g   bound copper 50 %% / 90 %% released "
+            "at t = %s / %s\n", prefix, r->h0, r->h_peak, r->t_peak,
+            when(r->t_release[0], t50, sizeof t50), when(r->t_release[1], t90, sizeof t90));
     /* the decay after one burst, once its first window is reached */
-    if (r->n_segments == 1 && r->fit[0].samples > 1 && n >= 0 && (size_t)n < size)
-        n += snprintf(buf + n, size - (size_t)n, "  tau_r1 = %.3g (fit over t = %g-%g)   tau_r2 = "
-                      "%.3g (t = %g-%g)\n", r->fit[0].tau, r->fit[0].t_from, r->fit[0].t_to,
-                      r->fit[1].tau, r->fit[1].t_from, r->fit[1].t_to);
-    if (n >= 0 && (size_t)n < size)
-        n += snprintf(buf + n, size - (size_t)n, "  strain rate mean %.3g, max %.3g 1/s   hysteresis "
-                      "work dw = %.4g (%.3g uJ, %.3g mW/kg with the SI's sample)\n",
-                      r->strain_rate_mean, r->strain_rate_max, r->dw, r->dW_uJ, r->power_mW_per_kg);
-    for (int s = 0; r->n_segments > 1 && s < r->n_segments && n >= 0 && (size_t)n < size; s++)
-        n += snprintf(buf + n, size - (size_t)n, "  acid step %d (t >= %g): swelling %.3g %% H\n",
-                      s + 1, r->seg[s].t_start, 100 * r->seg[s].swelling);
-    if (r->dimension != 2 || n < 0 || (size_t)n >= size)
+    if (r->n_segments == 1 && r->fit[0].samples > 1)
+        fprintf(f, "%stau_r1 = %.3g (fit over t = %g-%g)   tau_r2 = %.3g (t = %g-%g)\n", prefix,
+                r->fit[0].tau, r->fit[0].t_from, r->fit[0].t_to, r->fit[1].tau, r->fit[1].t_from,
+                r->fit[1].t_to);
+    fprintf(f, "%sstrain rate mean %.3g, max %.3g 1/s   hysteresis work dw = %.4g (%.3g uJ, %.3g "
+            "mW/kg with the SI's sample)\n", prefix, r->strain_rate_mean, r->strain_rate_max,
+            r->dw, r->dW_uJ, r->power_mW_per_kg);
+    for (int s = 0; r->n_segments > 1 && s < r->n_segments; s++)
+        fprintf(f, "%sacid step %d (t >= %g): swelling %.3g %% H\n", prefix, s + 1,
+                r->seg[s].t_start, 100 * r->seg[s].swelling);
+    if (r->dimension != 2)
         return;
     char tl[32], tr[32];
-    n += snprintf(buf + n, size - (size_t)n, "  film: maximum leaves the centre at t = %s; "
-                  "interface flow at x = L/2 turns down at t = %s (%d sign changes)",
-                  when(r->t_leave_centre, tl, sizeof tl), when(r->t_flow_reversal, tr, sizeof tr),
-                  r->n_flow_signs);
-    if (n >= 0 && (size_t)n < size)
-        snprintf(buf + n, size - (size_t)n, "\n  film: fronts %.3g H/tau (t %g-%g); lateral "
-                 "range max %.3g at t = %.4g\n", r->front_speed_right, r->front_window[0],
-                 r->front_window[1], r->range_max, r->t_range_max);
+    fprintf(f, "%sfilm: maximum leaves the centre at t = %s; interface flow at x = L/2 turns down "
+            "at t = %s (%d sign changes)\n", prefix, when(r->t_leave_centre, tl, sizeof tl),
+            when(r->t_flow_reversal, tr, sizeof tr), r->n_flow_signs);
+    fprintf(f, "%sfilm: fronts %.3g H/tau (t %g-%g); lateral range max %.3g at t = %.4g\n", prefix,
+            r->front_speed_right, r->front_window[0], r->front_window[1], r->range_max,
+            r->t_range_max);
 }

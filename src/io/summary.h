@@ -15,7 +15,7 @@
 io_status summary_write_json(FILE *f, const char *name, const char *preset,
                              const derived_result *r, io_error *err);
 
-/* The text block (a few lines, each ending in a newline) into buf of size bytes. */
-void summary_text(const derived_result *r, char *buf, size_t size);
+/* The text block to f: a few lines, each starting with prefix. */
+void summary_print(FILE *f, const char *prefix, const derived_result *r);
 
 #endif
