@@ -725,7 +725,7 @@ static io_status run_job(const options *o, const preset *p, io_error *e)
     j.report = o->quiet ? NULL : stderr;
     progress_start(&j.progress, j.report, j.report && isatty(fileno(j.report)),
                    gel_sim_time(j.s), gel_sim_config(j.s)->run.t_end, j.wall0);
-    if (st == IO_OK)
+    if (st == IO_OK && (o->summary || j.report)) /* nobody reads them under --quiet alone */
         st = track(&j, e);
     if (st == IO_OK)
         st = run_loop(&j, e);
