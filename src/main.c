@@ -20,6 +20,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "gel_clock.h"
 #include "cli_help.h"
 #include "csv.h"
 #include "out_paths.h"
@@ -304,13 +305,6 @@ typedef struct {
     double wall0;
 } job;
 
-static double wall_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* Output time k: k * output_dt (no accumulated drift), the last one exactly t_end.
  * Returns 0 when there are no more. */
 static int output_time(const gel_run_opts *r, long k, double *t)
@@ -345,14 +339,14 @@ static progress_state progress_now(const job *j)
 static void show_progress(job *j)
 {
     progress_state now = progress_now(j);
-    progress_update(&j->progress, &now, wall_seconds());
+    progress_update(&j->progress, &now, gel_clock());
 }
 
 /* The progress line ended, before a message or the summary. */
 static void end_progress(job *j)
 {
     progress_state now = progress_now(j);
-    progress_end(&j->progress, &now, wall_seconds());
+    progress_end(&j->progress, &now, gel_clock());
 }
 
 static void print_summary(const job *j)
@@ -362,7 +356,7 @@ static void print_summary(const job *j)
         return;
     fprintf(j->report, "gelview: %s: t = %g reached, %ld output rows, %ld steps (%ld rejected), "
             "%.2f s wall\n", j->o->preset, gel_sim_time(j->s), j->rows, st->steps, st->rejected,
-            wall_seconds() - j->wall0);
+            gel_clock() - j->wall0);
     if (!j->derived)
         return;
     derived_result r;
@@ -708,7 +702,7 @@ static io_status open_outputs(const options *o, run_hooks_opts ho, const preset 
 /* The headless run; the first error is the one reported. */
 static io_status run_job(const options *o, const preset *p, io_error *e)
 {
-    job j = { .o = o, .wall0 = wall_seconds() };
+    job j = { .o = o, .wall0 = gel_clock() };
     if (o->summary && o->resume)  /* its quantities need the run from t = 0 */
         return usage_error(e, "--summary cannot be used with --resume");
     run_hooks_opts ho = { .vtk_dir = o->vtk_dir, .vtk_every = o->vtk_every,

@@ -70,19 +70,12 @@ static void gather_species(gel2d *s, const double *y)
         }
 }
 
-double gel2d_clock(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static void to_physical(gel2d *s, const double *y)
 {
-    double t0 = gel2d_clock();
+    double t0 = gel_clock();
     gather_species(s, y);
     fftw_execute_dft_c2r(s->c2r, s->spec, s->phys);
-    s->timing.transforms += gel2d_clock() - t0;
+    s->timing.transforms += gel_clock() - t0;
 }
 
 /* Adds factor times the transforms of the rate lines, scaled by 1/nxp and by each rate's
@@ -90,7 +83,7 @@ static void to_physical(gel2d *s, const double *y)
  * species in f (each row has one rate). */
 static void add_reaction_spectra(gel2d *s, double factor, double *f)
 {
-    double t0 = gel2d_clock();
+    double t0 = gel_clock();
     fftw_execute_dft_r2c(s->r2c, rate_lines(s), s->spec);
     double scale = 1.0 / s->nxp;
     for (int q = 0; q < s->n_rate; q++)
@@ -103,7 +96,7 @@ static void add_reaction_spectra(gel2d *s, double factor, double *f)
                 part(s, f, m, 1)[idx] += sg * (factor * (scale * cimag(R[m])));
             }
         }
-    s->timing.transforms += gel2d_clock() - t0;
+    s->timing.transforms += gel_clock() - t0;
 }
 
 /* The species' values at physical point x of gel cell i. */
@@ -118,7 +111,7 @@ static void reactions(gel2d *s, const double *y, double *f)
     if (s->n_rate == 0)
         return;
     to_physical(s, y);
-    double t0 = gel2d_clock(), *R = rate_lines(s);
+    double t0 = gel_clock(), *R = rate_lines(s);
     for (int i = 0; i < s->ng; i++)
         for (int x = 0; x < s->nxp; x++) {
             double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX];
@@ -128,7 +121,7 @@ static void reactions(gel2d *s, const double *y, double *f)
                 if (s->line_sign[q] > 0)
                     PHYS(R, s->line_of[q], i)[x] = r[s->rate_sp[q]];
         }
-    s->timing.reactions += gel2d_clock() - t0;
+    s->timing.reactions += gel_clock() - t0;
     add_reaction_spectra(s, 1.0, f);
 }
 
@@ -139,7 +132,7 @@ static void reaction_jacobian(gel2d *s, const double *Y)
     if (s->n_rate == 0)
         return;
     to_physical(s, Y);
-    double t0 = gel2d_clock();
+    double t0 = gel_clock();
     int n = s->ch->n;
     for (int i = 0; i < s->ng; i++)
         for (int x = 0; x < s->nxp; x++) {
@@ -150,7 +143,7 @@ static void reaction_jacobian(gel2d *s, const double *Y)
                 if (s->line_sign[s->dr_row[q]] > 0)
                     PHYS(s->dR, q, i)[x] = dR[s->rate_sp[s->dr_row[q]] * n + s->dr_col[q]];
         }
-    s->timing.reactions += gel2d_clock() - t0;
+    s->timing.reactions += gel_clock() - t0;
 }
 
 /* f += factor (dR v), dR of the last reaction_jacobian(), applied at each physical point. */
@@ -159,7 +152,7 @@ static void reaction_jv(gel2d *s, const double *v, double factor, double *f)
     if (s->n_rate == 0)
         return;
     to_physical(s, v);
-    double t0 = gel2d_clock(), *R = rate_lines(s);
+    double t0 = gel_clock(), *R = rate_lines(s);
     unsigned seen = 0; /* rate lines written: the first entry of a line stores, no zeroing */
     for (int q = 0; q < s->n_dr; q++) {
         int line = s->line_of[s->dr_row[q]], first = !(seen & 1u << line);
@@ -176,7 +169,7 @@ static void reaction_jv(gel2d *s, const double *v, double factor, double *f)
     for (int l = 0; l < s->n_line; l++)
         if (!(seen & 1u << l))
             memset(PHYS(R, l, 0), 0, sizeof(double) * (size_t)s->ng * s->nxp);
-    s->timing.reactions += gel2d_clock() - t0;
+    s->timing.reactions += gel_clock() - t0;
     add_reaction_spectra(s, factor, f);
 }
 
@@ -234,7 +227,7 @@ static gel_status factor_mode(gel2d *s, int m, double gdt, int *full, gel_error 
 /* The modes are independent: OpenMP spreads them over the cores. */
 static gel_status factor_modes(gel2d *s, double gdt, gel_stats *st, gel_error *err)
 {
-    double t0 = gel2d_clock();
+    double t0 = gel_clock();
     long fulls = 0;
     int failed = -1;
     gel_error e_m = { 0 };
@@ -253,7 +246,7 @@ static gel_status factor_modes(gel2d *s, double gdt, gel_stats *st, gel_error *e
     }
     st->factorizations += fulls;
     st->refactorizations += s->nm - fulls;
-    s->timing.linear += gel2d_clock() - t0;
+    s->timing.linear += gel_clock() - t0;
     if (failed >= 0) {
         if (err)
             *err = e_m;
@@ -359,7 +352,7 @@ static void newton_matrix_apply(void *ctx, const double *x, double *Ax)
 static gel_status precondition(void *ctx, double *x, gel_error *err)
 {
     gel2d *s = ctx;
-    double t0 = gel2d_clock();
+    double t0 = gel_clock();
     /* One unit: from the last preconditioner application to this one, a Krylov iteration
      * with its serial parts (threads spinning between the loops slow those down: timing the
      * loops alone chose two threads that lost 15 % on an idle machine). */
@@ -369,7 +362,7 @@ static gel_status precondition(void *ctx, double *x, gel_error *err)
 #pragma omp parallel for schedule(dynamic, 2) reduction(| : failed) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++)
         failed |= sp_solver_solve_many(&s->prec[m], x + (size_t)(2 * m) * s->nb, 2, NULL) != GEL_OK;
-    s->timing.linear += gel2d_clock() - t0;
+    s->timing.linear += gel_clock() - t0;
     s->tuner_mark = t0;
     if (failed)
         return gel_fail(err, GEL_ESOLVE, NAN, "gel2d: a mode's preconditioner solve failed");

@@ -409,8 +409,8 @@ void gel2d_advection(gel2d *s, const double *y, double *f)
 {
     if (!s->adv_on || !s->cfg.model.advection)
         return;
-    double t0 = gel2d_clock();
+    double t0 = gel_clock();
     for (int k = 0; k < s->ch->n_mobile; k++)
         advect_species(s, y, k, f);
-    s->timing.transforms += gel2d_clock() - t0;
+    s->timing.transforms += gel_clock() - t0;
 }

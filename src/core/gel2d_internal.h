@@ -10,6 +10,7 @@
 
 #include "column.h"
 #include "explicit_limits.h"
+#include "gel_clock.h"
 #include "ode.h"
 #include "gel2d.h"
 #include "gmres.h"
@@ -120,9 +121,6 @@ static inline double jinterface(const gel2d *s, const double *yp, int k)
 static inline double kx(const gel2d *s, int m) { return 2.0 * 3.14159265358979323846 * m / s->cfg.model.Lambda; }
 static inline double *part(const gel2d *s, double *y, int m, int im) { return y + (size_t)(2 * m + im) * s->nb; }
 static inline int nh(const gel2d *s) { return s->nxp / 2 + 1; }
-
-/* gel2d.c */
-double gel2d_clock(void);
 
 /* gel2d_ops.c */
 /* The x-averaged reaction Jacobian of the gel cells from mean fields (NULL: the pattern). */

@@ -102,14 +102,14 @@ gel_status gel2d_react_advance(void *ctx, double *y, double dt, gel_error *err)
     const react_point_opts o = { .rtol = REACT_TOL_FRACTION * so->rtol,
                                  .atol = REACT_TOL_FRACTION * so->atol, .max_substeps = 100000 };
     to_points(s, y);
-    double t0 = gel2d_clock();
+    double t0 = gel_clock();
     for (int i = 0; i < s->ng; i++)
         for (int x = 0; x < s->nx; x++) {
             gel_status st = react_one(s, i, x, dt, &o, err);
             if (st != GEL_OK)
                 return st;
         }
-    s->timing.reactions += gel2d_clock() - t0;
+    s->timing.reactions += gel_clock() - t0;
     species_from_points(s, y);
     return GEL_OK;
 }

@@ -18,6 +18,7 @@
 #include <omp.h>
 #endif
 
+#include "gel_clock.h"
 #include "sweep_internal.h"
 #include "sweep_point.h"
 
@@ -36,13 +37,6 @@ typedef struct {
     io_error err;
 } engine;
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static double cpu_seconds(void)
 {
     struct rusage ru;
@@ -55,7 +49,7 @@ static double cpu_seconds(void)
 static void progress(engine *e, int last)
 {
     int tty = isatty(STDERR_FILENO);
-    double t = now();
+    double t = gel_clock();
     if (e->o->quiet || (!last && t - e->last_shown < (tty ? 0.5 : 10.0)))
         return;
     e->last_shown = t;
@@ -94,7 +88,7 @@ static void *worker(void *arg)
     omp_set_num_threads(1);  /* this thread's 2D solver: one core per point */
 #endif
     for (long i; (i = take(e)) >= 0;) {
-        double v[SWEEP_MAX_AXES], t = now();
+        double v[SWEEP_MAX_AXES], t = gel_clock();
         sweep_outcome out;
         char row[SWEEP_ROW_MAX];
         sweep_point_values(e->pl, i, v);
@@ -102,7 +96,7 @@ static void *worker(void *arg)
             break;  /* stopped: the point has no row and runs again on resume */
         sweep_row_format(e->pl, v, &out, row, sizeof row);
         pthread_mutex_lock(&e->mu);
-        e->run_seconds += now() - t;
+        e->run_seconds += gel_clock() - t;
         record(e, row, out.failed);
         pthread_mutex_unlock(&e->mu);
     }
@@ -212,11 +206,11 @@ io_status sweep_local(const sweep_opts *o, const sweep_plan *pl, io_error *err)
         int threads = core_count(o) < e.n_todo ? core_count(o) : (e.n_todo > 0 ? (int)e.n_todo : 1);
         pthread_mutex_init(&e.mu, NULL);
         e.stop = sweep_signals_install();
-        e.t0 = now();
+        e.t0 = gel_clock();
         double cpu0 = cpu_seconds();
         run_threads(&e, threads);
         progress(&e, 1);
-        report(&e, threads, now() - e.t0, cpu_seconds() - cpu0);
+        report(&e, threads, gel_clock() - e.t0, cpu_seconds() - cpu0);
         st = finish(&e, err);
         sweep_signals_restore();
         pthread_mutex_destroy(&e.mu);

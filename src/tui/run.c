@@ -12,6 +12,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "gel_clock.h"
 #include "app.h"
 #include "run_hooks.h"
 
@@ -103,16 +104,9 @@ static void close_terminal(SCREEN *scr)
 
 /* ---- the loop ---- */
 
-static double wall_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static void measure_speed(tui_app *a)
 {
-    double now = wall_now();
+    double now = gel_clock();
     long steps = a->view.stats.steps;
     if (steps < a->rate_steps) {  /* a restart: counting starts again */
         a->rate_steps = steps;
@@ -166,9 +160,9 @@ static void run_loop(tui_app *a)
     while (!quit_signal) {
         if (take_news(a))
             flags |= TUI_REDRAW;
-        if ((flags & TUI_REDRAW) || wall_now() - last_draw > 1.0) {
+        if ((flags & TUI_REDRAW) || gel_clock() - last_draw > 1.0) {
             tui_draw(a);
-            last_draw = wall_now();
+            last_draw = gel_clock();
         }
         flags = 0;
         int key = getch();  /* waits at most a frame */

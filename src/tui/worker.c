@@ -1,3 +1,4 @@
+#include "gel_clock.h"
 #include "worker.h"
 
 #include <errno.h>
@@ -48,13 +49,6 @@ struct tui_worker {
     tui_film film;          /* the fields at view.out.t (view.film_seq counts them) */
 };
 
-static double wall_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static const char *tau(const tui_worker *w) { return w->utf8 ? "τ" : "tau"; }
 
 static void note(tui_worker *w, tui_note_level level, const char *fmt, ...)
@@ -71,7 +65,7 @@ static void note(tui_worker *w, tui_note_level level, const char *fmt, ...)
 
 static void restart_pacing(tui_worker *w)
 {
-    w->anchor_wall = wall_now();
+    w->anchor_wall = gel_clock();
     w->anchor_t = w->view.out.t;
 }
 
@@ -79,9 +73,9 @@ static void restart_pacing(tui_worker *w)
  * simulation and fields only this thread writes). Returns 0, or -1 with a note pending. */
 static int take_film(tui_worker *w, gel_error *err)
 {
-    double start = wall_now();
+    double start = gel_clock();
     int rc = tui_film_take(&w->scratch, w->sim, err) == GEL_OK ? 0 : -1;
-    w->film_wall = wall_now();
+    w->film_wall = gel_clock();
     w->film_cost = w->film_wall - start;
     gel_outputs out;  /* the output time the view gets for this state */
     gel_sim_outputs(w->sim, &out);
@@ -91,7 +85,7 @@ static int take_film(tui_worker *w, gel_error *err)
 
 static int film_due(const tui_worker *w)
 {
-    return wall_now() - w->film_wall >= FILM_BUDGET * w->film_cost;
+    return gel_clock() - w->film_wall >= FILM_BUDGET * w->film_cost;
 }
 
 /* The run has stopped (paused, done) on a state the film does not show yet. */
@@ -192,7 +186,7 @@ static double due_time(tui_worker *w, double t)
 {
     if (w->rate <= 0 || w->steps_wanted > 0)
         return 0;
-    double now = wall_now(), due = w->anchor_wall + (t - w->anchor_t) / w->rate;
+    double now = gel_clock(), due = w->anchor_wall + (t - w->anchor_t) / w->rate;
     if (now - due > MAX_LAG)
         restart_pacing(w);
     return due > now ? due : 0;
