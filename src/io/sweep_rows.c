@@ -124,20 +124,18 @@ io_status sweep_write_all(int fd, const char *buf, size_t len, const char *path,
     return IO_OK;
 }
 
-io_status sweep_rows_write(const sweep_rows *rs, const sweep_plan *pl, const char *path,
-                           io_error *err)
+io_status sweep_write_atomic(const char *path, const char *const *parts, long n, io_error *err)
 {
-    char tmp[SWEEP_PATH_MAX + 32], header[SWEEP_ROW_MAX];
+    char tmp[SWEEP_PATH_MAX + 32];
     snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
     int fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC, 0666);
     if (fd < 0)
         return io_fail(err, IO_EFAIL, "gelview: sweep: cannot create %s: %s", tmp,
                        strerror(errno));
-    sweep_row_header(pl, header, sizeof header);
-    io_status st = sweep_write_all(fd, header, strlen(header), tmp, err);
-    for (long i = 0; st == IO_OK && i < rs->n; i++)
-        if (rs->row[i])
-            st = sweep_write_all(fd, rs->row[i], strlen(rs->row[i]), tmp, err);
+    io_status st = IO_OK;
+    for (long i = 0; st == IO_OK && i < n; i++)
+        if (parts[i])
+            st = sweep_write_all(fd, parts[i], strlen(parts[i]), tmp, err);
     if (st == IO_OK && fsync(fd) != 0)
         st = io_fail(err, IO_EFAIL, "gelview: sweep: cannot sync %s: %s", tmp, strerror(errno));
     close(fd);
@@ -146,5 +144,21 @@ io_status sweep_rows_write(const sweep_rows *rs, const sweep_plan *pl, const cha
                      strerror(errno));
     if (st != IO_OK)
         unlink(tmp);
+    return st;
+}
+
+io_status sweep_rows_write(const sweep_rows *rs, const sweep_plan *pl, const char *path,
+                           io_error *err)
+{
+    char header[SWEEP_ROW_MAX];
+    sweep_row_header(pl, header, sizeof header);
+    const char **parts = malloc(sizeof *parts * (size_t)(rs->n + 1));
+    if (!parts)
+        return io_fail(err, IO_EFAIL, "gelview: sweep: out of memory");
+    parts[0] = header;
+    for (long i = 0; i < rs->n; i++)
+        parts[i + 1] = rs->row[i];
+    io_status st = sweep_write_atomic(path, parts, rs->n + 1, err);
+    free(parts);
     return st;
 }

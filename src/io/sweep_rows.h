@@ -38,5 +38,8 @@ io_status sweep_rows_write(const sweep_rows *rs, const sweep_plan *pl, const cha
 /* Writes all of buf to fd in one write() (a regular file takes it whole), retried on a short
  * write only. IO_OK or IO_EFAIL naming path. */
 io_status sweep_write_all(int fd, const char *buf, size_t len, const char *path, io_error *err);
+/* The n parts (NULL ones skipped) to path through a temporary name, synced, then renamed:
+ * the file appears whole or not at all. */
+io_status sweep_write_atomic(const char *path, const char *const *parts, long n, io_error *err);
 
 #endif

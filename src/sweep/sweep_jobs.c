@@ -152,23 +152,8 @@ static io_status point_of_sets(const sweep_opts *o, const sweep_plan *pl, double
 static io_status write_result(const char *result, const char *header, const char *row,
                               io_error *err)
 {
-    char tmp[PATH_MAX + 32];
-    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", result, (long)getpid());
-    int fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC, 0666);
-    if (fd < 0)
-        return io_fail(err, IO_EFAIL, "gelview: sweep: cannot create %s: %s", tmp, strerror(errno));
-    io_status st = sweep_write_all(fd, header, strlen(header), tmp, err);
-    if (st == IO_OK)
-        st = sweep_write_all(fd, row, strlen(row), tmp, err);
-    if (st == IO_OK && fsync(fd) != 0)
-        st = io_fail(err, IO_EFAIL, "gelview: sweep: cannot sync %s: %s", tmp, strerror(errno));
-    close(fd);
-    if (st == IO_OK && rename(tmp, result) != 0)
-        st = io_fail(err, IO_EFAIL, "gelview: sweep: cannot rename %s to %s: %s", tmp, result,
-                     strerror(errno));
-    if (st != IO_OK)
-        unlink(tmp);
-    return st;
+    const char *parts[] = { header, row };
+    return sweep_write_atomic(result, parts, 2, err);
 }
 
 io_status sweep_point_job(const sweep_opts *o, const sweep_plan *pl, io_error *err)
