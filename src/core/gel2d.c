@@ -50,53 +50,49 @@ static const double GMRES_RTOL = 1e-6;
 
 /* ---- physical space: the species of the gel cells on the padded x grid. Line k ng + i
  * of s->phys is species k in cell i; after the n ng species lines come the n_line ng rate
- * lines (l ng + i: the rate of the species rate_sp[q] with line_of[q] = l, line_sign 1). */
+ * lines (l ng + i: the rate of the species rate_sp[q] with line_of[q] = l, line_sign 1).
+ *
+ * Every pass works cell by cell (a cell's lines: gather, transform, pointwise terms,
+ * transform back, scatter), so the cells spread over the threads in one loop: run serially,
+ * these passes were a quarter of a 2D run (callgrind) and capped what two threads gained. */
 
 #define PHYS(ph, f, i) ((ph) + (size_t)((f) * s->ng + (i)) * s->nxp)
 
 static double *rate_lines(const gel2d *s) { return s->phys + (size_t)s->ch->n * s->ng * s->nxp; }
 
-/* Zero-padded spectra of the species of y (line k ng + i) into s->spec. */
-static void gather_species(gel2d *s, const double *y)
+/* The species of gel cell i in y to physical space: their zero-padded spectra into s->spec
+ * (line k ng + i), then the cell's transform (FFTW's new-array execute; every line starts
+ * on a 16-byte boundary, as FFTW's planned arrays do). */
+static void cell_to_physical(gel2d *s, const double *y, int i)
 {
-    for (int f = 0; f < s->ch->n; f++)
-        for (int i = 0; i < s->ng; i++) {
-            fftw_complex *L = s->spec + (size_t)(f * s->ng + i) * nh(s);
-            int idx = jg(s, i, f);
-            for (int m = 0; m < s->nm; m++)
-                L[m] = y[(size_t)(2 * m) * s->nb + idx] + I * y[(size_t)(2 * m + 1) * s->nb + idx];
-            for (int m = s->nm; m < nh(s); m++)
-                L[m] = 0;
-        }
+    for (int f = 0; f < s->ch->n; f++) {
+        fftw_complex *L = s->spec + (size_t)(f * s->ng + i) * nh(s);
+        int idx = jg(s, i, f);
+        for (int m = 0; m < s->nm; m++)
+            L[m] = y[(size_t)(2 * m) * s->nb + idx] + I * y[(size_t)(2 * m + 1) * s->nb + idx];
+        for (int m = s->nm; m < nh(s); m++)
+            L[m] = 0;
+    }
+    fftw_execute_dft_c2r(s->c2r, s->spec + (size_t)i * nh(s), PHYS(s->phys, 0, i));
 }
 
-static void to_physical(gel2d *s, const double *y)
-{
-    double t0 = gel_clock();
-    gather_species(s, y);
-    fftw_execute_dft_c2r(s->c2r, s->spec, s->phys);
-    s->timing.transforms += gel_clock() - t0;
-}
-
-/* Adds factor times the transforms of the rate lines, scaled by 1/nxp and by each rate's
+/* Adds factor times the transforms of cell i's rate lines, scaled by 1/nxp and by each rate's
  * sign (exact: a negated rate's transform is the negated transform), to the rows of their
- * species in f (each row has one rate). */
-static void add_reaction_spectra(gel2d *s, double factor, double *f)
+ * species in f (each row has one rate). The spectra overwrite the cell's own species
+ * spectra, which its transform has consumed. */
+static void cell_rates_back(gel2d *s, int i, double factor, double *f)
 {
-    double t0 = gel_clock();
-    fftw_execute_dft_r2c(s->r2c, rate_lines(s), s->spec);
+    fftw_execute_dft_r2c(s->r2c, PHYS(rate_lines(s), 0, i), s->spec + (size_t)i * nh(s));
     double scale = 1.0 / s->nxp;
-    for (int q = 0; q < s->n_rate; q++)
-        for (int i = 0; i < s->ng; i++) {
-            const fftw_complex *R = s->spec + (size_t)(s->line_of[q] * s->ng + i) * nh(s);
-            int idx = jg(s, i, s->rate_sp[q]);
-            double sg = s->line_sign[q];
-            for (int m = 0; m < s->nm; m++) {
-                part(s, f, m, 0)[idx] += sg * (factor * (scale * creal(R[m])));
-                part(s, f, m, 1)[idx] += sg * (factor * (scale * cimag(R[m])));
-            }
+    for (int q = 0; q < s->n_rate; q++) {
+        const fftw_complex *R = s->spec + (size_t)(s->line_of[q] * s->ng + i) * nh(s);
+        int idx = jg(s, i, s->rate_sp[q]);
+        double sg = s->line_sign[q];
+        for (int m = 0; m < s->nm; m++) {
+            part(s, f, m, 0)[idx] += sg * (factor * (scale * creal(R[m])));
+            part(s, f, m, 1)[idx] += sg * (factor * (scale * cimag(R[m])));
         }
-    s->timing.transforms += gel_clock() - t0;
+    }
 }
 
 /* The species' values at physical point x of gel cell i. */
@@ -106,44 +102,78 @@ static void point_values(const gel2d *s, int i, int x, double *v)
         v[k] = PHYS(s->phys, k, i)[x];
 }
 
+static void cell_reactions(gel2d *s, const double *y, int i, double *f)
+{
+    cell_to_physical(s, y, i);
+    double *R = rate_lines(s);
+    for (int x = 0; x < s->nxp; x++) {
+        double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX];
+        point_values(s, i, x, v);
+        s->ch->react(s->ch, &s->cfg.model, v, r, NULL);
+        for (int q = 0; q < s->n_rate; q++)
+            if (s->line_sign[q] > 0)
+                PHYS(R, s->line_of[q], i)[x] = r[s->rate_sp[q]];
+    }
+    cell_rates_back(s, i, 1.0, f);
+}
+
 static void reactions(gel2d *s, const double *y, double *f)
 {
     if (s->n_rate == 0)
         return;
-    to_physical(s, y);
-    double t0 = gel_clock(), *R = rate_lines(s);
+    double t0 = gel_clock();
+#pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
     for (int i = 0; i < s->ng; i++)
-        for (int x = 0; x < s->nxp; x++) {
-            double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX];
-            point_values(s, i, x, v);
-            s->ch->react(s->ch, &s->cfg.model, v, r, NULL);
-            for (int q = 0; q < s->n_rate; q++)
-                if (s->line_sign[q] > 0)
-                    PHYS(R, s->line_of[q], i)[x] = r[s->rate_sp[q]];
-        }
+        cell_reactions(s, y, i, f);
     s->timing.reactions += gel_clock() - t0;
-    add_reaction_spectra(s, 1.0, f);
 }
 
-/* The declared entries of dR at every physical point of Y, into s->dR (line q ng + i), for
- * the Jacobian products of one Newton solve. */
+/* The declared entries of dR at every physical point of cell i of Y, into s->dR. */
+static void cell_reaction_jacobian(gel2d *s, const double *Y, int i)
+{
+    cell_to_physical(s, Y, i);
+    int n = s->ch->n;
+    for (int x = 0; x < s->nxp; x++) {
+        double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX], dR[GEL_SPECIES_MAX * GEL_SPECIES_MAX];
+        point_values(s, i, x, v);
+        s->ch->react(s->ch, &s->cfg.model, v, r, dR);
+        for (int q = 0; q < s->n_dr; q++) /* the lines' rows only */
+            if (s->line_sign[s->dr_row[q]] > 0)
+                PHYS(s->dR, q, i)[x] = dR[s->rate_sp[s->dr_row[q]] * n + s->dr_col[q]];
+    }
+}
+
+/* dR at every physical point of Y, into s->dR (line q ng + i), for the Jacobian products of
+ * one Newton solve. */
 static void reaction_jacobian(gel2d *s, const double *Y)
 {
     if (s->n_rate == 0)
         return;
-    to_physical(s, Y);
     double t0 = gel_clock();
-    int n = s->ch->n;
+#pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
     for (int i = 0; i < s->ng; i++)
-        for (int x = 0; x < s->nxp; x++) {
-            double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX], dR[GEL_SPECIES_MAX * GEL_SPECIES_MAX];
-            point_values(s, i, x, v);
-            s->ch->react(s->ch, &s->cfg.model, v, r, dR);
-            for (int q = 0; q < s->n_dr; q++) /* the lines' rows only */
-                if (s->line_sign[s->dr_row[q]] > 0)
-                    PHYS(s->dR, q, i)[x] = dR[s->rate_sp[s->dr_row[q]] * n + s->dr_col[q]];
-        }
+        cell_reaction_jacobian(s, Y, i);
     s->timing.reactions += gel_clock() - t0;
+}
+
+/* The products dR v of cell i into its rate lines. */
+static void cell_jv_products(gel2d *s, int i)
+{
+    double *R = rate_lines(s);
+    unsigned seen = 0; /* rate lines written: the first entry of a line stores, no zeroing */
+    for (int q = 0; q < s->n_dr; q++) {
+        int line = s->line_of[s->dr_row[q]], first = !(seen & 1u << line);
+        if (s->line_sign[s->dr_row[q]] < 0)
+            continue; /* a negated rate: its line's */
+        seen |= 1u << line;
+        double *out = PHYS(R, line, i);
+        const double *d = PHYS(s->dR, q, i), *dv = PHYS(s->phys, s->dr_col[q], i);
+        for (int x = 0; x < s->nxp; x++)
+            out[x] = (first ? 0.0 : out[x]) + d[x] * dv[x];
+    }
+    for (int l = 0; l < s->n_line; l++)
+        if (!(seen & 1u << l))
+            memset(PHYS(R, l, i), 0, sizeof(double) * (size_t)s->nxp);
 }
 
 /* f += factor (dR v), dR of the last reaction_jacobian(), applied at each physical point. */
@@ -151,26 +181,14 @@ static void reaction_jv(gel2d *s, const double *v, double factor, double *f)
 {
     if (s->n_rate == 0)
         return;
-    to_physical(s, v);
-    double t0 = gel_clock(), *R = rate_lines(s);
-    unsigned seen = 0; /* rate lines written: the first entry of a line stores, no zeroing */
-    for (int q = 0; q < s->n_dr; q++) {
-        int line = s->line_of[s->dr_row[q]], first = !(seen & 1u << line);
-        if (s->line_sign[s->dr_row[q]] < 0)
-            continue; /* a negated rate: its line's */
-        seen |= 1u << line;
-        for (int i = 0; i < s->ng; i++) {
-            double *out = PHYS(R, line, i);
-            const double *d = PHYS(s->dR, q, i), *dv = PHYS(s->phys, s->dr_col[q], i);
-            for (int x = 0; x < s->nxp; x++)
-                out[x] = (first ? 0.0 : out[x]) + d[x] * dv[x];
-        }
+    double t0 = gel_clock();
+#pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
+    for (int i = 0; i < s->ng; i++) {
+        cell_to_physical(s, v, i);
+        cell_jv_products(s, i);
+        cell_rates_back(s, i, factor, f);
     }
-    for (int l = 0; l < s->n_line; l++)
-        if (!(seen & 1u << l))
-            memset(PHYS(R, l, 0), 0, sizeof(double) * (size_t)s->ng * s->nxp);
     s->timing.reactions += gel_clock() - t0;
-    add_reaction_spectra(s, factor, f);
 }
 
 /* ---- the semi-discrete system M y' = F(y) */
@@ -312,26 +330,23 @@ static void newton_linear_values(gel2d *s, double gdt)
     s->nl_gdt = gdt;
 }
 
-/* out = (M - nl_gdt L_k) x for both parts of every mode (compressed rows: each output is
- * written once, no zeroing and scattering; columns ascending, so the sums are those of the
+/* out = (M - nl_gdt L_k) x for both parts of mode m (compressed rows: each output is written
+ * once, no zeroing and scattering; columns ascending, so the sums are those of the
  * column-wise product). */
-static void newton_linear_apply(const gel2d *s, const double *x, double *out)
+static void linear_apply_mode(const gel2d *s, int m, const double *x, double *out)
 {
     const int *Rp = s->nl_rp, *Ci = s->nl_ci;
-#pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
-    for (int m = 0; m < s->nm; m++) {
-        const double *v = s->nlv + (size_t)m * s->pat.nnz;
-        const double *x0 = x + (size_t)(2 * m) * s->nb, *x1 = x0 + s->nb;
-        double *o0 = out + (size_t)(2 * m) * s->nb, *o1 = o0 + s->nb;
-        for (int i = 0; i < s->nb; i++) {
-            double s0 = 0, s1 = 0;
-            for (int p = Rp[i]; p < Rp[i + 1]; p++) {
-                s0 += v[p] * x0[Ci[p]];
-                s1 += v[p] * x1[Ci[p]];
-            }
-            o0[i] = s0;
-            o1[i] = s1;
+    const double *v = s->nlv + (size_t)m * s->pat.nnz;
+    const double *x0 = x + (size_t)(2 * m) * s->nb, *x1 = x0 + s->nb;
+    double *o0 = out + (size_t)(2 * m) * s->nb, *o1 = o0 + s->nb;
+    for (int i = 0; i < s->nb; i++) {
+        double s0 = 0, s1 = 0;
+        for (int p = Rp[i]; p < Rp[i + 1]; p++) {
+            s0 += v[p] * x0[Ci[p]];
+            s1 += v[p] * x1[Ci[p]];
         }
+        o0[i] = s0;
+        o1[i] = s1;
     }
 }
 
@@ -344,30 +359,46 @@ static void newton_matrix_apply(void *ctx, const double *x, double *Ax)
 {
     gel2d *s = ctx;
     newton_linear_values(s, s->gdt_solve);
-    newton_linear_apply(s, x, Ax);
+#pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
+    for (int m = 0; m < s->nm; m++)
+        linear_apply_mode(s, m, x, Ax);
     if (!s->transport_only) /* IMEX, Strang: M - gdt L_k alone */
         reaction_jv(s, x, -s->gdt_solve, Ax);
 }
 
-static gel_status precondition(void *ctx, double *x, gel_error *err)
+/* z = P^-1 v and Az = (M - gdt J) z: each mode's solve and its linear product in one pass
+ * (one parallel loop instead of two, the mode's data still in cache), then the reactions. */
+static gel_status precondition_apply(void *ctx, const double *v, double *z, double *Az,
+                                     gel_error *err)
 {
     gel2d *s = ctx;
     double t0 = gel_clock();
-    /* One unit: from the last preconditioner application to this one, a Krylov iteration
-     * with its serial parts (threads spinning between the loops slow those down: timing the
-     * loops alone chose two threads that lost 15 % on an idle machine). */
+    /* One unit: from the last preconditioner application of this solve to this one, a
+     * whole Krylov iteration with its serial parts (timing the loops alone chose two threads
+     * that lost 15 % on an idle machine). The first of a solve is not a unit: the time since
+     * the last solve holds the Newton update, residual and factorizations, several times an
+     * iteration, which made a threaded unit look lost at random. */
     if (s->tuner_mark > 0)
         thread_tuner_record(&s->tuner, t0 - s->tuner_mark, 1.0);
+    newton_linear_values(s, s->gdt_solve);
     int failed = 0;
 #pragma omp parallel for schedule(dynamic, 2) reduction(| : failed) num_threads(thread_tuner_threads(&s->tuner))
-    for (int m = 0; m < s->nm; m++)
-        failed |= sp_solver_solve_many(&s->prec[m], x + (size_t)(2 * m) * s->nb, 2, NULL) != GEL_OK;
+    for (int m = 0; m < s->nm; m++) {
+        size_t at = (size_t)(2 * m) * s->nb;
+        memcpy(z + at, v + at, sizeof(double) * 2 * (size_t)s->nb);
+        failed |= sp_solver_solve_many(&s->prec[m], z + at, 2, NULL) != GEL_OK;
+        linear_apply_mode(s, m, z, Az);
+    }
     s->timing.linear += gel_clock() - t0;
     s->tuner_mark = t0;
     if (failed)
         return gel_fail(err, GEL_ESOLVE, NAN, "gel2d: a mode's preconditioner solve failed");
+    if (!s->transport_only)
+        reaction_jv(s, z, -s->gdt_solve, Az);
     return GEL_OK;
 }
+
+static int tuner_threads(void *ctx) { return thread_tuner_threads(&((gel2d *)ctx)->tuner); }
 
 static gel_status solve(void *ctx, const double *Y, double gdt, double *b, gel_stats *st,
                         gel_error *err)
@@ -376,8 +407,9 @@ static gel_status solve(void *ctx, const double *Y, double gdt, double *b, gel_s
     if (!s->transport_only)
         reaction_jacobian(s, Y);
     s->gdt_solve = gdt;
-    gmres_operator op = { .ctx = s, .apply = newton_matrix_apply, .precondition = precondition,
-                          .threads = thread_tuner_threads(&s->tuner) };
+    s->tuner_mark = 0;
+    gmres_operator op = { .ctx = s, .apply = newton_matrix_apply,
+                          .precondition_apply = precondition_apply, .threads = tuner_threads };
     int iters = 0;
     gel_status r = gmres_solve(&s->gm, &op, b, GMRES_RTOL, GMRES_RESTART, &iters, err);
     st->solves += iters + 1;
@@ -530,10 +562,11 @@ static gel_status build_reaction_transforms(gel2d *s, gel_error *err)
     s->dR = fftw_malloc(sizeof(double) * (size_t)(s->n_dr > 0 ? s->n_dr : 1) * s->ng * (size_t)n);
     if (!s->spec || !s->phys || !s->dR)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
-    s->c2r = fftw_plan_many_dft_c2r(1, &n, lines, s->spec, NULL, 1, half, s->phys, NULL, 1, n,
-                                    FFTW_ESTIMATE);
-    s->r2c = fftw_plan_many_dft_r2c(1, &n, rates, rate_lines(s), NULL, 1, n, s->spec, NULL, 1, half,
-                                    FFTW_ESTIMATE);
+    /* one cell's lines (cell_to_physical, cell_rates_back): the species, then the rates */
+    s->c2r = fftw_plan_many_dft_c2r(1, &n, s->ch->n, s->spec, NULL, 1, s->ng * half, s->phys, NULL,
+                                    1, s->ng * n, FFTW_ESTIMATE);
+    s->r2c = fftw_plan_many_dft_r2c(1, &n, s->n_line, rate_lines(s), NULL, 1, s->ng * n, s->spec,
+                                    NULL, 1, s->ng * half, FFTW_ESTIMATE);
     if (!s->c2r || !s->r2c)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: FFTW planning failed");
     return GEL_OK;

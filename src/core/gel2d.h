@@ -47,9 +47,11 @@ gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err);
 
 /* Where the wall time goes (seconds since creation), for the benchmark. */
 typedef struct {
-    double transforms;  /* FFTs and the gathering/scattering around them */
-    double linear;      /* per-mode factorizations and preconditioner solves */
-    double reactions;   /* the pointwise reaction terms and their Jacobian products */
+    double transforms;  /* the advection's FFTs and the gathering/scattering around them */
+    double linear;      /* per-mode factorizations, preconditioner solves and the linear
+                         * part of the Newton products */
+    double reactions;   /* the reaction terms and their Jacobian products, cell by cell in
+                         * physical space, with their FFTs */
 } gel2d_timing;
 const gel2d_timing *gel2d_timing_get(const gel2d *s);
 

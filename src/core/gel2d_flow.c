@@ -74,7 +74,9 @@ void gel2d_height_profile(const gel2d *s, double *h)
 
 void gel2d_height_max(const gel2d *s, double *h_max, double *x_at)
 {
-    const double tie = 1e-12;
+    /* The mirror-symmetric film's two maxima differ by rounding that reaches 1e-11 (GMRES
+     * stops at 1e-6): a tighter tie picked either of them by chance. */
+    const double tie = 1e-9;
     double top = -INFINITY;
     for (int x = 0; x < s->nx; x++)
         top = fmax(top, 1.0 + synth(s, s->y_out, s->nb, juz(s, s->ng), x, 0));

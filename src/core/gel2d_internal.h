@@ -132,7 +132,7 @@ void gel2d_refill_operators(gel2d *s);
 
 /* gel2d_flow.c */
 /* The highest of the nx points of the output surface 1 + u_z(x, 1) and its x: the first
- * (smallest x) within 1e-12 of the maximum, so that a mirror-symmetric film's two equal
+ * (smallest x) within 1e-9 of the maximum, so that a mirror-symmetric film's two equal
  * maxima, equal to round-off, always give the same one. */
 void gel2d_height_max(const gel2d *s, double *h_max, double *x_at);
 

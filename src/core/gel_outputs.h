@@ -16,7 +16,7 @@ typedef struct {
     double c_interface; /* free copper at z = 1 */
     double h_max;       /* the film's highest point: max over the nx points of 1 + u_z(x, 1)
                            (1D: h) */
-    double x_h_max;     /* its x, the smallest of the points within 1e-12 of h_max (1D: 0) */
+    double x_h_max;     /* its x, the smallest of the points within 1e-9 of h_max (1D: 0) */
     double qz_interface; /* vertical lab-frame fluid flux at z = 1 (2D; the column: 0) */
 } gel_outputs;
 

@@ -1,24 +1,35 @@
 /* Restarted GMRES with right preconditioning, for the Newton steps of the 2D solver:
- * A x = b with A applied matrix-free and P^-1 a per-mode direct solve. */
+ * A x = b with A applied matrix-free and P^-1 a per-mode direct solve. The preconditioned
+ * vectors Z = P^-1 V are kept (as in flexible GMRES), so the solution x = Z y needs no
+ * further preconditioner solve. */
 #ifndef GMRES_H
 #define GMRES_H
 
 #include "gel_error.h"
 
+enum { GMRES_MAX_RESTART = 64 }; /* the orthogonalization's per-step scratch is on the stack */
+
 typedef struct {
     int n, restart;
     double *V;            /* (restart + 1) Krylov vectors of length n */
+    double *Z;            /* restart preconditioned vectors P^-1 V_j */
     double *H;            /* Hessenberg matrix, (restart + 1) x restart */
-    double *cs, *sn, *g, *y, *w, *x;
+    double *cs, *sn, *g, *y, *x;
 } gmres_work;
 
 typedef struct {
     void *ctx;
     void (*apply)(void *ctx, const double *x, double *Ax);     /* Ax = A x */
-    gel_status (*precondition)(void *ctx, double *x, gel_error *err); /* x = P^-1 x */
-    int threads; /* of the vector sweeps (0: one); the results do not depend on it */
+    /* z = P^-1 v and Az = A z, in one call so that an operator made of blocks can take
+     * each block's solve and product together */
+    gel_status (*precondition_apply)(void *ctx, const double *v, double *z, double *Az,
+                                     gel_error *err);
+    /* threads of the vector sweeps, asked before each (NULL: one); the results do not
+     * depend on it */
+    int (*threads)(void *ctx);
 } gmres_operator;
 
+/* restart: 1 .. GMRES_MAX_RESTART. */
 gel_status gmres_alloc(gmres_work *w, int n, int restart, gel_error *err);
 void gmres_free(gmres_work *w);
 

@@ -29,7 +29,7 @@ static const gel_output_desc table[] = {
       "max over x of 1 + u_z at z = 1 on the nx points x_i = i Lambda / nx (1D: h)", "%.12g",
       FROM_OUT(h_max) },
     { "x_h_max", "H", "where the film is highest",
-      "the smallest x_i with 1 + u_z within 1e-12 of h_max (1D: 0)", "%.12g",
+      "the smallest x_i with 1 + u_z within 1e-9 of h_max (1D: 0)", "%.12g",
       FROM_OUT(x_h_max) },
     { "qz_interface", "U0", "vertical fluid flux at the gel's surface (up > 0)",
       "q_z at z = 1 from the discrete mass balance, the lateral seepage of the gel below "

@@ -135,7 +135,9 @@ int main(int argc, char **argv)
     printf("  steps %ld (rejected %ld), Newton %ld, GMRES %ld, mode factorizations %ld + %ld refactor\n",
            x.stats.steps, x.stats.rejected, x.stats.newton_iters, x.stats.krylov_iters,
            x.stats.factorizations, x.stats.refactorizations);
-    printf("  breakdown of the idle auto median run (%.2f s): transforms %.2f s, linear solves %.2f s, reactions %.2f s, other %.2f s\n",
+    printf("  breakdown of the idle auto median run (%.2f s): advection transforms %.2f s, "
+           "per-mode solves and products %.2f s, reactions with their transforms %.2f s, "
+           "other (Krylov vectors, integrator) %.2f s\n",
            x.wall, x.timing.transforms, x.timing.linear, x.timing.reactions, other);
     printf("  centre-band peak h = %.5f at t = %.2f\n", x.h_peak, x.t_peak);
     return 0;

@@ -23,6 +23,7 @@ physics_tests = {
   'tracer_1d' : 'test_tracer.c',
   'accuracy_1d' : 'test_accuracy_1d.c',
   'thread_tuner' : 'test_thread_tuner.c',
+  'gmres' : 'test_gmres.c',
   'interface_flow' : 'test_interface_flow.c',
   'derived' : 'test_derived.c',
   'derived_film' : 'test_derived_film.c',
