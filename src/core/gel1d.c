@@ -46,6 +46,10 @@ struct gel1d {
     int nf;               /* unknowns per gel cell: the species, then u */
     gel_column col;       /* transmissibilities, dual widths, interface weights */
     sp_pattern pattern;
+    /* The Jacobian's contributions in emission order with the reaction entries zero: all but
+     * the reactions are linear, so only those are evaluated per Jacobian. */
+    double *jac_fixed;
+    int k_react;          /* index of the first reaction entry */
     linsys_klu lin;
     linsys_klu lin_transport; /* the transport part's, for the split methods only */
     ode_integrator *integ;
@@ -61,6 +65,10 @@ struct gel1d {
     double *y_work;       /* scratch state for restarts */
     double fun[4][GEL1D_N_FUN]; /* functionals of y_old, f_old, y, f of the current step */
     int fun_fresh;
+    /* fun[2], fun[3] belong to the step ending at fun_t_end: the next step's y_old, f_old
+     * are copies of that y, f, so their functionals carry over (not after a restart). */
+    int fun_end_valid;
+    double fun_t_end;
     int event_pending;
     gel_step_hook hook;   /* called after every accepted step, or NULL */
     void *hook_ctx;
@@ -215,19 +223,32 @@ static void assemble(const gel1d *s, const double *y, sp_sink *sk)
 
 static void jac(void *ctx, const double *y, double *contrib)
 {
-    sp_sink sk = { .vals = contrib };
-    assemble(ctx, y, &sk);
+    const gel1d *s = ctx;
+    memcpy(contrib, s->jac_fixed, sizeof(double) * (size_t)s->pattern.n_emit);
+    sp_sink sk = { .vals = contrib, .k = s->k_react };
+    jac_reactions(s, y, &sk);
+}
+
+/* The linear terms' contributions, again whenever the parameters change (resolve). */
+static void fill_jac_fixed(gel1d *s)
+{
+    sp_sink sk = { .vals = s->jac_fixed };
+    assemble(s, NULL, &sk);
 }
 
 static gel_status build_pattern(gel1d *s, gel_error *err)
 {
     sp_sink count = { 0 };
-    assemble(s, NULL, &count);
+    jac_diffusion(s, &count);
+    s->k_react = count.k;
+    jac_reactions(s, NULL, &count);
+    jac_displacement(s, &count);
     int n_emit = count.k;
+    s->jac_fixed = malloc(sizeof(double) * (size_t)(n_emit > 0 ? n_emit : 1));
     count = (sp_sink){ 0 };
     count.rows = malloc(sizeof(int) * (size_t)n_emit);
     count.cols = malloc(sizeof(int) * (size_t)n_emit);
-    if (!count.rows || !count.cols) {
+    if (!count.rows || !count.cols || !s->jac_fixed) {
         free(count.rows);
         free(count.cols);
         return gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
@@ -236,6 +257,8 @@ static gel_status build_pattern(gel1d *s, gel_error *err)
     gel_status st = sp_pattern_build(&s->pattern, s->n, count.k, count.rows, count.cols, err);
     free(count.rows);
     free(count.cols);
+    if (st == GEL_OK)
+        fill_jac_fixed(s);
     return st;
 }
 
@@ -275,14 +298,12 @@ static void rhs_part(void *ctx, ode_part part, const double *y, double *f)
     rhs_displacement(s, y, f);
 }
 
-/* The transport Jacobian on the full pattern: the reaction entries are emitted as zeros. */
+/* The transport Jacobian on the full pattern: the reaction entries are zeros. */
 static void jac_transport(void *ctx, const double *y, double *contrib)
 {
     (void)y; /* transport is linear */
-    sp_sink sk = { .vals = contrib };
-    jac_diffusion(ctx, &sk);
-    jac_reactions(ctx, NULL, &sk);
-    jac_displacement(ctx, &sk);
+    const gel1d *s = ctx;
+    memcpy(contrib, s->jac_fixed, sizeof(double) * (size_t)s->pattern.n_emit);
 }
 
 /* Sub-steps of the point-wise reactions at a thousandth of the run's tolerances: their error
@@ -414,6 +435,7 @@ static void restart(gel1d *s, const double *y, double t)
     s->t_out = t;
     s->y_out_fresh = 1;
     s->fun_fresh = 0;
+    s->fun_end_valid = 0;
     s->h_prev = NAN;
     s->n_growing = 0;
     update_outputs(s);
@@ -499,6 +521,7 @@ void gel1d_free(gel1d **ps)
     linsys_klu_free(&s->lin);
     linsys_klu_free(&s->lin_transport);
     sp_pattern_free(&s->pattern);
+    free(s->jac_fixed);
     gel_grid1d_free(&s->grid);
     gel_column_free(&s->col);
     free(s->y_out);
@@ -616,10 +639,18 @@ static void step_functionals(gel1d *s)
     if (s->fun_fresh)
         return;
     ode_step_points p = ode_get_last_step(s->integ);
-    const double *v[4] = { p.y_old, p.f_old, p.y, p.f };
-    for (int q = 0; q < 4; q++)
-        functionals(s, v[q], s->fun[q]);
+    if (s->fun_end_valid && s->fun_t_end == p.t_old) {
+        memcpy(s->fun[0], s->fun[2], sizeof s->fun[0]);
+        memcpy(s->fun[1], s->fun[3], sizeof s->fun[1]);
+    } else {
+        functionals(s, p.y_old, s->fun[0]);
+        functionals(s, p.f_old, s->fun[1]);
+    }
+    functionals(s, p.y, s->fun[2]);
+    functionals(s, p.f, s->fun[3]);
     s->fun_fresh = 1;
+    s->fun_end_valid = 1;
+    s->fun_t_end = p.t;
 }
 
 /* The functionals at t in the last step: w holds Hermite weights (ode_hermite_weights, or
@@ -761,6 +792,7 @@ gel_status gel1d_reconfigure(gel1d *s, const gel_config *cfg, gel_error *err)
         return gel_fail(err, GEL_EINVAL, s->t_out, "%s changes the initial state or grid: restart needed", key);
     s->cfg = *cfg;
     resolve(s);
+    fill_jac_fixed(s);
     ode_opts o = ode_opts_from(&cfg->solver);
     ode_set_opts(s->integ, &o);
     keep_output_state(s);
@@ -886,5 +918,6 @@ void gel1d_snapshot_load(gel1d *s, const double *buf)
     ode_snapshot_load(s->integ, buf + SNAP_HEAD);
     s->y_out_fresh = 0;
     s->fun_fresh = 0;
+    s->fun_end_valid = 0;
     update_outputs(s);
 }
