@@ -88,20 +88,31 @@ static int iu(const gel1d *s, int node) { return s->nf * (node - 1) + s->ch->n; 
 
 /* ---- right-hand side */
 
-/* Transport: every mobile species diffuses through the whole column. */
-static void rhs_diffusion(const gel1d *s, const double *y, double *f)
+/* The fluxes through faces j0 <= j < j1 of a species whose values in neighbouring cells
+ * are stride apart, l its index left of face j0; returns its index right of the last face. */
+static int diffuse_faces(const gel1d *s, const double *T, int j0, int j1, int l, int stride,
+                         const double *y, double *f)
 {
     const double *w = s->grid.width;
+    for (int j = j0; j < j1; j++) {
+        int r = l + stride;
+        double fl = T[j] * (y[r] - y[l]);
+        f[l] += fl / w[j];
+        f[r] -= fl / w[j + 1];
+        l = r;
+    }
+    return l;
+}
+
+/* Transport: every mobile species diffuses through the whole column. Up to the interface
+ * face, neighbouring values are a gel cell's unknowns apart, above it a supernatant cell's. */
+static void rhs_diffusion(const gel1d *s, const double *y, double *f)
+{
+    int n_faces = s->grid.n - 1, gel_faces = s->ng < n_faces ? s->ng : n_faces;
     for (int k = 0; k < s->ch->n_mobile; k++) { /* species-outer: one cell offset per face */
         const double *T = s->col.T[k];
-        int l = isp(s, 0, k);
-        for (int j = 0; j + 1 < s->grid.n; j++) {
-            int r = isp(s, j + 1, k);
-            double fl = T[j] * (y[r] - y[l]);
-            f[l] += fl / w[j];
-            f[r] -= fl / w[j + 1];
-            l = r;
-        }
+        int l = diffuse_faces(s, T, 0, gel_faces, isp(s, 0, k), s->nf, y, f);
+        diffuse_faces(s, T, gel_faces, n_faces, l, s->ch->n_mobile, y, f);
     }
 }
 
@@ -340,15 +351,16 @@ static double last_step(const gel1d *s)
 static gel_status check_species(const gel1d *s, double t, const double *y, gel_error *err)
 {
     double floor = -GEL_NEGATIVE_TOL * s->cfg.model.phi_star;
-    for (int j = 0; j < s->grid.n; j++)
-        for (int k = 0; k < (j < s->ng ? s->ch->n : s->ch->n_mobile); k++) {
-            double v = y[isp(s, j, k)];
-            if (v < floor)
+    for (int j = 0; j < s->grid.n; j++) {
+        const double *v = y + isp(s, j, 0); /* a cell's species are contiguous */
+        int n_sp = j < s->ng ? s->ch->n : s->ch->n_mobile;
+        for (int k = 0; k < n_sp; k++)
+            if (v[k] < floor)
                 return gel_fail(err, GEL_ENEGATIVE, t,
                                 "negative volume fraction %s = %.3g in cell %d (z = %.4g) after "
                                 "a step of %.3g: beyond the method's stability limit",
-                                s->ch->sp[k].name, v, j, s->grid.center[j], last_step(s));
-        }
+                                s->ch->sp[k].name, v[k], j, s->grid.center[j], last_step(s));
+    }
     return GEL_OK;
 }
 
