@@ -2,8 +2,8 @@
 # Methods beyond their stability limits stop with a reason (the models' per-step check),
 # keeping every row before; below them they run. Usage: stability.sh GELVIEW PRESETS_DIR
 # Limits on strong_acid_1d, measured by bisection (README "Speed and accuracy"):
-# IMEX (reactions explicit) 6.6e-3 = 2.96/(r phi*); forward Euler 5.08e-7, predicted
-# dz^2/(2 xi_a) = 5.14e-7.
+# IMEX (reactions explicit) 6.7e-3 = 3.0/(r phi*); forward Euler 6.50e-7, predicted
+# dz^2/(2 xi_a) = 6.51e-7 (32 gel cells).
 set -u
 gelview=$1 presets=$2
 work=$(mktemp -d)
@@ -48,11 +48,11 @@ check "imex at dt = 0.004: runs to t = 12" status_is 0
 check "imex at dt = 0.004: 1201 rows" [ "$(wc -l <"$work/imex_under.csv")" -eq 1202 ]
 
 # ---- forward Euler across its diffusion limit: 1.5x fails, 0.9x runs
-run euler_over --set solver.method=6 --set solver.fixed_dt=7.7e-7 --until 0.002 --set run.output_dt=0.0005
+run euler_over --set solver.method=6 --set solver.fixed_dt=9.8e-7 --until 0.002 --set run.output_dt=0.0005
 check "euler at 1.5x dz^2/2xi_a: exit 1" status_is 1
 check "euler at 1.5x dz^2/2xi_a: one line naming the time and the cause" \
     one_line_matching "^gelview: run failed at t = [0-9.e-]+: (negative volume fraction|non-finite)"
-run euler_under --set solver.method=6 --set solver.fixed_dt=4.6e-7 --until 0.002 --set run.output_dt=0.0005
+run euler_under --set solver.method=6 --set solver.fixed_dt=5.9e-7 --until 0.002 --set run.output_dt=0.0005
 check "euler at 0.9x dz^2/2xi_a: runs" status_is 0
 
 echo "stability: $((checks - failures)) of $checks checks passed"

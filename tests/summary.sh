@@ -21,7 +21,7 @@ check "summary: read to --until, not past it" eval '[ "$(json_value "$work/s.jso
 check "summary: peak h 0.98505 at t = 0.819" json_value "$work/s.json" \
     'exit(not (abs(d["h_peak"] - 0.98505) < 1e-4 and abs(d["t_peak"] - 0.819) < 2e-3))'
 check "summary: the 1D run has no film block" json_value "$work/s.json" 'exit("film" in d)'
-check "summary: block on stderr" grep -q "^gelview: h(0) = .*peak h = 0.98505" "$work/err"
+check "summary: block on stderr" grep -Eq "^gelview: h\(0\) = .*peak h = 0\.9850[45][0-9]* at t = 0\.819" "$work/err"
 check "summary: the block's tau_r1" grep -q "^gelview: tau_r1 = " "$work/err"
 
 run --headless "$presets/strong_acid" --until 0.02 --set grid.nx=16 --summary "$work/f.json"

@@ -224,8 +224,12 @@ static void test_shipped_presets(void)
     preset p;
     gel_config want;
     gel_config_defaults(&want);
+    /* The columns' grid: the cheapest that holds every accuracy variant within 1e-4 (README
+     * "Speed and accuracy"); the 2D scenes keep the default z-grid. */
+    want.grid.gel_cells = 32;
+    want.grid.sup_cells = 76;
     load_shipped("strong_acid_1d", &p);
-    compare_configs(&p.cfg, &want, "strong_acid_1d against gel_config_defaults()");
+    compare_configs(&p.cfg, &want, "strong_acid_1d against gel_config_defaults() and its grid");
 
     FILE *f = fopen(PRESET_DIR "/strong_acid_1d", "r");
     char line[256];
@@ -244,7 +248,7 @@ static void test_shipped_presets(void)
     want.render.frame_every = 0.1; /* Movie S2's frame interval */
     compare_configs(&p.cfg, &want, "weak_acid_1d");
 
-    gel_config_defaults(&want); /* the 2D scenes: model.md's Gaussian front */
+    gel_config_defaults(&want); /* the 2D scenes: model.md's Gaussian front, the default grid */
     want.dimension = 2;
     want.front.Gamma = 8000;
     want.front.z0 = 1.04158;

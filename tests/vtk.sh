@@ -17,9 +17,9 @@ run() {
     status=$?
 }
 absent() { [ ! -e "$1" ] || { echo "  $1 exists"; false; }; }
-# The grid: 36 gel + 90 supernatant cells in both presets.
-structure() {  # structure NAME NX EVERY: DIR, CSV and profiles of one run, named NAME
-    "$python" "$here/vtk_check.py" "$work/$1" "$work/$1.csv" "$work/$1.prof" "$2" 36 90 "$3"
+# The grids: 32 gel + 76 supernatant cells in the 1D preset, 36 + 90 in the 2D one.
+structure() {  # structure NAME NX EVERY GEL SUP: DIR, CSV and profiles of one run, named NAME
+    "$python" "$here/vtk_check.py" "$work/$1" "$work/$1.csv" "$work/$1.prof" "$2" "$4" "$5" "$3"
 }
 field() {  # field FILE NAME: the column NAME of FILE's second line (its first row)
     awk -F, -v name="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) k = i }
@@ -32,11 +32,11 @@ run --headless "$presets/strong_acid_1d" --until 0.05 --quiet --csv "$work/1d.cs
 check "1D: exit 0" status_is 0
 check "1D: 6 outputs of 3 files and gel.pvd" eval '[ "$(ls "$work/1d" | wc -l)" -eq 19 ]'
 check "1D: no temporary files left" eval '! ls -a "$work/1d" | grep -q tmp'
-check "1D: VTK's reader" structure 1d 1 1
+check "1D: VTK's reader" structure 1d 1 1 32 76
 check "1D profiles: the header" eval '[ "$(head -1 "$work/1d.prof")" = "t,z,b,beta,c,a,u_z,p" ]'
-check "1D profiles: 6 outputs of 126 lines" eval '[ "$(wc -l <"$work/1d.prof")" -eq $((1 + 6 * 126)) ]'
-check "1D profiles: b, beta, u_z, p empty above the gel (line 37 of an output)" eval \
-    '[ "$(sed -n 38p "$work/1d.prof" | cut -d, -f3,4,7,8)" = ",,," ]'
+check "1D profiles: 6 outputs of 108 lines" eval '[ "$(wc -l <"$work/1d.prof")" -eq $((1 + 6 * 108)) ]'
+check "1D profiles: b, beta, u_z, p empty above the gel (line 33 of an output)" eval \
+    '[ "$(sed -n 34p "$work/1d.prof" | cut -d, -f3,4,7,8)" = ",,," ]'
 check "1D CSV: h_max = h, x_h_max = 0" eval \
     '[ "$(field "$work/1d.csv" h_max)" = "$(field "$work/1d.csv" h)" ] && [ "$(field "$work/1d.csv" x_h_max)" = 0 ]'
 check "1D: field data provenance, the run's record" "$python" -c '
@@ -54,7 +54,7 @@ sys.exit(r["format"] != "gelview provenance 1" or r["outputs"]["vtk"] != sys.arg
 run --headless "$presets/strong_acid" --set grid.nx=16 --until 0.3 --set run.output_dt=0.1 --quiet \
     --csv "$work/2d.csv" --profiles "$work/2d.prof" --vtk "$work/2d"
 check "2D: exit 0" status_is 0
-check "2D: VTK's reader" structure 2d 16 1
+check "2D: VTK's reader" structure 2d 16 1 36 90
 check "2D profiles: the header" eval \
     '[ "$(head -1 "$work/2d.prof")" = "t,x,h,bound_cu,bound_acid,vx_interface,vz_interface" ]'
 check "2D: the highest point at t = 0.3 is over the centre (x = 1250)" eval \
@@ -74,10 +74,10 @@ check "2D: velocity declared as the vectors" grep -q 'Vectors="velocity"' "$work
 run --headless "$presets/strong_acid_1d" --until 0.105 --quiet --csv "$work/ev.csv" \
     --profiles "$work/ev.prof" --vtk "$work/ev"
 check "default cadence: exit 0" status_is 0
-check "default cadence: rows 0, 5, 10 and the last (0.105)" structure ev 1 5
+check "default cadence: rows 0, 5, 10 and the last (0.105)" structure ev 1 5 32 76
 run --headless "$presets/strong_acid_1d" --until 0.105 --quiet --csv "$work/ev4.csv" \
     --profiles "$work/ev4.prof" --vtk "$work/ev4" --vtk-every 4
-check "--vtk-every 4: rows 0, 4, 8 and the last (0.105)" structure ev4 1 4
+check "--vtk-every 4: rows 0, 4, 8 and the last (0.105)" structure ev4 1 4 32 76
 
 # ---- bad input: one line, exit 2, nothing written ----
 : >"$work/a_file"

@@ -288,8 +288,8 @@ profiles)  # 1, 3, 5: --profiles: paths refused like --csv's, whole outputs on f
     # a run that fails (an explicit method beyond its limit) keeps whole outputs, one per CSV row
     run "$one_d" --set solver.method=4 --set solver.fixed_dt=0.008 --csv f.csv --profiles f.prof
     check "failed run: exit 1" status_is 1
-    check "failed run: an output of 126 lines per CSV row" eval \
-        '[ "$(wc -l <f.prof)" -eq $(( 1 + 126 * ($(wc -l <f.csv) - 1) )) ] && [ "$(wc -l <f.csv)" -gt 1 ]'
+    check "failed run: an output of 108 lines per CSV row" eval \
+        '[ "$(wc -l <f.prof)" -eq $(( 1 + 108 * ($(wc -l <f.csv) - 1) )) ] && [ "$(wc -l <f.csv)" -gt 1 ]'
     check "failed run: the outputs' times are the CSV's" eval \
         '[ "$(cut -d, -f1 f.csv | sed 1d)" = "$(cut -d, -f1 f.prof | sed 1d | uniq)" ]'
     # resumed: cut back to the checkpoint's time (a later output left by a killed run goes)
@@ -312,7 +312,7 @@ profiles)  # 1, 3, 5: --profiles: paths refused like --csv's, whole outputs on f
         check "full disk: exit 1, one line" eval 'status_is 1 && one_line_matching \
             "^gelview: --profiles: cannot write small/p.csv: No space left on device \(cut back"'
         check "full disk: whole outputs only" eval \
-            '[ "$(tail -c 1 small/p.csv | od -An -c | tr -d " ")" = "\\n" ] && [ $(( ($(wc -l <small/p.csv) - 1) % 126 )) -eq 0 ]'
+            '[ "$(tail -c 1 small/p.csv | od -An -c | tr -d " ")" = "\\n" ] && [ $(( ($(wc -l <small/p.csv) - 1) % 108 )) -eq 0 ]'
     fi
     ;;
 *)

@@ -21,10 +21,8 @@ physics_tests = {
   'film_jacobian' : 'test_film_jacobian.c',
   'film_options' : 'test_film_options.c',
   'tracer_1d' : 'test_tracer.c',
-  'accuracy_1d' : 'test_accuracy_1d.c',
   'thread_tuner' : 'test_thread_tuner.c',
   'interface_flow' : 'test_interface_flow.c',
-  'derived' : 'test_derived.c',
   'derived_film' : 'test_derived_film.c',
 }
 foreach name, src : physics_tests
@@ -51,6 +49,21 @@ benchmark('bench_2d', bench_2d,
 # busy 2-core machine). OMP_NUM_THREADS=1 build/tests/physics/model_effects presets [SCENE...]
 model_effects = executable('model_effects', 'model_effects.c', bench_util,
   dependencies : [io_dep], include_directories : inc_tests)
+
+derived = executable('test_derived', 'test_derived.c', dependencies : [io_dep, support_dep])
+test('derived', derived,
+  args : [meson.project_source_root() / 'presets' / 'strong_acid_1d',
+          meson.project_source_root() / 'presets' / 'weak_acid_1d'],
+  suite : 'physics', timeout : 300, env : ['OMP_NUM_THREADS=1'])
+
+# The 1D presets' accuracy on variants of them (README "Speed and accuracy"); `test_accuracy_1d
+# STRONG WEAK all` measures every variant.
+accuracy_1d = executable('test_accuracy_1d', 'test_accuracy_1d.c',
+  dependencies : [io_dep, support_dep])
+test('accuracy_1d', accuracy_1d,
+  args : [meson.project_source_root() / 'presets' / 'strong_acid_1d',
+          meson.project_source_root() / 'presets' / 'weak_acid_1d'],
+  suite : 'physics', timeout : 300, env : ['OMP_NUM_THREADS=1'])
 
 # The 2D film's accuracy on variants of the shipped preset (README "Speed and accuracy"): each
 # variant costs a converged 2D run (~40 s of one core), so the test takes the variant nearest

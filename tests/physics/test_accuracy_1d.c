@@ -1,13 +1,14 @@
-/* The default grid and tolerances hold max |dh| <= 1e-4 against a converged run (4x the
- * cells, supernatant cell at the gel 4x thinner, tolerances 1000x tighter) on variants of the
- * shipped 1D presets: the stress moduli, the front's steepness, strength and height. The
- * variants are the ones nearest the bound when the error control saw only the state's RMS
- * norm (chi 3x failed with 1.5e-4, gamma 0.5x and 3x gave 8e-5). usage: test_accuracy_1d
- * [all]: "all" runs every variant of the list, not only the test's handful. */
+/* The shipped 1D presets' grid and tolerances hold max |dh| <= 1e-4 against a converged run
+ * (4x the cells, supernatant cell at the gel 4x thinner, tolerances 1000x tighter) on variants
+ * of them: the stress moduli, the front's steepness, strength and height. The variants are
+ * the ones nearest the bound when the error control saw only the state's RMS norm (chi 3x
+ * failed with 1.5e-4, gamma 0.5x and 3x gave 8e-5). usage: test_accuracy_1d STRONG_1D WEAK_1D
+ * [all]: the two presets; "all" runs every variant of the list, not only the test's handful. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "preset.h"
 #include "support.h"
 
 enum { V_GAMMA, V_CHI, V_STEEP, V_PHI, V_FRONT_H, V_WEAK };
@@ -28,32 +29,28 @@ static const variant variants[] = {
     { "front 40 H", V_FRONT_H, 40, 1 }, { "weak_acid_1d", V_WEAK, 0, 0 },
 };
 
-static gel_config variant_config(const variant *v)
+/* A variant of the strong preset, or the weak preset itself. */
+static gel_config variant_config(const gel_config *strong, const gel_config *weak,
+                                 const variant *v)
 {
-    gel_config c;
-    gel_config_defaults(&c);
+    gel_config c = v->what == V_WEAK ? *weak : *strong;
     switch (v->what) {
     case V_GAMMA: c.model.gamma *= v->value; break;
     case V_CHI: c.model.chi *= v->value; break;
     case V_STEEP: c.front.Gamma = v->value; break;
     case V_PHI: c.front.phi_i = v->value; break;
     case V_FRONT_H: c.front.z0 = 1.0 + v->value / c.model.alpha; break;
-    case V_WEAK:
-        c.front.phi_i = 6e-5;
-        c.event.time = 8.4;
-        c.event.phi_i = 3e-4;
-        break;
+    case V_WEAK: break;
     }
     return c;
 }
 
-static void check_variant(const variant *v)
+static void check_variant(const gel_config *strong, const gel_config *weak, const variant *v)
 {
-    gel_config c = variant_config(v), f = converged_config(&c);
-    double t_end = v->what == V_WEAK ? 24.0 : 12.0;
+    gel_config c = variant_config(strong, weak, v), f = converged_config(&c);
     series s, ref;
-    run_series(&c, t_end, 0.01, &s);
-    run_series(&f, t_end, 0.01, &ref);
+    run_series(&c, c.run.t_end, c.run.output_dt, &s);
+    run_series(&f, c.run.t_end, c.run.output_dt, &ref);
     char what[80];
     snprintf(what, sizeof what, "%s: max |dh| (%ld steps)", v->name, s.stats.steps);
     check(series_max_dh(&s, &ref) <= 1e-4, what, series_max_dh(&s, &ref), "<= 1e-4");
@@ -61,11 +58,30 @@ static void check_variant(const variant *v)
     series_free(&ref);
 }
 
+static int load(const char *path, gel_config *cfg)
+{
+    static preset p;
+    preset_error e;
+    if (preset_init(&p, &e) != 0 || preset_load(&p, path, &e) != 0) {
+        fprintf(stderr, "%s\n", e.msg);
+        return -1;
+    }
+    *cfg = p.cfg;
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
-    int all = argc > 1 && strcmp(argv[1], "all") == 0;
+    gel_config strong, weak;
+    if (argc < 3) {
+        fprintf(stderr, "usage: test_accuracy_1d STRONG_1D WEAK_1D [all]\n");
+        return 2;
+    }
+    if (load(argv[1], &strong) != 0 || load(argv[2], &weak) != 0)
+        return 2;
+    int all = argc > 3 && strcmp(argv[3], "all") == 0;
     for (size_t i = 0; i < sizeof variants / sizeof variants[0]; i++)
         if (all || variants[i].in_test)
-            check_variant(&variants[i]);
+            check_variant(&strong, &weak, &variants[i]);
     return checks_result();
 }

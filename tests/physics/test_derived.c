@@ -1,12 +1,14 @@
 /* The derived quantities (derived.h): exact cases on synthetic probes (peak, release
  * times, decay fit, hysteresis integral, flow sign changes, the centre's curvature and the
- * lateral range), then the 1D scenes at the presets' settings against the values the
- * README's "Paper against gelview" table gives, with the tolerances stated there. */
+ * lateral range), then the shipped 1D presets against the values the README's "Paper against
+ * gelview" table gives, with the tolerances stated there.
+ * usage: test_derived STRONG_1D WEAK_1D */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "derived.h"
+#include "preset.h"
 #include "sim.h"
 #include "support.h"
 
@@ -74,24 +76,24 @@ static void check_synthetic(void)
           "4 |re_1(2)| = 0.068");
 }
 
-/* ---- the 1D scenes at the presets' settings */
+/* ---- the 1D scenes: the shipped presets */
 
-static derived_result run_scene(int weak)
+static derived_result run_preset(const char *path)
 {
-    gel_config cfg;
-    gel_config_defaults(&cfg);
-    if (weak) {
-        cfg.front.phi_i = 6e-5;
-        cfg.event.time = 8.4;
-        cfg.event.phi_i = 3e-4;
-        cfg.run.t_end = 24;
+    static preset p;
+    preset_error e;
+    derived_result r;
+    memset(&r, 0, sizeof r);
+    if (preset_init(&p, &e) != 0 || preset_load(&p, path, &e) != 0) {
+        check(0, "preset", 0, e.msg);
+        return r;
     }
-    return run_derived(&cfg);
+    return run_derived(&p.cfg);
 }
 
-static void check_strong(void)
+static void check_strong(const char *path)
 {
-    derived_result r = run_scene(0);
+    derived_result r = run_preset(path);
     check_near("strong 1D: h(0)", r.h0, 0.9057, 1e-4);
     check_near("strong 1D: peak h", r.h_peak, 0.98507, 5e-5);
     check_near("strong 1D: t of the peak", r.t_peak, 0.819, 1e-3);
@@ -108,9 +110,9 @@ static void check_strong(void)
     check_near("strong 1D: max strain rate, 1/s", r.strain_rate_max, 0.0713, 3e-4);
 }
 
-static void check_weak(void)
+static void check_weak(const char *path)
 {
-    derived_result r = run_scene(1);
+    derived_result r = run_preset(path);
     check(r.n_segments == 2, "weak 1D: acid steps", r.n_segments, "2");
     check_near("weak 1D: swelling of the first step, H", r.seg[0].swelling, 1.275e-3, 1e-5);
     check_near("weak 1D: swelling of the second step, H", r.seg[1].swelling, 5.732e-3, 2e-5);
@@ -118,10 +120,14 @@ static void check_weak(void)
     check_near("weak 1D: dw without K phi_p^2/2 in p_avg", r.dw_without_offset, -1.582e-4, 2e-6);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    if (argc < 3) {
+        fprintf(stderr, "usage: test_derived STRONG_1D WEAK_1D (the presets)\n");
+        return 2;
+    }
     check_synthetic();
-    check_strong();
-    check_weak();
+    check_strong(argv[1]);
+    check_weak(argv[2]);
     return checks_result();
 }
