@@ -3,7 +3,8 @@
  * of them: the stress moduli, the front's steepness, strength and height. The variants are
  * the ones nearest the bound when the error control saw only the state's RMS norm (chi 3x
  * failed with 1.5e-4, gamma 0.5x and 3x gave 8e-5). usage: test_accuracy_1d STRONG_1D WEAK_1D
- * [all]: the two presets; "all" runs every variant of the list, not only the test's handful. */
+ * [all]: the two presets; "all" runs every variant of the list, not only the test's handful,
+ * and each also on the weak preset (phi_i: the weak scene's acid in place of its own). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -29,11 +30,10 @@ static const variant variants[] = {
     { "front 40 H", V_FRONT_H, 40, 1 }, { "weak_acid_1d", V_WEAK, 0, 0 },
 };
 
-/* A variant of the strong preset, or the weak preset itself. */
-static gel_config variant_config(const gel_config *strong, const gel_config *weak,
-                                 const variant *v)
+/* A variant of base, or the weak preset itself. */
+static gel_config variant_config(const gel_config *base, const gel_config *weak, const variant *v)
 {
-    gel_config c = v->what == V_WEAK ? *weak : *strong;
+    gel_config c = v->what == V_WEAK ? *weak : *base;
     switch (v->what) {
     case V_GAMMA: c.model.gamma *= v->value; break;
     case V_CHI: c.model.chi *= v->value; break;
@@ -45,14 +45,15 @@ static gel_config variant_config(const gel_config *strong, const gel_config *wea
     return c;
 }
 
-static void check_variant(const gel_config *strong, const gel_config *weak, const variant *v)
+static void check_variant(const gel_config *base, const gel_config *weak, const variant *v,
+                          const char *scene)
 {
-    gel_config c = variant_config(strong, weak, v), f = converged_config(&c);
+    gel_config c = variant_config(base, weak, v), f = converged_config(&c);
     series s, ref;
     run_series(&c, c.run.t_end, c.run.output_dt, &s);
     run_series(&f, c.run.t_end, c.run.output_dt, &ref);
     char what[80];
-    snprintf(what, sizeof what, "%s: max |dh| (%ld steps)", v->name, s.stats.steps);
+    snprintf(what, sizeof what, "%s%s: max |dh| (%ld steps)", scene, v->name, s.stats.steps);
     check(series_max_dh(&s, &ref) <= 1e-4, what, series_max_dh(&s, &ref), "<= 1e-4");
     series_free(&s);
     series_free(&ref);
@@ -82,6 +83,9 @@ int main(int argc, char **argv)
     int all = argc > 3 && strcmp(argv[3], "all") == 0;
     for (size_t i = 0; i < sizeof variants / sizeof variants[0]; i++)
         if (all || variants[i].in_test)
-            check_variant(&strong, &weak, &variants[i]);
+            check_variant(&strong, &weak, &variants[i], "");
+    for (size_t i = 0; all && i < sizeof variants / sizeof variants[0]; i++)
+        if (variants[i].what != V_WEAK)
+            check_variant(&weak, &weak, &variants[i], "weak_acid_1d, ");
     return checks_result();
 }
