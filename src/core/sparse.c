@@ -8,14 +8,35 @@ typedef struct {
     int col, row, k;
 } entry;
 
-static int entry_cmp(const void *pa, const void *pb)
+/* Stable counting sort of in[0..total) into out by row (by_col 0) or column; count: n + 1
+ * ints of scratch. */
+static void counting_sort(const entry *in, entry *out, int total, int n, int by_col, int *count)
 {
-    const entry *a = pa, *b = pb;
-    if (a->col != b->col)
-        return a->col < b->col ? -1 : 1;
-    if (a->row != b->row)
-        return a->row < b->row ? -1 : 1;
-    return (a->k > b->k) - (a->k < b->k);
+    memset(count, 0, sizeof(int) * (size_t)(n + 1));
+    for (int j = 0; j < total; j++)
+        count[(by_col ? in[j].col : in[j].row) + 1]++;
+    for (int i = 0; i < n; i++)
+        count[i + 1] += count[i];
+    for (int j = 0; j < total; j++)
+        out[count[by_col ? in[j].col : in[j].row]++] = in[j];
+}
+
+/* e in (column, row, k) order: by row, then stably by column. A 1D column's few thousand
+ * entries took qsort half of gel1d_create (callgrind). */
+static gel_status sort_entries(entry *e, int total, int n)
+{
+    entry *tmp = malloc(sizeof(entry) * (size_t)(total > 0 ? total : 1));
+    int *count = malloc(sizeof(int) * (size_t)(n + 1));
+    if (!tmp || !count) {
+        free(tmp);
+        free(count);
+        return GEL_ENOMEM;
+    }
+    counting_sort(e, tmp, total, n, 0, count);
+    counting_sort(tmp, e, total, n, 1, count);
+    free(tmp);
+    free(count);
+    return GEL_OK;
 }
 
 static gel_status pattern_alloc(sp_pattern *p, int n, int n_emit, int max_nnz)
@@ -42,7 +63,11 @@ gel_status sp_pattern_build(sp_pattern *p, int n, int n_emit, const int *rows, c
         e[k] = (entry){ cols[k], rows[k], k };
     for (int i = 0; i < n; i++)
         e[n_emit + i] = (entry){ i, i, n_emit + i };
-    qsort(e, (size_t)total, sizeof *e, entry_cmp);
+    if (sort_entries(e, total, n) != GEL_OK) {
+        free(e);
+        sp_pattern_free(p);
+        return gel_fail(err, GEL_ENOMEM, NAN, "sparse pattern: out of memory");
+    }
     int nnz = 0;
     memset(p->Ap, 0, sizeof(int) * (size_t)(n + 1));
     for (int j = 0; j < total; j++) {
