@@ -25,17 +25,18 @@ extern char **environ;
 #define L(...) { sizeof((double[]){ __VA_ARGS__ }) / sizeof(double), { __VA_ARGS__ } }
 #define NONE { 0, { 0 } }
 
-/* Full sweeps: about 15 minutes on 2 cores. The 2D runs stop after the burst (strong acid:
+/* Full sweeps: about 15 minutes on 2 cores. The 1D wall limit leaves room for Strang's
+ * 200000-step stability probes on the weak acid (about 50 s idle; 60 s timed out under load). The 2D runs stop after the burst (strong acid:
  * peak at t = 0.3, relaxed by t = 1) or just after the acid replacement (weak acid, event at
  * 8.4): a 2D step costs ~0.15-0.2 s at nx = 128-176, and these windows hold the features
  * that decide the step size. */
 static const bench_scene FULL[] = {
     { "strong_acid_1d", 12, 0.01, 0, L(1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7),
       L(0.04, 0.02, 0.01, 0.005, 0.0025, 0.00125), L(16, 32, 64, 128), NONE, 1e-7,
-      8, 1, 1e-9, 5, 60, 0, 200000, 2.56 },
+      8, 1, 1e-9, 5, 180, 0, 200000, 2.56 },
     { "weak_acid_1d", 24, 0.01, 0, L(1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7),
       L(0.04, 0.02, 0.01, 0.005, 0.0025, 0.00125), L(16, 32, 64, 128), NONE, 1e-7,
-      8, 1, 1e-9, 5, 60, 0, 200000, 2.56 },
+      8, 1, 1e-9, 5, 180, 0, 200000, 2.56 },
     { "strong_acid", 1, 0.02, 176, L(1e-2, 1e-3, 1e-4, 1e-5), L(0.04, 0.02, 0.01), NONE,
       L(16, 32, 88, 176), 1e-5, 2, 352, 1e-6, 3, 120, 32, 200, 0.512 },
     { "weak_acid", 10, 0.1, 128, L(1e-2, 1e-3, 1e-4, 1e-5), L(0.2, 0.1), NONE,

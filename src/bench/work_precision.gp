@@ -31,20 +31,23 @@ do for [s in "strong_acid_1d weak_acid_1d strong_acid"] {
     unset arrow
     unset label
     set xrange [*:*]
+    set yrange [*:*]
     set key inside right bottom box opaque
     if (s eq "strong_acid_1d") {
-        set key inside center top box opaque  # clear of the curves (left) and FEniCS (right)
+        set key at 1.5e4, 5 right top box opaque  # above FEniCS, right of the curves
+        set yrange [*:10]
         set xrange [*:1e5]
         set arrow from 24000, graph 0 to 24000, graph 1 nohead dashtype 2 lc rgb "gray40"
-        set label "FEniCS published setting\n(12000 el., dt 1e-4): ~6.7 h" at 24000, graph 0.92 right offset -0.5,0 font ",8" noenhanced
+        set label "FEniCS published setting\n(12000 el., dt 1e-4): ~6.7 h" at 24000, graph 0.40 right offset -0.5,0 font ",8" noenhanced
         plot for [m in ms] f using (ok(m) ? $21 : NaN):17 with linespoints pt 7 ps 0.8 title m noenhanced, \
-             f using (grid("esdirk32") ? $21 : NaN):17 with linespoints pt 4 dashtype 2 lc rgb "gray30" title "esdirk32, 18-144 gel cells", \
+             f using (grid("esdirk32") ? $21 : NaN):17 with linespoints pt 4 dashtype 2 lc rgb "gray30" title "esdirk32, 16-128 gel cells", \
              $FENICS using 1:2 with points pt 5 ps 1.2 lc rgb "black" title "FEniCS 1D (authors)", \
              $FENICS using 1:2:(strcol(3)) with labels left offset 0.8,0 font ",8" notitle noenhanced
     } else { if (s eq "weak_acid_1d") {
-        set key inside right top box opaque
+        set key inside right bottom box opaque maxrows 5  # two columns below the curves
+        set yrange [1e-9:*]
         plot for [m in ms] f using (ok(m) ? $21 : NaN):17 with linespoints pt 7 ps 0.8 title m noenhanced, \
-             f using (grid("esdirk32") ? $21 : NaN):17 with linespoints pt 4 dashtype 2 lc rgb "gray30" title "esdirk32, 18-144 gel cells"
+             f using (grid("esdirk32") ? $21 : NaN):17 with linespoints pt 4 dashtype 2 lc rgb "gray30" title "esdirk32, 16-128 gel cells"
     } else {
         set key inside right top box opaque
         plot for [m in ms] f using (ok(m) ? $21 : NaN):17 with linespoints pt 7 ps 0.8 title m noenhanced, \
