@@ -50,7 +50,7 @@ static void check_limits(void)
 }
 
 /* Adaptive ESDIRK with steps up to 100x the explicit-reaction limit against a tight run:
- * measured max |dh| 2.8e-5, copper conserved. */
+ * measured max |dh| 2.1e-5, copper conserved. */
 static void check_default_at_100x(void)
 {
     gel_config cfg;
