@@ -51,20 +51,16 @@ benchmark('bench_2d', bench_2d,
 model_effects = executable('model_effects', 'model_effects.c', bench_util,
   dependencies : [io_dep], include_directories : inc_tests)
 
-derived = executable('test_derived', 'test_derived.c', dependencies : [io_dep, support_dep])
-test('derived', derived,
-  args : [meson.project_source_root() / 'presets' / 'strong_acid_1d',
-          meson.project_source_root() / 'presets' / 'weak_acid_1d'],
-  suite : 'physics', timeout : 300, env : ['OMP_NUM_THREADS=1'])
-
-# The 1D presets' accuracy on variants of them (README "Speed and accuracy"); `test_accuracy_1d
-# STRONG WEAK all` measures every variant.
-accuracy_1d = executable('test_accuracy_1d', 'test_accuracy_1d.c',
-  dependencies : [io_dep, support_dep])
-test('accuracy_1d', accuracy_1d,
-  args : [meson.project_source_root() / 'presets' / 'strong_acid_1d',
-          meson.project_source_root() / 'presets' / 'weak_acid_1d'],
-  suite : 'physics', timeout : 300, env : ['OMP_NUM_THREADS=1'])
+# Tests that load the shipped 1D presets: the derived quantities (the paper's numbers), and
+# the presets' accuracy on variants of them (README "Speed and accuracy"; `test_accuracy_1d
+# STRONG WEAK all` measures every variant).
+presets_1d = [meson.project_source_root() / 'presets' / 'strong_acid_1d',
+              meson.project_source_root() / 'presets' / 'weak_acid_1d']
+foreach name, src : { 'derived' : 'test_derived.c', 'accuracy_1d' : 'test_accuracy_1d.c' }
+  exe = executable('test_' + name, src, dependencies : [io_dep, support_dep])
+  test(name, exe, args : presets_1d, suite : 'physics', timeout : 300,
+    env : ['OMP_NUM_THREADS=1'])
+endforeach
 
 # The 2D film's accuracy on variants of the shipped preset (README "Speed and accuracy"): each
 # variant costs a converged 2D run (~40 s of one core), so the test takes the variant nearest
