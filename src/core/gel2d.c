@@ -102,9 +102,9 @@ static void point_values(const gel2d *s, int i, int x, double *v)
         v[k] = PHYS(s->phys, k, i)[x];
 }
 
-static void cell_reactions(gel2d *s, const double *y, int i, double *f)
+/* The rates at every physical point of cell i into its rate lines. */
+static void cell_rates(gel2d *s, int i)
 {
-    cell_to_physical(s, y, i);
     double *R = rate_lines(s);
     for (int x = 0; x < s->nxp; x++) {
         double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX];
@@ -114,24 +114,12 @@ static void cell_reactions(gel2d *s, const double *y, int i, double *f)
             if (s->line_sign[q] > 0)
                 PHYS(R, s->line_of[q], i)[x] = r[s->rate_sp[q]];
     }
-    cell_rates_back(s, i, 1.0, f);
 }
 
-static void reactions(gel2d *s, const double *y, double *f)
+/* The declared entries of dR at every physical point of cell i into s->dR (line q ng + i),
+ * for the Jacobian products of one Newton solve. */
+static void cell_jacobian(gel2d *s, int i)
 {
-    if (s->n_rate == 0)
-        return;
-    double t0 = gel_clock();
-#pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
-    for (int i = 0; i < s->ng; i++)
-        cell_reactions(s, y, i, f);
-    s->timing.reactions += gel_clock() - t0;
-}
-
-/* The declared entries of dR at every physical point of cell i of Y, into s->dR. */
-static void cell_reaction_jacobian(gel2d *s, const double *Y, int i)
-{
-    cell_to_physical(s, Y, i);
     int n = s->ch->n;
     for (int x = 0; x < s->nxp; x++) {
         double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX], dR[GEL_SPECIES_MAX * GEL_SPECIES_MAX];
@@ -143,20 +131,7 @@ static void cell_reaction_jacobian(gel2d *s, const double *Y, int i)
     }
 }
 
-/* dR at every physical point of Y, into s->dR (line q ng + i), for the Jacobian products of
- * one Newton solve. */
-static void reaction_jacobian(gel2d *s, const double *Y)
-{
-    if (s->n_rate == 0)
-        return;
-    double t0 = gel_clock();
-#pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
-    for (int i = 0; i < s->ng; i++)
-        cell_reaction_jacobian(s, Y, i);
-    s->timing.reactions += gel_clock() - t0;
-}
-
-/* The products dR v of cell i into its rate lines. */
+/* The products dR v of cell i into its rate lines, dR of the last reaction_jacobian(). */
 static void cell_jv_products(gel2d *s, int i)
 {
     double *R = rate_lines(s);
@@ -176,19 +151,46 @@ static void cell_jv_products(gel2d *s, int i)
             memset(PHYS(R, l, i), 0, sizeof(double) * (size_t)s->nxp);
 }
 
-/* f += factor (dR v), dR of the last reaction_jacobian(), applied at each physical point. */
-static void reaction_jv(gel2d *s, const double *v, double factor, double *f)
+typedef enum { PASS_RATES, PASS_JACOBIAN, PASS_JV } reaction_pass;
+
+/* One pass over the gel cells of y, in parallel (each cell's lines are its own): the rates
+ * (f += them), dR at y, or the products (f += factor dR y). */
+static void reaction_pass_run(gel2d *s, reaction_pass pass, const double *y, double factor,
+                              double *f)
 {
     if (s->n_rate == 0)
         return;
     double t0 = gel_clock();
 #pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
     for (int i = 0; i < s->ng; i++) {
-        cell_to_physical(s, v, i);
-        cell_jv_products(s, i);
+        cell_to_physical(s, y, i);
+        if (pass == PASS_JACOBIAN) {
+            cell_jacobian(s, i);
+            continue;
+        }
+        if (pass == PASS_RATES)
+            cell_rates(s, i);
+        else
+            cell_jv_products(s, i);
         cell_rates_back(s, i, factor, f);
     }
     s->timing.reactions += gel_clock() - t0;
+}
+
+static void reactions(gel2d *s, const double *y, double *f)
+{
+    reaction_pass_run(s, PASS_RATES, y, 1.0, f);
+}
+
+static void reaction_jacobian(gel2d *s, const double *Y)
+{
+    reaction_pass_run(s, PASS_JACOBIAN, Y, 0.0, NULL);
+}
+
+/* f += factor (dR v) at each physical point. */
+static void reaction_jv(gel2d *s, const double *v, double factor, double *f)
+{
+    reaction_pass_run(s, PASS_JV, v, factor, f);
 }
 
 /* ---- the semi-discrete system M y' = F(y) */
