@@ -66,8 +66,8 @@ struct gel1d {
     double fun[4][GEL1D_N_FUN]; /* functionals of y_old, f_old, y, f of the current step */
     int fun_fresh;
     /* fun[2], fun[3] belong to the step ending at fun_t_end: the next step's y_old, f_old
-     * are copies of that y, f, so their functionals carry over (not after a restart). */
-    int fun_end_valid;
+     * are copies of that y, f, so their functionals carry over (NaN after a restart, when
+     * nothing carries over). */
     double fun_t_end;
     int event_pending;
     gel_step_hook hook;   /* called after every accepted step, or NULL */
@@ -225,9 +225,13 @@ static void jac_displacement(const gel1d *s, sp_sink *sk)
     }
 }
 
-static void assemble(const gel1d *s, const double *y, sp_sink *sk)
+/* The Jacobian's contributions; *k_react (if not NULL) gets the index of the first reaction
+ * entry. */
+static void assemble(const gel1d *s, const double *y, sp_sink *sk, int *k_react)
 {
     jac_diffusion(s, sk);
+    if (k_react)
+        *k_react = sk->k;
     jac_reactions(s, y, sk);
     jac_displacement(s, sk);
 }
@@ -244,16 +248,13 @@ static void jac(void *ctx, const double *y, double *contrib)
 static void fill_jac_fixed(gel1d *s)
 {
     sp_sink sk = { .vals = s->jac_fixed };
-    assemble(s, NULL, &sk);
+    assemble(s, NULL, &sk, NULL);
 }
 
 static gel_status build_pattern(gel1d *s, gel_error *err)
 {
     sp_sink count = { 0 };
-    jac_diffusion(s, &count);
-    s->k_react = count.k;
-    jac_reactions(s, NULL, &count);
-    jac_displacement(s, &count);
+    assemble(s, NULL, &count, &s->k_react);
     int n_emit = count.k;
     s->jac_fixed = malloc(sizeof(double) * (size_t)(n_emit > 0 ? n_emit : 1));
     count = (sp_sink){ 0 };
@@ -264,7 +265,7 @@ static gel_status build_pattern(gel1d *s, gel_error *err)
         free(count.cols);
         return gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
     }
-    assemble(s, NULL, &count);
+    assemble(s, NULL, &count, NULL);
     gel_status st = sp_pattern_build(&s->pattern, s->n, count.k, count.rows, count.cols, err);
     free(count.rows);
     free(count.cols);
@@ -447,7 +448,7 @@ static void restart(gel1d *s, const double *y, double t)
     s->t_out = t;
     s->y_out_fresh = 1;
     s->fun_fresh = 0;
-    s->fun_end_valid = 0;
+    s->fun_t_end = NAN;
     s->h_prev = NAN;
     s->n_growing = 0;
     update_outputs(s);
@@ -651,7 +652,7 @@ static void step_functionals(gel1d *s)
     if (s->fun_fresh)
         return;
     ode_step_points p = ode_get_last_step(s->integ);
-    if (s->fun_end_valid && s->fun_t_end == p.t_old) {
+    if (s->fun_t_end == p.t_old) {
         memcpy(s->fun[0], s->fun[2], sizeof s->fun[0]);
         memcpy(s->fun[1], s->fun[3], sizeof s->fun[1]);
     } else {
@@ -661,7 +662,6 @@ static void step_functionals(gel1d *s)
     functionals(s, p.y, s->fun[2]);
     functionals(s, p.f, s->fun[3]);
     s->fun_fresh = 1;
-    s->fun_end_valid = 1;
     s->fun_t_end = p.t;
 }
 
@@ -930,6 +930,6 @@ void gel1d_snapshot_load(gel1d *s, const double *buf)
     ode_snapshot_load(s->integ, buf + SNAP_HEAD);
     s->y_out_fresh = 0;
     s->fun_fresh = 0;
-    s->fun_end_valid = 0;
+    s->fun_t_end = NAN;
     update_outputs(s);
 }
