@@ -196,7 +196,7 @@ static double arnoldi_step(gmres_work *w, const gmres_operator *op, int j)
 }
 
 /* x += Z y = P^-1 (V y) for the j + 1 vectors of this cycle. */
-static void update_solution(gmres_work *w, const gmres_operator *op, int j, double *x)
+static void update_solution(gmres_work *w, const gmres_operator *op, int j)
 {
     int n = w->n;
     for (int i = j; i >= 0; i--) {
@@ -210,7 +210,7 @@ static void update_solution(gmres_work *w, const gmres_operator *op, int j, doub
         double s = 0;
         for (int i = 0; i <= j; i++)
             s += w->y[i] * w->Z[(size_t)i * n + q];
-        x[q] += s;
+        w->x[q] += s;
     }
 }
 
@@ -221,9 +221,8 @@ static gel_status cycle(gmres_work *w, const gmres_operator *op, double beta, do
                         int max_iters, int *total, int *converged, gel_error *err)
 {
     int n = w->n, j = 0;
-    double *r0 = w->V;
-    for (int q = 0; q < n; q++)
-        w->V[q] = r0[q] / beta;
+    for (int q = 0; q < n; q++) /* V_0 holds the residual r0 */
+        w->V[q] /= beta;
     memset(w->g, 0, sizeof(double) * (size_t)(w->restart + 1));
     w->g[0] = beta;
     for (;; j++) {
@@ -237,7 +236,7 @@ static gel_status cycle(gmres_work *w, const gmres_operator *op, double beta, do
         if (*converged || j + 1 == w->restart || *total >= max_iters)
             break;
     }
-    update_solution(w, op, j, w->x);
+    update_solution(w, op, j);
     return GEL_OK;
 }
 
