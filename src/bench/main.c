@@ -59,14 +59,12 @@ enum { N_SCENES = sizeof FULL / sizeof FULL[0] };
 static int load_scene(const bench_settings *set, const bench_scene *sc, gel_config *cfg)
 {
     char path[1024];
-    preset p;
     preset_error err;
     snprintf(path, sizeof path, "%s/%s", set->preset_dir, sc->name);
-    if (preset_init(&p, &err) || preset_load(&p, path, &err) || preset_check(&p, &err)) {
+    if (preset_config_load(path, cfg, &err) != IO_OK) {
         fprintf(stderr, "gelview-bench: %s\n", err.msg);
         return -1;
     }
-    *cfg = p.cfg;
     cfg->run.t_end = sc->t_end;
     if (sc->nx > 0)
         cfg->grid.nx = sc->nx;

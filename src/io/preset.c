@@ -424,6 +424,22 @@ io_status preset_load(preset *p, const char *path, preset_error *err)
     return st;
 }
 
+io_status preset_config_load(const char *path, gel_config *cfg, preset_error *err)
+{
+    preset *p = malloc(sizeof *p); /* large: the keys' origins */
+    if (!p)
+        return io_fail(err, IO_EFAIL, "%s: out of memory", path);
+    io_status st = preset_init(p, err);
+    if (st == IO_OK)
+        st = preset_load(p, path, err);
+    if (st == IO_OK)
+        st = preset_check(p, err);
+    if (st == IO_OK)
+        *cfg = p->cfg;
+    free(p);
+    return st;
+}
+
 /* ---- writing ---- */
 
 /* Drops the '+' and leading zeros of an exponent: "1e-05" -> "1e-5", "2.5e+07" -> "2.5e7". */

@@ -76,6 +76,10 @@ io_status preset_apply_override(preset *p, const char *assignment, preset_error 
 /* gel_config_check() on p->cfg; an error blames the place that set the offending key. */
 io_status preset_check(const preset *p, preset_error *err);
 
+/* The checked configuration of the preset file at path: preset_init, preset_load and
+ * preset_check in one, for programs that run a preset as it is (benchmarks, tests). */
+io_status preset_config_load(const char *path, gel_config *cfg, preset_error *err);
+
 /* Formats msg as "ORIGIN: msg" for the place most likely responsible: a key named in msg
  * that was set on the command line, else bad_key where it was set, else any key named in msg
  * that was set, else the file as a whole. For errors found after loading (for instance when

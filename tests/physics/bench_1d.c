@@ -110,13 +110,11 @@ static void work_precision(const gel_config *cfg, const double *h_fine, int rows
 
 static void load_or_die(const char *path, gel_config *cfg)
 {
-    preset p;
     preset_error err;
-    if (preset_init(&p, &err) != 0 || preset_load(&p, path, &err) != 0 || preset_check(&p, &err) != 0) {
+    if (preset_config_load(path, cfg, &err) != IO_OK) {
         fprintf(stderr, "%s\n", err.msg);
         exit(2);
     }
-    *cfg = p.cfg;
 }
 
 int main(int argc, char **argv)

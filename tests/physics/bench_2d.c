@@ -113,23 +113,23 @@ static void paired(const gel_config *cfg, const char *label, int cores, result *
 
 int main(int argc, char **argv)
 {
-    preset p;
+    gel_config cfg;
     preset_error perr;
-    if (argc < 2 || preset_init(&p, &perr) || preset_load(&p, argv[1], &perr) || preset_check(&p, &perr)) {
+    if (argc < 2 || preset_config_load(argv[1], &cfg, &perr) != IO_OK) {
         fprintf(stderr, "%s\n", argc < 2 ? "usage: bench_2d PRESET" : perr.msg);
         return 2;
     }
-    p.cfg.run.t_end = 12.0;
+    cfg.run.t_end = 12.0;
     int cores = (int)sysconf(_SC_NPROCESSORS_ONLN);
     const char *policy = getenv("OMP_WAIT_POLICY"); /* gelview sets passive (src/main.c) */
     printf("2D film %s: nx = %d (%d modes), %d+%d cells, rtol %g, to t = 12; auto: up to %d "
-           "threads, OMP_WAIT_POLICY %s\n", argv[1], p.cfg.grid.nx, p.cfg.grid.nx / 2,
-           p.cfg.grid.gel_cells, p.cfg.grid.sup_cells, p.cfg.solver.rtol, cores,
+           "threads, OMP_WAIT_POLICY %s\n", argv[1], cfg.grid.nx, cfg.grid.nx / 2,
+           cfg.grid.gel_cells, cfg.grid.sup_cells, cfg.solver.rtol, cores,
            policy ? policy : "unset (libgomp spins)");
     result x = { 0 }, busy;
-    paired(&p.cfg, "idle", cores, &x);
+    paired(&cfg, "idle", cores, &x);
     pid_t spinner = start_spinner();
-    paired(&p.cfg, "busy", cores, &busy);
+    paired(&cfg, "busy", cores, &busy);
     stop_spinner(spinner);
     double other = x.wall - x.timing.transforms - x.timing.linear - x.timing.reactions;
     printf("  steps %ld (rejected %ld), Newton %ld, GMRES %ld, mode factorizations %ld + %ld refactor\n",

@@ -205,16 +205,16 @@ static double loadavg(void)
 static void scene(const char *dir, const char *arg)
 {
     char path[512], name[128];
-    preset p;
+    gel_config cfg;
     preset_error perr;
     const char *colon = strchr(arg, ':');
     snprintf(name, sizeof name, "%.*s", colon ? (int)(colon - arg) : (int)strlen(arg), arg);
     snprintf(path, sizeof path, "%s/%s", dir, name);
-    if (preset_init(&p, &perr) || preset_load(&p, path, &perr) || preset_check(&p, &perr)) {
+    if (preset_config_load(path, &cfg, &perr) != IO_OK) {
         fprintf(stderr, "model_effects: %s\n", perr.msg);
         exit(2);
     }
-    gel_config base = full_model(p.cfg);
+    gel_config base = full_model(cfg);
     int two_d = base.dimension == 2, strong = strcmp(name, "strong_acid") == 0;
     double t_end = colon ? atof(colon + 1) : strong ? 3.0 : base.run.t_end;
     variant v[MAX_VARIANTS];

@@ -59,18 +59,6 @@ static void check_variant(const gel_config *base, const gel_config *weak, const 
     series_free(&ref);
 }
 
-static int load(const char *path, gel_config *cfg)
-{
-    static preset p;
-    preset_error e;
-    if (preset_init(&p, &e) != 0 || preset_load(&p, path, &e) != 0) {
-        fprintf(stderr, "%s\n", e.msg);
-        return -1;
-    }
-    *cfg = p.cfg;
-    return 0;
-}
-
 int main(int argc, char **argv)
 {
     gel_config strong, weak;
@@ -78,8 +66,12 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: test_accuracy_1d STRONG_1D WEAK_1D [all]\n");
         return 2;
     }
-    if (load(argv[1], &strong) != 0 || load(argv[2], &weak) != 0)
+    preset_error e;
+    if (preset_config_load(argv[1], &strong, &e) != IO_OK ||
+        preset_config_load(argv[2], &weak, &e) != IO_OK) {
+        fprintf(stderr, "%s\n", e.msg);
         return 2;
+    }
     int all = argc > 3 && strcmp(argv[3], "all") == 0;
     for (size_t i = 0; i < sizeof variants / sizeof variants[0]; i++)
         if (all || variants[i].in_test)

@@ -96,15 +96,15 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: test_accuracy_2d PRESET [all]\n");
         return 2;
     }
-    static preset p;
+    gel_config base;
     preset_error e;
-    if (preset_init(&p, &e) != 0 || preset_load(&p, argv[1], &e) != 0) {
+    if (preset_config_load(argv[1], &base, &e) != IO_OK) {
         fprintf(stderr, "%s\n", e.msg);
         return 2;
     }
     int all = argc > 2 && strcmp(argv[2], "all") == 0;
     for (size_t i = 0; i < sizeof variants / sizeof variants[0]; i++)
         if (all || variants[i].in_test)
-            check_variant(&p.cfg, &variants[i]);
+            check_variant(&base, &variants[i]);
     return checks_result();
 }

@@ -80,15 +80,15 @@ static void check_synthetic(void)
 
 static derived_result run_preset(const char *path)
 {
-    static preset p;
+    gel_config cfg;
     preset_error e;
     derived_result r;
     memset(&r, 0, sizeof r);
-    if (preset_init(&p, &e) != 0 || preset_load(&p, path, &e) != 0) {
+    if (preset_config_load(path, &cfg, &e) != IO_OK) {
         check(0, "preset", 0, e.msg);
         return r;
     }
-    return run_derived(&p.cfg);
+    return run_derived(&cfg);
 }
 
 static void check_strong(const char *path)
