@@ -33,6 +33,7 @@
 #include "provenance.h"
 #include "render_load.h"
 #include "run_hooks.h"
+#include "run_model.h"
 #include "shipped_presets.h"
 #include "tui.h"
 
@@ -301,6 +302,7 @@ typedef struct {
     gel_derived *derived; /* the derived quantities, tracked unless resumed */
     char *record;         /* the provenance record of every output (provenance.h) */
     char *sets_line;      /* the --set values on one line, for the PNG text */
+    char model[GEL_MODEL_TEXT_MAX + 64]; /* the model the run resolved to (run_model.h) */
     long rows;
     double wall0;
 } job;
@@ -638,7 +640,7 @@ static io_status make_record(const options *o, const preset *p, job *j, io_error
         }
     prov_info info = { .version = GELVIEW_VERSION, .argc = o->argc, .argv = o->argv,
                        .preset_file = o->preset, .sets = o->sets, .n_sets = o->n_sets,
-                       .outputs = given, .n_outputs = n };
+                       .outputs = given, .n_outputs = n, .model = j->model };
     io_error perr;
     if (!(j->record = provenance_record(&info, p, &perr)) ||
         !(j->sets_line = provenance_sets(&info)))
@@ -699,10 +701,35 @@ static io_status open_outputs(const options *o, run_hooks_opts ho, const preset 
     return st;
 }
 
+/* What this run shows, output by output (run_model.h): the model is chosen for it. */
+static int shown_outputs(const options *o, const gel_config *c, gel_shown *out)
+{
+    int n = 0;
+    if (o->csv)
+        out[n++] = (gel_shown){ "--csv", run_shows_csv() };
+    if (o->profiles)
+        out[n++] = (gel_shown){ "--profiles", run_shows_profiles() };
+    if (o->vtk_dir)
+        out[n++] = (gel_shown){ "--vtk", run_shows_vtk() };
+    if (o->frames)
+        out[n++] = (gel_shown){ "--frames", run_shows_frames(&c->render) };
+    if (o->movie)
+        out[n++] = (gel_shown){ "--movie", run_shows_frames(&c->render) };
+    if (o->summary)
+        out[n++] = (gel_shown){ "--summary", run_shows_summary() };
+    if (!o->quiet)
+        out[n++] = (gel_shown){ "the summary on stderr", run_shows_summary() };
+    return n;
+}
+
 /* The headless run; the first error is the one reported. */
-static io_status run_job(const options *o, const preset *p, io_error *e)
+static io_status run_job(const options *o, preset *p, io_error *e)
 {
     job j = { .o = o, .wall0 = gel_clock() };
+    gel_shown shown[8];
+    gel_model_choice choice;
+    run_choose_model(p, shown, shown_outputs(o, &p->cfg, shown), &choice, j.model,
+                     sizeof j.model);
     if (o->summary && o->resume)  /* its quantities need the run from t = 0 */
         return usage_error(e, "--summary cannot be used with --resume");
     run_hooks_opts ho = { .vtk_dir = o->vtk_dir, .vtk_every = o->vtk_every,
@@ -717,6 +744,8 @@ static io_status run_job(const options *o, const preset *p, io_error *e)
         return st;
     st = open_outputs(o, ho, p, &j, e);
     j.report = o->quiet ? NULL : stderr;
+    if (st == IO_OK)
+        run_model_print(&p->cfg, &choice, j.model, j.report, stderr, "gelview: ");
     progress_start(&j.progress, j.report, j.report && isatty(fileno(j.report)),
                    gel_sim_time(j.s), gel_sim_config(j.s)->run.t_end, j.wall0);
     if (st == IO_OK && (o->summary || j.report)) /* nobody reads them under --quiet alone */

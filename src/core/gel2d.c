@@ -35,6 +35,7 @@
  * Files: this one (state, reactions, the Newton solves, time stepping, outputs, checkpoints),
  * gel2d_ops.c (the per-mode operators), gel2d_flow.c (flow, advection, physical fields). */
 #include "gel2d.h"
+#include "model_choice.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -914,6 +915,7 @@ gel_status gel2d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel
     if (!s)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
     s->cfg = *cfg;
+    gel_model_resolve(&s->cfg, NULL, 0, NULL); /* a caller that did not choose: every output */
     s->ch = ch;
     memcpy(s->role, role, sizeof role);
     thread_tuner_init(&s->tuner, 0);
@@ -983,9 +985,11 @@ void gel2d_free(gel2d **ps)
 gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err)
 {
     const char *key = NULL;
-    if (!gel_config_restart_equal(&s->cfg, cfg, &key))
+    gel_config want = *cfg;
+    gel_model_keep(&want, &s->cfg);
+    if (!gel_config_restart_equal(&s->cfg, &want, &key))
         return gel_fail(err, GEL_EINVAL, s->t_out, "%s changes the initial state or grid: restart needed", key);
-    s->cfg = *cfg;
+    s->cfg = want;
     elastic_moduli(s->cfg.model.poisson, &s->mu, &s->lam);
     gel_chemistry_resolve(s->ch, &s->cfg, &s->co);
     gel_column_build(&s->col, &s->grid, &s->co);

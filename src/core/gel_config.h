@@ -25,11 +25,14 @@ typedef struct {
     double alpha;     /* supernatant height / H */
     double Lambda;    /* periodic length / H (2D only) */
     double poisson;   /* Poisson ratio of the gel (2D only) */
-    /* Model options (2D only; README "The model each scene needs"): terms a scene may drop */
+    /* Model options (2D only; docs/model_effects.md): terms a scene may drop, or
+       GEL_MODEL_AUTO: chosen at the start of a run by what it shows (model_choice.h) */
     int advection;          /* 1: copper and acid are advected by the flow; 0: not */
     int lateral_mechanics;  /* 1: full Biot mechanics per mode; 0: the reduced film (uniaxial
                                columns coupled by lateral transport and the flow) */
 } gel_model;
+
+#define GEL_MODEL_AUTO (-1)
 
 typedef struct {
     double phi_i;  /* acid volume fraction far from the gel */
@@ -112,6 +115,12 @@ typedef enum {
     GEL_APPLY_RESTART   /* changes the initial state or the grid: needs a restart from t = 0 */
 } gel_param_apply;
 
+/* A named value of an enumerated key ("auto", "full"). */
+typedef struct {
+    const char *name;
+    int value;
+} gel_param_name;
+
 typedef struct {
     const char *key;     /* "section.name", as in presets */
     const char *unit;    /* unit, for comments and the panel */
@@ -122,12 +131,20 @@ typedef struct {
     int min_exclusive;   /* ... unless the lower bound itself is excluded */
     gel_param_apply apply;
     int physical;        /* 1 for model parameters shown in the panel's parameter list */
+    const gel_param_name *names; /* NULL, or its values' names ({NULL} ends the list): the
+                                    preset writer writes them, readers take them or numbers */
 } gel_param_desc;
 
 const gel_param_desc *gel_param_table(size_t *count);
 const gel_param_desc *gel_param_find(const char *key);
 
 double gel_param_get(const gel_config *cfg, const gel_param_desc *d);
+/* The name of value v of an enumerated key, or NULL (no names, or none for v). */
+const char *gel_param_value_name(const gel_param_desc *d, double v);
+/* The value named `name` (exact match) into *v: 0, or -1 if d has no such name. */
+int gel_param_name_value(const gel_param_desc *d, const char *name, double *v);
+/* The names of d's values as "auto, reduced, full" into buf ("" if none). */
+void gel_param_names_list(const gel_param_desc *d, char *buf, size_t size);
 /* Range-checks v (and integrality for INT) before storing it; on error cfg is unchanged and
  * err->msg says what is wrong without naming a file. */
 gel_status gel_param_set(gel_config *cfg, const gel_param_desc *d, double v, gel_error *err);

@@ -125,7 +125,14 @@ static io_status set_key(preset *p, const gel_param_desc *d, const char *value,
     double v;
     preset_error perr;
     gel_error gerr;
-    if (preset_parse_number(value, &v, &perr) != 0)
+    if (gel_param_name_value(d, value, &v) == 0)
+        ;  /* a named value ("auto") */
+    else if (preset_parse_number(value, &v, &perr) != 0 && d->names) {
+        char names[120];
+        gel_param_names_list(d, names, sizeof names);
+        return report(err, origin, "%s: '%s' is not one of %s (or a number %g to %g)", d->key,
+                      show(value).s, names, d->min, d->max);
+    } else if (preset_parse_number(value, &v, &perr) != 0)
         return report(err, origin, "%s: %s", d->key, perr.msg);
     if (gel_param_set(&p->cfg, d, v, &gerr) != GEL_OK)
         return report(err, origin, "%s", gerr.msg);
@@ -498,7 +505,9 @@ static void write_entry(FILE *f, const gel_config *cfg, const gel_param_desc *d)
                 d->help);
         return;
     }
-    if (d->type == GEL_PARAM_INT)
+    if (gel_param_value_name(d, v))
+        snprintf(num, sizeof num, "%s", gel_param_value_name(d, v));
+    else if (d->type == GEL_PARAM_INT)
         snprintf(num, sizeof num, "%d", (int)v);
     else
         format_number(v, num, sizeof num);

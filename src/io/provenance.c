@@ -106,6 +106,8 @@ char *provenance_record(const prov_info *info, const preset *p, io_error *err)
                           "set", string_array(info->sets, info->n_sets),
                           "solver", solver_settings(p), "preset", text ? text : "",
                           "outputs", outputs(info), "columns", columns(info));
+    if (r && info->model)
+        json_object_set_new(r, "model", json_string(info->model));
     char *out = r && text ? json_dumps(r, JSON_INDENT(2)) : NULL;
     json_decref(r);
     free(text);

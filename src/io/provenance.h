@@ -28,6 +28,7 @@ typedef struct {
     const prov_column *columns;
     int n_columns;
     const char *header;
+    const char *model;             /* the model the run resolved to, in words (NULL: none) */
 } prov_info;
 
 /* The record for the configuration p as JSON text (free() it); NULL and err (IO_EFAIL) when

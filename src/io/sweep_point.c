@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "run_hooks.h"
+#include "run_model.h"
 #include "sim.h"
 
 /* Output time k as the headless run has it: k * output_dt, the last one exactly t_end
@@ -54,6 +55,14 @@ static io_status run_to_end(gel_sim *s, gel_derived *d, sweep_outcome *o)
     return IO_OK;
 }
 
+void sweep_choose_model(preset *p, char *desc, size_t size)
+{
+    /* h0, h_peak, swelling, h_end: h; t_release_*: b; dw: the gel pressure */
+    const gel_shown row = { "the sweep's quantities", GEL_SHOWS_H | GEL_SHOWS_B | GEL_SHOWS_P };
+    gel_model_choice choice;
+    run_choose_model(p, &row, 1, &choice, desc, size);
+}
+
 io_status sweep_run_point(const sweep_plan *pl, const double *v,
                           const volatile sig_atomic_t *stop, sweep_outcome *o)
 {
@@ -64,9 +73,12 @@ io_status sweep_run_point(const sweep_plan *pl, const double *v,
     io_error err;
     gel_error gerr;
     io_status st = IO_OK;
+    char model[GEL_MODEL_TEXT_MAX + 64];
     if (!p)
         fail(o, "out of memory");
-    else if (sweep_point_preset(pl, v, p, &err) != IO_OK || run_sim_create(p, "", &s, &err))
+    else if (sweep_point_preset(pl, v, p, &err) != IO_OK)
+        fail(o, err.msg);
+    else if (sweep_choose_model(p, model, sizeof model), run_sim_create(p, "", &s, &err))
         fail(o, err.msg);
     else if (gel_derived_create(&p->cfg, &d, &gerr) != GEL_OK)
         fail(o, gerr.msg);

@@ -39,6 +39,11 @@ typedef struct {
 /* The columns after the axes (status ... reason) with their units, in CSV order. */
 const sweep_column *sweep_quantities(size_t *count);
 
+/* Resolves p's auto model options for what a sweep row shows (its quantities: heights,
+ * release times, the hysteresis work), as every point's run does; desc gets the model in
+ * words, for the sweep's record. */
+void sweep_choose_model(preset *p, char *desc, size_t size);
+
 /* The header line and one row, each ending in a newline. */
 void sweep_row_header(const sweep_plan *pl, char *buf, size_t size);
 void sweep_row_format(const sweep_plan *pl, const double *v, const sweep_outcome *o,

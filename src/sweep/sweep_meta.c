@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model_choice.h"
 #include "provenance.h"
 #include "sweep_internal.h"
 #include "sweep_point.h"
@@ -66,10 +67,20 @@ static char *base_record(const sweep_opts *o, const sweep_plan *pl, io_error *er
     argv[0] = "gelview";
     memcpy(argv + 1, o->argv, (size_t)o->argc * sizeof *argv);
     const char *outs[][2] = { { "csv", o->csv } };
+    preset *resolved = malloc(sizeof *resolved);
+    char model[GEL_MODEL_TEXT_MAX + 64];
+    if (!resolved) {
+        free(argv);
+        io_fail(err, IO_EFAIL, "gelview: sweep: out of memory");
+        return NULL;
+    }
+    *resolved = pl->base;
+    sweep_choose_model(resolved, model, sizeof model);  /* the base preset's, as its points run */
     prov_info info = { .version = GELVIEW_VERSION, .argc = o->argc + 1, .argv = argv,
                        .preset_file = pl->preset_path, .outputs = outs, .n_outputs = 1,
-                       .columns = cols, .n_columns = n };
+                       .columns = cols, .n_columns = n, .model = model };
     char *record = provenance_record(&info, &pl->base, err);
+    free(resolved);
     free(argv);
     return record;
 }
