@@ -28,19 +28,19 @@ static const char *const KIND_UNIT[N_KINDS] = { " H", " % of phi* / 2", " % of i
  * full model's. docs/model_effects.md has the measurements, per scene and output. */
 typedef struct {
     int lateral, advection;
-    const char *name;
+    const char *name, *short_name;
     double cost;
     double value[N_KINDS], time[N_KINDS];
 } model_row;
 
 static const model_row MODELS[] = {
-    { 0, 0, "reduced film, no advection", 0.84,
+    { 0, 0, "reduced film, no advection", "reduced film", 0.84,
       { 3.4e-5, 1e-5, 0.01, 0.01, 0.43, 1.0 }, { 0.001, 0, 0, 0, 0.07, 0 } },
-    { 1, 0, "full Biot film, no advection", 0.91,
+    { 1, 0, "full Biot film, no advection", "full film", 0.91,
       { 1.7e-6, 1e-6, 0.001, 0.001, 0.001, 0.001 }, { 0.001, 0, 0, 0, 0.001, 0 } },
-    { 0, 1, "reduced film with advection", 0.97,
+    { 0, 1, "reduced film with advection", "reduced film+adv", 0.97,
       { 3.3e-5, 1e-5, 0.01, 0.01, 0.43, 1.0 }, { 0.001, 0, 0, 0, 0.07, 0 } },
-    { 1, 1, "full Biot film with advection", 1.0,
+    { 1, 1, "full Biot film with advection", "full film+adv", 1.0,
       { 0, 0, 0, 0, 0, 0 }, { 0, 0, 0, 0, 0, 0 } },
 };
 enum { N_MODELS = sizeof MODELS / sizeof MODELS[0] };
@@ -183,6 +183,13 @@ const char *gel_model_name(const gel_config *cfg)
     if (gel_model_has_auto(cfg))
         return "film, model chosen by the outputs (auto)";
     return row_of(&cfg->model)->name;
+}
+
+const char *gel_model_short(const gel_config *cfg)
+{
+    if (cfg->dimension != 2)
+        return "column";
+    return gel_model_has_auto(cfg) ? "film (auto)" : row_of(&cfg->model)->short_name;
 }
 
 void gel_model_describe(const gel_config *cfg, const gel_model_choice *c, char *buf, size_t n)

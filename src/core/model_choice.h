@@ -53,6 +53,9 @@ int gel_model_has_auto(const gel_config *cfg);
 /* The model cfg runs, in words: "column", "full Biot film, no advection", ... */
 const char *gel_model_name(const gel_config *cfg);
 
+/* The same in a few characters, for the panel's status line: "column", "full film", ... */
+const char *gel_model_short(const gel_config *cfg);
+
 /* One line for stderr and the provenance: the model and, for auto options, why.
  * e.g. "full Biot film, no advection (auto: --frames shows the flow)". */
 void gel_model_describe(const gel_config *cfg, const gel_model_choice *c, char *buf, size_t n);

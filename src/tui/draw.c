@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "app.h"
+#include "model_choice.h"
 #include "plot.h"
 
 /* The film needs room for its box above the parameters and the plots. */
@@ -61,8 +62,8 @@ static void draw_status(const tui_app *a)
         snprintf(dt, sizeof dt, "dt -");  /* no step taken yet, or a failed one */
     format_rate(a->steps_per_s, rate, sizeof rate);
     tui_rate_label(a, pace, sizeof pace);
-    const char *fields[] = { t, dt, "ESDIRK3(2)", rate, pace };
-    int n = 5, name_w = (int)strlen(a->name);
+    const char *fields[] = { t, dt, "ESDIRK3(2)", gel_model_short(&a->view.cfg), rate, pace };
+    int n = 6, name_w = (int)strlen(a->name);
     int left = COLS - 1 - name_w - tui_text_width(state_box);
     for (int i = 0; i < n; i++)
         left -= tui_text_width(fields[i]);

@@ -14,6 +14,7 @@
 
 #include "gel_clock.h"
 #include "app.h"
+#include "model_choice.h"
 #include "run_hooks.h"
 
 /* The film keeps two numbers per point and sample: 4096 samples of 160 points are 10 MB. */
@@ -185,6 +186,12 @@ static void app_init(tui_app *a, const preset *p, const tui_opts *opts, int utf8
     a->cursor = -1;
     tui_params_list(&a->params);
     tui_say(a, TUI_NOTE_INFO, "? shows the keys; + and - nudge the selected parameter");
+    gel_config c = p->cfg;
+    gel_model_choice mc;
+    const gel_shown panel = { "the panel", GEL_SHOWS_ALL };
+    gel_model_resolve(&c, &panel, 1, &mc);
+    if (mc.n_warnings > 0)  /* an explicit model setting that does not hold what it shows */
+        tui_say(a, TUI_NOTE_WARN, "%s", mc.warning[0]);
 }
 
 /* The solver thread (which owns sim once started) and the panel's buffers. */

@@ -11,6 +11,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "model_choice.h"
 #include "params.h"
 
 /* Behind its pacing schedule by more than this (a slow step, a restart), the thread starts
@@ -247,6 +248,7 @@ static void do_reconfigure(tui_worker *w)
     gel_config cfg = *gel_sim_config(w->sim), old = cfg;
     char what[200];
     tui_params_take_live(&cfg, &w->reconf_cfg);
+    gel_model_resolve(&cfg, NULL, 0, NULL);  /* auto: the panel shows every kind of output */
     w->reconf_wanted = 0;
     if (tui_params_diff(&old, &cfg, w->utf8, what, sizeof what) == 0)
         return;
