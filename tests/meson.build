@@ -18,6 +18,11 @@ test('preset', test_preset, suite : 'io')
 test_outputs = executable('test_outputs', 'test_outputs.c', dependencies : [io_dep])
 test('outputs', test_outputs, args : [meson.project_source_root() / 'README.md'], suite : 'io')
 
+# The model a run resolves to for what it shows (model_choice.h).
+test_model_choice = executable('test_model_choice', 'test_model_choice.c',
+  dependencies : [core_dep])
+test('model_choice', test_model_choice, suite : 'io')
+
 # The progress report on stderr (progress.h), with a made-up clock.
 test_progress = executable('test_progress', 'test_progress.c', dependencies : [io_dep])
 test('progress', test_progress, suite : 'io')

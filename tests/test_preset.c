@@ -228,6 +228,10 @@ static void test_shipped_presets(void)
      * "Speed and accuracy"); the 2D scenes keep the default z-grid. */
     want.grid.gel_cells = 32;
     want.grid.sup_cells = 76;
+    /* every shipped preset leaves the film's model to its outputs (the column: nothing to
+     * choose) */
+    want.model.advection = GEL_MODEL_AUTO;
+    want.model.lateral_mechanics = GEL_MODEL_AUTO;
     load_shipped("strong_acid_1d", &p);
     compare_configs(&p.cfg, &want, "strong_acid_1d against gel_config_defaults() and its grid");
 
@@ -254,8 +258,8 @@ static void test_shipped_presets(void)
     want.front.z0 = 1.04158;
     want.front.dip_depth = 0.03158;
     want.front.dip_width = 0.02;
-    want.model.advection = 0; /* the cheapest model within 1e-4 (README) */
-    want.model.lateral_mechanics = 0;
+    want.model.advection = GEL_MODEL_AUTO; /* chosen by what a run shows (model_choice.h) */
+    want.model.lateral_mechanics = GEL_MODEL_AUTO;
     want.grid.nx = 176; /* within 1e-4 in h of a converged run (the preset's comment) */
     load_shipped("strong_acid", &p);
     compare_configs(&p.cfg, &want, "strong_acid");
@@ -296,6 +300,7 @@ static void test_write(void)
     gel_config_defaults(&cfg);
     round_trip(&cfg, "defaults");
     cfg.event.time = 8.4;
+    cfg.model.lateral_mechanics = GEL_MODEL_AUTO; /* written and read back as a name */
     cfg.model.gamma = 1.0 / 3.0;
     cfg.solver.atol = 1.2345678901234567e-11;
     cfg.grid.gel_cells = 1234;

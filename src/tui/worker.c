@@ -278,6 +278,7 @@ static void do_reconfigure(tui_worker *w)
 static void do_restart(tui_worker *w)
 {
     gel_config cfg = w->restart_cfg, old = *gel_sim_config(w->sim);
+    gel_model_resolve(&cfg, NULL, 0, NULL);  /* as the first run: for everything shown */
     w->restart_wanted = 0;
     w->view.busy = 1;
     pthread_mutex_unlock(&w->mu);

@@ -57,11 +57,16 @@ static void check_keys(void)
         check(d != NULL, keys[i], d ? 1 : 0, "in the parameter table");
         if (!d)
             continue;
+        int model = i < 2;  /* the model options also take -1: auto (model_choice.h) */
         int ok = gel_param_set(&c, d, 0, &err) == GEL_OK && gel_param_get(&c, d) == 0 &&
                  gel_param_set(&c, d, 1, &err) == GEL_OK && gel_param_get(&c, d) == 1;
-        int rejects = gel_param_set(&c, d, 2, &err) != GEL_OK && gel_param_set(&c, d, -1, &err) != GEL_OK &&
+        int lowest = model ? -2 : -1;
+        ok = ok && (!model || (gel_param_set(&c, d, -1, &err) == GEL_OK &&
+                               gel_param_set(&c, d, 1, &err) == GEL_OK));
+        int rejects = gel_param_set(&c, d, 2, &err) != GEL_OK && gel_param_set(&c, d, lowest, &err) != GEL_OK &&
                       gel_param_set(&c, d, 0.5, &err) != GEL_OK && gel_param_get(&c, d) == 1;
-        check(ok && rejects, keys[i], ok + rejects, "== 2 (takes 0 and 1, rejects 2, -1, 0.5)");
+        check(ok && rejects, keys[i], ok + rejects,
+              "== 2 (takes 0 and 1, the model options -1; rejects 2, -1 or -2, 0.5)");
     }
 }
 
