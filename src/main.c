@@ -388,7 +388,8 @@ static io_status write_summary(job *j, io_error *e)
     if (!f)
         return io_fail(e, IO_EFAIL, "gelview: cannot create %s: %s", j->o->summary, strerror(errno));
     io_error werr;
-    io_status st = summary_write_json(f, j->o->summary, j->o->preset, &r, &werr);
+    io_status st = summary_write_json(f, j->o->summary, j->o->preset, j->model, &r,
+                                      &werr);
     if (fclose(f) != 0 && st == IO_OK)
         return io_fail(e, IO_EFAIL, "gelview: cannot write %s: %s", j->o->summary, strerror(errno));
     return st == IO_OK ? IO_OK : adopt(e, st, &werr);

@@ -56,6 +56,34 @@ check "2D grid.nx not a multiple of 4: exit 2" status_is 2
 check "2D grid.nx: one line FILE:5: naming grid.nx" one_line_matching "^$work/2d.ini:5: .*grid.nx"
 check "2D grid.nx: no CSV created" absent "$work/2d.csv"
 
+# The film's model options: names (or numbers), auto the shipped default.
+printf '[scene]\ndimension = 2\n[model]\nlateral_mechanics = sideways\n' >"$work/lat.ini"
+run --headless "$work/lat.ini" --csv "$work/lat.csv"
+check "unknown model value: exit 2" status_is 2
+check "unknown model value: one line FILE:4: with the values" \
+    one_line_matching "^$work/lat.ini:4: model.lateral_mechanics: 'sideways' is not one of auto, reduced, full"
+check "unknown model value: no CSV created" absent "$work/lat.csv"
+run --headless "$presets/strong_acid" --set model.advection=2 --csv "$work/adv.csv"
+check "model value out of range: exit 2" status_is 2
+check "model value out of range: one line" one_line_matching "^gelview: --set model.advection=2: .*auto, off, on"
+check "model value out of range: no CSV created" absent "$work/adv.csv"
+
+# auto on the column: the column (nothing chosen, nothing said); on the film, the CSV's flux
+# column needs the full film; an explicit reduced film is honoured with one warning per kind.
+run --headless "$presets/strong_acid_1d" --until 0.1 --set model.lateral_mechanics=auto --csv "$work/c.csv"
+check "auto on the column: exit 0" status_is 0
+check "auto on the column: no model line" eval '! grep -q "model:" "$work/err"'
+run --headless "$presets/strong_acid" --until 0.02 --set grid.nx=16 --csv "$work/f.csv"
+check "film --csv: the full film" grep -q "^gelview: model: full Biot film, no advection (auto: --csv" "$work/err"
+check "film --csv: recorded in the provenance" grep -q '"model": "full Biot film' "$work/f.csv.meta.json"
+run --headless "$presets/strong_acid" --until 0.02 --set grid.nx=16 --quiet \
+    --set model.lateral_mechanics=reduced --csv "$work/r.csv"
+check "explicit reduced film: exit 0" status_is 0
+check "explicit reduced film: one warning naming the output, the quantity and the error" \
+    one_line_matching "^gelview: warning: --csv shows the flow .* reduced film, no advection holds only to 86 % of its peak and 0.07 tau"
+run --headless "$presets/strong_acid" --until 0.02 --set grid.nx=16 --quiet --checkpoint "$work/ck"
+check "film with no shown output: exit 0, silent" eval '[ "$status" -eq 0 ] && [ ! -s "$work/err" ]'
+
 run --headless "$presets/strong_acid_1d" --frobnicate
 check "unknown option: exit 2" status_is 2
 check "unknown option: one line" one_line_matching "unknown option '--frobnicate'"

@@ -29,6 +29,20 @@ check "summary 2D: exit 0" status_is 0
 check "summary 2D: film block with null for what has not happened" json_value "$work/f.json" \
     'exit(d["film"]["t_max_leaves_centre"] is not None)'
 
+# The shipped film's summary alone: its flow quantities are the full Biot film's (model auto),
+# the model named on stderr and in the JSON.
+run --headless "$presets/strong_acid" --until 0.5 --summary "$work/film.json"
+check "summary strong_acid: exit 0" status_is 0
+check "summary strong_acid: the full film's flow reversal 0.31 +- 0.01" json_value "$work/film.json" \
+    'exit(not abs(d["film"]["t_flow_reversal"] - 0.31) <= 0.01)'
+check "summary strong_acid: the maximum leaves the centre at 0.34-0.35" json_value "$work/film.json" \
+    'exit(not 0.34 <= d["film"]["t_max_leaves_centre"] <= 0.35)'
+check "summary strong_acid: the model in the JSON" json_value "$work/film.json" \
+    'exit(not d["model"].startswith("full Biot film"))'
+check "summary strong_acid: the model on stderr, with the reason" \
+    grep -q "^gelview: model: full Biot film, no advection (auto: --summary" "$work/err"
+check "summary strong_acid: no warning" eval '! grep -q warning "$work/err"'
+
 run --headless "$presets/strong_acid_1d" --resume "$work/none.ck" --summary "$work/r.json"
 check "summary with --resume: exit 2" status_is 2
 check "summary with --resume: one line" one_line_matching "summary cannot be used with --resume"

@@ -184,5 +184,23 @@ run --point --set acid.phi_i=0.001 --set model.r=1250 --result p.csv small.ini
 check "point not on the grid: exit 2" status_is 2
 check "point not on the grid: nothing written" eval '[ ! -e p.csv ]'
 
+# A sweep over the film's h and b quantities runs the reduced film (model auto): the record
+# says so, and its heights are the reduced film's (a one-point run of it, explicitly).
+printf '[sweep]\npreset = %s\n[set]\nrun.t_end = 0.1\ngrid.nx = 16\n[axes]\nmodel.nu = 225\n' \
+    "$presets/strong_acid" >hb.ini
+run -o hb.csv hb.ini
+check "film sweep: exit 0" status_is 0
+check "film sweep: the record names the reduced film" python3 -c '
+import json, sys
+m = json.load(open("hb.csv.meta.json"))
+sys.exit(not m.get("model", "").startswith("reduced film, no advection"))'
+"$gelview" --headless "$presets/strong_acid" --until 0.1 --set grid.nx=16 --quiet \
+    --set model.lateral_mechanics=reduced --set model.advection=off --summary hb1.json 2>/dev/null
+check "film sweep: h_peak is the reduced film's" python3 -c '
+import csv, json, sys
+row = next(csv.DictReader(open("hb.csv")))
+s = json.load(open("hb1.json"))
+sys.exit(abs(float(row["h_peak"]) - s["h_peak"]) > 1e-9)'
+
 echo "$failures of $checks checks failed"
 [ "$failures" -eq 0 ]

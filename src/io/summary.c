@@ -166,12 +166,13 @@ static void write_film(json *j, const derived_result *r)
     close_(j, '}');
 }
 
-io_status summary_write_json(FILE *f, const char *name, const char *preset,
+io_status summary_write_json(FILE *f, const char *name, const char *preset, const char *model,
                              const derived_result *r, io_error *err)
 {
     json j = { .f = f, .first = 1 };
     open_(&j, NULL, '{');
     str(&j, "preset", preset);
+    str(&j, "model", model);
     num(&j, "dimension", r->dimension);
     num(&j, "t_end", r->t_end);
     num(&j, "sample_dt", DERIVED_DT);

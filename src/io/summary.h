@@ -10,9 +10,10 @@
 #include "derived.h"
 #include "io_error.h"
 
-/* Writes r as one JSON object to f; preset names the run. IO_OK, or IO_EFAIL with "cannot
- * write NAME: reason" (name: how f is called in messages). */
-io_status summary_write_json(FILE *f, const char *name, const char *preset,
+/* Writes r as one JSON object to f; preset names the run, model the model it ran (in words,
+ * run_model.h). IO_OK, or IO_EFAIL with "cannot write NAME: reason" (name: how f is called in
+ * messages). */
+io_status summary_write_json(FILE *f, const char *name, const char *preset, const char *model,
                              const derived_result *r, io_error *err);
 
 /* The text block to f: a few lines, each starting with prefix. */

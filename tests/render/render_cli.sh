@@ -120,5 +120,40 @@ for p in strong_acid_1d strong_acid; do
         fi
     done
 done
+# Movie S1's frames come from the model that holds them: the shipped strong_acid (model auto)
+# draws exactly what the full Biot film set explicitly draws, and not the reduced film's flow.
+# Pixels are compared as the PNGs' image data (the same encoder: equal pixels, equal bytes;
+# the text chunks differ by the --set values).
+idat() {  # idat PNG: the hex of its IDAT chunks
+    python3 -c 'import struct, sys
+d = open(sys.argv[1], "rb").read()[8:]
+out = b""
+while d:
+    n, kind = struct.unpack(">I4s", d[:8])
+    if kind == b"IDAT":
+        out += d[8:8 + n]
+    d = d[12 + n:]
+print(out.hex())' "$1"
+}
+s1() {  # s1 DIR [--set ...]: the strong film's frames at t = 0, 0.15, 0.3
+    local dir=$1
+    shift
+    run --headless "$presets/strong_acid" --frames "$work/$dir" --size 256x100 --until 0.3 \
+        --set render.frame_every=0.15 --quiet "$@"
+    [ "$status" -eq 0 ] || fail "S1 frames ($dir): exit $status: $(cat "$work/err")"
+}
+s1 s1_auto
+s1 s1_full --set model.lateral_mechanics=full --set model.advection=off
+s1 s1_reduced --set model.lateral_mechanics=reduced
+grep -q "^gelview: warning: --frames shows the flow" "$work/err" ||
+    fail "S1 frames of the reduced film: no warning naming the flow: $(cat "$work/err")"
+for k in 0 1 2; do
+    f=frame_0000$k.png
+    [ "$(idat "$work/s1_auto/$f")" = "$(idat "$work/s1_full/$f")" ] ||
+        fail "S1 $f: strong_acid's pixels differ from the full film's"
+done
+[ "$(idat "$work/s1_auto/frame_00002.png")" != "$(idat "$work/s1_reduced/frame_00002.png")" ] ||
+    fail "S1 frame_00002.png: the reduced film draws the same pixels (the comparison sees nothing)"
+
 [ "$failures" -eq 0 ] && echo "render_cli: all checks passed"
 exit $((failures != 0))
