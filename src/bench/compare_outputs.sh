@@ -28,7 +28,26 @@ d = json.load(open(sys.argv[1]))
 for k in ("date", "command", "outputs", "gelview_version"):
     d.pop(k, None)
 print(json.dumps(d, sort_keys=True))' "$1" ;;
-    *.vtm|*.vtu|*.vtp|*.pvd) sed -e 's/"date[^"]*"[^<]*//g' "$1" | grep -av 'provenance' ;;
+    *.vts|*.vtr) /usr/bin/python3 -c 'import sys
+from vtkmodules.vtkIOXML import vtkXMLStructuredGridReader, vtkXMLRectilinearGridReader
+import struct
+r = (vtkXMLStructuredGridReader if sys.argv[1].endswith(".vts") else vtkXMLRectilinearGridReader)()
+r.SetFileName(sys.argv[1])
+r.Update()
+g = r.GetOutput()
+out = sys.stdout.buffer
+def put(a):
+    out.write(b"".join(struct.pack("<d", a.GetValue(i)) for i in range(a.GetNumberOfValues())))
+if sys.argv[1].endswith(".vts"):
+    put(g.GetPoints().GetData())
+else:
+    for coords in (g.GetXCoordinates(), g.GetYCoordinates(), g.GetZCoordinates()):
+        put(coords)
+for data in (g.GetPointData(), g.GetCellData()):  # the field data holds the record: left out
+    for i in range(data.GetNumberOfArrays()):
+        out.write(data.GetArray(i).GetName().encode())
+        put(data.GetArray(i))' "$1" ;;
+    *.vtm|*.pvd) grep -av 'provenance\|date' "$1" ;;
     *) cat "$1" ;;
     esac
 }
