@@ -27,6 +27,7 @@
 
 #include "column.h"
 #include "explicit_limits.h"
+#include "driver.h"
 #include "ode.h"
 #include "linsys_klu.h"
 #include "react_point.h"
@@ -37,7 +38,7 @@ enum { F_U_TOP, F_BOUND_CU, F_BOUND_ACID, F_FREE_CU, F_FREE_ACID, F_P_INT, F_C_I
 
 struct gel1d {
     gel_config cfg;
-    const volatile sig_atomic_t *stop; /* the driver's stop request, or NULL */
+    gel_driver drv;       /* the run: integrator, output time and state, event (driver.h) */
     const gel_chemistry *ch;
     gel_chem_coefs co;    /* the chemistry's parameters on cfg */
     int role[GEL_SP_DEFAULT_COUNT]; /* where c, a, b, beta are in ch */
@@ -52,26 +53,18 @@ struct gel1d {
     int k_react;          /* index of the first reaction entry */
     linsys_klu lin;
     linsys_klu lin_transport; /* the transport part's, for the split methods only */
-    ode_integrator *integ;
     gel_stats stats;
-    double t_out;         /* current output time */
-    gel_outputs out;    /* outputs at t_out */
-    /* The state at t_out is interpolated lazily: outputs are linear functionals of the
+    gel_outputs out;    /* outputs at the driver's t_out */
+    /* The driver forms the state at t_out lazily: outputs are linear functionals of the
      * state, so they are interpolated from the functionals of the step's end points (once
      * per step, not once per output row); the whole state is formed only when asked for
      * or before the integrator leaves the step that holds t_out. */
-    double *y_out;        /* state at t_out when y_out_fresh */
-    int y_out_fresh;
-    double *y_work;       /* scratch state for restarts */
     double fun[4][GEL1D_N_FUN]; /* functionals of y_old, f_old, y, f of the current step */
     int fun_fresh;
     /* fun[2], fun[3] belong to the step ending at fun_t_end: the next step's y_old, f_old
      * are copies of that y, f, so their functionals carry over (NaN after a restart, when
      * nothing carries over). */
     double fun_t_end;
-    int event_pending;
-    gel_step_hook hook;   /* called after every accepted step, or NULL */
-    void *hook_ctx;
     /* the accepted steps' heights, for check_state's oscillation test */
     double h_prev, dh_prev;
     int n_growing;
@@ -345,7 +338,7 @@ static const double OSC_MIN = 1e-6;
 
 static double last_step(const gel1d *s)
 {
-    ode_step_points p = ode_get_last_step(s->integ);
+    ode_step_points p = ode_get_last_step(s->drv.integ);
     return p.t - p.t_old;
 }
 
@@ -416,7 +409,7 @@ static gel_status create_integrator(gel1d *s, gel_error *err)
         p.lin_transport = linsys_klu_view(&s->lin_transport);
         p.react_advance = react_advance;
     }
-    return ode_create(&p, &o, &s->stats, &s->integ, err);
+    return ode_create(&p, &o, &s->stats, &s->drv.integ, err);
 }
 
 /* ---- life cycle */
@@ -439,29 +432,31 @@ static double output_error(void *ctx, const double *e, const double *y1, const d
     return fabs(e[top]) / (atol + H_TOL_SHARE * rtol * h);
 }
 
-/* Restarts the integrator at (y, t), which becomes the output state. */
-static void restart(gel1d *s, const double *y, double t)
+/* After a restart nothing of the old state's caches carries over. */
+static void restarted(void *ctx)
 {
-    ode_restart(s->integ, y, t);
-    if (y != s->y_out)
-        memcpy(s->y_out, y, sizeof(double) * (size_t)s->n);
-    s->t_out = t;
-    s->y_out_fresh = 1;
+    gel1d *s = ctx;
     s->fun_fresh = 0;
     s->fun_t_end = NAN;
     s->h_prev = NAN;
     s->n_growing = 0;
-    update_outputs(s);
 }
 
+static void restart(gel1d *s, const double *y, double t) { gel_driver_restart(&s->drv, y, t); }
+
+
+static void outputs_changed(void *ctx) { update_outputs(ctx); }
+static gel_status event(void *ctx, double *y, gel_error *err);
+static void stepped(void *ctx, gel_status st);
+static void snap_load(void *ctx, const double *head, const double *tail);
 
 static gel_status alloc_arrays(gel1d *s, gel_error *err)
 {
-    s->y_out = malloc(sizeof(double) * (size_t)s->n);
-    s->y_work = malloc(sizeof(double) * (size_t)s->n);
-    if (!s->y_out || !s->y_work)
-        return gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
-    return gel_column_alloc(&s->col, &s->grid, s->ch->n_mobile, err);
+    const gel_driver_parts parts = { .ctx = s, .outputs_changed = outputs_changed,
+                                     .restarted = restarted, .event = event, .stepped = stepped,
+                                     .lazy_output = 1, .snap_load = snap_load };
+    gel_status st = gel_driver_init(&s->drv, &parts, s->n, s->cfg.event.time, &s->stats, err);
+    return st == GEL_OK ? gel_column_alloc(&s->col, &s->grid, s->ch->n_mobile, err) : st;
 }
 
 /* The chemistry and its parameters on the configuration (again after it changes). */
@@ -518,9 +513,8 @@ gel_status gel1d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel
         gel1d_free(&s);
         return st;
     }
-    initial_state(s, s->y_out);
-    s->event_pending = !isnan(cfg->event.time);
-    restart(s, s->y_out, 0.0);
+    initial_state(s, s->drv.y_out);
+    restart(s, s->drv.y_out, 0.0);
     *out = s;
     return GEL_OK;
 }
@@ -530,95 +524,50 @@ void gel1d_free(gel1d **ps)
     gel1d *s = *ps;
     if (!s)
         return;
-    ode_free(&s->integ);
+    ode_free(&s->drv.integ);
     linsys_klu_free(&s->lin);
     linsys_klu_free(&s->lin_transport);
     sp_pattern_free(&s->pattern);
     free(s->jac_fixed);
     gel_grid1d_free(&s->grid);
     gel_column_free(&s->col);
-    free(s->y_out);
-    free(s->y_work);
+    gel_driver_free(&s->drv);
     free(s);
     *ps = NULL;
 }
 
 /* ---- time stepping */
 
-/* Forms the state at t_out before the integrator leaves the step that holds it. */
-static void keep_output_state(gel1d *s)
-{
-    if (!s->y_out_fresh) {
-        ode_interpolate(s->integ, s->t_out, s->y_out);
-        s->y_out_fresh = 1;
-    }
-}
+static void keep_output_state(gel1d *s) { gel_driver_keep_output_state(&s->drv); }
 
-void gel1d_set_stop_flag(gel1d *s, const volatile sig_atomic_t *flag) { s->stop = flag; }
+void gel1d_set_stop_flag(gel1d *s, const volatile sig_atomic_t *flag) { s->drv.stop = flag; }
 
-/* The output time moves to where the integrator stands (the end of its last step). */
-static gel_status stop_here(gel1d *s, gel_error *err)
+/* The step's functionals are the next step's to compute. */
+static void stepped(void *ctx, gel_status st)
 {
-    s->t_out = ode_get_time(s->integ);
-    s->y_out_fresh = 0;
-    update_outputs(s);
-    return gel_fail(err, GEL_EINTR, s->t_out, "stopped on request at t = %.9g", s->t_out);
-}
-
-static gel_status step_to(gel1d *s, double t_target, double t_stop, gel_error *err)
-{
-    while (ode_get_time(s->integ) < t_target) {
-        if (s->stop && *s->stop && ode_get_time(s->integ) > s->t_out)
-            return stop_here(s, err);
-        keep_output_state(s);
-        gel_status st = ode_step(s->integ, t_stop, err);
-        if (st != GEL_OK)
-            return st;
+    gel1d *s = ctx;
+    if (st == GEL_OK)
         s->fun_fresh = 0;
-        if (s->hook) {
-            ode_step_points p = ode_get_last_step(s->integ);
-            s->hook(s->hook_ctx, p.t_old, p.t);
-        }
-    }
-    return GEL_OK;
 }
 
 /* The acid replacement of model.md: the supernatant acid takes the front profile with the
- * event's phi_i; the gel and everything else carry on. The integrator restarts there. */
-static void apply_event(gel1d *s)
+ * event's phi_i; the gel and everything else carry on. */
+static gel_status event(void *ctx, double *y, gel_error *err)
 {
-    memcpy(s->y_work, ode_get_state(s->integ), sizeof(double) * (size_t)s->n);
-    set_supernatant_acid(s, s->cfg.event.phi_i, s->y_work);
-    restart(s, s->y_work, s->cfg.event.time);
-    s->event_pending = 0;
+    (void)err;
+    gel1d *s = ctx;
+    set_supernatant_acid(s, s->cfg.event.phi_i, y);
+    return GEL_OK;
 }
 
 gel_status gel1d_advance(gel1d *s, double t_out, gel_error *err)
 {
-    if (!(t_out >= s->t_out))
-        return gel_fail(err, GEL_EINVAL, s->t_out, "gel1d_advance: t_out = %g is before t = %g",
-                        t_out, s->t_out);
-    if (s->event_pending && t_out >= s->cfg.event.time) {
-        gel_status st = step_to(s, s->cfg.event.time, s->cfg.event.time, err);
-        if (st != GEL_OK)
-            return st;
-        apply_event(s);
-    }
-    double t_stop = s->event_pending ? s->cfg.event.time : INFINITY;
-    gel_status st = step_to(s, t_out, t_stop, err);
-    if (st != GEL_OK)
-        return st;
-    if (t_out != s->t_out) {
-        s->t_out = t_out;
-        s->y_out_fresh = 0;
-    }
-    update_outputs(s);
-    return GEL_OK;
+    return gel_driver_advance(&s->drv, t_out, err);
 }
 
 /* ---- outputs */
 
-double gel1d_time(const gel1d *s) { return s->t_out; }
+double gel1d_time(const gel1d *s) { return s->drv.t_out; }
 const gel_stats *gel1d_stats(const gel1d *s) { return &s->stats; }
 const gel_config *gel1d_config(const gel1d *s) { return &s->cfg; }
 const gel_grid1d *gel1d_grid(const gel1d *s) { return &s->grid; }
@@ -651,7 +600,7 @@ static void step_functionals(gel1d *s)
 {
     if (s->fun_fresh)
         return;
-    ode_step_points p = ode_get_last_step(s->integ);
+    ode_step_points p = ode_get_last_step(s->drv.integ);
     if (s->fun_t_end == p.t_old) {
         memcpy(s->fun[0], s->fun[2], sizeof s->fun[0]);
         memcpy(s->fun[1], s->fun[3], sizeof s->fun[1]);
@@ -675,13 +624,13 @@ static void combine(const gel1d *s, const double w[4], double *F)
 
 static void update_outputs(gel1d *s)
 {
-    const ode_integrator *it = s->integ;
+    const ode_integrator *it = s->drv.integ;
     step_functionals(s);
     double w[4], F[GEL1D_N_FUN];
-    ode_hermite_weights(it, s->t_out, w);
+    ode_hermite_weights(it, s->drv.t_out, w);
     combine(s, w, F);
     s->out = (gel_outputs){
-        .t = s->t_out, .h = 1.0 + F[F_U_TOP], .bound_cu = F[F_BOUND_CU],
+        .t = s->drv.t_out, .h = 1.0 + F[F_U_TOP], .bound_cu = F[F_BOUND_CU],
         .bound_acid = F[F_BOUND_ACID], .cu_total = F[F_BOUND_CU] + F[F_FREE_CU],
         .acid_total = F[F_BOUND_ACID] + F[F_FREE_ACID],
         .p_avg = F[F_P_INT] - pressure_offset(&s->cfg.model), /* gel depth 1 */
@@ -693,16 +642,16 @@ void gel1d_outputs_get(const gel1d *s, gel_outputs *o) { *o = s->out; }
 
 void gel1d_set_step_hook(gel1d *s, gel_step_hook hook, void *ctx)
 {
-    s->hook = hook;
-    s->hook_ctx = ctx;
+    s->drv.hook = hook;
+    s->drv.hook_ctx = ctx;
 }
 
 void gel1d_probe(gel1d *s, double t, gel_probe *p)
 {
     step_functionals(s);
     double w[4], dw[4], F[GEL1D_N_FUN], dF[GEL1D_N_FUN];
-    ode_hermite_weights(s->integ, t, w);
-    ode_hermite_derivative_weights(s->integ, t, dw);
+    ode_hermite_weights(s->drv.integ, t, w);
+    ode_hermite_derivative_weights(s->drv.integ, t, dw);
     combine(s, w, F);
     combine(s, dw, dF);
     *p = (gel_probe){ .t = t, .h = 1.0 + F[F_U_TOP], .dhdt = dF[F_U_TOP],
@@ -746,7 +695,7 @@ static int field_index(const gel1d *s, gel_field f, int q)
 
 static double state_value(const gel1d *s, int i)
 {
-    return s->y_out_fresh ? s->y_out[i] : ode_interpolate_component(s->integ, s->t_out, i);
+    return s->drv.y_out_fresh ? s->drv.y_out[i] : ode_interpolate_component(s->drv.integ, s->drv.t_out, i);
 }
 
 static double pressure_at(const gel1d *s, int i)
@@ -776,24 +725,24 @@ void gel1d_species_get(const gel1d *s, int k, double *v)
 gel_status gel1d_field_set(gel1d *s, gel_field f, const double *v, gel_error *err)
 {
     if (f == GEL_FIELD_P)
-        return gel_fail(err, GEL_EINVAL, s->t_out, "the pressure is derived and cannot be set");
+        return gel_fail(err, GEL_EINVAL, s->drv.t_out, "the pressure is derived and cannot be set");
     keep_output_state(s);
     int n = (int)gel1d_field_size(s, f);
     for (int k = 0; k < n; k++)
-        s->y_out[field_index(s, f, k)] = v[k];
-    restart(s, s->y_out, s->t_out);
+        s->drv.y_out[field_index(s, f, k)] = v[k];
+    restart(s, s->drv.y_out, s->drv.t_out);
     return GEL_OK;
 }
 
 gel_status gel1d_species_set(gel1d *s, int k, const double *v, gel_error *err)
 {
     if (k < 0 || k >= s->ch->n)
-        return gel_fail(err, GEL_EINVAL, s->t_out, "gel1d: no species %d", k);
+        return gel_fail(err, GEL_EINVAL, s->drv.t_out, "gel1d: no species %d", k);
     keep_output_state(s);
     int n = (int)gel1d_species_size(s, k);
     for (int q = 0; q < n; q++)
-        s->y_out[isp(s, q, k)] = v[q];
-    restart(s, s->y_out, s->t_out);
+        s->drv.y_out[isp(s, q, k)] = v[q];
+    restart(s, s->drv.y_out, s->drv.t_out);
     return GEL_OK;
 }
 
@@ -801,14 +750,14 @@ gel_status gel1d_reconfigure(gel1d *s, const gel_config *cfg, gel_error *err)
 {
     const char *key = NULL;
     if (!gel_config_restart_equal(&s->cfg, cfg, &key))
-        return gel_fail(err, GEL_EINVAL, s->t_out, "%s changes the initial state or grid: restart needed", key);
+        return gel_fail(err, GEL_EINVAL, s->drv.t_out, "%s changes the initial state or grid: restart needed", key);
     s->cfg = *cfg;
     resolve(s);
     fill_jac_fixed(s);
     ode_opts o = ode_opts_from(&cfg->solver);
-    ode_set_opts(s->integ, &o);
+    ode_set_opts(s->drv.integ, &o);
     keep_output_state(s);
-    restart(s, s->y_out, s->t_out);
+    restart(s, s->drv.y_out, s->drv.t_out);
     return GEL_OK;
 }
 
@@ -817,10 +766,10 @@ gel_status gel1d_reconfigure(gel1d *s, const gel_config *cfg, gel_error *err)
 size_t gel1d_state_size(const gel1d *s) { return (size_t)s->n; }
 void gel1d_state_get(const gel1d *s, double *y)
 {
-    if (s->y_out_fresh)
-        memcpy(y, s->y_out, sizeof(double) * (size_t)s->n);
+    if (s->drv.y_out_fresh)
+        memcpy(y, s->drv.y_out, sizeof(double) * (size_t)s->n);
     else
-        ode_interpolate(s->integ, s->t_out, y);
+        ode_interpolate(s->drv.integ, s->drv.t_out, y);
 }
 void gel1d_rhs(const gel1d *s, const double *y, double *f) { rhs((void *)s, y, f); }
 
@@ -908,28 +857,20 @@ double gel1d_jacobian_check(const gel1d *s)
     return worst;
 }
 
-/* ---- checkpoints: [t_out, event pending, counters, integrator] */
+/* ---- checkpoints: the driver's [t_out, event pending, counters, integrator] */
 
-enum { SNAP_HEAD = 2 + GEL_STATS_PACKED };
+size_t gel1d_snapshot_size(const gel1d *s) { return gel_driver_snapshot_size(&s->drv); }
 
-size_t gel1d_snapshot_size(const gel1d *s) { return SNAP_HEAD + ode_snapshot_size(s->integ); }
+void gel1d_snapshot_save(gel1d *s, double *buf) { gel_driver_snapshot_save(&s->drv, buf); }
 
-void gel1d_snapshot_save(gel1d *s, double *buf)
+/* The loaded step's functionals are computed afresh. */
+static void snap_load(void *ctx, const double *head, const double *tail)
 {
-    buf[0] = s->t_out;
-    buf[1] = s->event_pending;
-    gel_stats_pack(&s->stats, buf + 2);
-    ode_snapshot_save(s->integ, buf + SNAP_HEAD);
-}
-
-void gel1d_snapshot_load(gel1d *s, const double *buf)
-{
-    s->t_out = buf[0];
-    s->event_pending = buf[1] != 0;
-    gel_stats_unpack(&s->stats, buf + 2);
-    ode_snapshot_load(s->integ, buf + SNAP_HEAD);
-    s->y_out_fresh = 0;
+    (void)head;
+    (void)tail;
+    gel1d *s = ctx;
     s->fun_fresh = 0;
     s->fun_t_end = NAN;
-    update_outputs(s);
 }
+
+void gel1d_snapshot_load(gel1d *s, const double *buf) { gel_driver_snapshot_load(&s->drv, buf); }

@@ -616,15 +616,30 @@ static gel_status build_transforms(gel2d *s, gel_error *err)
     return build_field_transform(s, err);
 }
 
+static void update_outputs(gel2d *s);
+static void outputs_changed(void *ctx) { update_outputs(ctx); }
+static void restarted(void *ctx);
+static void stepped(void *ctx, gel_status st);
+static gel_status event(void *ctx, double *y, gel_error *err);
+static size_t snap_head(const void *ctx);
+static size_t snap_tail(const void *ctx);
+static void snap_save(void *ctx, double *head, double *flow);
+static void snap_load(void *ctx, const double *head, const double *flow);
+
 static gel_status alloc_state(gel2d *s, gel_error *err)
 {
-    s->y_out = calloc((size_t)s->n, sizeof(double));
+    const gel_driver_parts parts = { .ctx = s, .outputs_changed = outputs_changed,
+                                     .restarted = restarted, .event = event, .stepped = stepped,
+                                     .snap_head = snap_head, .snap_tail = snap_tail,
+                                     .snap_save = snap_save, .snap_load = snap_load };
+    if (gel_driver_init(&s->drv, &parts, s->n, s->cfg.event.time, &s->stats, err) != GEL_OK)
+        return GEL_ENOMEM;
     s->mask = malloc((size_t)s->n);
     s->trig_cos = malloc(sizeof(double) * (size_t)s->nm * (size_t)s->nx);
     s->trig_sin = malloc(sizeof(double) * (size_t)s->nm * (size_t)s->nx);
     s->probe_fun = malloc(sizeof(double) * 4 * PF_N * 2 * (size_t)s->nm);
     s->probe_h = malloc(sizeof(double) * 2 * (size_t)s->nm);
-    if (!s->y_out || !s->mask || !s->trig_cos || !s->trig_sin || !s->probe_fun || !s->probe_h)
+    if (!s->mask || !s->trig_cos || !s->trig_sin || !s->probe_fun || !s->probe_h)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
     for (int m = 0; m < s->nm; m++)
         for (int x = 0; x < s->nx; x++) {
@@ -705,11 +720,11 @@ static double band_value(const gel2d *s, const double *y, int idx)
 
 static void update_outputs(gel2d *s)
 {
-    const double *y = s->y_out, *w = s->grid.width, *y0 = y;
+    const double *y = s->drv.y_out, *w = s->grid.width, *y0 = y;
     const gel_model *m = &s->cfg.model;
     gel_outputs *o = &s->out;
     int C = s->role[GEL_SP_C], B = s->role[GEL_SP_B], E = s->role[GEL_SP_BETA];
-    *o = (gel_outputs){ .t = s->t_out, .h = 1.0 + band_value(s, y, juz(s, s->ng)) };
+    *o = (gel_outputs){ .t = s->drv.t_out, .h = 1.0 + band_value(s, y, juz(s, s->ng)) };
     o->c_interface = s->col.wL[C] * band_value(s, y, jc(s, s->ng - 1)) +
                      s->col.wR[C] * band_value(s, y, jc(s, s->ng));
     double cu = 0, acid = 0; /* mode 0: totals per unit length, bound plus free */
@@ -729,7 +744,7 @@ static void update_outputs(gel2d *s)
     o->acid_total = acid;
     gel2d_height_max(s, &o->h_max, &o->x_h_max);
     gel_probe p;
-    gel2d_probe(s, s->t_out, &p);
+    gel2d_probe(s, s->drv.t_out, &p);
     o->qz_interface = p.qz;
 }
 
@@ -737,10 +752,10 @@ void gel2d_outputs_get(const gel2d *s, gel_outputs *o) { *o = s->out; }
 
 void gel2d_set_step_hook(gel2d *s, gel_step_hook hook, void *ctx)
 {
-    s->hook = hook;
-    s->hook_ctx = ctx;
+    s->drv.hook = hook;
+    s->drv.hook_ctx = ctx;
 }
-double gel2d_time(const gel2d *s) { return s->t_out; }
+double gel2d_time(const gel2d *s) { return s->drv.t_out; }
 const gel_stats *gel2d_stats(const gel2d *s) { return &s->stats; }
 const gel_config *gel2d_config(const gel2d *s) { return &s->cfg; }
 const gel_grid1d *gel2d_grid(const gel2d *s) { return &s->grid; }
@@ -748,75 +763,34 @@ const gel2d_timing *gel2d_timing_get(const gel2d *s) { return &s->timing; }
 
 /* ---- time stepping */
 
-static void restart(gel2d *s, const double *y, double t)
+/* The probe's functionals belong to the integrator's last step. */
+static void restarted(void *ctx) { ((gel2d *)ctx)->probe_fresh = 0; }
+
+static void restart(gel2d *s, const double *y, double t) { gel_driver_restart(&s->drv, y, t); }
+
+void gel2d_set_stop_flag(gel2d *s, const volatile sig_atomic_t *flag) { s->drv.stop = flag; }
+
+/* After a step: the probe's functionals are stale; an accepted step's flow is the next
+ * step's advection. */
+static void stepped(void *ctx, gel_status st)
 {
-    ode_restart(s->integ, y, t);
+    gel2d *s = ctx;
     s->probe_fresh = 0;
-    if (y != s->y_out)
-        memcpy(s->y_out, y, sizeof(double) * (size_t)s->n);
-    s->t_out = t;
-    update_outputs(s);
-}
-
-void gel2d_set_stop_flag(gel2d *s, const volatile sig_atomic_t *flag) { s->stop = flag; }
-
-/* The output time moves to where the integrator stands (the end of its last step). */
-static gel_status stop_here(gel2d *s, gel_error *err)
-{
-    s->t_out = ode_get_time(s->integ);
-    ode_interpolate(s->integ, s->t_out, s->y_out);
-    update_outputs(s);
-    return gel_fail(err, GEL_EINTR, s->t_out, "stopped on request at t = %.9g", s->t_out);
-}
-
-static gel_status step_to(gel2d *s, double t_target, double t_stop, gel_error *err)
-{
-    while (ode_get_time(s->integ) < t_target) {
-        if (s->stop && *s->stop && ode_get_time(s->integ) > s->t_out)
-            return stop_here(s, err);
-        gel_status st = ode_step(s->integ, t_stop, err);
-        s->probe_fresh = 0;
-        if (st != GEL_OK)
-            return st;
+    if (st == GEL_OK)
         gel2d_update_flow(s);
-        if (s->hook) {
-            ode_step_points p = ode_get_last_step(s->integ);
-            s->hook(s->hook_ctx, p.t_old, p.t);
-        }
-    }
-    return GEL_OK;
 }
 
-static gel_status apply_event(gel2d *s, gel_error *err)
+static gel_status event(void *ctx, double *y, gel_error *err)
 {
-    memcpy(s->y_out, ode_get_state(s->integ), sizeof(double) * (size_t)s->n);
-    if (set_supernatant_acid(s, s->cfg.event.phi_i, s->y_out) != GEL_OK)
+    gel2d *s = ctx;
+    if (set_supernatant_acid(s, s->cfg.event.phi_i, y) != GEL_OK)
         return gel_fail(err, GEL_ENOMEM, s->cfg.event.time, "gel2d: out of memory");
-    restart(s, s->y_out, s->cfg.event.time);
-    s->event_pending = 0;
     return GEL_OK;
 }
 
 gel_status gel2d_advance(gel2d *s, double t_out, gel_error *err)
 {
-    if (!(t_out >= s->t_out))
-        return gel_fail(err, GEL_EINVAL, s->t_out, "gel2d_advance: t_out = %g is before t = %g",
-                        t_out, s->t_out);
-    gel_status st = GEL_OK;
-    if (s->event_pending && t_out >= s->cfg.event.time) {
-        st = step_to(s, s->cfg.event.time, s->cfg.event.time, err);
-        if (st == GEL_OK)
-            st = apply_event(s, err);
-        if (st != GEL_OK)
-            return st;
-    }
-    double t_stop = s->event_pending ? s->cfg.event.time : INFINITY;
-    if ((st = step_to(s, t_out, t_stop, err)) != GEL_OK)
-        return st;
-    ode_interpolate(s->integ, t_out, s->y_out);
-    s->t_out = t_out;
-    update_outputs(s);
-    return GEL_OK;
+    return gel_driver_advance(&s->drv, t_out, err);
 }
 
 /* ---- life cycle */
@@ -891,7 +865,7 @@ static gel_status build(gel2d *s, gel_error *err)
     ode_opts o = ode_opts_from(&s->cfg.solver);
     if (o.method == ODE_IMEX || o.method == ODE_STRANG)
         p = split_problem(s, p);
-    return ode_create(&p, &o, &s->stats, &s->integ, err);
+    return ode_create(&p, &o, &s->stats, &s->drv.integ, err);
 }
 
 gel_status gel2d_create(const gel_config *cfg, gel2d **out, gel_error *err)
@@ -920,14 +894,13 @@ gel_status gel2d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel
     memcpy(s->role, role, sizeof role);
     thread_tuner_init(&s->tuner, 0);
     st = build(s, err);
-    if (st == GEL_OK && initial_state(s, s->y_out) != GEL_OK)
+    if (st == GEL_OK && initial_state(s, s->drv.y_out) != GEL_OK)
         st = gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
     if (st != GEL_OK) {
         gel2d_free(&s);
         return st;
     }
-    s->event_pending = !isnan(cfg->event.time);
-    restart(s, s->y_out, 0.0);
+    restart(s, s->drv.y_out, 0.0);
     *out = s;
     return GEL_OK;
 }
@@ -937,7 +910,7 @@ void gel2d_free(gel2d **ps)
     gel2d *s = *ps;
     if (!s)
         return;
-    ode_free(&s->integ);
+    ode_free(&s->drv.integ);
     for (int m = 0; s->prec && m < s->nm; m++)
         sp_solver_free(&s->prec[m]);
     free(s->prec);
@@ -964,7 +937,7 @@ void gel2d_free(gel2d **ps)
     fftw_free(s->adv_flux);
     gel2d_split_free(s);
     free(s->Lr), free(s->Lc), free(s->Lv), free(s->Mr), free(s->Mc), free(s->Mv), free(s->Rv);
-    free(s->y_out);
+    gel_driver_free(&s->drv);
     free(s->nl_rp);
     free(s->nl_ci);
     free(s->nl_at);
@@ -988,7 +961,7 @@ gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err)
     gel_config want = *cfg;
     gel_model_keep(&want, &s->cfg);
     if (!gel_config_restart_equal(&s->cfg, &want, &key))
-        return gel_fail(err, GEL_EINVAL, s->t_out, "%s changes the initial state or grid: restart needed", key);
+        return gel_fail(err, GEL_EINVAL, s->drv.t_out, "%s changes the initial state or grid: restart needed", key);
     s->cfg = want;
     elastic_moduli(s->cfg.model.poisson, &s->mu, &s->lam);
     gel_chemistry_resolve(s->ch, &s->cfg, &s->co);
@@ -996,34 +969,25 @@ gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err)
     gel2d_refill_operators(s);
     s->nl_gdt = 0;
     ode_opts o = ode_opts_from(&cfg->solver);
-    ode_set_opts(s->integ, &o);
-    restart(s, s->y_out, s->t_out);
+    ode_set_opts(s->drv.integ, &o);
+    restart(s, s->drv.y_out, s->drv.t_out);
     return GEL_OK;
 }
 
 /* ---- checkpoints: [t_out, event pending, counters, integrator] */
 
-/* t_out, event_pending, adv_on, the stats; then the integrator; then the frozen flow of the
- * advection (update_flow), which the next step uses and which the state does not give back
- * exactly (after an event restart it is still the flow of the step before). */
-enum { SNAP_HEAD = 3 + GEL_STATS_PACKED };
-
+/* The driver's checkpoint with adv_on in its head and, after the integrator, the frozen flow
+ * of the advection (update_flow), which the next step uses and which the state does not give
+ * back exactly (after an event restart it is still the flow of the step before). */
 static size_t flow_size(const gel2d *s) { return (size_t)s->grid.n * (size_t)s->nxp; }
+static size_t snap_head(const void *ctx) { (void)ctx; return 1; }
+static size_t snap_tail(const void *ctx) { return 2 * flow_size(ctx); }
 
-size_t gel2d_snapshot_size(const gel2d *s)
+static void snap_save(void *ctx, double *head, double *flow)
 {
-    return SNAP_HEAD + ode_snapshot_size(s->integ) + 2 * flow_size(s);
-}
-
-void gel2d_snapshot_save(gel2d *s, double *buf)
-{
+    gel2d *s = ctx;
     size_t nf = flow_size(s);
-    double *flow = buf + SNAP_HEAD + ode_snapshot_size(s->integ);
-    buf[0] = s->t_out;
-    buf[1] = s->event_pending;
-    buf[2] = s->adv_on;
-    gel_stats_pack(&s->stats, buf + 3);
-    ode_snapshot_save(s->integ, buf + SNAP_HEAD);
+    head[0] = s->adv_on;
     memset(flow, 0, sizeof(double) * 2 * nf);  /* no flow yet before the first step */
     if (s->adv_on) {
         memcpy(flow, s->adv_vx, sizeof(double) * nf);
@@ -1031,21 +995,19 @@ void gel2d_snapshot_save(gel2d *s, double *buf)
     }
 }
 
-void gel2d_snapshot_load(gel2d *s, const double *buf)
+static void snap_load(void *ctx, const double *head, const double *flow)
 {
+    gel2d *s = ctx;
     size_t nf = flow_size(s);
-    const double *flow = buf + SNAP_HEAD + ode_snapshot_size(s->integ);
-    s->t_out = buf[0];
-    s->event_pending = buf[1] != 0;
-    s->adv_on = buf[2] != 0;
-    gel_stats_unpack(&s->stats, buf + 3);
-    ode_snapshot_load(s->integ, buf + SNAP_HEAD);
+    s->adv_on = head[0] != 0;
     s->probe_fresh = 0;
     memcpy(s->adv_vx, flow, sizeof(double) * nf);
     memcpy(s->adv_vz, flow + nf, sizeof(double) * nf);
-    ode_interpolate(s->integ, s->t_out, s->y_out);
-    update_outputs(s);
 }
+
+size_t gel2d_snapshot_size(const gel2d *s) { return gel_driver_snapshot_size(&s->drv); }
+void gel2d_snapshot_save(gel2d *s, double *buf) { gel_driver_snapshot_save(&s->drv, buf); }
+void gel2d_snapshot_load(gel2d *s, const double *buf) { gel_driver_snapshot_load(&s->drv, buf); }
 
 /* ---- diagnostics */
 
@@ -1118,14 +1080,14 @@ double gel2d_jacobian_check(gel2d *s)
     double *Jv = malloc(sizeof(double) * n), *fp = malloc(sizeof(double) * n);
     double *fm = malloc(sizeof(double) * n), worst = -1;
     if (y && v && Jv && fp && fm) {
-        check_direction(s, s->y_out, v);
-        reaction_jacobian(s, s->y_out);
+        check_direction(s, s->drv.y_out, v);
+        reaction_jacobian(s, s->drv.y_out);
         jacobian_apply(s, v, 1, Jv);
         for (size_t i = 0; i < n; i++)
-            y[i] = s->y_out[i] + v[i];
+            y[i] = s->drv.y_out[i] + v[i];
         rhs(s, y, fp);
         for (size_t i = 0; i < n; i++)
-            y[i] = s->y_out[i] - v[i];
+            y[i] = s->drv.y_out[i] - v[i];
         rhs(s, y, fm);
         for (size_t i = 0; i < n; i++)
             fp[i] = 0.5 * (fp[i] - fm[i]);
@@ -1166,7 +1128,7 @@ double gel2d_prec_reaction_check(const gel2d *s)
     if (mean && vals && rows && cols && E && D) {
         for (int i = 0; i < s->ng; i++)
             for (int f = 0; f < n; f++)
-                mean[n * i + f] = s->y_out[jg(s, i, f)];
+                mean[n * i + f] = s->drv.y_out[jg(s, i, f)];
         sp_sink pat = { .rows = rows, .cols = cols }, val = { .vals = vals };
         gel2d_emit_reactions(s, NULL, &pat);
         gel2d_emit_reactions(s, mean, &val);

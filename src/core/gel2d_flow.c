@@ -69,7 +69,7 @@ static void synth_line(const gel2d *s, synth_buf *b, const double *coef, int str
 void gel2d_height_profile(const gel2d *s, double *h)
 {
     for (int x = 0; x < s->nx; x++)
-        h[x] = 1.0 + synth(s, s->y_out, s->nb, juz(s, s->ng), x, 0);
+        h[x] = 1.0 + synth(s, s->drv.y_out, s->nb, juz(s, s->ng), x, 0);
 }
 
 void gel2d_height_max(const gel2d *s, double *h_max, double *x_at)
@@ -79,9 +79,9 @@ void gel2d_height_max(const gel2d *s, double *h_max, double *x_at)
     const double tie = 1e-9;
     double top = -INFINITY;
     for (int x = 0; x < s->nx; x++)
-        top = fmax(top, 1.0 + synth(s, s->y_out, s->nb, juz(s, s->ng), x, 0));
+        top = fmax(top, 1.0 + synth(s, s->drv.y_out, s->nb, juz(s, s->ng), x, 0));
     for (int x = 0; x < s->nx; x++) { /* a second synthesis rather than a buffer: nm nx flops */
-        double h = 1.0 + synth(s, s->y_out, s->nb, juz(s, s->ng), x, 0);
+        double h = 1.0 + synth(s, s->drv.y_out, s->nb, juz(s, s->ng), x, 0);
         if (h >= top - tie) {
             *h_max = h;
             *x_at = x * s->cfg.model.Lambda / s->nx;
@@ -190,7 +190,7 @@ static void probe_functionals(gel2d *s)
 {
     if (s->probe_fresh)
         return;
-    ode_step_points p = ode_get_last_step(s->integ);
+    ode_step_points p = ode_get_last_step(s->drv.integ);
     const double *v[4] = { p.y_old, p.f_old, p.y, p.f };
     for (int q = 0; q < 4; q++)
         for (int mp = 0; mp < 2 * s->nm; mp++) {
@@ -214,8 +214,8 @@ void gel2d_probe(gel2d *s, double t, gel_probe *p)
 {
     probe_functionals(s);
     double w[4], dw[4], band = BAND_HALF_WIDTH * s->cfg.model.Lambda;
-    ode_hermite_weights(s->integ, t, w);
-    ode_hermite_derivative_weights(s->integ, t, dw);
+    ode_hermite_weights(s->drv.integ, t, w);
+    ode_hermite_derivative_weights(s->drv.integ, t, dw);
     *p = (gel_probe){ .t = t, .h = 1.0, .nm = s->nm, .Lambda = s->cfg.model.Lambda,
                       .h_re = s->probe_h, .h_im = s->probe_h + s->nm };
     for (int m = 0; m < s->nm; m++) {
@@ -240,7 +240,7 @@ static void top_flow(const gel2d *s, synth_buf *b, const double *dy, gel_fields 
                      double *qz)
 {
     for (int m = 0; m < 2 * s->nm; m++) {
-        const double *yp = s->y_out + (size_t)m * s->nb, *dyp = dy + (size_t)m * s->nb;
+        const double *yp = s->drv.y_out + (size_t)m * s->nb, *dyp = dy + (size_t)m * s->nb;
         double k = kx(s, m / 2);
         qt[m] = node_qt(s, yp, dyp, k, s->ng);
         qz[m] = 0;
@@ -259,11 +259,11 @@ static gel_status fill_flow(const gel2d *s, synth_buf *b, gel_fields *f, gel_err
     double *vz = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
     if (!dy || !vt || !vz) {
         free(dy), free(vt), free(vz);
-        return gel_fail(err, GEL_ENOMEM, s->t_out, "gel2d: out of memory");
+        return gel_fail(err, GEL_ENOMEM, s->drv.t_out, "gel2d: out of memory");
     }
-    ode_interpolate_derivative(s->integ, s->t_out, dy);
+    ode_interpolate_derivative(s->drv.integ, s->drv.t_out, dy);
     for (int m = 0; m < 2 * s->nm; m++)
-        flow_part(s, s->y_out + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / 2,
+        flow_part(s, s->drv.y_out + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / 2,
                   vt + (size_t)m * n, vz + (size_t)m * n, NULL);
     for (int j = 0; j < n; j++) {
         synth_line(s, b, vt, n, j, 1, f->vx + (size_t)j * nx);
@@ -276,7 +276,7 @@ static gel_status fill_flow(const gel2d *s, synth_buf *b, gel_fields *f, gel_err
 
 static void fill_gel(const gel2d *s, synth_buf *b, gel_fields *f)
 {
-    const double *y = s->y_out;
+    const double *y = s->drv.y_out;
     int nb = s->nb, nx = s->nx;
     double off = 0.5 * s->cfg.model.K * s->cfg.model.phi_p * s->cfg.model.phi_p;
     for (int j = 1; j <= s->ng; j++) {
@@ -303,9 +303,9 @@ gel_status gel2d_fields(const gel2d *s, gel_fields *f, gel_error *err)
     if (!synth_buf_alloc(s, &b)) {
         synth_buf_free(&b);
         gel_fields_free(f);
-        return gel_fail(err, GEL_ENOMEM, s->t_out, "gel2d: out of memory");
+        return gel_fail(err, GEL_ENOMEM, s->drv.t_out, "gel2d: out of memory");
     }
-    f->t = s->t_out;
+    f->t = s->drv.t_out;
     fill_gel(s, &b, f);
     st = fill_flow(s, &b, f, err);
     synth_buf_free(&b);
@@ -356,7 +356,7 @@ void gel2d_update_flow(gel2d *s)
     double *vz = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
     double *vf = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
     if (vt && vz && vf) {
-        const double *y = ode_get_state(s->integ), *dy = ode_get_derivative(s->integ);
+        const double *y = ode_get_state(s->drv.integ), *dy = ode_get_derivative(s->drv.integ);
         for (int m = 0; m < 2 * s->nm; m++) {
             vf[(size_t)m * n + n - 1] = 0; /* the lid: no flow through it */
             flow_part(s, y + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / 2, vt + (size_t)m * n,

@@ -13,6 +13,7 @@
 #include "gel_clock.h"
 #include "ode.h"
 #include "gel2d.h"
+#include "driver.h"
 #include "gmres.h"
 #include "sparse.h"
 #include "thread_tuner.h"
@@ -30,8 +31,8 @@ static const double BAND_HALF_WIDTH = 1e-4; /* of the centre band, in Lambda */
 
 
 struct gel2d {
-    const volatile sig_atomic_t *stop; /* the driver's stop request, or NULL */
     gel_config cfg;
+    gel_driver drv;      /* the run: integrator, output time and state, event (driver.h) */
     const gel_chemistry *ch;
     gel_chem_coefs co;   /* the chemistry's parameters on cfg */
     int role[GEL_SP_DEFAULT_COUNT]; /* where c, a, b, beta are in ch */
@@ -71,13 +72,9 @@ struct gel2d {
     thread_tuner tuner;  /* threads of the per-mode loops, timed per Krylov iteration */
     double tuner_mark;   /* clock at the last preconditioner application */
     unsigned char *mask;
-    ode_integrator *integ;
     gel_stats stats;
-    double t_out;
-    double *y_out;
     double *trig_cos, *trig_sin; /* cos, sin of k_m x_j, nm x nx: syntheses at a few points */
     fftw_plan fld_c2r;           /* one line of nx points (gel2d_fields, new-array execute) */
-    int event_pending;
     gel_outputs out;
     gel2d_timing timing;
     /* advection by the flow of the last accepted step (see advection()) */
@@ -91,8 +88,6 @@ struct gel2d {
     double *probe_fun;           /* 4 x PF_N x 2 nm */
     int probe_fresh;
     double *probe_h;             /* nm real parts, then nm imaginary parts */
-    gel_step_hook hook;          /* after every accepted step, or NULL */
-    void *hook_ctx;
     /* the split methods and the step check (gel2d_split.c) */
     int transport_only;          /* the Newton matrix and its preconditioner leave out R */
     fftw_plan pt_c2r, pt_r2c;    /* the gel's species and top u_z on the nx points, and back */

@@ -119,7 +119,7 @@ gel_status gel2d_react_advance(void *ctx, double *y, double dt, gel_error *err)
 
 static double last_step(const gel2d *s)
 {
-    ode_step_points p = ode_get_last_step(s->integ);
+    ode_step_points p = ode_get_last_step(s->drv.integ);
     return p.t - p.t_old;
 }
 
@@ -164,5 +164,5 @@ void gel2d_explicit_limits(const gel2d *s, gel_explicit_limits *lim)
     lim->reaction = INFINITY;
     for (int i = 0; i < s->ng; i++)
         lim->reaction = fmin(lim->reaction, gel_reaction_time(s->ch, &s->cfg.model,
-                                                              s->y_out + jg(s, i, 0)));
+                                                              s->drv.y_out + jg(s, i, 0)));
 }
