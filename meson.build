@@ -82,6 +82,7 @@ core_lib = static_library('gelcore',
   'src/core/output_table.c',
   'src/core/derived.c',
   'src/core/model_choice.c',
+  'src/core/geometry.c',
   'src/core/sim.c',
   include_directories : inc_core,
   dependencies : [m_dep, suitesparse_dep, fftw_dep, omp_dep])

@@ -8,8 +8,7 @@
 
 #include "bench.h"
 #include "bench_util.h"
-#include "gel1d.h"
-#include "gel2d.h"
+#include "sim.h"
 
 /* A concentration below -NEG_REL times its species' scale counts as a failure. The 2D
  * film's truncated Fourier series undershoots sharp fronts by up to ~10% of the scale on
@@ -88,94 +87,59 @@ static const char *status_class(gel_status st)
     }
 }
 
-/* ---- the two scenes behind one small table */
+/* ---- either scene, through gel_sim (sim.h) */
 
 typedef struct {
-    void *s;
+    gel_sim *s;
     const gel_config *cfg;
     int nx;
-    double *work;       /* one field's values */
-    size_t work_n;
 } sim;
 
 static gel_status sim_create(sim *m, const gel_config *cfg, gel_error *err)
 {
     *m = (sim){ .cfg = cfg, .nx = cfg->dimension == 2 ? cfg->grid.nx : 1 };
-    gel_status st = cfg->dimension == 2 ? gel2d_create(cfg, (gel2d **)&m->s, err)
-                                        : gel1d_create(cfg, (gel1d **)&m->s, err);
-    if (st != GEL_OK)
-        return st;
-    if (cfg->dimension == 1) {
-        m->work_n = gel1d_field_size(m->s, GEL_FIELD_C);
-        m->work = malloc(sizeof(double) * m->work_n);
-        if (!m->work)
-            return gel_fail(err, GEL_ENOMEM, 0, "out of memory");
-    }
-    return GEL_OK;
+    return gel_sim_create(cfg, &m->s, err);
 }
 
-static void sim_free(sim *m)
-{
-    if (m->nx > 1)
-        gel2d_free((gel2d **)&m->s);
-    else
-        gel1d_free((gel1d **)&m->s);
-    free(m->work);
-}
+static void sim_free(sim *m) { gel_sim_free(&m->s); }
 
 static gel_status sim_advance(sim *m, double t, gel_error *err)
 {
-    return m->nx > 1 ? gel2d_advance(m->s, t, err) : gel1d_advance(m->s, t, err);
+    return gel_sim_advance(m->s, t, err);
 }
 
-static const gel_stats *sim_stats(const sim *m)
-{
-    return m->nx > 1 ? gel2d_stats(m->s) : gel1d_stats(m->s);
-}
+static const gel_stats *sim_stats(const sim *m) { return gel_sim_stats(m->s); }
 
-static long sim_unknowns(const sim *m)
-{
-    return m->nx > 1 ? (long)gel2d_block_size(m->s) * m->nx : (long)gel1d_state_size(m->s);
-}
+static long sim_unknowns(const sim *m) { return (long)gel_sim_unknowns(m->s); }
 
-/* 1D: h and bound copper from the outputs, and the sign test on every species. */
-static int row_1d(sim *m, double *h, double *bcu, int check_negative)
+/* h over x (the column: its one point) and the bound copper of the whole scene (the mean over
+ * x of its column integral), from the field snapshot. Returns 1 for negative concentrations
+ * (relative to the scene's tolerance), -1 if the snapshot failed. */
+static int row_values(sim *m, double *h, double *bcu, int check_negative)
 {
-    gel_outputs o;
-    gel1d_outputs_get(m->s, &o);
-    *h = o.h;
-    *bcu = o.bound_cu;
-    static const gel_field fields[] = { GEL_FIELD_C, GEL_FIELD_A, GEL_FIELD_B, GEL_FIELD_BETA };
-    for (size_t f = 0; check_negative && f < sizeof fields / sizeof fields[0]; f++) {
-        size_t n = gel1d_field_size(m->s, fields[f]);
-        gel1d_field_get(m->s, fields[f], m->work);
-        if (bench_negative(m->work, n, NEG_REL_1D * bench_species_scale(m->cfg, fields[f])))
-            return 1;
-    }
-    return 0;
-}
-
-/* 2D: the whole interface h(x), and the bound copper of the whole film (the mean over x of
- * its column integral), from the field snapshot. Returns 1 for negative concentrations, -1
- * if the snapshot failed. */
-static int row_2d(sim *m, double *h, double *bcu, int check_negative)
-{
-    gel2d_height_profile(m->s, h);
     gel_fields f;
     gel_error err;
-    if (gel2d_fields(m->s, &f, &err) != GEL_OK)
+    if (gel_sim_fields(m->s, &f, &err) != GEL_OK)
         return -1;
     size_t ng = (size_t)f.z.n_gel, n = (size_t)f.z.n, nx = (size_t)f.nx;
     double sum = 0;
+    for (size_t x = 0; x < nx; x++)
+        h[x] = 1.0 + f.uz[ng * nx + x];
     for (size_t i = 0; i < ng; i++)
         for (size_t x = 0; x < nx; x++)
             sum += f.z.width[i] * f.sp[GEL_SP_B][i * nx + x];
     *bcu = sum / (double)nx;
     const gel_config *c = m->cfg;
-    int neg = check_negative &&
-              (bench_negative(f.sp[GEL_SP_B], ng * nx, NEG_REL_2D * bench_species_scale(c, GEL_FIELD_B)) ||
-               bench_negative(f.sp[GEL_SP_C], n * nx, NEG_REL_2D * bench_species_scale(c, GEL_FIELD_C)) ||
-               bench_negative(f.sp[GEL_SP_A], n * nx, NEG_REL_2D * bench_species_scale(c, GEL_FIELD_A)));
+    double rel = nx > 1 ? NEG_REL_2D : NEG_REL_1D;
+    int neg = 0;
+    static const gel_field fields[] = { GEL_FIELD_C, GEL_FIELD_A, GEL_FIELD_B, GEL_FIELD_BETA };
+    static const int species[] = { GEL_SP_C, GEL_SP_A, GEL_SP_B, GEL_SP_BETA };
+    for (size_t k = 0; check_negative && !neg && k < sizeof fields / sizeof fields[0]; k++) {
+        if (nx > 1 && fields[k] == GEL_FIELD_BETA)
+            continue;  /* the film's test leaves beta out, as before */
+        size_t rows = species[k] == GEL_SP_B || species[k] == GEL_SP_BETA ? ng : n;
+        neg = bench_negative(f.sp[species[k]], rows * nx, rel * bench_species_scale(c, fields[k]));
+    }
     gel_fields_free(&f);
     return neg;
 }
@@ -193,7 +157,7 @@ static int record_row(sim *m, const bench_run_opts *o, int k, double *h_prev, be
 {
     bench_trace *tr = o->trace;
     double t = k * o->dt_out, *h = tr->h + (size_t)k * (size_t)tr->nx, *bcu = tr->bcu + k;
-    int neg = m->nx > 1 ? row_2d(m, h, bcu, o->classify) : row_1d(m, h, bcu, o->classify);
+    int neg = row_values(m, h, bcu, o->classify);
     const char *why = neg < 0 ? "setup" : neg ? "negative" : NULL;
     if (!why && k > 0)
         why = bench_check_row(h, tr->nx, *h_prev, o->classify ? osc : NULL);

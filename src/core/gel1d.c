@@ -570,6 +570,7 @@ gel_status gel1d_advance(gel1d *s, double t_out, gel_error *err)
 double gel1d_time(const gel1d *s) { return s->drv.t_out; }
 const gel_stats *gel1d_stats(const gel1d *s) { return &s->stats; }
 const gel_config *gel1d_config(const gel1d *s) { return &s->cfg; }
+gel_driver *gel1d_driver(gel1d *s) { return &s->drv; }
 const gel_grid1d *gel1d_grid(const gel1d *s) { return &s->grid; }
 
 static double pressure_offset(const gel_model *m) { return 0.5 * m->K * m->phi_p * m->phi_p; }

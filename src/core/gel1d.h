@@ -10,6 +10,7 @@
 #include <signal.h>
 #include <stddef.h>
 
+#include "driver.h"
 #include "explicit_limits.h"
 #include "gel_config.h"
 #include "gel_error.h"
@@ -61,6 +62,8 @@ void gel1d_probe(gel1d *s, double t, gel_probe *p);
 void gel1d_outputs_get(const gel1d *s, gel_outputs *out);
 const gel_stats *gel1d_stats(const gel1d *s);
 const gel_config *gel1d_config(const gel1d *s);
+/* Its run (driver.h), for the geometry table (geometry.h). */
+gel_driver *gel1d_driver(gel1d *s);
 const gel_grid1d *gel1d_grid(const gel1d *s);
 
 /* Number of values of a field, and a copy of them at the current output time. */

@@ -758,6 +758,7 @@ void gel2d_set_step_hook(gel2d *s, gel_step_hook hook, void *ctx)
 double gel2d_time(const gel2d *s) { return s->drv.t_out; }
 const gel_stats *gel2d_stats(const gel2d *s) { return &s->stats; }
 const gel_config *gel2d_config(const gel2d *s) { return &s->cfg; }
+gel_driver *gel2d_driver(gel2d *s) { return &s->drv; }
 const gel_grid1d *gel2d_grid(const gel2d *s) { return &s->grid; }
 const gel2d_timing *gel2d_timing_get(const gel2d *s) { return &s->timing; }
 

@@ -10,6 +10,7 @@
 #include <signal.h>
 #include <stddef.h>
 
+#include "driver.h"
 #include "explicit_limits.h"
 #include "gel_fields.h"
 #include "gel_config.h"
@@ -42,6 +43,8 @@ void gel2d_set_step_hook(gel2d *s, gel_step_hook hook, void *ctx);
  * from the discrete mass balance (gel2d_flow.c), not from differencing du_z/dt. */
 void gel2d_probe(gel2d *s, double t, gel_probe *p);
 const gel_config *gel2d_config(const gel2d *s);
+/* Its run (driver.h), for the geometry table (geometry.h). */
+gel_driver *gel2d_driver(gel2d *s);
 const gel_grid1d *gel2d_grid(const gel2d *s);
 gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err);
 

@@ -4,13 +4,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "gel1d.h"
-#include "gel2d.h"
+#include "geometry.h"
 
-/* One of the two solvers; every call dispatches on which. */
+/* A geometry's discretization; every call goes through its table. */
 struct gel_sim {
-    gel1d *column;   /* dimension 1 */
-    gel2d *film;     /* dimension 2 */
+    const gel_geometry *geo;
+    void *disc;
     gel_derived *track;  /* fed every accepted step, or NULL */
     gel_status track_st; /* its first failure (out of memory), reported by the next advance */
     gel_error track_err;
@@ -18,12 +17,28 @@ struct gel_sim {
 
 gel_status gel_sim_create(const gel_config *cfg, gel_sim **out, gel_error *err)
 {
+    return gel_sim_create_chem(cfg, gel_chemistry_default(), out, err);
+}
+
+gel_status gel_sim_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel_sim **out,
+                               gel_error *err)
+{
+    const gel_geometry *geo = gel_geometry_for(cfg);
+    if (!geo)
+        return gel_fail(err, GEL_EINVAL, NAN, "scene.dimension = %d names no geometry",
+                        cfg->dimension);
+    return gel_sim_create_with(geo, cfg, ch, out, err);
+}
+
+gel_status gel_sim_create_with(const gel_geometry *geo, const gel_config *cfg,
+                               const gel_chemistry *ch, gel_sim **out, gel_error *err)
+{
     *out = NULL;
     gel_sim *s = calloc(1, sizeof *s);
     if (!s)
         return gel_fail(err, GEL_ENOMEM, NAN, "sim: out of memory");
-    gel_status st = cfg->dimension == 2 ? gel2d_create(cfg, &s->film, err)
-                                        : gel1d_create(cfg, &s->column, err);
+    s->geo = geo;
+    gel_status st = geo->create(cfg, ch, &s->disc, err);
     if (st == GEL_OK)
         st = gel_sim_check(s, err);  /* e.g. a grid so fine that the first state is NaN */
     if (st != GEL_OK) {
@@ -38,18 +53,17 @@ void gel_sim_free(gel_sim **ps)
 {
     if (!*ps)
         return;
-    gel1d_free(&(*ps)->column);
-    gel2d_free(&(*ps)->film);
+    if ((*ps)->disc)
+        (*ps)->geo->free(&(*ps)->disc);
     free(*ps);
     *ps = NULL;
 }
 
+static gel_driver *driver(const gel_sim *s) { return s->geo->driver(s->disc); }
+
 void gel_sim_set_stop_flag(gel_sim *s, const volatile sig_atomic_t *flag)
 {
-    if (s->film)
-        gel2d_set_stop_flag(s->film, flag);
-    else
-        gel1d_set_stop_flag(s->column, flag);
+    driver(s)->stop = flag;
 }
 
 static gel_status check_outputs(const gel_outputs *o, gel_error *err);
@@ -57,10 +71,7 @@ static gel_status check_outputs(const gel_outputs *o, gel_error *err);
 static void probe(void *ctx, double t, gel_probe *p)
 {
     gel_sim *s = ctx;
-    if (s->film)
-        gel2d_probe(s->film, t, p);
-    else
-        gel1d_probe(s->column, t, p);
+    s->geo->probe(s->disc, t, p);
 }
 
 static void on_step(void *ctx, double t0, double t1)
@@ -74,19 +85,15 @@ gel_status gel_sim_track(gel_sim *s, gel_derived *d, gel_error *err)
 {
     s->track = d;
     s->track_st = GEL_OK;
-    gel_step_hook hook = d ? on_step : NULL;
-    if (s->film)
-        gel2d_set_step_hook(s->film, hook, s);
-    else
-        gel1d_set_step_hook(s->column, hook, s);
+    driver(s)->hook = d ? on_step : NULL;
+    driver(s)->hook_ctx = s;
     double t = gel_sim_time(s);
     return d ? gel_derived_step(d, t, t, probe, s, err) : GEL_OK;
 }
 
 gel_status gel_sim_advance(gel_sim *s, double t_out, gel_error *err)
 {
-    gel_status st = s->film ? gel2d_advance(s->film, t_out, err)
-                            : gel1d_advance(s->column, t_out, err);
+    gel_status st = gel_driver_advance(driver(s), t_out, err);
     if (st == GEL_OK && s->track_st != GEL_OK) {
         *err = s->track_err;
         st = s->track_st;
@@ -181,78 +188,40 @@ gel_status gel_sim_check(const gel_sim *s, gel_error *err)
     return st;
 }
 
-double gel_sim_time(const gel_sim *s) { return s->film ? gel2d_time(s->film) : gel1d_time(s->column); }
+double gel_sim_time(const gel_sim *s) { return driver(s)->t_out; }
 
-void gel_sim_outputs(const gel_sim *s, gel_outputs *out)
-{
-    if (s->film)
-        gel2d_outputs_get(s->film, out);
-    else
-        gel1d_outputs_get(s->column, out);
-}
+void gel_sim_outputs(const gel_sim *s, gel_outputs *out) { s->geo->outputs(s->disc, out); }
 
-const gel_stats *gel_sim_stats(const gel_sim *s)
-{
-    return s->film ? gel2d_stats(s->film) : gel1d_stats(s->column);
-}
+const gel_stats *gel_sim_stats(const gel_sim *s) { return driver(s)->stats; }
 
-const gel_config *gel_sim_config(const gel_sim *s)
-{
-    return s->film ? gel2d_config(s->film) : gel1d_config(s->column);
-}
+const gel_config *gel_sim_config(const gel_sim *s) { return s->geo->config(s->disc); }
 
-int gel_sim_dimension(const gel_sim *s) { return s->film ? 2 : 1; }
+int gel_sim_dimension(const gel_sim *s) { return s->geo->dimension; }
+
+const gel_geometry *gel_sim_geometry(const gel_sim *s) { return s->geo; }
+
+int gel_sim_unknowns(const gel_sim *s) { return driver(s)->n; }
 
 void gel_sim_explicit_limits(const gel_sim *s, gel_explicit_limits *lim)
 {
-    if (s->film)
-        gel2d_explicit_limits(s->film, lim);
-    else
-        gel1d_explicit_limits(s->column, lim);
+    s->geo->explicit_limits(s->disc, lim);
 }
 
 gel_status gel_sim_reconfigure(gel_sim *s, const gel_config *cfg, gel_error *err)
 {
-    return s->film ? gel2d_reconfigure(s->film, cfg, err) : gel1d_reconfigure(s->column, cfg, err);
-}
-
-/* The column's profiles as a snapshot one point wide; u(0) = 0 is not stored by gel1d. */
-static gel_status column_fields(const gel1d *g, gel_fields *f, gel_error *err)
-{
-    const gel_chemistry *ch = gel1d_chemistry(g);
-    gel_status st = gel_fields_alloc(f, 1, 1.0, gel1d_grid(g), ch, err);
-    if (st != GEL_OK)
-        return st;
-    f->t = gel1d_time(g);
-    gel1d_field_get(g, GEL_FIELD_U, f->uz + 1);
-    gel1d_field_get(g, GEL_FIELD_P, f->p);
-    for (int k = 0; k < ch->n; k++)
-        gel1d_species_get(g, k, f->sp[k]);
-    return GEL_OK;
+    return s->geo->reconfigure(s->disc, cfg, err);
 }
 
 gel_status gel_sim_fields(const gel_sim *s, gel_fields *f, gel_error *err)
 {
-    return s->film ? gel2d_fields(s->film, f, err) : column_fields(s->column, f, err);
+    return s->geo->fields(s->disc, f, err);
 }
 
-size_t gel_sim_snapshot_size(const gel_sim *s)
-{
-    return s->film ? gel2d_snapshot_size(s->film) : gel1d_snapshot_size(s->column);
-}
+size_t gel_sim_snapshot_size(const gel_sim *s) { return gel_driver_snapshot_size(driver(s)); }
 
-void gel_sim_snapshot_save(gel_sim *s, double *buf)
-{
-    if (s->film)
-        gel2d_snapshot_save(s->film, buf);
-    else
-        gel1d_snapshot_save(s->column, buf);
-}
+void gel_sim_snapshot_save(gel_sim *s, double *buf) { gel_driver_snapshot_save(driver(s), buf); }
 
 void gel_sim_snapshot_load(gel_sim *s, const double *buf)
 {
-    if (s->film)
-        gel2d_snapshot_load(s->film, buf);
-    else
-        gel1d_snapshot_load(s->column, buf);
+    gel_driver_snapshot_load(driver(s), buf);
 }

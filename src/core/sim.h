@@ -1,6 +1,6 @@
 /* A running simulation of either scene, as the drivers (command line, control panel,
- * renderer) see it: the 1D column or the 2D film behind one interface, chosen by
- * scene.dimension. The caller owns the run loop: advance to an output time, read, repeat;
+ * renderer) see it: a geometry (geometry.h: the 1D column or the 2D film, chosen by
+ * scene.dimension) behind one interface. The caller owns the run loop: advance to an output time, read, repeat;
  * parameters that apply live may be changed between calls. */
 #ifndef SIM_H
 #define SIM_H
@@ -14,10 +14,17 @@
 #include "gel_fields.h"
 #include "gel_outputs.h"
 #include "gel_stats.h"
+#include "geometry.h"
 
 typedef struct gel_sim gel_sim;
 
+/* The built-in geometry of cfg (geometry.h: by scene.dimension) with the default chemistry;
+ * _chem with another chemistry (species.h); _with a geometry of the caller's. */
 gel_status gel_sim_create(const gel_config *cfg, gel_sim **out, gel_error *err);
+gel_status gel_sim_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel_sim **out,
+                               gel_error *err);
+gel_status gel_sim_create_with(const gel_geometry *geo, const gel_config *cfg,
+                               const gel_chemistry *ch, gel_sim **out, gel_error *err);
 void gel_sim_free(gel_sim **s);
 
 /* Creating ends with gel_sim_check and advancing with its check of the outputs (every step
@@ -43,6 +50,9 @@ void gel_sim_outputs(const gel_sim *s, gel_outputs *out);
 const gel_stats *gel_sim_stats(const gel_sim *s);
 const gel_config *gel_sim_config(const gel_sim *s);
 int gel_sim_dimension(const gel_sim *s);
+const gel_geometry *gel_sim_geometry(const gel_sim *s);
+/* The size of the state vector the integrator advances. */
+int gel_sim_unknowns(const gel_sim *s);
 
 /* The step sizes beyond which explicit diffusion and explicit reactions are unstable on
  * this scene's grid, the reactions' at the current state (explicit_limits.h). */
