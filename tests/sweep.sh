@@ -108,6 +108,22 @@ printf '[sweep]\npreset = %s\n[set]\nrun.t_end = 0.01\ngrid.nx = 16\n[axes]\nmod
 run film.ini
 check "film: exit 0" status_is 0
 check "film: two points ok" eval '[ "$(grep -c ",ok," film.csv)" -eq 2 ]'
+check "film: the film's columns" eval 'head -n 1 film.csv | grep -q ",t_peak_2,t_max_leaves_centre,t_flow_reversal,qz_up_max,flow_sign_changes,range_max,t_range_max,steps,"'
+check "column sweep: no film columns" eval '! head -n 1 small.csv | grep -q t_flow_reversal'
+"$gelview" --headless "$presets/strong_acid" --until 0.01 --set grid.nx=16 --summary f.json \
+    --quiet </dev/null
+check "film: the row has --summary's film quantities" python3 - <<'PY'
+import csv, json
+f = json.load(open("f.json"))["film"]
+row = next(r for r in csv.DictReader(open("film.csv")) if r["model.nu"] == "225")
+for k in ("t_max_leaves_centre", "t_flow_reversal", "qz_up_max", "range_max", "t_range_max"):
+    want = "" if f[k] is None else float(f[k])
+    got = "" if row[k] == "" else float(row[k])
+    if got != want:
+        raise SystemExit(f"{k}: row {row[k]!r}, summary {f[k]}")
+if int(row["flow_sign_changes"]) != f["flow_sign_changes"]:
+    raise SystemExit("flow_sign_changes")
+PY
 run --threads 1 --output film1.csv film.ini
 check "film on one thread: the same CSV" cmp film.csv film1.csv
 

@@ -84,20 +84,89 @@ io_status sweep_run_point(const sweep_plan *pl, const double *v,
 
 /* ---- rows ---- */
 
-/* The columns after the axes, in CSV order: H the gel thickness, tau the time unit
- * (docs/model.md); dw in units of H pbar L^2. */
-static const sweep_column QUANTITIES[] = {
-    { "status", "ok or failed" }, { "h0", "H" }, { "h_peak", "H" }, { "t_peak", "tau" },
-    { "swelling", "H" }, { "t_release_50", "tau" }, { "t_release_90", "tau" },
-    { "t_release_99", "tau" }, { "h_end", "H" }, { "dw", "H pbar L^2" },
-    { "swelling_2", "H" }, { "t_peak_2", "tau" }, { "steps", "1" }, { "rejected", "1" },
-    { "reason", "text" }
-};
+typedef enum { Q_STATUS, Q_NUMBER, Q_STEPS, Q_REJECTED, Q_REASON } quantity_kind;
 
-const sweep_column *sweep_quantities(size_t *count)
+static double q_h0(const derived_result *r) { return r->h0; }
+static double q_h_peak(const derived_result *r) { return r->h_peak; }
+static double q_t_peak(const derived_result *r) { return r->t_peak; }
+static double q_swelling(const derived_result *r) { return r->h_peak - r->h0; }
+static double q_release_50(const derived_result *r) { return r->t_release[0]; }
+static double q_release_90(const derived_result *r) { return r->t_release[1]; }
+static double q_release_99(const derived_result *r) { return r->t_release[2]; }
+static double q_h_end(const derived_result *r) { return r->h_end; }
+static double q_dw(const derived_result *r) { return r->dw; }
+static double q_swelling_2(const derived_result *r)
 {
-    *count = sizeof QUANTITIES / sizeof QUANTITIES[0];
-    return QUANTITIES;
+    return r->n_segments == 2 ? r->seg[1].swelling : NAN;
+}
+static double q_t_peak_2(const derived_result *r)
+{
+    return r->n_segments == 2 ? r->seg[1].t_peak : NAN;
+}
+static double q_t_leave(const derived_result *r) { return r->t_leave_centre; }
+static double q_t_reversal(const derived_result *r) { return r->t_flow_reversal; }
+static double q_qz_up(const derived_result *r) { return r->qz_up_max; }
+static double q_signs(const derived_result *r) { return r->n_flow_signs; }
+static double q_range(const derived_result *r) { return r->range_max; }
+static double q_t_range(const derived_result *r) { return r->t_range_max; }
+
+/* The columns after the axes, in CSV order: H the gel thickness, tau the time unit, U0 = H/tau
+ * (docs/model.md); dw in units of H pbar L^2. In 2D, h is the centre band's (as in --summary);
+ * the film's columns (film = 1) are written only by sweeps that can run a 2D point, so a 1D
+ * sweep's CSV is unchanged by them. Each number is derived.h's, named as --summary names it. */
+static const struct {
+    sweep_column col;
+    quantity_kind kind;
+    double (*get)(const derived_result *r);
+    int film;
+} QUANTITIES[] = {
+    { { "status", "ok or failed" }, Q_STATUS, NULL, 0 },
+    { { "h0", "H" }, Q_NUMBER, q_h0, 0 },
+    { { "h_peak", "H" }, Q_NUMBER, q_h_peak, 0 },
+    { { "t_peak", "tau" }, Q_NUMBER, q_t_peak, 0 },
+    { { "swelling", "H" }, Q_NUMBER, q_swelling, 0 },
+    { { "t_release_50", "tau" }, Q_NUMBER, q_release_50, 0 },
+    { { "t_release_90", "tau" }, Q_NUMBER, q_release_90, 0 },
+    { { "t_release_99", "tau" }, Q_NUMBER, q_release_99, 0 },
+    { { "h_end", "H" }, Q_NUMBER, q_h_end, 0 },
+    { { "dw", "H pbar L^2" }, Q_NUMBER, q_dw, 0 },
+    { { "swelling_2", "H" }, Q_NUMBER, q_swelling_2, 0 },
+    { { "t_peak_2", "tau" }, Q_NUMBER, q_t_peak_2, 0 },
+    { { "t_max_leaves_centre", "tau" }, Q_NUMBER, q_t_leave, 1 },
+    { { "t_flow_reversal", "tau" }, Q_NUMBER, q_t_reversal, 1 },
+    { { "qz_up_max", "U0" }, Q_NUMBER, q_qz_up, 1 },
+    { { "flow_sign_changes", "1" }, Q_NUMBER, q_signs, 1 },
+    { { "range_max", "H" }, Q_NUMBER, q_range, 1 },
+    { { "t_range_max", "tau" }, Q_NUMBER, q_t_range, 1 },
+    { { "steps", "1" }, Q_STEPS, NULL, 0 },
+    { { "rejected", "1" }, Q_REJECTED, NULL, 0 },
+    { { "reason", "text" }, Q_REASON, NULL, 0 },
+};
+enum { N_QUANTITIES = sizeof QUANTITIES / sizeof QUANTITIES[0] };
+
+/* 1 if a point of pl can be a 2D film: the base preset is one, or the dimension is an axis. */
+static int has_film(const sweep_plan *pl)
+{
+    if (pl->base.cfg.dimension == 2)
+        return 1;
+    for (int k = 0; k < pl->n_axes; k++)
+        if (strcmp(pl->axis[k].d->key, "scene.dimension") == 0)
+            return 1;
+    return 0;
+}
+
+static int included(const sweep_plan *pl, size_t i)
+{
+    return !QUANTITIES[i].film || has_film(pl);
+}
+
+size_t sweep_quantities(const sweep_plan *pl, sweep_column *out, size_t max)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < N_QUANTITIES; i++)
+        if (included(pl, i) && n < max)
+            out[n++] = QUANTITIES[i].col;
+    return n;
 }
 
 typedef struct {
@@ -130,8 +199,12 @@ void sweep_row_header(const sweep_plan *pl, char *buf, size_t size)
     text t = { buf, size, 0 };
     for (int k = 0; k < pl->n_axes; k++)
         put(&t, "%s,", pl->axis[k].d->key);
-    for (size_t i = 0; i < sizeof QUANTITIES / sizeof QUANTITIES[0]; i++)
-        put(&t, "%s%s", i ? "," : "", QUANTITIES[i].name);
+    int first = 1;
+    for (size_t i = 0; i < N_QUANTITIES; i++)
+        if (included(pl, i)) {
+            put(&t, "%s%s", first ? "" : ",", QUANTITIES[i].col.name);
+            first = 0;
+        }
     put(&t, "\n");
 }
 
@@ -147,25 +220,35 @@ void sweep_row_format(const sweep_plan *pl, const double *v, const sweep_outcome
                       char *buf, size_t size)
 {
     text t = { buf, size, 0 };
-    const derived_result *r = &o->r;
     for (int k = 0; k < pl->n_axes; k++) {
         char num[40];
         sweep_format_exact(v[k], num, sizeof num);
         put(&t, "%s,", num);
     }
-    put(&t, "%s", o->failed ? "failed" : "ok");
-    double nan = o->failed ? NAN : 0, two = !o->failed && r->n_segments == 2 ? 0 : NAN;
-    const double q[] = { r->h0, r->h_peak, r->t_peak, r->h_peak - r->h0, r->t_release[0],
-                         r->t_release[1], r->t_release[2], r->h_end, r->dw };
-    for (size_t i = 0; i < sizeof q / sizeof q[0]; i++)
-        quantity(&t, q[i] + nan);
-    quantity(&t, r->seg[1].swelling + two);
-    quantity(&t, r->seg[1].t_peak + two);
-    put(&t, ",%ld,%ld", o->steps, o->rejected);
-    if (o->failed)
-        put_reason(&t, o->reason);
-    else
-        put(&t, ",");
+    for (size_t i = 0; i < N_QUANTITIES; i++) {
+        if (!included(pl, i))
+            continue;
+        switch (QUANTITIES[i].kind) {
+        case Q_STATUS:
+            put(&t, "%s", o->failed ? "failed" : "ok");
+            break;
+        case Q_NUMBER:
+            quantity(&t, o->failed ? NAN : QUANTITIES[i].get(&o->r));
+            break;
+        case Q_STEPS:
+            put(&t, ",%ld", o->steps);
+            break;
+        case Q_REJECTED:
+            put(&t, ",%ld", o->rejected);
+            break;
+        case Q_REASON:
+            if (o->failed)
+                put_reason(&t, o->reason);
+            else
+                put(&t, ",");
+            break;
+        }
+    }
     put(&t, "\n");
 }
 

@@ -4,7 +4,9 @@
  *   the axis values (exact: the shortest text that reads back to the same double), status
  *   (ok or failed), h0, h_peak, t_peak, swelling = h_peak - h0, t_release_50/90/99 (bound
  *   copper 50/90/99 % released), h_end, dw (hysteresis work), swelling_2 and t_peak_2 (the
- *   second acid step after an event: its h_peak - h at the event), steps, rejected, reason
+ *   second acid step after an event: its h_peak - h at the event), in a sweep that can run
+ *   a 2D film also t_max_leaves_centre, t_flow_reversal, qz_up_max, flow_sign_changes,
+ *   range_max and t_range_max (h being the centre band's), then steps, rejected, reason
  *
  * with the derived quantities of derived.h (the definitions of --summary) at 10 significant
  * digits, an undefined one empty, and the reason of a failed point quoted. */
@@ -36,8 +38,9 @@ typedef struct {
     const char *name, *unit;
 } sweep_column;
 
-/* The columns after the axes (status ... reason) with their units, in CSV order. */
-const sweep_column *sweep_quantities(size_t *count);
+/* The columns after the axes (status ... reason) with their units, in CSV order, into out
+ * (at most max); returns how many pl's CSV has (the film's only if a point can be 2D). */
+size_t sweep_quantities(const sweep_plan *pl, sweep_column *out, size_t max);
 
 /* The header line and one row, each ending in a newline. */
 void sweep_row_header(const sweep_plan *pl, char *buf, size_t size);

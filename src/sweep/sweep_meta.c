@@ -50,8 +50,8 @@ static json_t *axes(const sweep_plan *pl)
  * command line, the CSV and its columns (the axes', then the quantities'). */
 static char *base_record(const sweep_opts *o, const sweep_plan *pl, io_error *err)
 {
-    size_t nq;
-    const sweep_column *q = sweep_quantities(&nq);
+    sweep_column q[32];
+    size_t nq = sweep_quantities(pl, q, sizeof q / sizeof q[0]);
     prov_column cols[SWEEP_MAX_AXES + 32];
     int n = 0;
     for (int k = 0; k < pl->n_axes; k++)
