@@ -56,7 +56,8 @@ static double log_cosh(double x)
 
 double gel_front_average(const gel_config *cfg, double phi_i, double z0, double zl, double zr)
 {
-    double alpha = cfg->model.alpha, G = cfg->front.Gamma;
+    double alpha = cfg->front.zeta_length > 0 ? cfg->front.zeta_length : cfg->model.alpha;
+    double G = cfg->front.Gamma;
     double xl = G * (1.0 + (zl - 1.0) / alpha - z0), xr = G * (1.0 + (zr - 1.0) / alpha - z0);
     double mean_tanh = fabs(xr - xl) < 1e-8 ? tanh(0.5 * (xl + xr))
                                              : (log_cosh(xr) - log_cosh(xl)) / (xr - xl);

@@ -139,6 +139,9 @@ static double interface_value(const gel1d *s, const double *y, int k)
     return s->col.wL[k] * y[isp(s, s->ng - 1, k)] + s->col.wR[k] * y[isp(s, s->ng, k)];
 }
 
+/* 1, or 0 where model.interface_pressure drops the osmotic jump at the surface (p'(1) = 0). */
+static double top_jump(const gel1d *s) { return s->cfg.model.interface_pressure ? 0.0 : 1.0; }
+
 /* S(1) = p'(1): the traction-free top with the osmotic jump of the mobile species that
  * stress the gel (p'(1) = -nu c(1) for the default chemistry). */
 static double flux_S_top(const gel1d *s, const double *y)
@@ -147,7 +150,7 @@ static double flux_S_top(const gel1d *s, const double *y)
     for (int q = 0; q < s->co.n_stress; q++)
         if (s->co.stress_sp[q] < s->ch->n_mobile)
             S += s->co.stress_coef[q] * interface_value(s, y, s->co.stress_sp[q]);
-    return S;
+    return top_jump(s) * S;
 }
 
 static void rhs_displacement(const gel1d *s, const double *y, double *f)
@@ -219,7 +222,7 @@ static void jac_displacement(const gel1d *s, sp_sink *sk)
         int sp = s->co.stress_sp[q];
         if (sp >= s->ch->n_mobile)
             continue;
-        double k = s->co.stress_coef[q] / s->col.W[s->ng - 1];
+        double k = top_jump(s) * s->co.stress_coef[q] / s->col.W[s->ng - 1];
         sp_emit(sk, iu(s, s->ng), isp(s, s->ng - 1, sp), k * s->col.wL[sp]);
         sp_emit(sk, iu(s, s->ng), isp(s, s->ng, sp), k * s->col.wR[sp]);
     }

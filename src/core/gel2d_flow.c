@@ -103,7 +103,7 @@ static double node_pressure(const gel2d *s, const double *yp, int j)
         for (int q = 0; q < s->co.n_stress; q++)
             if (s->co.stress_sp[q] < s->ch->n_mobile)
                 p += s->co.stress_coef[q] * jinterface(s, yp, s->co.stress_sp[q]);
-        return p;
+        return s->cfg.model.interface_pressure ? 0.0 : p; /* p'(1) = 0: no jump */
     }
     double W = s->col.W[j - 1], tb = s->grid.width[j - 1] / (2 * W);
     return tb * yp[jp(s, j - 1)] + (1 - tb) * yp[jp(s, j)];

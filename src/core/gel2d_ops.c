@@ -154,7 +154,7 @@ static void emit_top_pressure(const gel2d *s, int row, double g, sp_sink *sk)
         int sp = s->co.stress_sp[q];
         if (sp >= s->ch->n_mobile)
             continue;
-        double c = s->co.stress_coef[q];
+        double c = s->co.stress_coef[q] * (s->cfg.model.interface_pressure ? 0.0 : 1.0);
         sp_emit(sk, row, jsp(s, s->ng - 1, sp), c * g * s->col.wL[sp]);
         sp_emit(sk, row, jsp(s, s->ng, sp), c * g * s->col.wR[sp]);
     }

@@ -57,6 +57,9 @@ static const gel_param_desc table[] = {
     { "model.poisson", "-", "Poisson ratio of the gel (2D only)", D, OFF(model.poisson), 0, 0.499, 0, LIVE, 1 },
     { "model.advection", "-", "2D: 1 copper and acid advected by the flow, 0 not", I, OFF(model.advection), 0, 1, 0, LIVE, 0 },
     { "model.lateral_mechanics", "-", "2D: 1 full Biot mechanics, 0 reduced film (uniaxial columns)", I, OFF(model.lateral_mechanics), 0, 1, 0, RESTART, 0 },
+    /* The paper's jump P - p = nu c + K phi_p^2/2 is one reading of its interface condition; 1 is
+     * the other (no osmotic jump), for docs/fig3_timing.md. 0 keeps today's equations. */
+    { "model.interface_pressure", "-", "pore pressure at the gel surface: 0 p' = -nu c (the paper's jump), 1 p' = 0", I, OFF(model.interface_pressure), 0, 1, 0, RESTART, 0 },
 
     { "acid.phi_i", "volume fraction", "acid far from the gel at t = 0 (1 M = 0.006)", D, OFF(front.phi_i), 0, 1, 0, RESTART, 1 },
     { "acid.Gamma", "1/zeta", "steepness of the initial tanh front", D, OFF(front.Gamma), 0, 1e7, 1, RESTART, 0 },
@@ -64,6 +67,9 @@ static const gel_param_desc table[] = {
 
     { "acid.dip_depth", "zeta", "2D: how much nearer the gel the front is over the centre", D, OFF(front.dip_depth), 0, 1, 0, RESTART, 0 },
     { "acid.dip_width", "Lambda", "2D: standard deviation of the front's Gaussian dip", D, OFF(front.dip_width), 0, 1, 1, RESTART, 0 },
+    /* The paper gives z0, h2 and Gamma in a supernatant coordinate it scales by H^(a) (Table S1's
+     * D^(a)/(alpha^2 D)); its 2D model scales x by L. Other lengths, for docs/fig3_timing.md. */
+    { "acid.zeta_length", "H", "length one unit of zeta spans in the initial acid profile (0: model.alpha)", D, OFF(front.zeta_length), 0, 1e7, 0, RESTART, 0 },
 
     { "event.time", "tau", "supernatant acid replaced at this time", D, OFF(event.time), 0, 1e6, 0, RESTART, 0 },
     { "event.phi_i", "volume fraction", "acid of the replacement front", D, OFF(event.phi_i), 0, 1, 0, LIVE, 0 },

@@ -29,6 +29,8 @@ typedef struct {
     int advection;          /* 1: copper and acid are advected by the flow; 0: not */
     int lateral_mechanics;  /* 1: full Biot mechanics per mode; 0: the reduced film (uniaxial
                                columns coupled by lateral transport and the flow) */
+    int interface_pressure; /* pore pressure at the gel surface: 0 p'(1) = -nu c(1) (the paper's
+                               jump P - p, P dropped); 1 p'(1) = 0 (docs/fig3_timing.md) */
 } gel_model;
 
 typedef struct {
@@ -37,6 +39,8 @@ typedef struct {
     double z0;     /* front position in zeta (2D: far from the dip) */
     double dip_depth;  /* 2D: the front is nearer the gel by this (in zeta) over x = Lambda/2 */
     double dip_width;  /* 2D: standard deviation of the Gaussian dip, as a fraction of Lambda */
+    double zeta_length; /* H per unit of zeta in the initial profile, zeta = 1 + (z-1)/zeta_length;
+                           0: alpha, the paper's supernatant scale (docs/fig3_timing.md) */
 } gel_acid_front;
 
 typedef struct {
