@@ -2,7 +2,9 @@
  * range-check; the reduced film (model.lateral_mechanics = 0) stays near the full model on
  * the strong scene and is the full model (and the 1D column) for a uniform front; dropping
  * advection changes h by little; computing the flow every step changes nothing without
- * advection. Small grids and short runs: the README's numbers come from model_effects. */
+ * advection. The two readings of docs/fig3_timing.md: acid.zeta_length = alpha is its default
+ * exactly, and with model.interface_pressure = 1 a uniform-front film is still the column.
+ * Small grids and short runs: the README's numbers come from model_effects. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -48,8 +50,9 @@ static double option_effect(gel_config a, gel_config b)
 
 static void check_keys(void)
 {
-    const char *keys[] = { "model.advection", "model.lateral_mechanics", "solver.flow_every_step" };
-    for (int i = 0; i < 3; i++) {
+    const char *keys[] = { "model.advection", "model.lateral_mechanics", "solver.flow_every_step",
+                           "model.interface_pressure" };
+    for (int i = 0; i < 4; i++) {
         const gel_param_desc *d = gel_param_find(keys[i]);
         gel_config c;
         gel_error err;
@@ -117,11 +120,49 @@ static void check_advection(void)
     check(same == 0, "no advection: flow every step against lazily", same, "== 0");
 }
 
+/* max |h_film - h_1D| over x and the rows, the film's front uniform. */
+static double uniform_against_column(gel_config film)
+{
+    gel_config col = film;
+    col.dimension = 1;
+    double *h2 = film_heights(&film), d = 0;
+    gel1d *c;
+    gel_error err;
+    if (gel1d_create(&col, &c, &err) != GEL_OK)
+        exit(1);
+    for (int k = 0; k < ROWS; k++) {
+        gel_outputs o;
+        if (gel1d_advance(c, DT * (k + 1), &err) != GEL_OK)
+            exit(1);
+        gel1d_outputs_get(c, &o);
+        for (int x = 0; x < film.grid.nx; x++)
+            d = fmax(d, fabs(o.h - h2[k * film.grid.nx + x]));
+    }
+    gel1d_free(&c);
+    free(h2);
+    return d;
+}
+
+static void check_fig3_options(void)
+{
+    gel_config base = film_strong(8), alpha = base;
+    alpha.front.zeta_length = alpha.model.alpha;
+    double same = option_effect(base, alpha);
+    check(same == 0, "acid.zeta_length = model.alpha against 0", same, "== 0");
+    gel_config flat = base;
+    flat.front.dip_depth = 0;
+    flat.model.interface_pressure = 1;
+    double d = uniform_against_column(flat);
+    printf("p'(1) = 0, uniform front, nx = 8, t <= 0.5: max |h_film - h_1D| = %.3g\n", d);
+    check(d <= 1e-5, "p'(1) = 0, uniform front: max |h_film - h_1D|", d, "<= 1e-5");
+}
+
 int main(void)
 {
     check_keys();
     check_reduced_film();
     check_reduced_uniform();
     check_advection();
+    check_fig3_options();
     return checks_result();
 }
