@@ -65,6 +65,7 @@ static const gel_param_desc table[] = {
     { "model.poisson", "-", "Poisson ratio of the gel (2D only)", D, OFF(model.poisson), 0, 0.499, 0, LIVE, 1, NULL },
     { "model.advection", "-", "2D: on (1): copper and acid advected by the flow, off (0) not, auto (-1): as the outputs need", I, OFF(model.advection), -1, 1, 0, LIVE, 0, ADVECTION_NAMES },
     { "model.lateral_mechanics", "-", "2D: full (1) Biot mechanics, reduced (0) film of uniaxial columns, auto (-1): as the outputs need", I, OFF(model.lateral_mechanics), -1, 1, 0, RESTART, 0, LATERAL_NAMES },
+    { "model.interface_pressure", "-", "pore pressure at the gel surface: 0 p' = -nu c (the paper's jump), 1 p' = 0", I, OFF(model.interface_pressure), 0, 1, 0, RESTART, 0, NULL },
 
     { "acid.phi_i", "volume fraction", "acid far from the gel at t = 0 (1 M = 0.006)", D, OFF(front.phi_i), 0, 1, 0, RESTART, 1, NULL },
     { "acid.Gamma", "1/zeta", "steepness of the initial tanh front", D, OFF(front.Gamma), 0, 1e7, 1, RESTART, 0, NULL },
@@ -72,6 +73,7 @@ static const gel_param_desc table[] = {
 
     { "acid.dip_depth", "zeta", "2D: how much nearer the gel the front is over the centre", D, OFF(front.dip_depth), 0, 1, 0, RESTART, 0, NULL },
     { "acid.dip_width", "Lambda", "2D: standard deviation of the front's Gaussian dip", D, OFF(front.dip_width), 0, 1, 1, RESTART, 0, NULL },
+    { "acid.zeta_length", "H", "length one unit of zeta spans in the initial acid profile (0: model.alpha)", D, OFF(front.zeta_length), 0, 1e7, 0, RESTART, 0, NULL },
 
     { "event.time", "tau", "supernatant acid replaced at this time", D, OFF(event.time), 0, 1e6, 0, RESTART, 0, NULL },
     { "event.phi_i", "volume fraction", "acid of the replacement front", D, OFF(event.phi_i), 0, 1, 0, LIVE, 0, NULL },
