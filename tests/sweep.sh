@@ -201,8 +201,9 @@ check "point not on the grid: exit 2" status_is 2
 check "point not on the grid: nothing written" eval '[ ! -e p.csv ]'
 
 # A sweep over the film's h and b quantities runs the reduced film (model auto): the record
-# says so, and its heights are the reduced film's (a one-point run of it, explicitly).
-printf '[sweep]\npreset = %s\n[set]\nrun.t_end = 0.1\ngrid.nx = 16\n[axes]\nmodel.nu = 225\n' \
+# says so, and its heights are the reduced film's (a one-point run of it, explicitly); with
+# the flow's columns (the default: every quantity) it runs the full film.
+printf '[sweep]\npreset = %s\nquantities = h_peak, t_peak, t_release_50\n[set]\nrun.t_end = 0.1\ngrid.nx = 16\n[axes]\nmodel.nu = 225\n' \
     "$presets/strong_acid" >hb.ini
 run -o hb.csv hb.ini
 check "film sweep: exit 0" status_is 0
@@ -217,6 +218,14 @@ import csv, json, sys
 row = next(csv.DictReader(open("hb.csv")))
 s = json.load(open("hb1.json"))
 sys.exit(abs(float(row["h_peak"]) - s["h_peak"]) > 1e-9)'
+check "film sweep: only the columns asked for" eval \
+    '[ "$(head -n 1 hb.csv)" = "model.nu,status,h_peak,t_peak,t_release_50,steps,rejected,reason" ]'
+check "film sweep with the flow's columns: the full film" python3 -c '
+import json, sys
+m = json.load(open("film.csv.meta.json"))
+sys.exit(not m.get("model", "").startswith("full Biot film"))'
+printf '[sweep]\npreset = %s\nquantities = h_peak, tau\n[axes]\nmodel.nu = 225\n' "$presets/strong_acid" >badq.ini
+bad badq 3 "quantities: unknown quantity 'tau' \\(known: h0, h_peak"
 
 echo "$failures of $checks checks failed"
 [ "$failures" -eq 0 ]

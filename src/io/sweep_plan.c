@@ -1,4 +1,5 @@
 #include "sweep_plan.h"
+#include "sweep_point.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -168,14 +169,37 @@ static io_status on_set(reading *r, const char *name, const char *value, const c
     return IO_OK;
 }
 
+/* "h_peak, t_peak, ...": the quantity columns to write (the others are left out, and do not
+ * choose the model the points run). */
+static io_status on_quantities(sweep_plan *pl, const char *value, const char *origin,
+                               io_error *err)
+{
+    char buf[VALUE_MAX], known[400];
+    snprintf(buf, sizeof buf, "%s", value);
+    if (pl->quantities)
+        return io_fail(err, IO_EINPUT, "%s: quantities is set twice", origin);
+    for (char *save = NULL, *q = strtok_r(buf, ", \t", &save); q; q = strtok_r(NULL, ", \t", &save)) {
+        unsigned long bit = sweep_quantity_bit(q, known, sizeof known);
+        if (!bit)
+            return io_fail(err, IO_EINPUT, "%s: quantities: unknown quantity '%s' (known: %s)",
+                           origin, q, known);
+        pl->quantities |= bit;
+    }
+    if (!pl->quantities)
+        return io_fail(err, IO_EINPUT, "%s: quantities: missing value", origin);
+    return IO_OK;
+}
+
 /* The base preset, relative to the sweep file's folder unless absolute. */
 static io_status on_sweep(reading *r, const char *name, const char *value, const char *origin,
                           io_error *err)
 {
     sweep_plan *pl = r->pl;
+    if (strcmp(name, "quantities") == 0)
+        return on_quantities(pl, value, origin, err);
     if (strcmp(name, "preset") != 0)
-        return io_fail(err, IO_EINPUT, "%s: unknown key '%s' in [sweep] (known: preset)",
-                       origin, name);
+        return io_fail(err, IO_EINPUT, "%s: unknown key '%s' in [sweep] (known: preset, "
+                       "quantities)", origin, name);
     if (r->preset_origin[0])
         return io_fail(err, IO_EINPUT, "%s: preset is set twice", origin);
     if (value[0] == '\0')

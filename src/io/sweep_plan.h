@@ -37,6 +37,8 @@ typedef struct {
     int n_axes;
     sweep_axis axis[SWEEP_MAX_AXES];
     long n_points;
+    unsigned long quantities;         /* [sweep] quantities: a bit per quantity column asked
+                                         for (sweep_point.h); 0: every one */
 } sweep_plan;
 
 /* Reads and checks path into *pl (free with sweep_plan_free, also after an error). */

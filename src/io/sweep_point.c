@@ -55,14 +55,6 @@ static io_status run_to_end(gel_sim *s, gel_derived *d, sweep_outcome *o)
     return IO_OK;
 }
 
-void sweep_choose_model(preset *p, char *desc, size_t size)
-{
-    /* h0, h_peak, swelling, h_end: h; t_release_*: b; dw: the gel pressure */
-    const gel_shown row = { "the sweep's quantities", GEL_SHOWS_H | GEL_SHOWS_B | GEL_SHOWS_P };
-    gel_model_choice choice;
-    run_choose_model(p, &row, 1, &choice, desc, size);
-}
-
 io_status sweep_run_point(const sweep_plan *pl, const double *v,
                           const volatile sig_atomic_t *stop, sweep_outcome *o)
 {
@@ -78,7 +70,7 @@ io_status sweep_run_point(const sweep_plan *pl, const double *v,
         fail(o, "out of memory");
     else if (sweep_point_preset(pl, v, p, &err) != IO_OK)
         fail(o, err.msg);
-    else if (sweep_choose_model(p, model, sizeof model), run_sim_create(p, "", &s, &err))
+    else if (sweep_choose_model(pl, p, model, sizeof model), run_sim_create(p, "", &s, &err))
         fail(o, err.msg);
     else if (gel_derived_create(&p->cfg, &d, &gerr) != GEL_OK)
         fail(o, gerr.msg);
@@ -126,35 +118,45 @@ static double q_t_range(const derived_result *r) { return r->t_range_max; }
  * (docs/model.md); dw in units of H pbar L^2. In 2D, h is the centre band's (as in --summary);
  * the film's columns (film = 1) are written only by sweeps that can run a 2D point, so a 1D
  * sweep's CSV is unchanged by them. Each number is derived.h's, named as --summary names it. */
+#define H_ GEL_SHOWS_H
+#define B_ GEL_SHOWS_B
+#define P_ GEL_SHOWS_P
+#define FLOW_ GEL_SHOWS_FLOW
 static const struct {
     sweep_column col;
     quantity_kind kind;
     double (*get)(const derived_result *r);
     int film;
+    unsigned shows;  /* the kinds of quantity it is (model_choice.h): they choose the model */
 } QUANTITIES[] = {
-    { { "status", "ok or failed" }, Q_STATUS, NULL, 0 },
-    { { "h0", "H" }, Q_NUMBER, q_h0, 0 },
-    { { "h_peak", "H" }, Q_NUMBER, q_h_peak, 0 },
-    { { "t_peak", "tau" }, Q_NUMBER, q_t_peak, 0 },
-    { { "swelling", "H" }, Q_NUMBER, q_swelling, 0 },
-    { { "t_release_50", "tau" }, Q_NUMBER, q_release_50, 0 },
-    { { "t_release_90", "tau" }, Q_NUMBER, q_release_90, 0 },
-    { { "t_release_99", "tau" }, Q_NUMBER, q_release_99, 0 },
-    { { "h_end", "H" }, Q_NUMBER, q_h_end, 0 },
-    { { "dw", "H pbar L^2" }, Q_NUMBER, q_dw, 0 },
-    { { "swelling_2", "H" }, Q_NUMBER, q_swelling_2, 0 },
-    { { "t_peak_2", "tau" }, Q_NUMBER, q_t_peak_2, 0 },
-    { { "t_max_leaves_centre", "tau" }, Q_NUMBER, q_t_leave, 1 },
-    { { "t_flow_reversal", "tau" }, Q_NUMBER, q_t_reversal, 1 },
-    { { "qz_up_max", "U0" }, Q_NUMBER, q_qz_up, 1 },
-    { { "flow_sign_changes", "1" }, Q_NUMBER, q_signs, 1 },
-    { { "range_max", "H" }, Q_NUMBER, q_range, 1 },
-    { { "t_range_max", "tau" }, Q_NUMBER, q_t_range, 1 },
-    { { "steps", "1" }, Q_STEPS, NULL, 0 },
-    { { "rejected", "1" }, Q_REJECTED, NULL, 0 },
-    { { "reason", "text" }, Q_REASON, NULL, 0 },
+    { { "status", "ok or failed" }, Q_STATUS, NULL, 0, 0 },
+    { { "h0", "H" }, Q_NUMBER, q_h0, 0, H_ },
+    { { "h_peak", "H" }, Q_NUMBER, q_h_peak, 0, H_ },
+    { { "t_peak", "tau" }, Q_NUMBER, q_t_peak, 0, H_ },
+    { { "swelling", "H" }, Q_NUMBER, q_swelling, 0, H_ },
+    { { "t_release_50", "tau" }, Q_NUMBER, q_release_50, 0, B_ },
+    { { "t_release_90", "tau" }, Q_NUMBER, q_release_90, 0, B_ },
+    { { "t_release_99", "tau" }, Q_NUMBER, q_release_99, 0, B_ },
+    { { "h_end", "H" }, Q_NUMBER, q_h_end, 0, H_ },
+    { { "dw", "H pbar L^2" }, Q_NUMBER, q_dw, 0, P_ },
+    { { "swelling_2", "H" }, Q_NUMBER, q_swelling_2, 0, H_ },
+    { { "t_peak_2", "tau" }, Q_NUMBER, q_t_peak_2, 0, H_ },
+    { { "t_max_leaves_centre", "tau" }, Q_NUMBER, q_t_leave, 1, H_ },
+    { { "t_flow_reversal", "tau" }, Q_NUMBER, q_t_reversal, 1, FLOW_ },
+    { { "qz_up_max", "U0" }, Q_NUMBER, q_qz_up, 1, FLOW_ },
+    { { "flow_sign_changes", "1" }, Q_NUMBER, q_signs, 1, FLOW_ },
+    { { "range_max", "H" }, Q_NUMBER, q_range, 1, H_ },
+    { { "t_range_max", "tau" }, Q_NUMBER, q_t_range, 1, H_ },
+    { { "steps", "1" }, Q_STEPS, NULL, 0, 0 },
+    { { "rejected", "1" }, Q_REJECTED, NULL, 0, 0 },
+    { { "reason", "text" }, Q_REASON, NULL, 0, 0 },
 };
+#undef H_
+#undef B_
+#undef P_
+#undef FLOW_
 enum { N_QUANTITIES = sizeof QUANTITIES / sizeof QUANTITIES[0] };
+_Static_assert(N_QUANTITIES <= 8 * sizeof(unsigned long), "a bit per quantity in sweep_plan");
 
 /* 1 if a point of pl can be a 2D film: the base preset is one, or the dimension is an axis. */
 static int has_film(const sweep_plan *pl)
@@ -169,7 +171,35 @@ static int has_film(const sweep_plan *pl)
 
 static int included(const sweep_plan *pl, size_t i)
 {
-    return !QUANTITIES[i].film || has_film(pl);
+    int asked = !QUANTITIES[i].shows || !pl->quantities || (pl->quantities >> i & 1ul);
+    return asked && (!QUANTITIES[i].film || has_film(pl));
+}
+
+unsigned long sweep_quantity_bit(const char *name, char *known, size_t size)
+{
+    unsigned long bit = 0;
+    size_t len = 0;
+    known[0] = '\0';
+    for (size_t i = 0; i < N_QUANTITIES; i++) {
+        if (!QUANTITIES[i].shows)
+            continue;
+        if (strcmp(QUANTITIES[i].col.name, name) == 0)
+            bit = 1ul << i;
+        if (len < size)
+            len += (size_t)snprintf(known + len, size - len, "%s%s", len ? ", " : "",
+                                    QUANTITIES[i].col.name);
+    }
+    return bit;
+}
+
+void sweep_choose_model(const sweep_plan *pl, preset *p, char *desc, size_t size)
+{
+    gel_shown row = { "the sweep's quantities", 0 };
+    for (size_t i = 0; i < N_QUANTITIES; i++)
+        if (included(pl, i))
+            row.kinds |= QUANTITIES[i].shows;
+    gel_model_choice choice;
+    run_choose_model(p, &row, 1, &choice, desc, size);
 }
 
 size_t sweep_quantities(const sweep_plan *pl, sweep_column *out, size_t max)

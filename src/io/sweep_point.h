@@ -42,10 +42,14 @@ typedef struct {
  * (at most max); returns how many pl's CSV has (the film's only if a point can be 2D). */
 size_t sweep_quantities(const sweep_plan *pl, sweep_column *out, size_t max);
 
-/* Resolves p's auto model options for what a sweep row shows (its quantities: heights,
- * release times, the hysteresis work), as every point's run does; desc gets the model in
- * words, for the sweep's record. */
-void sweep_choose_model(preset *p, char *desc, size_t size);
+/* Resolves p's auto model options for what a row of pl shows (its quantity columns: heights
+ * and times, release times, the hysteresis work, the film's flow), as every point's run does;
+ * desc gets the model in words, for the sweep's record. */
+void sweep_choose_model(const sweep_plan *pl, preset *p, char *desc, size_t size);
+
+/* The bit of the quantity column `name` for sweep_plan.quantities (0: no such column, or one
+ * that is always written: status, steps, rejected, reason); *known gets the names. */
+unsigned long sweep_quantity_bit(const char *name, char *known, size_t size);
 
 /* The header line and one row, each ending in a newline. */
 void sweep_row_header(const sweep_plan *pl, char *buf, size_t size);

@@ -75,7 +75,7 @@ static char *base_record(const sweep_opts *o, const sweep_plan *pl, io_error *er
         return NULL;
     }
     *resolved = pl->base;
-    sweep_choose_model(resolved, model, sizeof model);  /* the base preset's, as its points run */
+    sweep_choose_model(pl, resolved, model, sizeof model);  /* the base preset's, as its points run */
     prov_info info = { .version = GELVIEW_VERSION, .argc = o->argc + 1, .argv = argv,
                        .preset_file = pl->preset_path, .outputs = outs, .n_outputs = 1,
                        .columns = cols, .n_columns = n, .model = model };
