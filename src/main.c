@@ -97,7 +97,7 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
         "the run; default 4G; k, M, G, T suffixes)") \
     X(summary, "summary", 0, "FILE", \
         "write the derived quantities (peak, time scales, hysteresis work, strain rates; 2D: " \
-        "flow reversal, fronts) to FILE as JSON") \
+        "flow reversal, fronts) to FILE as JSON with their units ('-': standard output)") \
     X(quiet, "quiet", 'q', NULL, "print no progress and no summary (errors are still printed)") \
     X(help, "help", 'h', NULL, "print this help and exit") \
     X(help_keys, "help-keys", 0, NULL, \
@@ -384,13 +384,16 @@ static io_status write_summary(job *j, io_error *e)
         return IO_OK;
     derived_result r;
     gel_derived_result(j->derived, &r);
-    FILE *f = fopen(j->o->summary, "w");
+    int to_stdout = strcmp(j->o->summary, "-") == 0;
+    FILE *f = to_stdout ? stdout : fopen(j->o->summary, "w");
     if (!f)
         return io_fail(e, IO_EFAIL, "gelview: cannot create %s: %s", j->o->summary, strerror(errno));
     io_error werr;
-    io_status st = summary_write_json(f, j->o->summary, j->o->preset, j->model, &r,
-                                      &werr);
-    if (fclose(f) != 0 && st == IO_OK)
+    const summary_info info = { .preset = j->o->preset, .model = j->model,
+                                .provenance = j->record };
+    io_status st = summary_write_json(f, to_stdout ? "standard output" : j->o->summary, &info,
+                                      &r, &werr);
+    if (!to_stdout && fclose(f) != 0 && st == IO_OK)
         return io_fail(e, IO_EFAIL, "gelview: cannot write %s: %s", j->o->summary, strerror(errno));
     return st == IO_OK ? IO_OK : adopt(e, st, &werr);
 }
@@ -533,6 +536,8 @@ static io_status check_paths(const options *o, io_error *e)
         return usage_error(e, "--fps %s: want frames per second, e.g. 30 (at most 1000)", o->fps);
     if (o->profiles && strcmp(o->profiles, "-") == 0)
         return usage_error(e, "--profiles -: want a file name (standard output is --csv's)");
+    if (o->summary && o->csv && strcmp(o->summary, "-") == 0 && strcmp(o->csv, "-") == 0)
+        return usage_error(e, "--csv - and --summary - both want standard output");
     char *sidecar = csv ? provenance_path(csv) : NULL;
     char *prof_sidecar = o->profiles ? provenance_path(o->profiles) : NULL;
     if ((csv && !sidecar) || (o->profiles && !prof_sidecar)) {
@@ -548,7 +553,7 @@ static io_status check_paths(const options *o, io_error *e)
         { "--profiles", prof_sidecar, OUT_REPLACED, 0 },
         { "--checkpoint", ck, OUT_REPLACED, 1 },
         { "--movie", o->movie, OUT_FILE, 0 },
-        { "--summary", o->summary, OUT_FILE, 0 },
+        { "--summary", o->summary && strcmp(o->summary, "-") != 0 ? o->summary : NULL, OUT_FILE, 0 },
         { "--frames", o->frames, OUT_DIR, 0 },
         { "--vtk", o->vtk_dir, OUT_DIR, 0 },
     };

@@ -17,7 +17,7 @@ json_value() {  # json_value FILE PYTHON-EXPRESSION-ON-d: prints it
 run --headless "$presets/strong_acid_1d" --until 2 --summary "$work/s.json"
 check "summary: exit 0" status_is 0
 check "summary: valid JSON" json_value "$work/s.json" 'd["preset"]'
-check "summary: read to --until, not past it" eval '[ "$(json_value "$work/s.json" "d[\"t_end\"]")" = 2 ]'
+check "summary: read to --until, not past it" json_value "$work/s.json" 'exit(d["t_end"] != 2)'
 check "summary: peak h 0.98505 at t = 0.819" json_value "$work/s.json" \
     'exit(not (abs(d["h_peak"] - 0.98505) < 1e-4 and abs(d["t_peak"] - 0.819) < 2e-3))'
 check "summary: the 1D run has no film block" json_value "$work/s.json" 'exit("film" in d)'
@@ -26,8 +26,27 @@ check "summary: the block's tau_r1" grep -q "^gelview: tau_r1 = " "$work/err"
 
 run --headless "$presets/strong_acid" --until 0.02 --set grid.nx=16 --summary "$work/f.json"
 check "summary 2D: exit 0" status_is 0
-check "summary 2D: film block with null for what has not happened" json_value "$work/f.json" \
-    'exit(d["film"]["t_max_leaves_centre"] is not None)'
+check "summary 2D: what has not happened is absent, named with its reason" json_value "$work/f.json" \
+    'exit("t_max_leaves_centre" in d["film"] or not d["not_reached"]["film.t_max_leaves_centre"].startswith("not reached by t_end = 0.02"))'
+check "summary 2D: the text block says not reached" grep -q "^gelview: film: fronts not reached H/tau" "$work/err"
+
+# Units, the provenance, 17 digits, and standard output.
+run --headless "$presets/strong_acid_1d" --until 2 --summary - --quiet
+check "summary -: exit 0" status_is 0
+check "summary -: the JSON on standard output" json_value "$work/out" 'd["format"]'
+check "summary -: no file named -" eval '[ ! -e ./- ] && [ ! -e "$work/-" ]'
+check "summary: every number has its unit" json_value "$work/out" '
+exit(not (d["units"]["h_peak"] == "H" and d["units"]["hysteresis.power_mW_per_kg"] == "mW/kg"
+          and d["units"]["bound_cu.release[].t"] == "tau" and d["units"]["strain.rate_max_per_s"] == "1/s"))'
+check "summary: the fit not reached by t = 2 is absent" json_value "$work/out" \
+    'exit("tau" in d["decay_fits"][1] or "decay_fits[1].tau" not in d["not_reached"])'
+check "summary: the provenance inside" json_value "$work/out" \
+    'exit(d["provenance"]["format"] != "gelview provenance 1" or "preset" not in d["provenance"])'
+check "summary: 17 digits (the value reads back exactly)" eval \
+    'grep -Eq "\"h_peak\": 0\.9850[0-9]{12}" "$work/out"'
+run --headless "$presets/strong_acid_1d" --until 2 --summary - --csv -
+check "summary - and csv -: exit 2" status_is 2
+check "summary - and csv -: one line" one_line_matching "both want standard output"
 
 # The shipped film's summary alone: its flow quantities are the full Biot film's (model auto),
 # the model named on stderr and in the JSON.

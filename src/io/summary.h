@@ -1,7 +1,9 @@
 /* The derived quantities of a run (core derived.h) as a JSON file (--summary FILE) and as
- * the short text block a headless run ends with. Numbers are written with 10 significant
- * digits; NaN and infinities (a quantity the run does not define, e.g. the film's in 1D)
- * as null. */
+ * the short text block a headless run ends with. The JSON (jansson, indented) keeps every
+ * number to 17 digits (it reads back exactly), gives each number's unit under "units" by its
+ * path ("film.t_flow_reversal", "acid_steps[].t_peak"), leaves out a quantity the run did not
+ * reach (a time beyond it, a fit window past t_end) and names it under "not_reached" with
+ * the reason, and holds the run's provenance record. */
 #ifndef SUMMARY_H
 #define SUMMARY_H
 
@@ -10,10 +12,15 @@
 #include "derived.h"
 #include "io_error.h"
 
-/* Writes r as one JSON object to f; preset names the run, model the model it ran (in words,
- * run_model.h). IO_OK, or IO_EFAIL with "cannot write NAME: reason" (name: how f is called in
- * messages). */
-io_status summary_write_json(FILE *f, const char *name, const char *preset, const char *model,
+typedef struct {
+    const char *preset;      /* the preset (or record) the run read */
+    const char *model;       /* the model it ran, in words (run_model.h) */
+    const char *provenance;  /* the run's provenance record, JSON text (NULL: none) */
+} summary_info;
+
+/* Writes r as one JSON object to f. IO_OK, or IO_EFAIL with "cannot write NAME: reason"
+ * (name: how f is called in messages). */
+io_status summary_write_json(FILE *f, const char *name, const summary_info *info,
                              const derived_result *r, io_error *err);
 
 /* The text block to f: a few lines, each starting with prefix. */
