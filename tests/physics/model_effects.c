@@ -297,6 +297,7 @@ static int frame_at(const meas *r, double t)
 /* The errors of one variant against its reference. */
 typedef struct {
     double dh, b_abs, b_rel, pavg_rel, pavg1_rel, p_rel, p1_rel, qz_rel, dt_rev, dt_break;
+    double t_rev, t_break;   /* the variant's own times (NaN: none, or a column) */
     double v_shown[N_SHOWN], v_max, q_max, t_v_max;
     double vtk_ux, vtk_uz, vtk_vel, vtk_p, vtk_sp[GEL_SPECIES_MAX];
     int n_sp, flow;   /* flow: both films, so that the flow compares */
@@ -332,6 +333,8 @@ static errors compare(const meas *a, const meas *b)
     e.qz_rel = e.flow ? rel(cmp_rows_x(a, a->qz, b, b->qz)) : NAN;
     e.dt_rev = e.flow ? dt_of(a->d.t_flow_reversal, b->d.t_flow_reversal) : NAN;
     e.dt_break = e.flow ? dt_of(a->d.t_leave_centre, b->d.t_leave_centre) : NAN;
+    e.t_rev = b->dim == 2 ? b->d.t_flow_reversal : NAN;
+    e.t_break = b->dim == 2 ? b->d.t_leave_centre : NAN;
     for (int i = 0; i < N_SHOWN; i++)
         e.v_shown[i] = NAN;
     e.v_max = e.q_max = e.t_v_max = NAN;
@@ -493,6 +496,14 @@ static double loadavg(void)
     return l;
 }
 
+static const char *time3(char *buf, double t)
+{
+    if (isnan(t))
+        return "–";
+    snprintf(buf, 32, "%.3f", t);
+    return buf;
+}
+
 static void print_tables(const char *name, const variant *v, int n, const errors *e)
 {
     char b[16][32];
@@ -501,14 +512,17 @@ static void print_tables(const char *name, const variant *v, int n, const errors
            "max |p|, and over max |p'| with p' = p + K phi_p^2/2 (p' = 0 at t = 0); q_z(x, 1): over "
            "max |q_z|; the flow reversal and break-up times (derived.h): |dt| in tau\n\n", name);
     printf("| term | compared with | h | b | b rel | p_avg rel | p_avg' rel | p rel | p' rel | q_z rel "
-           "| t reversal | t break-up |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+           "| t reversal | its \\|dt\\| | t break-up | its \\|dt\\| |\n"
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    printf("| %s | – | – | – | – | – | – | – | – | – | %s | – | %s | – |\n", v[0].name,
+           time3(b[10], e[0].t_rev), time3(b[11], e[0].t_break));
     for (int i = 1; i < n; i++) {
         const errors *x = &e[i];
-        printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", v[i].name,
+        printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", v[i].name,
                v[v[i].ref].name, num(b[0], x->dh), num(b[1], x->b_abs), num(b[2], x->b_rel),
                num(b[3], x->pavg_rel), num(b[4], x->pavg1_rel), num(b[5], x->p_rel),
-               num(b[6], x->p1_rel), num(b[7], x->qz_rel), num(b[8], x->dt_rev),
-               num(b[9], x->dt_break));
+               num(b[6], x->p1_rel), num(b[7], x->qz_rel), time3(b[10], x->t_rev), num(b[8], x->dt_rev),
+               time3(b[11], x->t_break), num(b[9], x->dt_break));
     }
     printf("\n%s: the lab-frame velocity at the frame times, max |dV| over max |V| at that time: "
            "in the supernatant (where the frames draw streamlines) at t =", name);
@@ -577,6 +591,8 @@ static void scene(const char *dir, const char *arg)
         m[i] = measure(&v[i].cfg, t_end);
         if (i)
             e[i] = compare(&m[v[i].ref], &m[i]);
+        else
+            e[0] = compare(&m[0], &m[0]); /* its own times */
         if (!is_ref[i])
             meas_free(&m[i]);
     }
