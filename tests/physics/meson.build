@@ -46,8 +46,9 @@ benchmark('bench_2d', bench_2d,
   args : [meson.project_source_root() / 'presets' / 'strong_acid'],
   env : ['OMP_WAIT_POLICY=passive'], timeout : 1200) # what gelview runs with (src/main.c)
 
-# The model each scene needs (README): not a test, and slow (about 5 min of CPU, 45 min on a
-# busy 2-core machine). OMP_NUM_THREADS=1 build/tests/physics/model_effects presets [SCENE...]
+# The model each scene needs (README, docs/model_effects.md): not a test, and slow (about 5 min
+# of CPU, 7 to 45 min on a busy 2-core machine).
+# OMP_NUM_THREADS=1 build/tests/physics/model_effects presets [--runs N] [SCENE[:T_END]...]
 model_effects = executable('model_effects', 'model_effects.c', bench_util,
   dependencies : [io_dep], include_directories : inc_tests)
 

@@ -504,6 +504,32 @@ static const char *time3(char *buf, double t)
     return buf;
 }
 
+/* The velocity at the frame times (films only). */
+static void velocity_table(const char *name, const variant *v, int n, const errors *e)
+{
+    char b[16][32];
+    printf("\n%s: the lab-frame velocity at the frame times, max |dV| over max |V| at that time: "
+           "in the supernatant (where the frames draw streamlines) at t =", name);
+    for (int s = 0; s < N_SHOWN; s++)
+        printf(" %g", SHOWN_TIMES[s]);
+    printf(" and the largest over every frame time (at t); in the gel (q), the largest\n\n");
+    printf("| term |");
+    for (int s = 0; s < N_SHOWN; s++)
+        printf(" V, t = %g |", SHOWN_TIMES[s]);
+    printf(" V, every frame | at t | q, every frame |\n|---|");
+    for (int s = 0; s < N_SHOWN + 3; s++)
+        printf("---|");
+    printf("\n");
+    for (int i = 1; i < n; i++) {
+        const errors *x = &e[i];
+        printf("| %s |", v[i].name);
+        for (int s = 0; s < N_SHOWN; s++)
+            printf(" %s |", num(b[s], x->v_shown[s]));
+        printf(" %s | %s | %s |\n", num(b[8], x->v_max),
+               isnan(x->t_v_max) ? "–" : (snprintf(b[9], 32, "%g", x->t_v_max), b[9]), num(b[10], x->q_max));
+    }
+}
+
 static void print_tables(const char *name, const variant *v, int n, const errors *e)
 {
     char b[16][32];
@@ -524,26 +550,11 @@ static void print_tables(const char *name, const variant *v, int n, const errors
                num(b[6], x->p1_rel), num(b[7], x->qz_rel), time3(b[10], x->t_rev), num(b[8], x->dt_rev),
                time3(b[11], x->t_break), num(b[9], x->dt_break));
     }
-    printf("\n%s: the lab-frame velocity at the frame times, max |dV| over max |V| at that time: "
-           "in the supernatant (where the frames draw streamlines) at t =", name);
-    for (int s = 0; s < N_SHOWN; s++)
-        printf(" %g", SHOWN_TIMES[s]);
-    printf(" and the largest over every frame time (at t); in the gel (q), the largest\n\n");
-    printf("| term |");
-    for (int s = 0; s < N_SHOWN; s++)
-        printf(" V, t = %g |", SHOWN_TIMES[s]);
-    printf(" V, every frame | at t | q, every frame |\n|---|");
-    for (int s = 0; s < N_SHOWN + 3; s++)
-        printf("---|");
-    printf("\n");
-    for (int i = 1; i < n; i++) {
-        const errors *x = &e[i];
-        printf("| %s |", v[i].name);
-        for (int s = 0; s < N_SHOWN; s++)
-            printf(" %s |", num(b[s], x->v_shown[s]));
-        printf(" %s | %s | %s |\n", num(b[8], x->v_max), isnan(x->t_v_max) ? "–" : (snprintf(b[9], 32, "%g", x->t_v_max), b[9]),
-               num(b[10], x->q_max));
-    }
+    int flow = 0;
+    for (int i = 1; i < n; i++)
+        flow |= e[i].flow;
+    if (flow)
+        velocity_table(name, v, n, e);
     printf("\n%s: the VTK fields over every frame time, max |error| over max |value| (velocity: the "
            "vector, gel and supernatant; mobile species in both)\n\n| term | u_x | u_z | velocity |", name);
     for (int k = 0; k < e[n > 1].n_sp; k++)
