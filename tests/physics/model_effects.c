@@ -302,6 +302,9 @@ typedef struct {
     double vtk_ux, vtk_uz, vtk_vel, vtk_p, vtk_sp[GEL_SPECIES_MAX];
     int n_sp, flow;   /* flow: both films, so that the flow compares */
     const char *sp_name[GEL_SPECIES_MAX];
+    /* the reference's largest |value| behind each ratio: the reference row */
+    double m_b, m_pavg, m_pavg1, m_p, m_p1, m_qz, m_v_shown[N_SHOWN], m_v, m_q;
+    double m_ux, m_uz, m_vel, m_pf, m_sp[GEL_SPECIES_MAX];
 } errors;
 
 static double dt_of(double ta, double tb)
@@ -320,8 +323,11 @@ static errors compare(const meas *a, const meas *b)
     dm bb = cmp_rows_gel(a, a->b, b, b->b, 0);
     e.b_abs = bb.d;
     e.b_rel = rel(bb);
-    e.p_rel = rel(cmp_rows_gel(a, a->p, b, b->p, 0));
-    e.p1_rel = rel(cmp_rows_gel(a, a->p, b, b->p, a->p_off));
+    e.m_b = bb.m;
+    dm pp = cmp_rows_gel(a, a->p, b, b->p, 0), pp1 = cmp_rows_gel(a, a->p, b, b->p, a->p_off);
+    e.p_rel = rel(pp);
+    e.p1_rel = rel(pp1);
+    e.m_p = pp.m, e.m_p1 = pp1.m;
     dm pa = { 0, 0 }, pa1 = { 0, 0 };
     for (int k = 0; k < a->rows && k < b->rows; k++) {
         double d = fabs(a->pavg[k] - b->pavg[k]);
@@ -330,14 +336,17 @@ static errors compare(const meas *a, const meas *b)
     }
     e.pavg_rel = rel(pa);
     e.pavg1_rel = rel(pa1);
-    e.qz_rel = e.flow ? rel(cmp_rows_x(a, a->qz, b, b->qz)) : NAN;
+    e.m_pavg = pa.m, e.m_pavg1 = pa1.m;
+    dm qz = cmp_rows_x(a, a->qz, b, b->qz);
+    e.qz_rel = e.flow ? rel(qz) : NAN;
+    e.m_qz = e.flow ? qz.m : NAN;
     e.dt_rev = e.flow ? dt_of(a->d.t_flow_reversal, b->d.t_flow_reversal) : NAN;
     e.dt_break = e.flow ? dt_of(a->d.t_leave_centre, b->d.t_leave_centre) : NAN;
     e.t_rev = b->dim == 2 ? b->d.t_flow_reversal : NAN;
     e.t_break = b->dim == 2 ? b->d.t_leave_centre : NAN;
     for (int i = 0; i < N_SHOWN; i++)
-        e.v_shown[i] = NAN;
-    e.v_max = e.q_max = e.t_v_max = NAN;
+        e.v_shown[i] = e.m_v_shown[i] = NAN;
+    e.v_max = e.q_max = e.t_v_max = e.m_v = e.m_q = NAN;
     dm ux = { 0, 0 }, uz = { 0, 0 }, vel = { 0, 0 }, p = { 0, 0 }, sp[GEL_SPECIES_MAX] = { { 0, 0 } };
     e.n_sp = a->shape.chem->n;
     for (int k = 0; k < e.n_sp; k++)
@@ -349,14 +358,17 @@ static errors compare(const meas *a, const meas *b)
             continue;
         const gel_fields *fb = &b->frame[j];
         if (e.flow) {
-            double v = rel(cmp_fields(fa, fa->vx, fa->vz, fb, fb->vx, fb->vz, Z_SUP, 0));
-            double q = rel(cmp_fields(fa, fa->vx, fa->vz, fb, fb->vx, fb->vz, Z_GEL, 0));
+            dm vs = cmp_fields(fa, fa->vx, fa->vz, fb, fb->vx, fb->vz, Z_SUP, 0);
+            dm qs = cmp_fields(fa, fa->vx, fa->vz, fb, fb->vx, fb->vz, Z_GEL, 0);
+            double v = rel(vs), q = rel(qs);
             if (isnan(e.v_max) || v > e.v_max)
                 e.v_max = v, e.t_v_max = fa->t;
             e.q_max = isnan(e.q_max) ? q : fmax(e.q_max, q);
+            e.m_v = isnan(e.m_v) ? vs.m : fmax(e.m_v, vs.m);
+            e.m_q = isnan(e.m_q) ? qs.m : fmax(e.m_q, qs.m);
             for (int s = 0; s < N_SHOWN; s++)
                 if (fabs(fa->t - SHOWN_TIMES[s]) < 1e-9)
-                    e.v_shown[s] = v;
+                    e.v_shown[s] = v, e.m_v_shown[s] = vs.m;
             dm_max(&ux, cmp_fields(fa, fa->ux, NULL, fb, fb->ux, NULL, Z_FACES, 0));
             dm_max(&vel, cmp_fields(fa, fa->vx, fa->vz, fb, fb->vx, fb->vz, Z_GEL, 0));
             dm_max(&vel, cmp_fields(fa, fa->vx, fa->vz, fb, fb->vx, fb->vz, Z_SUP, 0));
@@ -374,8 +386,9 @@ static errors compare(const meas *a, const meas *b)
     e.vtk_vel = e.flow ? rel(vel) : NAN;
     e.vtk_uz = rel(uz);
     e.vtk_p = rel(p);
+    e.m_ux = e.flow ? ux.m : NAN, e.m_vel = e.flow ? vel.m : NAN, e.m_uz = uz.m, e.m_pf = p.m;
     for (int k = 0; k < e.n_sp; k++)
-        e.vtk_sp[k] = rel(sp[k]);
+        e.vtk_sp[k] = rel(sp[k]), e.m_sp[k] = sp[k].m;
     return e;
 }
 
@@ -519,7 +532,10 @@ static void velocity_table(const char *name, const variant *v, int n, const erro
     printf(" V, every frame | at t | q, every frame |\n|---|");
     for (int s = 0; s < N_SHOWN + 3; s++)
         printf("---|");
-    printf("\n");
+    printf("\n| %s: its largest \\|V\\| |", v[0].name);
+    for (int s = 0; s < N_SHOWN; s++)
+        printf(" %s |", num(b[s], e[0].m_v_shown[s]));
+    printf(" %s | – | %s |\n", num(b[8], e[0].m_v), num(b[10], e[0].m_q));
     for (int i = 1; i < n; i++) {
         const errors *x = &e[i];
         printf("| %s |", v[i].name);
@@ -540,8 +556,10 @@ static void print_tables(const char *name, const variant *v, int n, const errors
     printf("| term | compared with | h | b | b rel | p_avg rel | p_avg' rel | p rel | p' rel | q_z rel "
            "| t reversal | its \\|dt\\| | t break-up | its \\|dt\\| |\n"
            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-    printf("| %s | – | – | – | – | – | – | – | – | – | %s | – | %s | – |\n", v[0].name,
-           time3(b[10], e[0].t_rev), time3(b[11], e[0].t_break));
+    printf("| %s: its largest \\|value\\| | – | – | %s | – | %s | %s | %s | %s | %s | %s | – | %s | – |\n",
+           v[0].name, num(b[0], e[0].m_b), num(b[1], e[0].m_pavg), num(b[2], e[0].m_pavg1),
+           num(b[3], e[0].m_p), num(b[4], e[0].m_p1), num(b[5], e[0].m_qz), time3(b[10], e[0].t_rev),
+           time3(b[11], e[0].t_break));
     for (int i = 1; i < n; i++) {
         const errors *x = &e[i];
         printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", v[i].name,
@@ -562,7 +580,11 @@ static void print_tables(const char *name, const variant *v, int n, const errors
     printf(" p |\n|---|---|---|---|");
     for (int k = 0; k <= e[n > 1].n_sp; k++)
         printf("---|");
-    printf("\n");
+    printf("\n| %s: its largest \\|value\\| | %s | %s | %s |", v[0].name, num(b[0], e[0].m_ux),
+           num(b[1], e[0].m_uz), num(b[2], e[0].m_vel));
+    for (int k = 0; k < e[0].n_sp; k++)
+        printf(" %s |", num(b[3 + k], e[0].m_sp[k]));
+    printf(" %s |\n", num(b[12], e[0].m_pf));
     for (int i = 1; i < n; i++) {
         const errors *x = &e[i];
         printf("| %s | %s | %s | %s |", v[i].name, num(b[0], x->vtk_ux), num(b[1], x->vtk_uz),
