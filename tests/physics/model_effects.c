@@ -54,6 +54,8 @@ typedef struct {
     double p_off;                   /* K phi_p^2 / 2: p' = p + p_off */
 } meas;
 
+/* A timing run: h is read at every row as before the measuring runs existed (so the timed
+ * loop is unchanged); the errors come from the measuring run. */
 typedef struct {
     int nx, rows;  /* nx = 1: a 1D column */
     double *h;     /* rows x nx */
