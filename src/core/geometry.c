@@ -24,6 +24,12 @@ static void column_free(void **disc)
 static gel_driver *column_driver(void *disc) { return gel1d_driver(disc); }
 static const gel_config *column_config(const void *disc) { return gel1d_config(disc); }
 static void column_outputs(const void *disc, gel_outputs *o) { gel1d_outputs_get(disc, o); }
+static void column_heights(const void *disc, double *h)
+{
+    gel_outputs o;
+    gel1d_outputs_get(disc, &o);
+    h[0] = o.h;
+}
 static void column_probe(void *disc, double t, gel_probe *p) { gel1d_probe(disc, t, p); }
 
 /* The column's profiles as a snapshot one point wide; u(0) = 0 is not stored by gel1d. */
@@ -55,6 +61,7 @@ static gel_status column_reconfigure(void *disc, const gel_config *cfg, gel_erro
 const gel_geometry gel_geometry_column = {
     .name = "column", .dimension = 1, .create = column_create, .free = column_free,
     .driver = column_driver, .config = column_config, .outputs = column_outputs,
+    .heights = column_heights,
     .fields = column_fields, .probe = column_probe, .explicit_limits = column_limits,
     .reconfigure = column_reconfigure,
 };
@@ -80,6 +87,7 @@ static void film_free(void **disc)
 static gel_driver *film_driver(void *disc) { return gel2d_driver(disc); }
 static const gel_config *film_config(const void *disc) { return gel2d_config(disc); }
 static void film_outputs(const void *disc, gel_outputs *o) { gel2d_outputs_get(disc, o); }
+static void film_heights(const void *disc, double *h) { gel2d_height_profile(disc, h); }
 static void film_probe(void *disc, double t, gel_probe *p) { gel2d_probe(disc, t, p); }
 
 static gel_status film_fields(const void *disc, gel_fields *f, gel_error *err)
@@ -100,6 +108,7 @@ static gel_status film_reconfigure(void *disc, const gel_config *cfg, gel_error 
 const gel_geometry gel_geometry_film = {
     .name = "film", .dimension = 2, .create = film_create, .free = film_free,
     .driver = film_driver, .config = film_config, .outputs = film_outputs,
+    .heights = film_heights,
     .fields = film_fields, .probe = film_probe, .explicit_limits = film_limits,
     .reconfigure = film_reconfigure,
 };

@@ -24,6 +24,8 @@ typedef struct {
     gel_driver *(*driver)(void *disc);  /* its run: time, state, stop flag, hook, snapshots */
     const gel_config *(*config)(const void *disc);
     void (*outputs)(const void *disc, gel_outputs *o);  /* at the driver's output time */
+    /* The surface height 1 + u_z(x, 1) at each of the nx points (the column: its one). */
+    void (*heights)(const void *disc, double *h);
     /* The fields at the output time into f (allocated here; free with gel_fields_free). */
     gel_status (*fields)(const void *disc, gel_fields *f, gel_error *err);
     /* The CSV's values at any t inside the last step (gel_probe.h). */

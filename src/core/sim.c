@@ -202,6 +202,8 @@ const gel_geometry *gel_sim_geometry(const gel_sim *s) { return s->geo; }
 
 int gel_sim_unknowns(const gel_sim *s) { return driver(s)->n; }
 
+void gel_sim_heights(const gel_sim *s, double *h) { s->geo->heights(s->disc, h); }
+
 void gel_sim_explicit_limits(const gel_sim *s, gel_explicit_limits *lim)
 {
     s->geo->explicit_limits(s->disc, lim);

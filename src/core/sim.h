@@ -51,6 +51,8 @@ const gel_stats *gel_sim_stats(const gel_sim *s);
 const gel_config *gel_sim_config(const gel_sim *s);
 int gel_sim_dimension(const gel_sim *s);
 const gel_geometry *gel_sim_geometry(const gel_sim *s);
+/* The surface height at each x point (the column: one value; the film: grid.nx). */
+void gel_sim_heights(const gel_sim *s, double *h);
 /* The size of the state vector the integrator advances. */
 int gel_sim_unknowns(const gel_sim *s);
 

@@ -29,8 +29,6 @@
 
 #include "bench_util.h"
 #include "derived.h"
-#include "gel1d.h"
-#include "gel2d.h"
 #include "grid1d.h"
 #include "preset.h"
 #include "sim.h"
@@ -89,28 +87,19 @@ static record run(const gel_config *cfg, double t_end)
     r.rows = (int)llround(t_end / cfg->run.output_dt);
     r.h = malloc(sizeof(double) * (size_t)r.rows * (size_t)r.nx);
     gel_error err;
-    gel1d *col = NULL;
-    gel2d *film = NULL;
+    gel_sim *s = NULL;
     double w0 = bench_seconds(), c0 = cpu_seconds();
-    if (!r.h || (cfg->dimension == 2 ? gel2d_create(cfg, &film, &err) : gel1d_create(cfg, &col, &err)))
+    if (!r.h || gel_sim_create(cfg, &s, &err))
         die("create", &err);
     for (int k = 0; k < r.rows; k++) {
-        double t = (k + 1) * cfg->run.output_dt;
-        gel_outputs o;
-        if (film ? gel2d_advance(film, t, &err) : gel1d_advance(col, t, &err))
+        if (gel_sim_advance(s, (k + 1) * cfg->run.output_dt, &err))
             die("advance", &err);
-        if (film) {
-            gel2d_height_profile(film, r.h + (size_t)k * r.nx);
-        } else {
-            gel1d_outputs_get(col, &o);
-            r.h[k] = o.h;
-        }
+        gel_sim_heights(s, r.h + (size_t)k * r.nx);
     }
     r.cpu = cpu_seconds() - c0;
     r.wall = bench_seconds() - w0;
-    r.steps = film ? gel2d_stats(film)->steps : gel1d_stats(col)->steps;
-    gel2d_free(&film);
-    gel1d_free(&col);
+    r.steps = gel_sim_stats(s)->steps;
+    gel_sim_free(&s);
     return r;
 }
 
