@@ -161,13 +161,15 @@ static void rhs_displacement(const gel1d *s, const double *y, double *f)
     f[iu(s, s->ng)] += flux_S_top(s, y) / s->col.W[s->ng - 1];
 }
 
-static void rhs(void *ctx, const double *y, double *f)
+static gel_status rhs(void *ctx, const double *y, double *f, gel_error *err)
 {
+    (void)err;
     const gel1d *s = ctx;
     memset(f, 0, sizeof(double) * (size_t)s->n);
     rhs_diffusion(s, y, f);
     rhs_reactions(s, y, f);
     rhs_displacement(s, y, f);
+    return GEL_OK;
 }
 
 /* ---- Jacobian, same term order as the right-hand side */
@@ -236,12 +238,14 @@ static void assemble(const gel1d *s, const double *y, sp_sink *sk, int *k_react)
     jac_displacement(s, sk);
 }
 
-static void jac(void *ctx, const double *y, double *contrib)
+static gel_status jac(void *ctx, const double *y, double *contrib, gel_error *err)
 {
+    (void)err;
     const gel1d *s = ctx;
     memcpy(contrib, s->jac_fixed, sizeof(double) * (size_t)s->pattern.n_emit);
     sp_sink sk = { .vals = contrib, .k = s->k_react };
     jac_reactions(s, y, &sk);
+    return GEL_OK;
 }
 
 /* The linear terms' contributions, again whenever the parameters change (resolve). */
@@ -298,24 +302,27 @@ static void initial_state(const gel1d *s, double *y)
 
 /* Transport: diffusion and the displacement; reactions: the gel cells' species rows (where
  * M = I, as ode_problem asks). */
-static void rhs_part(void *ctx, ode_part part, const double *y, double *f)
+static gel_status rhs_part(void *ctx, ode_part part, const double *y, double *f, gel_error *err)
 {
+    (void)err;
     const gel1d *s = ctx;
     memset(f, 0, sizeof(double) * (size_t)s->n);
     if (part == ODE_PART_REACTION) {
         rhs_reactions(s, y, f);
-        return;
+        return GEL_OK;
     }
     rhs_diffusion(s, y, f);
     rhs_displacement(s, y, f);
+    return GEL_OK;
 }
 
 /* The transport Jacobian on the full pattern: the reaction entries are zeros. */
-static void jac_transport(void *ctx, const double *y, double *contrib)
+static gel_status jac_transport(void *ctx, const double *y, double *contrib, gel_error *err)
 {
-    (void)y; /* transport is linear */
+    (void)y, (void)err; /* transport is linear */
     const gel1d *s = ctx;
     memcpy(contrib, s->jac_fixed, sizeof(double) * (size_t)s->pattern.n_emit);
+    return GEL_OK;
 }
 
 /* Sub-steps of the point-wise reactions at a thousandth of the run's tolerances: their error
@@ -822,7 +829,7 @@ void gel1d_state_get(const gel1d *s, double *y)
     else
         ode_interpolate(s->integ, s->t_out, y);
 }
-void gel1d_rhs(const gel1d *s, const double *y, double *f) { rhs((void *)s, y, f); }
+void gel1d_rhs(const gel1d *s, const double *y, double *f) { rhs((void *)s, y, f, NULL); }
 
 void gel1d_explicit_limits(const gel1d *s, gel_explicit_limits *lim)
 {
@@ -850,7 +857,7 @@ int gel1d_jacobian_values(const gel1d *s, const double *y, double *vals)
     double *contrib = malloc(sizeof(double) * (size_t)p->n_emit);
     if (!contrib)
         return -1;
-    jac((void *)s, y, contrib);
+    jac((void *)s, y, contrib, NULL);
     memset(vals, 0, sizeof(double) * (size_t)p->nnz);
     for (int k = 0; k < p->n_emit; k++)
         vals[p->slot[k]] += contrib[k];
@@ -864,9 +871,9 @@ static double column_mismatch(const gel1d *s, const double *Ax, const double *ro
     const sp_pattern *p = &s->pattern;
     double y0 = y[j], h = 1e-6 * fmax(fabs(y0), 1e-3);
     y[j] = y0 + h;
-    rhs((void *)s, y, fp);
+    rhs((void *)s, y, fp, NULL);
     y[j] = y0 - h;
-    rhs((void *)s, y, fm);
+    rhs((void *)s, y, fm, NULL);
     y[j] = y0;
     for (int i = 0; i < s->n; i++)
         fp[i] = (fp[i] - fm[i]) / (2 * h);
@@ -889,7 +896,7 @@ double gel1d_jacobian_check(const gel1d *s)
     double worst = -1;
     if (Ax && contrib && rowmax && y && fp && fm) {
         gel1d_state_get(s, y);
-        jac((void *)s, y, contrib);
+        jac((void *)s, y, contrib, NULL);
         for (int k = 0; k < p->n_emit; k++)
             Ax[p->slot[k]] += contrib[k];
         for (int j = 0; j < s->n; j++)

@@ -211,20 +211,25 @@ static void apply_lists(const gel2d *s, int n, const int *rows, const int *cols,
     }
 }
 
-static void rhs(void *ctx, const double *y, double *f)
+/* The film's laws are defined for every state: its callbacks cannot fail. */
+static gel_status rhs(void *ctx, const double *y, double *f, gel_error *err)
 {
+    (void)err;
     gel2d *s = ctx;
     memset(f, 0, sizeof(double) * (size_t)s->n);
     apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, y, f);
     reactions(s, y, f);
     gel2d_advection(s, y, f);
+    return GEL_OK;
 }
 
-static void mass(void *ctx, const double *x, double *Mx)
+static gel_status mass(void *ctx, const double *x, double *Mx, gel_error *err)
 {
+    (void)err;
     const gel2d *s = ctx;
     memset(Mx, 0, sizeof(double) * (size_t)s->n);
     apply_lists(s, s->nM, s->Mr, s->Mc, s->Mv, x, Mx);
+    return GEL_OK;
 }
 
 /* ---- the Newton matrix M - gdt J: GMRES preconditioned per mode */
@@ -424,16 +429,18 @@ static gel_status solve(void *ctx, const double *Y, double gdt, double *b, gel_s
 
 /* Transport: the linear operators (diffusion, mechanics) and advection; reactions: the
  * physical-space rates, which touch only species rows (where M is the identity). */
-static void rhs_part(void *ctx, ode_part part, const double *y, double *f)
+static gel_status rhs_part(void *ctx, ode_part part, const double *y, double *f, gel_error *err)
 {
+    (void)err;
     gel2d *s = ctx;
     memset(f, 0, sizeof(double) * (size_t)s->n);
     if (part == ODE_PART_REACTION) {
         reactions(s, y, f);
-        return;
+        return GEL_OK;
     }
     apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, y, f);
     gel2d_advection(s, y, f);
+    return GEL_OK;
 }
 
 /* M - gdt J_transport: the same GMRES and per-mode factors without the reaction block. */
@@ -1102,7 +1109,7 @@ static double newton_product_mismatch(gel2d *s, const double *v)
         s->gdt_solve = 0.01;
         newton_matrix_apply(s, v, a);
         jacobian_apply(s, v, 0, Jv);
-        mass(s, v, b);
+        mass(s, v, b, NULL);
         for (size_t i = 0; i < n; i++)
             b[i] -= s->gdt_solve * Jv[i];
         worst = kind_mismatch(s, a, b);
@@ -1123,10 +1130,10 @@ double gel2d_jacobian_check(gel2d *s)
         jacobian_apply(s, v, 1, Jv);
         for (size_t i = 0; i < n; i++)
             y[i] = s->y_out[i] + v[i];
-        rhs(s, y, fp);
+        rhs(s, y, fp, NULL);
         for (size_t i = 0; i < n; i++)
             y[i] = s->y_out[i] - v[i];
-        rhs(s, y, fm);
+        rhs(s, y, fm, NULL);
         for (size_t i = 0; i < n; i++)
             fp[i] = 0.5 * (fp[i] - fm[i]);
         double newton = newton_product_mismatch(s, v);

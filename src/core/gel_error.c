@@ -19,6 +19,7 @@ gel_status gel_fail(gel_error *err, gel_status code, double t, const char *fmt, 
 const char *gel_status_name(gel_status code)
 {
     switch (code) {
+    case GEL_RETRY: return "retry with a smaller step";
     case GEL_OK: return "ok";
     case GEL_EINVAL: return "invalid argument";
     case GEL_ENOMEM: return "out of memory";
@@ -30,6 +31,7 @@ const char *gel_status_name(gel_status code)
     case GEL_EHEIGHT: return "gel height not positive";
     case GEL_EOSCILLATION: return "growing oscillation";
     case GEL_EINTR: return "stopped between steps on request";
+    case GEL_EDOMAIN: return "state outside the model's domain";
     }
     return "unknown error";
 }

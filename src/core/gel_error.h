@@ -6,6 +6,9 @@
 #define GEL_ERROR_H
 
 typedef enum {
+    /* Only the model's callbacks (ode_problem) return it, as SUNDIALS' > 0: the state is
+     * outside the model's domain (a stretch <= 0, say), a smaller step may avoid it. */
+    GEL_RETRY = 1,
     GEL_OK = 0,
     GEL_EINVAL = -1,   /* a parameter or argument is out of range */
     GEL_ENOMEM = -2,   /* allocation failed */
@@ -18,8 +21,9 @@ typedef enum {
     GEL_ENEGATIVE = -7,    /* a volume fraction below zero beyond round-off */
     GEL_EHEIGHT = -8,      /* the gel height is not positive */
     GEL_EOSCILLATION = -9, /* the height oscillates from step to step with growing amplitude */
-    GEL_EINTR = -10        /* the driver's stop flag was set: stopped between two steps, with
+    GEL_EINTR = -10,       /* the driver's stop flag was set: stopped between two steps, with
                               the output time moved to where the integrator stands */
+    GEL_EDOMAIN = -11      /* a state outside the model's domain that no smaller step avoids */
 } gel_status;
 
 typedef struct {

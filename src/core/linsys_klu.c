@@ -5,7 +5,8 @@
 #include <string.h>
 
 gel_status linsys_klu_init(linsys_klu *ls, const sp_pattern *pattern, void *ctx,
-                           void (*jac)(void *, const double *, double *), gel_error *err)
+                           gel_status (*jac)(void *, const double *, double *, gel_error *),
+                           gel_error *err)
 {
     memset(ls, 0, sizeof *ls);
     ls->pattern = pattern;
@@ -35,7 +36,11 @@ static gel_status setup(void *ctx, const double *y, int new_jac, double gdt, gel
     linsys_klu *ls = ctx;
     const sp_pattern *p = ls->pattern;
     if (new_jac) {
-        ls->jac(ls->ctx, y, ls->contrib);
+        gel_status r = ls->jac(ls->ctx, y, ls->contrib, err);
+        if (r > 0 && err) /* J at the step's start or a fixed step's iterate: no retry */
+            err->code = GEL_EDOMAIN;
+        if (r != GEL_OK)
+            return r > 0 ? GEL_EDOMAIN : r;
         st->jac_evals++;
     }
     double *Ax = ls->lin.Ax;

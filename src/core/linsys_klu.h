@@ -9,14 +9,16 @@
 typedef struct {
     const sp_pattern *pattern;
     void *ctx;
-    /* Writes the Jacobian's contributions, in the order the pattern was built from. */
-    void (*jac)(void *ctx, const double *y, double *contrib);
+    /* Writes the Jacobian's contributions, in the order the pattern was built from; a
+     * failure (a state outside the model's domain) in err. */
+    gel_status (*jac)(void *ctx, const double *y, double *contrib, gel_error *err);
     double *contrib;   /* contributions at the last evaluation */
     sp_solver lin;
 } linsys_klu;
 
 gel_status linsys_klu_init(linsys_klu *ls, const sp_pattern *pattern, void *ctx,
-                           void (*jac)(void *, const double *, double *), gel_error *err);
+                           gel_status (*jac)(void *, const double *, double *, gel_error *),
+                           gel_error *err);
 void linsys_klu_free(linsys_klu *ls);
 /* The ode_linsys view of it, for ode_problem.lin. */
 ode_linsys linsys_klu_view(linsys_klu *ls);

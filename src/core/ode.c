@@ -1,6 +1,7 @@
 #include "ode_internal.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -88,13 +89,24 @@ void ode_free(ode_integrator **pit)
     *pit = NULL;
 }
 
-void ode_eval(ode_integrator *it, int part, const double *y, double *f)
+gel_status ode_eval(ode_integrator *it, int part, const double *y, double *f)
 {
-    if (part == ODE_PART_ALL)
-        it->prob.rhs(it->prob.ctx, y, f);
-    else
-        it->prob.rhs_part(it->prob.ctx, (ode_part)part, y, f);
     it->stats->rhs_evals++;
+    if (part == ODE_PART_ALL)
+        return it->prob.rhs(it->prob.ctx, y, f, &it->cb_err);
+    return it->prob.rhs_part(it->prob.ctx, (ode_part)part, y, f, &it->cb_err);
+}
+
+gel_status ode_callback_error(const ode_integrator *it, gel_status st, gel_status retry_code,
+                              gel_error *err)
+{
+    gel_status code = st == GEL_RETRY ? retry_code : st;
+    if (st != GEL_RETRY)
+        return gel_fail(err, code, it->t, "%s", it->cb_err.msg);
+    if (code == GEL_ESTEP)
+        return gel_fail(err, code, it->t, "%s: the model asks for a smaller step than "
+                        "solver.fixed_dt = %.3g", it->cb_err.msg, it->opts.fixed_dt);
+    return gel_fail(err, code, it->t, "%s, at a state already accepted", it->cb_err.msg);
 }
 
 /* Weighted RMS norm over one block of components, weights from the larger of two states.
@@ -152,8 +164,8 @@ void ode_restart(ode_integrator *it, const double *y, double t)
     it->have_jac = 0;
     it->gdt_factored = 0;
     it->eta = 1.0;
-    ode_eval(it, ODE_PART_ALL, it->y, it->k[0]);
-    it->fsal = 1;
+    /* A failure leaves fsal unset: the next step evaluates again and reports it. */
+    it->fsal = ode_eval(it, ODE_PART_ALL, it->y, it->k[0]) == GEL_OK;
     it->dt = initial_step(it);
     memcpy(it->f_old, it->k[0], sizeof(double) * (size_t)it->prob.n);
 }
@@ -168,21 +180,23 @@ void ode_set_opts(ode_integrator *it, const ode_opts *o)
 }
 
 /* M x into out (a copy when M = I). */
-static void apply_mass(const ode_integrator *it, const double *x, double *out)
+static gel_status apply_mass(ode_integrator *it, const double *x, double *out)
 {
     if (it->prob.mass)
-        it->prob.mass(it->prob.ctx, x, out);
-    else
-        memcpy(out, x, sizeof(double) * (size_t)it->prob.n);
+        return it->prob.mass(it->prob.ctx, x, out, &it->cb_err);
+    memcpy(out, x, sizeof(double) * (size_t)it->prob.n);
+    return GEL_OK;
 }
 
 /* The Newton correction's right-hand side -(M (Y - z) - gdt f(Y) - ex), f(Y) in resid. */
-static void newton_residual(ode_integrator *it, const ode_newton_sys *ns, double gdt)
+static gel_status newton_residual(ode_integrator *it, const ode_newton_sys *ns, double gdt)
 {
     int n = it->prob.n;
     for (int i = 0; i < n; i++)
         it->delta[i] = it->Y[i] - it->z[i];
-    apply_mass(it, it->delta, it->mz);
+    gel_status st = apply_mass(it, it->delta, it->mz);
+    if (st != GEL_OK)
+        return st;
     if (ns->ex) {
         for (int i = 0; i < n; i++)
             it->delta[i] = -(it->mz[i] - gdt * it->resid[i] - ns->ex[i]);
@@ -190,6 +204,18 @@ static void newton_residual(ode_integrator *it, const ode_newton_sys *ns, double
         for (int i = 0; i < n; i++)
             it->delta[i] = -(it->mz[i] - gdt * it->resid[i]);
     }
+    return GEL_OK;
+}
+
+/* f(Y) and the Newton correction's right-hand side; a callback's fatal failure goes to err
+ * with the time, GEL_RETRY stays for the caller. */
+static gel_status newton_rhs(ode_integrator *it, const ode_newton_sys *ns, double gdt,
+                             gel_error *err)
+{
+    gel_status st = ode_eval(it, ns->part, it->Y, it->resid);
+    if (st == GEL_OK)
+        st = newton_residual(it, ns, gdt);
+    return st < 0 ? ode_callback_error(it, st, st, err) : st;
 }
 
 /* Newton for M (Y - z) - gdt f(Y) - ex = 0, starting from it->Y: simplified (the matrix as
@@ -205,8 +231,8 @@ int ode_newton(ode_integrator *it, const ode_newton_sys *ns, double gdt, gel_err
         if (ns->full && m > 0 &&
             (*st = ns->lin->setup(ns->lin->ctx, it->Y, 1, gdt, it->stats, err)) != GEL_OK)
             return 0;
-        ode_eval(it, ns->part, it->Y, it->resid);
-        newton_residual(it, ns, gdt);
+        if ((*st = newton_rhs(it, ns, gdt, err)) != GEL_OK)
+            return 0;
         *st = ns->lin->solve(ns->lin->ctx, it->Y, gdt, it->delta, it->stats, err);
         if (*st != GEL_OK)
             return 0;
@@ -259,27 +285,61 @@ static gel_status fixed_step(ode_integrator *it, double t_stop, gel_error *err)
     if (!(it->opts.fixed_dt > 0))
         return gel_fail(err, GEL_EINVAL, it->t, "solver.method = %s needs solver.fixed_dt > 0",
                         ode_method_name(it->opts.method));
-    if (!it->fsal) {
-        ode_eval(it, ODE_PART_ALL, it->y, it->k[0]);
-        it->fsal = 1;
-    }
+    gel_status st = ode_start_derivative(it, err);
+    if (st != GEL_OK)
+        return st;
     double dt = fmin(ode_clamp_step(it, it->dt), t_stop - it->t);
     it->max_iters = 0;
     int split = it->opts.method == ODE_IMEX || it->opts.method == ODE_STRANG;
-    gel_status st = split ? ode_split_step(it, dt, err) : ode_multistep_step(it, dt, err);
+    st = split ? ode_split_step(it, dt, err) : ode_multistep_step(it, dt, err);
     if (st != GEL_OK)
         return st;
     ode_accept(it, dt);
     return GEL_OK;
 }
 
+gel_status ode_start_derivative(ode_integrator *it, gel_error *err)
+{
+    if (it->fsal)
+        return GEL_OK;
+    gel_status st = ode_eval(it, ODE_PART_ALL, it->y, it->k[0]);
+    if (st != GEL_OK)
+        return ode_callback_error(it, st, GEL_EDOMAIN, err);
+    it->fsal = 1;
+    return GEL_OK;
+}
+
+/* The check asked for a smaller step: back to the start of the last one, which becomes a
+ * step of length zero (no dense output, no history for BDF2 or the predictor). */
+static gel_status take_back(ode_integrator *it, gel_error *err)
+{
+    double dt = it->t - it->t_old;
+    snprintf(it->cb_err.msg, sizeof it->cb_err.msg, "%s", err ? err->msg : "the model's check");
+    if (it->opts.fixed_dt > 0 || 0.25 * dt < it->opts.dt_min)
+        return gel_fail(err, GEL_ESTEP, it->t_old, "%s: the model asks for a step below %.3g",
+                        it->cb_err.msg, it->opts.fixed_dt > 0 ? dt : it->opts.dt_min);
+    int n = it->prob.n;
+    it->t = it->t_old;
+    memcpy(it->y, it->y_old, sizeof(double) * (size_t)n);
+    memcpy(it->k[0], it->f_old, sizeof(double) * (size_t)n);
+    it->stats->steps--;
+    it->stats->newton_fails++;
+    it->dt = 0.25 * dt;
+    return GEL_OK;
+}
+
 gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err)
 {
-    gel_status st = it->opts.method == ODE_ESDIRK32 ? ode_esdirk_step(it, t_stop, err)
-                                                    : fixed_step(it, t_stop, err);
-    if (st == GEL_OK && it->prob.check)
-        st = it->prob.check(it->prob.ctx, it->t, it->y, err);
-    return st;
+    for (;;) {
+        gel_status st = it->opts.method == ODE_ESDIRK32 ? ode_esdirk_step(it, t_stop, err)
+                                                        : fixed_step(it, t_stop, err);
+        if (st == GEL_OK && it->prob.check)
+            st = it->prob.check(it->prob.ctx, it->t, it->y, err);
+        if (st != GEL_RETRY)
+            return st;
+        if ((st = take_back(it, err)) != GEL_OK)
+            return st;
+    }
 }
 
 /* ---- getters */

@@ -52,12 +52,19 @@ typedef struct {
 /* The two parts of f for the split methods: f = f_transport + f_reaction. */
 typedef enum { ODE_PART_TRANSPORT, ODE_PART_REACTION } ode_part;
 
+/* The model's callbacks (rhs, mass, rhs_part, check) return a status, as SUNDIALS' do: GEL_OK;
+ * GEL_RETRY (> 0) when the state lies outside the model's domain (a stretch <= 0, say) but a
+ * smaller step may avoid it: the step is rejected and retried at a quarter of its size
+ * (counted in stats.newton_fails, as CVODE counts it); a fixed step, a step shrunk below
+ * solver.dt_min, or a state the integrator already holds stops the run with the reason;
+ * < 0: the run stops with that status. A failing callback puts its reason in err (gel_fail);
+ * the integrator reports it with the time. */
 typedef struct {
     int n;
     void *ctx;
-    void (*rhs)(void *ctx, const double *y, double *f);
+    gel_status (*rhs)(void *ctx, const double *y, double *f, gel_error *err);
     /* Mx for the mass matrix; NULL: M = I. */
-    void (*mass)(void *ctx, const double *x, double *Mx);
+    gel_status (*mass)(void *ctx, const double *x, double *Mx, gel_error *err);
     /* Per component: 1 if it enters the error and convergence norms, 0 for algebraic
      * components whose local error the method does not estimate; NULL: all enter. */
     const unsigned char *norm_mask;
@@ -73,7 +80,8 @@ typedef struct {
                            double rtol, double atol);
     /* Optional, for solver.method = imex and strang. One part of f; the reaction part must
      * only touch differential rows (rows where M is the identity). */
-    void (*rhs_part)(void *ctx, ode_part part, const double *y, double *f);
+    gel_status (*rhs_part)(void *ctx, ode_part part, const double *y, double *f,
+                           gel_error *err);
     /* M - gdt J_transport (imex, strang). */
     ode_linsys lin_transport;
     /* Strang only: advances y by dt under the reactions alone (point-wise, e.g. with
@@ -82,7 +90,8 @@ typedef struct {
     /* Optional: called with the state after every accepted step. The model reports a state
      * it cannot continue from (non-finite, negative volume fractions, no gel left: a method
      * beyond its stability limit) as a failure naming t and the cause; ode_step returns it
-     * (the step stays taken). */
+     * (the step stays taken). GEL_RETRY takes the step back (its dense output too) and
+     * retries it smaller, calling check again on the new one. */
     gel_status (*check)(void *ctx, double t, const double *y, gel_error *err);
     /* Optional tuning of the adaptive method's Newton (0: the defaults 0.1 and 2): the
      * iteration stops when its estimated error is this fraction of the tolerance, and a

@@ -133,10 +133,13 @@ static double error_norm(ode_integrator *it, double dt)
 }
 
 /* Why the last attempt failed, for the message when the step size collapses. */
-typedef enum { FAIL_NONE, FAIL_ERROR_TEST, FAIL_NEWTON, FAIL_NAN } fail_reason;
+typedef enum { FAIL_NONE, FAIL_ERROR_TEST, FAIL_NEWTON, FAIL_NAN, FAIL_RETRY } fail_reason;
 
 static gel_status collapsed(const ode_integrator *it, double dt, fail_reason why, gel_error *err)
 {
+    if (why == FAIL_RETRY)
+        return gel_fail(err, GEL_ESTEP, it->t, "%s: the model asks for a step below %.3g "
+                        "(floor %.3g)", it->cb_err.msg, dt, it->opts.dt_min);
     if (why == FAIL_NAN)
         return gel_fail(err, GEL_ENAN, it->t, "non-finite values in the state (step %.3g)", dt);
     if (why == FAIL_NEWTON)
@@ -151,10 +154,8 @@ gel_status ode_esdirk_step(ode_integrator *it, double t_stop, gel_error *err)
     gel_status st = GEL_OK;
     int fresh_jac = 0;
     fail_reason why = FAIL_NONE;
-    if (!it->fsal) {
-        ode_eval(it, ODE_PART_ALL, it->y, it->k[0]);
-        it->fsal = 1;
-    }
+    if ((st = ode_start_derivative(it, err)) != GEL_OK)
+        return st;
     for (;;) {
         double dt = ode_clamp_step(it, it->dt), left = t_stop - it->t;
         int clipped = dt >= left;
@@ -166,9 +167,16 @@ gel_status ode_esdirk_step(ode_integrator *it, double t_stop, gel_error *err)
             return st;
         it->max_iters = 0;
         if (!run_stages(it, dt, err, &st)) {
-            if (st != GEL_OK)
+            if (st < 0)
                 return st;
             it->stats->newton_fails++;
+            if (st == GEL_RETRY) { /* a fresh Jacobian would not help: straight to smaller */
+                why = FAIL_RETRY;
+                if (it->opts.fixed_dt > 0)
+                    return collapsed(it, dt, why, err);
+                it->dt = dt * 0.25;
+                continue;
+            }
             if (!fresh_jac && it->jac_age > 0) {
                 fresh_jac = 1; /* first blame the stale Jacobian, then the step size */
                 continue;

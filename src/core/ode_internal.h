@@ -21,6 +21,7 @@ struct ode_integrator {
     double gdt_factored;  /* gamma dt of the current factorization, 0: none */
     double eta;           /* Newton convergence rate memory */
     int max_iters;        /* most Newton iterations of a stage in the last attempt */
+    gel_error cb_err;     /* the reason of the model's last failing callback */
 };
 
 /* Which system a Newton iteration solves: M (Y - z) - gdt f_part(Y) - ex = 0. */
@@ -34,14 +35,22 @@ typedef struct {
     double kappa;           /* stop at this fraction of the tolerance (0: NEWTON_KAPPA) */
 } ode_newton_sys;
 
-void ode_eval(ode_integrator *it, int part, const double *y, double *f);
+/* f_part(y) (ODE_PART_ALL: f), the callback's status; its reason goes to it->cb_err. */
+gel_status ode_eval(ode_integrator *it, int part, const double *y, double *f);
+/* A callback's failure st where no smaller step can help, reported with the time: a fatal
+ * one as it is, GEL_RETRY as retry_code (GEL_ESTEP inside a fixed step, GEL_EDOMAIN at a
+ * state the integrator holds). */
+gel_status ode_callback_error(const ode_integrator *it, gel_status st, gel_status retry_code,
+                              gel_error *err);
 double ode_wrms(const ode_integrator *it, const double *v, const double *y1, const double *y2);
 /* The local error estimate's norm: the WRMS norm and the problem's output error, the larger. */
 double ode_error_norm(const ode_integrator *it, const double *e, const double *y1, const double *y2);
 /* Newton from it->Y with it->z; returns 1 on convergence (*st says why not when it is an
- * error of the linear solver). */
+ * error of the linear solver, already in err, or GEL_RETRY from the model, in it->cb_err). */
 int ode_newton(ode_integrator *it, const ode_newton_sys *ns, double gdt, gel_error *err,
                gel_status *st);
+/* Makes sure k[0] holds f(y) (after a restart whose evaluation failed, say). */
+gel_status ode_start_derivative(ode_integrator *it, gel_error *err);
 /* Takes it->Y, it->k[ESDIRK_STAGES - 1] as the state and derivative at t + dt. */
 void ode_accept(ode_integrator *it, double dt);
 double ode_clamp_step(const ode_integrator *it, double dt);

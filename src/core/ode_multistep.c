@@ -24,6 +24,8 @@ gel_status ode_implicit_solve(ode_integrator *it, const ode_newton_sys *ns, cons
     for (int i = 0; i < n; i++)
         it->Y[i] = it->z[i] + gdt * it->k[0][i];
     if (!ode_newton(it, ns, gdt, err, &st)) {
+        if (st == GEL_RETRY)
+            return ode_callback_error(it, st, GEL_ESTEP, err);
         if (st != GEL_OK)
             return st;
         it->stats->newton_fails++;
@@ -108,8 +110,9 @@ static gel_status euler_step(ode_integrator *it, double dt, gel_error *err)
         it->Y[i] = it->y[i] + dt * it->k[0][i];
         finite &= isfinite(it->Y[i]);
     }
-    if (finite)
-        ode_eval(it, ODE_PART_ALL, it->Y, it->k[ESDIRK_STAGES - 1]);
+    gel_status st = finite ? ode_eval(it, ODE_PART_ALL, it->Y, it->k[ESDIRK_STAGES - 1]) : GEL_OK;
+    if (st != GEL_OK)
+        return ode_callback_error(it, st, GEL_ESTEP, err);
     for (int i = 0; finite && i < n; i++)
         finite &= isfinite(it->k[ESDIRK_STAGES - 1][i]);
     if (!finite)

@@ -19,10 +19,14 @@ static gel_status imex_step(ode_integrator *it, double dt, gel_error *err)
 {
     int n = it->prob.n;
     double gdt, *ex = it->k[1], *r_old = it->k[2];
-    ode_eval(it, ODE_PART_REACTION, it->y, ex);
-    if (ode_bdf2_coefficients(it, dt, &gdt)) {
+    int bdf2 = ode_bdf2_coefficients(it, dt, &gdt);
+    gel_status st = ode_eval(it, ODE_PART_REACTION, it->y, ex);
+    if (st == GEL_OK && bdf2)
+        st = ode_eval(it, ODE_PART_REACTION, it->y_old, r_old);
+    if (st != GEL_OK) /* at accepted states: no smaller step helps */
+        return ode_callback_error(it, st, GEL_EDOMAIN, err);
+    if (bdf2) {
         double w = dt / (it->t - it->t_old);
-        ode_eval(it, ODE_PART_REACTION, it->y_old, r_old);
         for (int i = 0; i < n; i++)
             ex[i] = gdt * ((1 + w) * ex[i] - w * r_old[i]);
     } else {
@@ -50,7 +54,8 @@ static gel_status strang_step(ode_integrator *it, double dt, gel_error *err)
         return st;
     /* The derivative at the end for the dense output: transport's plus the reactions' (exact
      * where M = I on the reacting rows, as ode_problem asks). */
-    ode_eval(it, ODE_PART_REACTION, it->Y, it->resid);
+    if ((st = ode_eval(it, ODE_PART_REACTION, it->Y, it->resid)) != GEL_OK)
+        return ode_callback_error(it, st, GEL_ESTEP, err);
     for (int i = 0; i < n; i++)
         k[i] += it->resid[i];
     return GEL_OK;

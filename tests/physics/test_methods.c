@@ -61,14 +61,27 @@ static void eval(const rd *p, int part, const double *y, double *f)
     }
 }
 
-static void rhs(void *ctx, const double *y, double *f) { eval(ctx, -1, y, f); }
-static void rhs_part(void *ctx, ode_part part, const double *y, double *f) { eval(ctx, (int)part, y, f); }
-
-static void mass(void *ctx, const double *x, double *Mx)
+static gel_status rhs(void *ctx, const double *y, double *f, gel_error *err)
 {
+    (void)err;
+    eval(ctx, -1, y, f);
+    return GEL_OK;
+}
+
+static gel_status rhs_part(void *ctx, ode_part part, const double *y, double *f, gel_error *err)
+{
+    (void)err;
+    eval(ctx, (int)part, y, f);
+    return GEL_OK;
+}
+
+static gel_status mass(void *ctx, const double *x, double *Mx, gel_error *err)
+{
+    (void)err;
     const rd *p = ctx;
     for (int i = 0; i < p->n; i++)
         Mx[i] = i < 2 * NP ? x[i] : 0;
+    return GEL_OK;
 }
 
 /* J of the part by columns: the derivatives are simple enough to write down. */
@@ -271,7 +284,12 @@ static void check_euler_blowup(void)
 
 /* y' = -1e4 y with dt = 0.01 (z = -100): CN's factor (1 + z/2)/(1 - z/2) = -0.96. */
 typedef struct { double lambda, a; } decay;
-static void decay_rhs(void *ctx, const double *y, double *f) { f[0] = -((decay *)ctx)->lambda * y[0]; }
+static gel_status decay_rhs(void *ctx, const double *y, double *f, gel_error *err)
+{
+    (void)err;
+    f[0] = -((decay *)ctx)->lambda * y[0];
+    return GEL_OK;
+}
 static gel_status decay_setup(void *ctx, const double *y, int nj, double gdt, gel_stats *st, gel_error *e)
 {
     (void)y, (void)nj, (void)st, (void)e;
