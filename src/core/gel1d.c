@@ -22,6 +22,7 @@
 #include "gel1d.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -29,6 +30,7 @@
 #include "explicit_limits.h"
 #include "ode.h"
 #include "linsys_klu.h"
+#include "material.h"
 #include "react_point.h"
 #include "sparse.h"
 
@@ -45,11 +47,16 @@ struct gel1d {
     int ng, n;            /* gel cells (copied from the grid: used everywhere), unknowns */
     int nf;               /* unknowns per gel cell: the species, then u */
     gel_column col;       /* transmissibilities, dual widths, interface weights */
+    const gel_material *mat; /* the stress law and the permeability */
+    gel_elastic el;       /* its constants on cfg */
+    double k_lin;         /* a linear material's permeability */
+    struct cell_law *law; /* each gel cell's laws at the last Jacobian's state */
     sp_pattern pattern;
     /* The Jacobian's contributions in emission order with the reaction entries zero: all but
-     * the reactions are linear, so only those are evaluated per Jacobian. */
+     * the reactions (and the mechanics of a material that is not linear) are linear, so only
+     * those are evaluated per Jacobian. */
     double *jac_fixed;
-    int k_react;          /* index of the first reaction entry */
+    int k_react, k_mech;  /* indices of the first reaction and mechanics entries */
     linsys_klu lin;
     linsys_klu lin_transport; /* the transport part's, for the split methods only */
     ode_integrator *integ;
@@ -127,10 +134,52 @@ static void rhs_reactions(const gel1d *s, const double *y, double *f)
     }
 }
 
-static double flux_S(const gel1d *s, const double *y, int i)
+/* A gel cell's mechanics: the material's stress and permeability at its strain, and
+ * S = sigma_e + s = p + K phi_p^2/2, which drives the displacement. */
+typedef struct cell_law {
+    double sig, dsig, k, dk, S;
+} cell_law;
+
+static double cell_strain(const gel1d *s, const double *y, int i)
 {
     double u_top = y[iu(s, i + 1)], u_bot = i > 0 ? y[iu(s, i)] : 0.0;
-    return gel_chem_stress(&s->co, (u_top - u_bot) / s->grid.width[i], y + isp(s, i, 0));
+    return (u_top - u_bot) / s->grid.width[i];
+}
+
+/* The laws at strain e with species v (NULL: none); a linear material's k is its constant. */
+static gel_status law_of(const gel1d *s, double e, const double *v, cell_law *c, gel_error *err)
+{
+    const gel_material *mat = s->mat;
+    gel_status st = mat->stress(mat, &s->el, e, &c->sig, &c->dsig, err);
+    c->k = s->k_lin, c->dk = 0.0;
+    if (st == GEL_OK && !mat->linear)
+        st = mat->permeability(mat, &s->el, e, &c->k, &c->dk, err);
+    c->S = v ? gel_chem_stress(&s->co, c->sig, v) : c->sig;
+    return st;
+}
+
+/* Cell i's laws in state y (NULL: unstrained and empty, for the pattern and the cache). */
+static gel_status cell_law_at(const gel1d *s, const double *y, int i, cell_law *c,
+                              gel_error *err)
+{
+    return y ? law_of(s, cell_strain(s, y, i), y + isp(s, i, 0), c, err)
+             : law_of(s, 0.0, NULL, c, err);
+}
+
+/* S of cell i for a linear material, sigma_e = e (no call per cell: the column's
+ * right-hand side runs once per Newton iteration). */
+static double linear_S(const gel1d *s, const double *y, int i)
+{
+    return gel_chem_stress(&s->co, cell_strain(s, y, i), y + isp(s, i, 0));
+}
+
+/* S of cell i for the outputs; NaN outside the material's domain. */
+static double flux_S(const gel1d *s, const double *y, int i)
+{
+    cell_law c;
+    if (s->mat->linear)
+        return linear_S(s, y, i);
+    return cell_law_at(s, y, i, &c, NULL) == GEL_OK ? c.S : NAN;
 }
 
 /* Value at z = 1 of mobile species k. */
@@ -150,26 +199,48 @@ static double flux_S_top(const gel1d *s, const double *y)
     return S;
 }
 
-static void rhs_displacement(const gel1d *s, const double *y, double *f)
+/* du/dt = k dS/dz at node j (between cells j - 1 and j), k the mean of theirs; the top
+ * node's dual cell lies in the top cell, whose k it takes. */
+static gel_status rhs_displacement_laws(const gel1d *s, const double *y, double *f,
+                                        gel_error *err)
 {
-    for (int i = 0; i < s->ng; i++) {
-        double S = flux_S(s, y, i);
-        f[iu(s, i + 1)] -= S / s->col.W[i];
-        if (i > 0)
-            f[iu(s, i)] += S / s->col.W[i - 1];
+    cell_law lo, hi;
+    gel_status st = cell_law_at(s, y, 0, &lo, err);
+    for (int j = 1; j <= s->ng && st == GEL_OK; j++) {
+        double W = s->col.W[j - 1], k = lo.k;
+        if (j < s->ng) {
+            st = cell_law_at(s, y, j, &hi, err);
+            k = 0.5 * (lo.k + hi.k);
+        } else {
+            hi.S = flux_S_top(s, y);
+        }
+        f[iu(s, j)] += k * (hi.S / W - lo.S / W);
+        lo = hi;
     }
-    f[iu(s, s->ng)] += flux_S_top(s, y) / s->col.W[s->ng - 1];
+    return st;
+}
+
+/* The same for a linear material, whose laws are defined everywhere. */
+static gel_status rhs_displacement(const gel1d *s, const double *y, double *f, gel_error *err)
+{
+    if (!s->mat->linear)
+        return rhs_displacement_laws(s, y, f, err);
+    double lo = linear_S(s, y, 0);
+    for (int j = 1; j <= s->ng; j++) {
+        double W = s->col.W[j - 1], hi = j < s->ng ? linear_S(s, y, j) : flux_S_top(s, y);
+        f[iu(s, j)] += s->k_lin * (hi / W - lo / W);
+        lo = hi;
+    }
+    return GEL_OK;
 }
 
 static gel_status rhs(void *ctx, const double *y, double *f, gel_error *err)
 {
-    (void)err;
     const gel1d *s = ctx;
     memset(f, 0, sizeof(double) * (size_t)s->n);
     rhs_diffusion(s, y, f);
     rhs_reactions(s, y, f);
-    rhs_displacement(s, y, f);
-    return GEL_OK;
+    return rhs_displacement(s, y, f, err);
 }
 
 /* ---- Jacobian, same term order as the right-hand side */
@@ -199,10 +270,11 @@ static void jac_reactions(const gel1d *s, const double *y, sp_sink *sk)
     }
 }
 
-/* Derivatives of S_i, sent to the rows of the nodes whose dual cells it bounds. */
+/* Derivatives of S_i (through the stress law's dsig), sent to the rows of the nodes whose
+ * dual cells it bounds. */
 static void jac_flux_S(const gel1d *s, int i, int row, double scale, sp_sink *sk)
 {
-    double inv = 1.0 / s->grid.width[i];
+    double inv = s->law[i].dsig / s->grid.width[i];
     sp_emit(sk, row, iu(s, i + 1), scale * inv);
     if (i > 0)
         sp_emit(sk, row, iu(s, i), -scale * inv);
@@ -210,55 +282,112 @@ static void jac_flux_S(const gel1d *s, int i, int row, double scale, sp_sink *sk
         sp_emit(sk, row, isp(s, i, s->co.stress_sp[q]), scale * s->co.stress_coef[q]);
 }
 
-static void jac_displacement(const gel1d *s, sp_sink *sk)
+/* The node mobility of rhs_displacement. */
+static double node_k(const gel1d *s, int j)
+{
+    return j < s->ng ? 0.5 * (s->law[j - 1].k + s->law[j].k) : s->law[j - 1].k;
+}
+
+/* d(node j's mobility)/d(strain of cell i) times dS, sent to the u's of cell i's strain. */
+static void jac_mobility_cell(const gel1d *s, int j, int i, double c, sp_sink *sk)
+{
+    double inv = c / s->grid.width[i];
+    sp_emit(sk, iu(s, j), iu(s, i + 1), inv);
+    if (i > 0)
+        sp_emit(sk, iu(s, j), iu(s, i), -inv);
+}
+
+/* A material that is not linear: its mobilities depend on the strains. */
+static void jac_mobility(const gel1d *s, const double *y, sp_sink *sk)
+{
+    for (int j = 1; j <= s->ng; j++) {
+        double W = s->col.W[j - 1], S_hi = j < s->ng ? s->law[j].S : y ? flux_S_top(s, y) : 0.0;
+        double dS = S_hi / W - s->law[j - 1].S / W, half = j < s->ng ? 0.5 : 1.0;
+        jac_mobility_cell(s, j, j - 1, half * s->law[j - 1].dk * dS, sk);
+        if (j < s->ng)
+            jac_mobility_cell(s, j, j, half * s->law[j].dk * dS, sk);
+    }
+}
+
+/* The mechanics rows at the laws in s->law (eval_laws). */
+static void jac_displacement(const gel1d *s, const double *y, sp_sink *sk)
 {
     for (int i = 0; i < s->ng; i++) {
-        jac_flux_S(s, i, iu(s, i + 1), -1.0 / s->col.W[i], sk);
+        jac_flux_S(s, i, iu(s, i + 1), -node_k(s, i + 1) / s->col.W[i], sk);
         if (i > 0)
-            jac_flux_S(s, i, iu(s, i), 1.0 / s->col.W[i - 1], sk);
+            jac_flux_S(s, i, iu(s, i), node_k(s, i) / s->col.W[i - 1], sk);
     }
+    double k_top = node_k(s, s->ng);
     for (int q = 0; q < s->co.n_stress; q++) {
         int sp = s->co.stress_sp[q];
         if (sp >= s->ch->n_mobile)
             continue;
-        double k = s->co.stress_coef[q] / s->col.W[s->ng - 1];
+        double k = k_top * s->co.stress_coef[q] / s->col.W[s->ng - 1];
         sp_emit(sk, iu(s, s->ng), isp(s, s->ng - 1, sp), k * s->col.wL[sp]);
         sp_emit(sk, iu(s, s->ng), isp(s, s->ng, sp), k * s->col.wR[sp]);
     }
+    if (!s->mat->linear)
+        jac_mobility(s, y, sk);
 }
 
-/* The Jacobian's contributions; *k_react (if not NULL) gets the index of the first reaction
- * entry. */
-static void assemble(const gel1d *s, const double *y, sp_sink *sk, int *k_react)
+/* Every gel cell's laws at y (NULL: unstrained) into s->law. */
+static gel_status eval_laws(const gel1d *s, const double *y, gel_error *err)
+{
+    gel_status st = GEL_OK;
+    for (int i = 0; i < s->ng && st == GEL_OK; i++)
+        st = cell_law_at(s, y, i, &s->law[i], err);
+    return st;
+}
+
+/* The Jacobian's contributions at y (NULL: the pattern, or the cache of the linear terms);
+ * k_first (if not NULL) gets the indices of the first reaction and mechanics entries. */
+static void assemble(const gel1d *s, const double *y, sp_sink *sk, int k_first[2])
 {
     jac_diffusion(s, sk);
-    if (k_react)
-        *k_react = sk->k;
+    if (k_first)
+        k_first[0] = sk->k;
     jac_reactions(s, y, sk);
-    jac_displacement(s, sk);
+    if (k_first)
+        k_first[1] = sk->k;
+    jac_displacement(s, y, sk);
+}
+
+/* The mechanics entries again at y when the material is not linear; the cache's otherwise. */
+static gel_status jac_mechanics(const gel1d *s, const double *y, double *contrib, gel_error *err)
+{
+    if (s->mat->linear)
+        return GEL_OK;
+    gel_status st = eval_laws(s, y, err);
+    sp_sink sk = { .vals = contrib, .k = s->k_mech };
+    if (st == GEL_OK)
+        jac_displacement(s, y, &sk);
+    return st;
 }
 
 static gel_status jac(void *ctx, const double *y, double *contrib, gel_error *err)
 {
-    (void)err;
     const gel1d *s = ctx;
     memcpy(contrib, s->jac_fixed, sizeof(double) * (size_t)s->pattern.n_emit);
     sp_sink sk = { .vals = contrib, .k = s->k_react };
     jac_reactions(s, y, &sk);
-    return GEL_OK;
+    return jac_mechanics(s, y, contrib, err);
 }
 
 /* The linear terms' contributions, again whenever the parameters change (resolve). */
 static void fill_jac_fixed(gel1d *s)
 {
     sp_sink sk = { .vals = s->jac_fixed };
+    eval_laws(s, NULL, NULL); /* a material is defined at zero strain */
     assemble(s, NULL, &sk, NULL);
 }
 
 static gel_status build_pattern(gel1d *s, gel_error *err)
 {
     sp_sink count = { 0 };
-    assemble(s, NULL, &count, &s->k_react);
+    int k_first[2];
+    eval_laws(s, NULL, NULL);
+    assemble(s, NULL, &count, k_first);
+    s->k_react = k_first[0], s->k_mech = k_first[1];
     int n_emit = count.k;
     s->jac_fixed = malloc(sizeof(double) * (size_t)(n_emit > 0 ? n_emit : 1));
     count = (sp_sink){ 0 };
@@ -287,15 +416,48 @@ static void set_supernatant_acid(const gel1d *s, double phi_i, double *y)
                                         s->grid.face[j + 1]);
 }
 
-/* b = phi_star / 2, the other species 0, and u = -s z: no strain energy left to drive it. */
-static void initial_state(const gel1d *s, double *y)
+enum { REST_ITERS = 50 };
+static const double REST_TOL = 1e-15;
+
+/* The strain at which a cell with species v carries no load, sigma_e(e) + s = 0: Newton from
+ * e = 0, whose one step is exact for a linear material. */
+static gel_status rest_strain(const gel1d *s, const double *v, double *e, gel_error *err)
+{
+    *e = 0.0;
+    for (int it = 0; it < REST_ITERS; it++) {
+        cell_law c;
+        gel_status st = law_of(s, *e, v, &c, err);
+        if (st != GEL_OK) {
+            char why[256];
+            snprintf(why, sizeof why, "%.200s", err ? err->msg : "outside its domain");
+            return gel_fail(err, GEL_EINVAL, 0.0, "material %s: no initial strain: %s",
+                            s->mat->name, why);
+        }
+        if (it > 0 && fabs(c.S) <= REST_TOL)
+            return GEL_OK;
+        *e -= c.S / c.dsig;
+        if (s->mat->linear)
+            return GEL_OK;
+    }
+    return gel_fail(err, GEL_EINVAL, 0.0, "material %s: the initial strain did not converge",
+                    s->mat->name);
+}
+
+/* b = phi_star / 2, the other species 0, and the rest strain: no strain energy left to drive
+ * it. b is uniform, so is the strain, and u = e z. */
+static gel_status initial_state(const gel1d *s, double *y, gel_error *err)
 {
     memset(y, 0, sizeof(double) * (size_t)s->n);
     for (int i = 0; i < s->ng; i++) {
+        double e;
         y[isp(s, i, s->role[GEL_SP_B])] = 0.5 * s->cfg.model.phi_star;
-        y[iu(s, i + 1)] = -gel_chem_stress(&s->co, 0.0, y + isp(s, i, 0)) * s->grid.face[i + 1];
+        gel_status st = rest_strain(s, y + isp(s, i, 0), &e, err);
+        if (st != GEL_OK)
+            return st;
+        y[iu(s, i + 1)] = e * s->grid.face[i + 1];
     }
     set_supernatant_acid(s, s->cfg.front.phi_i, y);
+    return GEL_OK;
 }
 
 /* ---- the split into transport and reactions (solver.method = imex, strang) */
@@ -304,7 +466,6 @@ static void initial_state(const gel1d *s, double *y)
  * M = I, as ode_problem asks). */
 static gel_status rhs_part(void *ctx, ode_part part, const double *y, double *f, gel_error *err)
 {
-    (void)err;
     const gel1d *s = ctx;
     memset(f, 0, sizeof(double) * (size_t)s->n);
     if (part == ODE_PART_REACTION) {
@@ -312,17 +473,15 @@ static gel_status rhs_part(void *ctx, ode_part part, const double *y, double *f,
         return GEL_OK;
     }
     rhs_diffusion(s, y, f);
-    rhs_displacement(s, y, f);
-    return GEL_OK;
+    return rhs_displacement(s, y, f, err);
 }
 
 /* The transport Jacobian on the full pattern: the reaction entries are zeros. */
 static gel_status jac_transport(void *ctx, const double *y, double *contrib, gel_error *err)
 {
-    (void)y, (void)err; /* transport is linear */
     const gel1d *s = ctx;
     memcpy(contrib, s->jac_fixed, sizeof(double) * (size_t)s->pattern.n_emit);
-    return GEL_OK;
+    return jac_mechanics(s, y, contrib, err);
 }
 
 /* Sub-steps of the point-wise reactions at a thousandth of the run's tolerances: their error
@@ -466,16 +625,22 @@ static gel_status alloc_arrays(gel1d *s, gel_error *err)
 {
     s->y_out = malloc(sizeof(double) * (size_t)s->n);
     s->y_work = malloc(sizeof(double) * (size_t)s->n);
-    if (!s->y_out || !s->y_work)
+    s->law = malloc(sizeof(cell_law) * (size_t)s->ng);
+    if (!s->y_out || !s->y_work || !s->law)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
     return gel_column_alloc(&s->col, &s->grid, s->ch->n_mobile, err);
 }
 
-/* The chemistry and its parameters on the configuration (again after it changes). */
+/* The chemistry, the material and their parameters on the configuration (again after it
+ * changes). A linear material's permeability is read once: it is a constant. */
 static void resolve(gel1d *s)
 {
     gel_chemistry_resolve(s->ch, &s->cfg, &s->co);
     gel_column_build(&s->col, &s->grid, &s->co);
+    gel_elastic_from(&s->cfg, &s->el);
+    double dk;
+    if (s->mat->permeability(s->mat, &s->el, 0.0, &s->k_lin, &dk, NULL) != GEL_OK)
+        s->k_lin = NAN; /* not defined at zero strain: the first step fails */
 }
 
 static gel_status check_args(const gel_config *cfg, const gel_chemistry *ch, int *role, gel_error *err)
@@ -486,6 +651,23 @@ static gel_status check_args(const gel_config *cfg, const gel_chemistry *ch, int
     return st == GEL_OK ? gel_chemistry_roles(ch, role, err) : st;
 }
 
+/* A linear material is sigma_e = e in units of pbar, the uniaxial drained modulus, so that
+ * the column may use it without calls; its k is read once. */
+static gel_status check_material(const gel_material *mat, const gel_config *cfg, gel_error *err)
+{
+    if (!mat || !mat->stress || !mat->permeability)
+        return gel_fail(err, GEL_EINVAL, NAN, "gel1d: a material needs a stress law and a "
+                        "permeability");
+    gel_elastic el;
+    double sig, dsig;
+    gel_elastic_from(cfg, &el);
+    if (mat->linear && (mat->stress(mat, &el, 0.0, &sig, &dsig, NULL) != GEL_OK || sig != 0.0 ||
+                        dsig != 1.0))
+        return gel_fail(err, GEL_EINVAL, NAN, "material %s: a linear law's stress is the strain "
+                        "(in units of the uniaxial modulus pbar)", mat->name);
+    return GEL_OK;
+}
+
 gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err)
 {
     return gel1d_create_chem(cfg, gel_chemistry_default(), out, err);
@@ -494,9 +676,17 @@ gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err)
 gel_status gel1d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel1d **out,
                              gel_error *err)
 {
+    return gel1d_create_material(cfg, ch, gel_material_linear_biot(), out, err);
+}
+
+gel_status gel1d_create_material(const gel_config *cfg, const gel_chemistry *ch,
+                                 const gel_material *mat, gel1d **out, gel_error *err)
+{
     *out = NULL;
     int role[GEL_SP_DEFAULT_COUNT];
     gel_status st = check_args(cfg, ch, role, err);
+    if (st == GEL_OK)
+        st = check_material(mat, cfg, err);
     if (st != GEL_OK)
         return st;
     gel1d *s = calloc(1, sizeof *s);
@@ -504,6 +694,7 @@ gel_status gel1d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel
         return gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
     s->cfg = *cfg;
     s->ch = ch;
+    s->mat = mat;
     memcpy(s->role, role, sizeof role);
     st = gel_grid1d_build(&cfg->grid, cfg->model.alpha, &s->grid, err);
     if (st == GEL_OK) {
@@ -521,11 +712,12 @@ gel_status gel1d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel
     }
     if (st == GEL_OK)
         st = create_integrator(s, err);
+    if (st == GEL_OK)
+        st = initial_state(s, s->y_out, err);
     if (st != GEL_OK) {
         gel1d_free(&s);
         return st;
     }
-    initial_state(s, s->y_out);
     s->event_pending = !isnan(cfg->event.time);
     restart(s, s->y_out, 0.0);
     *out = s;
@@ -546,6 +738,7 @@ void gel1d_free(gel1d **ps)
     gel_column_free(&s->col);
     free(s->y_out);
     free(s->y_work);
+    free(s->law);
     free(s);
     *ps = NULL;
 }
@@ -642,15 +835,19 @@ static void functionals(const gel1d *s, const double *y, double *F)
     const int *r = s->role;
     F[F_U_TOP] = y[iu(s, s->ng)];
     F[F_C_IF] = interface_value(s, y, r[GEL_SP_C]);
+    /* Sums in locals: a store to F may alias y and w, whose loads it would repeat. */
+    double b = 0, beta = 0, p = 0, cu = 0, acid = 0;
     for (int i = 0; i < s->ng; i++) {
-        F[F_BOUND_CU] += w[i] * y[isp(s, i, r[GEL_SP_B])];
-        F[F_BOUND_ACID] += w[i] * y[isp(s, i, r[GEL_SP_BETA])];
-        F[F_P_INT] += w[i] * flux_S(s, y, i);
+        b += w[i] * y[isp(s, i, r[GEL_SP_B])];
+        beta += w[i] * y[isp(s, i, r[GEL_SP_BETA])];
+        p += w[i] * flux_S(s, y, i);
     }
     for (int j = 0; j < s->grid.n; j++) {
-        F[F_FREE_CU] += w[j] * y[isp(s, j, r[GEL_SP_C])];
-        F[F_FREE_ACID] += w[j] * y[isp(s, j, r[GEL_SP_A])];
+        cu += w[j] * y[isp(s, j, r[GEL_SP_C])];
+        acid += w[j] * y[isp(s, j, r[GEL_SP_A])];
     }
+    F[F_BOUND_CU] = b, F[F_BOUND_ACID] = beta, F[F_P_INT] = p;
+    F[F_FREE_CU] = cu, F[F_FREE_ACID] = acid;
 }
 
 /* The functionals of the last step's end points, once per step. */
@@ -762,8 +959,10 @@ static double pressure_at(const gel1d *s, int i)
     for (int k = 0; k < s->ch->n; k++)
         v[k] = state_value(s, isp(s, i, k));
     double u_top = state_value(s, iu(s, i + 1)), u_bot = i > 0 ? state_value(s, iu(s, i)) : 0.0;
-    return gel_chem_stress(&s->co, (u_top - u_bot) / s->grid.width[i], v) -
-           pressure_offset(&s->cfg.model);
+    cell_law c;
+    if (law_of(s, (u_top - u_bot) / s->grid.width[i], v, &c, NULL) != GEL_OK)
+        return NAN;
+    return c.S - pressure_offset(&s->cfg.model);
 }
 
 void gel1d_field_get(const gel1d *s, gel_field f, double *v)

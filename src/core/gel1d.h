@@ -17,6 +17,7 @@
 #include "gel_probe.h"
 #include "gel_stats.h"
 #include "grid1d.h"
+#include "material.h"
 #include "species.h"
 
 typedef struct gel1d gel1d;
@@ -39,6 +40,11 @@ gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err);
  * ch must outlive the solver. docs/adding_a_species.md has an example. */
 gel_status gel1d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel1d **out,
                              gel_error *err);
+/* The same with another material (material.h; the others take linear Biot), which must
+ * outlive the solver: a law that is not linear has its mechanics Jacobian evaluated again at
+ * every Jacobian. */
+gel_status gel1d_create_material(const gel_config *cfg, const gel_chemistry *ch,
+                                 const gel_material *mat, gel1d **out, gel_error *err);
 void gel1d_free(gel1d **s);
 
 /* A flag the driver sets (a signal handler, say) to stop a long advance between two steps:

@@ -43,6 +43,7 @@
 #include <time.h>
 
 #include "gel2d_internal.h"
+#include "material.h"
 
 /* Inexact Newton could stop GMRES at 1e-3, but the early stop leaks rounding-level
  * asymmetry into the odd modes, which then grows to ~atol (measured: mirror asymmetry 5e-9
@@ -509,12 +510,10 @@ static gel_status check_config(const gel_config *cfg, gel_error *err)
     return GEL_OK;
 }
 
-/* m and l of the stress law from the Poisson ratio, with 2m + l = 1 (stresses in pbar). */
+/* m and l of the stress law: the film is linear Biot (material.h), its operators cached. */
 static void elastic_moduli(double poisson, double *mu, double *lam)
 {
-    double ratio = poisson / (1.0 - 2.0 * poisson); /* l / (2m) */
-    *mu = 0.5 / (1.0 + ratio);
-    *lam = 1.0 - 2.0 * *mu;
+    gel_elastic_moduli(poisson, mu, lam);
 }
 
 /* The preconditioner's pattern by rows for newton_linear_apply (nl_at: CSC -> CSR index). */
