@@ -29,6 +29,19 @@ for k in ("date", "command", "outputs", "gelview_version"):
     d.pop(k, None)
 print(json.dumps(d, sort_keys=True))' "$1" ;;
     *.vtm|*.vtu|*.vtp|*.pvd) sed -e 's/"date[^"]*"[^<]*//g' "$1" | grep -av 'provenance' ;;
+    # zlib-appended data: the first array is the provenance record (date, command line),
+    # dropped with the header's offsets, which its length shifts.
+    *.vts|*.vtr) python3 -c 'import re, struct, sys
+d = open(sys.argv[1], "rb").read()
+i = d.find(b"<AppendedData encoding=\"raw\">")
+if i < 0 or b"Name=\"provenance\"" not in d[:i]:
+    sys.stdout.buffer.write(d)
+    sys.exit()
+b = d[i:]
+b = b[b.index(b"_") + 1:]
+n = struct.unpack("<I", b[:4])[0]
+skip = 12 + 4 * n + sum(struct.unpack("<%dI" % n, b[12:12 + 4 * n]))
+sys.stdout.buffer.write(re.sub(rb"offset=\"[0-9]+\"", b"", d[:i]) + b[skip:])' "$1" ;;
     *) cat "$1" ;;
     esac
 }
