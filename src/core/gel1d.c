@@ -173,14 +173,6 @@ static double linear_S(const gel1d *s, const double *y, int i)
     return gel_chem_stress(&s->co, cell_strain(s, y, i), y + isp(s, i, 0));
 }
 
-/* S of cell i for the outputs; NaN outside the material's domain. */
-static double flux_S(const gel1d *s, const double *y, int i)
-{
-    cell_law c;
-    if (s->mat->linear)
-        return linear_S(s, y, i);
-    return cell_law_at(s, y, i, &c, NULL) == GEL_OK ? c.S : NAN;
-}
 
 /* Value at z = 1 of mobile species k. */
 static double interface_value(const gel1d *s, const double *y, int k)
@@ -840,13 +832,15 @@ static void functionals(const gel1d *s, const double *y, double *F)
     for (int i = 0; i < s->ng; i++) {
         b += w[i] * y[isp(s, i, r[GEL_SP_B])];
         beta += w[i] * y[isp(s, i, r[GEL_SP_BETA])];
-        p += w[i] * flux_S(s, y, i);
+        p += w[i] * linear_S(s, y, i);
     }
     for (int j = 0; j < s->grid.n; j++) {
         cu += w[j] * y[isp(s, j, r[GEL_SP_C])];
         acid += w[j] * y[isp(s, j, r[GEL_SP_A])];
     }
-    F[F_BOUND_CU] = b, F[F_BOUND_ACID] = beta, F[F_P_INT] = p;
+    /* Only a linear material's S is a linear functional (of states and of their rates, as
+     * the dense output needs); a non-linear one's p_avg is its column's (finite_strain.md). */
+    F[F_BOUND_CU] = b, F[F_BOUND_ACID] = beta, F[F_P_INT] = s->mat->linear ? p : NAN;
     F[F_FREE_CU] = cu, F[F_FREE_ACID] = acid;
 }
 

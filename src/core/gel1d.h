@@ -42,7 +42,8 @@ gel_status gel1d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel
                              gel_error *err);
 /* The same with another material (material.h; the others take linear Biot), which must
  * outlive the solver: a law that is not linear has its mechanics Jacobian evaluated again at
- * every Jacobian. */
+ * every Jacobian, and its p_avg output is NaN (S is no longer linear in the state, which
+ * the dense outputs assume; finite_strain.md defines the finite-strain column's). */
 gel_status gel1d_create_material(const gel_config *cfg, const gel_chemistry *ch,
                                  const gel_material *mat, gel1d **out, gel_error *err);
 void gel1d_free(gel1d **s);

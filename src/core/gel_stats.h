@@ -6,7 +6,8 @@ typedef struct {
     long steps;            /* accepted steps */
     long rejected;         /* steps rejected by the error test */
     long newton_iters;     /* Newton iterations, all stages */
-    long newton_fails;     /* stage solves that did not converge (step retried) */
+    long newton_fails;     /* stage solves that did not converge, or steps the model's
+                              callbacks refused (GEL_RETRY): step retried */
     long jac_evals;        /* analytic Jacobian evaluations */
     long factorizations;   /* full numeric factorizations (klu_factor) */
     long refactorizations; /* numeric refactorizations with the old pivots (klu_refactor) */

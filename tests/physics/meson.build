@@ -25,6 +25,7 @@ physics_tests = {
   'gmres' : 'test_gmres.c',
   'interface_flow' : 'test_interface_flow.c',
   'derived_film' : 'test_derived_film.c',
+  'material' : 'test_material.c',
 }
 foreach name, src : physics_tests
   exe = executable('test_' + name, src, dependencies : [support_dep])

@@ -347,6 +347,57 @@ static void check_stiff_decay(void)
     }
 }
 
+/* A check that refuses the next `refuse` steps (GEL_RETRY): ode_step takes each back and
+ * retries at a quarter. The decay comes first: decay_rhs reads the context as one. */
+typedef struct {
+    decay d;
+    int refuse;
+} refusing;
+
+static gel_status refusing_check(void *ctx, double t, const double *y, gel_error *err)
+{
+    (void)y;
+    refusing *r = ctx;
+    return r->refuse-- > 0 ? gel_fail(err, GEL_RETRY, t, "refused by the check") : GEL_OK;
+}
+
+/* Status of one step of y' = -y from dt = 0.01 with two refusals; *dt its length. */
+static gel_status refused_step(int method, double fixed_dt, double *dt, gel_stats *stats,
+                               gel_error *err)
+{
+    refusing r = { .d = { .lambda = 1.0 }, .refuse = 2 };
+    ode_problem p = { .n = 1, .ctx = &r, .rhs = decay_rhs, .check = refusing_check,
+                      .lin = { .ctx = &r.d, .setup = decay_setup, .solve = decay_solve } };
+    ode_opts o = opts(method, fixed_dt);
+    o.rtol = 1e-3, o.atol = 1e-6, o.dt_init = 0.01;
+    ode_integrator *it;
+    double y0 = 1.0;
+    if (ode_create(&p, &o, stats, &it, err) != GEL_OK)
+        return GEL_EINVAL;
+    ode_restart(it, &y0, 0);
+    gel_status st = ode_step(it, INFINITY, err);
+    ode_step_points last = ode_get_last_step(it);
+    *dt = last.t - last.t_old;
+    ode_free(&it);
+    return st;
+}
+
+static void check_take_back(void)
+{
+    gel_stats stats = { 0 };
+    gel_error err = { 0 };
+    double dt;
+    gel_status st = refused_step(ODE_ESDIRK32, 0, &dt, &stats, &err);
+    check(st == GEL_OK && dt == 0.01 / 16, "check's GEL_RETRY twice: the step retried at 1/16",
+          dt, "0.000625");
+    check(stats.steps == 1 && stats.newton_fails == 2, "... one step kept, two retries counted",
+          (double)stats.newton_fails, "2");
+    stats = (gel_stats){ 0 };
+    st = refused_step(ODE_BDF2, 0.01, &dt, &stats, &err);
+    check(st == GEL_ESTEP && strstr(err.msg, "refused by the check"),
+          "... with a fixed step: GEL_ESTEP with the check's reason", st, "-5");
+}
+
 static void check_refusals(void)
 {
     rd p;
@@ -410,6 +461,7 @@ int main(void)
     check_euler_blowup();
     check_stiff_decay();
     check_refusals();
+    check_take_back();
     check_snapshot();
     return checks_result();
 }
