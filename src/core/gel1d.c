@@ -15,6 +15,9 @@
  * conservation law, du/dt = dS/dz with S = du/dz + gamma b + chi beta - nu c = p + K phi_p^2/2
  * (from sigma_zz = 0 and q = 0), integrated over dual cells between cell centres; S is
  * evaluated at cell centres, where the cell averages b, beta, c sit, so it is second order.
+ * That is linear Biot; another material (material.h) replaces du/dz by its stress
+ * sigma_e(du/dz) and multiplies dS/dz by its permeability, averaged from the cells to the
+ * nodes.
  * The top dual cell is half a cell with the flux S(1) = -nu c(1) from the traction-free top,
  * p(1) = -nu c(1) - K phi_p^2/2. h = 1 + u at the top node, with no extrapolation.
  *
@@ -172,7 +175,6 @@ static double linear_S(const gel1d *s, const double *y, int i)
 {
     return gel_chem_stress(&s->co, cell_strain(s, y, i), y + isp(s, i, 0));
 }
-
 
 /* Value at z = 1 of mobile species k. */
 static double interface_value(const gel1d *s, const double *y, int k)
