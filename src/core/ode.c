@@ -92,6 +92,7 @@ void ode_free(ode_integrator **pit)
 gel_status ode_eval(ode_integrator *it, int part, const double *y, double *f)
 {
     it->stats->rhs_evals++;
+    it->cb_err.msg[0] = '\0'; /* a callback that fails without a reason gets its status's */
     if (part == ODE_PART_ALL)
         return it->prob.rhs(it->prob.ctx, y, f, &it->cb_err);
     return it->prob.rhs_part(it->prob.ctx, (ode_part)part, y, f, &it->cb_err);
@@ -101,12 +102,13 @@ gel_status ode_callback_error(const ode_integrator *it, gel_status st, gel_statu
                               gel_error *err)
 {
     gel_status code = st == GEL_RETRY ? retry_code : st;
+    const char *why = it->cb_err.msg[0] ? it->cb_err.msg : gel_status_name(st);
     if (st != GEL_RETRY)
-        return gel_fail(err, code, it->t, "%s", it->cb_err.msg);
+        return gel_fail(err, code, it->t, "%s", why);
     if (code == GEL_ESTEP)
         return gel_fail(err, code, it->t, "%s: the model asks for a smaller step than "
-                        "solver.fixed_dt = %.3g", it->cb_err.msg, it->opts.fixed_dt);
-    return gel_fail(err, code, it->t, "%s, at a state already accepted", it->cb_err.msg);
+                        "solver.fixed_dt = %.3g", why, it->opts.fixed_dt);
+    return gel_fail(err, code, it->t, "%s, at a state already accepted", why);
 }
 
 /* Weighted RMS norm over one block of components, weights from the larger of two states.
@@ -328,13 +330,23 @@ static gel_status take_back(ode_integrator *it, gel_error *err)
     return GEL_OK;
 }
 
+/* A GEL_RETRY the method passed on (react_advance's, inside a fixed step) as an error. */
+static gel_status no_retry(ode_integrator *it, gel_status st, gel_error *err)
+{
+    if (st <= 0)
+        return st;
+    snprintf(it->cb_err.msg, sizeof it->cb_err.msg, "%s", err ? err->msg : "the model");
+    return ode_callback_error(it, st, GEL_ESTEP, err);
+}
+
 gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err)
 {
     for (;;) {
         gel_status st = it->opts.method == ODE_ESDIRK32 ? ode_esdirk_step(it, t_stop, err)
                                                         : fixed_step(it, t_stop, err);
-        if (st == GEL_OK && it->prob.check)
-            st = it->prob.check(it->prob.ctx, it->t, it->y, err);
+        if (st != GEL_OK || !it->prob.check)
+            return no_retry(it, st, err);
+        st = it->prob.check(it->prob.ctx, it->t, it->y, err);
         if (st != GEL_RETRY)
             return st;
         if ((st = take_back(it, err)) != GEL_OK)

@@ -85,7 +85,8 @@ typedef struct {
     /* M - gdt J_transport (imex, strang). */
     ode_linsys lin_transport;
     /* Strang only: advances y by dt under the reactions alone (point-wise, e.g. with
-     * react_point_advance), leaving the other components unchanged. */
+     * react_point_advance), leaving the other components unchanged. Its GEL_RETRY stops the
+     * fixed step as the other callbacks' do. */
     gel_status (*react_advance)(void *ctx, double *y, double dt, gel_error *err);
     /* Optional: called with the state after every accepted step. The model reports a state
      * it cannot continue from (non-finite, negative volume fractions, no gel left: a method
