@@ -67,10 +67,10 @@ row = next(r for r in csv.DictReader(open("small.csv"))
            if r["acid.phi_i"] == "0.006" and r["model.r"] == "1250")
 rel = d["bound_cu"]["release"]
 want = {"h0": d["h0"], "h_peak": d["h_peak"], "t_peak": d["t_peak"], "h_end": d["h_end"],
-        "t_release_50": rel[0]["t"], "t_release_90": rel[1]["t"], "dw": d["work"]["dw"]
-        if "work" in d else None}
-for k, v in want.items():
-    if v is not None and float(row[k]) != float(v):
+        "t_release_50": rel[0].get("t"), "t_release_90": rel[1].get("t"),
+        "dw": d["hysteresis"]["dw"]}
+for k, v in want.items():  # the row has 10 digits, the summary 17; not reached: empty
+    if (v is None) != (row[k] == "") or (v is not None and abs(float(row[k]) - v) > 1e-9 * abs(v)):
         raise SystemExit(f"{k}: row {row[k]}, summary {v}")
 if abs(float(row["swelling"]) - (d["h_peak"] - d["h0"])) > 1e-9:
     raise SystemExit("swelling is not h_peak - h0")
@@ -117,10 +117,9 @@ import csv, json
 f = json.load(open("f.json"))["film"]
 row = next(r for r in csv.DictReader(open("film.csv")) if r["model.nu"] == "225")
 for k in ("t_max_leaves_centre", "t_flow_reversal", "qz_up_max", "range_max", "t_range_max"):
-    want = "" if f[k] is None else float(f[k])
-    got = "" if row[k] == "" else float(row[k])
-    if got != want:
-        raise SystemExit(f"{k}: row {row[k]!r}, summary {f[k]}")
+    want = f.get(k)  # absent: not reached, an empty cell
+    if (want is None) != (row[k] == "") or (want is not None and abs(float(row[k]) - want) > 1e-9 * abs(want)):
+        raise SystemExit(f"{k}: row {row[k]!r}, summary {want}")
 if int(row["flow_sign_changes"]) != f["flow_sign_changes"]:
     raise SystemExit("flow_sign_changes")
 PY

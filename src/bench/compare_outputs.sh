@@ -24,10 +24,12 @@ while d:
         sys.stdout.buffer.write(d[8:8 + n])
     d = d[12 + n:]' "$1" ;;
     *.json) python3 -c 'import json, sys
-d = json.load(open(sys.argv[1]))
-for k in ("date", "command", "outputs", "gelview_version"):
-    d.pop(k, None)
-print(json.dumps(d, sort_keys=True))' "$1" ;;
+def strip(d):  # what names the moment of the run, at any depth (a summary holds a record)
+    if isinstance(d, dict):
+        return {k: strip(v) for k, v in d.items()
+                if k not in ("date", "command", "outputs", "gelview_version")}
+    return [strip(v) for v in d] if isinstance(d, list) else d
+print(json.dumps(strip(json.load(open(sys.argv[1]))), sort_keys=True))' "$1" ;;
     *.vts|*.vtr) /usr/bin/python3 -c 'import sys
 from vtkmodules.vtkIOXML import vtkXMLStructuredGridReader, vtkXMLRectilinearGridReader
 import struct

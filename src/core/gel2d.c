@@ -43,6 +43,7 @@
 #include <time.h>
 
 #include "gel2d_internal.h"
+#include "material.h"
 
 /* Inexact Newton could stop GMRES at 1e-3, but the early stop leaks rounding-level
  * asymmetry into the odd modes, which then grows to ~atol (measured: mirror asymmetry 5e-9
@@ -211,20 +212,25 @@ static void apply_lists(const gel2d *s, int n, const int *rows, const int *cols,
     }
 }
 
-static void rhs(void *ctx, const double *y, double *f)
+/* The film's laws are defined for every state: its callbacks cannot fail. */
+static gel_status rhs(void *ctx, const double *y, double *f, gel_error *err)
 {
+    (void)err;
     gel2d *s = ctx;
     memset(f, 0, sizeof(double) * (size_t)s->n);
     apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, y, f);
     reactions(s, y, f);
     gel2d_advection(s, y, f);
+    return GEL_OK;
 }
 
-static void mass(void *ctx, const double *x, double *Mx)
+static gel_status mass(void *ctx, const double *x, double *Mx, gel_error *err)
 {
+    (void)err;
     const gel2d *s = ctx;
     memset(Mx, 0, sizeof(double) * (size_t)s->n);
     apply_lists(s, s->nM, s->Mr, s->Mc, s->Mv, x, Mx);
+    return GEL_OK;
 }
 
 /* ---- the Newton matrix M - gdt J: GMRES preconditioned per mode */
@@ -424,16 +430,18 @@ static gel_status solve(void *ctx, const double *Y, double gdt, double *b, gel_s
 
 /* Transport: the linear operators (diffusion, mechanics) and advection; reactions: the
  * physical-space rates, which touch only species rows (where M is the identity). */
-static void rhs_part(void *ctx, ode_part part, const double *y, double *f)
+static gel_status rhs_part(void *ctx, ode_part part, const double *y, double *f, gel_error *err)
 {
+    (void)err;
     gel2d *s = ctx;
     memset(f, 0, sizeof(double) * (size_t)s->n);
     if (part == ODE_PART_REACTION) {
         reactions(s, y, f);
-        return;
+        return GEL_OK;
     }
     apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, y, f);
     gel2d_advection(s, y, f);
+    return GEL_OK;
 }
 
 /* M - gdt J_transport: the same GMRES and per-mode factors without the reaction block. */
@@ -502,12 +510,10 @@ static gel_status check_config(const gel_config *cfg, gel_error *err)
     return GEL_OK;
 }
 
-/* m and l of the stress law from the Poisson ratio, with 2m + l = 1 (stresses in pbar). */
+/* m and l of the stress law: the film is linear Biot (material.h), its operators cached. */
 static void elastic_moduli(double poisson, double *mu, double *lam)
 {
-    double ratio = poisson / (1.0 - 2.0 * poisson); /* l / (2m) */
-    *mu = 0.5 / (1.0 + ratio);
-    *lam = 1.0 - 2.0 * *mu;
+    gel_elastic_moduli(poisson, mu, lam);
 }
 
 /* The preconditioner's pattern by rows for newton_linear_apply (nl_at: CSC -> CSR index). */
@@ -1065,7 +1071,7 @@ static double newton_product_mismatch(gel2d *s, const double *v)
         s->gdt_solve = 0.01;
         newton_matrix_apply(s, v, a);
         jacobian_apply(s, v, 0, Jv);
-        mass(s, v, b);
+        mass(s, v, b, NULL);
         for (size_t i = 0; i < n; i++)
             b[i] -= s->gdt_solve * Jv[i];
         worst = kind_mismatch(s, a, b);
@@ -1086,10 +1092,10 @@ double gel2d_jacobian_check(gel2d *s)
         jacobian_apply(s, v, 1, Jv);
         for (size_t i = 0; i < n; i++)
             y[i] = s->drv.y_out[i] + v[i];
-        rhs(s, y, fp);
+        rhs(s, y, fp, NULL);
         for (size_t i = 0; i < n; i++)
             y[i] = s->drv.y_out[i] - v[i];
-        rhs(s, y, fm);
+        rhs(s, y, fm, NULL);
         for (size_t i = 0; i < n; i++)
             fp[i] = 0.5 * (fp[i] - fm[i]);
         double newton = newton_product_mismatch(s, v);
