@@ -3,7 +3,11 @@
 # with every integrator and every output that a run can write (CSV, profiles, summary,
 # checkpoint, VTK, frames, a sweep), and compares what they wrote byte for byte (PNG frames
 # by their image data, provenance records and the VTK files' field data without the date and
-# command line). Prints one line per difference and exits 1 if there was any.
+# command line). Configurations written as preset text (in checkpoints and records) are
+# compared by meaning: key and value, a named value as its number, comments dropped; a
+# checkpoint by its header fields and snapshot, without its version, length, checksum and
+# snapshot_method lines (version 1 had none: the method is the configuration's). Prints one
+# line per difference and exits 1 if there was any.
 #
 # usage: compare_outputs.sh OLD_GELVIEW NEW_GELVIEW PRESETS_DIR [--quick]
 #   --quick: the adaptive integrator and the frames only (about a minute of CPU)
@@ -13,8 +17,55 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 differences=0 runs=0
 
-# The data of a PNG (its IDAT chunks) or a JSON record without what names the run's moment.
+# A preset's meaning, as Python: "section.key=value" lines with named values as numbers.
+preset_meaning='
+NAMES = {"esdirk32": 0, "bdf1": 1, "bdf2": 2, "cn": 3, "imex": 4, "strang": 5, "euler": 6}
+FIELDS = {"b": 0, "c": 1, "a": 2, "speed": 3, "pressure": 4}
+def meaning(text):
+    out, sec = [], ""
+    for line in text.splitlines():
+        line = line.split(";", 1)[0].strip()
+        if line.startswith("["):
+            sec = line.strip("[]")
+        elif "=" in line:
+            k, v = (x.strip() for x in line.split("=", 1))
+            key = sec + "." + k
+            if key == "solver.method":
+                v = str(NAMES.get(v, v))
+            elif key in ("render.gel_field", "render.sup_field"):
+                v = str(FIELDS.get(v, v))
+            out.append(key + "=" + v)
+    return "\n".join(out) + "\n"
+'
+
+# A provenance record without what names the run's moment, its preset by meaning.
+record_meaning='
+import json
+def record(text):
+    d = json.loads(text)
+    for k in ("date", "command", "outputs", "gelview_version"):
+        d.pop(k, None)
+    if isinstance(d.get("preset"), str):
+        d["preset"] = meaning(d["preset"])
+    return json.dumps(d, sort_keys=True)
+'
+
+# The data of a PNG (its IDAT chunks), a JSON record without what names the run's moment, or
+# a checkpoint's meaning.
 canonical() {
+    if [ "$(head -c 19 "$1" | tr -d '\0')" = "gelview-checkpoint " ]; then
+        python3 -c "$preset_meaning"'
+import sys
+d = open(sys.argv[1], "rb").read()
+end = d.index(b"end-of-header\n") + len(b"end-of-header\n")
+head = [l for l in d[:end].decode().split("\n")
+        if l.split(" ")[0] not in ("gelview-checkpoint", "length", "snapshot_method")]
+n = int([l for l in head if l.startswith("config_bytes ")][0].split(" ")[1])
+head = [l for l in head if not l.startswith("config_bytes ")]
+sys.stdout.buffer.write("\n".join(head).encode() + meaning(d[end:end + n].decode()).encode()
+                        + d[end + n:-15])' "$1"
+        return
+    fi
     case "$1" in
     *.png) python3 -c 'import struct, sys
 d = open(sys.argv[1], "rb").read()[8:]
@@ -23,11 +74,22 @@ while d:
     if kind == b"IDAT":
         sys.stdout.buffer.write(d[8:8 + n])
     d = d[12 + n:]' "$1" ;;
-    *.json) python3 -c 'import json, sys
-d = json.load(open(sys.argv[1]))
-for k in ("date", "command", "outputs", "gelview_version"):
-    d.pop(k, None)
-print(json.dumps(d, sort_keys=True))' "$1" ;;
+    *.json) python3 -c "$preset_meaning$record_meaning"'
+import sys
+print(record(open(sys.argv[1]).read()))' "$1" ;;
+    *.vts|*.vtr) python3 -c "$preset_meaning$record_meaning"'
+import re, struct, sys, zlib
+d = open(sys.argv[1], "rb").read()
+start = d.index(b"<AppendedData")
+data = d[d.index(b"_", start) + 1:]
+for m in re.finditer(rb"<DataArray[^>]*Name=\"([^\"]*)\"[^>]*offset=\"([0-9]+)\"", d[:start]):
+    off = int(m.group(2))
+    n = struct.unpack("<4I", data[off:off + 16])[3]
+    raw = zlib.decompress(data[off + 16:off + 16 + n])
+    if m.group(1) == b"provenance":
+        raw = record(raw.rstrip(b"\0").decode()).encode()
+    sys.stdout.buffer.write(m.group(1) + b"\n" + raw + b"\n")
+sys.stdout.buffer.write(re.sub(rb" offset=\"[0-9]+\"", b"", d[:start]))' "$1" ;;
     *.vtm|*.vtu|*.vtp|*.pvd) sed -e 's/"date[^"]*"[^<]*//g' "$1" | grep -av 'provenance' ;;
     *) cat "$1" ;;
     esac
