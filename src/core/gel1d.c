@@ -408,7 +408,7 @@ static gel_status create_integrator(gel1d *s, gel_error *err)
     ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .lin = linsys_klu_view(&s->lin),
                       .check = check_state, .output_error = output_error,
                       .newton_kappa = 1.0, .slow_iters = 1 };
-    if (o.method == ODE_IMEX || o.method == ODE_STRANG) {
+    if (ode_method_needs_split(o.method)) {
         gel_status st = linsys_klu_init(&s->lin_transport, &s->pattern, s, jac_transport, err);
         if (st != GEL_OK)
             return st;

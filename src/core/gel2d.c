@@ -889,7 +889,7 @@ static gel_status build(gel2d *s, gel_error *err)
                       .lin = { .ctx = s, .setup = setup, .solve = solve },
                       .check = gel2d_check_state };
     ode_opts o = ode_opts_from(&s->cfg.solver);
-    if (o.method == ODE_IMEX || o.method == ODE_STRANG)
+    if (ode_method_needs_split(o.method))
         p = split_problem(s, p);
     return ode_create(&p, &o, &s->stats, &s->integ, err);
 }

@@ -1,5 +1,7 @@
 #include "gel_config.h"
 
+#include "ode.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -90,7 +92,7 @@ static const gel_param_desc table[] = {
     { "solver.dt_min", "tau", "step floor: a smaller step is a failure", D, OFF(solver.dt_min), 0, 1, 1, LIVE, 0, NULL },
 
     { "solver.fixed_dt", "tau", "constant step without error control (0: adaptive)", D, OFF(solver.fixed_dt), 0, 1e3, 0, LIVE, 0, NULL },
-    { "solver.method", "-", "time integrator: 0 esdirk32, 1 bdf1, 2 bdf2, 3 cn, 4 imex, 5 strang, 6 euler (1-6: fixed_dt > 0)", I, OFF(solver.method), 0, 6, 0, RESTART, 0, NULL },
+    { "solver.method", "-", "time integrator; all but the adaptive esdirk32 need fixed_dt > 0", I, OFF(solver.method), 0, ODE_METHOD_COUNT - 1, 0, RESTART, 0, ode_method_names },
     { "solver.flow_every_step", "-", "2D: 1 flow computed after every step, 0 only when advection needs it", I, OFF(solver.flow_every_step), 0, 1, 0, LIVE, 0, NULL },
 
     { "run.t_end", "tau", "end of the run", D, OFF(run.t_end), 0, 1e6, 1, LIVE, 0, NULL },
@@ -202,11 +204,11 @@ gel_status gel_config_check(const gel_config *cfg, const char **bad_key, gel_err
         key = "render.speed_min";
         st = gel_fail(err, GEL_EINVAL, NAN, "render.speed_min = %g is not below render.speed_max = %g",
                       cfg->render.speed_min, cfg->render.speed_max);
-    } else if (cfg->solver.method != 0 && !(cfg->solver.fixed_dt > 0)) {
+    } else if (!ode_method_adaptive(cfg->solver.method) && !(cfg->solver.fixed_dt > 0)) {
         key = "solver.fixed_dt";
         st = gel_fail(err, GEL_EINVAL, NAN,
-                      "solver.method = %d is a fixed-step method: set solver.fixed_dt > 0",
-                      cfg->solver.method);
+                      "solver.method = %s is a fixed-step method: set solver.fixed_dt > 0",
+                      ode_method_name(cfg->solver.method) ? ode_method_name(cfg->solver.method) : "?");
     } else if (cfg->solver.dt_max > 0 && cfg->solver.dt_min >= cfg->solver.dt_max) {
         key = "solver.dt_min";
         st = gel_fail(err, GEL_EINVAL, NAN, "solver.dt_min = %g is not below solver.dt_max = %g",

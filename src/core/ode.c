@@ -4,13 +4,45 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const method_names[ODE_METHOD_COUNT] = {
-    "esdirk32", "bdf1", "bdf2", "cn", "imex", "strang", "euler",
-};
+#define METHOD_ROW(id, name_, adaptive_, needs_, work_, advance_, attempt_, tableau_, hist_) \
+    [id] = { .name = name_, .adaptive = adaptive_, .needs = needs_, .work = work_,          \
+             .advance = advance_, .attempt = attempt_, .tableau = tableau_, .history = hist_ },
+static const ode_method_desc methods[ODE_METHOD_COUNT] = { ODE_METHODS(METHOD_ROW) };
+#undef METHOD_ROW
+
+#define METHOD_NAME(id, name_, ...) { name_, id },
+const gel_param_name ode_method_names[ODE_METHOD_COUNT + 1] = { ODE_METHODS(METHOD_NAME) { NULL, 0 } };
+#undef METHOD_NAME
+
+static const ode_method_desc *method_desc(int method)
+{
+    return method >= 0 && method < ODE_METHOD_COUNT ? &methods[method] : NULL;
+}
 
 const char *ode_method_name(int method)
 {
-    return method >= 0 && method < ODE_METHOD_COUNT ? method_names[method] : NULL;
+    const ode_method_desc *m = method_desc(method);
+    return m ? m->name : NULL;
+}
+
+int ode_method_find(const char *name)
+{
+    for (int i = 0; i < ODE_METHOD_COUNT; i++)
+        if (strcmp(methods[i].name, name) == 0)
+            return i;
+    return -1;
+}
+
+int ode_method_adaptive(int method)
+{
+    const ode_method_desc *m = method_desc(method);
+    return m && m->adaptive;
+}
+
+int ode_method_needs_split(int method)
+{
+    const ode_method_desc *m = method_desc(method);
+    return m && (m->needs & ODE_NEEDS_SPLIT);
 }
 
 ode_opts ode_opts_from(const gel_solver_opts *o)
@@ -24,30 +56,39 @@ static const double NEWTON_KAPPA = 0.1; /* Newton stops at this fraction of the 
 
 static double *vec(int n) { return calloc((size_t)n, sizeof(double)); }
 
+/* Every vector an integrator may hold, with the work flag that asks for it (0: always). */
 #define ALL_VECTORS(it)                                                                       \
-    { &it->y, &it->z, &it->Y, &it->delta, &it->resid, &it->err, &it->mz, &it->y_old,          \
-      &it->f_old, &it->k[0], &it->k[1], &it->k[2], &it->k[3] }
+    { { &it->y, 0 }, { &it->Y, 0 }, { &it->y_old, 0 }, { &it->f_old, 0 }, { &it->k[0], 0 },   \
+      { &it->k[ESDIRK_STAGES - 1], 0 }, { &it->z, ODE_WORK_NEWTON },                          \
+      { &it->delta, ODE_WORK_NEWTON }, { &it->resid, ODE_WORK_NEWTON },                       \
+      { &it->mz, ODE_WORK_NEWTON }, { &it->k[1], ODE_WORK_STAGE }, { &it->k[2], ODE_WORK_STAGE2 },          \
+      { &it->err, ODE_WORK_ERROR } }
+typedef struct {
+    double **v;
+    unsigned work;
+} work_vector;
 
 /* What the method needs from the problem and the options. */
 static gel_status check_method(const ode_problem *p, const ode_opts *o, gel_error *err)
 {
-    const char *name = ode_method_name(o->method);
-    if (!name)
+    const ode_method_desc *m = method_desc(o->method);
+    if (!m)
         return gel_fail(err, GEL_EINVAL, NAN, "solver.method = %d is not a method", o->method);
-    int split = o->method == ODE_IMEX || o->method == ODE_STRANG;
-    if (split && (!p->rhs_part || !p->lin_transport.setup || !p->lin_transport.solve))
+    if ((m->needs & ODE_NEEDS_SPLIT) &&
+        (!p->rhs_part || !p->lin_transport.setup || !p->lin_transport.solve))
         return gel_fail(err, GEL_EINVAL, NAN,
                         "solver.method = %s needs a problem split into transport and reactions",
-                        name);
-    if (o->method == ODE_STRANG && !p->react_advance)
+                        m->name);
+    if ((m->needs & ODE_NEEDS_REACT_STEP) && !p->react_advance)
         return gel_fail(err, GEL_EINVAL, NAN,
-                        "solver.method = strang needs the model's point-wise reaction step");
-    if (o->method == ODE_EULER && p->mass)
+                        "solver.method = %s needs the model's point-wise reaction step", m->name);
+    if ((m->needs & ODE_NEEDS_IDENTITY_MASS) && p->mass)
         return gel_fail(err, GEL_EINVAL, NAN,
-                        "solver.method = euler needs M = I (this problem has algebraic rows)");
-    if (o->method != ODE_ESDIRK32 && !(o->fixed_dt > 0))
+                        "solver.method = %s needs M = I (this problem has algebraic rows)",
+                        m->name);
+    if (!m->adaptive && !(o->fixed_dt > 0))
         return gel_fail(err, GEL_EINVAL, NAN, "solver.method = %s needs solver.fixed_dt > 0",
-                        name);
+                        m->name);
     return GEL_OK;
 }
 
@@ -63,11 +104,15 @@ gel_status ode_create(const ode_problem *p, const ode_opts *o, gel_stats *stats,
         return gel_fail(err, GEL_ENOMEM, NAN, "integrator: out of memory");
     it->prob = *p;
     it->opts = *o;
+    it->method = method_desc(o->method);
     it->stats = stats;
     int ok = 1;
-    double **all[] = ALL_VECTORS(it);
+    work_vector all[] = ALL_VECTORS(it);
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
-        ok &= (*all[i] = vec(p->n)) != NULL;
+        if ((all[i].work & it->method->work) == all[i].work)
+            ok &= (*all[i].v = vec(p->n)) != NULL;
+    for (int j = 0; j < it->method->history; j++)
+        ok &= (it->hist[j] = vec(p->n)) != NULL;
     if (!ok) {
         ode_free(&it);
         return gel_fail(err, GEL_ENOMEM, NAN, "integrator: out of memory");
@@ -81,9 +126,11 @@ void ode_free(ode_integrator **pit)
     ode_integrator *it = *pit;
     if (!it)
         return;
-    double **all[] = ALL_VECTORS(it);
+    work_vector all[] = ALL_VECTORS(it);
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
-        free(*all[i]);
+        free(*all[i].v);
+    for (int j = 0; j < ODE_HISTORY_MAX; j++)
+        free(it->hist[j]);
     free(it);
     *pit = NULL;
 }
@@ -254,19 +301,18 @@ double ode_clamp_step(const ode_integrator *it, double dt)
 }
 
 /* A fixed-step method's step: the size of solver.fixed_dt, clipped to t_stop. */
-static gel_status fixed_step(ode_integrator *it, double t_stop, gel_error *err)
+gel_status ode_fixed_step(ode_integrator *it, double t_stop, gel_error *err)
 {
     if (!(it->opts.fixed_dt > 0))
         return gel_fail(err, GEL_EINVAL, it->t, "solver.method = %s needs solver.fixed_dt > 0",
-                        ode_method_name(it->opts.method));
+                        it->method->name);
     if (!it->fsal) {
         ode_eval(it, ODE_PART_ALL, it->y, it->k[0]);
         it->fsal = 1;
     }
     double dt = fmin(ode_clamp_step(it, it->dt), t_stop - it->t);
     it->max_iters = 0;
-    int split = it->opts.method == ODE_IMEX || it->opts.method == ODE_STRANG;
-    gel_status st = split ? ode_split_step(it, dt, err) : ode_multistep_step(it, dt, err);
+    gel_status st = it->method->attempt(it, dt, err);
     if (st != GEL_OK)
         return st;
     ode_accept(it, dt);
@@ -275,8 +321,7 @@ static gel_status fixed_step(ode_integrator *it, double t_stop, gel_error *err)
 
 gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err)
 {
-    gel_status st = it->opts.method == ODE_ESDIRK32 ? ode_esdirk_step(it, t_stop, err)
-                                                    : fixed_step(it, t_stop, err);
+    gel_status st = it->method->advance(it, t_stop, err);
     if (st == GEL_OK && it->prob.check)
         st = it->prob.check(it->prob.ctx, it->t, it->y, err);
     return st;
@@ -357,11 +402,14 @@ void ode_interpolate_derivative(const ode_integrator *it, double t_out, double *
         dy[i] = w[0] * it->y_old[i] + w[1] * it->f_old[i] + w[2] * it->y[i] + w[3] * it->k[0][i];
 }
 
-/* ---- snapshots: every method's history is the last step's end points */
+/* ---- snapshots: the last step's end points, then the method's older history */
 
-enum { SNAP_SCALARS = 6 };
+enum { SNAP_SCALARS = 6, SNAP_VECTORS = 4 };
 
-size_t ode_snapshot_size(const ode_integrator *it) { return SNAP_SCALARS + 4 * (size_t)it->prob.n; }
+size_t ode_snapshot_size(const ode_integrator *it)
+{
+    return SNAP_SCALARS + (SNAP_VECTORS + (size_t)it->method->history) * (size_t)it->prob.n;
+}
 
 void ode_snapshot_save(ode_integrator *it, double *buf)
 {
@@ -376,6 +424,8 @@ void ode_snapshot_save(ode_integrator *it, double *buf)
     memcpy(buf + SNAP_SCALARS + n, it->y_old, sizeof(double) * n);
     memcpy(buf + SNAP_SCALARS + 2 * n, it->f_old, sizeof(double) * n);
     memcpy(buf + SNAP_SCALARS + 3 * n, it->k[0], sizeof(double) * n);
+    for (int j = 0; j < it->method->history; j++)
+        memcpy(buf + SNAP_SCALARS + (SNAP_VECTORS + (size_t)j) * n, it->hist[j], sizeof(double) * n);
     it->have_jac = 0;
     it->gdt_factored = 0;
 }
@@ -393,6 +443,8 @@ void ode_snapshot_load(ode_integrator *it, const double *buf)
     memcpy(it->y_old, buf + SNAP_SCALARS + n, sizeof(double) * n);
     memcpy(it->f_old, buf + SNAP_SCALARS + 2 * n, sizeof(double) * n);
     memcpy(it->k[0], buf + SNAP_SCALARS + 3 * n, sizeof(double) * n);
+    for (int j = 0; j < it->method->history; j++)
+        memcpy(it->hist[j], buf + SNAP_SCALARS + (SNAP_VECTORS + (size_t)j) * n, sizeof(double) * n);
     it->have_jac = 0;
     it->gdt_factored = 0;
 }

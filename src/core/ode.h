@@ -19,7 +19,10 @@
  *   (reactions for dt/2 point-wise, transport by L-stable SDIRK2, reactions for dt/2): fixed
  *   steps, and the problem split into transport and reactions (the optional callbacks).
  * - Forward Euler (M = I only): for stability maps; a blow-up is reported, not hidden.
- * Dense output is cubic Hermite on each step's end points for every method. */
+ * Dense output is cubic Hermite on each step's end points for every method. Each method is
+ * one row of ode_methods.h (its name, whether it adapts, what it needs, its work vectors,
+ * step functions, Butcher table and snapshot history); ESDIRK's table is data in
+ * ode_tableaus.c. */
 #ifndef ODE_H
 #define ODE_H
 
@@ -28,14 +31,23 @@
 #include "gel_config.h"
 #include "gel_error.h"
 #include "gel_stats.h"
+#include "ode_methods.h"
 
-typedef enum {
-    ODE_ESDIRK32 = 0, ODE_BDF1, ODE_BDF2, ODE_CN, ODE_IMEX, ODE_STRANG, ODE_EULER,
-    ODE_METHOD_COUNT
-} ode_method;
+#define ODE_METHOD_ID(id, ...) id,
+typedef enum { ODE_METHODS(ODE_METHOD_ID) ODE_METHOD_COUNT } ode_method;
+#undef ODE_METHOD_ID
 
 /* "esdirk32", "bdf1", ... (NULL for a code out of range). */
 const char *ode_method_name(int method);
+/* The code of the method called name, or -1. */
+int ode_method_find(const char *name);
+/* 1 if the method controls its step size (the others need solver.fixed_dt > 0). */
+int ode_method_adaptive(int method);
+/* 1 if the method needs the problem split into transport and reactions (ode_problem's
+ * rhs_part, lin_transport and, for some, react_advance). */
+int ode_method_needs_split(int method);
+/* Every method's name and code, for solver.method ({NULL} ends the list). */
+extern const gel_param_name ode_method_names[ODE_METHOD_COUNT + 1];
 
 /* The matrix M - gdt J, J = df/dy (or the transport part's), as the integrator needs it. */
 typedef struct {
@@ -100,13 +112,18 @@ typedef struct {
 /* The integrator's options from a configuration's solver keys. */
 ode_opts ode_opts_from(const gel_solver_opts *o);
 
-/* Butcher table of the default method, exposed for the order-condition test. */
+/* A Butcher table of an ESDIRK method with an embedded error estimate (ode_tableaus.c).
+ * ESDIRK_STAGES is the most stages a table may have. */
 enum { ESDIRK_STAGES = 4 };
 typedef struct {
-    double gamma;
+    const char *name;             /* as the literature (and ARKODE) names it */
+    int stages, order, embedded_order;
+    double gamma;                 /* the diagonal */
     double A[ESDIRK_STAGES][ESDIRK_STAGES];
     double b[ESDIRK_STAGES], bhat[ESDIRK_STAGES], c[ESDIRK_STAGES];
 } esdirk_table;
+extern const esdirk_table ode_tableau_ark324l2sa;
+/* The default method's table (for the order-condition test and point-wise reactions). */
 const esdirk_table *esdirk_table_get(void);
 
 typedef struct ode_integrator ode_integrator;

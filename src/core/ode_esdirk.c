@@ -1,27 +1,8 @@
-/* ESDIRK3(2)4L[2]SA steps, adaptive or fixed (see ode.h). */
+/* Steps of a stiffly accurate ESDIRK method given by its Butcher table (ode_tableaus.c:
+ * ESDIRK3(2)4L[2]SA), adaptive or fixed (see ode.h). */
 #include "ode_internal.h"
 
 #include <math.h>
-
-#define G_ 0.43586652150845899941601945 /* 1767732205903/4055673282236 */
-
-static const esdirk_table table = {
-    .gamma = G_,
-    .A = {
-        { 0, 0, 0, 0 },
-        { G_, G_, 0, 0 },
-        { 2746238789719.0 / 10658868560708.0, -640167445237.0 / 6845629431997.0, G_, 0 },
-        { 1471266399579.0 / 7840856788654.0, -4482444167858.0 / 7529755066697.0,
-          11266239266428.0 / 11593286722821.0, G_ },
-    },
-    .b = { 1471266399579.0 / 7840856788654.0, -4482444167858.0 / 7529755066697.0,
-           11266239266428.0 / 11593286722821.0, G_ },
-    .bhat = { 2756255671327.0 / 12835298489170.0, -10771552573575.0 / 22201958757719.0,
-              9247589265047.0 / 10645013368117.0, 2193209047091.0 / 5459859503100.0 },
-    .c = { 0, 1767732205903.0 / 2027836641118.0, 0.6, 1.0 },
-};
-
-const esdirk_table *esdirk_table_get(void) { return &table; }
 
 enum {
     NEWTON_MAXIT = 6,
@@ -84,12 +65,13 @@ static void combine(double *out, const double *c, double *const *v, int s, int n
 /* The stage's explicit part z = y + dt sum A[s][j] k[j] and the predictor of Y. */
 static void stage_start(ode_integrator *it, int s, double dt, double gdt)
 {
+    const esdirk_table *tab = it->method->tableau;
     int n = it->prob.n;
     double w[4], *z = it->z, *Y = it->Y;
-    combine(z, table.A[s], it->k, s, n);
+    combine(z, tab->A[s], it->k, s, n);
     for (int i = 0; i < n; i++)
         z[i] = it->y[i] + dt * z[i];
-    if (extrapolation_weights(it, table.c[s], dt, w)) {
+    if (extrapolation_weights(it, tab->c[s], dt, w)) {
         for (int i = 0; i < n; i++)
             Y[i] = w[0] * it->y_old[i] + w[1] * it->f_old[i] + w[2] * it->y[i] +
                    w[3] * it->k[0][i];
@@ -104,11 +86,12 @@ static void stage_start(ode_integrator *it, int s, double dt, double gdt)
  * last stage is the new state (stiffly accurate), k[3] its derivative (FSAL). */
 static int run_stages(ode_integrator *it, double dt, gel_error *err, gel_status *st)
 {
+    const esdirk_table *tab = it->method->tableau;
     int n = it->prob.n;
-    double gdt = table.gamma * dt;
+    double gdt = tab->gamma * dt;
     const ode_newton_sys ns = { .part = ODE_PART_ALL, .lin = &it->prob.lin,
                                 .max_iters = NEWTON_MAXIT, .kappa = it->prob.newton_kappa };
-    for (int s = 1; s < ESDIRK_STAGES; s++) {
+    for (int s = 1; s < tab->stages; s++) {
         stage_start(it, s, dt, gdt);
         if (!ode_newton(it, &ns, gdt, err, st))
             return 0;
@@ -122,11 +105,12 @@ static int run_stages(ode_integrator *it, double dt, gel_error *err, gel_status 
 
 static double error_norm(ode_integrator *it, double dt)
 {
+    const esdirk_table *tab = it->method->tableau;
     int n = it->prob.n;
     double d[ESDIRK_STAGES];
-    for (int j = 0; j < ESDIRK_STAGES; j++)
-        d[j] = table.b[j] - table.bhat[j];
-    combine(it->err, d, it->k, ESDIRK_STAGES, n);
+    for (int j = 0; j < tab->stages; j++)
+        d[j] = tab->b[j] - tab->bhat[j];
+    combine(it->err, d, it->k, tab->stages, n);
     for (int i = 0; i < n; i++)
         it->err[i] *= dt;
     return ode_error_norm(it, it->err, it->y, it->Y);
@@ -148,6 +132,8 @@ static gel_status collapsed(const ode_integrator *it, double dt, fail_reason why
 
 gel_status ode_esdirk_step(ode_integrator *it, double t_stop, gel_error *err)
 {
+    const esdirk_table *tab = it->method->tableau;
+    double order = tab->embedded_order + 1; /* of the error estimate's leading term */
     gel_status st = GEL_OK;
     int fresh_jac = 0;
     fail_reason why = FAIL_NONE;
@@ -162,7 +148,7 @@ gel_status ode_esdirk_step(ode_integrator *it, double t_stop, gel_error *err)
             dt = left;
         if (dt < it->opts.dt_min && (!clipped || why != FAIL_NONE))
             return collapsed(it, dt, why, err);
-        if ((st = prepare_matrix(it, table.gamma * dt, fresh_jac, err)) != GEL_OK)
+        if ((st = prepare_matrix(it, tab->gamma * dt, fresh_jac, err)) != GEL_OK)
             return st;
         it->max_iters = 0;
         if (!run_stages(it, dt, err, &st)) {
@@ -190,13 +176,13 @@ gel_status ode_esdirk_step(ode_integrator *it, double t_stop, gel_error *err)
         if (e > 1.0 && !(it->opts.fixed_dt > 0)) {
             why = FAIL_ERROR_TEST;
             it->stats->rejected++;
-            it->dt = dt * fmax(0.2, 0.9 * pow(e, -1.0 / 3.0));
+            it->dt = dt * fmax(0.2, 0.9 * pow(e, -1.0 / order));
             continue;
         }
         ode_accept(it, dt);
         if (!(it->opts.fixed_dt > 0)) {
             double grow = fmin(why == FAIL_NONE ? 5.0 : 1.0,
-                               fmax(0.2, 0.9 * pow(fmax(e, 1e-10), -1.0 / 3.0)));
+                               fmax(0.2, 0.9 * pow(fmax(e, 1e-10), -1.0 / order)));
             /* A step clipped to t_stop says nothing about the size the error allows. */
             it->dt = clipped ? fmax(it->dt, dt * grow) : dt * grow;
         }

@@ -5,9 +5,23 @@
 
 #include "ode.h"
 
+/* One row of ode_methods.h. */
+typedef struct {
+    const char *name;
+    int adaptive;
+    unsigned needs, work;
+    gel_status (*advance)(ode_integrator *it, double t_stop, gel_error *err);
+    gel_status (*attempt)(ode_integrator *it, double dt, gel_error *err);
+    const esdirk_table *tableau;
+    int history;
+} ode_method_desc;
+
+enum { ODE_HISTORY_MAX = 2 };
+
 struct ode_integrator {
     ode_problem prob;
     ode_opts opts;
+    const ode_method_desc *method;
     gel_stats *stats;
     double t, dt;         /* current time and the next step to try */
     double *y;            /* state at t */
@@ -16,6 +30,7 @@ struct ode_integrator {
     double *k[ESDIRK_STAGES];
     double *z, *Y, *delta, *resid, *err, *mz;
     double t_old, *y_old, *f_old; /* start of the last step, for dense output */
+    double *hist[ODE_HISTORY_MAX]; /* the method's older history (its row's history) */
     int fsal;             /* k[0] holds dy/dt at y */
     int have_jac, jac_age;
     double gdt_factored;  /* gamma dt of the current factorization, 0: none */
@@ -60,10 +75,17 @@ gel_status ode_sdirk2(ode_integrator *it, int part, const ode_linsys *lin, const
  * step (after a restart, or a step ratio beyond zero-stability) and BDF1 must start. */
 int ode_bdf2_coefficients(const ode_integrator *it, double dt, double *gdt);
 
-/* One adaptive or fixed ESDIRK step (ode_esdirk.c). */
+/* The methods' advance functions: one adaptive or fixed ESDIRK step (ode_esdirk.c), one step
+ * of solver.fixed_dt (clipped to t_stop) by the method's attempt (ode.c). */
 gel_status ode_esdirk_step(ode_integrator *it, double t_stop, gel_error *err);
-/* One step of size dt of a fixed-step method, leaving Y and k[ESDIRK_STAGES - 1]. */
-gel_status ode_multistep_step(ode_integrator *it, double dt, gel_error *err);
-gel_status ode_split_step(ode_integrator *it, double dt, gel_error *err);
+gel_status ode_fixed_step(ode_integrator *it, double t_stop, gel_error *err);
+/* The fixed-step methods' attempts: one step of size dt, leaving Y and k[ESDIRK_STAGES - 1]
+ * (ode_multistep.c, ode_split.c). */
+gel_status ode_bdf1_step(ode_integrator *it, double dt, gel_error *err);
+gel_status ode_bdf2_step(ode_integrator *it, double dt, gel_error *err);
+gel_status ode_cn_step(ode_integrator *it, double dt, gel_error *err);
+gel_status ode_euler_step(ode_integrator *it, double dt, gel_error *err);
+gel_status ode_imex_step(ode_integrator *it, double dt, gel_error *err);
+gel_status ode_strang_step(ode_integrator *it, double dt, gel_error *err);
 
 #endif

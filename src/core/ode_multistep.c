@@ -82,12 +82,22 @@ static gel_status bdf_step(ode_integrator *it, double dt, int order, gel_error *
     return ode_implicit_solve(it, &ns, it->y, gdt, err);
 }
 
+gel_status ode_bdf1_step(ode_integrator *it, double dt, gel_error *err)
+{
+    return bdf_step(it, dt, 1, err);
+}
+
+gel_status ode_bdf2_step(ode_integrator *it, double dt, gel_error *err)
+{
+    return bdf_step(it, dt, 2, err);
+}
+
 /* Trapezoidal rule M (Y - y - dt/2 y') = dt/2 f(Y), y' the derivative kept from the last
  * step (M y' = f(y)). With a singular M its algebraic rows read 0 = f(Y): the constraint
  * holds at every step's end instead of being averaged, (f(Y) + f(y))/2 = 0, which would
  * only be marginally stable. Just after a restart y' is f(y), not a solution of M y' = f(y),
  * so a DAE starts with one SDIRK2 step; an ODE starts with plain CN. */
-static gel_status cn_step(ode_integrator *it, double dt, gel_error *err)
+gel_status ode_cn_step(ode_integrator *it, double dt, gel_error *err)
 {
     if (it->prob.mass && !(it->t > it->t_old))
         return ode_sdirk2(it, ODE_PART_ALL, &it->prob.lin, it->y, dt, err);
@@ -101,7 +111,7 @@ static gel_status cn_step(ode_integrator *it, double dt, gel_error *err)
 
 /* y + dt f(y) (M = I, checked at creation); a non-finite state is the blow-up beyond the
  * stability limit, reported with the time it happened. */
-static gel_status euler_step(ode_integrator *it, double dt, gel_error *err)
+gel_status ode_euler_step(ode_integrator *it, double dt, gel_error *err)
 {
     int n = it->prob.n, finite = 1;
     for (int i = 0; i < n; i++) {
@@ -117,17 +127,4 @@ static gel_status euler_step(ode_integrator *it, double dt, gel_error *err)
                         "forward Euler diverged (non-finite state): dt = %.3g is beyond its "
                         "stability limit 2/|lambda_max|", dt);
     return GEL_OK;
-}
-
-gel_status ode_multistep_step(ode_integrator *it, double dt, gel_error *err)
-{
-    switch (it->opts.method) {
-    case ODE_BDF1: return bdf_step(it, dt, 1, err);
-    case ODE_BDF2: return bdf_step(it, dt, 2, err);
-    case ODE_CN: return cn_step(it, dt, err);
-    case ODE_EULER: return euler_step(it, dt, err);
-    default: break;
-    }
-    return gel_fail(err, GEL_EINVAL, it->t, "solver.method = %d is not a fixed-step method",
-                    it->opts.method);
 }

@@ -15,7 +15,7 @@
 #include <math.h>
 #include <string.h>
 
-static gel_status imex_step(ode_integrator *it, double dt, gel_error *err)
+gel_status ode_imex_step(ode_integrator *it, double dt, gel_error *err)
 {
     int n = it->prob.n;
     double gdt, *ex = it->k[1], *r_old = it->k[2];
@@ -36,7 +36,7 @@ static gel_status imex_step(ode_integrator *it, double dt, gel_error *err)
     return ode_implicit_solve(it, &ns, it->y, gdt, err);
 }
 
-static gel_status strang_step(ode_integrator *it, double dt, gel_error *err)
+gel_status ode_strang_step(ode_integrator *it, double dt, gel_error *err)
 {
     int n = it->prob.n;
     double *y0 = it->k[2], *k = it->k[ESDIRK_STAGES - 1];
@@ -54,11 +54,4 @@ static gel_status strang_step(ode_integrator *it, double dt, gel_error *err)
     for (int i = 0; i < n; i++)
         k[i] += it->resid[i];
     return GEL_OK;
-}
-
-gel_status ode_split_step(ode_integrator *it, double dt, gel_error *err)
-{
-    if (it->opts.method == ODE_IMEX)
-        return imex_step(it, dt, err);
-    return strang_step(it, dt, err);
 }

@@ -50,6 +50,8 @@ static double complex stability(const esdirk_table *t, double complex z)
 int main(void)
 {
     const esdirk_table *t = esdirk_table_get();
+    check(t->stages == ESDIRK_STAGES && t->order == 3 && t->embedded_order == 2,
+          "the table declares the orders checked here (3, embedded 2)", t->order, "3");
     check_order_conditions(t);
     double worst = 0;
     for (int i = -400; i <= 400; i++) {

@@ -386,8 +386,29 @@ static void check_snapshot(void)
     ode_free(&b);
 }
 
+/* The method table: every name finds its code, and its properties are the ones the drivers
+ * rely on (only esdirk32 adapts; imex and strang need the split). */
+static void check_table(void)
+{
+    int found = 0, adaptive = 0, split = 0;
+    for (int m = 0; m < ODE_METHOD_COUNT; m++) {
+        found += ode_method_find(ode_method_name(m)) == m &&
+                 strcmp(ode_method_names[m].name, ode_method_name(m)) == 0 &&
+                 ode_method_names[m].value == m;
+        adaptive += ode_method_adaptive(m) << m;
+        split += ode_method_needs_split(m) << m;
+    }
+    check(found == ODE_METHOD_COUNT && !ode_method_names[ODE_METHOD_COUNT].name &&
+          ode_method_find("rk45") < 0 && !ode_method_name(ODE_METHOD_COUNT),
+          "method table: names and codes agree", found, "all");
+    check(adaptive == 1 << ODE_ESDIRK32 && split == (1 << ODE_IMEX | 1 << ODE_STRANG) &&
+          ode_method_find("strang") == 5 && ode_method_find("bdf2") == 2,
+          "method table: adaptive and split rows, codes of old presets", adaptive, "esdirk32");
+}
+
 int main(void)
 {
+    check_table();
     check_orders();
     check_euler_blowup();
     check_stiff_decay();
