@@ -25,7 +25,8 @@ two_d=("$presets/strong_acid" --set grid.nx=8)
 run "$one_d" --until 0.4 --csv "$work/ref.csv" --checkpoint "$work/ref.ck" --checkpoint-every 10
 check "1D reference: exit 0" status_is 0
 check "1D reference: checkpoint at the last row" eval '[ "$(field "$work/ref.ck" row)" = 40 ]'
-check "1D reference: magic line" eval '[ "$(head -1 "$work/ref.ck")" = "gelview-checkpoint 1" ]'
+check "1D reference: magic line" eval '[ "$(head -1 "$work/ref.ck")" = "gelview-checkpoint 2" ]'
+check "1D reference: the snapshot's integrator" eval '[ "$(field "$work/ref.ck" snapshot_method)" = esdirk32 ]'
 check "1D reference: no temporary file left" eval '[ -z "$(ls "$work" | grep "^ref.ck.tmp")" ]'
 run "$one_d" --until 0.2 --csv "$work/a.csv" --checkpoint "$work/a.ck" --checkpoint-every 10 \
     --vtk "$work/a_vtk" --vtk-every 1
@@ -142,9 +143,23 @@ refused "truncated" "truncated checkpoint: 3000 of $size bytes" "$work/trunc.ck"
 cp "$work/h.ck" "$work/flip.ck"
 printf '\x55' | dd of="$work/flip.ck" bs=1 seek=$((size - 100)) conv=notrunc status=none
 refused "a changed byte" "corrupt checkpoint: checksum mismatch" "$work/flip.ck" "$one_d" --until 0.4
-sed 's/^gelview-checkpoint 1$/gelview-checkpoint 7/' "$work/h.ck" >"$work/ver.ck"
+sed 's/^gelview-checkpoint 2$/gelview-checkpoint 7/' "$work/h.ck" >"$work/ver.ck"
 refused "another version" "checkpoint version 7" "$work/ver.ck" "$one_d" --until 0.4
 refused "a missing file" "cannot open" "$work/none.ck" "$one_d" --until 0.4
+"$python" "$here/faults/craft.py" "$work/h.ck" "$work/method.ck" method
+refused "a snapshot of another integrator" \
+    "corrupt checkpoint: the snapshot is of solver.method bdf2, its configuration says esdirk32" \
+    "$work/method.ck" "$one_d" --until 0.4
+"$python" "$here/faults/craft.py" "$work/h.ck" "$work/rk45.ck" unknown_method
+refused "an integrator this gelview lacks" "the snapshot is of integrator 'rk45', which" \
+    "$work/rk45.ck" "$one_d" --until 0.4
+"$python" "$here/faults/craft.py" "$work/h.ck" "$work/v1.ck" untagged
+cp "$work/a_half.csv" "$work/v1.csv" && cp "$work/a_half.csv" "$work/v2.csv" && cp "$work/h.ck" "$work/v2.ck"
+run "$one_d" --until 0.4 --csv "$work/v1.csv" --resume "$work/v1.ck"
+check "version 1 (untagged): resumed as the configured method" status_is 0
+check "version 1: checkpoints on as version 2" eval '[ "$(head -1 "$work/v1.ck")" = "gelview-checkpoint 2" ]'
+run "$one_d" --until 0.4 --csv "$work/v2.csv" --resume "$work/v2.ck"
+check "version 1: the CSV equals the tagged checkpoint's resume" same "$work/v1.csv" "$work/v2.csv"
 refused "another --set" "the checkpoint was made with model.gamma = 5.2389, but now model.gamma = 5 \(--set model.gamma=5\)" \
     "$work/h.ck" "$one_d" --until 0.4 --set model.gamma=5
 refused "another preset" "the checkpoint was made with scene.dimension = 1, but now scene.dimension = 2" \

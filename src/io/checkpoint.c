@@ -12,6 +12,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include "ode.h"
 #include "preset.h"
 
 static const char MAGIC[] = "gelview-checkpoint ";
@@ -60,9 +61,10 @@ static int header_text(char *h, size_t size, const checkpoint *c, size_t cfg_len
     return snprintf(h, size,
                     "%s%d\nlength %016lld\nrow %ld\ntime %.17g\ncsv_rows %ld\ncsv_bytes %lld\n"
                     "csv_crc32 %08lx\nsnapshot_doubles %zu\nsnapshot_format %s\n"
-                    "config_bytes %zu\nend-of-header\n",
+                    "snapshot_method %s\nconfig_bytes %zu\nend-of-header\n",
                     MAGIC, CHECKPOINT_VERSION, total, c->row, c->t, c->csv_rows, c->csv_bytes,
-                    c->csv_crc & 0xffffffffUL, c->n_snap, byte_order(), cfg_len);
+                    c->csv_crc & 0xffffffffUL, c->n_snap, byte_order(),
+                    ode_method_name(c->cfg.solver.method), cfg_len);
 }
 
 /* Makes the directory entry of a rename durable (best effort: not every file system can). */
@@ -253,9 +255,26 @@ static io_status bad(io_error *err, const char *what)
     return io_fail(err, IO_EINPUT, "corrupt checkpoint: %s", what);
 }
 
+/* The snapshot's method from its line (version 2), or -1 for an untagged version 1. */
+static io_status parse_method(const char *buf, size_t len, size_t *pos, long version,
+                              int *method, io_error *err)
+{
+    char line[256];
+    *method = -1;
+    if (version == CHECKPOINT_VERSION_UNTAGGED)
+        return IO_OK;
+    const char *v = field(buf, len, pos, "snapshot_method", line, sizeof line);
+    if (!v)
+        return bad(err, "bad snapshot_method");
+    if ((*method = ode_method_find(v)) < 0)
+        return io_fail(err, IO_EINPUT, "the snapshot is of integrator '%.60s', which this "
+                       "gelview does not have", v);
+    return IO_OK;
+}
+
 /* The header fields after the length line; *pos ends after "end-of-header". */
-static io_status parse_header(const char *buf, size_t len, size_t *pos, checkpoint *c,
-                               size_t *cfg_len, io_error *err)
+static io_status parse_header(const char *buf, size_t len, size_t *pos, long version,
+                              checkpoint *c, size_t *cfg_len, int *method, io_error *err)
 {
     char line[256];
     const char *v;
@@ -285,6 +304,9 @@ static io_status parse_header(const char *buf, size_t len, size_t *pos, checkpoi
     if (strcmp(v, byte_order()) != 0)
         return io_fail(err, IO_EINPUT, "snapshot format %s, this machine reads %s", v,
                         byte_order());
+    io_status st = parse_method(buf, len, pos, version, method, err);
+    if (st != IO_OK)
+        return st;
     if (!parse_ll(field(buf, len, pos, "config_bytes", line, sizeof line), &ll) || ll <= 0 ||
         (unsigned long long)ll > len)
         return bad(err, "bad config_bytes");
@@ -317,7 +339,8 @@ static io_status parse_config(const char *text, size_t len, gel_config *cfg, io_
 }
 
 /* Magic, version and length: what tells a wrong or truncated file from a damaged one. */
-static io_status check_frame(const char *buf, size_t len, size_t *pos, io_error *err)
+static io_status check_frame(const char *buf, size_t len, size_t *pos, long *version_out,
+                             io_error *err)
 {
     char line[64];
     size_t m = strlen(MAGIC);
@@ -331,9 +354,11 @@ static io_status check_frame(const char *buf, size_t len, size_t *pos, io_error 
     line[(nl - buf) - (long)m] = '\0';
     if (!parse_long(line, &version))
         return bad(err, "bad version line");
-    if (version != CHECKPOINT_VERSION)
+    if (version != CHECKPOINT_VERSION && version != CHECKPOINT_VERSION_UNTAGGED)
         return io_fail(err, IO_EINPUT, "checkpoint version %ld, this gelview reads "
-                        "version %d", version, CHECKPOINT_VERSION);
+                        "versions %d and %d", version, CHECKPOINT_VERSION_UNTAGGED,
+                        CHECKPOINT_VERSION);
+    *version_out = version;
     *pos = (size_t)(nl - buf) + 1;
     long long total;
     const char *v = field(buf, len, pos, "length", line, sizeof line);
@@ -376,18 +401,32 @@ io_status checkpoint_read(const char *path, checkpoint *c, io_error *err)
     return st;
 }
 
+/* A tagged snapshot must be of the method its configuration runs. */
+static io_status same_method(int method, const gel_config *cfg, io_error *err)
+{
+    if (method < 0 || method == cfg->solver.method)
+        return IO_OK;
+    return io_fail(err, IO_EINPUT, "corrupt checkpoint: the snapshot is of solver.method %s, "
+                   "its configuration says %s", ode_method_name(method),
+                   ode_method_name(cfg->solver.method));
+}
+
 io_status checkpoint_parse(const char *buf, size_t len, checkpoint *c, io_error *err)
 {
     size_t pos = 0, cfg_len = 0;
+    long version = 0;
+    int method = -1;
     memset(c, 0, sizeof *c);
-    io_status st = check_frame(buf, len, &pos, err);
+    io_status st = check_frame(buf, len, &pos, &version, err);
     if (st == IO_OK)
-        st = parse_header(buf, len, &pos, c, &cfg_len, err);
+        st = parse_header(buf, len, &pos, version, c, &cfg_len, &method, err);
     if (st == IO_OK && (cfg_len > len - pos ||
                          c->n_snap * sizeof(double) != len - pos - cfg_len - TRAILER_LEN))
         st = bad(err, "the sizes do not add up");
     if (st == IO_OK)
         st = parse_config(buf + pos, cfg_len, &c->cfg, err);
+    if (st == IO_OK)
+        st = same_method(method, &c->cfg, err);
     if (st == IO_OK && !(c->snap = malloc(sizeof(double) * (c->n_snap ? c->n_snap : 1))))
         st = io_fail(err, IO_EFAIL, "out of memory");
     if (st == IO_OK && c->n_snap)

@@ -2,7 +2,7 @@
  *
  * The file is text up to the solver snapshot, so that a person can read what it holds:
  *
- *     gelview-checkpoint 1
+ *     gelview-checkpoint 2
  *     length 0000000000012345          whole file, bytes (fixed width)
  *     row 20                           output row index k (row 0 is t = 0)
  *     time 0.20000000000000001         its time, %.17g
@@ -11,6 +11,7 @@
  *     csv_crc32 1a2b3c4d               CRC-32 of those bytes
  *     snapshot_doubles 1234
  *     snapshot_format binary64-le      (or -be: the machine's byte order)
+ *     snapshot_method esdirk32         the integrator whose state the snapshot holds
  *     config_bytes 3456
  *     end-of-header
  *     <the full configuration: a preset as preset_write() writes it, config_bytes long>
@@ -20,7 +21,12 @@
  * Writing goes to a unique PATH.tmp-XXXXXX, fsync, rename to PATH (only if PATH is a regular
  * file or absent), fsync of the directory: a crash leaves either the old checkpoint or the
  * new one (and at most a stray temporary). Reading checks, in order: the magic line, the
- * version, the length (truncated or longer files), the checksum, then the fields. */
+ * version, the length (truncated or longer files), the checksum, then the fields.
+ *
+ * Version 1 had no snapshot_method line; such a file is still read, its snapshot taken as
+ * the configured solver.method's (the only method that version could have written it with).
+ * A version 2 snapshot of another method than its configuration's, or of a method this
+ * gelview does not have, is refused: its values would be read as another layout. */
 #ifndef CHECKPOINT_H
 #define CHECKPOINT_H
 
@@ -29,7 +35,7 @@
 #include "gel_config.h"
 #include "io_error.h"
 
-enum { CHECKPOINT_VERSION = 1 };
+enum { CHECKPOINT_VERSION = 2, CHECKPOINT_VERSION_UNTAGGED = 1 };
 
 typedef struct {
     long row;
