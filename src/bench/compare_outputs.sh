@@ -4,15 +4,20 @@
 # checkpoint, VTK, frames, a sweep), and compares what they wrote byte for byte (PNG frames
 # by their image data, provenance records and the VTK files' field data without the date and
 # command line). Configurations written as preset text (in checkpoints and records) are
-# compared by meaning: key and value, a named value as its number, comments dropped; a
+# compared by meaning: key and value, a named value as its number, comments dropped, file
+# names without their directories; a
 # checkpoint by its header fields and snapshot, without its version, length, checksum and
 # snapshot_method lines (version 1 had none: the method is the configuration's). Prints one
 # line per difference and exits 1 if there was any.
 #
-# usage: compare_outputs.sh OLD_GELVIEW NEW_GELVIEW PRESETS_DIR [--quick]
+# usage: compare_outputs.sh OLD_GELVIEW NEW_GELVIEW PRESETS_DIR[:NEW_PRESETS_DIR] [--quick]
+#   NEW_PRESETS_DIR: the new binary reads these (the same scenes, written anew: an old binary
+#   may not read what a new one writes, e.g. names of values)
 #   --quick: the adaptive integrator and the frames only (about a minute of CPU)
 set -u
-old=$(realpath "$1") new=$(realpath "$2") presets=$(realpath "$3") quick=${4:-}
+old=$(realpath "$1") new=$(realpath "$2") quick=${4:-}
+old_presets=$(realpath "${3%%:*}") new_presets=$(realpath "${3#*:}")
+presets=@presets@  # replaced by each side's directory in run()
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 differences=0 runs=0
@@ -40,9 +45,15 @@ def meaning(text):
 
 # A provenance record without what names the run's moment, its preset by meaning.
 record_meaning='
-import json
+import json, os
+def no_dirs(v):  # the sides read their presets from their own directories
+    if isinstance(v, dict):
+        return {k: no_dirs(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [no_dirs(x) for x in v]
+    return os.path.basename(v) if isinstance(v, str) and v.startswith("/") else v
 def record(text):
-    d = json.loads(text)
+    d = no_dirs(json.loads(text))
     for k in ("date", "command", "outputs", "gelview_version"):
         d.pop(k, None)
     if isinstance(d.get("preset"), str):
@@ -101,8 +112,11 @@ run() {
     shift
     runs=$((runs + 1))
     for side in old new; do
+        local dir=${side}_presets
         mkdir -p "$work/$side/$name"
-        (cd "$work/$side/$name" && OMP_NUM_THREADS=1 "${!side}" "$@" >stdout 2>stderr;
+        local args=("${@//@presets@/${!dir}}")
+        (cd "$work/$side/$name" && OMP_NUM_THREADS=1 "${!side}" "${args[@]//@side@/$side}" \
+             >stdout 2>stderr;
          echo "exit $?" >>stdout)
         sed -i -e 's/[0-9.]* s wall//; s/ETA [0-9]*s//; s/[0-9.]* s,\? *//g' "$work/$side/$name/stderr"
     done
@@ -111,7 +125,8 @@ run() {
         if [ ! -e "$work/new/$name/$f" ]; then
             echo "DIFF $name: $f written before, not after"
             differences=$((differences + 1))
-        elif ! cmp -s <(canonical "$work/old/$name/$f") <(canonical "$work/new/$name/$f"); then
+        elif ! cmp -s <(canonical "$work/old/$name/$f" 2>/dev/null) \
+                      <(canonical "$work/new/$name/$f" 2>/dev/null); then
             echo "DIFF $name: $f"
             differences=$((differences + 1))
         fi
@@ -147,9 +162,14 @@ for scene in strong_acid_1d weak_acid_1d strong_acid weak_acid; do
     run "$scene-resume" --headless "$presets/$scene" --until $until $grid --csv c.csv \
         --checkpoint ck --checkpoint-every 2 --quiet
 done
-printf '[sweep]\npreset = %s\n[set]\nrun.t_end = 0.5\n[axes]\nmodel.nu = 100, 225\nacid.phi_i = 3e-3, 6e-3\n' \
-    "$presets/strong_acid_1d" >"$work/sw.ini"
-run sweep sweep -o sw.csv "$work/sw.ini"
+for side in old new; do
+    dir=${side}_presets
+    mkdir -p "$work/sweep_$side"
+    ln -s "${!dir}" "$work/sweep_$side/presets"  # the same sweep text on both sides
+    printf '[sweep]\npreset = %s\n[set]\nrun.t_end = 0.5\n[axes]\nmodel.nu = 100, 225\nacid.phi_i = 3e-3, 6e-3\n' \
+        presets/strong_acid_1d >"$work/sweep_$side/sw.ini"  # relative to the sweep file
+done
+run sweep sweep -o sw.csv "$work/sweep_@side@/sw.ini"
 
 echo "compare_outputs: $runs runs on each side, $differences differences"
 [ "$differences" -eq 0 ]
