@@ -120,6 +120,8 @@ paths_dep = declare_dependency(link_with : paths_lib, include_directories : inc_
 io_lib = static_library('gelio',
   'src/io/io_error.c',
   'src/io/preset.c',
+  'src/io/settings.c',
+  'src/io/settings_render.c',
   'src/io/csv.c',
   'src/io/profiles.c',
   'src/io/vtk.c',

@@ -67,6 +67,20 @@ run --headless "$presets/strong_acid" --set model.advection=2 --csv "$work/adv.c
 check "model value out of range: exit 2" status_is 2
 check "model value out of range: one line" one_line_matching "^gelview: --set model.advection=2: .*auto, off, on"
 check "model value out of range: no CSV created" absent "$work/adv.csv"
+# solver.method and the render fields by name, numbers still read; a wrong name lists them.
+run --headless "$presets/strong_acid_1d" --until 0.02 --set solver.method=bdf2 --set solver.fixed_dt=0.01 \
+    --set render.gel_field=pressure --csv "$work/bdf2.csv"
+run --headless "$presets/strong_acid_1d" --until 0.02 --set solver.method=2 --set solver.fixed_dt=0.01 \
+    --set render.gel_field=4 --csv "$work/bdf2n.csv"
+check "solver.method=bdf2 runs as solver.method=2" eval '[ "$status" -eq 0 ] && cmp -s "$work/bdf2.csv" "$work/bdf2n.csv"'
+run --headless "$presets/strong_acid_1d" --set solver.method=rk4 --csv "$work/rk4.csv"
+check "unknown method: one line with the methods" \
+    one_line_matching "^gelview: --set solver.method=rk4: solver.method: 'rk4' is not one of esdirk32, bdf1, bdf2, cn, imex, strang, euler"
+run --headless "$presets/strong_acid_1d" --set solver.method=cn --csv "$work/cn.csv"
+check "a fixed-step method without fixed_dt: named in the line" one_line_matching "solver.method = cn is a fixed-step method"
+run --headless "$presets/strong_acid" --set render.speed_min=1 --set render.speed_max=0.5 --csv "$work/speed.csv"
+check "render settings checked by the render layer: one line" \
+    one_line_matching "^gelview: --set render.speed_max=0.5: render.speed_min = 1 is not below render.speed_max = 0.5"
 
 # auto on the column: the column (nothing chosen, nothing said); on the film, the CSV's flux
 # column needs the full film; an explicit reduced film is honoured with one warning per kind.
@@ -129,7 +143,6 @@ for word in model.gamma run.output_dt event.time; do
     check "--help-keys mentions $word" has "$word" "$work/out"
 done
 check "--help-keys lists units and ranges" grep -Eq '^model\.xi_a +D +\(0, 1e\+06\]' "$work/out"
-
 # ---- the manual page: every option, preset key, CSV column and panel key, valid roff ----
 run --man
 man_page=$work/out

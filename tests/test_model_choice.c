@@ -123,7 +123,7 @@ static void test_keep(void)
 
 static void test_names(void)
 {
-    const gel_param_desc *d = gel_param_find("model.lateral_mechanics");
+    const gel_param_desc *d = gel_core_param_find("model.lateral_mechanics");
     double v = 7;
     gel_config c = film(1, 1);
     gel_error err;
@@ -136,7 +136,7 @@ static void test_names(void)
     CHECK(strcmp(gel_param_value_name(d, 1), "full") == 0, "1 is written 'full'");
     CHECK(gel_param_set(&c, d, 2, &err) != GEL_OK && strstr(err.msg, "auto, reduced, full"),
           "2 is refused naming the values: '%s'", err.msg);
-    d = gel_param_find("model.advection");
+    d = gel_core_param_find("model.advection");
     CHECK(d && gel_param_name_value(d, "off", &v) == 0 && v == 0, "advection 'off' reads 0");
 }
 

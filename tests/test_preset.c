@@ -187,6 +187,34 @@ static void test_overrides(void)
     expect_message(&err, "--until 5: ", "event.time = 8.4 is beyond run.t_end = 5", "--until");
 }
 
+/* Enumerated keys by name or number; a wrong name lists the names; the render layer checks
+ * its own keys (core's gel_config_check no longer does). */
+static void test_named_values(void)
+{
+    preset p;
+    preset_error err;
+    preset_init(&p, &err);
+    const char *text = "[solver]\nmethod = strang\nfixed_dt = 0.01\n[render]\n"
+                       "gel_field = pressure\nsup_field = 1\n";
+    check(preset_load(&p, write_file(text, strlen(text)), &err) == 0 &&
+              p.cfg.solver.method == 5 && p.cfg.render.gel_field == GEL_RFIELD_PRESSURE &&
+              p.cfg.render.sup_field == GEL_RFIELD_C,
+          "names and numbers of solver.method and render fields: %s", err.msg);
+    expect_error("[solver]\nmethod = rk4\n", 2,
+                 "'rk4' is not one of esdirk32, bdf1, bdf2, cn, imex, strang, euler", "method name");
+    expect_error("[render]\nsup_field = velocity\n", 2,
+                 "'velocity' is not one of b, c, a, speed, pressure", "render field name");
+    expect_error("[render]\nspeed_min = 2\nspeed_max = 1\n", 2,
+                 "render.speed_min = 2 is not below render.speed_max = 1", "speed scale");
+    gel_config c;
+    gel_error gerr;
+    gel_config_defaults(&c);
+    c.render.speed_min = 2;
+    check(gel_config_check(&c, NULL, &gerr) == GEL_OK &&
+              gel_settings_check(&c, NULL, &gerr) != GEL_OK,
+          "the speed scale is the render layer's check, not core's");
+}
+
 /* Shipped presets: parse, pass the checks, and set every key of the table. */
 static void load_shipped(const char *name, preset *p)
 {
@@ -304,6 +332,8 @@ static void test_write(void)
     cfg.model.gamma = 1.0 / 3.0;
     cfg.solver.atol = 1.2345678901234567e-11;
     cfg.grid.gel_cells = 1234;
+    cfg.solver.method = 4;
+    cfg.render.sup_field = GEL_RFIELD_A;
     round_trip(&cfg, "odd values");
 }
 
@@ -340,6 +370,7 @@ int main(void)
     test_range_errors();
     test_file_and_syntax_errors();
     test_overrides();
+    test_named_values();
     test_shipped_presets();
     test_write();
     test_blame_fallback();

@@ -1,6 +1,11 @@
 #include "gel_config.h"
 
 #include "ode.h"
+#include "settings_chemistry.h"
+#include "settings_geometry.h"
+#include "settings_physics.h"
+#include "settings_run.h"
+#include "settings_solver.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -35,88 +40,26 @@ void gel_config_defaults(gel_config *cfg)
     };
 }
 
-#define OFF(f) offsetof(gel_config, f)
-#define D GEL_PARAM_DOUBLE
-#define I GEL_PARAM_INT
-#define LIVE GEL_APPLY_LIVE
-#define RESTART GEL_APPLY_RESTART
-
-static const gel_param_name ADVECTION_NAMES[] = {
+const gel_param_name gel_advection_names[] = {
     { "auto", GEL_MODEL_AUTO }, { "off", 0 }, { "on", 1 }, { NULL, 0 }
 };
-static const gel_param_name LATERAL_NAMES[] = {
+const gel_param_name gel_lateral_names[] = {
     { "auto", GEL_MODEL_AUTO }, { "reduced", 0 }, { "full", 1 }, { NULL, 0 }
 };
 
+/* The core modules' rows, in the registry's order (src/io/settings.c adds render's). */
 static const gel_param_desc table[] = {
-    { "scene.dimension", "-", "1: uniaxial column, 2: periodic film", I, OFF(dimension), 1, 2, 0, RESTART, 0, NULL },
-
-    { "model.gamma", "pbar", "bound-copper stress modulus", D, OFF(model.gamma), 0, 1e3, 0, LIVE, 1, NULL },
-    { "model.chi", "pbar", "bound-acid (COOH) stress modulus", D, OFF(model.chi), 0, 1e3, 0, LIVE, 1, NULL },
-    { "model.nu", "pbar", "diffusio-phoretic mobility K*eta_DP", D, OFF(model.nu), 0, 1e6, 0, LIVE, 1, NULL },
-    { "model.K", "pbar", "k_B T / (v_c pbar)", D, OFF(model.K), 0, 1e9, 1, LIVE, 1, NULL },
-    { "model.phi_p", "volume fraction", "polymer volume fraction", D, OFF(model.phi_p), 0, 1, 0, LIVE, 1, NULL },
-    { "model.phi_star", "volume fraction", "COO- sites; initial bound copper is half of it", D, OFF(model.phi_star), 0, 1, 1, RESTART, 1, NULL },
-    { "model.r", "1/(tau * volume fraction)", "reaction rate constant", D, OFF(model.r), 0, 1e9, 0, LIVE, 1, NULL },
-    { "model.xi_c", "D", "copper diffusivity in the gel", D, OFF(model.xi_c), 0, 1e6, 1, LIVE, 1, NULL },
-    { "model.xi_a", "D", "acid diffusivity in the gel", D, OFF(model.xi_a), 0, 1e6, 1, LIVE, 1, NULL },
-    { "model.xi_c_sup", "D", "copper diffusivity in the supernatant", D, OFF(model.xi_c_sup), 0, 1e6, 1, LIVE, 1, NULL },
-    { "model.xi_a_sup", "D", "acid diffusivity in the supernatant", D, OFF(model.xi_a_sup), 0, 1e6, 1, LIVE, 1, NULL },
-    { "model.alpha", "H", "supernatant height", D, OFF(model.alpha), 0, 1e6, 1, RESTART, 1, NULL },
-    { "model.Lambda", "H", "periodic length (2D only)", D, OFF(model.Lambda), 0, 1e7, 1, RESTART, 1, NULL },
-    { "model.poisson", "-", "Poisson ratio of the gel (2D only)", D, OFF(model.poisson), 0, 0.499, 0, LIVE, 1, NULL },
-    { "model.advection", "-", "2D: on (1): copper and acid advected by the flow, off (0) not, auto (-1): as the outputs need", I, OFF(model.advection), -1, 1, 0, LIVE, 0, ADVECTION_NAMES },
-    { "model.lateral_mechanics", "-", "2D: full (1) Biot mechanics, reduced (0) film of uniaxial columns, auto (-1): as the outputs need", I, OFF(model.lateral_mechanics), -1, 1, 0, RESTART, 0, LATERAL_NAMES },
-
-    { "acid.phi_i", "volume fraction", "acid far from the gel at t = 0 (1 M = 0.006)", D, OFF(front.phi_i), 0, 1, 0, RESTART, 1, NULL },
-    { "acid.Gamma", "1/zeta", "steepness of the initial tanh front", D, OFF(front.Gamma), 0, 1e7, 1, RESTART, 0, NULL },
-    { "acid.z0", "zeta", "initial front position, zeta = 1 + (z-1)/alpha", D, OFF(front.z0), 1, 2, 0, RESTART, 0, NULL },
-
-    { "acid.dip_depth", "zeta", "2D: how much nearer the gel the front is over the centre", D, OFF(front.dip_depth), 0, 1, 0, RESTART, 0, NULL },
-    { "acid.dip_width", "Lambda", "2D: standard deviation of the front's Gaussian dip", D, OFF(front.dip_width), 0, 1, 1, RESTART, 0, NULL },
-
-    { "event.time", "tau", "supernatant acid replaced at this time", D, OFF(event.time), 0, 1e6, 0, RESTART, 0, NULL },
-    { "event.phi_i", "volume fraction", "acid of the replacement front", D, OFF(event.phi_i), 0, 1, 0, LIVE, 0, NULL },
-
-    { "grid.gel_cells", "-", "finite volumes in the gel", I, OFF(grid.gel_cells), 4, 100000, 0, RESTART, 0, NULL },
-    { "grid.gel_ratio", "-", "bottom over top gel cell size (1 = uniform)", D, OFF(grid.gel_ratio), 0.01, 100, 0, RESTART, 0, NULL },
-    { "grid.sup_cells", "-", "finite volumes in the supernatant", I, OFF(grid.sup_cells), 4, 100000, 0, RESTART, 0, NULL },
-    { "grid.sup_first", "H", "height of the supernatant cell at the gel", D, OFF(grid.sup_first), 0, 1e6, 1, RESTART, 0, NULL },
-
-    { "grid.nx", "-", "2D: points in x, a multiple of 4 (nx/2 Fourier modes)", I, OFF(grid.nx), 8, 65536, 0, RESTART, 0, NULL },
-
-    { "solver.rtol", "-", "relative local error tolerance", D, OFF(solver.rtol), 0, 0.1, 1, LIVE, 0, NULL },
-    { "solver.atol", "volume fraction, H", "absolute local error tolerance", D, OFF(solver.atol), 0, 1, 1, LIVE, 0, NULL },
-    { "solver.dt_init", "tau", "first step (0: automatic)", D, OFF(solver.dt_init), 0, 1e3, 0, LIVE, 0, NULL },
-    { "solver.dt_max", "tau", "largest step (0: unlimited)", D, OFF(solver.dt_max), 0, 1e6, 0, LIVE, 0, NULL },
-    { "solver.dt_min", "tau", "step floor: a smaller step is a failure", D, OFF(solver.dt_min), 0, 1, 1, LIVE, 0, NULL },
-
-    { "solver.fixed_dt", "tau", "constant step without error control (0: adaptive)", D, OFF(solver.fixed_dt), 0, 1e3, 0, LIVE, 0, NULL },
-    { "solver.method", "-", "time integrator; all but the adaptive esdirk32 need fixed_dt > 0", I, OFF(solver.method), 0, ODE_METHOD_COUNT - 1, 0, RESTART, 0, ode_method_names },
-    { "solver.flow_every_step", "-", "2D: 1 flow computed after every step, 0 only when advection needs it", I, OFF(solver.flow_every_step), 0, 1, 0, LIVE, 0, NULL },
-
-    { "run.t_end", "tau", "end of the run", D, OFF(run.t_end), 0, 1e6, 1, LIVE, 0, NULL },
-    { "run.output_dt", "tau", "interval between output rows", D, OFF(run.output_dt), 0, 1e6, 1, LIVE, 0, NULL },
-
-    { "render.width", "pixel", "frame width", I, OFF(render.width), 16, 8192, 0, LIVE, 0, NULL },
-    { "render.height", "pixel", "frame height", I, OFF(render.height), 16, 8192, 0, LIVE, 0, NULL },
-    { "render.frame_every", "tau", "interval between frames", D, OFF(render.frame_every), 0, 1e6, 1, LIVE, 0, NULL },
-    { "render.exaggerate", "-", "factor on the displacement u of the drawn mesh", D, OFF(render.exaggerate), 0, 1e6, 0, LIVE, 0, NULL },
-    { "render.gel_field", "-", "colours the gel: 0 b, 1 c, 2 a, 3 speed, 4 pressure", I, OFF(render.gel_field), 0, 4, 0, LIVE, 0, NULL },
-    { "render.sup_field", "-", "colours the supernatant: 0 b, 1 c, 2 a, 3 speed, 4 pressure", I, OFF(render.sup_field), 0, 4, 0, LIVE, 0, NULL },
-    { "render.speed_min", "U0", "low end of the logarithmic speed scale", D, OFF(render.speed_min), 0, 1e6, 1, LIVE, 0, NULL },
-    { "render.speed_max", "U0", "high end of the logarithmic speed scale", D, OFF(render.speed_max), 0, 1e6, 1, LIVE, 0, NULL },
-    { "render.streamline_spacing", "frame height", "distance between streamlines", D, OFF(render.streamline_spacing), 0.005, 1, 0, LIVE, 0, NULL },
-    { "render.supersample", "-", "samples per pixel along each axis (anti-aliasing)", I, OFF(render.supersample), 1, 4, 0, LIVE, 0, NULL },
+    GEL_SETTINGS_PHYSICS GEL_SETTINGS_CHEMISTRY GEL_SETTINGS_GEOMETRY GEL_SETTINGS_SOLVER
+    GEL_SETTINGS_RUN
 };
 
-const gel_param_desc *gel_param_table(size_t *count)
+const gel_param_desc *gel_core_param_table(size_t *count)
 {
     *count = sizeof table / sizeof table[0];
     return table;
 }
 
-const gel_param_desc *gel_param_find(const char *key)
+const gel_param_desc *gel_core_param_find(const char *key)
 {
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++)
         if (strcmp(table[i].key, key) == 0)
@@ -200,10 +143,6 @@ gel_status gel_config_check(const gel_config *cfg, const char **bad_key, gel_err
         st = gel_fail(err, GEL_EINVAL, NAN,
                       "grid.sup_first = %g times grid.sup_cells = %d exceeds model.alpha = %g",
                       cfg->grid.sup_first, cfg->grid.sup_cells, cfg->model.alpha);
-    } else if (!(cfg->render.speed_min < cfg->render.speed_max)) {
-        key = "render.speed_min";
-        st = gel_fail(err, GEL_EINVAL, NAN, "render.speed_min = %g is not below render.speed_max = %g",
-                      cfg->render.speed_min, cfg->render.speed_max);
     } else if (!ode_method_adaptive(cfg->solver.method) && !(cfg->solver.fixed_dt > 0)) {
         key = "solver.fixed_dt";
         st = gel_fail(err, GEL_EINVAL, NAN,

@@ -2,9 +2,12 @@
  * acid profile, the optional acid-replacement event, the grid, the integrator's tolerances
  * and the driver's run settings. Plain data with defaults; no globals.
  *
- * Every settable field is described once in a table (key, unit, range, whether a change can
- * apply mid-run), which the preset reader, the preset writer, --set and the control panel
- * all use: one source of truth for names, units and limits. */
+ * Every settable field is described once, as a row of its module's table (key, unit, range,
+ * whether a change can apply mid-run, the names of enumerated values): physics, chemistry,
+ * geometry, solver and run here in core (settings_*.h), render in the render layer
+ * (src/io/settings_render.h). One registry (src/io/settings.h) joins them for the preset
+ * reader, the preset writer, --set, --help-keys and the control panel; the model itself sees
+ * only the core modules' rows (gel_core_param_table). */
 #ifndef GEL_CONFIG_H
 #define GEL_CONFIG_H
 
@@ -135,8 +138,16 @@ typedef struct {
                                     preset writer writes them, readers take them or numbers */
 } gel_param_desc;
 
-const gel_param_desc *gel_param_table(size_t *count);
-const gel_param_desc *gel_param_find(const char *key);
+/* A row of a module's table: GEL_PARAM(key, unit, help, DOUBLE or INT, gel_config field,
+ * min, max, min_exclusive, LIVE or RESTART, physical, names). */
+#define GEL_PARAM(key, unit, help, type, field, min, max, min_excl, apply, physical, names)    \
+    { key, unit, help, GEL_PARAM_##type, offsetof(gel_config, field), min, max, min_excl,      \
+      GEL_APPLY_##apply, physical, names },
+
+/* The core modules' rows (physics, chemistry, geometry, solver, run: all but render), in the
+ * registry's order, and the one with this key (NULL: none). */
+const gel_param_desc *gel_core_param_table(size_t *count);
+const gel_param_desc *gel_core_param_find(const char *key);
 
 double gel_param_get(const gel_config *cfg, const gel_param_desc *d);
 /* The name of value v of an enumerated key, or NULL (no names, or none for v). */
@@ -149,11 +160,14 @@ void gel_param_names_list(const gel_param_desc *d, char *buf, size_t size);
  * err->msg says what is wrong without naming a file. */
 gel_status gel_param_set(gel_config *cfg, const gel_param_desc *d, double v, gel_error *err);
 
-/* 1 if a and b agree on every GEL_APPLY_RESTART parameter; else 0 and *key names one. */
+/* 1 if a and b agree on every GEL_APPLY_RESTART parameter of the core modules (render
+ * settings never need a restart); else 0 and *key names one. */
 int gel_config_restart_equal(const gel_config *a, const gel_config *b, const char **key);
 
-/* Checks that span several keys (the event inside the run, the grid fitting the supernatant).
- * On error, *bad_key (if non-NULL) names the key to blame. */
+/* The core modules' checks that span several keys (the event inside the run, the grid
+ * fitting the supernatant, a fixed step for the fixed-step methods); the render layer checks
+ * its own (src/io/settings.h: gel_settings_check runs both). On error, *bad_key (if
+ * non-NULL) names the key to blame. */
 gel_status gel_config_check(const gel_config *cfg, const char **bad_key, gel_error *err);
 
 #endif

@@ -57,7 +57,7 @@ const gel_chemistry *gel_chemistry_default(void) { return &copper_acid_chemistry
 
 static int is_model_key(const char *key)
 {
-    const gel_param_desc *d = key ? gel_param_find(key) : NULL;
+    const gel_param_desc *d = key ? gel_core_param_find(key) : NULL;
     return d && d->type == GEL_PARAM_DOUBLE && strncmp(key, "model.", 6) == 0;
 }
 
@@ -94,7 +94,7 @@ gel_status gel_chemistry_check(const gel_chemistry *ch, gel_error *err)
 
 static double param(const gel_config *cfg, const char *key)
 {
-    return gel_param_get(cfg, gel_param_find(key)); /* keys checked by gel_chemistry_check */
+    return gel_param_get(cfg, gel_core_param_find(key)); /* keys checked by gel_chemistry_check */
 }
 
 static void add_stress(const gel_chemistry *ch, const gel_config *cfg, int i, gel_chem_coefs *co)

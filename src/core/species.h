@@ -25,7 +25,7 @@ typedef struct {
     const char *unit;      /* "volume fraction" */
     int mobile;            /* 1: diffuses (and is advected) in gel and supernatant; 0: bound to
                               the gel network, lives in gel cells only */
-    const char *xi_gel_key;  /* mobile only: parameter keys (gel_param_find) of the */
+    const char *xi_gel_key;  /* mobile only: parameter keys (gel_core_param_find) of the */
     const char *xi_sup_key;  /* diffusivities in the gel and in the supernatant */
     const char *stress_key;  /* NULL or the key of its modulus in the isotropic stress */
     double stress_sign;      /* s = sum of sign * modulus * value: +gamma b + chi beta - nu c */

@@ -235,7 +235,7 @@ io_status preset_check(const preset *p, preset_error *err)
 {
     const char *bad_key = NULL;
     gel_error gerr;
-    if (gel_config_check(&p->cfg, &bad_key, &gerr) == GEL_OK)
+    if (gel_settings_check(&p->cfg, &bad_key, &gerr) == GEL_OK)
         return IO_OK;
     preset_blame(p, bad_key, gerr.msg, err);
     return IO_EINPUT;

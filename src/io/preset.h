@@ -18,6 +18,7 @@
 #include <stdio.h>
 
 #include "gel_config.h"
+#include "settings.h"
 #include "io_error.h"
 
 enum {

@@ -83,7 +83,7 @@ int tui_param_try(const gel_config *cfg, const gel_param_desc *d, double v, gel_
 {
     gel_config c = *cfg;
     gel_error err;
-    if (gel_param_set(&c, d, v, &err) != GEL_OK || gel_config_check(&c, NULL, &err) != GEL_OK) {
+    if (gel_param_set(&c, d, v, &err) != GEL_OK || gel_settings_check(&c, NULL, &err) != GEL_OK) {
         snprintf(msg, size, "%s", err.msg);
         return -1;
     }

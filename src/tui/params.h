@@ -1,11 +1,12 @@
 /* The parameter panel's model: which table entries it lists, how they are shown, nudged and
- * validated. Pure functions of the parameter table (gel_config.h); no terminal, no solver. */
+ * validated. Pure functions of the parameter table (src/io/settings.h); no terminal, no solver. */
 #ifndef TUI_PARAMS_H
 #define TUI_PARAMS_H
 
 #include <stddef.h>
 
 #include "gel_config.h"
+#include "settings.h"
 
 enum { TUI_PARAMS_MAX = 64 };
 

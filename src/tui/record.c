@@ -9,6 +9,7 @@
 
 #include "csv.h"
 #include "profiles.h"
+#include "settings.h"
 
 struct tui_record {
     FILE *f;           /* --csv (NULL: none) */

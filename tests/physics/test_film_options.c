@@ -50,7 +50,7 @@ static void check_keys(void)
 {
     const char *keys[] = { "model.advection", "model.lateral_mechanics", "solver.flow_every_step" };
     for (int i = 0; i < 3; i++) {
-        const gel_param_desc *d = gel_param_find(keys[i]);
+        const gel_param_desc *d = gel_core_param_find(keys[i]);
         gel_config c;
         gel_error err;
         gel_config_defaults(&c);
