@@ -196,8 +196,18 @@ static void format_default(const gel_config *def, const gel_param_desc *p, char 
     double v = gel_param_get(def, p);
     if (isnan(v))
         snprintf(buf, size, "unset");
+    else if (gel_param_value_name(p, v))
+        snprintf(buf, size, "%s", gel_param_value_name(p, v));
     else
         snprintf(buf, size, "%g", v);
+}
+
+/* The key's help, and for an enumerated key the names it takes (as preset_write says). */
+static void format_meaning(const gel_param_desc *p, char *buf, size_t size)
+{
+    char names[120];
+    gel_param_names_list(p, names, sizeof names);
+    snprintf(buf, size, "%s%s%s", p->help, names[0] ? "; one of " : "", names);
 }
 
 /* One key a line: key, unit, range, default, then its meaning wrapped below. */
@@ -209,12 +219,13 @@ void cli_print_keys(FILE *f)
     gel_config_defaults(&def);
     fprintf(f, "%-24s %-26s %-17s %s\n    %s\n", "KEY", "UNIT", "RANGE", "DEFAULT", "MEANING");
     for (size_t i = 0; i < count; i++) {
-        char range[64], value[32];
+        char range[64], value[32], meaning[300];
         format_range(&t[i], range, sizeof range);
         format_default(&def, &t[i], value, sizeof value);
+        format_meaning(&t[i], meaning, sizeof meaning);
         fprintf(f, "%-24s %-26s %-17s %s\n    ", t[i].key, t[i].unit, range, value);
         int col = 4;
-        print_wrapped(f, t[i].help, &col, 4);
+        print_wrapped(f, meaning, &col, 4);
         fputc('\n', f);
     }
 }
@@ -310,11 +321,12 @@ static void man_keys(FILE *f)
     roff(f, PRESETS);
     fputc('\n', f);
     for (size_t i = 0; i < count; i++) {
-        char range[64], value[32], text[512];
+        char range[64], value[32], meaning[300], text[512];
         format_range(&t[i], range, sizeof range);
         format_default(&def, &t[i], value, sizeof value);
-        snprintf(text, sizeof text, "%s. Unit: %s; range %s; default %s.", t[i].help,
-                 t[i].unit, range, value);
+        format_meaning(&t[i], meaning, sizeof meaning);
+        snprintf(text, sizeof text, "%s. Unit: %s; range %s; default %s.", meaning, t[i].unit,
+                 range, value);
         man_item(f, t[i].key, text);
     }
 }

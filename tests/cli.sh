@@ -143,6 +143,9 @@ for word in model.gamma run.output_dt event.time; do
     check "--help-keys mentions $word" has "$word" "$work/out"
 done
 check "--help-keys lists units and ranges" grep -Eq '^model\.xi_a +D +\(0, 1e\+06\]' "$work/out"
+check "--help-keys: the method's default and names" eval 'grep -Eq "^solver\.method +- +integer 0\.\.6 +esdirk32\$" "$work/out" &&
+    grep -q "one of b, c, a, speed, pressure" "$work/out" && grep -q "esdirk32, bdf1, bdf2, cn, imex, strang, euler" "$work/out"'
+
 # ---- the manual page: every option, preset key, CSV column and panel key, valid roff ----
 run --man
 man_page=$work/out
@@ -151,6 +154,9 @@ check "--man: every option" eval '"$gelview" --help | grep -Eo -- "--[a-z-]+" | 
     while read -r o; do grep -qF -- "$o" "$man_page" || { echo "  missing $o"; exit 1; }; done'
 check "--man: the preset keys, CSV columns and panel keys" eval 'grep -q "^\.B model\.xi_a\$" "$man_page" &&
     grep -q "^\.B c_interface\$" "$man_page" && grep -q "^\.B space\$" "$man_page"'
+check "--man: enumerated keys with their names and named defaults" eval \
+    'grep -q "one of esdirk32, bdf1, bdf2, cn, imex, strang, euler\. Unit: .*default esdirk32\." "$man_page" &&
+     grep -q "one of b, c, a, speed, pressure\. Unit: .*default speed\." "$man_page"'
 if command -v groff >/dev/null; then
     check "--man: groff reads it without a warning" eval '[ -z "$(groff -man -ww -z -Tutf8 "$man_page" 2>&1)" ]'
 fi

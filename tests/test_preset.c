@@ -335,6 +335,17 @@ static void test_write(void)
     cfg.solver.method = 4;
     cfg.render.sup_field = GEL_RFIELD_A;
     round_trip(&cfg, "odd values");
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    check(f && preset_write(f, &cfg, "t") == 0, "write to memory");
+    if (f)
+        fclose(f);
+    check(text && strstr(text, "\nmethod = imex ; -: time integrator") &&
+              strstr(text, "; one of esdirk32, bdf1, bdf2, cn, imex, strang, euler\n") &&
+              strstr(text, "\nsup_field = a ; ") && strstr(text, "\ngel_field = b ; "),
+          "written presets name enumerated values and list the names");
+    free(text);
 }
 
 static void test_blame_fallback(void)

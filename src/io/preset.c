@@ -511,7 +511,10 @@ static void write_entry(FILE *f, const gel_config *cfg, const gel_param_desc *d)
         snprintf(num, sizeof num, "%d", (int)v);
     else
         format_number(v, num, sizeof num);
-    fprintf(f, "%s = %s ; %s: %s\n", name, num, d->unit, d->help);
+    char names[120];
+    gel_param_names_list(d, names, sizeof names);
+    fprintf(f, "%s = %s ; %s: %s%s%s\n", name, num, d->unit, d->help, names[0] ? "; one of " : "",
+            names);
 }
 
 int preset_write(FILE *f, const gel_config *cfg, const char *title)

@@ -123,7 +123,7 @@ static void draw_param_row(const tui_app *a, int i, int y, int x, int w)
     param_look l = look_of(a, d);
     char num[32];
     int sel = i == a->selected;
-    tui_format_value(gel_param_get(&a->edit, d), num, sizeof num);
+    tui_format_param(d, gel_param_get(&a->edit, d), num, sizeof num);
     move(y, x);
     field(a, sel, ROLE_NORMAL, sel ? (a->utf8 ? "▸" : ">") : "", 1, 0);
     field(a, sel, ROLE_NORMAL, tui_param_name(d), w - 2 - 1 - 11 - 6 - 8, 0);
@@ -158,9 +158,10 @@ static void draw_detail(const tui_app *a, int y, int x, int w, int h)
 {
     const gel_param_desc *d = a->params.d[a->selected];
     double v = gel_param_get(&a->edit, d), running = gel_param_get(&a->view.cfg, d);
-    char range[96];
-    snprintf(range, sizeof range, "%s%g, %g], %s", d->min_exclusive ? "(" : "[", d->min,
-             d->max, d->apply == GEL_APPLY_LIVE ? "applies live" : "needs a restart");
+    char accepts[80], range[128];
+    tui_format_range(d, accepts, sizeof accepts);
+    snprintf(range, sizeof range, "%s, %s", accepts,
+             d->apply == GEL_APPLY_LIVE ? "applies live" : "needs a restart");
     attron(tui_attr(&a->theme, ROLE_HEADING));
     mvaddnstr(y, x, d->key, w);
     attroff(tui_attr(&a->theme, ROLE_HEADING));
@@ -169,8 +170,9 @@ static void draw_detail(const tui_app *a, int y, int x, int w, int h)
     mvaddnstr(y + row++, x, range, w);
     attroff(tui_attr(&a->theme, ROLE_DIM));
     if (v != running && d->apply == GEL_APPLY_RESTART && row < h) {
-        char pending[96];
-        snprintf(pending, sizeof pending, "r applies it; the run uses %g", running);
+        char pending[96], num[32];
+        tui_format_param(d, running, num, sizeof num);
+        snprintf(pending, sizeof pending, "r applies it; the run uses %s", num);
         attron(tui_attr(&a->theme, ROLE_RESTART));
         mvaddnstr(y + row, x, pending, w);
         attroff(tui_attr(&a->theme, ROLE_RESTART));

@@ -78,7 +78,7 @@ static unsigned apply_value(tui_app *a, const gel_param_desc *d, double v)
         return TUI_REDRAW;
     }
     a->edit = next;
-    tui_format_value(v, num, sizeof num);
+    tui_format_param(d, v, num, sizeof num);
     unsigned f = d->apply == GEL_APPLY_LIVE ? apply_live(a, d, num) : apply_restart(a, d, num);
     if (tui_param_2d_only(d) && a->view.dimension == 1) {
         size_t len = strlen(a->message);

@@ -47,6 +47,25 @@ void tui_format_value(double v, char *buf, size_t size)
         snprintf(buf, size, "%.6g", v);
 }
 
+void tui_format_param(const gel_param_desc *d, double v, char *buf, size_t size)
+{
+    const char *name = gel_param_value_name(d, v);
+    if (name)
+        snprintf(buf, size, "%s", name);
+    else
+        tui_format_value(v, buf, size);
+}
+
+void tui_format_range(const gel_param_desc *d, char *buf, size_t size)
+{
+    char names[120];
+    gel_param_names_list(d, names, sizeof names);
+    if (names[0])
+        snprintf(buf, size, "one of %s", names);
+    else
+        snprintf(buf, size, "%s%g, %g]", d->min_exclusive ? "(" : "[", d->min, d->max);
+}
+
 static double round_sig(double v, int digits)
 {
     char buf[40];
@@ -103,7 +122,7 @@ int tui_params_diff(const gel_config *a, const gel_config *b, int utf8, char *bu
             continue;
         if (n++ == 0) {
             char num[32];
-            tui_format_value(vb, num, sizeof num);
+            tui_format_param(&t[i], vb, num, sizeof num);
             const char *unit = tui_unit_short(t[i].unit, utf8);
             snprintf(buf, size, "%s = %s%s%s", t[i].key, num, unit[0] ? " " : "", unit);
         }

@@ -28,6 +28,12 @@ int tui_param_2d_only(const gel_param_desc *d);
 
 /* Compact value text: 6 significant digits. */
 void tui_format_value(double v, char *buf, size_t size);
+/* d's value v as the panel shows it: its name for an enumerated key ("esdirk32"), else
+ * tui_format_value's text. */
+void tui_format_param(const gel_param_desc *d, double v, char *buf, size_t size);
+/* What d accepts, for the detail line: "one of b, c, a, speed, pressure" for an enumerated
+ * key, else its range "[0, 1000]". */
+void tui_format_range(const gel_param_desc *d, char *buf, size_t size);
 
 /* The value one nudge from v (dir > 0: up, else down): x/÷ 1.1 for doubles away from zero,
  * +/-1 for integers, a step of a thousandth of the range from zero; clamped to the range.
@@ -42,7 +48,7 @@ int tui_param_try(const gel_config *cfg, const gel_param_desc *d, double v, gel_
 /* Copies into dst the value of every GEL_APPLY_LIVE parameter of src (the others stay). */
 void tui_params_take_live(gel_config *dst, const gel_config *src);
 
-/* "model.gamma = 5.7628 p̄" for the first table key whose value differs between a and b
+/* "model.gamma = 5.7628 p̄" (or "solver.method = bdf2") for the first table key whose value differs between a and b
  * (its short unit), plus " and N more" if there are others. Returns the number of keys. */
 int tui_params_diff(const gel_config *a, const gel_config *b, int utf8, char *buf,
                     size_t size);
