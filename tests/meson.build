@@ -112,12 +112,13 @@ endif
 
 # The fuzz target needs clang's libFuzzer. Its parser sources are compiled into it (rather
 # than linked from io_lib) so that -fsanitize=fuzzer instruments them for coverage; it needs
-# no solver code, only the parameter table.
+# no solver code, only the parameter table (and the method table's names: ode_methods.c).
 if cc.get_id() == 'clang'
   fuzz_preset = executable('fuzz_preset',
     'fuzz_preset.c',
     files('..' / 'src' / 'io' / 'preset.c', '..' / 'src' / 'io' / 'io_error.c',
-          '..' / 'src' / 'core' / 'gel_config.c',
+          '..' / 'src' / 'io' / 'settings.c', '..' / 'src' / 'io' / 'settings_render.c',
+          '..' / 'src' / 'core' / 'gel_config.c', '..' / 'src' / 'core' / 'ode_methods.c',
           '..' / 'src' / 'core' / 'gel_error.c'),
     include_directories : [inc_core, inc_io],
     dependencies : [inih_dep, m_dep],

@@ -1,15 +1,15 @@
 #include "gel_config.h"
 
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
 #include "ode.h"
 #include "settings_chemistry.h"
 #include "settings_geometry.h"
 #include "settings_physics.h"
 #include "settings_run.h"
 #include "settings_solver.h"
-
-#include <math.h>
-#include <stdio.h>
-#include <string.h>
 
 void gel_config_defaults(gel_config *cfg)
 {

@@ -10,39 +10,14 @@
 static const ode_method_desc methods[ODE_METHOD_COUNT] = { ODE_METHODS(METHOD_ROW) };
 #undef METHOD_ROW
 
-#define METHOD_NAME(id, name_, ...) { name_, id },
-const gel_param_name ode_method_names[ODE_METHOD_COUNT + 1] = { ODE_METHODS(METHOD_NAME) { NULL, 0 } };
-#undef METHOD_NAME
+#define HISTORY_FITS(id, name_, adaptive_, needs_, work_, advance_, attempt_, tableau_, hist_) \
+    _Static_assert(hist_ <= ODE_HISTORY_MAX, name_ ": more history than ode_integrator holds");
+ODE_METHODS(HISTORY_FITS)
+#undef HISTORY_FITS
 
 static const ode_method_desc *method_desc(int method)
 {
     return method >= 0 && method < ODE_METHOD_COUNT ? &methods[method] : NULL;
-}
-
-const char *ode_method_name(int method)
-{
-    const ode_method_desc *m = method_desc(method);
-    return m ? m->name : NULL;
-}
-
-int ode_method_find(const char *name)
-{
-    for (int i = 0; i < ODE_METHOD_COUNT; i++)
-        if (strcmp(methods[i].name, name) == 0)
-            return i;
-    return -1;
-}
-
-int ode_method_adaptive(int method)
-{
-    const ode_method_desc *m = method_desc(method);
-    return m && m->adaptive;
-}
-
-int ode_method_needs_split(int method)
-{
-    const ode_method_desc *m = method_desc(method);
-    return m && (m->needs & ODE_NEEDS_SPLIT);
 }
 
 ode_opts ode_opts_from(const gel_solver_opts *o)
@@ -61,8 +36,8 @@ static double *vec(int n) { return calloc((size_t)n, sizeof(double)); }
     { { &it->y, 0 }, { &it->Y, 0 }, { &it->y_old, 0 }, { &it->f_old, 0 }, { &it->k[0], 0 },   \
       { &it->k[ESDIRK_STAGES - 1], 0 }, { &it->z, ODE_WORK_NEWTON },                          \
       { &it->delta, ODE_WORK_NEWTON }, { &it->resid, ODE_WORK_NEWTON },                       \
-      { &it->mz, ODE_WORK_NEWTON }, { &it->k[1], ODE_WORK_STAGE }, { &it->k[2], ODE_WORK_STAGE2 },          \
-      { &it->err, ODE_WORK_ERROR } }
+      { &it->mz, ODE_WORK_NEWTON }, { &it->k[1], ODE_WORK_STAGE },                            \
+      { &it->k[2], ODE_WORK_STAGE2 }, { &it->err, ODE_WORK_ERROR } }
 typedef struct {
     double **v;
     unsigned work;
@@ -424,8 +399,9 @@ void ode_snapshot_save(ode_integrator *it, double *buf)
     memcpy(buf + SNAP_SCALARS + n, it->y_old, sizeof(double) * n);
     memcpy(buf + SNAP_SCALARS + 2 * n, it->f_old, sizeof(double) * n);
     memcpy(buf + SNAP_SCALARS + 3 * n, it->k[0], sizeof(double) * n);
+    double *hist = buf + SNAP_SCALARS + SNAP_VECTORS * n;
     for (int j = 0; j < it->method->history; j++)
-        memcpy(buf + SNAP_SCALARS + (SNAP_VECTORS + (size_t)j) * n, it->hist[j], sizeof(double) * n);
+        memcpy(hist + (size_t)j * n, it->hist[j], sizeof(double) * n);
     it->have_jac = 0;
     it->gdt_factored = 0;
 }
@@ -443,8 +419,9 @@ void ode_snapshot_load(ode_integrator *it, const double *buf)
     memcpy(it->y_old, buf + SNAP_SCALARS + n, sizeof(double) * n);
     memcpy(it->f_old, buf + SNAP_SCALARS + 2 * n, sizeof(double) * n);
     memcpy(it->k[0], buf + SNAP_SCALARS + 3 * n, sizeof(double) * n);
+    const double *hist = buf + SNAP_SCALARS + SNAP_VECTORS * n;
     for (int j = 0; j < it->method->history; j++)
-        memcpy(it->hist[j], buf + SNAP_SCALARS + (SNAP_VECTORS + (size_t)j) * n, sizeof(double) * n);
+        memcpy(it->hist[j], hist + (size_t)j * n, sizeof(double) * n);
     it->have_jac = 0;
     it->gdt_factored = 0;
 }

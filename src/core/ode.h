@@ -174,7 +174,9 @@ void ode_hermite_weights(const ode_integrator *it, double t_out, double w[4]);
 void ode_hermite_derivative_weights(const ode_integrator *it, double t_out, double w[4]);
 
 /* ---- snapshots of the integrator's whole state (for checkpoints): the last step's end
- * points and derivatives, the step size and the Newton memory, as a flat array of doubles.
+ * points and derivatives, the step size, the Newton memory and the method's older history
+ * (its row's history in ode_methods.h), as a flat array of doubles whose layout depends on
+ * the method (checkpoints name it).
  * Saving also drops the Jacobian, which a resumed run must rebuild, so that a run that saved
  * a snapshot continues exactly as one resumed from it. */
 size_t ode_snapshot_size(const ode_integrator *it);

@@ -16,6 +16,7 @@ gel_status render_settings_check(const gel_config *cfg, const char **bad_key, ge
         return GEL_OK;
     if (bad_key)
         *bad_key = "render.speed_min";
-    return gel_fail(err, GEL_EINVAL, NAN, "render.speed_min = %g is not below render.speed_max = %g",
-                    r->speed_min, r->speed_max);
+    return gel_fail(err, GEL_EINVAL, NAN,
+                    "render.speed_min = %g is not below render.speed_max = %g", r->speed_min,
+                    r->speed_max);
 }

@@ -21,6 +21,8 @@ if cc.get_id() == 'clang'
     'fuzz_checkpoint.c',
     files('..' / '..' / 'src' / 'io' / 'checkpoint.c', '..' / '..' / 'src' / 'io' / 'preset.c',
           '..' / '..' / 'src' / 'io' / 'io_error.c', '..' / '..' / 'src' / 'core' / 'gel_config.c',
+          '..' / '..' / 'src' / 'io' / 'settings.c', '..' / '..' / 'src' / 'io' / 'settings_render.c',
+          '..' / '..' / 'src' / 'core' / 'ode_methods.c',
           '..' / '..' / 'src' / 'core' / 'gel_error.c'),
     include_directories : [inc_core, inc_io],
     dependencies : [inih_dep, m_dep, zlib_dep],
