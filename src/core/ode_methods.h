@@ -1,5 +1,6 @@
 /* The integrators, each described once (included by ode.h; the step functions are in
- * ode_internal.h). One row per method:
+ * ode_internal.h). ode.c expands the rows into the integrator's descriptors, ode_methods.c
+ * into the names and properties that code without a solver needs. One row per method:
  *
  *   X(ID, name, adaptive, needs, work, advance, attempt, tableau, history)
  *
