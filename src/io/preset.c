@@ -235,7 +235,7 @@ io_status preset_check(const preset *p, preset_error *err)
 {
     const char *bad_key = NULL;
     gel_error gerr;
-    if (gel_config_check(&p->cfg, &bad_key, &gerr) == GEL_OK)
+    if (gel_settings_check(&p->cfg, &bad_key, &gerr) == GEL_OK)
         return IO_OK;
     preset_blame(p, bad_key, gerr.msg, err);
     return IO_EINPUT;
@@ -511,7 +511,10 @@ static void write_entry(FILE *f, const gel_config *cfg, const gel_param_desc *d)
         snprintf(num, sizeof num, "%d", (int)v);
     else
         format_number(v, num, sizeof num);
-    fprintf(f, "%s = %s ; %s: %s\n", name, num, d->unit, d->help);
+    char names[120];
+    gel_param_names_list(d, names, sizeof names);
+    fprintf(f, "%s = %s ; %s: %s%s%s\n", name, num, d->unit, d->help, names[0] ? "; one of " : "",
+            names);
 }
 
 int preset_write(FILE *f, const gel_config *cfg, const char *title)
