@@ -1,7 +1,9 @@
 #!/bin/bash
 # Redraws the paper's figures in media/paper/ from gelview's own outputs (by hand, not in CI;
-# needs gnuplot and python3) from the four presets' CSVs and summaries and the columns'
-# --profiles. About 10 s of CPU. Usage: bash media/paper/make_figures.sh [BUILD_DIR]
+# needs gnuplot and python3): runs the four presets with --csv and --summary, the columns with
+# --profiles, keeps what the figures draw in media/paper/data/ (tables.py; committed, so
+# tests/media.sh and anyone can redraw the figures without running gelview) and draws them.
+# About 10 s of CPU. Usage: bash media/paper/make_figures.sh [BUILD_DIR]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -14,6 +16,6 @@ g "$root/presets/strong_acid_1d" --csv "$run/s1.csv" --summary "$run/s1.json" --
 g "$root/presets/weak_acid_1d" --csv "$run/w1.csv" --summary "$run/w1.json" --profiles "$run/w1_prof.csv"
 g "$root/presets/strong_acid" --csv "$run/s2.csv"
 g "$root/presets/weak_acid" --csv "$run/w2.csv"
-python3 "$here/tables.py" "$run" "$root/presets/strong_acid_1d"
-gnuplot -e "run='$run'; out='$here'" "$here/figures.gp"
+python3 "$here/tables.py" "$run" "$root/presets/strong_acid_1d" "$here/data"
+gnuplot -e "data='$here/data'; out='$here'" "$here/figures.gp"
 ls -l "$here"/*.png
