@@ -3,7 +3,7 @@
 if (!exists("dir")) dir = "."
 set datafile separator ","
 set datafile columnheaders
-set terminal pngcairo size 900,720 font "DejaVu Sans,11" linewidth 1.5
+set terminal pngcairo size 900,720 font "DejaVu Sans,11" linewidth 1.5 enhanced
 set grid lc rgb "#dddddd"
 T_COL = 0.8192; H_COL = 0.98505; T_PAPER = 0.5
 LW = 0.02 * sqrt(2 * pi)           # lambda sqrt(2 pi): the dip's acid per unit h2
@@ -33,7 +33,7 @@ plot dir."/fig3_dip.csv" using "acid.dip_depth":"t_max_leaves_centre" with lines
      T_PAPER with lines ls 5 title "paper: reversal, break-up 0.5"
 set tmargin at screen 0.52; set bmargin at screen 0.09
 set format x "%g"
-set xlabel "dip depth h2 of the acid front (ζ; Table S1: 0.03158)"
+set xlabel "dip depth h_2 of the acid front (ζ; Table S1: 0.03158)"
 set ylabel "centre-band peak h (H)"
 set yrange [0.98:1.016]
 plot dir."/fig3_dip.csv" using "acid.dip_depth":"h_peak" with linespoints ls 3 title "centre-band peak h", \
