@@ -6,6 +6,6 @@ set -euo pipefail
 command -v pngquant >/dev/null || { echo "compress_png.sh: pngquant not found: apt-get install pngquant" >&2; exit 1; }
 for f in "$@"; do
     before=$(stat -c %s "$f")
-    pngquant --quality 70-95 --speed 1 --strip --force --output "$f" "$f" || true
+    pngquant --quality 70-95 --speed 1 --strip --skip-if-larger --force --output "$f" "$f" || true
     echo "$f: $before -> $(stat -c %s "$f") bytes"
 done
