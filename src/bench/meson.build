@@ -42,3 +42,10 @@ benchmark('sweep_map', bash, args : [files('sweep_bench.sh'), gelview, presets_d
   timeout : 300)
 benchmark('sweep_memory', bash, args : [files('sweep_memory.sh'), gelview, presets_dir],
   timeout : 300)
+
+# Every chart in media/ redrawn from the committed CSVs into a temporary directory (the
+# benchmark charts through gelview-bench --charts-only, the others by their gnuplot scripts):
+# each made, a real PNG, and gnuplot quiet (tests/media.sh; skipped without gnuplot).
+test('media', bash,
+  args : [files('../../tests/media.sh'), gelview_bench, meson.project_source_root()],
+  suite : 'media', timeout : 120)
