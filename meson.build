@@ -231,5 +231,6 @@ gelview = executable('gelview', 'src/main.c', 'src/cli_help.c', 'src/shipped_pre
 custom_target('gelview.1', output : 'gelview.1', command : [gelview, '--man'], capture : true,
   install : true, install_dir : get_option('mandir') / 'man1')
 
+subdir('python')
 subdir('tests')
 subdir('src/bench')

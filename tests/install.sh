@@ -30,6 +30,31 @@ run --list-presets
 check "--list-presets: the four shipped presets" eval '[ "$status" -eq 0 ] &&
     [ "$(cut -d" " -f1 "$work/out" | tr "\n" " ")" = "strong_acid strong_acid_1d weak_acid weak_acid_1d " ]'
 
+# The Python module: installed under the prefix, and (with pandas) run from elsewhere it runs
+# the staged gelview beside it (python_with LABEL ROOT).
+python=/usr/bin/python3
+[ -x "$python" ] || python=$(command -v python3)
+module=$(find "$root" -path "*-packages/gelview/__init__.py" | head -1)
+check "installed: the Python module" [ -n "$module" ]
+check "installed: the Python module's _install.py" eval '[ -f "$(dirname "$module")/_install.py" ]'
+python_with() {
+    local site
+    want="$2/bin/gelview 6 H"
+    site=$(dirname "$(dirname "$(find "$2" -path "*-packages/gelview/__init__.py" | head -1)")")
+    PYTHONPATH=$site "$python" -c '
+import sys, gelview
+df = gelview.run("strong_acid_1d", until=0.05)
+print(df.attrs["command"][0], len(df), df.attrs["units"]["h"])' </dev/null >"$work/out" 2>"$work/err"
+    status=$?
+    check "$1: python run: exit 0" status_is 0
+    check "$1: python run: its own gelview, 6 rows, h in H" \
+        eval '[ "$(cat "$work/out")" = "$want" ] || { cat "$work/out"; false; }'
+}
+have_pandas=0
+[ -n "$python" ] && "$python" -c "import pandas" 2>/dev/null && have_pandas=1
+[ "$have_pandas" = 1 ] || echo "install.sh: no pandas for $python: the Python module's run is not checked"
+[ "$have_pandas" = 1 ] && python_with "staged copy" "$root"
+
 # frames_with LABEL GELVIEW: a short 1D run by preset name, rendering two frames
 frames_with() {
     rm -rf "$work/elsewhere/f"
@@ -44,6 +69,7 @@ frames_with "staged copy" "$gelview"
 # Moved elsewhere (what DESTDIR staging amounts to): its files are found beside it.
 mv "$work/stage" "$work/moved"
 frames_with "moved copy" "$work/moved$prefix/bin/gelview"
+[ "$have_pandas" = 1 ] && python_with "moved copy" "$work/moved$prefix"
 
 # Without its shaders it fails, naming only its own and the configured directories: neither the
 # build nor the source tree is tried by an installed copy.

@@ -73,6 +73,14 @@ else
   warning('python3 not found (apt-get install python3): the vtk and checkpoint tests are left out')
 endif
 
+# The Python module (python/gelview, docs/python.md) on short runs of strong_acid_1d, with the
+# python3 it is installed for; skipped (77) without pandas (apt-get install python3-pandas).
+if python_for_module.found()
+  test('python', python_for_module, args : [files('python_check.py'), gelview, presets_dir],
+    env : ['PYTHONPATH=' + meson.project_source_root() / 'python'], suite : 'python',
+    timeout : 60)
+endif
+
 # ---- the control panel, driven through tmux (suite 'tui') ----------------------------
 # One test per preset and case (tui.sh says what each checks; every case ends by quitting
 # with q and checking the shell); each has its own tmux socket, so they run in parallel.
