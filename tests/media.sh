@@ -3,7 +3,8 @@
 # the committed CSVs and tables, each in a temporary copy of its directory: gnuplot must exit 0
 # with nothing on stderr (no warning such as "All points out of range", no missing column),
 # and make every PNG that media/ commits, each a real chart (a PNG of at least 480 x 300 px
-# and 8 kB; an empty frame of axes is about 3 kB). Every chart PNG committed in media/ must be
+# and 16 kB as pngcairo writes it: two empty panels with titles, labels and keys are 11 kB,
+# the smallest chart, s5_eq13_terms, 20 kB). Every chart PNG committed in media/ must be
 # made by one of the scripts (the two frame sheets of make_media.sh excepted). Skipped (77)
 # without gnuplot. Usage: media.sh GELVIEW_BENCH SOURCE_ROOT
 set -u
@@ -23,13 +24,13 @@ quiet() {  # quiet LABEL COMMAND...: exit 0 and an empty stderr
     check "$what: nothing on stderr" eval '[ ! -s "$work/err" ] || { sed "s/^/  /" "$work/err"; false; }'
 }
 
-png_ok() {  # png_ok FILE: a PNG, >= 480 x 300 pixels, >= 8000 bytes
+png_ok() {  # png_ok FILE: a PNG, >= 480 x 300 pixels, >= 16000 bytes
     local f=$1 w h
     [ -f "$f" ] || { echo "  $f: not made"; return 1; }
     [ "$(head -c 8 "$f" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || { echo "  $f: not a PNG"; return 1; }
     w=$((16#$(od -An -tx1 -j16 -N4 "$f" | tr -d ' \n'))) h=$((16#$(od -An -tx1 -j20 -N4 "$f" | tr -d ' \n')))
     [ "$w" -ge 480 ] && [ "$h" -ge 300 ] || { echo "  $f: $w x $h"; return 1; }
-    [ "$(stat -c %s "$f")" -ge 8000 ] || { echo "  $f: $(stat -c %s "$f") bytes"; return 1; }
+    [ "$(stat -c %s "$f")" -ge 16000 ] || { echo "  $f: $(stat -c %s "$f") bytes"; return 1; }
 }
 
 made=""
