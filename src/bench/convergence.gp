@@ -23,7 +23,10 @@ set lmargin at screen 0.05; set rmargin at screen 0.27
 set title "gel cells (1D, esdirk32 at a tight tolerance)"
 set xlabel "gel cells (supernatant cells alike)"
 set format x "%g"
-set xrange [10:200]
+# x: the data's own range, a little wider (not the next decades)
+set autoscale xfix
+set offsets graph 0.08, graph 0.08, 0, 0
+set xtics 1, 2      # 1, 2, 4, 8, ...: a few tics in less than a decade
 plot for [s in "strong_acid_1d weak_acid_1d"] dir."/".s.".csv" \
      using (sel(s, "esdirk32", "cells") ? $6 : NaN):17 with linespoints lc rgb word("#000000 #1f77b4", s eq "strong_acid_1d" ? 1 : 2) pt 7 \
      title s.order(s, "cells", "esdirk32") noenhanced
@@ -31,7 +34,6 @@ plot for [s in "strong_acid_1d weak_acid_1d"] dir."/".s.".csv" \
 set lmargin at screen 0.33; set rmargin at screen 0.55
 set title "Fourier modes (2D, esdirk32, 36 gel cells)"
 set xlabel "Fourier modes nx/2"
-set xrange [5:150]
 plot for [s in "strong_acid weak_acid"] dir."/".s.".csv" \
      using (sel(s, "esdirk32", "modes") ? $8 / 2 : NaN):17 with linespoints lc rgb word("#000000 #1f77b4", s eq "strong_acid" ? 1 : 2) pt 7 \
      title s.order(s, "modes", "esdirk32") noenhanced
@@ -54,7 +56,9 @@ set lmargin at screen 0.61; set rmargin at screen 0.78
 set title "fixed step (strong acid; 1D: time error only)"
 set xlabel "time step Δt (τ)"
 set format x "10^{%L}"
-set xrange [*:*]
+set autoscale x
+set offsets 0, 0, 0, 0
+set xtics autofreq
 set key outside right top Left reverse box noopaque samplen 3 font ",9" title "solid: 1D, dashed: 2D"
 plot for [m in fixed1] dir."/strong_acid_1d.csv" \
      using (sel("strong_acid_1d", m, "dt") ? $5 : NaN):20 with linespoints lc rgb mc(m) pt mp(m) \
