@@ -19,7 +19,8 @@ set title "largest fixed step that runs clean (probes double Δt until a run fai
 set logscale x
 set format x "10^{%L}"
 set xlabel "fixed time step Δt (τ)"
-set xrange [1e-8:10]
+set autoscale xfix  # the data's range, a little wider
+set offsets graph 0.04, graph 0.04, 0, 0
 set grid xtics lc rgb "#dddddd"
 set key outside bottom center horizontal maxrows 1 font ",9" samplen 1 width 1
 set bmargin 5.5

@@ -42,8 +42,12 @@ do for [s in "strong_acid_1d weak_acid_1d strong_acid"] {
     unset label
     set xrange [*:*]
     set yrange [*:*]
+    # the data's own range, a little wider, so that no point sits on the border
+    set autoscale xfix
+    set autoscale yfix
+    set offsets graph 0.04, graph 0.04, graph 0.05, graph 0.05
     if (s eq "strong_acid_1d") {
-        set xrange [5e-4:1e5]
+        set xrange [*:1e5]  # to the published setting (right)
         set arrow from 24000, graph 0 to 24000, graph 1 nohead dashtype 2 lc rgb "gray40"
         set label "FEniCS published setting\n(12000 el., dt 1e-4): ~6.7 h" at 24000, graph 0.85 right offset -0.5,0 font ",8" noenhanced
         set label "1200 el., dt 1e-3" at 373, 6.7e-5 right offset -0.8,0.6 font ",8" noenhanced
