@@ -15,4 +15,5 @@ for s in fig3_dip fig3_dip_amount fig3_width fig3_gamma fig3_poisson fig3_choice
 done
 gnuplot -e "dir='$here'" "$here/fig3.gp"
 python3 "$here/fig3_table.py" "$here"
-ls -l "$here"/*.png
+# with pngquant: the committed, palette PNGs (media/compress_png.sh)
+if command -v pngquant >/dev/null; then bash "$root/media/compress_png.sh" "$here"/*.png; else ls -l "$here"/*.png; fi

@@ -18,4 +18,5 @@ g "$root/presets/strong_acid" --csv "$run/s2.csv"
 g "$root/presets/weak_acid" --csv "$run/w2.csv"
 python3 "$here/tables.py" "$run" "$root/presets/strong_acid_1d" "$here/data"
 gnuplot -e "data='$here/data'; out='$here'" "$here/figures.gp"
-ls -l "$here"/*.png
+# with pngquant: the committed, palette PNGs (media/compress_png.sh)
+if command -v pngquant >/dev/null; then bash "$root/media/compress_png.sh" "$here"/*.png; else ls -l "$here"/*.png; fi

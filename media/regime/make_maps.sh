@@ -11,4 +11,5 @@ for map in regime_phi_r regime_phi_nu; do
     "$build/gelview" sweep --output "$here/$map.csv" "$root/presets/sweeps/$map.ini"
 done
 gnuplot -e "dir='$here'" "$here/maps.gp"
-ls -l "$here"/*.png
+# with pngquant: the committed, palette PNGs (media/compress_png.sh)
+if command -v pngquant >/dev/null; then bash "$root/media/compress_png.sh" "$here"/*.png; else ls -l "$here"/*.png; fi
