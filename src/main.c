@@ -537,17 +537,18 @@ static io_status check_paths(const options *o, io_error *e)
         return io_fail(e, IO_EFAIL, "gelview: out of memory");
     }
     const out_path paths[] = {
-        { "preset", o->preset, OUT_INPUT, 0 },
-        { "--resume", o->resume, OUT_INPUT, 1 },
-        { "--csv", csv, OUT_FILE, 0 },
-        { "--csv", sidecar, OUT_REPLACED, 0 },
-        { "--profiles", o->profiles, OUT_FILE, 0 },
-        { "--profiles", prof_sidecar, OUT_REPLACED, 0 },
-        { "--checkpoint", ck, OUT_REPLACED, 1 },
-        { "--movie", o->movie, OUT_FILE, 0 },
-        { "--summary", o->summary, OUT_FILE, 0 },
-        { "--frames", o->frames, OUT_DIR, 0 },
-        { "--vtk", o->vtk_dir, OUT_DIR, 0 },
+        { "preset", o->preset, OUT_INPUT, 0, NULL },
+        { "--resume", o->resume, OUT_INPUT, 1, NULL },
+        { "--csv", csv, OUT_FILE, 0, NULL },
+        { "--csv", sidecar, OUT_REPLACED, 0, NULL },
+        { "--profiles", o->profiles, OUT_FILE, 0, NULL },
+        { "--profiles", prof_sidecar, OUT_REPLACED, 0, NULL },
+        { "--checkpoint", ck, OUT_REPLACED, 1, NULL },
+        { "--movie", o->movie, OUT_FILE, 0, NULL },
+        { "--summary", o->summary, OUT_FILE, 0, NULL },
+        { "--frames", o->frames, OUT_DIR, 0, "frame_#.png" },
+        { "--vtk", o->vtk_dir, OUT_DIR, 0,
+          "gel.pvd gel_#.vtm gel_#_gel.vts gel_#_supernatant.vtr" },
     };
     io_error perr;
     gel_error gerr;

@@ -1,3 +1,5 @@
+/* realpath */
+#define _DEFAULT_SOURCE
 #include "out_paths.h"
 
 #include <errno.h>
@@ -12,6 +14,9 @@ typedef struct {
     int exists;
     struct stat st;      /* the object (links followed), or the directory it would be in */
     char name[256];      /* the last component when !exists */
+    int located;         /* parent and base are known (a file's, links followed) */
+    struct stat parent;  /* the directory the file is or would be in */
+    char base[256];      /* its name there */
 } identity;
 
 /* The directory part of path ("." if none), malloc'ed. */
@@ -119,14 +124,86 @@ static io_status probe_existing(const out_path *p, io_error *err)
     return IO_OK;
 }
 
+/* Where a file is, links followed: its directory's identity and its name there, so that a
+ * file inside an output directory is found however it is spelled. */
+static void locate(const out_path *p, identity *id)
+{
+    char *real = id->exists ? realpath(p->path, NULL) : NULL;
+    const char *path = real ? real : p->path;
+    const char *slash = strrchr(path, '/');
+    char *dir = dir_of(path);
+    const char *base = slash ? slash + 1 : path;
+    id->located = dir && strlen(base) < sizeof id->base && stat(dir, &id->parent) == 0;
+    if (id->located)
+        snprintf(id->base, sizeof id->base, "%s", base);
+    free(dir);
+    free(real);
+}
+
+/* Whether name matches pattern, whose '#' stands for one or more digits. */
+static int matches(const char *pattern, size_t plen, const char *name)
+{
+    const char *p = pattern, *end = pattern + plen;
+    for (; p < end; p++) {
+        if (*p != '#') {
+            if (*name++ != *p)
+                return 0;
+            continue;
+        }
+        size_t digits = strspn(name, "0123456789");
+        if (digits == 0)
+            return 0;
+        name += digits;
+    }
+    return *name == '\0';
+}
+
+/* Whether an output directory's writer owns name: one of its space-separated patterns, or
+ * the temporary ".NAME.tmp" a file is written to before its rename. */
+static int owned(const char *patterns, const char *name)
+{
+    size_t n = strlen(name);
+    char bare[256];
+    if (n > 5 && name[0] == '.' && strcmp(name + n - 4, ".tmp") == 0 && n - 5 < sizeof bare) {
+        snprintf(bare, sizeof bare, "%.*s", (int)(n - 5), name + 1);
+        name = bare;
+    }
+    for (const char *p = patterns; *p;) {
+        size_t len = strcspn(p, " ");
+        if (matches(p, len, name))
+            return 1;
+        p += len + strspn(p + len, " ");
+    }
+    return 0;
+}
+
+/* A file that an output directory's writer would write over: its directory is that one and
+ * its name one the writer uses. */
+static int inside(const out_path *dir, const identity *d, const identity *f)
+{
+    return dir->kind == OUT_DIR && dir->owns && d->exists && f->located &&
+           d->st.st_dev == f->parent.st_dev && d->st.st_ino == f->parent.st_ino &&
+           owned(dir->owns, f->base);
+}
+
 static io_status check_one(const out_path *p, identity *id, io_error *err)
 {
     io_status st = identify(p, id, err);
+    if (st == IO_OK && p->kind != OUT_DIR)
+        locate(p, id);
     if (st != IO_OK || p->kind == OUT_INPUT)
         return st;
     if (p->kind == OUT_FILE && id->exists)
         return probe_existing(p, err);
     return probe(p, id, err);
+}
+
+/* One path is a file the other, an output directory, writes. */
+static io_status collision(const out_path *a, const out_path *b, int a_is_dir, io_error *err)
+{
+    const out_path *dir = a_is_dir ? a : b, *file = a_is_dir ? b : a;
+    return io_fail(err, IO_EINPUT, "%s %s: a file that %s %s writes", file->option, file->path,
+                   dir->option, dir->path);
 }
 
 io_status out_paths_check(const out_path *paths, size_t n, io_error *err)
@@ -145,6 +222,8 @@ io_status out_paths_check(const out_path *paths, size_t n, io_error *err)
             if (a->path && !allowed && same(&ids[j], &ids[i]))
                 st = io_fail(err, IO_EINPUT, "%s %s: the same file as %s %s", b->option,
                              b->path, a->option, a->path);
+            else if (a->path && (inside(a, &ids[j], &ids[i]) || inside(b, &ids[i], &ids[j])))
+                st = collision(a, b, inside(a, &ids[j], &ids[i]), err);
         }
     }
     free(ids);

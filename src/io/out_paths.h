@@ -10,6 +10,9 @@
  *   every output is distinct from every other path by identity (device and inode, or for a
  *     path that does not exist yet its directory's device and inode and its name), not by
  *     spelling: ./x, x, a symbolic link to x and a hard link of x are the same file;
+ *   no file (an input or an output) is one that an output directory's writer would create
+ *     there (its names, e.g. frame_00001.png, found by the directory's identity, links
+ *     followed);
  *   the directory each output is created in is writable (probed by creating and removing a
  *     uniquely named empty file).
  * Anything else is IO_EINPUT with one line naming the option and the path. */
@@ -33,6 +36,8 @@ typedef struct {
     out_kind kind;
     int group;            /* paths of one nonzero group may be the same file (the default
                              checkpoint is the --resume file) */
+    const char *owns;     /* OUT_DIR: the names its writer creates there, space-separated,
+                             '#' for a number ("frame_#.png"); NULL: none known */
 } out_path;
 
 io_status out_paths_check(const out_path *paths, size_t n, io_error *err);

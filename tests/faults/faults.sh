@@ -315,6 +315,23 @@ profiles)  # 1, 3, 5: --profiles: paths refused like --csv's, whole outputs on f
             '[ "$(tail -c 1 small/p.csv | od -An -c | tr -d " ")" = "\\n" ] && [ $(( ($(wc -l <small/p.csv) - 1) % 108 )) -eq 0 ]'
     fi
     ;;
+collide)  # 1: a file inside an output directory that its writer would write over
+    mkdir d
+    for pair in "--vtk d --csv d/gel.pvd" "--vtk d --checkpoint d/gel.pvd" \
+                "--frames d --csv d/frame_00000.png" "--frames d --summary d/frame_00001.png" \
+                "--vtk d --profiles ./d/gel_00003_gel.vts" "--frames d --csv d/.frame_00002.png.tmp"; do
+        read -r dopt dir fopt file <<<"$pair"
+        run "$one_d" --until 0.05 $pair
+        check "$pair: exit 2 naming both options" eval \
+            'status_is 2 && one_line_matching "^gelview: $fopt $file: a file that $dopt $dir writes"'
+        check "$pair: nothing written" eval '[ -z "$(ls -A d)" ]'
+    done
+    ln -s d/gel.pvd link.csv
+    run "$one_d" --until 0.05 --vtk d --csv link.csv
+    check "a link into the --vtk directory: exit 2" status_is 2
+    run "$one_d" --until 0.05 --frames d --csv d/rows.csv
+    check "another name in the --frames directory: allowed" status_is 0
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1

@@ -3,7 +3,8 @@
 # them; CI runs as root, so there they run.
 if python3.found()
   fault_cases = ['paths', 'temp_names', 'probe', 'full_disk', 'numeric', 'resume_row0',
-                 'crafted', 'kill_resume', 'volume', 'signals', 'input', 'profiles']
+                 'crafted', 'kill_resume', 'volume', 'signals', 'input', 'profiles',
+                 'collide']
   foreach c : fault_cases
     test('faults_' + c, bash,
       args : [files('faults.sh'), gelview, presets_dir, python3.full_path(), c],
