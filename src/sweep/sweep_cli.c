@@ -8,6 +8,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "out_paths.h"
+#include "provenance.h"
 #include "sweep_internal.h"
 
 /* ---- signals ---- */
@@ -174,6 +176,29 @@ static int exit_code(io_status st)
     }
 }
 
+/* Every path the mode reads or writes, by the headless run's rules (out_paths.h): outputs
+ * regular files (or absent) in writable folders, distinct from each other and from the inputs
+ * (the sweep file, its base preset), before anything is written. */
+static io_status check_paths(const sweep_opts *o, const sweep_plan *pl, io_error *err)
+{
+    int point = o->mode == MODE_POINT, jobs = o->mode == MODE_JOBS || o->mode == MODE_SBATCH;
+    char *meta = point || jobs ? NULL : provenance_path(o->csv);
+    if (!point && !jobs && !meta)
+        return io_fail(err, IO_EFAIL, "gelview: sweep: out of memory");
+    const out_path paths[] = {
+        { "sweep file", o->file, OUT_INPUT, 0, NULL },
+        { "base preset", pl->preset_path, OUT_INPUT, 0, NULL },
+        { "--output", point || jobs ? NULL : o->csv, OUT_REPLACED, 0, NULL },
+        { "--output", meta, OUT_REPLACED, 0, NULL },
+        { "--result", o->result, OUT_REPLACED, 0, NULL },
+        { "--output", jobs ? o->parts : NULL, OUT_DIR, 0, "point_#.csv" },
+    };
+    io_error perr;
+    io_status st = out_paths_check(paths, sizeof paths / sizeof paths[0], &perr);
+    free(meta);
+    return st == IO_OK ? IO_OK : io_fail(err, st, "gelview: sweep: %s", perr.msg);
+}
+
 static io_status dispatch(const sweep_opts *o, const sweep_plan *pl, io_error *err)
 {
     switch (o->mode) {
@@ -197,6 +222,8 @@ int sweep_main(int argc, char **argv)
     io_error err = { "" };
     io_status ist = pl ? sweep_plan_load(pl, o.file, &err)
                        : io_fail(&err, IO_EFAIL, "gelview: sweep: out of memory");
+    if (ist == IO_OK)
+        ist = check_paths(&o, pl, &err);
     if (ist == IO_OK)
         ist = dispatch(&o, pl, &err);
     if (ist != IO_OK)

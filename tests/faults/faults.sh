@@ -38,6 +38,11 @@ whole_rows() {  # every line of the CSV complete: as many fields as the header, 
     [ "$(tail -c 1 "$1" | od -An -c | tr -d ' ')" = '\n' ] &&
         awk -F, 'NR == 1 { n = NF } NF != n { bad = 1 } END { exit bad }' "$1"
 }
+sweep() { timeout 60 "$gelview" sweep --quiet "$@" </dev/null >"$work/out" 2>"$work/err"; status=$?; }
+sweep_file() {  # sweep_file NAME BASE [AXIS LINE]: the header H and one axis (default nu = 1, 2)
+    printf '[sweep]\npreset = %s\n[set]\nrun.t_end = 0.05\n[axes]\n%s\n' "$2" \
+        "${3:-model.nu = 1, 2}" >"$1"
+}
 nothing_new() { [ -z "$(ls -A "$work/new" 2>/dev/null)" ]; }
 
 case $case in
@@ -331,6 +336,44 @@ collide)  # 1: a file inside an output directory that its writer would write ove
     check "a link into the --vtk directory: exit 2" status_is 2
     run "$one_d" --until 0.05 --frames d --csv d/rows.csv
     check "another name in the --frames directory: allowed" status_is 0
+    ;;
+sweep_paths)  # 2, 3: every path a sweep writes follows the headless rules
+    cp "$one_d" base
+    sweep_file sw.ini "$one_d"
+    sweep_file sb.ini base
+    sums=$(md5sum sw.ini sb.ini base)
+    sweep --point --set model.nu=1 --result sw.ini sw.ini
+    check "--result the sweep file: exit 2, one line" eval \
+        'status_is 2 && one_line_matching "^gelview: sweep: --result sw.ini: the same file as sweep file"'
+    sweep --point --set model.nu=1 --result ./base sb.ini
+    check "--result the base preset: exit 2" eval 'status_is 2 && one_line_matching "base preset"'
+    sweep -o base sb.ini
+    check "-o the base preset: exit 2" eval 'status_is 2 && one_line_matching "^gelview: sweep: --output base: "'
+    sweep -o sb.ini sb.ini
+    check "-o the sweep file: exit 2" status_is 2
+    sweep --collect -o base sb.ini
+    check "--collect -o the base preset: exit 2" status_is 2
+    check "inputs unchanged" eval '[ "$(md5sum sw.ini sb.ini base)" = "$sums" ]'
+    mkfifo ff
+    sweep -o ff sw.ini
+    check "-o a FIFO: exit 2 at once, one line" eval \
+        'status_is 2 && one_line_matching "^gelview: sweep: --output ff: is not a regular file"'
+    mkdir dir
+    sweep -o dir sw.ini
+    check "-o a directory: exit 2, one line" eval 'status_is 2 && one_line_matching "--output dir: is a directory"'
+    sweep -o /dev/null sw.ini
+    check "-o a character device: exit 2" eval 'status_is 2 && test -c /dev/null'
+    sweep --point --set model.nu=1 --result ff sw.ini
+    check "--result a FIFO: exit 2" status_is 2
+    check "nothing written" eval '[ -z "$(ls | grep -v "^\(base\|sw.ini\|sb.ini\|ff\|dir\|out\|err\)$")" ] && [ -z "$(ls -A dir)" ]'
+    if [ "$(id -u)" = 0 ]; then
+        mount_tmpfs ro "size=64k,ro"
+        sweep -o ro/s.csv sw.ini
+        check "-o on a read-only file system: exit 2, one line" eval \
+            'status_is 2 && one_line_matching "^gelview: sweep: --output ro/s.csv: cannot write in ro"'
+        sweep --point --set model.nu=1 --result ro/p.csv sw.ini
+        check "--result on a read-only file system: exit 2" status_is 2
+    fi
     ;;
 *)
     echo "faults.sh: unknown case $case"
