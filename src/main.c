@@ -23,6 +23,7 @@
 #include "gel_clock.h"
 #include "cli_help.h"
 #include "csv.h"
+#include "out_lock.h"
 #include "out_paths.h"
 #include "profiles.h"
 #include "sim.h"
@@ -301,6 +302,7 @@ typedef struct {
     gel_derived *derived; /* the derived quantities, tracked unless resumed */
     char *record;         /* the provenance record of every output (provenance.h) */
     char *sets_line;      /* the --set values on one line, for the PNG text */
+    out_locks locks;      /* every output, locked for the run's life (out_lock.h) */
     long rows;
     double wall0;
 } job;
@@ -677,12 +679,38 @@ static io_status write_profiles_sidecar(const options *o, const preset *p, io_er
     return st == IO_OK ? IO_OK : io_fail(e, IO_EINPUT, "gelview: %s", perr.msg);
 }
 
+/* Every output locked (out_lock.h) before it is written: the CSV and profiles are created
+ * to be locked, unless a resumed run is to create them; what exists (a checkpoint, frame
+ * and VTK folders) is locked as found. Called again once everything is open, for what
+ * opening created. */
+static io_status lock_outputs(const options *o, job *j, int opened, io_error *e)
+{
+    const char *csv = o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL;
+    out_lock_mode made = o->resume || opened ? OUT_LOCK_EXISTING : OUT_LOCK_CREATE;
+    const struct {
+        const char *option, *path;
+        out_lock_mode mode;
+    } outs[] = {
+        { "--csv", csv, made },  { "--profiles", o->profiles, made },
+        { "--summary", o->summary, OUT_LOCK_EXISTING },
+        { "--movie", o->movie, OUT_LOCK_EXISTING },
+        { "--checkpoint", o->checkpoint ? o->checkpoint : o->resume, OUT_LOCK_EXISTING },
+        { "--frames", o->frames, OUT_LOCK_EXISTING }, { "--vtk", o->vtk_dir, OUT_LOCK_EXISTING },
+    };
+    io_status st = IO_OK;
+    for (size_t k = 0; st == IO_OK && k < sizeof outs / sizeof outs[0]; k++)
+        st = out_lock(&j->locks, outs[k].option, outs[k].path, outs[k].mode, e);
+    return st;
+}
+
 /* VTK, checkpoints, frames, the movie, the CSV and its record, before the first step. */
 static io_status open_outputs(const options *o, run_hooks_opts ho, const preset *p, job *j,
                               io_error *e)
 {
     io_error herr;
-    io_status st = make_record(o, p, j, e);
+    io_status st = lock_outputs(o, j, 0, e);
+    if (st == IO_OK)
+        st = make_record(o, p, j, e);
     ho.provenance = j->record;
     if (st == IO_OK && (st = run_hooks_open(&ho, p, j->s, &j->hooks, &herr)))
         adopt(e, st, &herr);
@@ -697,6 +725,10 @@ static io_status open_outputs(const options *o, run_hooks_opts ho, const preset 
     j->csv = run_hooks_csv(j->hooks);  /* a resumed run's CSV, opened for appending */
     if (st == IO_OK && o->csv && !j->csv && !(j->csv = open_csv(o->csv, e)))
         st = IO_EINPUT;
+    if (st == IO_OK)
+        st = lock_outputs(o, j, 1, e);
+    if (st == IO_EINPUT)  /* bad input writes nothing: not even the files made to lock */
+        out_locks_unlink_created(&j->locks);
     return st;
 }
 
@@ -728,6 +760,7 @@ static io_status run_job(const options *o, const preset *p, io_error *e)
     io_status cst = close_csv(o, j.csv, &later[0]);
     io_status rst = close_render(&j, &later[1]);
     run_hooks_close(&j.hooks);
+    out_locks_release(&j.locks);
     gel_sim_free(&j.s);
     gel_derived_free(&j.derived);
     free(j.record);

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "out_lock.h"
 #include "out_paths.h"
 #include "provenance.h"
 #include "sweep_internal.h"
@@ -199,6 +200,15 @@ static io_status check_paths(const sweep_opts *o, const sweep_plan *pl, io_error
     return st == IO_OK ? IO_OK : io_fail(err, st, "gelview: sweep: %s", perr.msg);
 }
 
+/* The CSV that the sweep appends to, or --collect rewrites, locked until the end
+ * (out_lock.h): a sweep and a --collect, or two sweeps, on one CSV would lose rows. */
+static io_status lock_csv(const sweep_opts *o, out_locks *locks, io_error *err)
+{
+    io_error lerr;
+    io_status st = out_lock(locks, "--output", o->csv, OUT_LOCK_CREATE, &lerr);
+    return st == IO_OK ? IO_OK : io_fail(err, st, "gelview: sweep: %s", lerr.msg);
+}
+
 static io_status dispatch(const sweep_opts *o, const sweep_plan *pl, io_error *err)
 {
     switch (o->mode) {
@@ -222,10 +232,16 @@ int sweep_main(int argc, char **argv)
     io_error err = { "" };
     io_status ist = pl ? sweep_plan_load(pl, o.file, &err)
                        : io_fail(&err, IO_EFAIL, "gelview: sweep: out of memory");
+    out_locks locks = { 0 };
     if (ist == IO_OK)
         ist = check_paths(&o, pl, &err);
+    if (ist == IO_OK && (o.mode == MODE_RUN || o.mode == MODE_COLLECT))
+        ist = lock_csv(&o, &locks, &err);
     if (ist == IO_OK)
         ist = dispatch(&o, pl, &err);
+    if (ist == IO_EINPUT)  /* bad input writes nothing: not even the CSV made to lock it */
+        out_locks_unlink_created(&locks);
+    out_locks_release(&locks);
     if (ist != IO_OK)
         fprintf(stderr, "%s\n", err.msg);
     if (pl)

@@ -375,6 +375,64 @@ sweep_paths)  # 2, 3: every path a sweep writes follows the headless rules
         check "--result on a read-only file system: exit 2" status_is 2
     fi
     ;;
+locks)  # 4: a second writer of an output is refused, naming the holder
+    hold() {  # hold FILE: another process holds FILE's flock (its pid: $holder) until killed
+        "$python" -c 'import fcntl, os, sys, time
+fd = os.open(sys.argv[1], os.O_RDONLY); fcntl.flock(fd, fcntl.LOCK_EX); open("held.ok", "w").close(); time.sleep(30)' "$1" &
+        holder=$!
+        for _ in $(seq 500); do [ -e held.ok ] && break; sleep 0.01; done
+        rm -f held.ok
+    }
+    release() { kill "$holder"; wait "$holder" 2>/dev/null; }
+    for opt in --csv --profiles --summary; do
+        echo keep >held
+        hold held
+        run "$one_d" --until 0.05 $opt held
+        check "$opt held by another process: exit 2 naming it" eval \
+            'status_is 2 && one_line_matching "^gelview: $opt held: in use by process $holder \(python"'
+        check "$opt held: untouched" eval '[ "$(cat held)" = keep ]'
+        release
+    done
+    mkdir frames
+    hold frames
+    run "$one_d" --until 0.05 --frames frames --csv f.csv
+    check "--frames held: exit 2, nothing written" eval 'status_is 2 && [ -z "$(ls -A frames)" ] && test ! -e f.csv'
+    release
+    run "$one_d" --until 0.05 --csv fresh.csv --set grid.gel_cells=0
+    check "bad input: no file made to lock it" eval 'status_is 2 && test ! -e fresh.csv'
+    # two headless runs on one CSV at once: the second is refused, the first's rows whole
+    slow=("$one_d" --until 3 --set solver.rtol=1e-10 --set solver.atol=1e-14 --set grid.gel_cells=288)
+    "$gelview" --headless --quiet "${slow[@]}" --csv two.csv </dev/null 2>err1 &
+    first=$!
+    for _ in $(seq 500); do [ -s two.csv ] && break; sleep 0.005; done
+    run "$one_d" --until 0.5 --csv two.csv
+    check "a second run on the CSV: exit 2 naming the first" eval \
+        'status_is 2 && one_line_matching "^gelview: --csv two.csv: in use by process $first "'
+    wait $first
+    check "the first run: exit 0, its rows whole and alone" eval \
+        '[ $? -eq 0 ] && whole_rows two.csv && [ "$(tail -1 two.csv | cut -d, -f1)" = 3 ]'
+    # a sweep and --collect on one CSV at once: no row lost
+    sweep_file c.ini "$one_d" 'model.nu = 1:1024:1024'
+    sweep_file s.ini "$one_d"
+    : >c.csv
+    hold c.csv
+    sweep --collect c.ini
+    check "--collect on a CSV held: exit 2 naming the holder" eval \
+        'status_is 2 && one_line_matching "^gelview: sweep: --output c.csv: in use by process $holder "'
+    sweep c.ini
+    check "sweep on a CSV held: exit 2" status_is 2
+    release
+    for round in 1 2 3; do
+        rm -f c.csv
+        "$gelview" sweep --quiet c.ini </dev/null 2>err1 & first=$!
+        sleep 0.0$round
+        "$gelview" sweep --quiet --collect c.ini </dev/null 2>err2; second=$?
+        wait $first; status=$?
+        check "round $round: --collect beside a sweep: refused or done" eval '[ $second -le 2 ]'
+        check "round $round: the sweep's 1024 rows, whole" eval \
+            'status_is 0 && [ "$(wc -l <c.csv)" -eq 1025 ] && whole_rows c.csv'
+    done
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1

@@ -1,0 +1,143 @@
+/* major(), minor() */
+#define _DEFAULT_SOURCE
+#include "out_lock.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
+
+/* The process holding a flock on st's file, from /proc/locks (0: not found, e.g. no /proc). */
+static long holder_of(const struct stat *st)
+{
+    FILE *f = fopen("/proc/locks", "r");
+    char line[256];
+    long pid = 0;
+    while (f && pid == 0 && fgets(line, sizeof line, f)) {
+        char kind[16];
+        long p;
+        unsigned maj, min;
+        unsigned long ino;
+        if (!strstr(line, "->") &&
+            sscanf(line, "%*d: %15s %*s %*s %ld %x:%x:%lu", kind, &p, &maj, &min, &ino) == 5 &&
+            strcmp(kind, "FLOCK") == 0 && maj == major(st->st_dev) && min == minor(st->st_dev) &&
+            ino == (unsigned long)st->st_ino)
+            pid = p;
+    }
+    if (f)
+        fclose(f);
+    return pid;
+}
+
+/* "pid 1234 (gelview)": who holds the lock, as far as /proc says. */
+static void describe_holder(const struct stat *st, char *buf, size_t size)
+{
+    long pid = holder_of(st);
+    char path[64], comm[64] = "";
+    snprintf(path, sizeof path, "/proc/%ld/comm", pid);
+    FILE *f = pid > 0 ? fopen(path, "r") : NULL;
+    if (f && fgets(comm, sizeof comm, f))
+        comm[strcspn(comm, "\n")] = '\0';
+    if (f)
+        fclose(f);
+    if (pid > 0)
+        snprintf(buf, size, "process %ld%s%s%s", pid, comm[0] ? " (" : "", comm,
+                 comm[0] ? ")" : "");
+    else
+        snprintf(buf, size, "another process");
+}
+
+static int open_for_lock(const char *path, out_lock_mode mode, int *created)
+{
+    int fd = open(path, O_RDONLY | O_CLOEXEC);
+    *created = 0;
+    if (fd >= 0 || errno != ENOENT || mode != OUT_LOCK_CREATE)
+        return fd;
+    fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0)
+        *created = 1;
+    else if (errno == EEXIST)  /* another process created it just now: lock that one */
+        fd = open(path, O_RDONLY | O_CLOEXEC);
+    return fd;
+}
+
+/* Whether fd is still the file at path (not replaced by a rename while we locked it). */
+static int still_there(int fd, const char *path)
+{
+    struct stat a, b;
+    return fstat(fd, &a) == 0 && stat(path, &b) == 0 && a.st_dev == b.st_dev &&
+           a.st_ino == b.st_ino;
+}
+
+static io_status keep(out_locks *l, int fd, int created, const char *path, io_error *err)
+{
+    char *copy = strdup(path);
+    if (!copy) {
+        close(fd);
+        return io_fail(err, IO_EFAIL, "gelview: out of memory");
+    }
+    l->fd[l->n] = fd;
+    l->created[l->n] = created;
+    l->path[l->n++] = copy;
+    return IO_OK;
+}
+
+io_status out_lock(out_locks *l, const char *option, const char *path, out_lock_mode mode,
+                   io_error *err)
+{
+    if (!path)
+        return IO_OK;
+    for (int i = 0; i < l->n; i++)
+        if (strcmp(l->path[i], path) == 0)  /* held already: a second flock would conflict */
+            return IO_OK;
+    if (l->n == OUT_LOCKS_MAX)
+        return io_fail(err, IO_EFAIL, "gelview: more than %d outputs to lock", OUT_LOCKS_MAX);
+    for (int attempt = 0; attempt < 8; attempt++) {
+        int created, fd = open_for_lock(path, mode, &created);
+        if (fd < 0 && errno == ENOENT && mode == OUT_LOCK_EXISTING)
+            return IO_OK;
+        if (fd < 0)
+            return io_fail(err, IO_EINPUT, "%s %s: cannot open to lock it: %s", option, path,
+                           strerror(errno));
+        if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+            int e = errno;
+            struct stat st;
+            char who[128] = "another process";
+            if (fstat(fd, &st) == 0)
+                describe_holder(&st, who, sizeof who);
+            close(fd);
+            if (e == EWOULDBLOCK)
+                return io_fail(err, IO_EINPUT, "%s %s: in use by %s, which is writing it: "
+                               "wait for it to end or choose another file", option, path, who);
+            return io_fail(err, IO_EINPUT, "%s %s: cannot lock: %s", option, path, strerror(e));
+        }
+        if (still_there(fd, path))
+            return keep(l, fd, created, path, err);
+        close(fd);  /* replaced meanwhile (a finished sweep's rename): lock the new file */
+    }
+    return io_fail(err, IO_EINPUT, "%s %s: replaced again and again while being locked",
+                   option, path);
+}
+
+void out_locks_unlink_created(out_locks *l)
+{
+    for (int i = 0; i < l->n; i++)
+        if (l->created[i]) {
+            unlink(l->path[i]);
+            l->created[i] = 0;
+        }
+}
+
+void out_locks_release(out_locks *l)
+{
+    for (int i = 0; i < l->n; i++) {
+        close(l->fd[i]);
+        free(l->path[i]);
+    }
+    l->n = 0;
+}
