@@ -124,6 +124,19 @@ io_status sweep_write_all(int fd, const char *buf, size_t len, const char *path,
     return IO_OK;
 }
 
+io_status sweep_append_whole(int fd, const char *line, const char *path, io_error *err)
+{
+    off_t before = lseek(fd, 0, SEEK_END);
+    io_status st = sweep_write_all(fd, line, strlen(line), path, err);
+    if (st == IO_OK || before < 0)
+        return st;
+    io_error werr = *err;  /* its own message, then whether the cut worked */
+    if (ftruncate(fd, before) != 0)
+        return io_fail(err, IO_EFAIL, "%s (and cannot cut back its torn last row: %s)",
+                       werr.msg, strerror(errno));
+    return io_fail(err, IO_EFAIL, "%s (cut back to its last whole row)", werr.msg);
+}
+
 io_status sweep_write_atomic(const char *path, const char *const *parts, long n, io_error *err)
 {
     char tmp[SWEEP_PATH_MAX + 32];

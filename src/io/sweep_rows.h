@@ -38,6 +38,10 @@ io_status sweep_rows_write(const sweep_rows *rs, const sweep_plan *pl, const cha
 /* Writes all of buf to fd in one write() (a regular file takes it whole), retried on a short
  * write only. IO_OK or IO_EFAIL naming path. */
 io_status sweep_write_all(int fd, const char *buf, size_t len, const char *path, io_error *err);
+/* Appends one line to fd (opened O_APPEND by this process alone: the CSV is locked) whole or
+ * not at all: a write that fails part way (a full disk) is cut back to the file's previous
+ * end, so that it ends in a whole row, and the message says so. */
+io_status sweep_append_whole(int fd, const char *line, const char *path, io_error *err);
 /* The n parts (NULL ones skipped) to path through a temporary name, synced, then renamed:
  * the file appears whole or not at all. */
 io_status sweep_write_atomic(const char *path, const char *const *parts, long n, io_error *err);

@@ -66,7 +66,7 @@ static void progress(engine *e, int last)
 static void record(engine *e, const char *row, int failed)
 {
     if (e->st == IO_OK)
-        e->st = sweep_write_all(e->fd, row, strlen(row), e->o->csv, &e->err);
+        e->st = sweep_append_whole(e->fd, row, e->o->csv, &e->err);
     e->n_have += e->st == IO_OK;
     e->done++;
     e->failed += failed;
@@ -134,7 +134,7 @@ static io_status open_csv(engine *e, io_error *err)
     char header[SWEEP_ROW_MAX];
     sweep_row_header(e->pl, header, sizeof header);
     return sb.st_size > 0 ? IO_OK
-                          : sweep_write_all(e->fd, header, strlen(header), e->o->csv, err);
+                          : sweep_append_whole(e->fd, header, e->o->csv, err);
 }
 
 /* Per run: its wall time (inflated when other work shares the cores) and the process's CPU

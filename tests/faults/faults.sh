@@ -433,6 +433,16 @@ fd = os.open(sys.argv[1], os.O_RDONLY); fcntl.flock(fd, fcntl.LOCK_EX); open("he
             'status_is 0 && [ "$(wc -l <c.csv)" -eq 1025 ] && whole_rows c.csv'
     done
     ;;
+sweep_full_disk)  # 5: the sweep's CSV on a full disk ends in a whole row, and says so
+    need_root
+    mount_tmpfs small "size=64k"
+    sweep_file c.ini "$one_d" 'model.nu = 1:1024:1024'
+    sweep -o small/c.csv --threads 1 c.ini
+    check "full disk: exit 1, one line saying the CSV was cut back" eval 'status_is 1 && one_line_matching \
+        "^gelview: sweep: cannot write small/c.csv: No space left on device \(cut back to its last whole row\)"'
+    check "full disk: whole rows only" whole_rows small/c.csv
+    check "full disk: some rows" eval '[ "$(wc -l <small/c.csv)" -gt 10 ]'
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1
