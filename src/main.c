@@ -826,6 +826,16 @@ static io_status run(const options *given, preset *p, io_error *e)
     return o.headless ? run_job(&o, p, e) : run_panel(&o, p, e);
 }
 
+/* What went to standard output reached it: a full disk or a closed pipe is a failure, not
+ * a help text that seemed printed. */
+static io_status printed(io_error *e)
+{
+    if (fflush(stdout) == 0 && !ferror(stdout))
+        return IO_OK;
+    return io_fail(e, IO_EFAIL, "gelview: cannot write to standard output: %s",
+                   strerror(errno));
+}
+
 /* --help, --help-keys, --man, --list-presets and --version; IO_OK for none of them. */
 static io_status query(const options *o, io_error *e)
 {
@@ -838,11 +848,11 @@ static io_status query(const options *o, io_error *e)
         cli_print_keys(stdout);
     else if (o->man)
         cli_print_man(stdout, &doc);
-    else if (o->list_presets)
-        return shipped_presets_list(stdout, e);
+    else if (o->list_presets && shipped_presets_list(stdout, e) != IO_OK)
+        return IO_EFAIL;
     else if (o->version)
         printf("gelview %s\n", GELVIEW_VERSION);
-    return IO_OK;
+    return printed(e);
 }
 
 /* Whether msg starts with "gelview: " or a preset file's "FILE:LINE: "; every other message

@@ -54,7 +54,8 @@ io_status sweep_signal_status(io_error *err)
 
 /* ---- the command line ---- */
 
-static void print_help(FILE *f)
+/* 0, or 1 when the help did not reach f (a full disk, a closed pipe). */
+static int print_help(FILE *f)
 {
     fputs("Usage: gelview sweep [--output FILE] [--threads N] [--quiet] SWEEPFILE\n"
           "       gelview sweep --jobs | --sbatch | --collect [--output FILE] SWEEPFILE\n"
@@ -75,6 +76,10 @@ static void print_help(FILE *f)
           "      --collect      merge FILE.parts/ into the CSV (exit 1 while points miss)\n"
           "      --point        run the one point that --set gives, write it to --result\n"
           "  -h, --help         print this help and exit\n", f);
+    if (fflush(f) == 0 && !ferror(f))
+        return 0;
+    fprintf(stderr, "gelview: sweep: cannot write the help: %s\n", strerror(errno));
+    return 1;
 }
 
 static int usage(const char *msg)
@@ -225,9 +230,9 @@ int sweep_main(int argc, char **argv)
     sweep_opts o = { .mode = MODE_RUN, .argc = argc, .argv = argv };
     int st = parse_args(argc, argv, &o);
     if (st == 1)
-        print_help(stdout);
+        return print_help(stdout);
     if (st)
-        return st == 1 ? 0 : st;
+        return st;
     sweep_plan *pl = malloc(sizeof *pl);
     io_error err = { "" };
     io_status ist = pl ? sweep_plan_load(pl, o.file, &err)

@@ -443,6 +443,16 @@ sweep_full_disk)  # 5: the sweep's CSV on a full disk ends in a whole row, and s
     check "full disk: whole rows only" whole_rows small/c.csv
     check "full disk: some rows" eval '[ "$(wc -l <small/c.csv)" -gt 10 ]'
     ;;
+dev_full)  # 6: what the queries print must reach standard output
+    [ -c /dev/full ] || skip "no /dev/full"
+    for q in --help --help-keys --man --list-presets --version "sweep --help"; do
+        "$gelview" $q >/dev/full 2>err </dev/null; status=$?
+        check "$q to /dev/full: exit 1, one line" eval \
+            'status_is 1 && one_line_matching "^gelview: .*No space left on device"'
+        "$gelview" $q >/dev/null 2>err </dev/null; status=$?
+        check "$q to /dev/null: exit 0" status_is 0
+    done
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1
