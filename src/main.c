@@ -528,6 +528,10 @@ static io_status check_paths(const options *o, io_error *e)
     double fps;
     if ((o->fps || o->keep_partial) && !o->movie)
         return usage_error(e, "--fps and --keep-partial need --movie");
+    if (o->movie && o->resume)  /* ffmpeg cannot append: the movie would lack the first part */
+        return usage_error(e, "--movie cannot be used with --resume (the movie would start at "
+                           "the checkpoint): resume with --frames DIR, then make the movie "
+                           "from all its frames");
     if (!parse_fps(o, &fps))
         return usage_error(e, "--fps %s: want frames per second, e.g. 30 (at most 1000)", o->fps);
     if (o->profiles && strcmp(o->profiles, "-") == 0)

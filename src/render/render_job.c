@@ -61,7 +61,7 @@ gel_status render_job_open(const render_job_opts *o, const gel_sim *s, render_jo
                         .height = ro->height, .fps = o->fps > 0 ? o->fps : MOVIE_FPS,
                         .keep_partial = o->keep_partial, .preset = o->preset,
                         .version = o->version, .settings = o->settings,
-                        .provenance = o->provenance };
+                        .provenance = o->provenance, .first_index = j->next_frame };
     if (gv_renderer_create(&setup, &j->r, err) || gv_sink_open(&so, &j->sink, err) ||
         (push_h(j, s) && gel_fail(err, GEL_ENOMEM, NAN, "render: out of memory"))) {
         gel_error ignored;

@@ -277,7 +277,7 @@ gel_status gv_sink_open(const gv_sink_opts *o, gv_sink **out, gel_error *err)
     if (!s)
         return gel_fail(err, GEL_ENOMEM, NAN, "frames: out of memory");
     *s = (gv_sink){ .o = *o, .pending = -1, .movie_fd = -1, .ffmpeg = -1,
-                    .first_err = { .code = GEL_OK } };
+                    .next_index = o->first_index, .first_err = { .code = GEL_OK } };
     s->buf[0] = malloc(bytes);
     s->buf[1] = malloc(bytes);
     pthread_mutex_init(&s->lock, NULL);

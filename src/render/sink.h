@@ -18,6 +18,8 @@ typedef struct {
     const char *version;
     const char *settings;     /* PNG metadata: the --set values (NULL: none) */
     const char *provenance;   /* PNG metadata: the run's record (NULL: none) */
+    long first_index;         /* the first frame's number: a resumed run continues the
+                                 numbering of the frames before its checkpoint */
 } gv_sink_opts;
 
 typedef struct gv_sink gv_sink;

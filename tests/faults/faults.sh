@@ -453,6 +453,32 @@ dev_full)  # 6: what the queries print must reach standard output
         check "$q to /dev/null: exit 0" status_is 0
     done
     ;;
+resume_render)  # 7: a resumed run continues the frames' numbering; --movie is refused
+    small=(--size 64x32 --set render.supersample=1)
+    run "$one_d" --until 0.2 --frames f --checkpoint c.ck "${small[@]}"
+    cp f/frame_00000.png first.png
+    run "$one_d" --until 0.4 --frames f --resume c.ck "${small[@]}"
+    check "resumed with --frames: exit 0" status_is 0
+    check "resumed: frame k is at t = 0.05 k, frames 0 to 8" "$python" - f <<'PY'
+import os, struct, sys
+names = sorted(os.listdir(sys.argv[1]))
+def t_of(path):
+    d = open(path, "rb").read()[8:]
+    while d:
+        n, = struct.unpack(">I", d[:4])
+        if d[4:8] == b"tEXt" and d[8:8 + n].split(b"\0", 1)[0] == b"t":
+            return float(d[8:8 + n].split(b"\0", 1)[1])
+        d = d[12 + n:]
+ok = names == ["frame_%05d.png" % k for k in range(9)]
+ok = ok and all(abs(t_of(os.path.join(sys.argv[1], f)) - 0.05 * k) < 1e-9 for k, f in enumerate(names))
+sys.exit(0 if ok else 1)
+PY
+    check "resumed: the first part's frames kept" cmp first.png f/frame_00000.png
+    cp c.ck d.ck
+    run "$one_d" --until 0.4 --movie m.mp4 --resume d.ck
+    check "--movie with --resume: exit 2, one line, nothing written" eval \
+        'status_is 2 && one_line_matching "^gelview: --movie cannot be used with --resume" && test ! -e m.mp4 && cmp c.ck d.ck'
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1
