@@ -251,6 +251,26 @@ static io_status check_points(sweep_plan *pl, io_error *err)
     return st;
 }
 
+/* config_id: FNV-1a over the base configuration as preset_write gives it (every key, so a
+ * changed default or [set] value changes it; comments and spelling do not). */
+static io_status identify_config(sweep_plan *pl, io_error *err)
+{
+    char *text = NULL;
+    size_t size = 0;
+    FILE *m = open_memstream(&text, &size);
+    int bad = !m || preset_write(m, &pl->base.cfg, "sweep base") != 0;
+    if (m && fclose(m) != 0)
+        bad = 1;
+    unsigned long long h = 1469598103934665603ULL;
+    for (size_t i = 0; !bad && i < size; i++)
+        h = (h ^ (unsigned char)text[i]) * 1099511628211ULL;
+    free(text);
+    if (bad)
+        return io_fail(err, IO_EFAIL, "%s: out of memory", pl->path);
+    snprintf(pl->config_id, sizeof pl->config_id, "%016llx", h);
+    return IO_OK;
+}
+
 io_status sweep_plan_load(sweep_plan *pl, const char *path, io_error *err)
 {
     memset(pl, 0, sizeof *pl);
@@ -267,6 +287,8 @@ io_status sweep_plan_load(sweep_plan *pl, const char *path, io_error *err)
     fclose(f);
     if (st == IO_OK)
         st = load_base(pl, r, err);
+    if (st == IO_OK)
+        st = identify_config(pl, err);
     free(r);
     pl->n_points = 1;
     for (int k = 0; k < pl->n_axes; k++)

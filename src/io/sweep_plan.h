@@ -34,6 +34,9 @@ typedef struct {
     char path[SWEEP_PATH_MAX];        /* the sweep file as given */
     char preset_path[SWEEP_PATH_MAX]; /* the base preset, resolved against the file's folder */
     preset base;                      /* the base preset with [set] applied */
+    char config_id[24];               /* a hash (FNV-1a, 64 bits, hex) of base's configuration
+                                         as preset text: rows of another base preset or [set]
+                                         are another sweep's */
     int n_axes;
     sweep_axis axis[SWEEP_MAX_AXES];
     long n_points;

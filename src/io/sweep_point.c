@@ -169,6 +169,50 @@ void sweep_row_format(const sweep_plan *pl, const double *v, const sweep_outcome
     put(&t, "\n");
 }
 
+/* A quantity field at *c: empty or a finite decimal number, then a comma. */
+static int number_field(const char **c, int integer)
+{
+    char *end;
+    if (**c == ',') {
+        (*c)++;
+        return !integer;
+    }
+    if (!strchr("+-.0123456789", **c))
+        return 0;  /* strtod's hexadecimal, inf and nan are not written here */
+    double v = integer ? (double)strtol(*c, &end, 10) : strtod(*c, &end);
+    if (end == *c || *end != ',' || !isfinite(v))
+        return 0;
+    *c = end + 1;
+    return 1;
+}
+
+/* The reason at c to the line's end: empty for ok, a quoted text for failed. */
+static int reason_field(const char *c, int failed)
+{
+    if (!failed)
+        return strcmp(c, "\n") == 0;
+    if (*c++ != '"')
+        return 0;
+    for (; *c; c++)
+        if (*c == '"' && *++c != '"')
+            return strcmp(c, "\n") == 0;
+    return 0;
+}
+
+/* Whether the fields after the axes (at c) are a row's: status, eleven quantities (numbers
+ * or empty), steps and rejected (whole numbers), the reason. */
+static int row_fields(const char *c)
+{
+    int failed = strncmp(c, "failed,", 7) == 0;
+    if (!failed && strncmp(c, "ok,", 3) != 0)
+        return 0;
+    c += failed ? 7 : 3;
+    for (int i = 0; i < 11; i++)
+        if (!number_field(&c, 0))
+            return 0;
+    return number_field(&c, 1) && number_field(&c, 1) && reason_field(c, failed);
+}
+
 long sweep_row_point(const sweep_plan *pl, const char *row)
 {
     double v[SWEEP_MAX_AXES];
@@ -180,5 +224,5 @@ long sweep_row_point(const sweep_plan *pl, const char *row)
             return -1;
         c = end + 1;
     }
-    return sweep_point_index(pl, v);
+    return row_fields(c) ? sweep_point_index(pl, v) : -1;
 }

@@ -43,7 +43,9 @@ const sweep_column *sweep_quantities(size_t *count);
 void sweep_row_header(const sweep_plan *pl, char *buf, size_t size);
 void sweep_row_format(const sweep_plan *pl, const double *v, const sweep_outcome *o,
                       char *buf, size_t size);
-/* The point a row (one line) belongs to: its index, or -1 if it is none of pl's. */
+/* The point a row (one line, with its newline) belongs to: its index, or -1 if it is none of
+ * pl's or not a whole row (every field counted and read: the status, numbers or empty
+ * quantities, whole step counts, a quoted reason for a failed point only). */
 long sweep_row_point(const sweep_plan *pl, const char *row);
 
 #endif

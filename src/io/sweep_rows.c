@@ -39,25 +39,38 @@ io_status sweep_rows_put(sweep_rows *rs, long i, const char *row, io_error *err)
 
 /* Lines of f after the header; *good ends at the end of the last whole line. */
 static io_status read_lines(sweep_rows *rs, const sweep_plan *pl, FILE *f, const char *path,
-                            long *good, io_error *err)
+                            long first, long *good, io_error *err)
 {
     char *line = NULL;
     size_t cap = 0;
     ssize_t n;
     io_status st = IO_OK;
-    for (long no = 2; st == IO_OK && (n = getline(&line, &cap, f)) > 0; no++) {
+    for (long no = first; st == IO_OK && (n = getline(&line, &cap, f)) > 0; no++) {
         if (line[n - 1] != '\n')
             break;  /* torn: not counted */
         long i = sweep_row_point(pl, line);
         if (i < 0)
-            st = io_fail(err, IO_EINPUT, "%s:%ld: not a point of %s (another sweep's file, "
-                         "or the sweep file changed: use another --output)", path, no, pl->path);
+            st = io_fail(err, IO_EINPUT, "%s:%ld: not a row of a point of %s (a field missing, "
+                         "extra or not a number, or another sweep's row: use another --output)",
+                         path, no, pl->path);
         else
             st = sweep_rows_put(rs, i, line, err);
         *good += n;
     }
     free(line);
     return st;
+}
+
+/* A result's "configuration ID" line (id: the rest of it) against pl's. */
+static io_status check_config(const sweep_plan *pl, const char *id, const char *path,
+                              io_error *err)
+{
+    size_t n = strcspn(id, "\n");
+    if (n == strlen(pl->config_id) && strncmp(id, pl->config_id, n) == 0)
+        return IO_OK;
+    return io_fail(err, IO_EINPUT, "%s:1: a result of another sweep: its base preset or [set] "
+                   "differ from %s's now (configuration %.*s, %s now): remove it, or run its "
+                   "point again", path, pl->path, (int)(n < 32 ? n : 32), id, pl->config_id);
 }
 
 io_status sweep_rows_read(sweep_rows *rs, const sweep_plan *pl, const char *path, int cut_torn,
@@ -70,16 +83,23 @@ io_status sweep_rows_read(sweep_rows *rs, const sweep_plan *pl, const char *path
                                          path, strerror(errno));
     char header[SWEEP_ROW_MAX], got[SWEEP_ROW_MAX];
     sweep_row_header(pl, header, sizeof header);
-    long good = 0;
+    long good = 0, line = 1;
     io_status st = IO_OK;
-    if (!fgets(got, sizeof got, f))
+    const char *first = fgets(got, sizeof got, f);
+    if (first && strncmp(first, SWEEP_CONFIG_LINE, strlen(SWEEP_CONFIG_LINE)) == 0) {
+        st = check_config(pl, first + strlen(SWEEP_CONFIG_LINE), path, err);
+        good = (long)strlen(first);
+        line = 2;
+        first = fgets(got, sizeof got, f);
+    }
+    if (!first)
         got[0] = '\0';
-    if (got[0] && strcmp(got, header) != 0)
-        st = io_fail(err, IO_EINPUT, "%s:1: not the header of %s's rows (another sweep's "
-                     "file: use another --output)", path, pl->path);
-    else if (got[0] && got[strlen(got) - 1] == '\n') {
-        good = (long)strlen(got);
-        st = read_lines(rs, pl, f, path, &good, err);
+    if (st == IO_OK && got[0] && strcmp(got, header) != 0)
+        st = io_fail(err, IO_EINPUT, "%s:%ld: not the header of %s's rows (another sweep's "
+                     "file: use another --output)", path, line, pl->path);
+    else if (st == IO_OK && got[0] && got[strlen(got) - 1] == '\n') {
+        good += (long)strlen(got);
+        st = read_lines(rs, pl, f, path, line + 1, &good, err);
     }
     fclose(f);
     if (st == IO_OK && cut_torn && truncate(path, good) != 0)

@@ -15,6 +15,9 @@ typedef struct {
     char **row;    /* by point: the row with its newline, or NULL */
 } sweep_rows;
 
+/* A result file of --point starts with this and its plan's config_id (sweep_plan.h). */
+#define SWEEP_CONFIG_LINE "# gelview sweep result, configuration "
+
 io_status sweep_rows_init(sweep_rows *rs, const sweep_plan *pl, io_error *err);
 void sweep_rows_free(sweep_rows *rs);
 
@@ -22,7 +25,8 @@ void sweep_rows_free(sweep_rows *rs);
 io_status sweep_rows_put(sweep_rows *rs, long i, const char *row, io_error *err);
 
 /* The rows of the CSV or result file at path (nothing if it does not exist): its header must
- * be pl's and every row a point of pl (else IO_EINPUT naming the file and line). With
+ * be pl's and every row a point of pl (else IO_EINPUT naming the file and line); a first
+ * line SWEEP_CONFIG_LINE ID (a result of --point) must have pl's config_id. With
  * cut_torn, a last line without a newline is cut off the file. */
 io_status sweep_rows_read(sweep_rows *rs, const sweep_plan *pl, const char *path, int cut_torn,
                           io_error *err);

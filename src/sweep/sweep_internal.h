@@ -38,6 +38,10 @@ io_status sweep_collect(const sweep_opts *o, const sweep_plan *pl, io_error *err
  * axes, the solver settings and the columns with their units. */
 io_status sweep_write_meta(const sweep_opts *o, const sweep_plan *pl, io_error *err);
 
+/* Whether the CSV's record (if it has one that says) was made with pl's configuration
+ * (config_id: the base preset with [set]): IO_OK, or IO_EINPUT for another sweep's rows. */
+io_status sweep_check_meta(const sweep_opts *o, const sweep_plan *pl, io_error *err);
+
 /* SIGINT/SIGTERM set the flag (a second one exits at once: rows on disk are whole). */
 const volatile sig_atomic_t *sweep_signals_install(void);
 void sweep_signals_restore(void);

@@ -91,6 +91,8 @@ static io_status known_rows(const sweep_opts *o, const sweep_plan *pl, sweep_row
     io_status st = sweep_rows_init(rs, pl, err);
     if (st == IO_OK)
         st = sweep_rows_read(rs, pl, o->csv, 0, err);
+    if (st == IO_OK && rs->n_done > 0)
+        st = sweep_check_meta(o, pl, err);
     return st == IO_OK ? sweep_rows_read_dir(rs, pl, o->parts, err) : st;
 }
 
@@ -149,11 +151,13 @@ static io_status point_of_sets(const sweep_opts *o, const sweep_plan *pl, double
 }
 
 /* header and row to result through a temporary name, so that it appears whole or not. */
-static io_status write_result(const char *result, const char *header, const char *row,
-                              io_error *err)
+static io_status write_result(const sweep_plan *pl, const char *result, const char *header,
+                              const char *row, io_error *err)
 {
-    const char *parts[] = { header, row };
-    return sweep_write_atomic(result, parts, 2, err);
+    char id[64];  /* which configuration made it, for --collect (sweep_rows.h) */
+    snprintf(id, sizeof id, "%s%s\n", SWEEP_CONFIG_LINE, pl->config_id);
+    const char *parts[] = { id, header, row };
+    return sweep_write_atomic(result, parts, 3, err);
 }
 
 io_status sweep_point_job(const sweep_opts *o, const sweep_plan *pl, io_error *err)
@@ -175,7 +179,7 @@ io_status sweep_point_job(const sweep_opts *o, const sweep_plan *pl, io_error *e
         return sweep_signal_status(err);
     sweep_row_header(pl, header, sizeof header);
     sweep_row_format(pl, v, &out, row, sizeof row);
-    return write_result(o->result, header, row, err);
+    return write_result(pl, o->result, header, row, err);
 }
 
 /* ---- collecting ---- */

@@ -191,6 +191,8 @@ static io_status find_todo(engine *e, io_error *err)
             e->todo[e->n_todo++] = i;
     e->n_have = rows.n_done;
     sweep_rows_free(&rows);
+    if (st == IO_OK && e->n_have > 0)  /* rows to reuse: of this configuration only */
+        st = sweep_check_meta(e->o, e->pl, err);
     return st;
 }
 

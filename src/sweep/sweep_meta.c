@@ -81,7 +81,8 @@ io_status sweep_write_meta(const sweep_opts *o, const sweep_plan *pl, io_error *
     char *out = NULL;
     if (r && json_object_set_new(r, "sweep_file", json_string(pl->path)) == 0 &&
         json_object_set_new(r, "sweep", json_string(text)) == 0 &&
-        json_object_set_new(r, "axes", axes(pl)) == 0)
+        json_object_set_new(r, "axes", axes(pl)) == 0 &&
+        json_object_set_new(r, "configuration", json_string(pl->config_id)) == 0)
         out = json_dumps(r, JSON_INDENT(2));
     io_status st = IO_OK;
     io_error perr;
@@ -94,5 +95,23 @@ io_status sweep_write_meta(const sweep_opts *o, const sweep_plan *pl, io_error *
     free(out);
     free(base);
     free(text);
+    return st;
+}
+
+io_status sweep_check_meta(const sweep_opts *o, const sweep_plan *pl, io_error *err)
+{
+    char *path = provenance_path(o->csv);
+    json_t *r = path ? json_load_file(path, 0, NULL) : NULL;
+    const char *id = json_string_value(json_object_get(r, "configuration"));
+    io_status st = IO_OK;
+    if (!path)
+        st = io_fail(err, IO_EFAIL, "gelview: sweep: out of memory");
+    else if (id && strcmp(id, pl->config_id) != 0)
+        st = io_fail(err, IO_EINPUT, "%s: rows of another sweep: their base preset or [set] "
+                     "differ from %s's now (configuration %s in %s, %s now): use another "
+                     "--output, or remove the CSV to start again", o->csv, pl->path, id, path,
+                     pl->config_id);
+    json_decref(r);
+    free(path);
     return st;
 }

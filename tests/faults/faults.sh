@@ -479,6 +479,51 @@ PY
     check "--movie with --resume: exit 2, one line, nothing written" eval \
         'status_is 2 && one_line_matching "^gelview: --movie cannot be used with --resume" && test ! -e m.mp4 && cmp c.ck d.ck'
     ;;
+sweep_changed)  # 8: a sweep resumed or collected after its base preset or [set] changed
+    cp "$one_d" base
+    sweep_file c.ini base
+    sweep c.ini
+    sed -i '$d' c.csv  # the last point unfinished
+    cp c.csv c_saved.csv; cp c.csv.meta.json meta_saved
+    sed -i 's/^run.t_end = 0.05/run.t_end = 2/' c.ini
+    sweep c.ini
+    check "[set] changed, resumed: exit 2, one line" eval \
+        'status_is 2 && one_line_matching "^c.csv: rows of another sweep: their base preset or \[set\] differ"'
+    check "[set] changed: the CSV and its record untouched" eval 'cmp c.csv c_saved.csv && cmp c.csv.meta.json meta_saved'
+    sweep --collect c.ini
+    check "[set] changed, --collect: exit 2" status_is 2
+    sed -i 's/^run.t_end = 2/run.t_end = 0.05/' c.ini
+    sed -i 's/^chi = .*/chi = 0.4/' base
+    sweep c.ini
+    check "base preset changed, resumed: exit 2" eval 'status_is 2 && one_line_matching "rows of another sweep"'
+    cp "$one_d" base
+    sweep c.ini
+    check "the same configuration again: resumed, exit 0" eval 'status_is 0 && [ "$(wc -l <c.csv)" -eq 3 ]'
+    sweep --point --set model.nu=1 --result part.csv c.ini
+    mkdir -p c.csv.parts && mv part.csv c.csv.parts/point_0000000.csv
+    rm c.csv
+    sed -i 's/^run.t_end = 0.05/run.t_end = 0.1/' c.ini
+    sweep --collect c.ini
+    check "a result of the old [set], --collect: exit 2 with the part's FILE:LINE" eval \
+        'status_is 2 && one_line_matching "^c.csv.parts/point_0000000.csv:1: a result of another sweep" && test ! -e c.csv'
+    ;;
+collect_garbage)  # 9: --collect reads every field of every part
+    sweep_file c.ini "$one_d"
+    mkdir -p c.csv.parts
+    for n in 1 2; do sweep --point --set model.nu=$n --result c.csv.parts/point_000000$((n - 1)).csv c.ini; done
+    good=$(cat c.csv.parts/point_0000001.csv)
+    for bad in 's/,ok,/,ok,GARBAGE/' 's/,ok,\([^,]*\),/,ok,\1,1,/' 's/,ok,[^,]*,/,ok,/' 's/,ok,/,done,/' \
+               's/,ok,\([^,]*\),/,ok,\1x,/' 's/,$/,"why"/' 's/^2,/2x,/' 's/,ok,[^,]*,/,ok,nan,/'; do
+        printf '%s\n' "$good" | sed "3$bad" >c.csv.parts/point_0000001.csv
+        sweep --collect c.ini
+        check "a part's row edited by $bad: exit 2, the part's FILE:LINE" eval \
+            'status_is 2 && one_line_matching "^c.csv.parts/point_0000001.csv:3: not a row of a point"'
+        check "$bad: no CSV written" test ! -e c.csv
+    done
+    printf '%s\n' "$good" >c.csv.parts/point_0000001.csv
+    sweep --collect c.ini
+    check "the parts as written: collected, exit 0" eval 'status_is 0 && [ "$(wc -l <c.csv)" -eq 3 ]'
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1

@@ -5,7 +5,8 @@ if python3.found()
   fault_cases = ['paths', 'temp_names', 'probe', 'full_disk', 'numeric', 'resume_row0',
                  'crafted', 'kill_resume', 'volume', 'signals', 'input', 'profiles',
                  'collide', 'sweep_paths', 'locks',
-                 'sweep_full_disk', 'dev_full', 'resume_render']
+                 'sweep_full_disk', 'dev_full', 'resume_render',
+                 'sweep_changed', 'collect_garbage']
   foreach c : fault_cases
     test('faults_' + c, bash,
       args : [files('faults.sh'), gelview, presets_dir, python3.full_path(), c],
