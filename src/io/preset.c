@@ -161,18 +161,26 @@ static void strip_copy(char *dst, size_t size, const char *s, size_t n)
     dst[n] = '\0';
 }
 
+/* The whole value is read, however long: a number cut to a buffer would be another one. */
 io_status preset_apply_override(preset *p, const char *assignment, preset_error *err)
 {
-    char origin[PRESET_ORIGIN_MAX], key[128], value[128];
+    char origin[PRESET_ORIGIN_MAX], key[128];
     snprintf(origin, sizeof origin, "--set %s", assignment);
     const char *eq = strchr(assignment, '=');
     if (!eq)
         return report(err, origin, "expected KEY=VALUE, for example model.gamma=5");
+    if ((size_t)(eq - assignment) >= sizeof key)
+        return report(err, origin, "unknown key '%s' (gelview --help lists them)",
+                      show(assignment).s);
+    size_t n = strlen(eq + 1);
+    char *value = malloc(n + 1);
+    if (!value)
+        return io_fail(err, IO_EFAIL, "%s: out of memory", origin);
     strip_copy(key, sizeof key, assignment, (size_t)(eq - assignment));
-    strip_copy(value, sizeof value, eq + 1, strlen(eq + 1));
-    if (strlen(eq + 1) >= sizeof value)
-        return report(err, origin, "value is too long");
-    return preset_set(p, key, value, origin, err);
+    strip_copy(value, n + 1, eq + 1, n);
+    io_status st = preset_set(p, key, value, origin, err);
+    free(value);
+    return st;
 }
 
 /* ---- blame ---- */

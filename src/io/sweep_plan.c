@@ -6,7 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { MAX_SETS = PRESET_MAX_KEYS, VALUE_MAX = 128 };
+/* VALUE_MAX holds any value the reader can pass: its lines have at most 198 characters
+ * (preset.h), and a longer value is refused, never cut (too_long). */
+enum { MAX_SETS = PRESET_MAX_KEYS, VALUE_MAX = 256 };
 
 /* What the reader collects before the base preset can be loaded. */
 typedef struct {
@@ -140,10 +142,20 @@ static io_status table_key(const reading *r, const char *name, const char *origi
     return IO_OK;
 }
 
+static io_status too_long(const char *value, const char *origin, io_error *err)
+{
+    if (strlen(value) < VALUE_MAX)
+        return IO_OK;
+    return io_fail(err, IO_EINPUT, "%s: the value is longer than %d characters", origin,
+                   VALUE_MAX - 1);
+}
+
 static io_status on_axis(reading *r, const char *name, const char *value, const char *origin,
                          io_error *err)
 {
     const gel_param_desc *d;
+    if (too_long(value, origin, err) != IO_OK)
+        return IO_EINPUT;
     sweep_plan *pl = r->pl;
     if (table_key(r, name, origin, &d, err) != IO_OK)
         return IO_EINPUT;
@@ -159,7 +171,7 @@ static io_status on_set(reading *r, const char *name, const char *value, const c
                         io_error *err)
 {
     const gel_param_desc *d;
-    if (table_key(r, name, origin, &d, err) != IO_OK)
+    if (too_long(value, origin, err) != IO_OK || table_key(r, name, origin, &d, err) != IO_OK)
         return IO_EINPUT;
     int i = r->n_sets++;  /* fewer keys than the table has: key_taken refuses repeats */
     r->set_key[i] = d;

@@ -524,6 +524,26 @@ collect_garbage)  # 9: --collect reads every field of every part
     sweep --collect c.ini
     check "the parts as written: collected, exit 0" eval 'status_is 0 && [ "$(wc -l <c.csv)" -eq 3 ]'
     ;;
+long_values)  # 10: a value longer than 127 characters is read whole (or refused), never cut
+    tiny="0.$(printf '0%.0s' $(seq 130))15"  # 1.5e-131: cut at 127 characters it would be 0
+    list="$(seq -s ', ' 1 35), 123.456789"   # 140 characters
+    sweep_file l.ini "$one_d" "model.nu = $list"
+    sweep --jobs l.ini
+    check "a 140-character axis list: every value, the last one whole" eval \
+        'status_is 0 && [ "$(wc -l <out)" -eq 36 ] && grep -q "model.nu=123.456789'"'"'" out'
+    printf '[sweep]\npreset = %s\n[set]\nrun.t_end = %s\n[axes]\nmodel.nu = 1, 2\n' "$one_d" "$tiny" >t.ini
+    sweep t.ini
+    check "a 134-character [set] value: read whole, refused with its line" eval \
+        'status_is 2 && one_line_matching "^t.ini:4: .*run.t_end = 1.5e-131"'
+    printf '[run]\nt_end = %s\n' "$tiny" >p
+    run p
+    check "the same value in a preset: read whole" eval 'status_is 2 && one_line_matching "^p:2: .*1.5e-131"'
+    run "$one_d" --set "run.t_end=$tiny"
+    check "the same value in --set: read whole" eval 'status_is 2 && one_line_matching "1.5e-131"'
+    printf '[sweep]\npreset = %s\n[axes]\nmodel.nu = 1, %s\n' "$one_d" "$(printf '0%.0s' $(seq 260))" >z.ini
+    sweep z.ini
+    check "a value beyond the line limit: refused with FILE:LINE" eval 'status_is 2 && one_line_matching "^z.ini:4: "'
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1
