@@ -65,10 +65,12 @@ static io_status parse_range(sweep_axis *a, const char *spec, io_error *err)
         return io_fail(err, IO_EINPUT, "%s: %s: text after 'log'", a->origin, a->d->key);
     if (logw)
         *logw = '\0';
-    int nf = 0;
+    int nf = 0, colons = 0;
+    for (const char *c = spec; *c; c++)
+        colons += *c == ':';
     for (char *t = strtok_r(buf, ":", &save); t && nf < 3; t = strtok_r(NULL, ":", &save))
         f[nf++] = t;
-    if (nf != 3 || strtok_r(NULL, ":", &save))
+    if (nf != 3 || colons != 2)  /* "1:2:3:4" is no range, nor "1::2:3" */
         return io_fail(err, IO_EINPUT, "%s: %s: expected start:stop:count [log], or a list "
                        "a, b, c", a->origin, a->d->key);
     double lo, hi, cnt;
@@ -77,9 +79,12 @@ static io_status parse_range(sweep_axis *a, const char *spec, io_error *err)
         st = number(f[2], &cnt, a->origin, a->d->key, err);
     if (st != IO_OK)
         return st;
-    if (cnt != floor(cnt) || cnt < 1 || cnt > SWEEP_MAX_POINTS || (cnt == 1 && lo != hi))
+    if (cnt != floor(cnt) || cnt < 1 || (cnt == 1 && lo != hi))
         return io_fail(err, IO_EINPUT, "%s: %s: the count must be a whole number >= 2 (1 if "
                        "start = stop)", a->origin, a->d->key);
+    if (cnt > SWEEP_MAX_POINTS)
+        return io_fail(err, IO_EINPUT, "%s: %s: a count of %.0f is more than a sweep's %ld "
+                       "points", a->origin, a->d->key, cnt, SWEEP_MAX_POINTS);
     if (is_log && (lo <= 0 || hi <= 0))
         return io_fail(err, IO_EINPUT, "%s: %s: a log axis needs start and stop > 0", a->origin,
                        a->d->key);
@@ -92,6 +97,11 @@ static io_status parse_range(sweep_axis *a, const char *spec, io_error *err)
     }
     a->v[0] = lo;
     a->v[a->n - 1] = hi;
+    for (int i = 1; i < a->n; i++)  /* monotonic: equal values are neighbours */
+        if (a->v[i] == a->v[i - 1])
+            return io_fail(err, IO_EINPUT, "%s: %s: the range gives the value %g twice (its "
+                           "steps are below 12 digits, or start = stop)", a->origin, a->d->key,
+                           a->v[i]);
     return IO_OK;
 }
 
@@ -302,11 +312,12 @@ io_status sweep_plan_load(sweep_plan *pl, const char *path, io_error *err)
     if (st == IO_OK)
         st = identify_config(pl, err);
     free(r);
-    pl->n_points = 1;
+    double points = 1;  /* in double: four axes of 65536 would overflow a long */
     for (int k = 0; k < pl->n_axes; k++)
-        pl->n_points *= pl->axis[k].n;
-    if (st == IO_OK && pl->n_points > SWEEP_MAX_POINTS)
-        return io_fail(err, IO_EINPUT, "%s:0: %ld points, more than %ld", path, pl->n_points,
+        points *= pl->axis[k].n;
+    pl->n_points = points <= SWEEP_MAX_POINTS ? (long)points : 0;
+    if (st == IO_OK && points > SWEEP_MAX_POINTS)
+        return io_fail(err, IO_EINPUT, "%s:0: %.6g points, more than %ld", path, points,
                        SWEEP_MAX_POINTS);
     return st == IO_OK ? check_points(pl, err) : st;
 }

@@ -544,6 +544,24 @@ long_values)  # 10: a value longer than 127 characters is read whole (or refused
     sweep z.ini
     check "a value beyond the line limit: refused with FILE:LINE" eval 'status_is 2 && one_line_matching "^z.ini:4: "'
     ;;
+ranges)  # 11, 19: ranges without duplicates or extra fields; point counts without overflow
+    for spec in '1e-3:1e-3:3' '1:1.0000000000001:3' '1e-3:1e-3:3 log'; do
+        sweep_file r.ini "$one_d" "model.nu = $spec"
+        sweep r.ini
+        check "range $spec: exit 2, a value twice" eval 'status_is 2 && one_line_matching "^r.ini:6: model.nu: the range gives the value .* twice"'
+    done
+    sweep_file r.ini "$one_d" 'model.nu = 1:2:3:4'
+    sweep r.ini
+    check "range 1:2:3:4: exit 2" eval 'status_is 2 && one_line_matching "^r.ini:6: model.nu: expected start:stop:count"'
+    sweep_file r.ini "$one_d" 'model.nu = 1:2:1000001'
+    sweep r.ini
+    check "a count of 1000001: exit 2 naming the maximum" eval \
+        'status_is 2 && one_line_matching "^r.ini:6: model.nu: a count of 1000001 is more than a sweep.s 1000000 points"'
+    printf '[sweep]\npreset = %s\n[axes]\nmodel.nu = 1:2:65536\nmodel.r = 1:2:65536\nmodel.chi = 1:2:65536\nmodel.gamma = 1:2:65536\n' "$one_d" >big.ini
+    sweep --jobs big.ini
+    check "four axes of 65536: exit 2, the count without overflow" eval \
+        'status_is 2 && one_line_matching "^big.ini:0: 1.84467e\+19 points, more than 1000000"'
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1

@@ -6,7 +6,8 @@ if python3.found()
                  'crafted', 'kill_resume', 'volume', 'signals', 'input', 'profiles',
                  'collide', 'sweep_paths', 'locks',
                  'sweep_full_disk', 'dev_full', 'resume_render',
-                 'sweep_changed', 'collect_garbage', 'long_values']
+                 'sweep_changed', 'collect_garbage', 'long_values',
+                 'ranges']
   foreach c : fault_cases
     test('faults_' + c, bash,
       args : [files('faults.sh'), gelview, presets_dir, python3.full_path(), c],
