@@ -167,6 +167,10 @@ gel_status gel_config_check(const gel_config *cfg, const char **bad_key, gel_err
         st = gel_fail(err, GEL_EINVAL, NAN,
                       "solver.method = %d is a fixed-step method: set solver.fixed_dt > 0",
                       cfg->solver.method);
+    } else if (cfg->dimension == 2 && cfg->grid.nx % 4 != 0) {  /* gel2d's, before any run */
+        key = "grid.nx";
+        st = gel_fail(err, GEL_EINVAL, NAN, "grid.nx = %d must be a multiple of 4 (3/2-rule "
+                      "padding)", cfg->grid.nx);
     } else if (cfg->solver.dt_max > 0 && cfg->solver.dt_min >= cfg->solver.dt_max) {
         key = "solver.dt_min";
         st = gel_fail(err, GEL_EINVAL, NAN, "solver.dt_min = %g is not below solver.dt_max = %g",

@@ -562,6 +562,12 @@ ranges)  # 11, 19: ranges without duplicates or extra fields; point counts witho
     check "four axes of 65536: exit 2, the count without overflow" eval \
         'status_is 2 && one_line_matching "^big.ini:0: 1.84467e\+19 points, more than 1000000"'
     ;;
+film_points)  # 12: every point of a 2D sweep checked before anything runs
+    printf '[sweep]\npreset = %s\n[set]\nrun.t_end = 0.01\n[axes]\ngrid.nx = 8, 10\n' "$presets/strong_acid" >f.ini
+    sweep f.ini
+    check "grid.nx = 8, 10: exit 2 at the axis line, nothing written" eval \
+        'status_is 2 && one_line_matching "^f.ini:6: grid.nx = 10 must be a multiple of 4" && test ! -e f.csv'
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1
