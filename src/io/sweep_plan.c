@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 /* VALUE_MAX holds any value the reader can pass: its lines have at most 198 characters
  * (preset.h), and a longer value is refused, never cut (too_long). */
@@ -18,6 +19,7 @@ typedef struct {
     const gel_param_desc *set_key[MAX_SETS];
     char set_value[MAX_SETS][VALUE_MAX];
     char set_origin[MAX_SETS][PRESET_ORIGIN_MAX];
+    sweep_shipped_fn shipped;
 } reading;
 
 void sweep_format_exact(double v, char *buf, size_t size)
@@ -206,6 +208,8 @@ static io_status on_sweep(reading *r, const char *name, const char *value, const
     int dir = value[0] == '/' || !slash ? 0 : (int)(slash - pl->path + 1);
     snprintf(pl->preset_path, sizeof pl->preset_path, "%.*s%s", dir, pl->path, value);
     snprintf(r->preset_origin, sizeof r->preset_origin, "%s", origin);
+    if (r->shipped && !strchr(value, '/') && access(pl->preset_path, F_OK) != 0)
+        r->shipped(value, pl->preset_path, sizeof pl->preset_path);  /* as on the command line */
     return IO_OK;
 }
 
@@ -226,15 +230,31 @@ static io_status on_pair(void *user, const char *section, const char *name, cons
 
 /* ---- checks once the base preset is known ---- */
 
+/* The base preset's error as the sweep's: one that names a line of the base keeps its own
+ * FILE:LINE and key, with the sweep line that named the base; one about the file as a whole
+ * ("FILE:0: cannot open") is the sweep line's. */
+static io_status base_error(const io_error *berr, io_status st, const char *origin,
+                            io_error *err)
+{
+    const char *colon = strchr(berr->msg, ':');
+    int whole = colon && strncmp(colon, ":0: ", 4) == 0;
+    if (whole)  /* "BASE:0: why" as "ORIGIN: base preset BASE: why" */
+        return io_fail(err, st, "%s: base preset %.*s%.*s", origin, (int)(colon - berr->msg),
+                       berr->msg, IO_MSG_MAX / 2, colon + 2);
+    return io_fail(err, st, "%.*s (the base preset of %s)", IO_MSG_MAX / 2, berr->msg,
+                   origin);
+}
+
 static io_status load_base(sweep_plan *pl, const reading *r, io_error *err)
 {
     if (!r->preset_origin[0])
         return io_fail(err, IO_EINPUT, "%s:0: no 'preset = FILE' in [sweep]", pl->path);
     if (pl->n_axes == 0)
         return io_fail(err, IO_EINPUT, "%s:0: no axis in [axes]", pl->path);
+    io_error berr;
     io_status st = preset_init(&pl->base, err);
-    if (st == IO_OK && (st = preset_load(&pl->base, pl->preset_path, err)) != IO_OK)
-        return io_fail(err, st, "%s: base preset: %.600s", r->preset_origin, err->msg);
+    if (st == IO_OK && (st = preset_load(&pl->base, pl->preset_path, &berr)) != IO_OK)
+        return base_error(&berr, st, r->preset_origin, err);
     for (int i = 0; st == IO_OK && i < r->n_sets; i++)
         st = preset_set(&pl->base, r->set_key[i]->key, r->set_value[i], r->set_origin[i], err);
     return st;
@@ -295,6 +315,12 @@ static io_status identify_config(sweep_plan *pl, io_error *err)
 
 io_status sweep_plan_load(sweep_plan *pl, const char *path, io_error *err)
 {
+    return sweep_plan_load_shipped(pl, path, NULL, err);
+}
+
+io_status sweep_plan_load_shipped(sweep_plan *pl, const char *path, sweep_shipped_fn shipped,
+                                  io_error *err)
+{
     memset(pl, 0, sizeof *pl);
     snprintf(pl->path, sizeof pl->path, "%s", path);
     FILE *f = fopen(path, "r");
@@ -304,6 +330,7 @@ io_status sweep_plan_load(sweep_plan *pl, const char *path, io_error *err)
     io_status st = r ? IO_OK : io_fail(err, IO_EFAIL, "%s: out of memory", path);
     if (st == IO_OK) {
         r->pl = pl;
+        r->shipped = shipped;
         st = preset_read_ini(f, path, on_pair, r, err);
     }
     fclose(f);

@@ -44,6 +44,13 @@ typedef struct {
 
 /* Reads and checks path into *pl (free with sweep_plan_free, also after an error). */
 io_status sweep_plan_load(sweep_plan *pl, const char *path, io_error *err);
+/* Where a shipped preset named name is, into path (size bytes); leaves path as it is when
+ * there is none (the reader then reports the file given). */
+typedef void (*sweep_shipped_fn)(const char *name, char *path, size_t size);
+/* The same, with a base preset that names no file (no '/', not in the sweep file's folder)
+ * looked up by shipped, as the command line's PRESET is. */
+io_status sweep_plan_load_shipped(sweep_plan *pl, const char *path, sweep_shipped_fn shipped,
+                                  io_error *err);
 void sweep_plan_free(sweep_plan *pl);
 
 /* The axis values of point i (v has n_axes entries). */

@@ -2,6 +2,7 @@
 
 #include <errno.h>
 #include <getopt.h>
+#include <limits.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,6 +13,7 @@
 #include "out_paths.h"
 #include "provenance.h"
 #include "sweep_internal.h"
+#include "../shipped_presets.h"
 
 /* ---- signals ---- */
 
@@ -225,6 +227,15 @@ static io_status dispatch(const sweep_opts *o, const sweep_plan *pl, io_error *e
     }
 }
 
+/* A shipped preset's path (shipped_presets.h) for a sweep file's base preset. */
+static void shipped(const char *name, char *path, size_t size)
+{
+    char found[PATH_MAX];
+    io_error ignored;
+    if (shipped_preset_path(name, found, &ignored) == IO_OK && strlen(found) < size)
+        memcpy(path, found, strlen(found) + 1);
+}
+
 int sweep_main(int argc, char **argv)
 {
     sweep_opts o = { .mode = MODE_RUN, .argc = argc, .argv = argv };
@@ -235,7 +246,7 @@ int sweep_main(int argc, char **argv)
         return st;
     sweep_plan *pl = malloc(sizeof *pl);
     io_error err = { "" };
-    io_status ist = pl ? sweep_plan_load(pl, o.file, &err)
+    io_status ist = pl ? sweep_plan_load_shipped(pl, o.file, shipped, &err)
                        : io_fail(&err, IO_EFAIL, "gelview: sweep: out of memory");
     out_locks locks = { 0 };
     if (ist == IO_OK)

@@ -568,6 +568,20 @@ film_points)  # 12: every point of a 2D sweep checked before anything runs
     check "grid.nx = 8, 10: exit 2 at the axis line, nothing written" eval \
         'status_is 2 && one_line_matching "^f.ini:6: grid.nx = 10 must be a multiple of 4" && test ! -e f.csv'
     ;;
+sweep_base)  # 13: the base preset's own FILE:LINE and key survive; shipped names are found
+    printf '[model]\nchi = x\n' >base
+    sweep_file sb.ini base
+    sweep sb.ini
+    check "a bad base preset: its FILE:LINE and key, the sweep line named once" eval \
+        'status_is 2 && one_line_matching "^base:2: model.chi: .x. is not a number \(the base preset of sb.ini:2\)$"'
+    sweep_file sm.ini missing
+    sweep sm.ini
+    check "a missing base preset: the sweep line, once" eval \
+        'status_is 2 && one_line_matching "^sm.ini:2: base preset missing: cannot open: No such file or directory$"'
+    sweep_file sn.ini strong_acid_1d
+    sweep sn.ini
+    check "a shipped preset's name as the base: exit 0, two rows" eval 'status_is 0 && [ "$(wc -l <sn.csv)" -eq 3 ]'
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1
