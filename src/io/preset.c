@@ -269,16 +269,15 @@ static void fail_at(load_state *st, int line, const char *fmt, ...)
     st->err_line = line;
 }
 
-/* Skips the rest of an over-long line; returns 1 if anything but the line end was there. */
-static int skip_rest_of_line(FILE *f)
+/* Whether a line that filled the buffer goes on (anything but its line end follows). The
+ * rest is not skipped: the line is an error, and reading stops at the first error (an
+ * endless input such as /dev/zero has no end to skip to). */
+static int line_goes_on(FILE *f)
 {
     int c = getc(f);
     if (c == '\r')  /* a CRLF line end right after the buffer's worth */
         c = getc(f);
-    int extra = c != '\n' && c != EOF;
-    while (c != '\n' && c != EOF)
-        c = getc(f);
-    return extra;
+    return c != '\n' && c != EOF;
 }
 
 /* What inih would read differently from what it looks like, refused with the line:
@@ -308,8 +307,8 @@ static char *read_line(char *str, int num, void *stream)
 {
     load_state *st = stream;
     int c = EOF, len = 0, nul = 0;
-    if (num < 3)
-        return NULL;
+    if (num < 3 || st->err_line >= 0)
+        return NULL;  /* after the first error, the end: only it is reported */
     while (len < num - 2 && (c = getc(st->f)) != EOF) {
         if (c == '\0') {
             nul = 1;
@@ -329,7 +328,7 @@ static char *read_line(char *str, int num, void *stream)
     st->line++;
     if (nul)
         fail_at(st, st->line, "line contains a NUL byte");
-    if (str[len - 1] != '\n' && len == num - 2 && skip_rest_of_line(st->f))
+    if (str[len - 1] != '\n' && len == num - 2 && line_goes_on(st->f))
         fail_at(st, st->line, "line is longer than %d characters", num - 2);
     check_line(st, str);
     return str;

@@ -84,10 +84,26 @@ static int print_help(FILE *f)
     return 1;
 }
 
+/* msg may hold the user's text (an unknown option): io_fail escapes its control characters. */
 static int usage(const char *msg)
 {
-    fprintf(stderr, "gelview: sweep: %s (see gelview sweep --help)\n", msg);
+    io_error e;
+    io_fail(&e, IO_EINPUT, "gelview: sweep: %s (see gelview sweep --help)", msg);
+    fprintf(stderr, "%s\n", e.msg);
     return 2;
+}
+
+/* getopt_long's '?' or ':' for the argument arg as a usage error, in gelview's words. */
+static int bad_option(int c, const char *arg)
+{
+    char msg[IO_MSG_MAX / 2];
+    if (c == ':')
+        snprintf(msg, sizeof msg, "%s needs a value", arg);
+    else if (optopt && optopt < 256 && strncmp(arg, "--", 2) != 0)
+        snprintf(msg, sizeof msg, "unknown option '-%c'", optopt);
+    else
+        snprintf(msg, sizeof msg, "unknown option '%s'", arg);
+    return usage(msg);
 }
 
 static const struct option LONG_OPTIONS[] = {
@@ -143,7 +159,7 @@ static int parse_option(sweep_opts *o, int c)
         o->sets[o->n_sets++] = optarg;
         return 0;
     case 'r': o->result = optarg; return 0;
-    default: return 2;  /* getopt_long has said what is wrong */
+    default: return usage("bad option");
     }
 }
 
@@ -152,12 +168,12 @@ static int parse_args(int argc, char **argv, sweep_opts *o)
 {
     int c;
     optind = 1;
-    opterr = 1;
-    while ((c = getopt_long(argc, argv, "+o:j:qh", LONG_OPTIONS, NULL)) != -1) {
+    opterr = 0;  /* getopt's own message would be unescaped and unprefixed */
+    while ((c = getopt_long(argc, argv, "+:o:j:qh", LONG_OPTIONS, NULL)) != -1) {
         if (c == 'h')
             return 1;
-        if (c == '?')
-            return usage("bad option");
+        if (c == '?' || c == ':')
+            return bad_option(c, argv[optind - 1]);
         int st = parse_option(o, c);
         if (st)
             return st;

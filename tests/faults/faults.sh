@@ -582,6 +582,19 @@ sweep_base)  # 13: the base preset's own FILE:LINE and key survive; shipped name
     sweep sn.ini
     check "a shipped preset's name as the base: exit 0, two rows" eval 'status_is 0 && [ "$(wc -l <sn.csv)" -eq 3 ]'
     ;;
+endless)  # 14: the reader stops at its first error; the sweep's option errors are gelview's
+    start=$(date +%s%N)
+    timeout 10 "$gelview" --headless --quiet /dev/zero </dev/null >out 2>err; status=$?
+    check "--headless /dev/zero: exit 2 at once, one line" eval \
+        'status_is 2 && one_line_matching "^/dev/zero:1: line contains a NUL byte"'
+    check "--headless /dev/zero: under a second" eval '[ $(( ($(date +%s%N) - start) / 1000000 )) -lt 1000 ]'
+    sweep_file c.ini "$one_d"
+    sweep --bogus$'\e[2J' c.ini
+    check "sweep --bogus with ESC: one line, prefixed, escaped" eval \
+        'status_is 2 && one_line_matching "^gelview: sweep: unknown option .--bogus\\\\x1b\[2J." && ! grep -q $'"'"'\e'"'"' err'
+    sweep -o
+    check "sweep -o without a value: one line, prefixed" eval 'status_is 2 && one_line_matching "^gelview: sweep: -o needs a value"'
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1
