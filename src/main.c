@@ -18,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "gel_clock.h"
@@ -810,6 +811,33 @@ static io_status needs_headless(const options *o, io_error *e)
                    "[--csv FILE]", o->preset);
 }
 
+/* $GELVIEW_SHADERS (a folder), $GELVIEW_FONT and $GELVIEW_RENDER_MODULE (files) name what
+ * the renderer is to use instead of its own: one that names nothing is a mistake to report,
+ * not a reason to fall back quietly. Checked when gelview renders (--frames, --movie, the
+ * panel's 'p'). */
+static io_status check_overrides(const options *o, io_error *e)
+{
+    static const struct {
+        const char *name;
+        int dir;
+    } env[] = { { "GELVIEW_SHADERS", 1 }, { "GELVIEW_FONT", 0 }, { "GELVIEW_RENDER_MODULE", 0 } };
+    if (o->headless && !o->frames && !o->movie)
+        return IO_OK;
+    for (size_t k = 0; k < sizeof env / sizeof env[0]; k++) {
+        const char *v = getenv(env[k].name);
+        struct stat st;
+        if (!v || !*v)
+            continue;
+        if (stat(v, &st) != 0 || access(v, R_OK) != 0)
+            return io_fail(e, IO_EINPUT, "gelview: %s=%s: %s (unset it to use gelview's own)",
+                           env[k].name, v, strerror(errno));
+        if (env[k].dir ? !S_ISDIR(st.st_mode) : !S_ISREG(st.st_mode))
+            return io_fail(e, IO_EINPUT, "gelview: %s=%s: not a %s", env[k].name, v,
+                           env[k].dir ? "folder" : "regular file");
+    }
+    return IO_OK;
+}
+
 /* The preset (a file, or a shipped preset's name), then the panel or the headless run. */
 static io_status run(const options *given, preset *p, io_error *e)
 {
@@ -817,6 +845,8 @@ static io_status run(const options *given, preset *p, io_error *e)
     char path[PATH_MAX];
     options o = *given;
     io_status st = needs_headless(&o, e);
+    if (st == IO_OK)
+        st = check_overrides(&o, e);
     if (st != IO_OK)
         return st;
     if (o.replay)

@@ -595,6 +595,19 @@ endless)  # 14: the reader stops at its first error; the sweep's option errors a
     sweep -o
     check "sweep -o without a value: one line, prefixed" eval 'status_is 2 && one_line_matching "^gelview: sweep: -o needs a value"'
     ;;
+overrides)  # 15: an override naming nothing is refused, exit 2, one line
+    touch file
+    mkdir folder
+    for v in GELVIEW_SHADERS=/nonexistent GELVIEW_FONT=/nonexistent GELVIEW_RENDER_MODULE=/nonexistent \
+             GELVIEW_SHADERS=file GELVIEW_FONT=folder GELVIEW_RENDER_MODULE=folder; do
+        env "$v" timeout 60 "$gelview" --headless --quiet "$one_d" --until 0.05 --frames f \
+            --size 64x32 </dev/null >out 2>err; status=$?
+        check "$v with --frames: exit 2, one line naming it, nothing written" eval \
+            'status_is 2 && one_line_matching "^gelview: ${v%%=*}=" && test ! -e f'
+    done
+    GELVIEW_FONT=/nonexistent run "$one_d" --until 0.05 --csv a.csv
+    check "an override without rendering: not in the way" status_is 0
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1
