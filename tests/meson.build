@@ -26,9 +26,9 @@ test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli',
 test('sweep', bash, args : [files('sweep.sh'), gelview, presets_dir], suite : 'cli',
   timeout : 120)
 # The same through a Slurm array job on a one-node cluster the test starts (root only, else
-# skipped).
-test('sweep_slurm', bash, args : [files('sweep_slurm.sh'), gelview, presets_dir], suite : 'cli',
-  timeout : 180)
+# skipped); also in 'faults': arrays beyond MaxArraySize and '%' in paths (issue 23.16).
+test('sweep_slurm', bash, args : [files('sweep_slurm.sh'), gelview, presets_dir],
+  suite : ['cli', 'faults'], timeout : 180)
 test('summary', bash, args : [files('summary.sh'), gelview, presets_dir], suite : 'cli',
   timeout : 120)
 

@@ -71,13 +71,44 @@ static void print_line(FILE *f, const sweep_plan *pl, const job_paths *jp, long 
     fprintf(f, "%s\n", end);
 }
 
-static void print_sbatch_head(FILE *f, const sweep_opts *o, const job_paths *jp, long n)
+/* s as print_quoted, its '%' doubled: Slurm expands %A, %a, ... in an --output path. */
+static void put_slurm_path(FILE *f, const char *s)
+{
+    char *copy = malloc(2 * strlen(s) + 1), *c = copy;
+    if (!copy)
+        return put_quoted(f, s);  /* out of memory: as it is */
+    for (; *s; s++)
+        if ((*c++ = *s) == '%')
+            *c++ = '%';
+    *c = '\0';
+    put_quoted(f, copy);
+    free(copy);
+}
+
+/* Slurm's MaxArraySize from `scontrol show config` (the highest task index is one less),
+ * or its default, 1001, where scontrol cannot say: not installed, or no controller to ask
+ * (it then retries for a minute: 10 s is plenty for one that answers). */
+static long max_array_size(void)
+{
+    FILE *p = popen("timeout 10 scontrol show config 2>/dev/null", "r");
+    char line[256];
+    long max = 0;
+    while (p && fgets(line, sizeof line, p))
+        if (sscanf(line, "MaxArraySize = %ld", &max) == 1)
+            break;
+    if (p)
+        pclose(p);
+    return max > 1 ? max : 1001;
+}
+
+static void print_sbatch_head(FILE *f, const sweep_opts *o, const job_paths *jp, long tasks)
 {
     fprintf(f, "#!/bin/bash\n#SBATCH --job-name=gelview-sweep\n#SBATCH --array=1-%ld\n"
-            "#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n#SBATCH --output=", n);
-    put_quoted(f, jp->parts);
+            "#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n#SBATCH --output=", tasks);
+    put_slurm_path(f, jp->parts);
     fputs("/slurm-%A_%a.out\n# Written by gelview sweep --sbatch: one array task per point "
-          "without a result. When all\n# have run: gelview sweep --collect --output ", f);
+          "without a result (or a few\n# in turn, where there are more points than Slurm's "
+          "MaxArraySize allows tasks). When all\n# have run: gelview sweep --collect --output ", f);
     put_quoted(f, o->csv);
     fputc(' ', f);
     put_quoted(f, jp->file);
@@ -96,6 +127,38 @@ static io_status known_rows(const sweep_opts *o, const sweep_plan *pl, sweep_row
     return st == IO_OK ? sweep_rows_read_dir(rs, pl, o->parts, err) : st;
 }
 
+/* The array script: task k (1 .. tasks) runs the points k, k + tasks, ... of those without
+ * a result, in turn, so that an array of at most MaxArraySize - 1 tasks covers them all. */
+static void print_sbatch(const sweep_opts *o, const sweep_plan *pl, const sweep_rows *rs,
+                         const job_paths *jp)
+{
+    long todo = pl->n_points - rs->n_done, limit = max_array_size() - 1;
+    long tasks = todo < limit ? todo : limit;
+    long *left = malloc((size_t)(todo > 0 ? todo : 1) * sizeof *left), n = 0;
+    for (long i = 0; left && i < pl->n_points; i++)
+        if (!rs->row[i])
+            left[n++] = i;
+    if (n == 0 || !left) {
+        free(left);
+        return;
+    }
+    print_sbatch_head(stdout, o, jp, tasks);
+    for (long k = 0; k < tasks; k++) {
+        printf("%ld)\n", k + 1);
+        for (long j = k; j < n; j += tasks) {
+            fputs("    ", stdout);
+            print_line(stdout, pl, jp, left[j], j + tasks < n ? " || failed=1" : " || failed=1 ;;");
+        }
+    }
+    fputs("*) echo \"gelview-sweep: no point for task $SLURM_ARRAY_TASK_ID\" >&2\n   exit 1 ;;\n"
+          "esac\nexit ${failed:-0}\n", stdout);
+    if (tasks < todo && !o->quiet)
+        fprintf(stderr, "gelview: sweep: %ld points in an array of %ld tasks (Slurm's "
+                "MaxArraySize %ld): a task runs up to %ld points in turn\n", todo, tasks,
+                limit + 1, (todo + tasks - 1) / tasks);
+    free(left);
+}
+
 io_status sweep_jobs(const sweep_opts *o, const sweep_plan *pl, io_error *err)
 {
     sweep_rows rs;
@@ -103,20 +166,11 @@ io_status sweep_jobs(const sweep_opts *o, const sweep_plan *pl, io_error *err)
     io_status st = known_rows(o, pl, &rs, err);
     if (st == IO_OK)
         st = resolve(o, &jp, err);
-    long n = 0;
-    for (long i = 0; st == IO_OK && i < pl->n_points; i++) {
-        if (rs.row[i])
-            continue;
-        if (o->mode == MODE_SBATCH && n == 0)
-            print_sbatch_head(stdout, o, &jp, pl->n_points - rs.n_done);
-        if (o->mode == MODE_SBATCH)
-            printf("%ld) exec ", n + 1);
-        print_line(stdout, pl, &jp, i, o->mode == MODE_SBATCH ? " ;;" : "");
-        n++;
-    }
-    if (st == IO_OK && o->mode == MODE_SBATCH && n > 0)
-        fputs("esac\necho \"gelview-sweep: no point for task $SLURM_ARRAY_TASK_ID\" >&2\nexit 1\n",
-              stdout);
+    if (st == IO_OK && o->mode == MODE_SBATCH)
+        print_sbatch(o, pl, &rs, &jp);
+    for (long i = 0; st == IO_OK && o->mode == MODE_JOBS && i < pl->n_points; i++)
+        if (!rs.row[i])
+            print_line(stdout, pl, &jp, i, "");
     if (st == IO_OK && (fflush(stdout) != 0 || ferror(stdout)))
         st = io_fail(err, IO_EFAIL, "gelview: sweep: cannot write the jobs: %s", strerror(errno));
     sweep_rows_free(&rs);
