@@ -796,8 +796,10 @@ static io_status run_panel(const options *o, const preset *p, io_error *e)
     tui_opts t = { .render = panel_render, .render_ctx = (void *)o, .csv = o->csv,
                    .profiles = o->profiles };
     io_error terr;
-    if (o->vtk_dir || o->checkpoint || o->resume || o->summary)
-        return usage_error(e, "--vtk, --checkpoint, --resume and --summary need --headless");
+    if (o->vtk_dir || o->checkpoint || o->resume || o->summary || o->frames || o->movie ||
+        o->fps || o->keep_partial)  /* the panel writes none of them: said, not ignored */
+        return usage_error(e, "--frames, --movie, --fps, --keep-partial, --vtk, --checkpoint, "
+                           "--resume and --summary need --headless");
     io_status st = tui_run(p, &t, &terr);
     return st == IO_OK ? IO_OK : adopt(e, st, &terr);
 }

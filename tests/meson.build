@@ -77,9 +77,10 @@ tmux = find_program('tmux', required : false)
 if tmux.found()
   tui_cases = {
     'strong_acid_1d' : ['advance', 'pause', 'nudge', 'invalid', 'restart', 'write', 'resize',
-                        'ctrl_c', 'p', 'failed', 'fail_start', 'sigterm', 'mouse_params'],
+                        'ctrl_c', 'p', 'failed', 'fail_start', 'sigterm', 'mouse_params',
+                        'method', 'minimum'],
     'weak_acid_1d' : ['advance', 'pause', 'nudge'],
-    'strong_acid' : ['advance', 'pause', 'live', 'restart', 'p', 'mouse_params'],
+    'strong_acid' : ['advance', 'pause', 'live', 'restart', 'p', 'mouse_params', 'minimum'],
   }
   # The film, the profiles and the comparison of runs read the screen with python3
   # (tui_screen.py decodes the braille of the h(x) plot).
@@ -96,7 +97,8 @@ if tmux.found()
     foreach c : cases
       test('tui_' + preset_name + '_' + c, bash,
         args : [files('tui.sh'), gelview, presets_dir, preset_name, c, tui_python],
-        suite : 'tui', timeout : 60,
+        # the panel's cases of issue 23 are in the faults suite too
+        suite : c in ['method', 'minimum'] ? ['tui', 'faults'] : 'tui', timeout : 60,
         # 'p' renders with OSMesa, whose internal allocations LeakSanitizer would report
         env : ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'render' / 'lsan.supp'])
     endforeach

@@ -5,7 +5,7 @@
 # Cases: advance, pause, nudge, live, invalid, restart, write, resize, quit, ctrl_c, p,
 # failed, fail_start, sigterm, mouse_params; the film and the comparison of runs: film_bump,
 # film_fronts (need PYTHON3 for tui_screen.py), cursor, mouse, fit80, small, colours, profiles,
-# event, compare, csv.
+# event, compare, csv; method, minimum (issue 23.17).
 # Each run has its own tmux server and directory (tests run in parallel) and removes both.
 # Every wait polls the screen and is bounded; the run fails with the screen it last saw.
 set -u
@@ -77,7 +77,7 @@ start() {
     # screen puts EXIT= in the middle of the wrapped line.
     printf '%s\n' "exec env $run_env '$gelview' '$preset' $*" > "$work/run"
     keys "bash ./run; echo \"EXIT=\$?\"" Enter
-    wait_for 'ESDIRK3\(2\)|^EXIT=' 15 && ! screen | grep -q '^EXIT=' ||
+    wait_for 'ESDIRK3\(2\)|BDF2|^EXIT=' 15 && ! screen | grep -q '^EXIT=' ||
         { fail "the panel did not open"; exit 1; }
 }
 
@@ -462,6 +462,29 @@ check_small() {
     quit_clean
 }
 
+# The status line names the integrator the run uses (issue 23.17).
+check_method() {
+    start --set solver.method=2 --set solver.fixed_dt=0.01
+    screen | head -1 | grep -q ' BDF2 ' || fail "the status line does not say BDF2"
+    ! screen | head -1 | grep -q ESDIRK || fail "the status line says ESDIRK with BDF2"
+    quit_clean
+}
+
+# At the README's smallest size (60x16 for 1D, 72x22 for 2D) both time plots are drawn: the
+# line under the second plot's top border (the one beside the parameters, "│╭") has a y
+# axis label, not an empty box (issue 23.17).
+check_minimum() {
+    start
+    local size=60x16
+    is_2d && size=72x22
+    tmx resize-window -x "${size%x*}" -y "${size#*x}"
+    sleep 0.5  # a redraw at the new size, with the samples so far
+    screen | awk '/│╭/ && !seen { seen = 1; getline; drawn = /[0-9]┤/ } END { exit !drawn }' ||
+        fail "at $size the second time plot is empty"
+    tmx resize-window -x 100 -y 30
+    quit_clean
+}
+
 # map_row_with ENV... REGEX: the colour map's top row, with gelview run under ENV, matches
 # REGEX (extended; in the capture with escapes if REGEX has one). With NO_COLOR no colour
 # code at all is on the screen.
@@ -589,7 +612,7 @@ check_csv() {
 case $case in
 advance | pause | nudge | live | invalid | restart | write | resize | quit | ctrl_c | p | failed | \
     fail_start | sigterm | film_bump | film_fronts | cursor | mouse | mouse_params | fit80 | small | colours | \
-    profiles | event | compare | csv)
+    profiles | event | compare | csv | method | minimum)
     "check_$case" ;;
 *) echo "unknown case $case"; exit 2 ;;
 esac

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "app.h"
+#include "ode.h"
 #include "plot.h"
 
 /* The film needs room for its box above the parameters and the plots. */
@@ -47,6 +48,15 @@ static void format_rate(double per_s, char *buf, size_t size)
         snprintf(buf, size, "%.0f steps/s", per_s);
 }
 
+/* The integrator the run uses (solver.method, ode.h), as the status line names it. */
+static const char *method_label(int method)
+{
+    static const char *const labels[ODE_METHOD_COUNT] = {
+        "ESDIRK3(2)", "BDF1", "BDF2", "Crank-Nicolson", "IMEX", "Strang", "Euler",
+    };
+    return method >= 0 && method < ODE_METHOD_COUNT ? labels[method] : "?";
+}
+
 /* The name, the fields, and the state at the right end; the separators shrink to fit,
  * and the preset name is cut only when single spaces are not enough. */
 static void draw_status(const tui_app *a)
@@ -61,7 +71,7 @@ static void draw_status(const tui_app *a)
         snprintf(dt, sizeof dt, "dt -");  /* no step taken yet, or a failed one */
     format_rate(a->steps_per_s, rate, sizeof rate);
     tui_rate_label(a, pace, sizeof pace);
-    const char *fields[] = { t, dt, "ESDIRK3(2)", rate, pace };
+    const char *fields[] = { t, dt, method_label(a->view.cfg.solver.method), rate, pace };
     int n = 5, name_w = (int)strlen(a->name);
     int left = COLS - 1 - name_w - tui_text_width(state_box);
     for (int i = 0; i < n; i++)

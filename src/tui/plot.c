@@ -336,7 +336,7 @@ void tui_plot_draw(const tui_theme *th, const tui_plot_spec *sp, const tui_sampl
                    const tui_samples *prev, int y, int x, int h, int w)
 {
     tui_box(th, y, x, h, w, NULL, sp->utf8);
-    if (h < 5 || w < 24)
+    if (h < 4 || w < 20)  /* the README's smallest panels: 22 columns (60x16), 4 rows (72x22) */
         return;
     int compact = h < 7;  /* the t labels in the bottom border */
     double lo = INFINITY, hi = -INFINITY, step;

@@ -608,6 +608,15 @@ overrides)  # 15: an override naming nothing is refused, exit 2, one line
     GELVIEW_FONT=/nonexistent run "$one_d" --until 0.05 --csv a.csv
     check "an override without rendering: not in the way" status_is 0
     ;;
+panel_outputs)  # 17: the panel refuses the outputs it would not write
+    command -v script >/dev/null || skip "needs script(1) for a terminal"
+    for opt in "--frames f" "--movie m.mp4" "--frames f --fps 30"; do
+        timeout 10 script -qec "'$gelview' '$one_d' $opt" /dev/null </dev/null >out 2>&1; status=$?
+        tr -d '\r' <out >err
+        check "the panel with $opt: exit 2, needs --headless, nothing written" eval \
+            'status_is 2 && one_line_matching "^gelview: .*--frames, --movie.* need --headless" && test ! -e f -a ! -e m.mp4'
+    done
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1

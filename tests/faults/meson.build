@@ -8,7 +8,7 @@ if python3.found()
                  'sweep_full_disk', 'dev_full', 'resume_render',
                  'sweep_changed', 'collect_garbage', 'long_values',
                  'ranges', 'film_points', 'sweep_base',
-                 'endless', 'overrides']
+                 'endless', 'overrides', 'panel_outputs']
   foreach c : fault_cases
     test('faults_' + c, bash,
       args : [files('faults.sh'), gelview, presets_dir, python3.full_path(), c],
