@@ -64,6 +64,7 @@ gel_status ode_create(const ode_problem *p, const ode_opts *o, gel_stats *stats,
     it->prob = *p;
     it->opts = *o;
     it->stats = stats;
+    it->guess_floor = INFINITY;
     int ok = 1;
     double **all[] = ALL_VECTORS(it);
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
@@ -132,15 +133,21 @@ double ode_error_norm(const ode_integrator *it, const double *e, const double *y
     return fmax(norm, it->prob.output_error(it->prob.ctx, e, y1, y2, it->opts.rtol, it->opts.atol));
 }
 
+/* The first step: fixed_dt, else dt_init, else an estimate from the state's scale and
+ * rate. A dt_init above the estimate is a guess that may be too bold: the step that fails
+ * with it is retried smaller, down to the estimate (guess_floor). */
 static double initial_step(ode_integrator *it)
 {
+    it->guess_floor = INFINITY;
     if (it->opts.fixed_dt > 0)
         return it->opts.fixed_dt;
-    if (it->opts.dt_init > 0)
-        return it->opts.dt_init;
     double d0 = ode_wrms(it, it->y, it->y, it->y), d1 = ode_wrms(it, it->k[0], it->y, it->y);
     double dt = (d0 > 1e-5 && d1 > 1e-5) ? 0.01 * d0 / d1 : 1e-6;
-    return fmin(dt, 1e-3); /* no error history yet: a small first step costs little */
+    dt = fmin(dt, 1e-3); /* no error history yet: a small first step costs little */
+    if (!(it->opts.dt_init > 0))
+        return dt;
+    it->guess_floor = dt;
+    return it->opts.dt_init;
 }
 
 void ode_restart(ode_integrator *it, const double *y, double t)
@@ -384,7 +391,8 @@ void ode_snapshot_load(ode_integrator *it, const double *buf)
 {
     size_t n = (size_t)it->prob.n;
     it->t = buf[0];
-    it->dt = buf[1];
+    it->dt = buf[1];  /* a step the run chose, no guess: failed solves end the run */
+    it->guess_floor = INFINITY;
     it->t_old = buf[2];
     it->eta = buf[3];
     it->max_iters = (int)buf[4];

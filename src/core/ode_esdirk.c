@@ -2,6 +2,7 @@
 #include "ode_internal.h"
 
 #include <math.h>
+#include <stdio.h>
 
 #define G_ 0.43586652150845899941601945 /* 1767732205903/4055673282236 */
 
@@ -133,12 +134,17 @@ static double error_norm(ode_integrator *it, double dt)
 }
 
 /* Why the last attempt failed, for the message when the step size collapses. */
-typedef enum { FAIL_NONE, FAIL_ERROR_TEST, FAIL_NEWTON, FAIL_NAN } fail_reason;
+typedef enum { FAIL_NONE, FAIL_ERROR_TEST, FAIL_NEWTON, FAIL_NAN, FAIL_SOLVE } fail_reason;
 
 static gel_status collapsed(const ode_integrator *it, double dt, fail_reason why, gel_error *err)
 {
     if (why == FAIL_NAN)
         return gel_fail(err, GEL_ENAN, it->t, "non-finite values in the state (step %.3g)", dt);
+    if (why == FAIL_SOLVE) {  /* err holds the linear solver's last failure (its residual) */
+        char msg[sizeof err->msg];
+        snprintf(msg, sizeof msg, "%s", err->msg);
+        return gel_fail(err, GEL_ESOLVE, it->t, "%s, with every step down to %.3g", msg, dt);
+    }
     if (why == FAIL_NEWTON)
         return gel_fail(err, GEL_ENEWTON, it->t,
                         "Newton iteration diverged with a fresh Jacobian down to step %.3g", dt);
@@ -166,6 +172,18 @@ gel_status ode_esdirk_step(ode_integrator *it, double t_stop, gel_error *err)
             return st;
         it->max_iters = 0;
         if (!run_stages(it, dt, err, &st)) {
+            /* A linear solve that fails (GMRES beyond its cap) with a guessed first step
+             * (dt_init = 1 on the film) is a failed attempt, like Newton's: a smaller step
+             * conditions the system better. Below the automatic first step it ends the run,
+             * as anything else does: a grid whose solves fail at every size would
+             * otherwise creep on at tiny steps. */
+            if (st == GEL_ESOLVE && dt > it->guess_floor) {
+                it->stats->newton_fails++;
+                why = FAIL_SOLVE;
+                it->dt = dt * 0.25;
+                st = GEL_OK;
+                continue;
+            }
             if (st != GEL_OK)
                 return st;
             it->stats->newton_fails++;
@@ -194,6 +212,7 @@ gel_status ode_esdirk_step(ode_integrator *it, double t_stop, gel_error *err)
             continue;
         }
         ode_accept(it, dt);
+        it->guess_floor = INFINITY;  /* the guess is behind: failed solves end the run */
         if (!(it->opts.fixed_dt > 0)) {
             double grow = fmin(why == FAIL_NONE ? 5.0 : 1.0,
                                fmax(0.2, 0.9 * pow(fmax(e, 1e-10), -1.0 / 3.0)));

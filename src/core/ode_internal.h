@@ -10,6 +10,10 @@ struct ode_integrator {
     ode_opts opts;
     gel_stats *stats;
     double t, dt;         /* current time and the next step to try */
+    double guess_floor;   /* a failed linear solve is retried with a smaller step while the
+                             step is above this: the automatic first step after a restart
+                             with a given dt_init (a guess), until a step is accepted;
+                             INFINITY otherwise (a failed solve ends the run) */
     double *y;            /* state at t */
     /* k[0]: dy/dt at t; the others: stage derivatives (ESDIRK) or scratch; a method's step
      * leaves the new state in Y and its derivative in k[ESDIRK_STAGES - 1] */

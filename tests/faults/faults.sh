@@ -617,6 +617,13 @@ panel_outputs)  # 17: the panel refuses the outputs it would not write
             'status_is 2 && one_line_matching "^gelview: .*--frames, --movie.* need --headless" && test ! -e f -a ! -e m.mp4'
     done
     ;;
+dt_init)  # 18: a first step too bold for the linear solver is retried smaller
+    run "$presets/strong_acid" --set grid.nx=16 --set solver.dt_init=1 --until 0.05 --csv a.csv
+    check "the film with solver.dt_init=1: exit 0, every row" eval \
+        'status_is 0 && [ "$(tail -1 a.csv | cut -d, -f1)" = 0.05 ] && [ "$(wc -l <a.csv)" -eq 7 ]'
+    run "$presets/strong_acid" --set grid.nx=16 --until 0.05 --csv b.csv
+    check "the same rows as the automatic first step's, within the tolerances" same_rows a.csv b.csv 1e-3
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1

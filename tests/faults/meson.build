@@ -8,7 +8,8 @@ if python3.found()
                  'sweep_full_disk', 'dev_full', 'resume_render',
                  'sweep_changed', 'collect_garbage', 'long_values',
                  'ranges', 'film_points', 'sweep_base',
-                 'endless', 'overrides', 'panel_outputs']
+                 'endless', 'overrides', 'panel_outputs',
+                 'dt_init']
   foreach c : fault_cases
     test('faults_' + c, bash,
       args : [files('faults.sh'), gelview, presets_dir, python3.full_path(), c],
