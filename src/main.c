@@ -71,7 +71,7 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
         "pipe the frames to ffmpeg, which writes FILE: .mp4 (H.264), .webm (VP9) or .gif") \
     X(fps, "fps", 0, "N", "the movie's frame rate in frames per second (default 20)") \
     X(keep_partial, "keep-partial", 0, NULL, \
-        "keep a movie whose encoding failed (normally removed)") \
+        "keep a movie whose encoding failed, as FILE.partial (normally removed)") \
     X(profiles, "profiles", 0, "FILE", \
         "write the spatial profiles to FILE at every output row, as long-form CSV (2D: a line " \
         "per x point; 1D: per cell centre z; the columns are listed below)") \
@@ -525,6 +525,7 @@ static io_status close_render(job *j, io_error *e)
 static io_status check_paths(const options *o, io_error *e)
 {
     const char *ck = o->checkpoint ? o->checkpoint : o->resume;
+    const char *ck_option = o->checkpoint ? "--checkpoint" : "--resume"; /* as the user named it */
     const char *csv = o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL;
     double fps;
     if ((o->fps || o->keep_partial) && !o->movie)
@@ -550,7 +551,7 @@ static io_status check_paths(const options *o, io_error *e)
         { "--csv", sidecar, OUT_REPLACED, 0, NULL },
         { "--profiles", o->profiles, OUT_FILE, 0, NULL },
         { "--profiles", prof_sidecar, OUT_REPLACED, 0, NULL },
-        { "--checkpoint", ck, OUT_REPLACED, 1, NULL },
+        { ck_option, ck, OUT_REPLACED, 1, NULL },
         { "--movie", o->movie, OUT_FILE, 0, NULL },
         { "--summary", o->summary, OUT_FILE, 0, NULL },
         { "--frames", o->frames, OUT_DIR, 0, "frame_#.png" },
@@ -588,15 +589,18 @@ static int parse_bytes(const char *text, double *v)
     return errno == 0 && end != text && isfinite(x) && x > 0;
 }
 
-/* Bytes the run would write: CSV rows, profiles, PNG frames (~1 byte a pixel), VTK files
- * (Float32, compressed: counted uncompressed, an upper bound) and the gel.pvd rewritten
- * after each (~80 bytes an entry). */
+/* Bytes the run would write: CSV rows, profiles, PNG frames (~1 byte a pixel), the movie
+ * (~0.1 byte a pixel a frame: H.264/VP9 of these smooth fields is far smaller than PNG),
+ * VTK files (Float32, compressed: counted uncompressed, an upper bound) and the gel.pvd
+ * rewritten after each (~80 bytes an entry). */
 static double output_bytes(const options *o, const run_hooks_opts *ho, const gel_sim *s,
                            char *what, size_t size)
 {
     const gel_config *c = gel_sim_config(s);
     double rows = floor(c->run.t_end / c->run.output_dt) + 2, bytes = 0;
-    double frames = o->frames ? floor(c->run.t_end / c->render.frame_every) + 2 : 0;
+    double rendered = floor(c->run.t_end / c->render.frame_every) + 2;
+    double frames = o->frames ? rendered : 0, movie = o->movie ? rendered : 0;
+    double pixels = (double)c->render.width * c->render.height;
     double vtk = o->vtk_dir ? rows / (double)run_hooks_vtk_every(ho, c) + 1 : 0;
     gel_fields f;
     gel_error gerr;
@@ -609,9 +613,9 @@ static double output_bytes(const options *o, const run_hooks_opts *ho, const gel
         bytes += rows * 110 * (f.nx > 1 ? f.nx : f.z.n);
         gel_fields_free(&f);
     }
-    bytes += (o->csv ? rows * 150 : 0) + frames * c->render.width * c->render.height;
-    snprintf(what, size, "%.3g CSV rows, %.3g frames, %.3g VTK files", o->csv ? rows : 0, frames,
-             vtk);
+    bytes += (o->csv ? rows * 150 : 0) + frames * pixels + 0.1 * movie * pixels;
+    snprintf(what, size, "%.3g CSV rows, %.3g profile outputs, %.3g frames, %.3g movie frames, "
+             "%.3g VTK files", o->csv ? rows : 0, o->profiles ? rows : 0, frames, movie, vtk);
     return bytes;
 }
 

@@ -176,7 +176,7 @@ if command -v parallel >/dev/null; then
     rm jobs.csv jobs.csv.parts/point_0000004.csv
     run --collect --output jobs.csv small.ini
     check "collect with a point missing: exit 1" status_is 1
-    check "collect with a point missing: says so" one_line_matching "1 have no result yet"
+    check "collect with a point missing: says so" one_line_matching "1 has no result yet"
 else
     echo "GNU parallel not found (apt-get install parallel): its checks are left out"
 fi

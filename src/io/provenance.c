@@ -163,6 +163,55 @@ io_status provenance_write(const char *data_path, const char *record, io_error *
     return st;
 }
 
+/* The record's "solver" values (each as recorded) against the preset text's: an edited
+ * record whose fields disagree is refused rather than half followed. */
+static io_status check_solver(const preset *p, json_t *solver, const char *meta_path,
+                              io_error *err)
+{
+    const char *key;
+    json_t *v;
+    json_object_foreach(solver, key, v) {
+        const gel_param_desc *d = gel_param_find(key);
+        if (!d || !json_is_number(v))
+            return io_fail(err, IO_EINPUT, "%s:0: \"solver\" has '%s', not a solver key with "
+                           "a number", meta_path, key);
+        char given[40], applied[40];
+        preset_format_exact(json_number_value(v), given, sizeof given);
+        preset_format_exact(gel_param_get(&p->cfg, d), applied, sizeof applied);
+        if (json_number_value(v) != gel_param_get(&p->cfg, d))
+            return io_fail(err, IO_EINPUT, "%s:0: \"solver\" has %s = %s, its \"preset\" %s: "
+                           "the record was edited (make the two agree)", meta_path, key, given,
+                           applied);
+    }
+    return IO_OK;
+}
+
+/* The record's "set" (KEY=VALUE, applied before --until and --size) against the preset. */
+static io_status check_sets(const preset *p, json_t *sets, const char *meta_path,
+                            io_error *err)
+{
+    size_t i;
+    json_t *v;
+    json_array_foreach(sets, i, v) {
+        const char *s = json_string_value(v), *eq = s ? strchr(s, '=') : NULL;
+        char key[128];
+        double x;
+        if (eq && (size_t)(eq - s) < sizeof key)
+            snprintf(key, sizeof key, "%.*s", (int)(eq - s), s);
+        const gel_param_desc *d = eq && (size_t)(eq - s) < sizeof key ? gel_param_find(key) : NULL;
+        if (!d || preset_parse_number(eq + 1, &x, NULL) != IO_OK)
+            return io_fail(err, IO_EINPUT, "%s:0: \"set\" has '%s', not KEY=VALUE of a preset "
+                           "key", meta_path, s ? s : "(not a string)");
+        int later = strcmp(key, "run.t_end") == 0 || strncmp(key, "render.", 7) == 0;
+        char applied[40];
+        preset_format_exact(gel_param_get(&p->cfg, d), applied, sizeof applied);
+        if (!later && x != gel_param_get(&p->cfg, d))  /* --until, --size apply after --set */
+            return io_fail(err, IO_EINPUT, "%s:0: \"set\" has %s, its \"preset\" %s = %s: the "
+                           "record was edited (make the two agree)", meta_path, s, key, applied);
+    }
+    return IO_OK;
+}
+
 io_status provenance_load(preset *p, const char *meta_path, io_error *err)
 {
     json_error_t jerr;
@@ -176,13 +225,22 @@ io_status provenance_load(preset *p, const char *meta_path, io_error *err)
     else if (!format || strcmp(format, FORMAT) != 0 || !text)
         st = io_fail(err, IO_EINPUT, "%s:0: not a gelview record (want \"format\": \"%s\" and "
                      "\"preset\")", meta_path, FORMAT);
+    else if (json_object_get(r, "sweep"))  /* its preset is the base, without the axes */
+        st = io_fail(err, IO_EINPUT, "%s:0: the record of a sweep, not of one run: run the "
+                     "sweep again, or one point of it with gelview sweep --point", meta_path);
     FILE *f = st == IO_OK ? fmemopen((void *)text, strlen(text), "r") : NULL;
     if (st == IO_OK && !f)
         st = io_fail(err, IO_EFAIL, "%s: %s", meta_path, strerror(errno));
-    if (f) {
-        st = preset_load_stream(p, f, meta_path, err);
+    if (f) {  /* the preset's lines are its own, not the JSON file's */
+        char name[PRESET_ORIGIN_MAX];
+        snprintf(name, sizeof name, "%s[preset]", meta_path);
+        st = preset_load_stream(p, f, name, err);
         fclose(f);
     }
+    if (st == IO_OK && json_object_get(r, "solver"))
+        st = check_solver(p, json_object_get(r, "solver"), meta_path, err);
+    if (st == IO_OK && json_object_get(r, "set"))
+        st = check_sets(p, json_object_get(r, "set"), meta_path, err);
     json_decref(r);
     return st;
 }

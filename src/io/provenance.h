@@ -44,7 +44,9 @@ io_status provenance_write(const char *data_path, const char *record, io_error *
 char *provenance_path(const char *data_path);
 
 /* Loads the preset text of the record in meta_path into p (over preset_init's defaults);
- * errors are IO_EINPUT, "META_PATH:0: why" or the preset reader's "META_PATH:LINE: why". */
+ * errors are IO_EINPUT, "META_PATH:0: why" or the preset reader's "META_PATH[preset]:LINE:
+ * why" (a line of the "preset" text). A sweep's record is refused (its preset lacks the
+ * axes), and so is one whose "solver" or "set" disagree with its "preset" (edited). */
 io_status provenance_load(preset *p, const char *meta_path, io_error *err);
 
 #endif

@@ -13,10 +13,25 @@ enum { ZTXT_FROM = 1000 };
 /* libpng reports errors by longjmp; each function keeps the jump inside itself and
  * touches no automatic variable that changes after setjmp. */
 
+/* libpng's own handlers print "libpng error: Write Error" to stderr; gelview's message (the
+ * file and errno, from the caller) is the one line, so these only jump or stay silent. */
+static void quiet_error(png_structp png, png_const_charp msg)
+{
+    (void)msg;
+    png_longjmp(png, 1);
+}
+
+static void quiet_warning(png_structp png, png_const_charp msg)
+{
+    (void)png;
+    (void)msg;
+}
+
 static int encode(FILE *f, const unsigned char *rgb, int w, int h, const gv_png_text *meta,
                   int n_meta)
 {
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, quiet_error,
+                                              quiet_warning);
     png_infop info = png ? png_create_info_struct(png) : NULL;
     if (!info) {
         png_destroy_write_struct(&png, NULL);
@@ -73,7 +88,8 @@ gel_status gv_png_write(const char *path, const unsigned char *rgb, int w, int h
 
 static int decode(FILE *f, unsigned char **rgb, int *w, int *h)
 {
-    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, quiet_error,
+                                             quiet_warning);
     png_infop info = png ? png_create_info_struct(png) : NULL;
     if (!info) {
         png_destroy_read_struct(&png, NULL, NULL);

@@ -343,14 +343,15 @@ static gel_status wait_ffmpeg(gv_sink *s, gel_error *err)
     s->ffmpeg = -1;
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
         return GEL_OK;
-    return gel_fail(err, GEL_EINVAL, NAN, "--movie %s: ffmpeg failed (%s %d)%s", s->o.movie,
+    return gel_fail(err, GEL_EINVAL, NAN, "--movie %s: ffmpeg failed (%s %d)%s%s", s->o.movie,
                     WIFEXITED(status) ? "exit status" : "signal",
                     WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status),
-                    s->o.keep_partial ? "; the partial movie is kept" : "");
+                    s->o.keep_partial ? "; the partial movie is kept as " : "",
+                    s->o.keep_partial ? s->partial : "");
 }
 
 /* The finished movie renamed into place; a failed one removed, or kept if asked
- * (keep_partial). */
+ * (keep_partial) under its partial name: a broken movie must not pass for a finished one. */
 static gel_status finish_ffmpeg(gv_sink *s, int failed, gel_error *err)
 {
     gel_status st = wait_ffmpeg(s, err);
@@ -359,9 +360,8 @@ static gel_status finish_ffmpeg(gv_sink *s, int failed, gel_error *err)
     if (st == GEL_OK && !failed && rename(s->partial, s->o.movie) != 0)
         st = gel_fail(err, GEL_EINVAL, NAN, "--movie %s: cannot rename %s into place: %s",
                       s->o.movie, s->partial, strerror(errno));
-    else if ((st != GEL_OK || failed) && s->o.keep_partial)
-        rename(s->partial, s->o.movie);
-    remove(s->partial);  /* nothing left when renamed */
+    if (!((st != GEL_OK || failed) && s->o.keep_partial))
+        remove(s->partial);  /* nothing left when renamed */
     free(s->partial);
     s->partial = NULL;
     return st;

@@ -247,9 +247,9 @@ io_status sweep_collect(const sweep_opts *o, const sweep_plan *pl, io_error *err
     if (st == IO_OK)
         st = sweep_rows_write(&rs, pl, o->csv, err);
     if (st == IO_OK && rs.n_done < rs.n)
-        st = io_fail(err, IO_EFAIL, "gelview: sweep: %s has %ld of %ld points: %ld have no "
+        st = io_fail(err, IO_EFAIL, "gelview: sweep: %s has %ld of %ld points: %ld %s no "
                      "result yet (run their --jobs lines, then --collect again)", o->csv,
-                     rs.n_done, rs.n, rs.n - rs.n_done);
+                     rs.n_done, rs.n, rs.n - rs.n_done, rs.n - rs.n_done == 1 ? "has" : "have");
     else if (st == IO_OK && !o->quiet)
         fprintf(stderr, "sweep: %s has all %ld points\n", o->csv, rs.n);
     sweep_rows_free(&rs);

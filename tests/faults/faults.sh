@@ -624,6 +624,50 @@ dt_init)  # 18: a first step too bold for the linear solver is retried smaller
     run "$presets/strong_acid" --set grid.nx=16 --until 0.05 --csv b.csv
     check "the same rows as the automatic first step's, within the tolerances" same_rows a.csv b.csv 1e-3
     ;;
+small_ones)  # 19: each a clear line
+    sweep_file c.ini "$one_d"
+    mkdir -p c.csv.parts && sweep --point --set model.nu=1 --result c.csv.parts/point_0000000.csv c.ini
+    sweep --collect c.ini
+    check "--collect with one point missing: '1 has'" eval 'status_is 1 && one_line_matching "1 has no result yet"'
+    run "$one_d" --profiles p.csv --set run.output_dt=1e-7
+    check "--max-output: profiles counted as such" eval \
+        'status_is 2 && one_line_matching "0 CSV rows, 1.2e\+08 profile outputs"'
+    run "$one_d" --movie m.mp4 --set render.frame_every=1e-6 --max-output 1M
+    check "--max-output: the movie's frames counted" eval 'status_is 2 && one_line_matching "1.2e\+07 movie frames"'
+    mkfifo ff
+    run "$one_d" --resume ff
+    check "--resume a FIFO: blamed on --resume" eval 'status_is 2 && one_line_matching "^gelview: --resume ff: is not a regular file"'
+    mkdir bin
+    printf '#!/bin/sh\ncase "$*" in *encoder=*) echo "Encoder libx264 [stand-in]:"; exit 0;; esac\nfor a; do out=$a; done\nhead -c 48 >"$out"\nexit 1\n' >bin/ffmpeg
+    chmod +x bin/ffmpeg
+    PATH="$work/bin:$PATH" run "$one_d" --until 0.2 --size 64x32 --movie bad.mp4 --keep-partial
+    check "--keep-partial: a failed movie kept as FILE.partial, not as the movie" eval \
+        'status_is 1 && [ "$(wc -l <err)" -eq 1 ] && test -s bad.mp4.partial -a ! -e bad.mp4'
+    run "$one_d" --until 0.05 --set model.nu=100 --csv a.csv
+    "$python" - <<'PY'
+import json
+m = json.load(open("a.csv.meta.json"))
+json.dump(dict(m, solver=dict(m["solver"], **{"solver.rtol": 1e-6})), open("solver.json", "w"))
+json.dump(dict(m, set=["model.nu=5"]), open("set.json", "w"))
+json.dump(dict(m, preset=m["preset"].replace("\nchi = ", "\nchi = x ; ")), open("line.json", "w"))
+PY
+    run --replay solver.json --csv r.csv
+    check "--replay with an edited \"solver\": exit 2, one line" eval 'status_is 2 && one_line_matching "^solver.json:0: \"solver\" has solver.rtol = 1e-06"'
+    run --replay set.json --csv r.csv
+    check "--replay with an edited \"set\": exit 2" eval 'status_is 2 && one_line_matching "^set.json:0: \"set\" has model.nu=5"'
+    run --replay line.json --csv r.csv
+    check "--replay: a preset line cited as a line of \"preset\"" eval 'status_is 2 && one_line_matching "^line.json\[preset\]:[0-9]+: model.chi"'
+    sweep c.ini
+    run --replay c.csv.meta.json --csv r.csv
+    check "--replay of a sweep's record: exit 2" eval 'status_is 2 && one_line_matching "the record of a sweep"'
+    check "--replay refused: nothing written" test ! -e r.csv
+    if [ "$(id -u)" = 0 ]; then
+        mount_tmpfs small "size=64k"
+        run "$one_d" --until 0.5 --frames small/f --size 256x128
+        check "frames on a full disk: exit 1, one line (no libpng line)" eval \
+            'status_is 1 && one_line_matching "^gelview: run failed at t = .*No space left on device"'
+    fi
+    ;;
 *)
     echo "faults.sh: unknown case $case"
     exit 1

@@ -9,7 +9,7 @@ if python3.found()
                  'sweep_changed', 'collect_garbage', 'long_values',
                  'ranges', 'film_points', 'sweep_base',
                  'endless', 'overrides', 'panel_outputs',
-                 'dt_init']
+                 'dt_init', 'small_ones']
   foreach c : fault_cases
     test('faults_' + c, bash,
       args : [files('faults.sh'), gelview, presets_dir, python3.full_path(), c],

@@ -62,7 +62,7 @@ PATH="$work/badbin:$PATH" run --headless "$presets/strong_acid_1d" --movie "$wor
 [ "$status" -eq 1 ] || fail "failed movie: exit $status, want 1"
 [ ! -e "$work/bad.mp4" ] && [ ! -e "$work/bad.mp4.partial" ] || fail "failed movie: a file is left: $(ls "$work")"
 PATH="$work/badbin:$PATH" run --headless "$presets/strong_acid_1d" --movie "$work/bad.mp4" --size 64x32 --until 0.2 --quiet --keep-partial
-[ "$status" -eq 1 ] && [ -s "$work/bad.mp4" ] && [ ! -e "$work/bad.mp4.partial" ] || fail "--keep-partial: exit $status, $(ls "$work")"
+[ "$status" -eq 1 ] && [ -s "$work/bad.mp4.partial" ] && [ ! -e "$work/bad.mp4" ] || fail "--keep-partial: exit $status, $(ls "$work")"
 
 # --movie with the real ffmpeg where it is installed (.ci/setup installs it): every frame at
 # --fps; H.264 and VP9 padded to even sizes, 4:2:0 tagged BT.709, the MP4's index first; a
