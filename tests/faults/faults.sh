@@ -398,8 +398,9 @@ fd = os.open(sys.argv[1], os.O_RDONLY); fcntl.flock(fd, fcntl.LOCK_EX); open("he
     run "$one_d" --until 0.05 --frames frames --csv f.csv
     check "--frames held: exit 2, nothing written" eval 'status_is 2 && [ -z "$(ls -A frames)" ] && test ! -e f.csv'
     release
-    run "$one_d" --until 0.05 --csv fresh.csv --set grid.gel_cells=0
-    check "bad input: no file made to lock it" eval 'status_is 2 && test ! -e fresh.csv'
+    run "$one_d" --until 0.05 --csv fresh.csv --profiles fresh.prof --vtk v --vtk-every x
+    check "bad input found after the locks: no file made to lock it" eval \
+        'status_is 2 && one_line_matching "^gelview: --vtk-every x" && test ! -e fresh.csv -a ! -e fresh.prof'
     # two headless runs on one CSV at once: the second is refused, the first's rows whole
     slow=("$one_d" --until 3 --set solver.rtol=1e-10 --set solver.atol=1e-14 --set grid.gel_cells=288)
     "$gelview" --headless --quiet "${slow[@]}" --csv two.csv </dev/null 2>err1 &
