@@ -178,10 +178,21 @@ static io_status finish(engine *e, io_error *err)
 }
 
 /* The points without a row in the CSV (whose torn last row, if any, is cut off). */
+/* Whether the CSV holds more than its header: rows (whole or torn) to reuse or cut. */
+static int has_rows(const engine *e)
+{
+    char header[SWEEP_ROW_MAX];
+    struct stat sb;
+    sweep_row_header(e->pl, header, sizeof header);
+    return stat(e->o->csv, &sb) == 0 && sb.st_size > (off_t)strlen(header);
+}
+
 static io_status find_todo(engine *e, io_error *err)
 {
     sweep_rows rows;
     io_status st = sweep_rows_init(&rows, e->pl, err);
+    if (st == IO_OK && has_rows(e))  /* of this configuration only, before a torn row is cut */
+        st = sweep_check_meta(e->o, e->pl, err);
     if (st == IO_OK)
         st = sweep_rows_read(&rows, e->pl, e->o->csv, 1, err);
     if (st == IO_OK && !(e->todo = malloc((size_t)e->pl->n_points * sizeof *e->todo)))
@@ -191,8 +202,6 @@ static io_status find_todo(engine *e, io_error *err)
             e->todo[e->n_todo++] = i;
     e->n_have = rows.n_done;
     sweep_rows_free(&rows);
-    if (st == IO_OK && e->n_have > 0)  /* rows to reuse: of this configuration only */
-        st = sweep_check_meta(e->o, e->pl, err);
     return st;
 }
 

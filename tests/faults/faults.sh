@@ -484,7 +484,8 @@ sweep_changed)  # 8: a sweep resumed or collected after its base preset or [set]
     cp "$one_d" base
     sweep_file c.ini base
     sweep c.ini
-    sed -i '$d' c.csv  # the last point unfinished
+    sed -i '$d' c.csv  # the last point unfinished, and a torn row after the others
+    printf '2,ok,0.9' >>c.csv
     cp c.csv c_saved.csv; cp c.csv.meta.json meta_saved
     sed -i 's/^run.t_end = 0.05/run.t_end = 2/' c.ini
     sweep c.ini
@@ -499,7 +500,7 @@ sweep_changed)  # 8: a sweep resumed or collected after its base preset or [set]
     check "base preset changed, resumed: exit 2" eval 'status_is 2 && one_line_matching "rows of another sweep"'
     cp "$one_d" base
     sweep c.ini
-    check "the same configuration again: resumed, exit 0" eval 'status_is 0 && [ "$(wc -l <c.csv)" -eq 3 ]'
+    check "the same configuration again: resumed, exit 0" eval 'status_is 0 && [ "$(wc -l <c.csv)" -eq 3 ] && whole_rows c.csv'
     sweep --point --set model.nu=1 --result part.csv c.ini
     mkdir -p c.csv.parts && mv part.csv c.csv.parts/point_0000000.csv
     rm c.csv
