@@ -377,13 +377,19 @@ sweep_paths)  # 2, 3: every path a sweep writes follows the headless rules
     ;;
 locks)  # 4: a second writer of an output is refused, naming the holder
     hold() {  # hold FILE: another process holds FILE's flock (its pid: $holder) until killed
+        # the pid python reports itself: $! may be a launcher's (a pyenv shim forks python)
         "$python" -c 'import fcntl, os, sys, time
-fd = os.open(sys.argv[1], os.O_RDONLY); fcntl.flock(fd, fcntl.LOCK_EX); open("held.ok", "w").close(); time.sleep(30)' "$1" &
-        holder=$!
-        for _ in $(seq 500); do [ -e held.ok ] && break; sleep 0.01; done
+fd = os.open(sys.argv[1], os.O_RDONLY); fcntl.flock(fd, fcntl.LOCK_EX)
+open("held.tmp", "w").write(str(os.getpid())); os.rename("held.tmp", "held.ok"); time.sleep(30)' "$1" &
+        for _ in $(seq 500); do [ -s held.ok ] && break; sleep 0.01; done
+        holder=$(cat held.ok)
         rm -f held.ok
     }
-    release() { kill "$holder"; wait "$holder" 2>/dev/null; }
+    release() {  # until the holder is gone (with it, its lock)
+        kill "$holder"
+        for _ in $(seq 500); do kill -0 "$holder" 2>/dev/null || break; sleep 0.01; done
+        wait 2>/dev/null
+    }
     for opt in --csv --profiles --summary; do
         echo keep >held
         hold held

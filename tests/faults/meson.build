@@ -4,16 +4,18 @@
 if python3.found()
   fault_cases = ['paths', 'temp_names', 'probe', 'full_disk', 'numeric', 'resume_row0',
                  'crafted', 'kill_resume', 'volume', 'signals', 'input', 'profiles',
-                 'collide', 'sweep_paths', 'locks',
-                 'sweep_full_disk', 'dev_full', 'resume_render',
-                 'sweep_changed', 'collect_garbage', 'long_values',
-                 'ranges', 'film_points', 'sweep_base',
-                 'endless', 'overrides', 'panel_outputs',
+                 # issue 23, in its order
+                 'collide', 'sweep_paths', 'locks', 'sweep_full_disk', 'dev_full',
+                 'resume_render', 'sweep_changed', 'collect_garbage', 'long_values', 'ranges',
+                 'film_points', 'sweep_base', 'endless', 'overrides', 'panel_outputs',
                  'dt_init', 'small_ones']
   foreach c : fault_cases
     test('faults_' + c, bash,
       args : [files('faults.sh'), gelview, presets_dir, python3.full_path(), c],
-      suite : 'faults', timeout : 120)
+      suite : 'faults', timeout : 120,
+      # cases that render (collide, resume_render, small_ones): OSMesa's own leaks aside
+      env : ['LSAN_OPTIONS=print_suppressions=0:suppressions=' +
+                       meson.current_source_dir() / '..' / 'render' / 'lsan.supp'])
   endforeach
 endif
 
