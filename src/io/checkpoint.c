@@ -8,10 +8,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <zlib.h>
 
+#include "out_lock.h"
 #include "preset.h"
 
 static const char MAGIC[] = "gelview-checkpoint ";
@@ -116,18 +118,56 @@ static int replaceable(const char *path)
     return S_ISREG(sb.st_mode);
 }
 
-static io_status write_all(const char *path, const char *buf, size_t len, io_error *err)
+/* Whether another process holds the flock on the file at path (then its description is in
+ * who): a second run checkpointing to the same path. */
+static int held_elsewhere(const char *path, int mine, char *who, size_t size)
 {
-    char *tmp = NULL;
+    struct stat a, b;
+    int fd = open(path, O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return 0;
+    int held = fstat(fd, &a) == 0 && !(mine >= 0 && fstat(mine, &b) == 0 &&
+                                       a.st_dev == b.st_dev && a.st_ino == b.st_ino) &&
+               flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK &&
+               out_lock_holder_pid(&a) != (long)getpid();  /* main's lock of --resume */
+    if (held)
+        out_lock_holder(&a, who, size);
+    close(fd);  /* a lock taken just now goes with it */
+    return held;
+}
+
+/* The new file's lock, taken on the temporary before the rename so that the checkpoint is
+ * never unlocked at its path; the lock on the replaced file is dropped. -1 on failure. */
+static int lock_new(FILE *f)
+{
+    int fd = dup(fileno(f));
+    if (fd >= 0 && flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        close(fd);
+        return -1;
+    }
+    return fd;
+}
+
+static io_status write_all(const char *path, const char *buf, size_t len, int *lock_fd,
+                           io_error *err)
+{
+    char *tmp = NULL, who[128];
     if (!replaceable(path))
         return io_fail(err, IO_EFAIL, "cannot write %s: not a regular file (not replaced)",
                        path);
+    if (lock_fd && held_elsewhere(path, *lock_fd, who, sizeof who))
+        return io_fail(err, IO_EFAIL, "cannot write %s: in use by %s, which checkpoints to it "
+                       "too", path, who);
     FILE *f = create_temp(path, &tmp);
     if (!f)
         return io_fail(err, IO_EFAIL, "cannot create a temporary file for %s: %s", path,
                        strerror(errno));
     int ok = fwrite(buf, 1, len, f) == len && fflush(f) == 0 && fsync(fileno(f)) == 0;
-    int e = errno;
+    int e = errno, lock = ok && lock_fd ? lock_new(f) : -1;
+    if (ok && lock_fd && lock < 0) {
+        ok = 0;
+        e = errno;
+    }
     if (fclose(f) != 0 && ok) {
         ok = 0;
         e = errno;
@@ -138,14 +178,27 @@ static io_status write_all(const char *path, const char *buf, size_t len, io_err
     }
     if (!ok) {
         remove(tmp);
+        if (lock >= 0)
+            close(lock);
         io_fail(err, IO_EFAIL, "cannot write %s: %s", path, strerror(e));
-    } else
+    } else {
         sync_dir_of(path);
+        if (lock_fd && *lock_fd >= 0)
+            close(*lock_fd);
+        if (lock_fd)
+            *lock_fd = lock;
+    }
     free(tmp);
     return ok ? IO_OK : IO_EFAIL;
 }
 
 io_status checkpoint_write(const char *path, const checkpoint *c, io_error *err)
+{
+    return checkpoint_write_locked(path, c, NULL, err);
+}
+
+io_status checkpoint_write_locked(const char *path, const checkpoint *c, int *lock_fd,
+                                  io_error *err)
 {
     size_t cfg_len;
     char *cfg = config_text(&c->cfg, &cfg_len);
@@ -173,7 +226,7 @@ io_status checkpoint_write(const char *path, const checkpoint *c, io_error *err)
     snprintf(buf + body, TRAILER_LEN + 1, "crc32 %08lx\n",
              checkpoint_crc32(0, buf, body) & 0xffffffffUL);
     free(cfg);
-    io_status st = write_all(path, buf, total, err);
+    io_status st = write_all(path, buf, total, lock_fd, err);
     free(buf);
     return st;
 }

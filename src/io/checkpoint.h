@@ -44,6 +44,10 @@ typedef struct {
 
 /* Writes c atomically to path. IO_EFAIL with "cannot write PATH: reason" on failure. */
 io_status checkpoint_write(const char *path, const checkpoint *c, io_error *err);
+/* The same, keeping the new file flock'ed in *lock_fd (-1 at first; the previous file's lock
+ * is closed), so that a second run checkpointing to path is refused, naming this one. */
+io_status checkpoint_write_locked(const char *path, const checkpoint *c, int *lock_fd,
+                                  io_error *err);
 
 /* Reads and verifies path into c. On failure (IO_EINPUT: not a usable checkpoint; IO_EFAIL:
  * out of memory) err->msg is one line without the path ("not a gelview checkpoint",

@@ -12,8 +12,7 @@
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
-/* The process holding a flock on st's file, from /proc/locks (0: not found, e.g. no /proc). */
-static long holder_of(const struct stat *st)
+long out_lock_holder_pid(const struct stat *st)
 {
     FILE *f = fopen("/proc/locks", "r");
     char line[256];
@@ -34,15 +33,14 @@ static long holder_of(const struct stat *st)
     return pid;
 }
 
-/* "pid 1234 (gelview)": who holds the lock, as far as /proc says. */
-static void describe_holder(const struct stat *st, char *buf, size_t size)
+void out_lock_holder(const struct stat *st, char *buf, size_t size)
 {
-    long pid = holder_of(st);
-    char path[64], comm[64] = "";
-    snprintf(path, sizeof path, "/proc/%ld/comm", pid);
+    long pid = out_lock_holder_pid(st);
+    char path[64], argv0[256] = "", *comm = argv0;
+    snprintf(path, sizeof path, "/proc/%ld/cmdline", pid);
     FILE *f = pid > 0 ? fopen(path, "r") : NULL;
-    if (f && fgets(comm, sizeof comm, f))
-        comm[strcspn(comm, "\n")] = '\0';
+    if (f && fgets(argv0, sizeof argv0, f))  /* argv[0]: comm says "exe" after a re-exec */
+        comm = strrchr(argv0, '/') ? strrchr(argv0, '/') + 1 : argv0;
     if (f)
         fclose(f);
     if (pid > 0)
@@ -109,7 +107,7 @@ io_status out_lock(out_locks *l, const char *option, const char *path, out_lock_
             struct stat st;
             char who[128] = "another process";
             if (fstat(fd, &st) == 0)
-                describe_holder(&st, who, sizeof who);
+                out_lock_holder(&st, who, sizeof who);
             close(fd);
             if (e == EWOULDBLOCK)
                 return io_fail(err, IO_EINPUT, "%s %s: in use by %s, which is writing it: "

@@ -6,6 +6,8 @@
 #ifndef OUT_LOCK_H
 #define OUT_LOCK_H
 
+#include <stddef.h>
+
 #include "io_error.h"
 
 enum { OUT_LOCKS_MAX = 16 };
@@ -26,6 +28,13 @@ typedef enum {
  * IO_OK, IO_EINPUT (held by another process, or cannot be opened) or IO_EFAIL. */
 io_status out_lock(out_locks *locks, const char *option, const char *path, out_lock_mode mode,
                    io_error *err);
+
+struct stat;
+/* "process 1234 (gelview)": who holds the flock on st's file, as far as /proc/locks says
+ * ("another process" when it cannot). */
+void out_lock_holder(const struct stat *st, char *buf, size_t size);
+/* Its process id (0: not found, e.g. no /proc). */
+long out_lock_holder_pid(const struct stat *st);
 
 /* Removes the files out_lock created (after bad input: nothing is left behind). */
 void out_locks_unlink_created(out_locks *locks);

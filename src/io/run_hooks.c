@@ -32,6 +32,7 @@ struct run_hooks {
     vtk_series *vtk;
     long vtk_every;
     const char *ck_path;   /* NULL: no checkpoints */
+    int ck_lock;           /* the checkpoint last written, flock'ed (-1: none yet) */
     long ck_every;
     double *snap;
     size_t n_snap;
@@ -259,6 +260,7 @@ io_status run_hooks_open(const run_hooks_opts *o, const preset *p, gel_sim *s,
     if (!h)
         return io_fail(err, IO_EFAIL, "out of memory");
     io_status rc = IO_OK;
+    h->ck_lock = -1;
     h->ck_path = o->checkpoint ? o->checkpoint : o->resume;
     if (!parse_every(o->vtk_every, run_hooks_vtk_every(NULL, &p->cfg), &h->vtk_every))
         rc = io_fail(err, IO_EINPUT, "--vtk-every %s: want a whole number of output rows >= 1",
@@ -332,7 +334,7 @@ static io_status write_checkpoint(run_hooks *h, gel_sim *s, long k, FILE *csv, i
     }
     gel_sim_snapshot_save(s, h->snap);
     io_error cerr;
-    if (checkpoint_write(h->ck_path, &ck, &cerr) != IO_OK)
+    if (checkpoint_write_locked(h->ck_path, &ck, &h->ck_lock, &cerr) != IO_OK)
         return io_fail(err, IO_EFAIL, "checkpoint: %s", cerr.msg);
     return IO_OK;
 }
@@ -406,6 +408,8 @@ void run_hooks_close(run_hooks **ph)
         sigaction(SIGTERM, &h->old_term, NULL);
     }
     vtk_series_free(&h->vtk);
+    if (h->ck_lock >= 0)
+        close(h->ck_lock);
     io_error ignored; /* every output was written whole with write(2): nothing is buffered */
     profiles_close(&h->prof, &ignored);
     free(h->snap);

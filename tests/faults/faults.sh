@@ -418,6 +418,17 @@ open("held.tmp", "w").write(str(os.getpid())); os.rename("held.tmp", "held.ok");
     wait $first
     check "the first run: exit 0, its rows whole and alone" eval \
         '[ $? -eq 0 ] && whole_rows two.csv && [ "$(tail -1 two.csv | cut -d, -f1)" = 3 ]'
+    # a checkpoint stays locked through the renames that replace it
+    "$gelview" --headless --quiet "${slow[@]}" --checkpoint x.ck --checkpoint-every 1 </dev/null 2>err1 &
+    first=$!
+    for _ in $(seq 500); do [ -e x.ck ] && break; sleep 0.005; done
+    sleep 0.05  # a few checkpoints later
+    run "$one_d" --until 0.05 --checkpoint x.ck
+    check "--checkpoint of a running run, after its renames: exit 2 naming it" eval \
+        'status_is 2 && one_line_matching "^gelview: --checkpoint x.ck: in use by process $first \(gelview\)"'
+    wait $first
+    check "the first run: exit 0, its checkpoint resumes" eval \
+        '[ $? -eq 0 ] && run "${slow[@]}" --until 3.01 --resume x.ck && status_is 0'
     # a sweep and --collect on one CSV at once: no row lost
     sweep_file c.ini "$one_d" 'model.nu = 1:1024:1024'
     sweep_file s.ini "$one_d"

@@ -28,6 +28,7 @@ if cc.get_id() == 'clang'
   fuzz_checkpoint = executable('fuzz_checkpoint',
     'fuzz_checkpoint.c',
     files('..' / '..' / 'src' / 'io' / 'checkpoint.c', '..' / '..' / 'src' / 'io' / 'preset.c',
+          '..' / '..' / 'src' / 'io' / 'out_lock.c',
           '..' / '..' / 'src' / 'io' / 'io_error.c', '..' / '..' / 'src' / 'core' / 'gel_config.c',
           '..' / '..' / 'src' / 'core' / 'gel_error.c'),
     include_directories : [inc_core, inc_io],
