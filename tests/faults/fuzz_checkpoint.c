@@ -3,6 +3,8 @@
  * undefined behaviour (the build adds ASan/UBSan). A checksum stops almost every mutation at
  * the frame check, so an input whose first byte is even is first repaired: its length field
  * and trailing CRC-32 are rewritten to match, and the mutations reach the fields behind. */
+/* memmem */
+#define _GNU_SOURCE
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
