@@ -33,9 +33,9 @@ long out_lock_holder_pid(const struct stat *st)
     return pid;
 }
 
-void out_lock_holder(const struct stat *st, char *buf, size_t size)
+/* "process 1234 (gelview)" for pid (0: "another process"). */
+static void describe(long pid, char *buf, size_t size)
 {
-    long pid = out_lock_holder_pid(st);
     char path[64], argv0[256] = "", *comm = argv0;
     snprintf(path, sizeof path, "/proc/%ld/cmdline", pid);
     FILE *f = pid > 0 ? fopen(path, "r") : NULL;
@@ -48,6 +48,11 @@ void out_lock_holder(const struct stat *st, char *buf, size_t size)
                  comm[0] ? ")" : "");
     else
         snprintf(buf, size, "another process");
+}
+
+void out_lock_holder(const struct stat *st, char *buf, size_t size)
+{
+    describe(out_lock_holder_pid(st), buf, size);
 }
 
 static int open_for_lock(const char *path, out_lock_mode mode, int *created)
@@ -85,6 +90,25 @@ static io_status keep(out_locks *l, int fd, int created, const char *path, io_er
     return IO_OK;
 }
 
+/* flock's failure (errno e) on fd, the file at path, as one line naming the holder. */
+static io_status refuse_held(int fd, const char *option, const char *path, int e,
+                             io_error *err)
+{
+    struct stat st;
+    char who[128];
+    long pid = e == EWOULDBLOCK && fstat(fd, &st) == 0 ? out_lock_holder_pid(&st) : 0;
+    /* a checkpoint replaced since (every row, with --checkpoint-every 1) moved its lock to
+     * the new file: the holder is found there */
+    for (int k = 0; k < 3 && e == EWOULDBLOCK && pid == 0 && stat(path, &st) == 0; k++)
+        pid = out_lock_holder_pid(&st);
+    describe(pid, who, sizeof who);
+    close(fd);
+    if (e == EWOULDBLOCK)
+        return io_fail(err, IO_EINPUT, "%s %s: in use by %s, which is writing it: wait for "
+                       "it to end or choose another file", option, path, who);
+    return io_fail(err, IO_EINPUT, "%s %s: cannot lock: %s", option, path, strerror(e));
+}
+
 io_status out_lock(out_locks *l, const char *option, const char *path, out_lock_mode mode,
                    io_error *err)
 {
@@ -102,21 +126,11 @@ io_status out_lock(out_locks *l, const char *option, const char *path, out_lock_
         if (fd < 0)
             return io_fail(err, IO_EINPUT, "%s %s: cannot open to lock it: %s", option, path,
                            strerror(errno));
-        if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
-            int e = errno;
-            struct stat st;
-            char who[128] = "another process";
-            if (fstat(fd, &st) == 0)
-                out_lock_holder(&st, who, sizeof who);
-            close(fd);
-            if (e == EWOULDBLOCK)
-                return io_fail(err, IO_EINPUT, "%s %s: in use by %s, which is writing it: "
-                               "wait for it to end or choose another file", option, path, who);
-            return io_fail(err, IO_EINPUT, "%s %s: cannot lock: %s", option, path, strerror(e));
-        }
+        int locked = flock(fd, LOCK_EX | LOCK_NB) == 0, e = errno;
         if (still_there(fd, path))
-            return keep(l, fd, created, path, err);
-        close(fd);  /* replaced meanwhile (a finished sweep's rename): lock the new file */
+            return locked ? keep(l, fd, created, path, err) : refuse_held(fd, option, path, e, err);
+        close(fd);  /* replaced meanwhile (a checkpoint's or a sorted sweep's rename): the new
+                       file is the one to lock, or whose holder to name */
     }
     return io_fail(err, IO_EINPUT, "%s %s: replaced again and again while being locked",
                    option, path);
