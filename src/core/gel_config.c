@@ -3,6 +3,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "ode.h"
+
 void gel_config_defaults(gel_config *cfg)
 {
     memset(cfg, 0, sizeof *cfg);
@@ -171,6 +173,10 @@ gel_status gel_config_check(const gel_config *cfg, const char **bad_key, gel_err
         key = "grid.nx";
         st = gel_fail(err, GEL_EINVAL, NAN, "grid.nx = %d must be a multiple of 4 (3/2-rule "
                       "padding)", cfg->grid.nx);
+    } else if (cfg->dimension == 2 && cfg->solver.method == ODE_EULER) {  /* ode_create's */
+        key = "solver.method";
+        st = gel_fail(err, GEL_EINVAL, NAN, "solver.method = %d (euler) needs M = I: the 2D "
+                      "film has algebraic rows", cfg->solver.method);
     } else if (cfg->solver.dt_max > 0 && cfg->solver.dt_min >= cfg->solver.dt_max) {
         key = "solver.dt_min";
         st = gel_fail(err, GEL_EINVAL, NAN, "solver.dt_min = %g is not below solver.dt_max = %g",

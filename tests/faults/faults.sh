@@ -586,6 +586,11 @@ film_points)  # 12: every point of a 2D sweep checked before anything runs
     sweep f.ini
     check "grid.nx = 8, 10: exit 2 at the axis line, nothing written" eval \
         'status_is 2 && one_line_matching "^f.ini:6: grid.nx = 10 must be a multiple of 4" && test ! -e f.csv'
+    printf '[sweep]\npreset = %s\n[set]\nrun.t_end = 0.01\ngrid.nx = 8\nsolver.fixed_dt = 1e-3\n[axes]\nsolver.method = 0, 6\n' \
+        "$presets/strong_acid" >m.ini
+    sweep m.ini
+    check "solver.method = 0, 6 on the film: exit 2 at the axis line (euler needs M = I)" eval \
+        'status_is 2 && one_line_matching "^m.ini:8: solver.method = 6 \(euler\) needs M = I" && test ! -e m.csv'
     ;;
 sweep_base)  # 13: the base preset's own FILE:LINE and key survive; shipped names are found
     printf '[model]\nchi = x\n' >base
