@@ -18,11 +18,13 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "gel_clock.h"
 #include "cli_help.h"
 #include "csv.h"
+#include "out_lock.h"
 #include "out_paths.h"
 #include "profiles.h"
 #include "sim.h"
@@ -70,7 +72,7 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
         "pipe the frames to ffmpeg, which writes FILE: .mp4 (H.264), .webm (VP9) or .gif") \
     X(fps, "fps", 0, "N", "the movie's frame rate in frames per second (default 20)") \
     X(keep_partial, "keep-partial", 0, NULL, \
-        "keep a movie whose encoding failed (normally removed)") \
+        "keep a movie whose encoding failed, as FILE.partial (normally removed)") \
     X(profiles, "profiles", 0, "FILE", \
         "write the spatial profiles to FILE at every output row, as long-form CSV (2D: a line " \
         "per x point; 1D: per cell centre z; the columns are listed below)") \
@@ -303,6 +305,7 @@ typedef struct {
     char *record;         /* the provenance record of every output (provenance.h) */
     char *sets_line;      /* the --set values on one line, for the PNG text */
     char model[GEL_MODEL_TEXT_MAX + 64]; /* the model the run resolved to (run_model.h) */
+    out_locks locks;      /* every output, locked for the run's life (out_lock.h) */
     long rows;
     double wall0;
 } job;
@@ -528,10 +531,15 @@ static io_status close_render(job *j, io_error *e)
 static io_status check_paths(const options *o, io_error *e)
 {
     const char *ck = o->checkpoint ? o->checkpoint : o->resume;
+    const char *ck_option = o->checkpoint ? "--checkpoint" : "--resume"; /* as the user named it */
     const char *csv = o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL;
     double fps;
     if ((o->fps || o->keep_partial) && !o->movie)
         return usage_error(e, "--fps and --keep-partial need --movie");
+    if (o->movie && o->resume)  /* ffmpeg cannot append: the movie would lack the first part */
+        return usage_error(e, "--movie cannot be used with --resume (the movie would start at "
+                           "the checkpoint): resume with --frames DIR, then make the movie "
+                           "from all its frames");
     if (!parse_fps(o, &fps))
         return usage_error(e, "--fps %s: want frames per second, e.g. 30 (at most 1000)", o->fps);
     if (o->profiles && strcmp(o->profiles, "-") == 0)
@@ -545,17 +553,19 @@ static io_status check_paths(const options *o, io_error *e)
         return io_fail(e, IO_EFAIL, "gelview: out of memory");
     }
     const out_path paths[] = {
-        { "preset", o->preset, OUT_INPUT, 0 },
-        { "--resume", o->resume, OUT_INPUT, 1 },
-        { "--csv", csv, OUT_FILE, 0 },
-        { "--csv", sidecar, OUT_REPLACED, 0 },
-        { "--profiles", o->profiles, OUT_FILE, 0 },
-        { "--profiles", prof_sidecar, OUT_REPLACED, 0 },
-        { "--checkpoint", ck, OUT_REPLACED, 1 },
-        { "--movie", o->movie, OUT_FILE, 0 },
-        { "--summary", o->summary && strcmp(o->summary, "-") != 0 ? o->summary : NULL, OUT_FILE, 0 },
-        { "--frames", o->frames, OUT_DIR, 0 },
-        { "--vtk", o->vtk_dir, OUT_DIR, 0 },
+        { "preset", o->preset, OUT_INPUT, 0, NULL },
+        { "--resume", o->resume, OUT_INPUT, 1, NULL },
+        { "--csv", csv, OUT_FILE, 0, NULL },
+        { "--csv", sidecar, OUT_REPLACED, 0, NULL },
+        { "--profiles", o->profiles, OUT_FILE, 0, NULL },
+        { "--profiles", prof_sidecar, OUT_REPLACED, 0, NULL },
+        { ck_option, ck, OUT_REPLACED, 1, NULL },
+        { "--movie", o->movie, OUT_FILE, 0, NULL },
+        { "--summary", o->summary && strcmp(o->summary, "-") != 0 ? o->summary : NULL, OUT_FILE, 0,
+          NULL },
+        { "--frames", o->frames, OUT_DIR, 0, "frame_#.png" },
+        { "--vtk", o->vtk_dir, OUT_DIR, 0,
+          "gel.pvd gel_#.vtm gel_#_gel.vts gel_#_supernatant.vtr" },
     };
     io_error perr;
     gel_error gerr;
@@ -588,15 +598,18 @@ static int parse_bytes(const char *text, double *v)
     return errno == 0 && end != text && isfinite(x) && x > 0;
 }
 
-/* Bytes the run would write: CSV rows, profiles, PNG frames (~1 byte a pixel), VTK files
- * (Float32, compressed: counted uncompressed, an upper bound) and the gel.pvd rewritten
- * after each (~80 bytes an entry). */
+/* Bytes the run would write: CSV rows, profiles, PNG frames (~1 byte a pixel), the movie
+ * (~0.1 byte a pixel a frame: H.264/VP9 of these smooth fields is far smaller than PNG),
+ * VTK files (Float32, compressed: counted uncompressed, an upper bound) and the gel.pvd
+ * rewritten after each (~80 bytes an entry). */
 static double output_bytes(const options *o, const run_hooks_opts *ho, const gel_sim *s,
                            char *what, size_t size)
 {
     const gel_config *c = gel_sim_config(s);
     double rows = floor(c->run.t_end / c->run.output_dt) + 2, bytes = 0;
-    double frames = o->frames ? floor(c->run.t_end / c->render.frame_every) + 2 : 0;
+    double rendered = floor(c->run.t_end / c->render.frame_every) + 2;
+    double frames = o->frames ? rendered : 0, movie = o->movie ? rendered : 0;
+    double pixels = (double)c->render.width * c->render.height;
     double vtk = o->vtk_dir ? rows / (double)run_hooks_vtk_every(ho, c) + 1 : 0;
     gel_fields f;
     gel_error gerr;
@@ -609,9 +622,9 @@ static double output_bytes(const options *o, const run_hooks_opts *ho, const gel
         bytes += rows * 110 * (f.nx > 1 ? f.nx : f.z.n);
         gel_fields_free(&f);
     }
-    bytes += (o->csv ? rows * 150 : 0) + frames * c->render.width * c->render.height;
-    snprintf(what, size, "%.3g CSV rows, %.3g frames, %.3g VTK files", o->csv ? rows : 0, frames,
-             vtk);
+    bytes += (o->csv ? rows * 150 : 0) + frames * pixels + 0.1 * movie * pixels;
+    snprintf(what, size, "%.3g CSV rows, %.3g profile outputs, %.3g frames, %.3g movie frames, "
+             "%.3g VTK files", o->csv ? rows : 0, o->profiles ? rows : 0, frames, movie, vtk);
     return bytes;
 }
 
@@ -684,12 +697,39 @@ static io_status write_profiles_sidecar(const options *o, const preset *p, io_er
     return st == IO_OK ? IO_OK : io_fail(e, IO_EINPUT, "gelview: %s", perr.msg);
 }
 
+/* Every output locked (out_lock.h) before it is written: the CSV and profiles are created
+ * to be locked, unless a resumed run is to create them; what exists (a checkpoint, frame
+ * and VTK folders) is locked as found. Called again once everything is open, for what
+ * opening created. */
+static io_status lock_outputs(const options *o, job *j, int opened, io_error *e)
+{
+    const char *csv = o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL;
+    out_lock_mode made = o->resume || opened ? OUT_LOCK_EXISTING : OUT_LOCK_CREATE;
+    const struct {
+        const char *option, *path;
+        out_lock_mode mode;
+    } outs[] = {
+        { "--csv", csv, made },  { "--profiles", o->profiles, made },
+        { "--summary", o->summary && strcmp(o->summary, "-") != 0 ? o->summary : NULL,
+          OUT_LOCK_EXISTING },
+        { "--movie", o->movie, OUT_LOCK_EXISTING },
+        { "--checkpoint", o->checkpoint ? o->checkpoint : o->resume, OUT_LOCK_EXISTING },
+        { "--frames", o->frames, OUT_LOCK_EXISTING }, { "--vtk", o->vtk_dir, OUT_LOCK_EXISTING },
+    };
+    io_status st = IO_OK;
+    for (size_t k = 0; st == IO_OK && k < sizeof outs / sizeof outs[0]; k++)
+        st = out_lock(&j->locks, outs[k].option, outs[k].path, outs[k].mode, e);
+    return st;
+}
+
 /* VTK, checkpoints, frames, the movie, the CSV and its record, before the first step. */
 static io_status open_outputs(const options *o, run_hooks_opts ho, const preset *p, job *j,
                               io_error *e)
 {
     io_error herr;
-    io_status st = make_record(o, p, j, e);
+    io_status st = lock_outputs(o, j, 0, e);
+    if (st == IO_OK)
+        st = make_record(o, p, j, e);
     ho.provenance = j->record;
     if (st == IO_OK && (st = run_hooks_open(&ho, p, j->s, &j->hooks, &herr)))
         adopt(e, st, &herr);
@@ -704,6 +744,10 @@ static io_status open_outputs(const options *o, run_hooks_opts ho, const preset 
     j->csv = run_hooks_csv(j->hooks);  /* a resumed run's CSV, opened for appending */
     if (st == IO_OK && o->csv && !j->csv && !(j->csv = open_csv(o->csv, e)))
         st = IO_EINPUT;
+    if (st == IO_OK)
+        st = lock_outputs(o, j, 1, e);
+    if (st == IO_EINPUT)  /* bad input writes nothing: not even the files made to lock */
+        out_locks_unlink_created(&j->locks);
     return st;
 }
 
@@ -762,6 +806,7 @@ static io_status run_job(const options *o, preset *p, io_error *e)
     io_status cst = close_csv(o, j.csv, &later[0]);
     io_status rst = close_render(&j, &later[1]);
     run_hooks_close(&j.hooks);
+    out_locks_release(&j.locks);
     gel_sim_free(&j.s);
     gel_derived_free(&j.derived);
     free(j.record);
@@ -792,8 +837,10 @@ static io_status run_panel(const options *o, const preset *p, io_error *e)
     tui_opts t = { .render = panel_render, .render_ctx = (void *)o, .csv = o->csv,
                    .profiles = o->profiles };
     io_error terr;
-    if (o->vtk_dir || o->checkpoint || o->resume || o->summary)
-        return usage_error(e, "--vtk, --checkpoint, --resume and --summary need --headless");
+    if (o->vtk_dir || o->checkpoint || o->resume || o->summary || o->frames || o->movie ||
+        o->fps || o->keep_partial)  /* the panel writes none of them: said, not ignored */
+        return usage_error(e, "--frames, --movie, --fps, --keep-partial, --vtk, --checkpoint, "
+                           "--resume and --summary need --headless");
     io_status st = tui_run(p, &t, &terr);
     return st == IO_OK ? IO_OK : adopt(e, st, &terr);
 }
@@ -807,6 +854,33 @@ static io_status needs_headless(const options *o, io_error *e)
                    "[--csv FILE]", o->preset);
 }
 
+/* $GELVIEW_SHADERS (a folder), $GELVIEW_FONT and $GELVIEW_RENDER_MODULE (files) name what
+ * the renderer is to use instead of its own: one that names nothing is a mistake to report,
+ * not a reason to fall back quietly. Checked when gelview renders (--frames, --movie, the
+ * panel's 'p'). */
+static io_status check_overrides(const options *o, io_error *e)
+{
+    static const struct {
+        const char *name;
+        int dir;
+    } env[] = { { "GELVIEW_SHADERS", 1 }, { "GELVIEW_FONT", 0 }, { "GELVIEW_RENDER_MODULE", 0 } };
+    if (o->headless && !o->frames && !o->movie)
+        return IO_OK;
+    for (size_t k = 0; k < sizeof env / sizeof env[0]; k++) {
+        const char *v = getenv(env[k].name);
+        struct stat st;
+        if (!v || !*v)
+            continue;
+        if (stat(v, &st) != 0 || access(v, R_OK) != 0)
+            return io_fail(e, IO_EINPUT, "gelview: %s=%s: %s (unset it to use gelview's own)",
+                           env[k].name, v, strerror(errno));
+        if (env[k].dir ? !S_ISDIR(st.st_mode) : !S_ISREG(st.st_mode))
+            return io_fail(e, IO_EINPUT, "gelview: %s=%s: not a %s", env[k].name, v,
+                           env[k].dir ? "folder" : "regular file");
+    }
+    return IO_OK;
+}
+
 /* The preset (a file, or a shipped preset's name), then the panel or the headless run. */
 static io_status run(const options *given, preset *p, io_error *e)
 {
@@ -814,6 +888,8 @@ static io_status run(const options *given, preset *p, io_error *e)
     char path[PATH_MAX];
     options o = *given;
     io_status st = needs_headless(&o, e);
+    if (st == IO_OK)
+        st = check_overrides(&o, e);
     if (st != IO_OK)
         return st;
     if (o.replay)
@@ -825,6 +901,16 @@ static io_status run(const options *given, preset *p, io_error *e)
     if (st != IO_OK)
         return adopt(e, st, &perr);
     return o.headless ? run_job(&o, p, e) : run_panel(&o, p, e);
+}
+
+/* What went to standard output reached it: a full disk or a closed pipe is a failure, not
+ * a help text that seemed printed. */
+static io_status printed(io_error *e)
+{
+    if (fflush(stdout) == 0 && !ferror(stdout))
+        return IO_OK;
+    return io_fail(e, IO_EFAIL, "gelview: cannot write to standard output: %s",
+                   strerror(errno));
 }
 
 /* --help, --help-keys, --man, --list-presets and --version; IO_OK for none of them. */
@@ -839,11 +925,11 @@ static io_status query(const options *o, io_error *e)
         cli_print_keys(stdout);
     else if (o->man)
         cli_print_man(stdout, &doc);
-    else if (o->list_presets)
-        return shipped_presets_list(stdout, e);
+    else if (o->list_presets && shipped_presets_list(stdout, e) != IO_OK)
+        return IO_EFAIL;
     else if (o->version)
         printf("gelview %s\n", GELVIEW_VERSION);
-    return IO_OK;
+    return printed(e);
 }
 
 /* Whether msg starts with "gelview: " or a preset file's "FILE:LINE: "; every other message

@@ -31,9 +31,9 @@ test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli',
 test('sweep', bash, args : [files('sweep.sh'), gelview, presets_dir], suite : 'cli',
   timeout : 120)
 # The same through a Slurm array job on a one-node cluster the test starts (root only, else
-# skipped).
-test('sweep_slurm', bash, args : [files('sweep_slurm.sh'), gelview, presets_dir], suite : 'cli',
-  timeout : 180)
+# skipped); also in 'faults': arrays beyond MaxArraySize and '%' in paths (issue 23.16).
+test('sweep_slurm', bash, args : [files('sweep_slurm.sh'), gelview, presets_dir],
+  suite : ['cli', 'faults'], timeout : 180)
 test('summary', bash, args : [files('summary.sh'), gelview, presets_dir], suite : 'cli',
   timeout : 120)
 
@@ -90,9 +90,10 @@ tmux = find_program('tmux', required : false)
 if tmux.found()
   tui_cases = {
     'strong_acid_1d' : ['advance', 'pause', 'nudge', 'invalid', 'restart', 'write', 'resize',
-                        'ctrl_c', 'p', 'failed', 'fail_start', 'sigterm', 'mouse_params'],
+                        'ctrl_c', 'p', 'failed', 'fail_start', 'sigterm', 'mouse_params',
+                        'method', 'minimum'],
     'weak_acid_1d' : ['advance', 'pause', 'nudge'],
-    'strong_acid' : ['advance', 'pause', 'live', 'restart', 'p', 'mouse_params'],
+    'strong_acid' : ['advance', 'pause', 'live', 'restart', 'p', 'mouse_params', 'minimum'],
   }
   # The film, the profiles and the comparison of runs read the screen with python3
   # (tui_screen.py decodes the braille of the h(x) plot).
@@ -109,7 +110,8 @@ if tmux.found()
     foreach c : cases
       test('tui_' + preset_name + '_' + c, bash,
         args : [files('tui.sh'), gelview, presets_dir, preset_name, c, tui_python],
-        suite : 'tui', timeout : 60,
+        # the panel's cases of issue 23 are in the faults suite too
+        suite : c in ['method', 'minimum'] ? ['tui', 'faults'] : 'tui', timeout : 60,
         # 'p' renders with OSMesa, whose internal allocations LeakSanitizer would report
         env : ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'render' / 'lsan.supp'])
     endforeach

@@ -6,8 +6,11 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
-enum { MAX_SETS = PRESET_MAX_KEYS, VALUE_MAX = 128 };
+/* VALUE_MAX holds any value the reader can pass: its lines have at most 198 characters
+ * (preset.h), and a longer value is refused, never cut (too_long). */
+enum { MAX_SETS = PRESET_MAX_KEYS, VALUE_MAX = 256 };
 
 /* What the reader collects before the base preset can be loaded. */
 typedef struct {
@@ -17,6 +20,7 @@ typedef struct {
     const gel_param_desc *set_key[MAX_SETS];
     char set_value[MAX_SETS][VALUE_MAX];
     char set_origin[MAX_SETS][PRESET_ORIGIN_MAX];
+    sweep_shipped_fn shipped;
 } reading;
 
 void sweep_format_exact(double v, char *buf, size_t size)
@@ -64,10 +68,12 @@ static io_status parse_range(sweep_axis *a, const char *spec, io_error *err)
         return io_fail(err, IO_EINPUT, "%s: %s: text after 'log'", a->origin, a->d->key);
     if (logw)
         *logw = '\0';
-    int nf = 0;
+    int nf = 0, colons = 0;
+    for (const char *c = spec; *c; c++)
+        colons += *c == ':';
     for (char *t = strtok_r(buf, ":", &save); t && nf < 3; t = strtok_r(NULL, ":", &save))
         f[nf++] = t;
-    if (nf != 3 || strtok_r(NULL, ":", &save))
+    if (nf != 3 || colons != 2)  /* "1:2:3:4" is no range, nor "1::2:3" */
         return io_fail(err, IO_EINPUT, "%s: %s: expected start:stop:count [log], or a list "
                        "a, b, c", a->origin, a->d->key);
     double lo, hi, cnt;
@@ -76,9 +82,12 @@ static io_status parse_range(sweep_axis *a, const char *spec, io_error *err)
         st = number(f[2], &cnt, a->origin, a->d->key, err);
     if (st != IO_OK)
         return st;
-    if (cnt != floor(cnt) || cnt < 1 || cnt > SWEEP_MAX_POINTS || (cnt == 1 && lo != hi))
+    if (cnt != floor(cnt) || cnt < 1 || (cnt == 1 && lo != hi))
         return io_fail(err, IO_EINPUT, "%s: %s: the count must be a whole number >= 2 (1 if "
                        "start = stop)", a->origin, a->d->key);
+    if (cnt > SWEEP_MAX_POINTS)
+        return io_fail(err, IO_EINPUT, "%s: %s: a count of %.0f is more than a sweep's %ld "
+                       "points", a->origin, a->d->key, cnt, SWEEP_MAX_POINTS);
     if (is_log && (lo <= 0 || hi <= 0))
         return io_fail(err, IO_EINPUT, "%s: %s: a log axis needs start and stop > 0", a->origin,
                        a->d->key);
@@ -91,6 +100,11 @@ static io_status parse_range(sweep_axis *a, const char *spec, io_error *err)
     }
     a->v[0] = lo;
     a->v[a->n - 1] = hi;
+    for (int i = 1; i < a->n; i++)  /* monotonic: equal values are neighbours */
+        if (a->v[i] == a->v[i - 1])
+            return io_fail(err, IO_EINPUT, "%s: %s: the range gives the value %g twice (its "
+                           "steps are below 12 digits, or start = stop)", a->origin, a->d->key,
+                           a->v[i]);
     return IO_OK;
 }
 
@@ -141,10 +155,20 @@ static io_status table_key(const reading *r, const char *name, const char *origi
     return IO_OK;
 }
 
+static io_status too_long(const char *value, const char *origin, io_error *err)
+{
+    if (strlen(value) < VALUE_MAX)
+        return IO_OK;
+    return io_fail(err, IO_EINPUT, "%s: the value is longer than %d characters", origin,
+                   VALUE_MAX - 1);
+}
+
 static io_status on_axis(reading *r, const char *name, const char *value, const char *origin,
                          io_error *err)
 {
     const gel_param_desc *d;
+    if (too_long(value, origin, err) != IO_OK)
+        return IO_EINPUT;
     sweep_plan *pl = r->pl;
     if (table_key(r, name, origin, &d, err) != IO_OK)
         return IO_EINPUT;
@@ -160,7 +184,7 @@ static io_status on_set(reading *r, const char *name, const char *value, const c
                         io_error *err)
 {
     const gel_param_desc *d;
-    if (table_key(r, name, origin, &d, err) != IO_OK)
+    if (too_long(value, origin, err) != IO_OK || table_key(r, name, origin, &d, err) != IO_OK)
         return IO_EINPUT;
     int i = r->n_sets++;  /* fewer keys than the table has: key_taken refuses repeats */
     r->set_key[i] = d;
@@ -208,6 +232,8 @@ static io_status on_sweep(reading *r, const char *name, const char *value, const
     int dir = value[0] == '/' || !slash ? 0 : (int)(slash - pl->path + 1);
     snprintf(pl->preset_path, sizeof pl->preset_path, "%.*s%s", dir, pl->path, value);
     snprintf(r->preset_origin, sizeof r->preset_origin, "%s", origin);
+    if (r->shipped && !strchr(value, '/') && access(pl->preset_path, F_OK) != 0)
+        r->shipped(value, pl->preset_path, sizeof pl->preset_path);  /* as on the command line */
     return IO_OK;
 }
 
@@ -228,15 +254,31 @@ static io_status on_pair(void *user, const char *section, const char *name, cons
 
 /* ---- checks once the base preset is known ---- */
 
+/* The base preset's error as the sweep's: one that names a line of the base keeps its own
+ * FILE:LINE and key, with the sweep line that named the base; one about the file as a whole
+ * ("FILE:0: cannot open") is the sweep line's. */
+static io_status base_error(const io_error *berr, io_status st, const char *origin,
+                            io_error *err)
+{
+    const char *colon = strchr(berr->msg, ':');
+    int whole = colon && strncmp(colon, ":0: ", 4) == 0;
+    if (whole)  /* "BASE:0: why" as "ORIGIN: base preset BASE: why" */
+        return io_fail(err, st, "%s: base preset %.*s%.*s", origin, (int)(colon - berr->msg),
+                       berr->msg, IO_MSG_MAX / 2, colon + 2);
+    return io_fail(err, st, "%.*s (the base preset of %s)", IO_MSG_MAX / 2, berr->msg,
+                   origin);
+}
+
 static io_status load_base(sweep_plan *pl, const reading *r, io_error *err)
 {
     if (!r->preset_origin[0])
         return io_fail(err, IO_EINPUT, "%s:0: no 'preset = FILE' in [sweep]", pl->path);
     if (pl->n_axes == 0)
         return io_fail(err, IO_EINPUT, "%s:0: no axis in [axes]", pl->path);
+    io_error berr;
     io_status st = preset_init(&pl->base, err);
-    if (st == IO_OK && (st = preset_load(&pl->base, pl->preset_path, err)) != IO_OK)
-        return io_fail(err, st, "%s: base preset: %.600s", r->preset_origin, err->msg);
+    if (st == IO_OK && (st = preset_load(&pl->base, pl->preset_path, &berr)) != IO_OK)
+        return base_error(&berr, st, r->preset_origin, err);
     for (int i = 0; st == IO_OK && i < r->n_sets; i++)
         st = preset_set(&pl->base, r->set_key[i]->key, r->set_value[i], r->set_origin[i], err);
     return st;
@@ -275,7 +317,33 @@ static io_status check_points(sweep_plan *pl, io_error *err)
     return st;
 }
 
+/* config_id: FNV-1a over the base configuration as preset_write gives it (every key, so a
+ * changed default or [set] value changes it; comments and spelling do not). */
+static io_status identify_config(sweep_plan *pl, io_error *err)
+{
+    char *text = NULL;
+    size_t size = 0;
+    FILE *m = open_memstream(&text, &size);
+    int bad = !m || preset_write(m, &pl->base.cfg, "sweep base") != 0;
+    if (m && fclose(m) != 0)
+        bad = 1;
+    unsigned long long h = 1469598103934665603ULL;
+    for (size_t i = 0; !bad && i < size; i++)
+        h = (h ^ (unsigned char)text[i]) * 1099511628211ULL;
+    free(text);
+    if (bad)
+        return io_fail(err, IO_EFAIL, "%s: out of memory", pl->path);
+    snprintf(pl->config_id, sizeof pl->config_id, "%016llx", h);
+    return IO_OK;
+}
+
 io_status sweep_plan_load(sweep_plan *pl, const char *path, io_error *err)
+{
+    return sweep_plan_load_shipped(pl, path, NULL, err);
+}
+
+io_status sweep_plan_load_shipped(sweep_plan *pl, const char *path, sweep_shipped_fn shipped,
+                                  io_error *err)
 {
     memset(pl, 0, sizeof *pl);
     snprintf(pl->path, sizeof pl->path, "%s", path);
@@ -286,17 +354,21 @@ io_status sweep_plan_load(sweep_plan *pl, const char *path, io_error *err)
     io_status st = r ? IO_OK : io_fail(err, IO_EFAIL, "%s: out of memory", path);
     if (st == IO_OK) {
         r->pl = pl;
+        r->shipped = shipped;
         st = preset_read_ini(f, path, on_pair, r, err);
     }
     fclose(f);
     if (st == IO_OK)
         st = load_base(pl, r, err);
+    if (st == IO_OK)
+        st = identify_config(pl, err);
     free(r);
-    pl->n_points = 1;
+    double points = 1;  /* in double: four axes of 65536 would overflow a long */
     for (int k = 0; k < pl->n_axes; k++)
-        pl->n_points *= pl->axis[k].n;
-    if (st == IO_OK && pl->n_points > SWEEP_MAX_POINTS)
-        return io_fail(err, IO_EINPUT, "%s:0: %ld points, more than %ld", path, pl->n_points,
+        points *= pl->axis[k].n;
+    pl->n_points = points <= SWEEP_MAX_POINTS ? (long)points : 0;
+    if (st == IO_OK && points > SWEEP_MAX_POINTS)
+        return io_fail(err, IO_EINPUT, "%s:0: %.6g points, more than %ld", path, points,
                        SWEEP_MAX_POINTS);
     return st == IO_OK ? check_points(pl, err) : st;
 }

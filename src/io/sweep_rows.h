@@ -15,6 +15,9 @@ typedef struct {
     char **row;    /* by point: the row with its newline, or NULL */
 } sweep_rows;
 
+/* A result file of --point starts with this and its plan's config_id (sweep_plan.h). */
+#define SWEEP_CONFIG_LINE "# gelview sweep result, configuration "
+
 io_status sweep_rows_init(sweep_rows *rs, const sweep_plan *pl, io_error *err);
 void sweep_rows_free(sweep_rows *rs);
 
@@ -22,7 +25,8 @@ void sweep_rows_free(sweep_rows *rs);
 io_status sweep_rows_put(sweep_rows *rs, long i, const char *row, io_error *err);
 
 /* The rows of the CSV or result file at path (nothing if it does not exist): its header must
- * be pl's and every row a point of pl (else IO_EINPUT naming the file and line). With
+ * be pl's and every row a point of pl (else IO_EINPUT naming the file and line); a first
+ * line SWEEP_CONFIG_LINE ID (a result of --point) must have pl's config_id. With
  * cut_torn, a last line without a newline is cut off the file. */
 io_status sweep_rows_read(sweep_rows *rs, const sweep_plan *pl, const char *path, int cut_torn,
                           io_error *err);
@@ -38,6 +42,10 @@ io_status sweep_rows_write(const sweep_rows *rs, const sweep_plan *pl, const cha
 /* Writes all of buf to fd in one write() (a regular file takes it whole), retried on a short
  * write only. IO_OK or IO_EFAIL naming path. */
 io_status sweep_write_all(int fd, const char *buf, size_t len, const char *path, io_error *err);
+/* Appends one line to fd (opened O_APPEND by this process alone: the CSV is locked) whole or
+ * not at all: a write that fails part way (a full disk) is cut back to the file's previous
+ * end, so that it ends in a whole row, and the message says so. */
+io_status sweep_append_whole(int fd, const char *line, const char *path, io_error *err);
 /* The n parts (NULL ones skipped) to path through a temporary name, synced, then renamed:
  * the file appears whole or not at all. */
 io_status sweep_write_atomic(const char *path, const char *const *parts, long n, io_error *err);

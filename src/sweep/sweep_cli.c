@@ -2,13 +2,18 @@
 
 #include <errno.h>
 #include <getopt.h>
+#include <limits.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
+#include "out_lock.h"
+#include "out_paths.h"
+#include "provenance.h"
 #include "sweep_internal.h"
+#include "../shipped_presets.h"
 
 /* ---- signals ---- */
 
@@ -51,7 +56,8 @@ io_status sweep_signal_status(io_error *err)
 
 /* ---- the command line ---- */
 
-static void print_help(FILE *f)
+/* 0, or 1 when the help did not reach f (a full disk, a closed pipe). */
+static int print_help(FILE *f)
 {
     fputs("Usage: gelview sweep [--output FILE] [--threads N] [--quiet] SWEEPFILE\n"
           "       gelview sweep --jobs | --sbatch | --collect [--output FILE] SWEEPFILE\n"
@@ -72,12 +78,32 @@ static void print_help(FILE *f)
           "      --collect      merge FILE.parts/ into the CSV (exit 1 while points miss)\n"
           "      --point        run the one point that --set gives, write it to --result\n"
           "  -h, --help         print this help and exit\n", f);
+    if (fflush(f) == 0 && !ferror(f))
+        return 0;
+    fprintf(stderr, "gelview: sweep: cannot write the help: %s\n", strerror(errno));
+    return 1;
 }
 
+/* msg may hold the user's text (an unknown option): io_fail escapes its control characters. */
 static int usage(const char *msg)
 {
-    fprintf(stderr, "gelview: sweep: %s (see gelview sweep --help)\n", msg);
+    io_error e;
+    io_fail(&e, IO_EINPUT, "gelview: sweep: %s (see gelview sweep --help)", msg);
+    fprintf(stderr, "%s\n", e.msg);
     return 2;
+}
+
+/* getopt_long's '?' or ':' for the argument arg as a usage error, in gelview's words. */
+static int bad_option(int c, const char *arg)
+{
+    char msg[IO_MSG_MAX / 2];
+    if (c == ':')
+        snprintf(msg, sizeof msg, "%s needs a value", arg);
+    else if (optopt && optopt < 256 && strncmp(arg, "--", 2) != 0)
+        snprintf(msg, sizeof msg, "unknown option '-%c'", optopt);
+    else
+        snprintf(msg, sizeof msg, "unknown option '%s'", arg);
+    return usage(msg);
 }
 
 static const struct option LONG_OPTIONS[] = {
@@ -133,7 +159,7 @@ static int parse_option(sweep_opts *o, int c)
         o->sets[o->n_sets++] = optarg;
         return 0;
     case 'r': o->result = optarg; return 0;
-    default: return 2;  /* getopt_long has said what is wrong */
+    default: return usage("bad option");
     }
 }
 
@@ -142,12 +168,12 @@ static int parse_args(int argc, char **argv, sweep_opts *o)
 {
     int c;
     optind = 1;
-    opterr = 1;
-    while ((c = getopt_long(argc, argv, "+o:j:qh", LONG_OPTIONS, NULL)) != -1) {
+    opterr = 0;  /* getopt's own message would be unescaped and unprefixed */
+    while ((c = getopt_long(argc, argv, "+:o:j:qh", LONG_OPTIONS, NULL)) != -1) {
         if (c == 'h')
             return 1;
-        if (c == '?')
-            return usage("bad option");
+        if (c == '?' || c == ':')
+            return bad_option(c, argv[optind - 1]);
         int st = parse_option(o, c);
         if (st)
             return st;
@@ -174,6 +200,38 @@ static int exit_code(io_status st)
     }
 }
 
+/* Every path the mode reads or writes, by the headless run's rules (out_paths.h): outputs
+ * regular files (or absent) in writable folders, distinct from each other and from the inputs
+ * (the sweep file, its base preset), before anything is written. */
+static io_status check_paths(const sweep_opts *o, const sweep_plan *pl, io_error *err)
+{
+    int point = o->mode == MODE_POINT, jobs = o->mode == MODE_JOBS || o->mode == MODE_SBATCH;
+    char *meta = point || jobs ? NULL : provenance_path(o->csv);
+    if (!point && !jobs && !meta)
+        return io_fail(err, IO_EFAIL, "gelview: sweep: out of memory");
+    const out_path paths[] = {
+        { "sweep file", o->file, OUT_INPUT, 0, NULL },
+        { "base preset", pl->preset_path, OUT_INPUT, 0, NULL },
+        { "--output", point || jobs ? NULL : o->csv, OUT_REPLACED, 0, NULL },
+        { "--output", meta, OUT_REPLACED, 0, NULL },
+        { "--result", o->result, OUT_REPLACED, 0, NULL },
+        { "--output", jobs ? o->parts : NULL, OUT_DIR, 0, "point_#.csv" },
+    };
+    io_error perr;
+    io_status st = out_paths_check(paths, sizeof paths / sizeof paths[0], &perr);
+    free(meta);
+    return st == IO_OK ? IO_OK : io_fail(err, st, "gelview: sweep: %s", perr.msg);
+}
+
+/* The CSV that the sweep appends to, or --collect rewrites, locked until the end
+ * (out_lock.h): a sweep and a --collect, or two sweeps, on one CSV would lose rows. */
+static io_status lock_csv(const sweep_opts *o, out_locks *locks, io_error *err)
+{
+    io_error lerr;
+    io_status st = out_lock(locks, "--output", o->csv, OUT_LOCK_CREATE, &lerr);
+    return st == IO_OK ? IO_OK : io_fail(err, st, "gelview: sweep: %s", lerr.msg);
+}
+
 static io_status dispatch(const sweep_opts *o, const sweep_plan *pl, io_error *err)
 {
     switch (o->mode) {
@@ -185,20 +243,37 @@ static io_status dispatch(const sweep_opts *o, const sweep_plan *pl, io_error *e
     }
 }
 
+/* A shipped preset's path (shipped_presets.h) for a sweep file's base preset. */
+static void shipped(const char *name, char *path, size_t size)
+{
+    char found[PATH_MAX];
+    io_error ignored;
+    if (shipped_preset_path(name, found, &ignored) == IO_OK && strlen(found) < size)
+        memcpy(path, found, strlen(found) + 1);
+}
+
 int sweep_main(int argc, char **argv)
 {
     sweep_opts o = { .mode = MODE_RUN, .argc = argc, .argv = argv };
     int st = parse_args(argc, argv, &o);
     if (st == 1)
-        print_help(stdout);
+        return print_help(stdout);
     if (st)
-        return st == 1 ? 0 : st;
+        return st;
     sweep_plan *pl = malloc(sizeof *pl);
     io_error err = { "" };
-    io_status ist = pl ? sweep_plan_load(pl, o.file, &err)
+    io_status ist = pl ? sweep_plan_load_shipped(pl, o.file, shipped, &err)
                        : io_fail(&err, IO_EFAIL, "gelview: sweep: out of memory");
+    out_locks locks = { 0 };
+    if (ist == IO_OK)
+        ist = check_paths(&o, pl, &err);
+    if (ist == IO_OK && (o.mode == MODE_RUN || o.mode == MODE_COLLECT))
+        ist = lock_csv(&o, &locks, &err);
     if (ist == IO_OK)
         ist = dispatch(&o, pl, &err);
+    if (ist == IO_EINPUT)  /* bad input writes nothing: not even the CSV made to lock it */
+        out_locks_unlink_created(&locks);
+    out_locks_release(&locks);
     if (ist != IO_OK)
         fprintf(stderr, "%s\n", err.msg);
     if (pl)

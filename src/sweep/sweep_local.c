@@ -66,7 +66,7 @@ static void progress(engine *e, int last)
 static void record(engine *e, const char *row, int failed)
 {
     if (e->st == IO_OK)
-        e->st = sweep_write_all(e->fd, row, strlen(row), e->o->csv, &e->err);
+        e->st = sweep_append_whole(e->fd, row, e->o->csv, &e->err);
     e->n_have += e->st == IO_OK;
     e->done++;
     e->failed += failed;
@@ -134,7 +134,7 @@ static io_status open_csv(engine *e, io_error *err)
     char header[SWEEP_ROW_MAX];
     sweep_row_header(e->pl, header, sizeof header);
     return sb.st_size > 0 ? IO_OK
-                          : sweep_write_all(e->fd, header, strlen(header), e->o->csv, err);
+                          : sweep_append_whole(e->fd, header, e->o->csv, err);
 }
 
 /* Per run: its wall time (inflated when other work shares the cores) and the process's CPU
@@ -178,10 +178,21 @@ static io_status finish(engine *e, io_error *err)
 }
 
 /* The points without a row in the CSV (whose torn last row, if any, is cut off). */
+/* Whether the CSV holds more than its header: rows (whole or torn) to reuse or cut. */
+static int has_rows(const engine *e)
+{
+    char header[SWEEP_ROW_MAX];
+    struct stat sb;
+    sweep_row_header(e->pl, header, sizeof header);
+    return stat(e->o->csv, &sb) == 0 && sb.st_size > (off_t)strlen(header);
+}
+
 static io_status find_todo(engine *e, io_error *err)
 {
     sweep_rows rows;
     io_status st = sweep_rows_init(&rows, e->pl, err);
+    if (st == IO_OK && has_rows(e))  /* of this configuration only, before a torn row is cut */
+        st = sweep_check_meta(e->o, e->pl, err);
     if (st == IO_OK)
         st = sweep_rows_read(&rows, e->pl, e->o->csv, 1, err);
     if (st == IO_OK && !(e->todo = malloc((size_t)e->pl->n_points * sizeof *e->todo)))

@@ -3,11 +3,19 @@
 # them; CI runs as root, so there they run.
 if python3.found()
   fault_cases = ['paths', 'temp_names', 'probe', 'full_disk', 'numeric', 'resume_row0',
-                 'crafted', 'kill_resume', 'volume', 'signals', 'input', 'profiles']
+                 'crafted', 'kill_resume', 'volume', 'signals', 'input', 'profiles',
+                 # issue 23, in its order
+                 'collide', 'sweep_paths', 'locks', 'sweep_full_disk', 'dev_full',
+                 'resume_render', 'sweep_changed', 'collect_garbage', 'long_values', 'ranges',
+                 'film_points', 'sweep_base', 'endless', 'overrides', 'panel_outputs',
+                 'dt_init', 'small_ones']
   foreach c : fault_cases
     test('faults_' + c, bash,
       args : [files('faults.sh'), gelview, presets_dir, python3.full_path(), c],
-      suite : 'faults', timeout : 120)
+      suite : 'faults', timeout : 120,
+      # cases that render (collide, resume_render, small_ones): OSMesa's own leaks aside
+      env : ['LSAN_OPTIONS=print_suppressions=0:suppressions=' +
+                       meson.current_source_dir() / '..' / 'render' / 'lsan.supp'])
   endforeach
 endif
 
@@ -20,6 +28,7 @@ if cc.get_id() == 'clang'
   fuzz_checkpoint = executable('fuzz_checkpoint',
     'fuzz_checkpoint.c',
     files('..' / '..' / 'src' / 'io' / 'checkpoint.c', '..' / '..' / 'src' / 'io' / 'preset.c',
+          '..' / '..' / 'src' / 'io' / 'out_lock.c',
           '..' / '..' / 'src' / 'io' / 'io_error.c', '..' / '..' / 'src' / 'core' / 'gel_config.c',
           '..' / '..' / 'src' / 'io' / 'settings.c', '..' / '..' / 'src' / 'io' / 'settings_render.c',
           '..' / '..' / 'src' / 'core' / 'ode_methods.c',
