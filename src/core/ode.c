@@ -360,6 +360,13 @@ static gel_status no_retry(ode_integrator *it, gel_status st, gel_error *err)
     return ode_callback_error(it, st, GEL_ESTEP, err);
 }
 
+void ode_set_step_times(ode_integrator *it, const double *t, size_t n)
+{
+    it->frozen = t;
+    it->n_frozen = t ? n : 0;
+    it->frozen_next = 0;
+}
+
 gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err)
 {
     for (;;) {

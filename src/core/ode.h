@@ -149,6 +149,11 @@ void ode_restart(ode_integrator *it, const double *y, double t);
 /* Changes tolerances and limits (not the method, fixed at creation); the next step continues
  * from the current state. */
 void ode_set_opts(ode_integrator *it, const ode_opts *o);
+/* Steps that land exactly on t[0..n) in order (then on t_stop), with no error control and
+ * Newton iterated far below the tolerance: a step sequence recorded from an adaptive run
+ * replayed at nearby parameters, so that the outputs are smooth in them (difference
+ * Jacobians for fits). ESDIRK only; t must outlive its use; NULL: the configured steps. */
+void ode_set_step_times(ode_integrator *it, const double *t, size_t n);
 /* One accepted step that does not pass t_stop (it lands on t_stop exactly if it would);
  * then the problem's check, whose failure it returns. */
 gel_status ode_step(ode_integrator *it, double t_stop, gel_error *err);

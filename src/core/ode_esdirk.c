@@ -133,9 +133,55 @@ static gel_status collapsed(const ode_integrator *it, double dt, fail_reason why
                     it->opts.dt_min);
 }
 
+/* A replayed step (ode_set_step_times): Newton to 1e-6 of the tolerance, so that the
+ * iteration's stopping point does not make the outputs jump between nearby parameters. */
+static const double FROZEN_KAPPA = 1e-6;
+enum { FROZEN_MAXIT = 40 };
+
+static gel_status frozen_step(ode_integrator *it, double t_stop, gel_error *err)
+{
+    const esdirk_table *tab = it->method->tableau;
+    size_t k = it->frozen_next;
+    while (k < it->n_frozen && it->frozen[k] <= it->t)
+        k++;
+    it->frozen_next = k;
+    double t1 = k < it->n_frozen ? fmin(it->frozen[k], t_stop) : t_stop;
+    if (!isfinite(t1))
+        return gel_fail(err, GEL_ESTEP, it->t, "the replayed step sequence ends at t = %.9g",
+                        it->t);
+    double dt = t1 - it->t, gdt = tab->gamma * dt;
+    const ode_newton_sys ns = { .part = ODE_PART_ALL, .lin = &it->prob.lin,
+                                .max_iters = FROZEN_MAXIT, .kappa = FROZEN_KAPPA };
+    gel_status st = GEL_OK;
+    for (int fresh = 0; fresh < 2; fresh++) {
+        if ((st = prepare_matrix(it, gdt, fresh, err)) != GEL_OK)
+            return st;
+        it->max_iters = 0;
+        int ok = 1;
+        for (int s = 1; ok && s < tab->stages; s++) {
+            stage_start(it, s, dt, gdt);
+            ok = ode_newton(it, &ns, gdt, err, &st);
+            for (int i = 0; ok && i < it->prob.n; i++)
+                it->k[s][i] = (it->Y[i] - it->z[i]) / gdt;
+        }
+        if (ok && isfinite(error_norm(it, dt))) {
+            ode_accept(it, dt);
+            it->t = t1;  /* exactly on the recorded time */
+            return GEL_OK;
+        }
+        if (st < 0)
+            return st;
+        it->stats->newton_fails++;
+    }
+    return gel_fail(err, GEL_ENEWTON, it->t, "Newton did not converge on the replayed step "
+                    "%.3g", dt);
+}
+
 gel_status ode_esdirk_step(ode_integrator *it, double t_stop, gel_error *err)
 {
     const esdirk_table *tab = it->method->tableau;
+    if (it->frozen)
+        return frozen_step(it, t_stop, err);
     double order = tab->embedded_order + 1; /* of the error estimate's leading term */
     gel_status st = GEL_OK;
     int fresh_jac = 0;

@@ -37,6 +37,8 @@ struct ode_integrator {
     double eta;           /* Newton convergence rate memory */
     int max_iters;        /* most Newton iterations of a stage in the last attempt */
     gel_error cb_err;     /* the reason of the model's last failing callback */
+    const double *frozen; /* ode_set_step_times: the step ends to land on, or NULL */
+    size_t n_frozen, frozen_next;
 };
 
 /* Which system a Newton iteration solves: M (Y - z) - gdt f_part(Y) - ex = 0. */

@@ -13,6 +13,8 @@ struct gel_sim {
     gel_derived *track;  /* fed every accepted step, or NULL */
     gel_status track_st; /* its first failure (out of memory), reported by the next advance */
     gel_error track_err;
+    gel_step_hook user_hook; /* gel_sim_on_step's */
+    void *user_ctx;
 };
 
 gel_status gel_sim_create(const gel_config *cfg, gel_sim **out, gel_error *err)
@@ -77,16 +79,35 @@ static void probe(void *ctx, double t, gel_probe *p)
 static void on_step(void *ctx, double t0, double t1)
 {
     gel_sim *s = ctx;
-    if (s->track_st == GEL_OK)
+    if (s->track && s->track_st == GEL_OK)
         s->track_st = gel_derived_step(s->track, t0, t1, probe, s, &s->track_err);
+    if (s->user_hook)
+        s->user_hook(s->user_ctx, t0, t1);
+}
+
+static void set_hook(gel_sim *s)
+{
+    driver(s)->hook = s->track || s->user_hook ? on_step : NULL;
+    driver(s)->hook_ctx = s;
+}
+
+void gel_sim_on_step(gel_sim *s, gel_step_hook fn, void *ctx)
+{
+    s->user_hook = fn;
+    s->user_ctx = ctx;
+    set_hook(s);
+}
+
+void gel_sim_set_step_times(gel_sim *s, const double *t, size_t n)
+{
+    ode_set_step_times(driver(s)->integ, t, n);
 }
 
 gel_status gel_sim_track(gel_sim *s, gel_derived *d, gel_error *err)
 {
     s->track = d;
     s->track_st = GEL_OK;
-    driver(s)->hook = d ? on_step : NULL;
-    driver(s)->hook_ctx = s;
+    set_hook(s);
     double t = gel_sim_time(s);
     return d ? gel_derived_step(d, t, t, probe, s, err) : GEL_OK;
 }

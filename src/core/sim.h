@@ -41,6 +41,12 @@ void gel_sim_set_stop_flag(gel_sim *s, const volatile sig_atomic_t *flag);
  * by the next advance. */
 gel_status gel_sim_track(gel_sim *s, gel_derived *d, gel_error *err);
 
+/* fn(ctx, t0, t1) after every accepted step, after the tracking (NULL: none); and the
+ * step ends to land on instead (ode_set_step_times; NULL: adaptive): together they record
+ * a run's steps and replay them at other parameters. */
+void gel_sim_on_step(gel_sim *s, gel_step_hook fn, void *ctx);
+void gel_sim_set_step_times(gel_sim *s, const double *t, size_t n);
+
 /* Whether the current state is one of the model's: every output and field finite (GEL_ENAN),
  * the gel height h > 0 and no volume fraction below -1e-3 (2D: averaged over x) (GEL_EHEIGHT, GEL_ENEGATIVE); err names the value,
  * the cell and the time. */
