@@ -28,6 +28,7 @@
 #include "sim.h"
 #include "summary.h"
 #include "sweep_cli.h"
+#include "fit_cli.h"
 #include "preset.h"
 #include "progress.h"
 #include "provenance.h"
@@ -875,6 +876,8 @@ int main(int argc, char **argv)
     prefer_passive_waits(argv);
     if (argc > 1 && strcmp(argv[1], "sweep") == 0)
         return sweep_main(argc - 1, argv + 1);
+    if (argc > 1 && (strcmp(argv[1], "fit") == 0 || strcmp(argv[1], "optimize") == 0))
+        return fit_cli_main(argc - 1, argv + 1);
     options o = { .sets = calloc((size_t)argc, sizeof(const char *)), .argc = argc,
                   .argv = argv };
     preset *p = malloc(sizeof *p);

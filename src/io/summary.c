@@ -178,8 +178,8 @@ static void write_film(tree *t, json_t *root, const derived_result *r)
     leave(t, "");
 }
 
-io_status summary_write_json(FILE *f, const char *name, const summary_info *info,
-                             const derived_result *r, io_error *err)
+/* The summary's tree without the provenance. */
+static json_t *summary_root(const summary_info *info, const derived_result *r)
 {
     char why[80];
     snprintf(why, sizeof why, "not reached by t_end = %.9g", r->t_end);
@@ -196,6 +196,13 @@ io_status summary_write_json(FILE *f, const char *name, const summary_info *info
         write_film(&t, root, r);
     json_object_set_new(root, "units", t.units);
     json_object_set_new(root, "not_reached", t.absent);
+    return root;
+}
+
+io_status summary_write_json(FILE *f, const char *name, const summary_info *info,
+                             const derived_result *r, io_error *err)
+{
+    json_t *root = summary_root(info, r);
     json_t *prov = info->provenance ? json_loads(info->provenance, 0, NULL) : NULL;
     if (prov)
         json_object_set_new(root, "provenance", prov);
@@ -205,6 +212,54 @@ io_status summary_write_json(FILE *f, const char *name, const summary_info *info
     if (bad || fputc('\n', f) == EOF || fflush(f) != 0 || ferror(f))
         return io_fail(err, IO_EFAIL, "cannot write %s: %s", name, strerror(errno));
     return IO_OK;
+}
+
+/* The node at path: "a.b", "a[2].b". NULL if there is none. */
+static json_t *walk(json_t *node, const char *path)
+{
+    char buf[200];
+    snprintf(buf, sizeof buf, "%s", path);
+    for (char *save = NULL, *part = strtok_r(buf, ".", &save); part && node;
+         part = strtok_r(NULL, ".", &save)) {
+        char *br = strchr(part, '[');
+        if (br)
+            *br = '\0';
+        node = json_object_get(node, part);
+        while (br && node) {
+            char *end;
+            long i = strtol(br + 1, &end, 10);
+            if (end == br + 1 || *end != ']' || i < 0)
+                return NULL;
+            node = json_array_get(node, (size_t)i);
+            br = end[1] == '[' ? end + 1 : NULL;
+            if (!br && end[1] != '\0')
+                return NULL;
+        }
+    }
+    return node;
+}
+
+int summary_lookup(const derived_result *r, const char *path, double *v)
+{
+    const summary_info info = { "", "", NULL };
+    json_t *root = summary_root(&info, r);
+    json_t *n = walk(root, path);
+    int found = json_is_number(n) ? 1 : json_object_get(json_object_get(root, "not_reached"), path) ? 0 : -1;
+    if (found == 1)
+        *v = json_number_value(n);
+    json_decref(root);
+    return found;
+}
+
+int summary_has_path(int dimension, const char *path)
+{
+    derived_result r;
+    memset(&r, 0, sizeof r);  /* every number 0: present */
+    r.dimension = dimension;
+    r.n_segments = DERIVED_SEGMENTS;
+    double v;
+    return strncmp(path, "units", 5) != 0 && strncmp(path, "not_reached", 11) != 0 &&
+           summary_lookup(&r, path, &v) == 1;
 }
 
 /* A time, or "never" for one that did not come (NaN). */

@@ -23,6 +23,12 @@ typedef struct {
 io_status summary_write_json(FILE *f, const char *name, const summary_info *info,
                              const derived_result *r, io_error *err);
 
+/* The number at path ("strain.rate_max_per_s", "acid_steps[1].swelling") of r's summary:
+ * 1 and *v; 0 if the run did not reach it (under "not_reached"); -1 if there is none. */
+int summary_lookup(const derived_result *r, const char *path, double *v);
+/* 1 if a summary of a run of this dimension (with an acid event) can have a number at path. */
+int summary_has_path(int dimension, const char *path);
+
 /* The text block to f: a few lines, each starting with prefix. */
 void summary_print(FILE *f, const char *prefix, const derived_result *r);
 
