@@ -216,6 +216,12 @@ render_module = shared_module('gelview-render', module_c,
   name_prefix : 'lib', name_suffix : 'so',
   install : true, install_dir : module_install_dir)
 
+# Sweeps run 2D solvers on several threads at once: FFTW's planner is made thread-safe
+# (fftw_make_planner_thread_safe, in libfftw3_threads).
+fftw_threads_dep = cc.find_library('fftw3_threads', required : false)
+if not fftw_threads_dep.found()
+  error('libfftw3_threads not found: apt-get install libfftw3-dev')
+endif
 # Fits (MINPACK's Levenberg-Marquardt) and optimization (NLopt) over core and io (src/fit).
 cminpack_dep = dependency('cminpack', required : false)
 if not cminpack_dep.found()
@@ -228,19 +234,13 @@ endif
 inc_fit = include_directories('src/fit')
 fit_lib = static_library('gelfit',
   'src/fit/fit_spec.c', 'src/fit/fit_data.c', 'src/fit/fit_eval.c', 'src/fit/fit_lm.c',
-  'src/fit/fit_opt.c',
+  'src/fit/fit_opt.c', 'src/shipped_presets.c',
   include_directories : [inc_fit, include_directories('src')],
-  dependencies : [io_dep, cminpack_dep, nlopt_dep, threads_dep, fftw_dep])
+  dependencies : [io_dep, paths_dep, cminpack_dep, nlopt_dep, threads_dep, fftw_threads_dep])
 fit_dep = declare_dependency(link_with : fit_lib, include_directories : inc_fit,
-  dependencies : [io_dep, cminpack_dep, nlopt_dep, threads_dep, fftw_dep])
+  dependencies : [io_dep, paths_dep, cminpack_dep, nlopt_dep, threads_dep, fftw_threads_dep])
 
-# Sweeps run 2D solvers on several threads at once: FFTW's planner is made thread-safe
-# (fftw_make_planner_thread_safe, in libfftw3_threads).
-fftw_threads_dep = cc.find_library('fftw3_threads', required : false)
-if not fftw_threads_dep.found()
-  error('libfftw3_threads not found: apt-get install libfftw3-dev')
-endif
-gelview = executable('gelview', 'src/main.c', 'src/cli_help.c', 'src/shipped_presets.c',
+gelview = executable('gelview', 'src/main.c', 'src/cli_help.c',
   'src/render_load.c',
   'src/sweep/sweep_cli.c', 'src/sweep/sweep_local.c', 'src/sweep/sweep_jobs.c',
   'src/sweep/sweep_meta.c',

@@ -27,6 +27,11 @@ test('model_choice', test_model_choice, suite : 'io')
 test_progress = executable('test_progress', 'test_progress.c', dependencies : [io_dep])
 test('progress', test_progress, suite : 'io')
 
+# The fit's Jacobian through replayed steps against differences at a tight tolerance.
+test_fit = executable('test_fit', 'test_fit.c', dependencies : [fit_dep],
+  c_args : ['-DPRESET_DIR="' + presets_dir + '"'])
+test('fit_jacobian', test_fit, suite : 'io', timeout : 120)
+
 test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
 test('sweep', bash, args : [files('sweep.sh'), gelview, presets_dir], suite : 'cli',
   timeout : 120)
