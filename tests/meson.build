@@ -31,6 +31,8 @@ test('progress', test_progress, suite : 'io')
 test_fit = executable('test_fit', 'test_fit.c', dependencies : [fit_dep],
   c_args : ['-DPRESET_DIR="' + presets_dir + '"'])
 test('fit_jacobian', test_fit, suite : 'io', timeout : 120)
+# gelview fit and optimize: the shipped recovery, outputs, flags, bad input.
+test('fit', bash, args : [files('fit.sh'), gelview, presets_dir], suite : 'cli', timeout : 180)
 
 test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
 test('sweep', bash, args : [files('sweep.sh'), gelview, presets_dir], suite : 'cli',
