@@ -164,7 +164,7 @@ wait $pid
 status=$?
 check "ctrl-c: exit 130" status_is 130
 check "ctrl-c: says how to go on" grep -q "run the same command again" err
-check "ctrl-c: whole rows only" awk -F, 'NF != 17 { exit 1 }' long.csv
+check "ctrl-c: whole rows only" awk -F, 'NF != 24 { exit 1 }' long.csv
 check "ctrl-c: the last byte is a newline" eval '[ "$(tail -c 1 long.csv | od -An -c | tr -d " ")" = "\n" ]'
 check "ctrl-c: fewer than all rows" eval '[ "$(wc -l <long.csv)" -lt 145 ]'
 run long.ini

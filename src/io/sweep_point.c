@@ -99,6 +99,13 @@ static double q_release_90(const derived_result *r) { return r->t_release[1]; }
 static double q_release_99(const derived_result *r) { return r->t_release[2]; }
 static double q_h_end(const derived_result *r) { return r->h_end; }
 static double q_dw(const derived_result *r) { return r->dw; }
+static double q_tau_r1(const derived_result *r) { return r->fit[0].tau; }
+static double q_tau_r2(const derived_result *r) { return r->fit[1].tau; }
+static double q_strain_peak(const derived_result *r) { return r->strain_peak; }
+static double q_rate_mean(const derived_result *r) { return r->strain_rate_mean; }
+static double q_rate_max(const derived_result *r) { return r->strain_rate_max; }
+static double q_dW(const derived_result *r) { return r->dW_uJ; }
+static double q_power(const derived_result *r) { return r->power_mW_per_kg; }
 static double q_swelling_2(const derived_result *r)
 {
     return r->n_segments == 2 ? r->seg[1].swelling : NAN;
@@ -139,6 +146,13 @@ static const struct {
     { { "t_release_99", "tau" }, Q_NUMBER, q_release_99, 0, B_ },
     { { "h_end", "H" }, Q_NUMBER, q_h_end, 0, H_ },
     { { "dw", "H pbar L^2" }, Q_NUMBER, q_dw, 0, P_ },
+    { { "tau_r1", "tau" }, Q_NUMBER, q_tau_r1, 0, H_ },
+    { { "tau_r2", "tau" }, Q_NUMBER, q_tau_r2, 0, H_ },
+    { { "strain_peak", "1" }, Q_NUMBER, q_strain_peak, 0, H_ },
+    { { "strain_rate_mean", "1/s" }, Q_NUMBER, q_rate_mean, 0, H_ },
+    { { "strain_rate_max", "1/s" }, Q_NUMBER, q_rate_max, 0, H_ },
+    { { "dW_uJ", "uJ" }, Q_NUMBER, q_dW, 0, P_ },
+    { { "power_mW_per_kg", "mW/kg" }, Q_NUMBER, q_power, 0, P_ },
     { { "swelling_2", "H" }, Q_NUMBER, q_swelling_2, 0, H_ },
     { { "t_peak_2", "tau" }, Q_NUMBER, q_t_peak_2, 0, H_ },
     { { "t_max_leaves_centre", "tau" }, Q_NUMBER, q_t_leave, 1, H_ },

@@ -3,7 +3,9 @@
  *
  *   the axis values (exact: the shortest text that reads back to the same double), status
  *   (ok or failed), h0, h_peak, t_peak, swelling = h_peak - h0, t_release_50/90/99 (bound
- *   copper 50/90/99 % released), h_end, dw (hysteresis work), swelling_2 and t_peak_2 (the
+ *   copper 50/90/99 % released), h_end, dw (hysteresis work), tau_r1, tau_r2 (the decay
+ *   fits), strain_peak, strain_rate_mean, strain_rate_max, dW_uJ, power_mW_per_kg (the SI's
+ *   sample figures), swelling_2 and t_peak_2 (the
  *   second acid step after an event: its h_peak - h at the event), in a sweep that can run
  *   a 2D film also t_max_leaves_centre, t_flow_reversal, qz_up_max, flow_sign_changes,
  *   range_max and t_range_max (h being the centre band's), then steps, rejected, reason
