@@ -104,7 +104,7 @@ static void print_usage(FILE *f, const cli_doc *d)
     print_run_options(f, d, &col, 15);
     fputs("\n       gelview PRESET [OPTION]...   (on a terminal: the control panel)\n"
           "       gelview sweep SWEEPFILE   (one CSV row per run: gelview sweep --help)\n"
-          "       gelview fit FITFILE       (preset values from a curve: gelview fit --help)\n"
+          "       gelview fit FITFILE       (preset values from data: gelview fit --help)\n"
           "       gelview optimize OPTFILE  (the best gel: gelview optimize --help)\n"
           "       gelview ", f);
     print_queries(f, " | ");
