@@ -234,7 +234,7 @@ endif
 inc_fit = include_directories('src/fit')
 fit_lib = static_library('gelfit',
   'src/fit/fit_spec.c', 'src/fit/fit_data.c', 'src/fit/fit_eval.c', 'src/fit/fit_lm.c',
-  'src/fit/fit_opt.c', 'src/shipped_presets.c',
+  'src/fit/fit_opt.c', 'src/fit/run_pool.c', 'src/shipped_presets.c',
   include_directories : [inc_fit, include_directories('src')],
   dependencies : [io_dep, paths_dep, cminpack_dep, nlopt_dep, threads_dep, fftw_threads_dep])
 fit_dep = declare_dependency(link_with : fit_lib, include_directories : inc_fit,

@@ -1,19 +1,13 @@
 #include "fit_eval.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
-
-#include <fftw3.h>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include "gel_clock.h"
 #include "run_hooks.h"
 #include "run_model.h"
+#include "run_pool.h"
 #include "sim.h"
 
 static void fail(fit_job *j, const char *msg)
@@ -123,52 +117,23 @@ void fit_job_free(fit_job *j)
     j->n_steps = j->cap_steps = 0;
 }
 
-/* ---- batches: the threads share only the next job's index */
+/* ---- batches on the runner's threads */
 
 typedef struct {
     const fit_problem *p;
     fit_job *jobs;
-    int n, next;
-    pthread_mutex_t mu;
-} pool;
+} batch;
 
-static void *worker(void *arg)
+static int run_job(void *ctx, long i)
 {
-    pool *q = arg;
-#ifdef _OPENMP
-    omp_set_num_threads(1);  /* one core per run, as a sweep's points */
-#endif
-    for (;;) {
-        pthread_mutex_lock(&q->mu);
-        int i = q->next < q->n ? q->next++ : -1;
-        pthread_mutex_unlock(&q->mu);
-        if (i < 0)
-            return NULL;
-        fit_eval(q->p, &q->jobs[i]);
-    }
+    batch *b = ctx;
+    fit_eval(b->p, &b->jobs[i]);
+    return 0;
 }
 
 void fit_eval_batch(const fit_problem *p, fit_job *jobs, int n, int threads)
 {
-    if (threads <= 0)
-        threads = (int)sysconf(_SC_NPROCESSORS_ONLN);
-    if (threads > n)
-        threads = n;
-    if (threads <= 1) {
-        for (int i = 0; i < n; i++)
-            fit_eval(p, &jobs[i]);
-        return;
-    }
-    pool q = { .p = p, .jobs = jobs, .n = n };
-    pthread_t tid[64];
-    int started = 0;
-    pthread_mutex_init(&q.mu, NULL);
-    fftw_make_planner_thread_safe();
-    while (started < threads - 1 && started < 64 &&
-           pthread_create(&tid[started], NULL, worker, &q) == 0)
-        started++;
-    worker(&q);
-    for (int k = 0; k < started; k++)
-        pthread_join(tid[k], NULL);
-    pthread_mutex_destroy(&q.mu);
+    batch b = { p, jobs };
+    run_pool_jobs rj = { .ctx = &b, .run = run_job };
+    run_pool(&rj, n, threads);
 }

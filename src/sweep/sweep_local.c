@@ -1,5 +1,6 @@
-/* The in-process engine: one solver per thread, the threads sharing only the queue of
- * points and the CSV behind one mutex. Rows go to the file only, so that memory stays flat
+/* The in-process engine: one solver per thread on the runner's threads (run_pool.h, shared
+ * with fit and optimize), the threads sharing only the queue of points and the CSV behind
+ * one mutex. Rows go to the file only, so that memory stays flat
  * however many points run; a finished sweep's CSV is read back once to sort it. */
 #include <errno.h>
 #include <fcntl.h>
@@ -13,12 +14,8 @@
 #include <time.h>
 #include <unistd.h>
 
-#include <fftw3.h>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include "gel_clock.h"
+#include "run_pool.h"
 #include "sweep_internal.h"
 #include "sweep_point.h"
 
@@ -27,7 +24,7 @@ typedef struct {
     const sweep_plan *pl;
     long n_have;           /* points with a row in the CSV */
     const volatile sig_atomic_t *stop;
-    long *todo, n_todo, next;
+    long *todo, n_todo;
     pthread_mutex_t mu;
     int fd;                /* the CSV, appended */
     long done, failed;     /* this run's */
@@ -73,54 +70,33 @@ static void record(engine *e, const char *row, int failed)
     progress(e, 0);
 }
 
-static long take(engine *e)
+/* The queue's stop: a signal or a failed write. */
+static int stopped(void *ctx)
 {
+    engine *e = ctx;
     pthread_mutex_lock(&e->mu);
-    long i = *e->stop || e->st != IO_OK || e->next == e->n_todo ? -1 : e->todo[e->next++];
+    int stop = *e->stop || e->st != IO_OK;
     pthread_mutex_unlock(&e->mu);
-    return i;
+    return stop;
 }
 
-static void *worker(void *arg)
+/* Point todo[k]: run, then its row to the file. */
+static int run_point(void *ctx, long k)
 {
-    engine *e = arg;
-#ifdef _OPENMP
-    omp_set_num_threads(1);  /* this thread's 2D solver: one core per point */
-#endif
-    for (long i; (i = take(e)) >= 0;) {
-        double v[SWEEP_MAX_AXES], t = gel_clock();
-        sweep_outcome out;
-        char row[SWEEP_ROW_MAX];
-        sweep_point_values(e->pl, i, v);
-        if (sweep_run_point(e->pl, v, e->stop, &out) != IO_OK)
-            break;  /* stopped: the point has no row and runs again on resume */
-        sweep_row_format(e->pl, v, &out, row, sizeof row);
-        pthread_mutex_lock(&e->mu);
-        e->run_seconds += gel_clock() - t;
-        record(e, row, out.failed);
-        pthread_mutex_unlock(&e->mu);
-    }
-    return NULL;
-}
-
-static int core_count(const sweep_opts *o)
-{
-    long n = o->threads > 0 ? o->threads : sysconf(_SC_NPROCESSORS_ONLN);
-    return n < 1 ? 1 : (int)n;
-}
-
-/* Runs the queue on n threads (fewer if some cannot be started, at least this one). */
-static void run_threads(engine *e, int n)
-{
-    pthread_t *tid = calloc((size_t)n, sizeof *tid);
-    int started = 0;
-    fftw_make_planner_thread_safe();  /* 2D solvers plan their transforms concurrently */
-    while (tid && started < n - 1 && pthread_create(&tid[started], NULL, worker, e) == 0)
-        started++;
-    worker(e);
-    for (int k = 0; k < started; k++)
-        pthread_join(tid[k], NULL);
-    free(tid);
+    engine *e = ctx;
+    long i = e->todo[k];
+    double v[SWEEP_MAX_AXES], t = gel_clock();
+    sweep_outcome out;
+    char row[SWEEP_ROW_MAX];
+    sweep_point_values(e->pl, i, v);
+    if (sweep_run_point(e->pl, v, e->stop, &out) != IO_OK)
+        return 1;  /* stopped: the point has no row and runs again on resume */
+    sweep_row_format(e->pl, v, &out, row, sizeof row);
+    pthread_mutex_lock(&e->mu);
+    e->run_seconds += gel_clock() - t;
+    record(e, row, out.failed);
+    pthread_mutex_unlock(&e->mu);
+    return 0;
 }
 
 /* The CSV opened for appending, its header written if it is new or empty. */
@@ -203,12 +179,13 @@ io_status sweep_local(const sweep_opts *o, const sweep_plan *pl, io_error *err)
     if (st == IO_OK)
         st = open_csv(&e, err);
     if (st == IO_OK) {
-        int threads = core_count(o) < e.n_todo ? core_count(o) : (e.n_todo > 0 ? (int)e.n_todo : 1);
+        int threads = run_pool_threads(e.n_todo, o->threads);
+        run_pool_jobs jobs = { .ctx = &e, .run = run_point, .stop = stopped };
         pthread_mutex_init(&e.mu, NULL);
         e.stop = sweep_signals_install();
         e.t0 = gel_clock();
         double cpu0 = cpu_seconds();
-        run_threads(&e, threads);
+        run_pool(&jobs, e.n_todo, threads);
         progress(&e, 1);
         report(&e, threads, gel_clock() - e.t0, cpu_seconds() - cpu0);
         st = finish(&e, err);
