@@ -56,7 +56,7 @@ static void adaptive_jacobian(const fit_problem *p, const double *x, double rel,
         fit_job j[2];
         memset(j, 0, sizeof j);
         for (int side = 0; side < 2; side++) {
-            memcpy(j[side].x, x, sizeof j[side].x);
+            memcpy(j[side].x, x, sizeof(double) * N);
             j[side].x[k] = x[k] * (1 + (side ? rel : -rel));
             fit_eval(p, &j[side]);
             if (j[side].failed)

@@ -67,7 +67,7 @@ io_status fit_jacobian(const fit_problem *p, const double *x, double rel, int th
         double h = rel * fmax(fabs(x[k]), 1e-3 * (f->hi - f->lo));
         for (int side = 0; side < 2; side++) {
             fit_job *j = &jobs[2 * k + side];
-            memcpy(j->x, x, sizeof j->x);
+            memcpy(j->x, x, sizeof(double) * (size_t)c.n);
             j->x[k] = side ? fmin(f->hi, x[k] + h) : fmax(f->lo, x[k] - h);
             j->replay = b->steps;
             j->n_replay = b->n_steps;
