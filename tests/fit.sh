@@ -85,6 +85,12 @@ bad order.fit order.csv:3 "t = 0.1 does not increase"
 printf '# comment\nt,h,sigma_h\n0.1,0.9,0.01\n0.2,0.9,0\n' >sigma.csv
 fitfile sigma.fit sigma.csv 'model.gamma = 1:20'
 bad sigma.fit sigma.csv:4 "a sigma must be > 0"
+printf 't,h\n0.1,0.9\n7,0.91\n' >late.csv
+fitfile late.fit late.csv 'model.gamma = 1:20'
+bad late.fit late.csv:3 "t = 7 is after run.t_end = 6"
+printf 't,h,sigma_h\n0.1,0.9,-0.01\n' >neg.csv
+fitfile neg.fit neg.csv 'model.gamma = 1:20'
+bad neg.fit neg.csv:2 "a sigma must be > 0"
 printf 't,h\n0.1,0.9\n0.2,0.91\n0.3,0.92\n' >ok.csv
 fitfile key.fit ok.csv 'model.gama = 1:20'
 bad key.fit key.fit:7 "unknown preset key 'model.gama'"

@@ -95,10 +95,11 @@ static int status_of(io_status st, const io_error *err)
 /* Every data time within the run. */
 static io_status check_times(const fit_spec *s, const fit_data *d, io_error *err)
 {
-    double t_end = s->base.cfg.run.t_end, last = d->t[d->n - 1];
-    if (last > t_end)
-        return io_fail(err, IO_EINPUT, "%s:0: the data go to t = %g, after run.t_end = %g (set "
-                       "it in [set])", s->data_path, last, t_end);
+    double t_end = s->base.cfg.run.t_end;
+    for (long i = 0; i < d->n; i++)
+        if (d->t[i] > t_end)
+            return io_fail(err, IO_EINPUT, "%s:%ld: t = %g is after run.t_end = %g (set it in "
+                           "[set])", s->data_path, d->line[i], d->t[i], t_end);
     return IO_OK;
 }
 

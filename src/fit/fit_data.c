@@ -62,6 +62,10 @@ static io_status grow(fit_data *d, long *cap, const char *path, io_error *err)
             return io_fail(err, IO_EFAIL, "%s: out of memory", path);
         *arr[i] = p;
     }
+    long *l = realloc(d->line, (size_t)*cap * sizeof *l);
+    if (!l)
+        return io_fail(err, IO_EFAIL, "%s: out of memory", path);
+    d->line = l;
     return IO_OK;
 }
 
@@ -118,8 +122,10 @@ io_status fit_data_load(fit_data *d, const char *path, io_error *err)
         if (!have_header) {
             st = header(s, map, &ncol, has, origin, err);
             have_header = 1;
-        } else if ((st = grow(d, &cap, path, err)) == IO_OK)
+        } else if ((st = grow(d, &cap, path, err)) == IO_OK) {
+            d->line[d->n] = lineno;
             st = row(d, s, map, ncol, origin, err);
+        }
     }
     fclose(f);
     if (st == IO_OK && d->n == 0)
@@ -134,6 +140,7 @@ io_status fit_data_load(fit_data *d, const char *path, io_error *err)
 void fit_data_free(fit_data *d)
 {
     free(d->t);
+    free(d->line);
     for (int s = 0; s < FIT_SERIES; s++) {
         free(d->y[s]);
         free(d->sigma[s]);

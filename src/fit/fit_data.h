@@ -14,6 +14,7 @@ enum { FIT_H, FIT_BOUND_CU, FIT_SERIES };
 typedef struct {
     long n;
     double *t;
+    long *line;                   /* each row's line in the file */
     int have[FIT_SERIES];         /* the series the file has */
     int weighted[FIT_SERIES];     /* with its sigma column */
     double *y[FIT_SERIES], *sigma[FIT_SERIES];  /* sigma 1 where unweighted */
