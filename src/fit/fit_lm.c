@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* The Jacobian's relative step: test_fit shows 1e-4 and 1e-5 agree to 7e-9. */
+static const double REL_STEP = 1e-4;
 /* A failed trial point's residuals: large, so that LM rejects the step and shrinks it. */
 static const double FAILED_RESIDUAL = 1e3;
 
@@ -53,30 +55,29 @@ static fit_job *base_run(lm_ctx *c, const double *x)
     return &c->base;
 }
 
-io_status fit_jacobian(const fit_problem *p, const double *x, double rel, int threads,
-                       double *jac, io_error *err)
+/* Central differences through base's replayed steps (base: the adaptive run at x). */
+static io_status jacobian_from(const fit_problem *p, const fit_job *b, const double *x,
+                               double rel, int threads, double *jac, io_error *err)
 {
-    lm_ctx c = { .p = *p, .n = p->spec->n_free, .m = fit_data_residuals(p->data) };
-    fit_job *b = base_run(&c, x), jobs[2 * FIT_MAX_FREE];
+    int n = p->spec->n_free;
+    long m = fit_data_residuals(p->data);
+    fit_job jobs[2 * FIT_MAX_FREE];
     io_status st = IO_OK;
-    if (b->failed)
-        st = io_fail(err, IO_EFAIL, "%s", b->reason);
     memset(jobs, 0, sizeof jobs);
-    for (int k = 0; st == IO_OK && k < c.n; k++) {
+    for (int k = 0; k < n; k++) {
         const fit_free *f = &p->spec->free[k];
         double h = rel * fmax(fabs(x[k]), 1e-3 * (f->hi - f->lo));
         for (int side = 0; side < 2; side++) {
             fit_job *j = &jobs[2 * k + side];
-            memcpy(j->x, x, sizeof(double) * (size_t)c.n);
+            memcpy(j->x, x, sizeof(double) * (size_t)n);
             j->x[k] = side ? fmin(f->hi, x[k] + h) : fmax(f->lo, x[k] - h);
             j->replay = b->steps;
             j->n_replay = b->n_steps;
         }
     }
-    if (st == IO_OK)
-        fit_eval_batch(p, jobs, 2 * c.n, threads);
-    double *lo = malloc(2 * (size_t)c.m * sizeof *lo), *hi = lo ? lo + c.m : NULL;
-    for (int k = 0; st == IO_OK && k < c.n; k++) {
+    fit_eval_batch(p, jobs, 2 * n, threads);
+    double *lo = malloc(2 * (size_t)m * sizeof *lo), *hi = lo ? lo + m : NULL;
+    for (int k = 0; k < n; k++) {
         fit_job *a = &jobs[2 * k], *z = &jobs[2 * k + 1];
         if (a->failed || z->failed || !lo) {
             st = io_fail(err, IO_EFAIL, "the Jacobian's run for %s failed: %s",
@@ -86,12 +87,22 @@ io_status fit_jacobian(const fit_problem *p, const double *x, double rel, int th
         }
         residuals(p->data, a, 0, lo);
         residuals(p->data, z, 0, hi);
-        for (long i = 0; i < c.m; i++)
-            jac[k * c.m + i] = (hi[i] - lo[i]) / (z->x[k] - a->x[k]);
+        for (long i = 0; i < m; i++)
+            jac[k * m + i] = (hi[i] - lo[i]) / (z->x[k] - a->x[k]);
     }
     free(lo);
-    for (int k = 0; k < 2 * c.n; k++)
+    for (int k = 0; k < 2 * n; k++)
         fit_job_free(&jobs[k]);
+    return st;
+}
+
+io_status fit_jacobian(const fit_problem *p, const double *x, double rel, int threads,
+                       double *jac, io_error *err)
+{
+    lm_ctx c = { .p = *p, .n = p->spec->n_free, .m = fit_data_residuals(p->data) };
+    fit_job *b = base_run(&c, x);
+    io_status st = b->failed ? io_fail(err, IO_EFAIL, "%s", b->reason)
+                             : jacobian_from(p, b, x, rel, threads, jac, err);
     fit_job_free(&c.base);
     return st;
 }
@@ -132,13 +143,17 @@ static int lm_fcn(void *user, int m, int n, const double *u, double *fvec, doubl
         return 0;
     }
     double *w = malloc((size_t)m * sizeof *w);
-    if (!w || fit_jacobian(&c->p, x, 1e-4, c->o->threads, fjac, &c->err) != IO_OK) {
+    fit_job *b = base_run(c, x);
+    c->evaluations += 2 * n;
+    if (!w || b->failed ||
+        jacobian_from(&c->p, b, x, REL_STEP, c->o->threads, fjac, &c->err) != IO_OK) {
+        if (!w || b->failed)
+            io_fail(&c->err, IO_EFAIL, "%s", !w ? "fit: out of memory" : b->reason);
         free(w);
         c->failed = 1;
         return -1;
     }
     c->jacobians++;
-    c->evaluations += 1 + 2 * n;
     weights(c->p.data, w);
     for (int k = 0; k < n; k++)
         for (int i = 0; i < m; i++)
@@ -147,8 +162,8 @@ static int lm_fcn(void *user, int m, int n, const double *u, double *fvec, doubl
     return 0;
 }
 
-/* Student's t quantile at 0.975 for dof degrees of freedom (Cornish-Fisher, within 1e-3 of
- * the exact value for dof >= 3). */
+/* Student's t quantile at 0.975 for dof degrees of freedom (Cornish-Fisher: within 1e-3 of
+ * the exact value for dof >= 10, 0.7 % low at dof = 3). */
 static double t975(long dof)
 {
     const double z = 1.959963984540054;
@@ -220,9 +235,9 @@ static io_status finish(lm_ctx *c, fit_result *r, io_error *err)
            *w = malloc((size_t)m * sizeof *w);
     io_status st = fv && J && w ? IO_OK : io_fail(err, IO_EFAIL, "fit: out of memory");
     if (st == IO_OK)
-        st = fit_jacobian(&c->p, r->x, 1e-4, c->o->threads, J, err);
+        st = jacobian_from(&c->p, b, r->x, REL_STEP, c->o->threads, J, err);
     if (st == IO_OK) {
-        c->evaluations += 1 + 2 * n;
+        c->evaluations += 2 * n;
         residuals(c->p.data, b, 1, fv);
         weights(c->p.data, w);
         r->chi2 = 0;
