@@ -220,10 +220,10 @@ static io_status on_head(reading *r, const char *name, const char *value, const 
             return io_fail(err, IO_EINPUT, "%s: objective is set twice", origin);
         return parse_target(&s->objective, value, 1, origin, err);
     }
-    if (s->optimize && (strcmp(name, "evaluations") == 0 || strcmp(name, "seconds") == 0))
+    if (s->optimize && (strcmp(name, "evaluations") == 0 || strcmp(name, "time") == 0))
         return budget(s, name, value, origin, err);
     return io_fail(err, IO_EINPUT, "%s: unknown key '%s' in [%s] (known: %s)", origin, name,
-                   r->head, s->optimize ? "preset, objective, evaluations, seconds"
+                   r->head, s->optimize ? "preset, objective, evaluations, time"
                                         : "preset, data");
 }
 

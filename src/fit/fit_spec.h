@@ -4,7 +4,7 @@
  *     preset = strong_acid_1d        preset = strong_acid_1d
  *     data = measured.csv            objective = max strain.rate_max_per_s
  *     [set]                          evaluations = 300    ; budget (optional)
- *     run.t_end = 6                  seconds = 60         ; budget (optional)
+ *     run.t_end = 6                  time = 60            ; seconds (optional)
  *     [free]                         [set] ... [free] ...
  *     model.gamma = 1:20             [constraints]
  *     model.chi = 0.5:10:2.6         strain.peak <= 0.06
