@@ -63,6 +63,14 @@ check "optimize: within the budget" [ "$(json opt.json 'r["evaluations"] <= 40')
 check "optimize: history has every evaluation" \
     [ "$(($(wc -l <opt.history.csv) - 1))" = "$(json opt.json 'r["evaluations"]')" ]
 
+# ---- failed runs (imex beyond its stability limit) are infeasible points; the search goes on
+printf '[optimize]\npreset = strong_acid_1d\nobjective = max strain.peak\nevaluations = 20\n[set]\nrun.t_end = 2\nsolver.method = imex\n[free]\nsolver.fixed_dt = 0.0002:0.02:0.001\n' >unstable.ini
+run optimize unstable.ini -q
+check "unstable: exit 0" status_is 0
+check "unstable: some runs failed, a best point found" \
+    [ "$(json unstable.json 'r["failed_evaluations"] > 0 and r["found"]')" = True ]
+check "unstable: failures in the history with their reason" grep -q ',failed,"run failed at t = ' unstable.history.csv
+
 # ---- bad input: FILE:LINE, exit 2, nothing written
 bad() {  # bad FILE LINE_ORIGIN REGEX [optimize]
     run "${4:-fit}" "$1" -o badout.json
