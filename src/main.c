@@ -28,6 +28,7 @@
 #include "out_paths.h"
 #include "profiles.h"
 #include "sim.h"
+#include "suggest.h"
 #include "summary.h"
 #include "sweep_cli.h"
 #include "fit_cli.h"
@@ -192,6 +193,13 @@ static const cli_option *option_of(int c)
     return NULL;
 }
 
+/* Option i's long name, for "did you mean" (suggest.h). */
+static const char *option_name(void *ctx, size_t i)
+{
+    (void)ctx;
+    return i < N_OPTIONS ? OPTIONS[i].name : NULL;
+}
+
 /* getopt_long's '?' (arg: the argument it stopped at) as a usage error. */
 static io_status bad_option(const char *arg, int optopt_value, io_error *e)
 {
@@ -205,6 +213,10 @@ static io_status bad_option(const char *arg, int optopt_value, io_error *e)
         matches += strncmp(OPTIONS[i].name, arg + 2, n) == 0;
     if (matches > 1)
         return usage_error(e, "ambiguous option '%s'", arg);
+    char word[64], best[64];
+    snprintf(word, sizeof word, "%.*s", (int)n, arg + 2);
+    if (suggest_nearest(word, option_name, NULL, best, sizeof best))
+        return usage_error(e, "unknown option '%s'; did you mean '--%s'?", arg, best);
     return usage_error(e, "unknown option '%s'", arg);
 }
 

@@ -8,6 +8,34 @@
 #include <unistd.h>
 
 #include "data_dirs.h"
+#include "suggest.h"
+
+typedef struct {
+    struct dirent **names;
+    int n;
+} dir_names;
+
+static const char *next_name(void *ctx, size_t i)
+{
+    const dir_names *d = ctx;
+    return (int)i < d->n ? d->names[i]->d_name : NULL;
+}
+
+static int is_preset(const struct dirent *d);
+
+/* " (did you mean 'X'?)" for the shipped preset nearest arg, or "". */
+static void name_hint(const char *dir, const char *arg, char *buf, size_t size)
+{
+    dir_names d = { NULL, 0 };
+    d.n = scandir(dir, &d.names, is_preset, alphasort);
+    buf[0] = '\0';
+    if (d.n <= 0)
+        return;
+    suggest_hint(arg, next_name, &d, buf, size);
+    for (int k = 0; k < d.n; k++)
+        free(d.names[k]);
+    free(d.names);
+}
 
 io_status shipped_preset_path(const char *arg, char path[PATH_MAX], io_error *err)
 {
@@ -24,8 +52,11 @@ io_status shipped_preset_path(const char *arg, char path[PATH_MAX], io_error *er
             return IO_OK;
         }
     }
+    char hint[PATH_MAX + 32] = "";
+    if (n > 0)
+        name_hint(dirs[0], arg, hint, sizeof hint);
     return io_fail(err, IO_EINPUT, "%s:0: cannot open: no such file, nor a shipped preset of "
-                   "that name (gelview --list-presets)", arg);
+                   "that name%s (gelview --list-presets)", arg, hint);
 }
 
 /* The description from a preset's first line, "; gelview preset: ...", or "". */

@@ -56,6 +56,23 @@ check "2D grid.nx not a multiple of 4: exit 2" status_is 2
 check "2D grid.nx: one line FILE:5: naming grid.nx" one_line_matching "^$work/2d.ini:5: .*grid.nx"
 check "2D grid.nx: no CSV created" absent "$work/2d.csv"
 
+# "Did you mean": the nearest key, section, option or shipped preset by edit distance.
+run --headless "$presets/strong_acid_1d" --set model.gama=5 --csv "$work/dym.csv"
+check "did you mean: a --set key" one_line_matching "^gelview: --set model.gama=5: unknown key 'model.gama' \(did you mean 'model.gamma'\?\); gelview --help-keys lists them"
+printf '[modle]\ngamma = 1\n' >"$work/dym1.ini"
+run --headless "$work/dym1.ini"
+check "did you mean: a section" one_line_matching "^$work/dym1.ini:2: unknown section \[modle\] \(did you mean 'model'\?\)"
+printf '[model]\ngama = 1\n' >"$work/dym2.ini"
+run --headless "$work/dym2.ini"
+check "did you mean: a key in its section" one_line_matching "^$work/dym2.ini:2: unknown key 'gama' in \[model\] \(did you mean 'gamma'\?\)"
+printf '[model]\nzzzzzz = 1\n' >"$work/dym3.ini"
+run --headless "$work/dym3.ini"
+check "did you mean: nothing near, no guess" one_line_matching "^$work/dym3.ini:2: unknown key 'zzzzzz' in \[model\]; gelview --help-keys lists them$"
+run --headless "$presets/strong_acid_1d" --sumary x
+check "did you mean: an option" one_line_matching "unknown option '--sumary'; did you mean '--summary'\?"
+run --headless strong_acd_1d
+check "did you mean: a shipped preset" one_line_matching "^strong_acd_1d:0: cannot open: .*did you mean 'strong_acid_1d'\?"
+
 # The film's model options: names (or numbers), auto the shipped default.
 printf '[scene]\ndimension = 2\n[model]\nlateral_mechanics = sideways\n' >"$work/lat.ini"
 run --headless "$work/lat.ini" --csv "$work/lat.csv"

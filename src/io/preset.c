@@ -6,6 +6,7 @@
  * handler's line. The reader also catches what inih would silently mangle: lines longer than
  * its buffer (inih would split them into two lines), NUL bytes and read errors. */
 #include "preset.h"
+#include "suggest.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -78,6 +79,43 @@ static int section_known(const char *section)
     return 0;
 }
 
+/* ---- "did you mean" (suggest.h) over the table: whole keys, a section's names, sections */
+
+typedef struct {
+    const char *section;   /* NULL: whole keys; else the names in it; "": the sections */
+    char buf[64];
+} key_walk;
+
+static const char *next_key(void *ctx, size_t i)
+{
+    key_walk *w = ctx;
+    size_t count;
+    const gel_param_desc *t = gel_param_table(&count);
+    for (size_t k = 0, seen = 0; k < count; k++) {
+        const char *dot = strchr(t[k].key, '.');
+        size_t sec = (size_t)(dot - t[k].key);
+        if (w->section && w->section[0] &&
+            (strlen(w->section) != sec || strncmp(t[k].key, w->section, sec) != 0))
+            continue;
+        if (w->section && !w->section[0] && k > 0 && strncmp(t[k - 1].key, t[k].key, sec + 1) == 0)
+            continue;  /* each section once */
+        if (seen++ < i)
+            continue;
+        if (!w->section)
+            return t[k].key;
+        snprintf(w->buf, sizeof w->buf, "%.*s", w->section[0] ? 60 : (int)sec,
+                 w->section[0] ? dot + 1 : t[k].key);
+        return w->buf;
+    }
+    return NULL;
+}
+
+static void key_hint(const char *word, const char *section, char *buf, size_t size)
+{
+    key_walk w = { .section = section };
+    suggest_hint(word, next_key, &w, buf, size);
+}
+
 io_status preset_init(preset *p, preset_error *err)
 {
     size_t count;
@@ -147,9 +185,12 @@ io_status preset_set(preset *p, const char *key, const char *value, const char *
                preset_error *err)
 {
     const gel_param_desc *d = gel_param_find(key);
-    if (!d)
-        return report(err, origin, "unknown key '%s' (gelview --help lists them)",
-                      show(key).s);
+    char hint[160];
+    if (!d) {
+        key_hint(key, NULL, hint, sizeof hint);
+        return report(err, origin, "unknown key '%s'%s; gelview --help-keys lists them",
+                      show(key).s, hint);
+    }
     return set_key(p, d, value, origin, 1, err);
 }
 
@@ -177,7 +218,7 @@ io_status preset_apply_override(preset *p, const char *assignment, preset_error 
     if (!eq)
         return report(err, origin, "expected KEY=VALUE, for example model.gamma=5");
     if ((size_t)(eq - assignment) >= sizeof key)
-        return report(err, origin, "unknown key '%s' (gelview --help lists them)",
+        return report(err, origin, "unknown key '%s'; gelview --help-keys lists them",
                       show(assignment).s);
     size_t n = strlen(eq + 1);
     char *value = malloc(n + 1);
@@ -392,10 +433,15 @@ static const gel_param_desc *find_entry(const char *section, const char *name,
     const gel_param_desc *d = gel_param_find(key);
     if (d)
         return d;
-    if (!section_known(section))
-        report(err, origin, "unknown section [%s]", show(section).s);
-    else
-        report(err, origin, "unknown key '%s' in [%s]", show(name).s, section);
+    char hint[160];
+    if (!section_known(section)) {
+        key_hint(section, "", hint, sizeof hint);
+        report(err, origin, "unknown section [%s]%s", show(section).s, hint);
+    } else {
+        key_hint(name, section, hint, sizeof hint);
+        report(err, origin, "unknown key '%s' in [%s]%s; gelview --help-keys lists them",
+                show(name).s, section, hint);
+    }
     return NULL;
 }
 
