@@ -242,6 +242,9 @@ fit_lib = static_library('gelfit',
 fit_dep = declare_dependency(link_with : fit_lib, include_directories : inc_fit,
   dependencies : [io_dep, paths_dep, cminpack_dep, nlopt_dep, threads_dep, fftw_threads_dep])
 
+# The manual page's date: the build's, or SOURCE_DATE_EPOCH's for a reproducible build.
+build_date = run_command('sh', '-c', 'date -u -d "@${SOURCE_DATE_EPOCH:-$(date +%s)}" +%Y-%m-%d',
+  check : true).stdout().strip()
 gelview = executable('gelview', 'src/main.c', 'src/cli_help.c',
   'src/render_load.c',
   'src/sweep/sweep_cli.c', 'src/sweep/sweep_local.c', 'src/sweep/sweep_jobs.c',
@@ -250,7 +253,8 @@ gelview = executable('gelview', 'src/main.c', 'src/cli_help.c',
   dependencies : [io_dep, tui_dep, paths_dep, fftw_threads_dep, threads_dep, fit_dep,
                   cc.find_library('dl', required : false)],
   include_directories : [inc_render, include_directories('src/sweep')],
-  c_args : [version_arg] + dirs_args + ['-DGELVIEW_DOC_DIR="' + doc_dir + '"'],
+  c_args : [version_arg] + dirs_args + ['-DGELVIEW_DOC_DIR="' + doc_dir + '"',
+                                        '-DGELVIEW_BUILD_DATE="' + build_date + '"'],
   install : true)
 
 # The manual page, from the same tables as --help (cli_help.h).

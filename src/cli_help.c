@@ -1,5 +1,6 @@
 #include "cli_help.h"
 
+#include <jansson.h>
 #include <math.h>
 #include <string.h>
 
@@ -17,6 +18,34 @@ static const char DESCRIPTION[] =
     "(presets *_1d) or the 2D periodic film (strong_acid, weak_acid). PRESET is a file or, "
     "when there is no such file, the name of a preset shipped with gelview (see "
     "--list-presets).";
+/* The subcommands, each with its synopsis and what it does (their options: SUBCOMMAND
+ * --help). */
+static const char *const SUBCOMMANDS[][2] = {
+    { "gelview sweep [--output FILE] [--threads N] [--jobs N | --sbatch | --collect] SWEEPFILE",
+      "runs every point of a sweep file (a base preset, [set] keys, [axes] of values) and "
+      "writes one CSV row of the --summary quantities per point, resumable, on every core or "
+      "as jobs for GNU parallel and Slurm arrays" },
+    { "gelview fit FITFILE [-o RESULT.json]",
+      "fits preset keys to a measured curve (columns t, h, optional sigma_h, bound_cu, "
+      "sigma_bound_cu) by weighted least squares (Levenberg-Marquardt), with standard errors, "
+      "95 % intervals, correlations and identifiability flags; writes the fitted preset, the "
+      "residuals and a chart" },
+    { "gelview optimize OPTFILE [-o RESULT.json]",
+      "finds the preset values that maximize or minimize a --summary quantity under "
+      "constraints on others (a global search, then a local polish)" },
+};
+static const char *const EXAMPLES[][2] = {
+    { "gelview presets/strong_acid", "the control panel on the paper's 2D film (Movie S1)" },
+    { "gelview --headless strong_acid_1d --csv h.csv",
+      "the 1 M column's time series (a shipped preset by name)" },
+    { "gelview --headless strong_acid_1d --set model.nu=300 --summary -",
+      "the derived quantities with a stronger diffusio-phoresis, as JSON on standard output" },
+    { "gelview --headless strong_acid --frames frames --movie s1.mp4",
+      "Movie S1's frames and movie" },
+    { "gelview --headless strong_acid --vtk vtk", "VTK files for ParaView (open vtk/gel.pvd)" },
+    { "gelview sweep presets/sweeps/regime_phi_nu.ini", "the regime map over acid and nu" },
+    { "gelview --help-keys --json", "every preset key as JSON" },
+};
 static const char *const EXIT_STATUS[][2] = {
     { "0", "done" },
     { "1", "the run failed (the CSV keeps the rows so far)" },
@@ -232,6 +261,57 @@ void cli_print_keys(FILE *f)
     }
 }
 
+/* The module a key belongs to, by its section (the settings headers, src/core/settings_*.h
+ * and src/io/settings_render.h, hold the rows by module). */
+static const char *key_layer(const char *key)
+{
+    static const char *const map[][2] = {
+        { "scene.", "physics" }, { "model.", "physics" }, { "acid.", "chemistry" },
+        { "event.", "chemistry" }, { "grid.", "geometry" }, { "solver.", "solver" },
+        { "run.", "run" }, { "render.", "render" },
+    };
+    for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
+        if (strncmp(key, map[i][0], strlen(map[i][0])) == 0)
+            return map[i][1];
+    return "";
+}
+
+static json_t *key_json(const gel_config *def, const gel_param_desc *p)
+{
+    double v = gel_param_get(def, p);
+    json_t *dflt = isnan(v) ? json_null()
+                 : gel_param_value_name(p, v) ? json_string(gel_param_value_name(p, v))
+                 : p->type == GEL_PARAM_INT ? json_integer((json_int_t)v) : json_real(v);
+    json_t *o = json_pack("{s:s, s:s, s:s, s:{s:f, s:f, s:b}, s:o, s:s, s:s, s:s}", "name",
+                          p->key, "unit", p->unit, "type",
+                          p->type == GEL_PARAM_INT ? "integer" : "number", "range", "min",
+                          p->min, "max", p->max, "min_exclusive", p->min_exclusive, "default",
+                          dflt, "meaning", p->help, "layer", key_layer(p->key), "applies",
+                          p->apply == GEL_APPLY_LIVE ? "live" : "restart");
+    if (o && p->names) {
+        json_t *names = json_array();
+        for (const gel_param_name *n = p->names; n->name; n++)
+            json_array_append_new(names, json_pack("{s:s, s:i}", "name", n->name, "value",
+                                                   n->value));
+        json_object_set_new(o, "values", names);
+    }
+    return o;
+}
+
+int cli_print_keys_json(FILE *f)
+{
+    size_t count;
+    const gel_param_desc *t = gel_param_table(&count);
+    gel_config def;
+    gel_config_defaults(&def);
+    json_t *a = json_array();
+    for (size_t i = 0; i < count; i++)
+        json_array_append_new(a, key_json(&def, &t[i]));
+    int bad = json_dumpf(a, f, JSON_INDENT(2) | JSON_REAL_PRECISION(17)) != 0 || fputc('\n', f) == EOF;
+    json_decref(a);
+    return bad ? -1 : 0;
+}
+
 /* ---- the manual page ---- */
 
 /* The code point of the UTF-8 sequence at s (its length in *n), or -1 if malformed. */
@@ -403,7 +483,8 @@ static void man_environment(FILE *f)
 
 void cli_print_man(FILE *f, const cli_doc *d)
 {
-    fprintf(f, ".TH GELVIEW 1 \"\" \"gelview %s\" \"User Commands\"\n", d->version);
+    fprintf(f, ".TH GELVIEW 1 \"%s\" \"gelview %s\" \"User Commands\"\n",
+            d->date ? d->date : "", d->version);
     fputs(".SH NAME\ngelview \\- simulate the swelling of a copper\\-loaded hydrogel under "
           "acid\n", f);
     man_synopsis(f, d);
@@ -411,6 +492,9 @@ void cli_print_man(FILE *f, const cli_doc *d)
     roff(f, DESCRIPTION);
     fputc('\n', f);
     man_options(f, d);
+    fputs(".SH SUBCOMMANDS\n", f);
+    for (size_t i = 0; i < sizeof SUBCOMMANDS / sizeof SUBCOMMANDS[0]; i++)
+        man_item(f, SUBCOMMANDS[i][0], SUBCOMMANDS[i][1]);
     fputs(".SH EXIT STATUS\n", f);
     for (size_t i = 0; i < sizeof EXIT_STATUS / sizeof EXIT_STATUS[0]; i++)
         man_item(f, EXIT_STATUS[i][0], EXIT_STATUS[i][1]);
@@ -423,6 +507,9 @@ void cli_print_man(FILE *f, const cli_doc *d)
     man_panel(f);
     man_files(f, d);
     man_environment(f);
+    fputs(".SH EXAMPLES\n", f);
+    for (size_t i = 0; i < sizeof EXAMPLES / sizeof EXAMPLES[0]; i++)
+        man_item(f, EXAMPLES[i][0], EXAMPLES[i][1]);
     fputs(".SH SEE ALSO\nThe README (under FILES) explains the model, every output and the "
           "control panel in full.\n", f);
 }

@@ -23,10 +23,15 @@ typedef struct {
     const char *data_dir;    /* the configured install directories, for the manual */
     const char *module_dir;
     const char *doc_dir;
+    const char *date;        /* the build's date, for the manual page (NULL: none) */
 } cli_doc;
 
 void cli_print_help(FILE *f, const cli_doc *d);
 void cli_print_keys(FILE *f);
+/* Every key as a JSON array: name, unit, type, range, default, meaning, layer (the module
+ * that owns it), applies (live or restart), values (an enumerated key's names). 0, or -1 if
+ * the write failed. */
+int cli_print_keys_json(FILE *f);
 void cli_print_man(FILE *f, const cli_doc *d);
 
 #endif

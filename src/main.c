@@ -44,6 +44,9 @@
 #ifndef GELVIEW_VERSION
 #define GELVIEW_VERSION "unknown"
 #endif
+#ifndef GELVIEW_BUILD_DATE
+#define GELVIEW_BUILD_DATE ""
+#endif
 
 /* The output a run may write unless --max-output raises it: far beyond any real run (the
  * 2D preset with --vtk at every row writes ~0.26 GB), well below what fills a disk by a
@@ -106,6 +109,9 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
     X(help, "help", 'h', NULL, "print this help and exit") \
     X(help_keys, "help-keys", 0, NULL, \
         "print every preset key with its unit, range, default and meaning, and exit") \
+    X(json, "json", 0, NULL, \
+        "with --help-keys: the keys as JSON (name, unit, type, range, default, meaning, " \
+        "layer, live or restart, named values)") \
     X(man, "man", 0, NULL, "print the manual page gelview(1) as roff and exit (gelview --man | man -l -)") \
     X(list_presets, "list-presets", 0, NULL, "print the names of the shipped presets and exit") \
     X(version, "version", 'V', NULL, "print the version and exit")
@@ -230,7 +236,7 @@ static void set_option(const cli_option *d, const char *value, options *o)
 /* Whether an option that prints something and exits was given. */
 static int is_query(const options *o)
 {
-    return o->help || o->help_keys || o->man || o->list_presets || o->version;
+    return o->help || o->help_keys || o->json || o->man || o->list_presets || o->version;
 }
 
 static io_status parse_args(int argc, char **argv, options *o, io_error *e)
@@ -931,9 +937,13 @@ static io_status query(const options *o, io_error *e)
 {
     const cli_doc doc = { .options = OPTIONS, .n_options = N_OPTIONS, .version = GELVIEW_VERSION,
                           .data_dir = GELVIEW_DATA_DIR, .module_dir = GELVIEW_MODULE_DIR,
-                          .doc_dir = GELVIEW_DOC_DIR };
+                          .doc_dir = GELVIEW_DOC_DIR, .date = GELVIEW_BUILD_DATE };
+    if (o->json && !o->help_keys)
+        return usage_error(e, "--json goes with --help-keys");
     if (o->help)
         cli_print_help(stdout, &doc);
+    else if (o->help_keys && o->json)
+        cli_print_keys_json(stdout);
     else if (o->help_keys)
         cli_print_keys(stdout);
     else if (o->man)

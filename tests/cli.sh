@@ -73,6 +73,26 @@ check "did you mean: an option" one_line_matching "unknown option '--sumary'; di
 run --headless strong_acd_1d
 check "did you mean: a shipped preset" one_line_matching "^strong_acd_1d:0: cannot open: .*did you mean 'strong_acid_1d'\?"
 
+# --help-keys --json: every key with its unit, range, default, meaning, layer and how it applies.
+run --help-keys --json
+check "--help-keys --json: every key, with its fields" python3 -c '
+import json, sys
+keys = json.load(open(sys.argv[1]))
+k = {d["name"]: d for d in keys}
+g, m = k["model.gamma"], k["solver.method"]
+sys.exit(not (len(keys) > 40 and g["unit"] == "pbar" and g["layer"] == "physics"
+              and g["applies"] == "live" and g["default"] == 5.2389 and g["range"]["max"] == 1000
+              and m["default"] == "esdirk32" and m["applies"] == "restart"
+              and "bdf2" in [v["name"] for v in m["values"]] and k["render.width"]["layer"] == "render"))' "$work/out"
+run --json
+check "--json alone: exit 2" status_is 2
+check "--json alone: one line" one_line_matching "json goes with --help-keys"
+# The manual page: every subcommand, examples, and the build's date.
+run --man
+check "man: the subcommands" eval 'grep -q "^.SH SUBCOMMANDS" "$work/out" && grep -q "gelview fit FITFILE" "$work/out" && grep -q "gelview sweep" "$work/out"'
+check "man: examples" grep -q "^.SH EXAMPLES" "$work/out"
+check "man: dated" grep -Eq '^\.TH GELVIEW 1 "20[0-9]{2}-[0-9]{2}-[0-9]{2}"' "$work/out"
+
 # The film's model options: names (or numbers), auto the shipped default.
 printf '[scene]\ndimension = 2\n[model]\nlateral_mechanics = sideways\n' >"$work/lat.ini"
 run --headless "$work/lat.ini" --csv "$work/lat.csv"
