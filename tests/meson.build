@@ -134,7 +134,7 @@ if cc.get_id() == 'clang'
   fuzz_preset = executable('fuzz_preset',
     'fuzz_preset.c',
     files('..' / 'src' / 'io' / 'preset.c', '..' / 'src' / 'io' / 'io_error.c',
-          '..' / 'src' / 'io' / 'settings.c', '..' / 'src' / 'io' / 'settings_render.c',
+          '..' / 'src' / 'io' / 'suggest.c', '..' / 'src' / 'io' / 'settings.c', '..' / 'src' / 'io' / 'settings_render.c',
           '..' / 'src' / 'core' / 'gel_config.c', '..' / 'src' / 'core' / 'ode_methods.c',
           '..' / 'src' / 'core' / 'gel_error.c'),
     include_directories : [inc_core, inc_io],

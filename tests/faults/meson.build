@@ -28,7 +28,7 @@ if cc.get_id() == 'clang'
   fuzz_checkpoint = executable('fuzz_checkpoint',
     'fuzz_checkpoint.c',
     files('..' / '..' / 'src' / 'io' / 'checkpoint.c', '..' / '..' / 'src' / 'io' / 'preset.c',
-          '..' / '..' / 'src' / 'io' / 'out_lock.c',
+          '..' / '..' / 'src' / 'io' / 'out_lock.c', '..' / '..' / 'src' / 'io' / 'suggest.c',
           '..' / '..' / 'src' / 'io' / 'io_error.c', '..' / '..' / 'src' / 'core' / 'gel_config.c',
           '..' / '..' / 'src' / 'io' / 'settings.c', '..' / '..' / 'src' / 'io' / 'settings_render.c',
           '..' / '..' / 'src' / 'core' / 'ode_methods.c',
