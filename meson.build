@@ -178,7 +178,8 @@ install_data(files('shaders/solid.vert', 'shaders/solid.frag', 'shaders/field.ve
 install_data(files('presets/strong_acid', 'presets/strong_acid_1d', 'presets/weak_acid',
   'presets/weak_acid_1d'),
   install_dir : data_dir / 'presets')
-install_data(files('README.md', 'LICENSE'), install_dir : doc_dir)
+install_data(files('README.md', 'LICENSE', 'CITATION.cff'), install_dir : doc_dir)
+install_subdir('docs', install_dir : doc_dir)
 render_deps = [core_dep, paths_dep, found['osmesa'], found['freetype2'], found['fontconfig'],
                found['libpng'], dependency('threads')]
 inc_render = include_directories('src/render')

@@ -161,7 +161,7 @@ static void print_columns(FILE *f)
 {
     size_t count;
     const gel_output_desc *t = gel_output_table(&count);
-    fputs("CSV columns (how each is computed: man gelview, or the README):\n", f);
+    fputs("CSV columns (how each is computed: man gelview, or docs/user_guide.md):\n", f);
     for (size_t i = 0; i < count; i++) {
         char head[64];
         snprintf(head, sizeof head, "  %-12s %s", t[i].name, t[i].unit);
@@ -463,7 +463,10 @@ static void man_files(FILE *f, const cli_doc *d)
     snprintf(text, sizeof text, "%s/libgelview-render.so", d->module_dir);
     man_item(f, text, "the renderer, loaded only by runs that render (--frames, --movie)");
     snprintf(text, sizeof text, "%s/README.md", d->doc_dir);
-    man_item(f, text, "the full documentation");
+    man_item(f, text, "a newcomer's page: what gelview is, the set-up, a quick start");
+    snprintf(text, sizeof text, "%s/docs/user_guide.md", d->doc_dir);
+    man_item(f, text, "the user guide (docs/ also holds the model, validation, benchmarks and "
+             "guarantees)");
     snprintf(text, sizeof text, "%s/LICENSE", d->doc_dir);
     man_item(f, text, "the licence (MIT)");
     fputs(".PP\nEach is looked up first relative to the executable (so a relocated copy finds "
@@ -510,6 +513,6 @@ void cli_print_man(FILE *f, const cli_doc *d)
     fputs(".SH EXAMPLES\n", f);
     for (size_t i = 0; i < sizeof EXAMPLES / sizeof EXAMPLES[0]; i++)
         man_item(f, EXAMPLES[i][0], EXAMPLES[i][1]);
-    fputs(".SH SEE ALSO\nThe README (under FILES) explains the model, every output and the "
+    fputs(".SH SEE ALSO\nThe user guide (docs/user_guide.md, under FILES) explains every output and the "
           "control panel in full.\n", f);
 }

@@ -969,7 +969,7 @@ static int has_prefix(const char *msg)
  * With another process on the cores a spinning thread takes the core the solver needs: the
  * 2D film with its threads ran 5-6 % slower than on one thread beside a busy process, and
  * within -5 to +1 % of it with passive waits, which gain about as much on an idle machine
- * (26-44 % against 42-43 %; README "Timings of the defaults"). So gelview restarts itself
+ * (26-44 % against 42-43 %; docs/benchmarks.md "Timings of the defaults"). So gelview restarts itself
  * once with OMP_WAIT_POLICY=passive, unless the user chose a policy; if the restart fails it
  * runs on. */
 static void prefer_passive_waits(char **argv)

@@ -16,7 +16,8 @@ test('preset', test_preset, suite : 'io')
 
 # The output table against the CSV it drives and README.md's column table.
 test_outputs = executable('test_outputs', 'test_outputs.c', dependencies : [io_dep])
-test('outputs', test_outputs, args : [meson.project_source_root() / 'README.md'], suite : 'io')
+test('outputs', test_outputs, args : [meson.project_source_root() / 'docs' / 'user_guide.md'],
+  suite : 'io')
 
 # The model a run resolves to for what it shows (model_choice.h).
 test_model_choice = executable('test_model_choice', 'test_model_choice.c',

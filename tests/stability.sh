@@ -1,7 +1,7 @@
 #!/bin/bash
 # Methods beyond their stability limits stop with a reason (the models' per-step check),
 # keeping every row before; below them they run. Usage: stability.sh GELVIEW PRESETS_DIR
-# Limits on strong_acid_1d, measured by bisection (README "Speed and accuracy"):
+# Limits on strong_acid_1d, measured by bisection (docs/benchmarks.md "Speed and accuracy"):
 # IMEX (reactions explicit) 6.6e-3 = 2.96/(r phi*); forward Euler 6.50e-7, predicted
 # dz^2/(2 xi_a) = 6.51e-7 (32 gel cells).
 set -u

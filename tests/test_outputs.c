@@ -1,8 +1,8 @@
 /* The output table (output_table.h) against what it drives: every gel_outputs field has
  * exactly one row, the CSV header and a row come out as the project's contract fixes them,
- * and README.md holds the column table generated from it; the same for the profiles' table
- * (profiles.h): a column for every species, the file it writes, README.md's list.
- * Usage: test_outputs README.md   (test_outputs --readme-block prints the block to paste) */
+ * and docs/user_guide.md holds the column table generated from it; the same for the profiles' table
+ * (profiles.h): a column for every species, the file it writes, docs/user_guide.md's list.
+ * Usage: test_outputs docs/user_guide.md   (test_outputs --readme-block prints the block to paste) */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -28,7 +28,7 @@ static void check(int ok, const char *fmt, ...)
     failures++;
 }
 
-/* The README's column table, one line per row, from the output table. */
+/* The user guide's column table, one line per row, from the output table. */
 static void readme_block(FILE *f)
 {
     size_t n;
@@ -38,7 +38,7 @@ static void readme_block(FILE *f)
         fprintf(f, "| `%s` | %s | %s: %s |\n", t[i].name, t[i].unit, t[i].meaning, t[i].computed);
 }
 
-/* The README's list of the --profiles columns, from their table. */
+/* The user guide's list of the --profiles columns, from their table. */
 static void readme_profiles_block(FILE *f)
 {
     size_t n;
@@ -208,7 +208,7 @@ int main(int argc, char **argv)
         return 0;
     }
     if (argc != 2) {
-        fprintf(stderr, "usage: test_outputs README.md | --readme-block\n");
+        fprintf(stderr, "usage: test_outputs docs/user_guide.md | --readme-block\n");
         return 2;
     }
     test_coverage();

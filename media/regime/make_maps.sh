@@ -1,5 +1,5 @@
 #!/bin/bash
-# Redraws the regime maps in media/regime/ (README "Sweeps"): runs the two shipped sweeps
+# Redraws the regime maps in media/regime/ (docs/user_guide.md "Sweeps"): runs the two shipped sweeps
 # (presets/sweeps/regime_phi_r.ini, regime_phi_nu.ini; their CSVs are kept here) and plots
 # them with gnuplot. About 10 s on 2 cores. Usage: bash media/regime/make_maps.sh [BUILD_DIR]
 set -euo pipefail

@@ -1,5 +1,5 @@
 /* The numbers the paper reports, computed in-process from the integrator's dense output
- * (README "Paper against gelview", docs/model.md "Derived quantities" state each
+ * (docs/validation.md "Paper against gelview", docs/model.md "Derived quantities" state each
  * definition): fed every accepted step, it samples the step on a fixed fine time grid
  * (DERIVED_DT) plus the step's end, integrates the hysteresis work exactly on each step
  * (Gauss-Legendre on the cubic interpolant), and locates peaks and crossings between

@@ -321,7 +321,7 @@ gel_status gel2d_fields(const gel2d *s, gel_fields *f, gel_error *err)
  * the flow is taken from the end of the last accepted step and frozen over the next one
  * (first order in that lag). It is small: the fluid speed stays below 0.02 U0, cell Peclet
  * numbers below 0.1, which is why central face values are stable and the preconditioner can
- * leave it out. Measured (README "The model each scene needs"): switching it off
+ * leave it out. Measured (docs/validation.md "The model each scene needs"): switching it off
  * (model.advection = 0) changes h by at most 1.7e-6 on the strong scene (t <= 3) and 8e-8 on
  * the weak one, and saves 9-20 % of the run time; a scene with faster flow would need it.
  * Conservative: face fluxes telescope and d/dx has no mean mode. */
@@ -344,7 +344,7 @@ static void synth_padded(const gel2d *s, const double *coef, int times_i, double
 
 /* The flow at the end of the step just accepted, for the next step's advection. Without
  * advection nothing needs it (gel2d_fields takes the flow from the dense output), unless
- * solver.flow_every_step asks (to measure its cost: README "The model each scene needs"). */
+ * solver.flow_every_step asks (to measure its cost: docs/validation.md "The model each scene needs"). */
 void gel2d_update_flow(gel2d *s)
 {
     if (!s->cfg.model.advection && !s->cfg.solver.flow_every_step) {

@@ -6,7 +6,7 @@
 /* The kinds, in gel_shows_kind's bit order. */
 enum { K_H, K_B, K_SPECIES, K_P, K_FLOW, K_U, N_KINDS };
 
-/* What the defaults promise (README "The 2D film"): h and b to 1e-4 (b relative to its
+/* What the defaults promise (docs/validation.md "The 2D film"): h and b to 1e-4 (b relative to its
  * initial phi* / 2, like h to its unit height), fields and flow to 5 % of their peak, times to
  * 0.01 tau. */
 static const double TOL_VALUE[N_KINDS] = { 1e-4, 1e-4, 0.05, 0.05, 0.05, 0.05 };

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Fault injection and hostile input (README "Guarantees under faults"): one CASE per run.
+# Fault injection and hostile input (docs/guarantees.md "Guarantees under faults"): one CASE per run.
 # Usage: faults.sh GELVIEW PRESETS_DIR PYTHON3 CASE. Exits 0 (all checks pass), 1 (a check
 # failed) or 77 (skipped: the case needs root, mknod or mount, and cannot have them).
 set -u

@@ -1,4 +1,4 @@
-# Fault injection and hostile input (suite 'faults'; README "Guarantees under faults"): one
+# Fault injection and hostile input (suite 'faults'; docs/guarantees.md "Guarantees under faults"): one
 # test per case of faults.sh. Cases that need root, mknod or mount skip (exit 77) without
 # them; CI runs as root, so there they run.
 if python3.found()

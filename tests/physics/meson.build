@@ -55,7 +55,7 @@ model_effects = executable('model_effects', 'model_effects.c', bench_util,
   dependencies : [io_dep], include_directories : inc_tests)
 
 # Tests that load the shipped 1D presets: the derived quantities (the paper's numbers), and
-# the presets' accuracy on variants of them (README "Speed and accuracy"; `test_accuracy_1d
+# the presets' accuracy on variants of them (docs/benchmarks.md "Speed and accuracy"; `test_accuracy_1d
 # STRONG WEAK all` measures every variant).
 presets_1d = [meson.project_source_root() / 'presets' / 'strong_acid_1d',
               meson.project_source_root() / 'presets' / 'weak_acid_1d']
@@ -65,7 +65,7 @@ foreach name, src : { 'derived' : 'test_derived.c', 'accuracy_1d' : 'test_accura
     env : ['OMP_NUM_THREADS=1'])
 endforeach
 
-# The 2D film's accuracy on variants of the shipped preset (README "Speed and accuracy"): each
+# The 2D film's accuracy on variants of the shipped preset (docs/benchmarks.md "Speed and accuracy"): each
 # variant costs a converged 2D run (~40 s of one core), so the test takes the variant nearest
 # the bound; `test_accuracy_2d PRESET all` measures them all.
 accuracy_2d = executable('test_accuracy_2d', 'test_accuracy_2d.c',

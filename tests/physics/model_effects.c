@@ -1,4 +1,4 @@
-/* What each term of the model does to a scene (README "The model each scene needs",
+/* What each term of the model does to a scene (docs/validation.md "The model each scene needs",
  * docs/model_effects.md; not a pass/fail test). For each scene it runs the full model and
  * variants that drop or change one term, and prints Markdown tables:
  *  1. max |dh| over the whole interface h(x, t) (every output row, at the x points both runs

@@ -1,7 +1,7 @@
 /* The shipped 2D preset's grid and tolerances hold max |dh| <= 1e-4 over the whole interface
  * h(x, t), t <= T, against a converged run (2x the Fourier points, 2x the cells, the
  * supernatant cell at the gel 2x thinner, rtol 100x tighter), on the variants of it nearest
- * the bound (README "Speed and accuracy": every variant measured; both peak at t = 0.2-0.45). The converged run's x
+ * the bound (docs/benchmarks.md "Speed and accuracy": every variant measured; both peak at t = 0.2-0.45). The converged run's x
  * points include the preset's, so no interpolation enters the error.
  * usage: test_accuracy_2d PRESET [all] */
 #include <math.h>

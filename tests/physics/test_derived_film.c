@@ -1,6 +1,6 @@
 /* The 2D film's derived quantities (derived.h) at the strong-acid preset's settings (nx =
  * 176, the reduced film without advection) and, for the flow, the full Biot film, against
- * the values README's "Paper against gelview" table gives: the time the height maximum
+ * the values docs/validation.md "Paper against gelview" table gives: the time the height maximum
  * leaves the centre, the reversal of the interface flow at x = Lambda/2, the right front's
  * position and speed, the lateral height range (also the weak preset's), and the mirror
  * symmetry of the fronts. */

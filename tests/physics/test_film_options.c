@@ -1,4 +1,4 @@
-/* The 2D film's model options (README "The model each scene needs"): their keys parse and
+/* The 2D film's model options (docs/validation.md "The model each scene needs"): their keys parse and
  * range-check; the reduced film (model.lateral_mechanics = 0) stays near the full model on
  * the strong scene and is the full model (and the 1D column) for a uniform front; dropping
  * advection changes h by little; computing the flow every step changes nothing without
