@@ -118,7 +118,13 @@ configure_file(input : 'src/gelview-uninstalled.in', output : 'gelview-uninstall
 paths_lib = static_library('gelpaths', 'src/io/data_dirs.c', c_args : dirs_args)
 paths_dep = declare_dependency(link_with : paths_lib, include_directories : inc_io)
 
-io_lib = static_library('gelio',
+# The commit for --version and the provenance record (gelview_commit.h.in).
+commit_h = vcs_tag(input : 'src/gelview_commit.h.in', output : 'gelview_commit.h',
+  command : ['git', '-C', meson.project_source_root(), 'describe', '--always', '--dirty',
+             '--abbrev=12'],
+  fallback : '')
+
+io_lib = static_library('gelio', commit_h,
   'src/io/io_error.c',
   'src/io/preset.c',
   'src/io/csv.c',
@@ -217,7 +223,7 @@ fftw_threads_dep = cc.find_library('fftw3_threads', required : false)
 if not fftw_threads_dep.found()
   error('libfftw3_threads not found: apt-get install libfftw3-dev')
 endif
-gelview = executable('gelview', 'src/main.c', 'src/cli_help.c', 'src/shipped_presets.c',
+gelview = executable('gelview', 'src/main.c', commit_h, 'src/cli_help.c', 'src/shipped_presets.c',
   'src/render_load.c',
   'src/sweep/sweep_cli.c', 'src/sweep/sweep_local.c', 'src/sweep/sweep_jobs.c',
   'src/sweep/sweep_meta.c',

@@ -32,6 +32,7 @@
 #include "progress.h"
 #include "provenance.h"
 #include "render_load.h"
+#include "gelview_commit.h"
 #include "run_hooks.h"
 #include "run_model.h"
 #include "shipped_presets.h"
@@ -104,7 +105,7 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
         "print every preset key with its unit, range, default and meaning, and exit") \
     X(man, "man", 0, NULL, "print the manual page gelview(1) as roff and exit (gelview --man | man -l -)") \
     X(list_presets, "list-presets", 0, NULL, "print the names of the shipped presets and exit") \
-    X(version, "version", 'V', NULL, "print the version and exit")
+    X(version, "version", 'V', NULL, "print the version (and the commit built from) and exit")
 
 typedef struct {
 #define OPTION_FIELD(field, ...) const char *field;
@@ -837,7 +838,8 @@ static io_status query(const options *o, io_error *e)
     else if (o->list_presets)
         return shipped_presets_list(stdout, e);
     else if (o->version)
-        printf("gelview %s\n", GELVIEW_VERSION);
+        printf("gelview %s\n%s%s%s", GELVIEW_VERSION, GELVIEW_COMMIT[0] ? "commit " : "",
+               GELVIEW_COMMIT, GELVIEW_COMMIT[0] ? "\n" : "");
     return IO_OK;
 }
 

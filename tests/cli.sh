@@ -143,6 +143,14 @@ if command -v groff >/dev/null; then
 fi
 run --version
 check "--version: exit 0 and a version" eval '[ "$status" -eq 0 ] && grep -Eq "^gelview [0-9]" "$work/out"'
+# Built from git (vcs_tag): a second line with the commit (git describe: the hash's first 12
+# digits, "-dirty" for uncommitted changes), and the same in the provenance record.
+commit=$(sed -n 's/^commit //p' "$work/out")
+if head=$(git -C "$presets/.." rev-parse HEAD 2>/dev/null); then
+    check "--version: the commit it was built from" eval '[ "${commit:0:12}" = "${head:0:12}" ]'
+else
+    check "--version: no commit line outside git" [ -z "$commit" ]
+fi
 
 # ---- shipped presets by name (here the source tree's, this being the uninstalled build) ----
 run --list-presets
@@ -191,7 +199,8 @@ run --headless "$presets/strong_acid_1d" --until 0.05 --set model.xi_a=500 --qui
 meta=$work/p.csv.meta.json
 check "provenance: a record beside the CSV" [ -f "$meta" ]
 for field in '"format": "gelview provenance 1"' '"gelview_version": "' '"date": "' '"model.xi_a=500"' \
-    '"solver.rtol": ' '"name": "bound_cu"' '"unit": "volume fraction x H"' 'xi_a = 500 ' 't_end = 0.05 '; do
+    '"solver.rtol": ' '"name": "bound_cu"' '"unit": "volume fraction x H"' 'xi_a = 500 ' 't_end = 0.05 ' \
+    ${commit:+"\"commit\": \"$commit\""}; do
     check "provenance: the record has $field" grep -qF -- "$field" "$meta"
 done
 run --headless --replay "$meta" --quiet --csv "$work/replay.csv"

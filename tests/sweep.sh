@@ -78,7 +78,7 @@ PY
 
 # ---- the record beside the CSV: version, the sweep file, the preset as applied, the columns
 meta_ok() {  # meta_ok CSV SWEEPFILE: CSV.meta.json is the sweep's record
-    python3 - "$1" "$2" "$("$gelview" --version)" <<'PY'
+    python3 - "$1" "$2" "$("$gelview" --version | head -1)" <<'PY'
 import csv, json, sys
 path, sweep, version = sys.argv[1:]
 m = json.load(open(path + ".meta.json"))

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "gelview_commit.h"
 #include "output_table.h"
 
 static const char FORMAT[] = "gelview provenance 1";
@@ -108,6 +109,8 @@ char *provenance_record(const prov_info *info, const preset *p, io_error *err)
                           "outputs", outputs(info), "columns", columns(info));
     if (r && info->model)
         json_object_set_new(r, "model", json_string(info->model));
+    if (r && GELVIEW_COMMIT[0])
+        json_object_set_new(r, "commit", json_string(GELVIEW_COMMIT));
     char *out = r && text ? json_dumps(r, JSON_INDENT(2)) : NULL;
     json_decref(r);
     free(text);
