@@ -28,7 +28,6 @@ deps_by_package = {
   'inih' : 'libinih-dev',
   'fftw3' : 'libfftw3-dev',
   'libpng' : 'libpng-dev',
-  'osmesa' : 'libosmesa6-dev',
   'freetype2' : 'libfreetype-dev',
   'fontconfig' : 'libfontconfig-dev',
   'jansson' : 'libjansson-dev',
@@ -167,7 +166,7 @@ tui_lib = static_library('geltui',
 tui_dep = declare_dependency(link_with : tui_lib, include_directories : inc_tui,
   dependencies : [io_dep, found['ncursesw'], threads_dep])
 
-# Off-screen rendering (src/render): OSMesa, FreeType, fontconfig, libpng and a writer
+# Off-screen rendering (src/render): OSMesa or EGL, FreeType, fontconfig, libpng and a writer
 # thread, over core only. Shaders are files in shaders/, found at run time
 # ($GELVIEW_SHADERS, then data_dirs.h).
 install_data(files('shaders/solid.vert', 'shaders/solid.frag', 'shaders/field.vert',
@@ -178,12 +177,31 @@ install_data(files('presets/strong_acid', 'presets/strong_acid_1d', 'presets/wea
   'presets/weak_acid_1d'),
   install_dir : data_dir / 'presets')
 install_data(files('README.md', 'LICENSE'), install_dir : doc_dir)
-render_deps = [core_dep, paths_dep, found['osmesa'], found['freetype2'], found['fontconfig'],
+# Two OpenGL backends (src/render/fb.h): OSMesa, gone from Mesa 25.1 on, and EGL on Mesa's
+# surfaceless platform; either is enough, both are built where both are found.
+osmesa_dep = dependency('osmesa', required : false)
+egl_dep = dependency('egl', required : false)
+if not osmesa_dep.found() and not egl_dep.found()
+  error('neither OSMesa nor EGL found: apt-get install libegl-dev (or libosmesa6-dev)')
+endif
+if not cc.has_header('GL/glcorearb.h')
+  error('GL/glcorearb.h not found: apt-get install libgl-dev')
+endif
+fb_sources = ['src/render/fb_common.c']
+fb_args = []
+if osmesa_dep.found()
+  fb_sources += 'src/render/fb_osmesa.c'
+  fb_args += '-DGV_HAVE_OSMESA'
+endif
+if egl_dep.found()
+  fb_sources += 'src/render/fb_egl.c'
+  fb_args += '-DGV_HAVE_EGL'
+endif
+render_deps = [core_dep, paths_dep, osmesa_dep, egl_dep, found['freetype2'], found['fontconfig'],
                found['libpng'], dependency('threads')]
 inc_render = include_directories('src/render')
 render_lib = static_library('gelrender',
-  'src/render/fb_osmesa.c',
-  'src/render/fb_common.c',
+  fb_sources,
   'src/render/findfile.c',
   'src/render/colormap.c',
   'src/render/geom.c',
@@ -198,6 +216,7 @@ render_lib = static_library('gelrender',
   'src/render/sink.c',
   'src/render/render_job.c',
   include_directories : [inc_render],
+  c_args : fb_args,
   dependencies : render_deps)
 render_dep = declare_dependency(link_with : render_lib, include_directories : inc_render,
   dependencies : render_deps)

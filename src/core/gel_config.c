@@ -45,6 +45,9 @@ static const gel_param_name ADVECTION_NAMES[] = {
 static const gel_param_name LATERAL_NAMES[] = {
     { "auto", GEL_MODEL_AUTO }, { "reduced", 0 }, { "full", 1 }, { NULL, 0 }
 };
+static const gel_param_name BACKEND_NAMES[] = {
+    { "auto", GEL_RBACKEND_AUTO }, { "osmesa", GEL_RBACKEND_OSMESA }, { "egl", GEL_RBACKEND_EGL }, { NULL, 0 }
+};
 
 static const gel_param_desc table[] = {
     { "scene.dimension", "-", "1: uniaxial column, 2: periodic film", I, OFF(dimension), 1, 2, 0, RESTART, 0, NULL },
@@ -108,6 +111,7 @@ static const gel_param_desc table[] = {
     { "render.speed_max", "U0", "high end of the logarithmic speed scale", D, OFF(render.speed_max), 0, 1e6, 1, LIVE, 0, NULL },
     { "render.streamline_spacing", "frame height", "distance between streamlines", D, OFF(render.streamline_spacing), 0.005, 1, 0, LIVE, 0, NULL },
     { "render.supersample", "-", "samples per pixel along each axis (anti-aliasing)", I, OFF(render.supersample), 1, 4, 0, LIVE, 0, NULL },
+    { "render.backend", "-", "OpenGL of the frames: osmesa (1), egl (2: Mesa's surfaceless EGL), auto (0): OSMesa where built with it, else EGL", I, OFF(render.backend), 0, 2, 0, LIVE, 0, BACKEND_NAMES },
 };
 
 const gel_param_desc *gel_param_table(size_t *count)

@@ -85,6 +85,9 @@ typedef enum {
     GEL_RFIELD_COUNT
 } gel_render_field;
 
+/* render.backend: the OpenGL behind the frames (src/render/fb.h). */
+typedef enum { GEL_RBACKEND_AUTO, GEL_RBACKEND_OSMESA, GEL_RBACKEND_EGL } gel_render_backend;
+
 /* Off-screen frames (driver settings, like run): see src/render/. */
 typedef struct {
     int width, height;     /* frame size in pixels */
@@ -95,6 +98,7 @@ typedef struct {
     double speed_min, speed_max;  /* range of the logarithmic speed scale, in U0 */
     double streamline_spacing;    /* between streamlines, as a fraction of the frame height */
     int supersample;       /* samples per pixel along each axis (anti-aliasing) */
+    int backend;           /* gel_render_backend */
 } gel_render_opts;
 
 typedef struct {

@@ -1,6 +1,8 @@
-/* An off-screen framebuffer with a current OpenGL (core profile, >= 3.3) context.
- * One backend per file (fb_osmesa.c today; an EGL surfaceless one can sit beside it):
- * the drawing code sees only this interface and plain GL calls.
+/* An off-screen framebuffer with a current OpenGL (core profile, >= 3.3) context, from one
+ * of two backends (render.backend): OSMesa (fb_osmesa.c), Mesa's software rasterizer drawing
+ * into our memory, or EGL on Mesa's surfaceless platform (fb_egl.c), which stays when OSMesa
+ * is gone (Mesa 25.1 removed it). Both draw with llvmpipe where there is no GPU; the drawing
+ * code sees only this interface and plain GL calls (gl.h).
  *
  * Anti-aliased with ss x ss samples per output pixel: multisampled (a w x h target with
  * ss * ss samples, resolved by the GL) where the GL has that many samples, else
@@ -14,10 +16,14 @@
 
 typedef struct gv_fb gv_fb;
 
-/* A context and buffer for w x h output pixels with ss samples per pixel along each axis. */
-gel_status gv_fb_create(int w, int h, int ss, gv_fb **out, gel_error *err);
+/* A context and buffer for w x h output pixels with ss samples per pixel along each axis,
+ * from the backend (gel_render_backend; auto: OSMesa where this build has it, else EGL). A
+ * backend this build lacks, or that cannot make a core-profile context, fails naming it. */
+gel_status gv_fb_create(int w, int h, int ss, int backend, gv_fb **out, gel_error *err);
 /* Framebuffer pixels per output pixel along each axis: 1 if multisampled, else ss. */
 int gv_fb_scale(const gv_fb *fb);
+/* "osmesa" or "egl". */
+const char *gv_fb_backend_name(const gv_fb *fb);
 gel_status gv_fb_make_current(gv_fb *fb, gel_error *err);
 /* Finishes drawing and writes w * h * 3 bytes of RGB, top row first. */
 void gv_fb_read(gv_fb *fb, unsigned char *rgb);

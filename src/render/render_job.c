@@ -56,7 +56,7 @@ gel_status render_job_open(const render_job_opts *o, const gel_sim *s, render_jo
     j->next_frame = (long)ceil(gel_sim_time(s) / ro->frame_every - 1e-9);
     gv_film_style_from_config(cfg, &j->film);
     gv_setup setup = { .width = ro->width, .height = ro->height,
-                       .supersample = ro->supersample };
+                       .supersample = ro->supersample, .backend = ro->backend };
     gv_sink_opts so = { .dir = o->frames_dir, .movie = o->movie, .width = ro->width,
                         .height = ro->height, .fps = o->fps > 0 ? o->fps : MOVIE_FPS,
                         .keep_partial = o->keep_partial, .preset = o->preset,
@@ -160,7 +160,8 @@ gel_status render_snapshot(const gel_sim *s, const char *path, const char *prese
     const gel_render_opts *ro = &gel_sim_config(s)->render;
     render_job j = { 0 };
     gv_film_style_from_config(gel_sim_config(s), &j.film);
-    gv_setup setup = { .width = ro->width, .height = ro->height, .supersample = ro->supersample };
+    gv_setup setup = { .width = ro->width, .height = ro->height, .supersample = ro->supersample,
+                       .backend = ro->backend };
     unsigned char *rgb = malloc((size_t)ro->width * (size_t)ro->height * 3);
     gel_status st = rgb ? GEL_OK : gel_fail(err, GEL_ENOMEM, NAN, "render: out of memory");
     if (st == GEL_OK)

@@ -62,7 +62,7 @@ gel_status gv_renderer_create(const gv_setup *s, gv_renderer **out, gel_error *e
     gv_search def;
     if (!s->shaders)
         gv_search_shaders(&def);
-    if (gv_fb_create(s->width, s->height, s->supersample, &r->fb, err) ||
+    if (gv_fb_create(s->width, s->height, s->supersample, s->backend, &r->fb, err) ||
         gv_draw_create(s->shaders ? s->shaders : &def, &r->draw, err) ||
         open_fonts(r, s->fonts, err)) {
         gv_renderer_free(&r);
@@ -133,6 +133,11 @@ gel_status gv_render_column(gv_renderer *r, const gv_column *col, unsigned char 
 const char *gv_renderer_antialiasing(const gv_renderer *r)
 {
     return gv_fb_scale(r->fb) == 1 && r->setup.supersample > 1 ? "multisampled" : "supersampled";
+}
+
+const char *gv_renderer_backend(const gv_renderer *r)
+{
+    return gv_fb_backend_name(r->fb);
 }
 
 void gv_renderer_film_layout(const gv_renderer *r, const gv_film_style *st, gv_film_layout *l)

@@ -13,6 +13,7 @@ typedef struct gv_renderer gv_renderer;
 typedef struct {
     int width, height;     /* output pixels */
     int supersample;       /* samples per pixel along each axis (anti-aliasing, fb.h) */
+    int backend;           /* gel_render_backend (fb.h) */
     const gv_search *shaders, *fonts;   /* NULL: the defaults of findfile.h */
 } gv_setup;
 
@@ -27,6 +28,8 @@ gel_status gv_render_column(gv_renderer *r, const gv_column *col, unsigned char 
 
 /* How the frames are anti-aliased: "multisampled" or "supersampled" (fb.h). */
 const char *gv_renderer_antialiasing(const gv_renderer *r);
+/* The backend drawing them: "osmesa" or "egl". */
+const char *gv_renderer_backend(const gv_renderer *r);
 
 /* Where things are in a frame of this renderer (for tests and overlays). */
 void gv_renderer_film_layout(const gv_renderer *r, const gv_film_style *st, gv_film_layout *l);

@@ -3,14 +3,15 @@
 synth = files('synth.c')
 # The test programs are not gelview: they find the shaders through $GELVIEW_SHADERS.
 render_env = ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'lsan.supp',
-              'GELVIEW_SHADERS=' + meson.project_source_root() / 'shaders']
+              'GELVIEW_SHADERS=' + meson.project_source_root() / 'shaders',
+              'LIBGL_ALWAYS_SOFTWARE=1']
 
 test_streamline = executable('test_streamline', 'test_streamline.c',
   dependencies : [render_dep])
 test('streamline', test_streamline, suite : 'render')
 
 test_render = executable('test_render', 'test_render.c', synth,
-  dependencies : [render_dep])
+  c_args : fb_args, dependencies : [render_dep])
 test('render', test_render, suite : 'render', timeout : 240, env : render_env)
 
 # The module's exports and stamp (module.sh); its mismatched twin is a test-only build.

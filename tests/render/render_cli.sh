@@ -25,6 +25,16 @@ grep -aq "gelview" "$work/f/frame_00003.png" && grep -aq "strong_acid_1d" "$work
 grep -aq "model.nu=226" "$work/f/frame_00003.png" || fail "frames: no --set in the tEXt metadata"
 grep -aq "provenance" "$work/f/frame_00003.png" || fail "frames: no provenance record (zTXt)"
 
+# render.backend: the EGL backend through the loaded module; a name it does not know is bad
+# input (exit 2, one line, nothing written).
+run --headless "$presets/strong_acid_1d" --frames "$work/egl" --size 64x32 --until 0.05 --quiet \
+    --set render.backend=egl
+[ "$status" -eq 0 ] && [ "$(ls "$work/egl" | wc -l)" -eq 2 ] || fail "egl: exit $status: $(cat "$work/err")"
+run --headless "$presets/strong_acid_1d" --frames "$work/gpu" --until 0.05 --set render.backend=gpu
+[ "$status" -eq 2 ] && [ "$(wc -l <"$work/err")" -eq 1 ] && grep -q "render.backend.*auto, osmesa, egl" "$work/err" ||
+    fail "backend gpu: exit $status: $(cat "$work/err")"
+[ ! -e "$work/gpu" ] || fail "backend gpu: $work/gpu written"
+
 # --movie without ffmpeg on PATH: found before the run: a clear message, exit 2, nothing written.
 PATH=/nonexistent run --headless "$presets/strong_acid_1d" --movie "$work/m.mp4" --until 0.1
 [ "$status" -eq 2 ] || fail "no ffmpeg: exit $status, want 2"

@@ -2,8 +2,9 @@
  * gel is blue at t = 0 and pale once the copper is released (synthetic 2D fields, and the
  * real 1D solver's column view, and the real 2D film); red streamlines show above the gel
  * where the fluid flows;
- * the same state renders to the same bytes, multisampled, supersampled or neither; a
- * missing shader or font fails with a message naming the paths tried. */
+ * the same state renders to the same bytes, multisampled, supersampled or neither; the
+ * OSMesa and EGL backends draw the same frames (within BACKEND_TOL); a missing shader or
+ * font fails with a message naming the paths tried. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -60,14 +61,20 @@ static long red_pixels(const unsigned char *rgb, float x0, float y0, float x1, f
     return n;
 }
 
-static gv_renderer *renderer_ss(int ss, const gv_search *shaders, const gv_search *fonts,
-                                gel_error *err)
+static gv_renderer *renderer_on(int backend, int ss, const gv_search *shaders,
+                                const gv_search *fonts, gel_error *err)
 {
-    gv_setup s = { .width = W, .height = H, .supersample = ss, .shaders = shaders,
-                   .fonts = fonts };
+    gv_setup s = { .width = W, .height = H, .supersample = ss, .backend = backend,
+                   .shaders = shaders, .fonts = fonts };
     gv_renderer *r = NULL;
     gv_renderer_create(&s, &r, err);
     return r;
+}
+
+static gv_renderer *renderer_ss(int ss, const gv_search *shaders, const gv_search *fonts,
+                                gel_error *err)
+{
+    return renderer_on(GEL_RBACKEND_AUTO, ss, shaders, fonts, err);
 }
 
 static gv_renderer *renderer(const gv_search *shaders, const gv_search *fonts, gel_error *err)
@@ -114,6 +121,44 @@ static void test_film(gv_renderer *r, const gel_config *cfg)
     free(a);
     free(b);
 }
+
+/* Both backends are llvmpipe here (the tests run with LIBGL_ALWAYS_SOFTWARE=1, so that EGL
+ * does not pick a GPU): they may differ only by rounding, in a few edge pixels. */
+enum { BACKEND_LEVELS = 2 };           /* per channel, of 255 */
+static const double BACKEND_TOL = 0.005;  /* the fraction of pixels allowed beyond that */
+
+#if defined(GV_HAVE_OSMESA) && defined(GV_HAVE_EGL)
+/* The film at t = 0.3 (the gel, the flow, streamlines, text) from each backend, with ss
+ * samples per axis (2: multisampled; 3: supersampled). */
+static void test_backends(const gel_config *cfg, int ss)
+{
+    const int backend[2] = { GEL_RBACKEND_OSMESA, GEL_RBACKEND_EGL };
+    unsigned char *rgb[2] = { malloc(W * H * 3), malloc(W * H * 3) };
+    gel_error err;
+    for (int i = 0; i < 2; i++) {
+        gv_renderer *r = renderer_on(backend[i], ss, NULL, NULL, &err);
+        check(r != NULL, "renderer on backend %d: %s", backend[i], r ? "" : err.msg);
+        if (!r)
+            goto out;
+        check(strcmp(gv_renderer_backend(r), i ? "egl" : "osmesa") == 0, "backend %d is %s",
+              backend[i], gv_renderer_backend(r));
+        film_at(r, cfg, 0.3, rgb[i]);
+        gv_renderer_free(&r);
+    }
+    long beyond = 0;
+    for (long p = 0; p < W * H; p++) {
+        int d = 0;
+        for (int c = 0; c < 3; c++)
+            d |= abs(rgb[0][3 * p + c] - rgb[1][3 * p + c]) > BACKEND_LEVELS;
+        beyond += d;
+    }
+    check(beyond <= BACKEND_TOL * W * H, "ss %d: %ld of %d pixels differ between OSMesa and "
+          "EGL by more than %d levels", ss, beyond, W * H, BACKEND_LEVELS);
+out:
+    free(rgb[0]);
+    free(rgb[1]);
+}
+#endif
 
 /* The 1D column view of the real solver at t = 0 and t = 3. */
 static void test_column(gv_renderer *r, const gel_config *cfg)
@@ -264,6 +309,15 @@ int main(void)
         gv_renderer_free(&r);
     }
     test_missing();
+#if defined(GV_HAVE_OSMESA) && defined(GV_HAVE_EGL)
+    test_backends(&cfg, 2);
+    test_backends(&cfg, 3);
+    r = renderer(NULL, NULL, &err);
+    check(r && strcmp(gv_renderer_backend(r), "osmesa") == 0, "auto is not OSMesa");
+    gv_renderer_free(&r);
+#else
+    printf("one backend built: OSMesa and EGL not compared\n");
+#endif
     if (failures)
         printf("%d check(s) failed\n", failures);
     return failures != 0;
