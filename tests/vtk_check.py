@@ -5,10 +5,12 @@ Usage: vtk_check.py DIR CSV PROFILES NX NGEL NSUP [EVERY]
 DIR/gel.pvd must list, with the CSV's times (every EVERY-th row and the last), one .vtm each,
 which vtkXMLMultiBlockDataReader reads as two blocks: "gel", a vtkStructuredGrid of
 (NX + 1) x 1 x (NGEL + 2) points (NX = 1 for a 1D column), and "supernatant", a
-vtkRectilinearGrid of (NX + 1) x 1 x (NSUP + 1) points, both zlib-compressed, with the
-arrays of vtk.h, values in the model's ranges, the periodic seam closed (the last point
-column equal to the first) and TimeValue equal to the .pvd's time. The gel's deformed top
-row must be the surface h(x, t) of PROFILES (2D) or the CSV's h (1D) at the same time.
+vtkStructuredGrid of (NX + 1) x 1 x (NSUP + 2) points, both zlib-compressed, with the
+arrays of vtk.h and their units, values in the model's ranges, the periodic seam closed (the
+last point column equal to the first) and TimeValue equal to the .pvd's time. The gel's
+deformed top row must be the surface h(x, t) of PROFILES (2D) or the CSV's h (1D) at the
+same time; the supernatant must start on it, point for point, rise in every column and end
+at the lid z = 1 + alpha.
 Prints FAIL lines and exits 1 on any failure."""
 import csv
 import math
@@ -16,13 +18,16 @@ import os
 import sys
 import xml.etree.ElementTree as ET
 
-from vtkmodules.vtkCommonCore import vtkVersion
+from vtkmodules.vtkCommonCore import vtkDataArray, vtkVersion
 from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataReader
 
 failures = []
 PHI_STAR = 0.036     # the presets' COO- sites: bound species stay within [0, phi*]
 F32 = 2.0 ** -23     # Float32's relative precision
 FRACTION_TOL = 5e-3  # Fourier ringing at fronts, pointwise, on the tests' coarse 2D grids
+LID = 771.0          # the presets' 1 + alpha, H
+UNITS = {"b": "volume fraction", "beta": "volume fraction", "c": "volume fraction",
+         "a": "volume fraction", "p": "pbar", "u": "H", "velocity": "U0 = H/tau", "Points": "H"}
 
 
 def key(t):
@@ -58,6 +63,27 @@ def check_ranges(name, arr, t):
             fail("t = %g: %s %s has a y component" % (t, name, key))
 
 
+def check_units(name, arr, t):
+    for key, a in arr.items():
+        unit = a and a.GetInformation().Get(vtkDataArray.UNITS_LABEL())
+        want = UNITS.get(key, "tau" if key == "TimeValue" else None)
+        if unit != want:
+            fail("t = %g: %s %s has unit %r, want %r" % (t, name, key, unit, want))
+
+
+def check_supernatant(t, gel, sup, nxp, ngel):
+    """The supernatant starts on the gel's top row, rises in every column and ends at the lid."""
+    nz = sup.GetDimensions()[2]
+    for i in range(nxp):
+        if sup.GetPoint(i) != gel.GetPoint((ngel + 1) * nxp + i):
+            return fail("t = %g: the supernatant's bottom point %d is %s, not the gel's top %s" % (
+                t, i, sup.GetPoint(i), gel.GetPoint((ngel + 1) * nxp + i)))
+        zs = [sup.GetPoint(k * nxp + i)[2] for k in range(nz)]
+        if any(b <= a for a, b in zip(zs, zs[1:])) or abs(zs[-1] - LID) > F32 * LID:
+            return fail("t = %g: the supernatant's column %d goes %s ... %s, want rising to %g" % (
+                t, i, zs[:3], zs[-2:], LID))
+
+
 def check_seam(name, g, arr, nxp):
     nz = g.GetDimensions()[2]
     for key, a in arr.items():
@@ -80,6 +106,7 @@ def check_block(name, g, cls, dims, want_arrays, t):
     tv = g.GetFieldData().GetArray("TimeValue")
     if tv is None or abs(tv.GetValue(0) - t) > 1e-12:
         fail("%s: TimeValue %s, want %r" % (name, tv and tv.GetValue(0), t))
+    check_units(name, dict(arr, Points=g.GetPoints().GetData(), TimeValue=tv), t)
     check_ranges(name, {k: v for k, v in arr.items() if k in want_arrays}, t)
     check_seam(name, g, arr, dims[0])
     return arr
@@ -166,9 +193,11 @@ def main():
             fail("%s: read with error %d, blocks %s" % (vtm, r.GetErrorCode(), names))
             continue
         gel = check_block("gel", mb.GetBlock(0), "vtkStructuredGrid", (nx + 1, 1, ngel + 2), gel_arrays, t)
-        check_block("supernatant", mb.GetBlock(1), "vtkRectilinearGrid", (nx + 1, 1, nsup + 1), sup_arrays, t)
+        sup = check_block("supernatant", mb.GetBlock(1), "vtkStructuredGrid", (nx + 1, 1, nsup + 2), sup_arrays, t)
         if gel is None:
             continue
+        if sup is not None:
+            check_supernatant(t, mb.GetBlock(0), mb.GetBlock(1), nx + 1, ngel)
         if two_d:
             lines = prof.get(key(t), [])
             want_h = [float(p["h"]) for p in lines]

@@ -100,15 +100,24 @@ static size_t appended_add(appended *ap, const void *v, size_t raw)
     return offset;
 }
 
-/* A DataArray element whose values go to the appended data. */
-static void data_array(FILE *f, appended *ap, const char *name, int ncomp, const float *v,
-                       size_t count)
+/* The unit of an array as VTK keeps it: the information key vtkDataArray::UNITS_LABEL,
+ * which VTK's XML readers restore (GetInformation()->Get(vtkDataArray::UNITS_LABEL())). */
+static void units_label(FILE *f, const char *indent, const char *unit)
+{
+    fprintf(f, "%s  <InformationKey name=\"UNITS_LABEL\" location=\"vtkDataArray\">%s"
+               "</InformationKey>\n%s</DataArray>\n", indent, unit, indent);
+}
+
+/* A DataArray element whose values go to the appended data, with its unit. */
+static void data_array(FILE *f, appended *ap, const char *name, const char *unit, int ncomp,
+                       const float *v, size_t count)
 {
     size_t offset = appended_add(ap, v, count * (size_t)ncomp * sizeof(float));
     fprintf(f, "        <DataArray type=\"Float32\" Name=\"%s\"", name);
     if (ncomp > 1)
         fprintf(f, " NumberOfComponents=\"%d\"", ncomp);
-    fprintf(f, " format=\"appended\" offset=\"%zu\"/>\n", offset);
+    fprintf(f, " format=\"appended\" offset=\"%zu\">\n", offset);
+    units_label(f, "        ", unit);
 }
 
 /* The field data: the time, and the run's record (provenance.h) as a String array (VTK's
@@ -117,7 +126,8 @@ static void field_data(FILE *f, appended *ap, double t, const char *provenance)
 {
     fprintf(f, "    <FieldData>\n"
                "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
-               "format=\"ascii\">%.17g</DataArray>\n", t);
+               "format=\"ascii\">%.17g\n", t);
+    units_label(f, "      ", "tau");
     if (provenance)
         fprintf(f, "      <DataArray type=\"String\" Name=\"provenance\" NumberOfTuples=\"1\" "
                    "format=\"appended\" offset=\"%zu\"/>\n",
@@ -150,13 +160,12 @@ static void file_end(FILE *f, const char *type, const appended *ap)
  * seam) times nz rows, x fastest; the arrays in the order they are written. */
 typedef struct {
     int nxp, nz;
-    float *sp[GEL_SPECIES_MAX], *p, *u, *vel, *points, *coord_x, *coord_y, *coord_z;
+    float *sp[GEL_SPECIES_MAX], *p, *u, *vel, *points;
 } piece;
 
 static void piece_free(piece *pc)
 {
-    float **all[] = { &pc->p, &pc->u, &pc->vel, &pc->points, &pc->coord_x, &pc->coord_y,
-                      &pc->coord_z };
+    float **all[] = { &pc->p, &pc->u, &pc->vel, &pc->points };
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) {
         free(*all[i]);
         *all[i] = NULL;
@@ -246,37 +255,50 @@ static void gel_point(const gel_fields *f, piece *pc, int r, int i, size_t q)
     }
 }
 
-/* The supernatant's rows: r = 0 the interface z = 1, then its cell centres. */
+/* The supernatant's rows: r = 0 the gel's deformed surface, r = 1 .. n_sup the cell
+ * centres, n_sup + 1 the lid z = 1 + alpha. The surface's displacement fades linearly to
+ * none at the lid, so that the rows stay in order and meet the gel's top row exactly. */
+static void sup_position(const gel_fields *f, int r, int ix, double x, float pt[3])
+{
+    const gel_grid1d *z = &f->z;
+    double lid = z->face[z->n], zr = r == 0 ? 1.0 : r > z->n_sup ? lid
+                                                      : z->center[z->n_gel + r - 1];
+    double w = (lid - zr) / (lid - 1.0);
+    pt[0] = (float)(x + w * at(f, f->ux, z->n_gel, ix));
+    pt[1] = 0;
+    pt[2] = (float)(zr + w * at(f, f->uz, z->n_gel, ix));
+}
+
+/* Values: at the surface the interface's, at the lid the top cell's species and no flow
+ * (no slip, nothing through it). */
 static void sup_point(const gel_fields *f, piece *pc, int r, int i, size_t q)
 {
-    int ix = i % f->nx, cell = f->z.n_gel + r - 1;
+    int ix = i % f->nx, lid = r > f->z.n_sup;
+    int cell = lid ? f->z.n - 1 : f->z.n_gel + r - 1;
     for (int k = 0; k < f->chem->n_mobile; k++)
         pc->sp[k][q] = (float)(r == 0 ? interface_value(f, k, ix) : at(f, f->sp[k], cell, ix));
     if (pc->vel) {
-        float v[3] = { (float)(r == 0 ? f->vx_top[ix] : at(f, f->vx, cell, ix)), 0,
-                       (float)(r == 0 ? f->vz_top[ix] : at(f, f->vz, cell, ix)) };
+        float v[3] = { (float)(r == 0 ? f->vx_top[ix] : lid ? 0 : at(f, f->vx, cell, ix)), 0,
+                       (float)(r == 0 ? f->vz_top[ix] : lid ? 0 : at(f, f->vz, cell, ix)) };
         memcpy(pc->vel + 3 * q, v, sizeof v);
     }
+    sup_position(f, r, ix, i * f->Lambda / f->nx, pc->points + 3 * q);
 }
 
 /* The 1D column (nx = 1) has no flow: no velocity is written for it. */
 static io_status piece_alloc(piece *pc, const gel_fields *f, int gel, io_error *err)
 {
     int ok = 1, nsp = gel ? f->chem->n : f->chem->n_mobile;
-    *pc = (piece){ .nxp = f->nx + 1, .nz = gel ? f->z.n_gel + 2 : f->z.n_sup + 1 };
+    *pc = (piece){ .nxp = f->nx + 1, .nz = (gel ? f->z.n_gel : f->z.n_sup) + 2 };
     size_t np = (size_t)pc->nxp * (size_t)pc->nz;
     for (int k = 0; k < nsp; k++)
         pc->sp[k] = floats(np, &ok);
     if (f->nx > 1)
         pc->vel = floats(3 * np, &ok);
+    pc->points = floats(3 * np, &ok);
     if (gel) {
         pc->p = floats(np, &ok);
         pc->u = floats(3 * np, &ok);
-        pc->points = floats(3 * np, &ok);
-    } else {
-        pc->coord_x = floats((size_t)pc->nxp, &ok);
-        pc->coord_y = floats(1, &ok);
-        pc->coord_z = floats((size_t)pc->nz, &ok);
     }
     if (!ok) {
         piece_free(pc);
@@ -295,13 +317,6 @@ static io_status gather(const gel_fields *f, piece *pc, int gel, io_error *err)
             size_t q = (size_t)r * (size_t)pc->nxp + (size_t)i;
             (gel ? gel_point : sup_point)(f, pc, r, i, q);
         }
-    if (!gel) {
-        for (int i = 0; i < pc->nxp; i++)
-            pc->coord_x[i] = (float)(i * f->Lambda / f->nx);
-        pc->coord_y[0] = 0;
-        for (int r = 0; r < pc->nz; r++)
-            pc->coord_z[r] = (float)(r == 0 ? 1.0 : f->z.center[f->z.n_gel + r - 1]);
-    }
     return IO_OK;
 }
 
@@ -314,36 +329,28 @@ static void write_point_data(FILE *f, appended *ap, const gel_fields *fl, const 
     fprintf(f, "      <PointData Scalars=\"%s\"%s>\n", fl->chem->sp[0].name,
             pc->vel ? " Vectors=\"velocity\"" : "");
     for (int k = 0; k < (gel ? fl->chem->n : fl->chem->n_mobile); k++)
-        data_array(f, ap, fl->chem->sp[k].name, 1, pc->sp[k], np);
+        data_array(f, ap, fl->chem->sp[k].name, fl->chem->sp[k].unit, 1, pc->sp[k], np);
     if (gel) {
-        data_array(f, ap, "p", 1, pc->p, np);
-        data_array(f, ap, "u", 3, pc->u, np);
+        data_array(f, ap, "p", "pbar", 1, pc->p, np);
+        data_array(f, ap, "u", "H", 3, pc->u, np);
     }
     if (pc->vel)
-        data_array(f, ap, "velocity", 3, pc->vel, np);
+        data_array(f, ap, "velocity", "U0 = H/tau", 3, pc->vel, np);
     fprintf(f, "      </PointData>\n");
 }
 
-/* The gel as a StructuredGrid in deformed coordinates; the supernatant as a RectilinearGrid. */
+/* Both pieces as StructuredGrids in deformed coordinates. */
 static void write_piece(FILE *f, appended *ap, const gel_fields *fl, const piece *pc, int gel,
                         const char *provenance)
 {
-    const char *type = gel ? "StructuredGrid" : "RectilinearGrid";
+    const char *type = "StructuredGrid";
     char extent[64];
     snprintf(extent, sizeof extent, "0 %d 0 0 0 %d", pc->nxp - 1, pc->nz - 1);
     file_start(f, ap, type, extent, fl->t, provenance);
     write_point_data(f, ap, fl, pc, gel);
-    if (gel) {
-        fprintf(f, "      <Points>\n");
-        data_array(f, ap, "Points", 3, pc->points, (size_t)pc->nxp * (size_t)pc->nz);
-        fprintf(f, "      </Points>\n");
-    } else {
-        fprintf(f, "      <Coordinates>\n");
-        data_array(f, ap, "x", 1, pc->coord_x, (size_t)pc->nxp);
-        data_array(f, ap, "y", 1, pc->coord_y, 1);
-        data_array(f, ap, "z", 1, pc->coord_z, (size_t)pc->nz);
-        fprintf(f, "      </Coordinates>\n");
-    }
+    fprintf(f, "      <Points>\n");
+    data_array(f, ap, "Points", "H", 3, pc->points, (size_t)pc->nxp * (size_t)pc->nz);
+    fprintf(f, "      </Points>\n");
     file_end(f, type, ap);
 }
 
@@ -399,16 +406,14 @@ static io_status write_piece_file(const vtk_series *v, const char *name, const g
 }
 
 static const char *const PIECE_NAME[2] = { "supernatant", "gel" };
-static const char *const PIECE_EXT[2] = { "vtr", "vts" };
 
-/* Output number n: gel_NNNNN_gel.vts, gel_NNNNN_supernatant.vtr, then gel_NNNNN.vtm. */
+/* Output number n: gel_NNNNN_gel.vts, gel_NNNNN_supernatant.vts, then gel_NNNNN.vtm. */
 static io_status write_output(const vtk_series *v, long n, const gel_fields *fl, io_error *err)
 {
     const char *dir = v->dir;
     char name[2][64], vtm[32];
     for (int gel = 1; gel >= 0; gel--) {
-        snprintf(name[gel], sizeof name[gel], "gel_%05ld_%s.%s", n, PIECE_NAME[gel],
-                 PIECE_EXT[gel]);
+        snprintf(name[gel], sizeof name[gel], "gel_%05ld_%s.vts", n, PIECE_NAME[gel]);
         io_status st = write_piece_file(v, name[gel], fl, gel, err);
         if (st != IO_OK)
             return st;

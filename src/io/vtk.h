@@ -1,14 +1,16 @@
 /* VTK XML output for ParaView: `gelview --headless PRESET --vtk DIR`.
  *
  * Per output time n a multiblock DIR/gel_NNNNN.vtm of two pieces, DIR/gel_NNNNN_gel.vts and
- * DIR/gel_NNNNN_supernatant.vtr, and a collection DIR/gel.pvd listing every .vtm with its time.
+ * DIR/gel_NNNNN_supernatant.vts, and a collection DIR/gel.pvd listing every .vtm with its time.
  * Every file is written to a temporary name and renamed into place (the pieces, then the
  * .vtm, then gel.pvd, rewritten after every output), so that a run that stops or is killed
  * leaves a valid series of the outputs so far.
  *
- * Both pieces span x in [0, Lambda] with nx + 1 point columns: the last repeats x = 0 at
- * x = Lambda, closing the periodic seam (1D: the column at x = 0 and 1, a strip one unit
- * wide). Units of H for lengths, tau for time, U0 = H/tau for velocities.
+ * Both pieces are StructuredGrids in deformed coordinates spanning x in [0, Lambda] with
+ * nx + 1 point columns: the last repeats x = 0 at x = Lambda, closing the periodic seam (1D:
+ * the column at x = 0 and 1, a strip one unit wide). Units of H for lengths, tau for time,
+ * U0 = H/tau for velocities; every array carries its unit as VTK's UNITS_LABEL information
+ * key (the species' from species.h, p pbar, u and Points H, velocity U0, TimeValue tau).
  *   gel (StructuredGrid, "gel"): rows at the substrate z = 0, the n_gel cell centres and the
  *     surface z = 1, each point at its deformed position (x + u_x, 0, z + u_z): the top row
  *     is the surface h(x, t) = 1 + u_z(x, 1). Arrays: one per species of the chemistry
@@ -19,9 +21,12 @@
  *     cell's, except c and a at the surface (their interface value, linear between the cell
  *     centres either side), and the velocity is (v_x of the bottom cell, 0, 0) at the
  *     impermeable substrate and the interface velocity V = q at the surface.
- *   supernatant (RectilinearGrid, "supernatant"): rows at z = 1 (the model's fixed interface:
- *     the deformed gel's surface is at h, below or above it by u_z) and the supernatant's
- *     cell centres up to the lid; arrays: the mobile species (c, a) and in 2D velocity (V).
+ *   supernatant (StructuredGrid, "supernatant"): rows at the gel's deformed surface (the
+ *     gel's top row, point for point), the supernatant's cell centres and the lid
+ *     z = 1 + alpha, the surface's displacement fading linearly to none at the lid, so that
+ *     the two blocks tile the whole cell with neither gap nor overlap; arrays: the mobile
+ *     species (c, a; the interface's at the surface, the top cell's at the lid) and in 2D
+ *     velocity (V; the interface's at the surface, 0 at the no-slip lid).
  * The 1D column has no flow: no velocity array. Data are Float32, zlib-compressed appended
  * raw binary (compressor="vtkZLibDataCompressor", one block per array); field data
  * TimeValue (Float64) holds the output time, as the .pvd does. */
