@@ -197,8 +197,10 @@ if egl_dep.found()
   fb_sources += 'src/render/fb_egl.c'
   fb_args += '-DGV_HAVE_EGL'
 endif
-render_deps = [core_dep, paths_dep, osmesa_dep, egl_dep, found['freetype2'], found['fontconfig'],
-               found['libpng'], dependency('threads')]
+# EGL's headers only: fb_egl.c opens libEGL when it is used.
+render_deps = [core_dep, paths_dep, osmesa_dep, egl_dep.partial_dependency(compile_args : true),
+               found['freetype2'], found['fontconfig'], found['libpng'], dependency('threads'),
+               cc.find_library('dl', required : false)]
 inc_render = include_directories('src/render')
 render_lib = static_library('gelrender',
   fb_sources,

@@ -37,10 +37,17 @@ test('sweep_slurm', bash, args : [files('sweep_slurm.sh'), gelview, presets_dir]
 test('summary', bash, args : [files('summary.sh'), gelview, presets_dir], suite : 'cli',
   timeout : 120)
 
+# LeakSanitizer for the tests that render: Mesa's leaks suppressed (render/lsan.supp), and
+# no scan of thread-local storage, whose dynamic blocks (LLVM's, in llvmpipe) LLVM 14's
+# tracer misreads on glibc 2.36 and crashes on at exit, at some lengths of the command line;
+# the suppressions used are not listed, which would add lines to the messages tests read.
+render_lsan = 'LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'render' / 'lsan.supp' + \
+  ':use_tls=0:print_suppressions=0'
+
 # meson install into a temporary DESTDIR; the staged copy renders from elsewhere (install.sh).
 test('install', bash, args : [files('install.sh'), meson.project_build_root(), get_option('prefix')], suite : 'cli',
   timeout : 120, depends : [gelview, render_module],
-  env : ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'render' / 'lsan.supp'])
+  env : [render_lsan])
 
 # Explicit methods beyond their stability limits stop with a reason, rows kept.
 test('stability', bash, args : [files('stability.sh'), gelview, presets_dir], suite : 'cli',
@@ -103,7 +110,7 @@ if tmux.found()
         args : [files('tui.sh'), gelview, presets_dir, preset_name, c, tui_python],
         suite : 'tui', timeout : 60,
         # 'p' renders with OSMesa, whose internal allocations LeakSanitizer would report
-        env : ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'render' / 'lsan.supp'])
+        env : [render_lsan])
     endforeach
   endforeach
 else

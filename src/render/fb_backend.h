@@ -15,8 +15,11 @@ typedef struct {
 
 typedef void (*gv_gl_proc)(void);
 
+enum { GV_FB_BACKENDS = 2 };
+
 typedef struct {
     const char *name;
+    int slot;                 /* 0 .. GV_FB_BACKENDS - 1: its table of GL entry points */
     /* 1: the context draws into c->pixels itself (OSMesa); 0: it has no buffer of its own
      * (EGL without a surface), and the frame is drawn into framebuffer objects. */
     int own_buffer;

@@ -3,6 +3,7 @@
 #include "fb_backend.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stddef.h>
 #include <stdlib.h>
 
@@ -12,13 +13,19 @@
 struct gv_fb {
     const gv_fb_backend *be;
     gv_fb_ctx c;              /* c.pixels: the frame read back */
-    gv_gl_table gl;
+    const gv_gl_table *gl;
     int w, h, ss;
     GLuint fbo, rb;           /* the multisampled target, 0 when supersampling */
     GLuint target, target_rb; /* what the frame resolves into: 0 for the backend's own buffer */
 };
 
-_Thread_local const gv_gl_table *gv_gl;
+/* Not thread-local: LeakSanitizer's tracer crashes on this module's TLS (dlopen'd) in
+ * glibc 2.36. Threads drawing at once with different backends would need it. */
+const gv_gl_table *gv_gl;
+
+static pthread_mutex_t tables_lock = PTHREAD_MUTEX_INITIALIZER;
+static gv_gl_table tables[GV_FB_BACKENDS];
+static int tables_loaded[GV_FB_BACKENDS];
 
 static const gv_fb_backend *backend_for(int backend, gel_error *err)
 {
@@ -50,16 +57,30 @@ static const gv_fb_backend *backend_for(int backend, gel_error *err)
     }
 }
 
-/* The table of GL entry points from the backend's loader. */
-static gel_status load_gl(gv_fb *fb, gel_error *err)
+/* The table of GL entry points from the backend's loader; NULL for the missing one. */
+static const char *fill_table(const gv_fb_backend *be, gv_gl_table *t)
 {
-#define GV_GL_LOAD(type, fn)                                                      \
-    if (!(fb->gl.fn = (type)fb->be->getproc("gl" #fn)))                           \
-        return gel_fail(err, GEL_EINVAL, NAN, "%s has no OpenGL function gl" #fn, \
-                        fb->be->name);
+#define GV_GL_LOAD(type, fn)                          \
+    if (!(t->fn = (type)be->getproc("gl" #fn))) \
+        return "gl" #fn;
     GV_GL_FUNCS(GV_GL_LOAD)
 #undef GV_GL_LOAD
-    gv_gl = &fb->gl;
+    return NULL;
+}
+
+/* The backend's table, loaded by its first framebuffer (its context exists). */
+static gel_status load_gl(gv_fb *fb, gel_error *err)
+{
+    int k = fb->be->slot;
+    const char *missing = NULL;
+    pthread_mutex_lock(&tables_lock);
+    if (!tables_loaded[k] && !(missing = fill_table(fb->be, &tables[k])))
+        tables_loaded[k] = 1;
+    pthread_mutex_unlock(&tables_lock);
+    if (missing)
+        return gel_fail(err, GEL_EINVAL, NAN, "%s has no OpenGL function %s", fb->be->name,
+                        missing);
+    gv_gl = fb->gl = &tables[k];
     return GEL_OK;
 }
 
@@ -218,7 +239,7 @@ gel_status gv_fb_make_current(gv_fb *fb, gel_error *err)
 {
     if (fb->be->bind(&fb->c, err))
         return err->code;
-    gv_gl = &fb->gl;
+    gv_gl = fb->gl;
     glBindFramebuffer(GL_FRAMEBUFFER, fb->fbo ? fb->fbo : fb->target);
     return GEL_OK;
 }
@@ -251,7 +272,7 @@ void gv_fb_destroy(gv_fb **pfb)
     if (!fb)
         return;
     if (fb->c.ctx && (fb->fbo || fb->target) && fb->be->bind(&fb->c, NULL) == GEL_OK) {
-        gv_gl = &fb->gl;
+        gv_gl = fb->gl;
         GLuint fbos[2] = { fb->fbo, fb->target }, rbs[2] = { fb->rb, fb->target_rb };
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glDeleteFramebuffers(2, fbos);

@@ -3,21 +3,78 @@
  * surface at all (EGL_KHR_surfaceless_context): the frame is drawn into framebuffer objects
  * and read back with glReadPixels, the multisampled target resolved into a plain one first.
  *
- * The surfaceless display is one per process, shared by every context on it, and
- * eglTerminate would end them all: it is initialized by the first framebuffer and
- * terminated by the last. */
+ * libEGL is opened (dlopen) by the first EGL framebuffer, not linked, so that a run on
+ * OSMesa neither loads it (with GLVND's dispatch) nor needs it installed.
+ *
+ * The surfaceless display is one per process, shared by every context on it: it is
+ * initialized by the first framebuffer and kept to the end, never terminated, since
+ * eglTerminate would end other threads' contexts on it, and it unloads Mesa's driver, which
+ * then leaves a few allocations behind that LeakSanitizer can no longer attribute. */
 #include "fb_backend.h"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
+#include <dlfcn.h>
 #include <limits.h>
 #include <math.h>
 #include <pthread.h>
 #include <string.h>
 
+/* X(type, name): the EGL function egl<name>. */
+#define EGL_FUNCS(X) \
+    X(PFNEGLBINDAPIPROC, BindAPI) \
+    X(PFNEGLCHOOSECONFIGPROC, ChooseConfig) \
+    X(PFNEGLCREATECONTEXTPROC, CreateContext) \
+    X(PFNEGLDESTROYCONTEXTPROC, DestroyContext) \
+    X(PFNEGLGETERRORPROC, GetError) \
+    X(PFNEGLGETPLATFORMDISPLAYPROC, GetPlatformDisplay) \
+    X(PFNEGLGETPROCADDRESSPROC, GetProcAddress) \
+    X(PFNEGLINITIALIZEPROC, Initialize) \
+    X(PFNEGLMAKECURRENTPROC, MakeCurrent) \
+    X(PFNEGLQUERYSTRINGPROC, QueryString) \
+    X(PFNEGLRELEASETHREADPROC, ReleaseThread)
+
+static struct {
+#define EGL_MEMBER(type, name) type name;
+    EGL_FUNCS(EGL_MEMBER)
+#undef EGL_MEMBER
+} egl;
+
+#define eglBindAPI egl.BindAPI
+#define eglChooseConfig egl.ChooseConfig
+#define eglCreateContext egl.CreateContext
+#define eglDestroyContext egl.DestroyContext
+#define eglGetError egl.GetError
+#define eglGetPlatformDisplay egl.GetPlatformDisplay
+#define eglGetProcAddress egl.GetProcAddress
+#define eglInitialize egl.Initialize
+#define eglMakeCurrent egl.MakeCurrent
+#define eglQueryString egl.QueryString
+#define eglReleaseThread egl.ReleaseThread
+
 static pthread_mutex_t display_lock = PTHREAD_MUTEX_INITIALIZER;
 static EGLDisplay display = EGL_NO_DISPLAY;
-static int display_users;
+static void *libegl;
+
+/* libEGL's functions (display_lock held). */
+static gel_status load_egl(gel_error *err)
+{
+    if (libegl)
+        return GEL_OK;
+    void *h = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL);
+    if (!h)
+        return gel_fail(err, GEL_EINVAL, NAN, "render.backend = egl: %s (apt-get install "
+                        "libegl1 libegl-mesa0)", dlerror());
+#define EGL_LOAD(type, name)                                                       \
+    if (!(*(void **)&egl.name = dlsym(h, "egl" #name))) {                        \
+        dlclose(h);                                                                \
+        return gel_fail(err, GEL_EINVAL, NAN, "libEGL.so.1 has no egl" #name);   \
+    }
+    EGL_FUNCS(EGL_LOAD)
+#undef EGL_LOAD
+    libegl = h;
+    return GEL_OK;
+}
 
 static int has_extension(EGLDisplay d, const char *name)
 {
@@ -29,35 +86,25 @@ static int has_extension(EGLDisplay d, const char *name)
     return 0;
 }
 
-/* The surfaceless display, initialized, for one more user. */
+/* The surfaceless display, initialized. */
 static gel_status display_open(gel_error *err)
 {
     pthread_mutex_lock(&display_lock);
-    gel_status st = GEL_OK;
-    if (display_users == 0) {
+    gel_status st = load_egl(err);
+    if (st == GEL_OK && display == EGL_NO_DISPLAY) {
         if (!has_extension(EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless"))
             st = gel_fail(err, GEL_EINVAL, NAN, "EGL has no surfaceless platform "
                           "(EGL_MESA_platform_surfaceless: Mesa's libegl-mesa0)");
         else if ((display = eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA,
                                                   EGL_DEFAULT_DISPLAY, NULL)) == EGL_NO_DISPLAY ||
-                 !eglInitialize(display, NULL, NULL))
+                 !eglInitialize(display, NULL, NULL)) {
             st = gel_fail(err, GEL_EINVAL, NAN, "EGL could not initialize the surfaceless "
                           "display (error 0x%x)", (unsigned)eglGetError());
+            display = EGL_NO_DISPLAY;
+        }
     }
-    if (st == GEL_OK)
-        display_users++;
     pthread_mutex_unlock(&display_lock);
     return st;
-}
-
-static void display_close(void)
-{
-    pthread_mutex_lock(&display_lock);
-    if (--display_users == 0) {
-        eglTerminate(display);
-        display = EGL_NO_DISPLAY;
-    }
-    pthread_mutex_unlock(&display_lock);
 }
 
 /* No config where EGL allows it (EGL_KHR_no_config_context), else one for pbuffers, which
@@ -111,10 +158,8 @@ static gel_status egl_open(gv_fb_ctx *c, gel_error *err)
     gel_status st = display_open(err);
     if (st != GEL_OK)
         return st;
-    if ((st = egl_context(c, err)) != GEL_OK) {
-        display_close();
+    if ((st = egl_context(c, err)) != GEL_OK)
         return st;
-    }
     return egl_bind(c, err);
 }
 
@@ -136,10 +181,9 @@ static void egl_destroy(gv_fb_ctx *c)
     eglDestroyContext(display, c->ctx);
     c->ctx = NULL;
     eglReleaseThread();
-    display_close();
 }
 
 const gv_fb_backend gv_fb_egl = {
-    .name = "egl", .own_buffer = 0, .open = egl_open, .getproc = egl_getproc,
+    .name = "egl", .slot = 1, .own_buffer = 0, .open = egl_open, .getproc = egl_getproc,
     .bind = egl_bind, .max_side = egl_max_side, .destroy = egl_destroy,
 };

@@ -56,6 +56,6 @@ static void osmesa_destroy(gv_fb_ctx *c)
 }
 
 const gv_fb_backend gv_fb_osmesa = {
-    .name = "osmesa", .own_buffer = 1, .open = osmesa_open, .getproc = osmesa_getproc,
+    .name = "osmesa", .slot = 0, .own_buffer = 1, .open = osmesa_open, .getproc = osmesa_getproc,
     .bind = osmesa_bind, .max_side = osmesa_max_side, .destroy = osmesa_destroy,
 };

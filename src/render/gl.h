@@ -1,8 +1,9 @@
 /* The OpenGL core-profile API for the drawing code, through a table of entry points that
  * each backend fills from its own loader (OSMesaGetProcAddress, eglGetProcAddress): OSMesa
  * and EGL (through GLVND) dispatch GL calls differently, and one module holds both, so the
- * calls cannot be linked to either library. gv_gl points at the table of the framebuffer
- * made current on this thread (fb.h). A GL function the drawing code starts to use is
+ * calls cannot be linked to either library. gv_gl points at the table of the backend of
+ * the framebuffer made current last (fb.h): one per backend, loaded once, since the entry
+ * points do not depend on the context. A GL function the drawing code starts to use is
  * added to GV_GL_FUNCS. */
 #ifndef GV_GL_H
 #define GV_GL_H
@@ -77,7 +78,7 @@ typedef struct {
 #undef GV_GL_MEMBER
 } gv_gl_table;
 
-extern _Thread_local const gv_gl_table *gv_gl;
+extern const gv_gl_table *gv_gl;
 
 #define glActiveTexture gv_gl->ActiveTexture
 #define glAttachShader gv_gl->AttachShader

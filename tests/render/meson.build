@@ -2,7 +2,7 @@
 # the real 1D solver; the streamline integration alone; the --frames/--movie command line.
 synth = files('synth.c')
 # The test programs are not gelview: they find the shaders through $GELVIEW_SHADERS.
-render_env = ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'lsan.supp',
+render_env = [render_lsan,
               'GELVIEW_SHADERS=' + meson.project_source_root() / 'shaders',
               'LIBGL_ALWAYS_SOFTWARE=1']
 
