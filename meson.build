@@ -176,7 +176,8 @@ install_data(files('shaders/solid.vert', 'shaders/solid.frag', 'shaders/field.ve
 install_data(files('presets/strong_acid', 'presets/strong_acid_1d', 'presets/weak_acid',
   'presets/weak_acid_1d'),
   install_dir : data_dir / 'presets')
-install_data(files('README.md', 'LICENSE'), install_dir : doc_dir)
+install_data(files('README.md', 'LICENSE', 'docs/paraview.md'), install_dir : doc_dir)
+install_data(files('paraview/movie_s1.py'), install_dir : data_dir / 'paraview')
 # Two OpenGL backends (src/render/fb.h): OSMesa, gone from Mesa 25.1 on, and EGL on Mesa's
 # surfaceless platform; either is enough, both are built where both are found.
 osmesa_dep = dependency('osmesa', required : false)

@@ -70,6 +70,9 @@ endforeach
 if python3_vtk != ''
   test('vtk', bash, args : [files('vtk.sh'), gelview, presets_dir, python3_vtk], suite : 'io',
     timeout : 60)
+  # paraview/movie_s1.py: its data path, and Movie S1's frame from pvbatch where installed.
+  test('paraview', bash, args : [files('paraview.sh'), gelview, presets_dir, python3_vtk,
+    meson.project_source_root() / 'paraview' / 'movie_s1.py'], suite : 'io', timeout : 120)
 else
   warning('no python3 with VTK (apt-get install python3-vtk9): the vtk test is left out')
 endif
