@@ -28,7 +28,6 @@ deps_by_package = {
   'inih' : 'libinih-dev',
   'fftw3' : 'libfftw3-dev',
   'libpng' : 'libpng-dev',
-  'osmesa' : 'libosmesa6-dev',
   'freetype2' : 'libfreetype-dev',
   'fontconfig' : 'libfontconfig-dev',
   'jansson' : 'libjansson-dev',
@@ -121,7 +120,13 @@ configure_file(input : 'src/gelview-uninstalled.in', output : 'gelview-uninstall
 paths_lib = static_library('gelpaths', 'src/io/data_dirs.c', c_args : dirs_args)
 paths_dep = declare_dependency(link_with : paths_lib, include_directories : inc_io)
 
-io_lib = static_library('gelio',
+# The commit for --version and the provenance record (gelview_commit.h.in).
+commit_h = vcs_tag(input : 'src/gelview_commit.h.in', output : 'gelview_commit.h',
+  command : ['git', '-C', meson.project_source_root(), 'describe', '--always', '--dirty',
+             '--abbrev=12'],
+  fallback : '')
+
+io_lib = static_library('gelio', commit_h,
   'src/io/io_error.c',
   'src/io/preset.c',
   'src/io/settings.c',
@@ -168,7 +173,7 @@ tui_lib = static_library('geltui',
 tui_dep = declare_dependency(link_with : tui_lib, include_directories : inc_tui,
   dependencies : [io_dep, found['ncursesw'], threads_dep])
 
-# Off-screen rendering (src/render): OSMesa, FreeType, fontconfig, libpng and a writer
+# Off-screen rendering (src/render): OSMesa or EGL, FreeType, fontconfig, libpng and a writer
 # thread, over core only. Shaders are files in shaders/, found at run time
 # ($GELVIEW_SHADERS, then data_dirs.h).
 install_data(files('shaders/solid.vert', 'shaders/solid.frag', 'shaders/field.vert',
@@ -180,12 +185,34 @@ install_data(files('presets/strong_acid', 'presets/strong_acid_1d', 'presets/wea
   install_dir : data_dir / 'presets')
 install_data(files('README.md', 'LICENSE', 'CITATION.cff'), install_dir : doc_dir)
 install_subdir('docs', install_dir : doc_dir)
-render_deps = [core_dep, paths_dep, found['osmesa'], found['freetype2'], found['fontconfig'],
-               found['libpng'], dependency('threads')]
+install_data(files('paraview/movie_s1.py'), install_dir : data_dir / 'paraview')
+# Two OpenGL backends (src/render/fb.h): OSMesa, gone from Mesa 25.1 on, and EGL on Mesa's
+# surfaceless platform; either is enough, both are built where both are found.
+osmesa_dep = dependency('osmesa', required : false)
+egl_dep = dependency('egl', required : false)
+if not osmesa_dep.found() and not egl_dep.found()
+  error('neither OSMesa nor EGL found: apt-get install libegl-dev (or libosmesa6-dev)')
+endif
+if not cc.has_header('GL/glcorearb.h')
+  error('GL/glcorearb.h not found: apt-get install libgl-dev')
+endif
+fb_sources = ['src/render/fb_common.c']
+fb_args = []
+if osmesa_dep.found()
+  fb_sources += 'src/render/fb_osmesa.c'
+  fb_args += '-DGV_HAVE_OSMESA'
+endif
+if egl_dep.found()
+  fb_sources += 'src/render/fb_egl.c'
+  fb_args += '-DGV_HAVE_EGL'
+endif
+# EGL's headers only: fb_egl.c opens libEGL when it is used.
+render_deps = [core_dep, paths_dep, osmesa_dep, egl_dep.partial_dependency(compile_args : true),
+               found['freetype2'], found['fontconfig'], found['libpng'], dependency('threads'),
+               cc.find_library('dl', required : false)]
 inc_render = include_directories('src/render')
 render_lib = static_library('gelrender',
-  'src/render/fb_osmesa.c',
-  'src/render/fb_common.c',
+  fb_sources,
   'src/render/findfile.c',
   'src/render/colormap.c',
   'src/render/geom.c',
@@ -200,6 +227,7 @@ render_lib = static_library('gelrender',
   'src/render/sink.c',
   'src/render/render_job.c',
   include_directories : [inc_render],
+  c_args : fb_args,
   dependencies : render_deps)
 render_dep = declare_dependency(link_with : render_lib, include_directories : inc_render,
   dependencies : render_deps)
@@ -246,7 +274,7 @@ fit_dep = declare_dependency(link_with : fit_lib, include_directories : inc_fit,
 # The manual page's date: the build's, or SOURCE_DATE_EPOCH's for a reproducible build.
 build_date = run_command('sh', '-c', 'date -u -d "@${SOURCE_DATE_EPOCH:-$(date +%s)}" +%Y-%m-%d',
   check : true).stdout().strip()
-gelview = executable('gelview', 'src/main.c', 'src/cli_help.c',
+gelview = executable('gelview', 'src/main.c', commit_h, 'src/cli_help.c',
   'src/render_load.c',
   'src/sweep/sweep_cli.c', 'src/sweep/sweep_local.c', 'src/sweep/sweep_jobs.c',
   'src/sweep/sweep_meta.c',

@@ -36,6 +36,7 @@
 #include "progress.h"
 #include "provenance.h"
 #include "render_load.h"
+#include "gelview_commit.h"
 #include "run_hooks.h"
 #include "run_model.h"
 #include "shipped_presets.h"
@@ -114,7 +115,7 @@ static const double DEFAULT_MAX_OUTPUT = 4e9;
         "layer, live or restart, named values)") \
     X(man, "man", 0, NULL, "print the manual page gelview(1) as roff and exit (gelview --man | man -l -)") \
     X(list_presets, "list-presets", 0, NULL, "print the names of the shipped presets and exit") \
-    X(version, "version", 'V', NULL, "print the version and exit")
+    X(version, "version", 'V', NULL, "print the version (and the commit built from) and exit")
 
 typedef struct {
 #define OPTION_FIELD(field, ...) const char *field;
@@ -951,7 +952,8 @@ static io_status query(const options *o, io_error *e)
     else if (o->list_presets && shipped_presets_list(stdout, e) != IO_OK)
         return IO_EFAIL;
     else if (o->version)
-        printf("gelview %s\n", GELVIEW_VERSION);
+        printf("gelview %s\n%s%s%s", GELVIEW_VERSION, GELVIEW_COMMIT[0] ? "commit " : "",
+               GELVIEW_COMMIT, GELVIEW_COMMIT[0] ? "\n" : "");
     return printed(e);
 }
 

@@ -2,6 +2,11 @@
 
 #include <math.h>
 
+const gel_param_name gel_render_backend_names[] = {
+    { "auto", GEL_RBACKEND_AUTO }, { "osmesa", GEL_RBACKEND_OSMESA }, { "egl", GEL_RBACKEND_EGL },
+    { NULL, 0 }
+};
+
 const gel_param_name gel_render_field_names[] = {
     { "b", GEL_RFIELD_B }, { "c", GEL_RFIELD_C }, { "a", GEL_RFIELD_A },
     { "speed", GEL_RFIELD_SPEED }, { "pressure", GEL_RFIELD_PRESSURE }, { NULL, 0 }

@@ -8,6 +8,8 @@
 
 /* The named values of render.gel_field and render.sup_field (gel_render_field). */
 extern const gel_param_name gel_render_field_names[];
+/* The named values of render.backend (gel_render_backend). */
+extern const gel_param_name gel_render_backend_names[];
 
 #define GEL_SETTINGS_RENDER                                                                   \
     GEL_PARAM("render.width", "pixel", "frame width", INT, render.width, 16, 8192, 0, LIVE, 0, NULL) \
@@ -19,7 +21,8 @@ extern const gel_param_name gel_render_field_names[];
     GEL_PARAM("render.speed_min", "U0", "low end of the logarithmic speed scale", DOUBLE, render.speed_min, 0, 1e6, 1, LIVE, 0, NULL) \
     GEL_PARAM("render.speed_max", "U0", "high end of the logarithmic speed scale", DOUBLE, render.speed_max, 0, 1e6, 1, LIVE, 0, NULL) \
     GEL_PARAM("render.streamline_spacing", "frame height", "distance between streamlines", DOUBLE, render.streamline_spacing, 0.005, 1, 0, LIVE, 0, NULL) \
-    GEL_PARAM("render.supersample", "-", "samples per pixel along each axis (anti-aliasing)", INT, render.supersample, 1, 4, 0, LIVE, 0, NULL)
+    GEL_PARAM("render.supersample", "-", "samples per pixel along each axis (anti-aliasing)", INT, render.supersample, 1, 4, 0, LIVE, 0, NULL) \
+    GEL_PARAM("render.backend", "-", "OpenGL of the frames: osmesa (1), egl (2: Mesa's surfaceless EGL), auto (0): OSMesa where built with it, else EGL", INT, render.backend, 0, 2, 0, LIVE, 0, gel_render_backend_names)
 
 /* The render settings' checks across keys (the speed scale's ends in order); on error
  * *bad_key (if non-NULL) names the key to blame. */
