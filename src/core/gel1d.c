@@ -23,6 +23,7 @@
  *
  * 1D has q = 0 and V = 0, so there is no advection and no supernatant flow (model.md). */
 #include "gel1d.h"
+#include "gel1d_internal.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -37,57 +38,6 @@
 #include "material.h"
 #include "react_point.h"
 #include "sparse.h"
-
-/* Linear functionals of the state that make up the outputs. */
-enum { F_U_TOP, F_BOUND_CU, F_BOUND_ACID, F_FREE_CU, F_FREE_ACID, F_P_INT, F_C_IF, GEL1D_N_FUN };
-
-struct gel1d {
-    gel_config cfg;
-    gel_driver drv;       /* the run: integrator, output time and state, event (driver.h) */
-    const gel_chemistry *ch;
-    gel_chem_coefs co;    /* the chemistry's parameters on cfg */
-    int role[GEL_SP_DEFAULT_COUNT]; /* where c, a, b, beta are in ch */
-    gel_grid1d grid;
-    int ng, n;            /* gel cells (copied from the grid: used everywhere), unknowns */
-    int nf;               /* unknowns per gel cell: the species, then u */
-    gel_column col;       /* transmissibilities, dual widths, interface weights */
-    const gel_material *mat; /* the stress law and the permeability */
-    gel_elastic el;       /* its constants on cfg */
-    double k_lin;         /* a linear material's permeability */
-    struct cell_law *law; /* each gel cell's laws at the last Jacobian's state */
-    sp_pattern pattern;
-    /* The Jacobian's contributions in emission order with the reaction entries zero: all but
-     * the reactions (and the mechanics of a material that is not linear) are linear, so only
-     * those are evaluated per Jacobian. */
-    double *jac_fixed;
-    int k_react, k_mech;  /* indices of the first reaction and mechanics entries */
-    linsys_klu lin;
-    linsys_klu lin_transport; /* the transport part's, for the split methods only */
-    gel_stats stats;
-    gel_outputs out;    /* outputs at the driver's t_out */
-    /* The driver forms the state at t_out lazily: outputs are linear functionals of the
-     * state, so they are interpolated from the functionals of the step's end points (once
-     * per step, not once per output row); the whole state is formed only when asked for
-     * or before the integrator leaves the step that holds t_out. */
-    double fun[4][GEL1D_N_FUN]; /* functionals of y_old, f_old, y, f of the current step */
-    int fun_fresh;
-    /* fun[2], fun[3] belong to the step ending at fun_t_end: the next step's y_old, f_old
-     * are copies of that y, f, so their functionals carry over (NaN after a restart, when
-     * nothing carries over). */
-    double fun_t_end;
-    /* the accepted steps' heights, for check_state's oscillation test */
-    double h_prev, dh_prev;
-    int n_growing;
-};
-
-/* ---- state layout: gel cell i holds [the species in the chemistry's order, u at its top
- * node]; each supernatant cell holds the mobile species. Interleaving keeps the Jacobian
- * banded. The default chemistry gives [c, a, b, beta, u] and [c, a]. */
-static int isp(const gel1d *s, int cell, int k)
-{
-    return cell < s->ng ? s->nf * cell + k : s->nf * s->ng + s->ch->n_mobile * (cell - s->ng) + k;
-}
-static int iu(const gel1d *s, int node) { return s->nf * (node - 1) + s->ch->n; } /* node >= 1 */
 
 /* ---- right-hand side */
 
@@ -130,11 +80,6 @@ static void rhs_reactions(const gel1d *s, const double *y, double *f)
     }
 }
 
-/* A gel cell's mechanics: the material's stress and permeability at its strain, and
- * S = sigma_e + s = p + K phi_p^2/2, which drives the displacement. */
-typedef struct cell_law {
-    double sig, dsig, k, dk, S;
-} cell_law;
 
 static double cell_strain(const gel1d *s, const double *y, int i)
 {
@@ -175,8 +120,7 @@ static double interface_value(const gel1d *s, const double *y, int k)
     return s->col.wL[k] * y[isp(s, s->ng - 1, k)] + s->col.wR[k] * y[isp(s, s->ng, k)];
 }
 
-/* 1, or 0 where model.interface_pressure drops the osmotic jump at the surface (p'(1) = 0). */
-static double top_jump(const gel1d *s) { return s->cfg.model.interface_pressure ? 0.0 : 1.0; }
+static double top_jump(const gel1d *s) { return gel1d_top_jump(s); }
 
 /* S(1) = p'(1): the traction-free top with the osmotic jump of the mobile species that
  * stress the gel (p'(1) = -nu c(1) for the default chemistry). */
@@ -227,6 +171,8 @@ static gel_status rhs_displacement(const gel1d *s, const double *y, double *f, g
 static gel_status rhs(void *ctx, const double *y, double *f, gel_error *err)
 {
     const gel1d *s = ctx;
+    if (s->finite)
+        return gel1d_fin_rhs(s, y, f, 1, 1, err);
     memset(f, 0, sizeof(double) * (size_t)s->n);
     rhs_diffusion(s, y, f);
     rhs_reactions(s, y, f);
@@ -357,6 +303,8 @@ static gel_status jac_mechanics(const gel1d *s, const double *y, double *contrib
 static gel_status jac(void *ctx, const double *y, double *contrib, gel_error *err)
 {
     const gel1d *s = ctx;
+    if (s->finite)
+        return gel1d_fin_jac(s, y, contrib, 1, err);
     memcpy(contrib, s->jac_fixed, sizeof(double) * (size_t)s->pattern.n_emit);
     sp_sink sk = { .vals = contrib, .k = s->k_react };
     jac_reactions(s, y, &sk);
@@ -366,6 +314,8 @@ static gel_status jac(void *ctx, const double *y, double *contrib, gel_error *er
 /* The linear terms' contributions, again whenever the parameters change (resolve). */
 static void fill_jac_fixed(gel1d *s)
 {
+    if (s->finite)
+        return; /* nothing of its Jacobian is fixed */
     sp_sink sk = { .vals = s->jac_fixed };
     eval_laws(s, NULL, NULL); /* a material is defined at zero strain */
     assemble(s, NULL, &sk, NULL);
@@ -373,6 +323,8 @@ static void fill_jac_fixed(gel1d *s)
 
 static gel_status build_pattern(gel1d *s, gel_error *err)
 {
+    if (s->finite)
+        return gel1d_fin_pattern(s, err);
     sp_sink count = { 0 };
     int k_first[2];
     eval_laws(s, NULL, NULL);
@@ -435,7 +387,7 @@ static gel_status rest_strain(const gel1d *s, const double *v, double *e, gel_er
 
 /* b = phi_star / 2, the other species 0, and the rest strain: no strain energy left to drive
  * it. b is uniform, so is the strain, and u = e z. */
-static gel_status initial_state(const gel1d *s, double *y, gel_error *err)
+static gel_status initial_state(gel1d *s, double *y, gel_error *err)
 {
     memset(y, 0, sizeof(double) * (size_t)s->n);
     for (int i = 0; i < s->ng; i++) {
@@ -447,6 +399,8 @@ static gel_status initial_state(const gel1d *s, double *y, gel_error *err)
         y[iu(s, i + 1)] = e * s->grid.face[i + 1];
     }
     set_supernatant_acid(s, s->cfg.front.phi_i, y);
+    if (s->finite)
+        gel1d_fin_initial_state(s, y);
     return GEL_OK;
 }
 
@@ -457,6 +411,8 @@ static gel_status initial_state(const gel1d *s, double *y, gel_error *err)
 static gel_status rhs_part(void *ctx, ode_part part, const double *y, double *f, gel_error *err)
 {
     const gel1d *s = ctx;
+    if (s->finite)
+        return gel1d_fin_rhs(s, y, f, part == ODE_PART_REACTION, part != ODE_PART_REACTION, err);
     memset(f, 0, sizeof(double) * (size_t)s->n);
     if (part == ODE_PART_REACTION) {
         rhs_reactions(s, y, f);
@@ -470,6 +426,8 @@ static gel_status rhs_part(void *ctx, ode_part part, const double *y, double *f,
 static gel_status jac_transport(void *ctx, const double *y, double *contrib, gel_error *err)
 {
     const gel1d *s = ctx;
+    if (s->finite)
+        return gel1d_fin_jac(s, y, contrib, 0, err);
     memcpy(contrib, s->jac_fixed, sizeof(double) * (size_t)s->pattern.n_emit);
     return jac_mechanics(s, y, contrib, err);
 }
@@ -484,6 +442,8 @@ static gel_status react_advance(void *ctx, double *y, double dt, gel_error *err)
     const gel_solver_opts *so = &s->cfg.solver;
     const react_point_opts o = { .rtol = REACT_TOL_FRACTION * so->rtol,
                                  .atol = REACT_TOL_FRACTION * so->atol, .max_substeps = 100000 };
+    if (s->finite)
+        return gel1d_fin_react_advance(s, y, dt, &o, err);
     for (int i = 0; i < s->ng; i++) {
         gel_status st = react_point_advance(s->ch, &s->cfg.model, y + isp(s, i, 0), dt, &o, err);
         if (st != GEL_OK)
@@ -620,7 +580,10 @@ static gel_status alloc_arrays(gel1d *s, gel_error *err)
                                      .lazy_output = 1, .snap_load = snap_load };
     gel_status st = gel_driver_init(&s->drv, &parts, s->n, s->cfg.event.time, &s->stats, err);
     s->law = malloc(sizeof(cell_law) * (size_t)s->ng);
-    if (st == GEL_OK && !s->law)
+    s->fin = malloc(sizeof(fin_cell) * (size_t)(s->ng + 1));
+    s->fin_du = malloc(sizeof(double) * (size_t)(s->ng + 1));
+    s->fin_y = malloc(sizeof(double) * (size_t)s->n);
+    if (st == GEL_OK && (!s->law || !s->fin || !s->fin_du || !s->fin_y))
         st = gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
     return st == GEL_OK ? gel_column_alloc(&s->col, &s->grid, s->ch->n_mobile, err) : st;
 }
@@ -632,6 +595,7 @@ static void resolve(gel1d *s)
     gel_chemistry_resolve(s->ch, &s->cfg, &s->co);
     gel_column_build(&s->col, &s->grid, &s->co);
     gel_elastic_from(&s->cfg, &s->el);
+    gel1d_fin_resolve(s);
     double dk;
     if (s->mat->permeability(s->mat, &s->el, 0.0, &s->k_lin, &dk, NULL) != GEL_OK)
         s->k_lin = NAN; /* not defined at zero strain: the first step fails */
@@ -670,7 +634,9 @@ gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err)
 gel_status gel1d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel1d **out,
                              gel_error *err)
 {
-    return gel1d_create_material(cfg, ch, gel_material_linear_biot(), out, err);
+    const gel_material *mat = cfg->model.mechanics == GEL_MECH_FINITE ? gel_material_neo_hookean()
+                                                                      : gel_material_linear_biot();
+    return gel1d_create_material(cfg, ch, mat, out, err);
 }
 
 gel_status gel1d_create_material(const gel_config *cfg, const gel_chemistry *ch,
@@ -689,6 +655,7 @@ gel_status gel1d_create_material(const gel_config *cfg, const gel_chemistry *ch,
     s->cfg = *cfg;
     s->ch = ch;
     s->mat = mat;
+    s->finite = cfg->model.mechanics == GEL_MECH_FINITE;
     memcpy(s->role, role, sizeof role);
     st = gel_grid1d_build(&cfg->grid, cfg->model.alpha, &s->grid, err);
     if (st == GEL_OK) {
@@ -699,8 +666,10 @@ gel_status gel1d_create_material(const gel_config *cfg, const gel_chemistry *ch,
     }
     if (st == GEL_OK) {
         resolve(s);
-        st = build_pattern(s, err);
+        st = s->finite ? gel1d_fin_check_chemistry(s, err) : GEL_OK;
     }
+    if (st == GEL_OK)
+        st = build_pattern(s, err);
     if (st == GEL_OK) {
         st = linsys_klu_init(&s->lin, &s->pattern, s, jac, err);
     }
@@ -731,6 +700,9 @@ void gel1d_free(gel1d **ps)
     gel_column_free(&s->col);
     gel_driver_free(&s->drv);
     free(s->law);
+    free(s->fin);
+    free(s->fin_du);
+    free(s->fin_y);
     free(s);
     *ps = NULL;
 }
@@ -755,7 +727,10 @@ static gel_status event(void *ctx, double *y, gel_error *err)
 {
     (void)err;
     gel1d *s = ctx;
-    set_supernatant_acid(s, s->cfg.event.phi_i, y);
+    if (s->finite)
+        gel1d_fin_set_supernatant_acid(s, s->cfg.event.phi_i, y);
+    else
+        set_supernatant_acid(s, s->cfg.event.phi_i, y);
     return GEL_OK;
 }
 
@@ -797,7 +772,10 @@ static void functionals(const gel1d *s, const double *y, double *F)
     }
     /* Only a linear material's S is a linear functional (of states and of their rates, as
      * the dense output needs); a non-linear one's p_avg is its column's (finite_strain.md). */
-    F[F_BOUND_CU] = b, F[F_BOUND_ACID] = beta, F[F_P_INT] = s->mat->linear ? p : NAN;
+    F[F_BOUND_CU] = b, F[F_BOUND_ACID] = beta;
+    F[F_P_INT] = s->mat->linear && !s->finite ? p : NAN;
+    if (s->finite) /* from the state at the output time (finite_outputs) */
+        F[F_C_IF] = NAN;
     F[F_FREE_CU] = cu, F[F_FREE_ACID] = acid;
 }
 
@@ -828,6 +806,18 @@ static void combine(const gel1d *s, const double w[4], double *F)
         F[q] = w[0] * s->fun[0][q] + w[1] * s->fun[1][q] + w[2] * s->fun[2][q] + w[3] * s->fun[3][q];
 }
 
+/* The finite column's p_avg integral and c(1) are not linear in the state: they are
+ * evaluated on the dense output's state at t instead of interpolated. */
+static void finite_outputs(const gel1d *s, double t, double *F)
+{
+    const double *y = s->fin_y;
+    if (s->drv.y_out_fresh && t == s->drv.t_out)
+        y = s->drv.y_out;
+    else
+        ode_interpolate(s->drv.integ, t, s->fin_y);
+    gel1d_fin_nonlinear(s, y, &F[F_P_INT], &F[F_C_IF]);
+}
+
 static void update_outputs(gel1d *s)
 {
     const ode_integrator *it = s->drv.integ;
@@ -835,6 +825,8 @@ static void update_outputs(gel1d *s)
     double w[4], F[GEL1D_N_FUN];
     ode_hermite_weights(it, s->drv.t_out, w);
     combine(s, w, F);
+    if (s->finite)
+        finite_outputs(s, s->drv.t_out, F);
     s->out = (gel_outputs){
         .t = s->drv.t_out, .h = 1.0 + F[F_U_TOP], .bound_cu = F[F_BOUND_CU],
         .bound_acid = F[F_BOUND_ACID], .cu_total = F[F_BOUND_CU] + F[F_FREE_CU],
@@ -860,6 +852,8 @@ void gel1d_probe(gel1d *s, double t, gel_probe *p)
     ode_hermite_derivative_weights(s->drv.integ, t, dw);
     combine(s, w, F);
     combine(s, dw, dF);
+    if (s->finite)
+        finite_outputs(s, t, F);
     *p = (gel_probe){ .t = t, .h = 1.0 + F[F_U_TOP], .dhdt = dF[F_U_TOP],
                       .bound_cu = F[F_BOUND_CU],
                       .p_avg = F[F_P_INT] - pressure_offset(&s->cfg.model) };
@@ -904,11 +898,23 @@ static double state_value(const gel1d *s, int i)
     return s->drv.y_out_fresh ? s->drv.y_out[i] : ode_interpolate_component(s->drv.integ, s->drv.t_out, i);
 }
 
+/* The finite column stores amounts per reference volume: their current volume fraction is
+ * the amount over the cell's stretch. */
+static double stretch_at(const gel1d *s, int cell)
+{
+    if (!s->finite)
+        return 1.0;
+    if (cell >= s->ng)
+        return 1.0 - state_value(s, iu(s, s->ng)) / s->cfg.model.alpha;
+    double u_top = state_value(s, iu(s, cell + 1)), u_bot = cell > 0 ? state_value(s, iu(s, cell)) : 0.0;
+    return 1.0 + (u_top - u_bot) / s->grid.width[cell];
+}
+
 static double pressure_at(const gel1d *s, int i)
 {
-    double v[GEL_SPECIES_MAX];
+    double v[GEL_SPECIES_MAX], lam = stretch_at(s, i);
     for (int k = 0; k < s->ch->n; k++)
-        v[k] = state_value(s, isp(s, i, k));
+        v[k] = state_value(s, isp(s, i, k)) / lam;
     double u_top = state_value(s, iu(s, i + 1)), u_bot = i > 0 ? state_value(s, iu(s, i)) : 0.0;
     cell_law c;
     if (law_of(s, (u_top - u_bot) / s->grid.width[i], v, &c, NULL) != GEL_OK)
@@ -920,14 +926,16 @@ void gel1d_field_get(const gel1d *s, gel_field f, double *v)
 {
     int n = (int)gel1d_field_size(s, f);
     for (int k = 0; k < n; k++)
-        v[k] = f == GEL_FIELD_P ? pressure_at(s, k) : state_value(s, field_index(s, f, k));
+        v[k] = f == GEL_FIELD_P ? pressure_at(s, k)
+               : f == GEL_FIELD_U ? state_value(s, field_index(s, f, k))
+                                  : state_value(s, field_index(s, f, k)) / stretch_at(s, k);
 }
 
 void gel1d_species_get(const gel1d *s, int k, double *v)
 {
     int n = (int)gel1d_species_size(s, k);
     for (int q = 0; q < n; q++)
-        v[q] = state_value(s, isp(s, q, k));
+        v[q] = state_value(s, isp(s, q, k)) / stretch_at(s, q);
 }
 
 gel_status gel1d_field_set(gel1d *s, gel_field f, const double *v, gel_error *err)
@@ -937,7 +945,7 @@ gel_status gel1d_field_set(gel1d *s, gel_field f, const double *v, gel_error *er
     keep_output_state(s);
     int n = (int)gel1d_field_size(s, f);
     for (int k = 0; k < n; k++)
-        s->drv.y_out[field_index(s, f, k)] = v[k];
+        s->drv.y_out[field_index(s, f, k)] = f == GEL_FIELD_U ? v[k] : v[k] * stretch_at(s, k);
     restart(s, s->drv.y_out, s->drv.t_out);
     return GEL_OK;
 }
@@ -949,7 +957,7 @@ gel_status gel1d_species_set(gel1d *s, int k, const double *v, gel_error *err)
     keep_output_state(s);
     int n = (int)gel1d_species_size(s, k);
     for (int q = 0; q < n; q++)
-        s->drv.y_out[isp(s, q, k)] = v[q];
+        s->drv.y_out[isp(s, q, k)] = v[q] * stretch_at(s, q);
     restart(s, s->drv.y_out, s->drv.t_out);
     return GEL_OK;
 }

@@ -47,6 +47,10 @@ const gel_param_name gel_lateral_names[] = {
     { "auto", GEL_MODEL_AUTO }, { "reduced", 0 }, { "full", 1 }, { NULL, 0 }
 };
 
+const gel_param_name gel_mechanics_names[] = {
+    { "linear", GEL_MECH_LINEAR }, { "finite", GEL_MECH_FINITE }, { NULL, 0 }
+};
+
 /* The core modules' rows, in the registry's order (src/io/settings.c adds render's). */
 static const gel_param_desc table[] = {
     GEL_SETTINGS_PHYSICS GEL_SETTINGS_CHEMISTRY GEL_SETTINGS_GEOMETRY GEL_SETTINGS_SOLVER
@@ -148,6 +152,10 @@ gel_status gel_config_check(const gel_config *cfg, const char **bad_key, gel_err
         st = gel_fail(err, GEL_EINVAL, NAN,
                       "solver.method = %s is a fixed-step method: set solver.fixed_dt > 0",
                       ode_method_name(cfg->solver.method) ? ode_method_name(cfg->solver.method) : "?");
+    } else if (cfg->dimension != 1 && cfg->model.mechanics == GEL_MECH_FINITE) {
+        key = "model.mechanics";
+        st = gel_fail(err, GEL_EINVAL, NAN, "model.mechanics = finite is the column's only "
+                      "(scene.dimension = 1); the film is linear");
     } else if (cfg->solver.dt_max > 0 && cfg->solver.dt_min >= cfg->solver.dt_max) {
         key = "solver.dt_min";
         st = gel_fail(err, GEL_EINVAL, NAN, "solver.dt_min = %g is not below solver.dt_max = %g",

@@ -35,7 +35,11 @@ typedef struct {
                                columns coupled by lateral transport and the flow) */
     int interface_pressure; /* pore pressure at the gel surface: 0 p'(1) = -nu c(1) (the paper's
                                jump P - p, P dropped); 1 p'(1) = 0 (docs/fig3_timing.md) */
+    int mechanics;          /* GEL_MECH_LINEAR: small strain on the undeformed column (model.md);
+                               GEL_MECH_FINITE: finite strain (docs/finite_strain.md), 1D only */
 } gel_model;
+
+enum { GEL_MECH_LINEAR = 0, GEL_MECH_FINITE = 1 };
 
 #define GEL_MODEL_AUTO (-1)
 

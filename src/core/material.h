@@ -11,10 +11,12 @@
  * Any other is called per cell at every right-hand side and has its mechanics entries
  * evaluated again at every Jacobian.
  *
- * Linear Biot is the only law shipped. The finite-strain column (docs/finite_strain.md) fits
- * the same two functions: sigma_e(lambda) = [m (lambda^2 - 1) + l ln lambda] / lambda with m,
- * l from gel_elastic, k(lambda) in the current configuration, and GEL_RETRY for lambda <= 0,
- * which makes the integrator retry the step smaller (ode.h). A material is data: a test or a
+ * Two laws are shipped: linear Biot and the compressible neo-Hookean network of the
+ * finite-strain column (docs/finite_strain.md), sigma_e(lambda) = [m (lambda^2 - 1) +
+ * l ln lambda] / lambda with m, l from gel_elastic, k = 1, and GEL_RETRY for lambda <= 0,
+ * which makes the integrator retry the step smaller (ode.h). The laws hold only the
+ * constitution; the finite column's kinematics (the 1/lambda of the current gradient,
+ * amounts per reference volume, the moving cells) are the column's (gel1d_finite.c). A material is data: a test or a
  * new law fills one struct (with its own constants in data) and hands it to
  * gel1d_create_material. */
 #ifndef MATERIAL_H
@@ -44,6 +46,8 @@ struct gel_material {
 
 /* Linear poroelasticity (Biot) of model.md: sigma_e = e, k = 1, for every strain. */
 const gel_material *gel_material_linear_biot(void);
+/* The compressible neo-Hookean network in uniaxial strain (finite_strain.md), k = 1. */
+const gel_material *gel_material_neo_hookean(void);
 
 /* m and l from the Poisson ratio, with 2m + l = 1 (the film's moduli too). */
 void gel_elastic_moduli(double poisson, double *m, double *l);

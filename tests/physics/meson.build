@@ -26,6 +26,7 @@ physics_tests = {
   'interface_flow' : 'test_interface_flow.c',
   'derived_film' : 'test_derived_film.c',
   'material' : 'test_material.c',
+  'finite_1d' : 'test_finite.c',
   'geometry' : 'test_geometry.c',
 }
 foreach name, src : physics_tests
