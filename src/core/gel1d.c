@@ -582,8 +582,8 @@ static gel_status alloc_arrays(gel1d *s, gel_error *err)
     s->law = malloc(sizeof(cell_law) * (size_t)s->ng);
     s->fin = malloc(sizeof(fin_cell) * (size_t)(s->ng + 1));
     s->fin_du = malloc(sizeof(double) * (size_t)(s->ng + 1));
-    s->fin_y = malloc(sizeof(double) * (size_t)s->n);
-    if (st == GEL_OK && (!s->law || !s->fin || !s->fin_du || !s->fin_y))
+    s->fin_du_k = malloc(sizeof(int) * (size_t)(s->ng + 1));
+    if (st == GEL_OK && (!s->law || !s->fin || !s->fin_du || !s->fin_du_k))
         st = gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
     return st == GEL_OK ? gel_column_alloc(&s->col, &s->grid, s->ch->n_mobile, err) : st;
 }
@@ -702,7 +702,8 @@ void gel1d_free(gel1d **ps)
     free(s->law);
     free(s->fin);
     free(s->fin_du);
-    free(s->fin_y);
+    free(s->fin_du_k);
+    free(s->fin_du_col);
     free(s);
     *ps = NULL;
 }
@@ -779,6 +780,17 @@ static void functionals(const gel1d *s, const double *y, double *F)
     F[F_FREE_CU] = cu, F[F_FREE_ACID] = acid;
 }
 
+/* The finite column's p_avg integral and c(1) are not linear in the state: their values and
+ * rates at the step's end points are its Hermite data instead. */
+static void finite_functionals(const gel1d *s, const double *y, const double *f, double *F,
+                               double *dF)
+{
+    double v[2], dv[2];
+    gel1d_fin_nonlinear(s, y, f, v, dv);
+    F[F_P_INT] = v[0], F[F_C_IF] = v[1];
+    dF[F_P_INT] = dv[0], dF[F_C_IF] = dv[1];
+}
+
 /* The functionals of the last step's end points, once per step. */
 static void step_functionals(gel1d *s)
 {
@@ -791,9 +803,13 @@ static void step_functionals(gel1d *s)
     } else {
         functionals(s, p.y_old, s->fun[0]);
         functionals(s, p.f_old, s->fun[1]);
+        if (s->finite)
+            finite_functionals(s, p.y_old, p.f_old, s->fun[0], s->fun[1]);
     }
     functionals(s, p.y, s->fun[2]);
     functionals(s, p.f, s->fun[3]);
+    if (s->finite)
+        finite_functionals(s, p.y, p.f, s->fun[2], s->fun[3]);
     s->fun_fresh = 1;
     s->fun_t_end = p.t;
 }
@@ -806,18 +822,6 @@ static void combine(const gel1d *s, const double w[4], double *F)
         F[q] = w[0] * s->fun[0][q] + w[1] * s->fun[1][q] + w[2] * s->fun[2][q] + w[3] * s->fun[3][q];
 }
 
-/* The finite column's p_avg integral and c(1) are not linear in the state: they are
- * evaluated on the dense output's state at t instead of interpolated. */
-static void finite_outputs(const gel1d *s, double t, double *F)
-{
-    const double *y = s->fin_y;
-    if (s->drv.y_out_fresh && t == s->drv.t_out)
-        y = s->drv.y_out;
-    else
-        ode_interpolate(s->drv.integ, t, s->fin_y);
-    gel1d_fin_nonlinear(s, y, &F[F_P_INT], &F[F_C_IF]);
-}
-
 static void update_outputs(gel1d *s)
 {
     const ode_integrator *it = s->drv.integ;
@@ -825,8 +829,6 @@ static void update_outputs(gel1d *s)
     double w[4], F[GEL1D_N_FUN];
     ode_hermite_weights(it, s->drv.t_out, w);
     combine(s, w, F);
-    if (s->finite)
-        finite_outputs(s, s->drv.t_out, F);
     s->out = (gel_outputs){
         .t = s->drv.t_out, .h = 1.0 + F[F_U_TOP], .bound_cu = F[F_BOUND_CU],
         .bound_acid = F[F_BOUND_ACID], .cu_total = F[F_BOUND_CU] + F[F_FREE_CU],
@@ -852,8 +854,6 @@ void gel1d_probe(gel1d *s, double t, gel_probe *p)
     ode_hermite_derivative_weights(s->drv.integ, t, dw);
     combine(s, w, F);
     combine(s, dw, dF);
-    if (s->finite)
-        finite_outputs(s, t, F);
     *p = (gel_probe){ .t = t, .h = 1.0 + F[F_U_TOP], .dhdt = dF[F_U_TOP],
                       .bound_cu = F[F_BOUND_CU],
                       .p_avg = F[F_P_INT] - pressure_offset(&s->cfg.model) };

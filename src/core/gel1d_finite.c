@@ -145,14 +145,26 @@ gel_status gel1d_fin_eval(const gel1d *s, const double *y, gel_error *err)
 
 /* ---- right-hand side */
 
+/* face_eval's value and flux without their derivatives, for the right-hand side. */
+static void face_flux(const gel1d *s, const double *y, int j, int k, double *c, double *D)
+{
+    const double *w = s->grid.width;
+    double lL = lam_of(s, j), lR = lam_of(s, j + 1);
+    double aL = 2.0 * xi_of(s, j, k) / w[j], aR = 2.0 * xi_of(s, j + 1, k) / w[j + 1];
+    double cL = y[isp(s, j, k)] / lL, cR = y[isp(s, j + 1, k)] / lR;
+    double gL = aL / lL, gR = aR / lR, den = gL + gR;
+    *D = (cR - cL) * gL * gR / den;
+    *c = (gL * cL + gR * cR) / den;
+}
+
 static void rhs_species(const gel1d *s, const double *y, double *f)
 {
     const double *w = s->grid.width;
     for (int k = 0; k < s->ch->n_mobile; k++)
         for (int j = 0; j + 1 < s->grid.n; j++) {
-            fin_face fc;
-            face_eval(s, y, j, k, &fc);
-            double G = fc.c * face_speed(s, j) + fc.D;
+            double c, D;
+            face_flux(s, y, j, k, &c, &D);
+            double G = c * face_speed(s, j) + D;
             f[isp(s, j, k)] += G / w[j];
             f[isp(s, j + 1, k)] -= G / w[j + 1];
         }
@@ -250,6 +262,15 @@ static void emit_du(const gel1d *s, const double *y, sp_sink *sk, int j, int row
     }
 }
 
+/* scale times node j's row as emitted (the mechanics rows come first in every emission):
+ * the species rows' advection replays it instead of deriving it again. */
+static void replay_du(const gel1d *s, sp_sink *sk, int j, int row, double scale)
+{
+    for (int k = s->fin_du_k[j - 1]; k < s->fin_du_k[j]; k++)
+        sp_emit(sk, row, sk->cols ? sk->cols[k] : s->fin_du_col ? s->fin_du_col[k] : 0,
+                sk->vals ? scale * sk->vals[k] : 0.0);
+}
+
 /* The flux G = c dz/dt + D through face j of species k, into both cells' rows. */
 static void emit_face_flux(const gel1d *s, const double *y, sp_sink *sk, int j, int k)
 {
@@ -263,7 +284,7 @@ static void emit_face_flux(const gel1d *s, const double *y, sp_sink *sk, int j, 
     double sc[2] = { 1.0 / w[j], -1.0 / w[j + 1] };
     for (int side = 0; side < 2; side++) {
         emit_dface(s, sk, rows[side], j, k, dG, sc[side]);
-        emit_du(s, y, sk, face_node(s, j), rows[side], sc[side] * fc.c * face_share(s, j));
+        replay_du(s, sk, face_node(s, j), rows[side], sc[side] * fc.c * face_share(s, j));
     }
 }
 
@@ -287,8 +308,11 @@ static void emit_reactions(const gel1d *s, const double *y, sp_sink *sk, double 
 /* Everything at the state of the last gel1d_fin_eval; the reactions times react_scale. */
 static void assemble(const gel1d *s, const double *y, sp_sink *sk, double react_scale)
 {
-    for (int j = 1; j <= s->ng; j++)
+    s->fin_du_k[0] = sk->k;
+    for (int j = 1; j <= s->ng; j++) {
         emit_du(s, y, sk, j, iu(s, j), 1.0);
+        s->fin_du_k[j] = sk->k;
+    }
     for (int k = 0; k < s->ch->n_mobile; k++)
         for (int j = 0; j + 1 < s->grid.n; j++)
             emit_face_flux(s, y, sk, j, k);
@@ -323,6 +347,11 @@ gel_status gel1d_fin_pattern(gel1d *s, gel_error *err)
         assemble(s, y0, &count, 1.0);
         st = sp_pattern_build(&s->pattern, s->n, count.k, count.rows, count.cols, err);
     }
+    int n_du = s->fin_du_k[s->ng];
+    if (st == GEL_OK && !(s->fin_du_col = malloc(sizeof(int) * (size_t)n_du)))
+        st = gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
+    if (st == GEL_OK)
+        memcpy(s->fin_du_col, count.cols, sizeof(int) * (size_t)n_du);
     free(count.rows);
     free(count.cols);
     free(y0);
@@ -378,20 +407,41 @@ double gel1d_fin_stretch(const gel1d *s, const double *y, int i)
     return 1.0 + (u_top - u_bot) / s->grid.width[i];
 }
 
-/* p_avg's integral (1/h) int p' dz and c(1), which are not linear in the state. */
-void gel1d_fin_nonlinear(const gel1d *s, const double *y, double *p_int, double *c_if)
+/* The outputs that are not linear in the state, p_avg's (1/h) int p' dz and c(1), at y and
+ * their rates along ydot (the dense output's Hermite data; NULL: no rates). */
+void gel1d_fin_nonlinear(const gel1d *s, const double *y, const double *ydot, double F[2],
+                         double dF[2])
 {
     if (gel1d_fin_eval(s, y, NULL) != GEL_OK) {
-        *p_int = *c_if = NAN;
+        F[0] = F[1] = NAN;
+        if (dF)
+            dF[0] = dF[1] = NAN;
         return;
     }
-    double sum = 0, h = 1.0 + y[iu(s, s->ng)];
-    for (int i = 0; i < s->ng; i++)
-        sum += s->grid.width[i] * s->fin[i].lam * s->fin[i].S;
+    const double *w = s->grid.width;
+    double sum = 0, dsum = 0, h = 1.0 + y[iu(s, s->ng)];
+    for (int i = 0; i < s->ng; i++) {
+        const fin_cell *c = &s->fin[i];
+        sum += w[i] * c->lam * c->S;
+        if (!dF)
+            continue;
+        double dlam = (ydot[iu(s, i + 1)] - (i > 0 ? ydot[iu(s, i)] : 0.0)) / w[i];
+        double dS = c->dS * dlam;
+        for (int q = 0; q < s->co.n_stress; q++)
+            dS += s->co.stress_coef[q] * ydot[isp(s, i, s->co.stress_sp[q])] / c->lam;
+        dsum += w[i] * (dlam * c->S + c->lam * dS);
+    }
+    int k = s->role[GEL_SP_C], top = s->ng - 1;
     fin_face f;
-    face_eval(s, y, s->ng - 1, s->role[GEL_SP_C], &f);
-    *p_int = sum / h;
-    *c_if = f.c;
+    face_eval(s, y, top, k, &f);
+    F[0] = sum / h, F[1] = f.c;
+    if (!dF)
+        return;
+    double dh = ydot[iu(s, s->ng)];
+    double dlamL = (ydot[iu(s, top + 1)] - (top > 0 ? ydot[iu(s, top)] : 0.0)) / w[top];
+    dF[0] = (dsum - F[0] * dh) / h;
+    dF[1] = f.dc[0] * ydot[isp(s, top, k)] + f.dc[1] * ydot[isp(s, top + 1, k)] +
+            f.dc[2] * dlamL - f.dc[3] * dh / alpha_of(s);
 }
 
 /* Split methods: with the stretch fixed, dV/dt = R(V)/lambda is the point law in time

@@ -65,7 +65,8 @@ struct gel1d {
     int finite;
     fin_cell *fin;        /* ng + 1 cells' laws at the last evaluation */
     double *fin_du;       /* the nodes' velocities there (index 1..ng) */
-    double *fin_y;        /* a state at an output time, for the non-linear outputs */
+    int *fin_du_k;        /* node j's Jacobian row is emission fin_du_k[j - 1] .. fin_du_k[j] */
+    int *fin_du_col;      /* and those emissions' columns */
     double phi_star_ref;  /* Phi_star: sites per reference volume, fixed by the initial state */
     gel_model model_ref;  /* the model with phi_star = Phi_star, for reactions on stored amounts */
     /* the accepted steps' heights, for check_state's oscillation test */
@@ -100,7 +101,8 @@ void gel1d_fin_resolve(gel1d *s);
 void gel1d_fin_set_supernatant_acid(const gel1d *s, double phi_i, double *y);
 double gel1d_fin_stretch(const gel1d *s, const double *y, int i);
 double gel1d_fin_sup_stretch(const gel1d *s, const double *y);
-void gel1d_fin_nonlinear(const gel1d *s, const double *y, double *p_int, double *c_if);
+void gel1d_fin_nonlinear(const gel1d *s, const double *y, const double *ydot, double F[2],
+                         double dF[2]);
 gel_status gel1d_fin_react_advance(const gel1d *s, double *y, double dt,
                                    const react_point_opts *o, gel_error *err);
 gel_status gel1d_fin_check_chemistry(const gel1d *s, gel_error *err);

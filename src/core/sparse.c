@@ -175,17 +175,6 @@ void sp_solver_free(sp_solver *s)
     s->Ax = NULL;
 }
 
-void sp_emit(sp_sink *sk, int row, int col, double v)
-{
-    if (sk->rows) {
-        sk->rows[sk->k] = row;
-        sk->cols[sk->k] = col;
-    } else if (sk->vals) {
-        sk->vals[sk->k] = v;
-    }
-    sk->k++; /* with neither, the sink only counts */
-}
-
 void sp_emit_exchange(sp_sink *sk, int l, int r, double T, double wl, double wr)
 {
     sp_emit(sk, l, l, -T / wl);

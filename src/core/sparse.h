@@ -47,7 +47,17 @@ typedef struct {
     double *vals;
 } sp_sink;
 
-void sp_emit(sp_sink *sk, int row, int col, double v);
+/* Inline: the finite-strain column emits every entry at every Jacobian. */
+static inline void sp_emit(sp_sink *sk, int row, int col, double v)
+{
+    if (sk->rows) {
+        sk->rows[sk->k] = row;
+        sk->cols[sk->k] = col;
+    } else if (sk->vals) {
+        sk->vals[sk->k] = v;
+    }
+    sk->k++; /* with neither, the sink only counts */
+}
 /* The four entries of an exchange T (y_r - y_l) between unknowns l and r of cells of widths
  * wl and wr: a conservative finite-volume flux. */
 void sp_emit_exchange(sp_sink *sk, int l, int r, double T, double wl, double wr);
