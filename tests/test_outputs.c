@@ -45,8 +45,9 @@ static void readme_profiles_block(FILE *f)
     const profile_column *t = profiles_table(&n);
     fputs("| scene | column | unit | meaning |\n|---|---|---|---|\n", f);
     for (size_t i = 0; i < n; i++)
-        fprintf(f, "| %dD | `%s` | %s | %s |\n", t[i].dimension, t[i].name, t[i].unit,
-                t[i].meaning);
+        fprintf(f, "| %s | `%s` | %s | %s |\n",
+                t[i].dimension == 3 ? "1D finite" : t[i].dimension == 2 ? "2D" : "1D", t[i].name,
+                t[i].unit, t[i].meaning);
 }
 
 static char *slurp(FILE *f)
@@ -117,7 +118,7 @@ static void test_profile_columns(void)
         check(found == 1, "species %s has %d 1D profile columns, want 1", ch->sp[k].name, found);
     }
     for (size_t i = 0; i < n; i++)
-        check(t[i].name && t[i].unit && t[i].meaning && (t[i].dimension == 1 || t[i].dimension == 2),
+        check(t[i].name && t[i].unit && t[i].meaning && t[i].dimension >= 1 && t[i].dimension <= 3,
               "profile column %zu: a text is missing", i);
 }
 

@@ -62,3 +62,18 @@ void gel_fields_free(gel_fields *f)
     }
     gel_grid1d_free(&f->z);
 }
+
+double gel_fields_current_z(const gel_fields *f, int iz, int ix)
+{
+    const gel_grid1d *z = &f->z;
+    size_t nx = (size_t)f->nx;
+    if (iz < z->n_gel) {
+        double w = (z->center[iz] - z->face[iz]) / z->width[iz];
+        return z->center[iz] + (1 - w) * f->uz[(size_t)iz * nx + (size_t)ix] +
+               w * f->uz[(size_t)(iz + 1) * nx + (size_t)ix];
+    }
+    if (!f->finite)
+        return z->center[iz];
+    double u_top = f->uz[(size_t)z->n_gel * nx + (size_t)ix], alpha = z->face[z->n] - 1.0;
+    return 1.0 + u_top + (z->center[iz] - 1.0) * (alpha - u_top) / alpha;
+}

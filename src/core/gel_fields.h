@@ -27,6 +27,8 @@ typedef struct {
     gel_grid1d z;      /* a copy owned by the snapshot */
     double t;
     const gel_chemistry *chem;   /* names, units and domains of sp[] (not owned) */
+    int finite;        /* 1: the finite-strain column, whose supernatant's cells stretch
+                          uniformly between the gel top h and the lid (finite_strain.md) */
     double *ux, *uz, *vx, *vz, *vx_top, *vz_top, *p;
     double *sp[GEL_SPECIES_MAX];
 } gel_fields;
@@ -36,6 +38,10 @@ typedef struct {
 gel_status gel_fields_alloc(gel_fields *f, int nx, double Lambda, const gel_grid1d *z,
                             const gel_chemistry *chem, gel_error *err);
 void gel_fields_free(gel_fields *f);
+
+/* The current height of cell centre iz at point ix: the gel's displaced by u_z (interpolated
+ * from its faces), the supernatant's at rest, or stretched between h and the lid. */
+double gel_fields_current_z(const gel_fields *f, int iz, int ix);
 
 /* Rows of species i's array: n cells for a mobile species, n_gel for a bound one. */
 int gel_fields_species_rows(const gel_fields *f, int i);

@@ -41,6 +41,7 @@ static gel_status column_fields(const void *disc, gel_fields *f, gel_error *err)
     if (st != GEL_OK)
         return st;
     f->t = gel1d_time(g);
+    f->finite = gel1d_config(g)->model.mechanics == GEL_MECH_FINITE;
     gel1d_field_get(g, GEL_FIELD_U, f->uz + 1);
     gel1d_field_get(g, GEL_FIELD_P, f->p);
     for (int k = 0; k < ch->n; k++)

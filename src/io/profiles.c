@@ -14,6 +14,9 @@ static const profile_column table[] = {
     { 1, "t", "tau", "the output time" },
     { 1, "z", "H", "the cell centre's height in the column's coordinates (the gel 0 < z < 1 "
                    "undeformed, the supernatant above)" },
+    { 3, "z_current", "H", "finite strain only: the cell centre's current height (z is then "
+                           "the reference coordinate Z; the gel at Z + u_z, the supernatant "
+                           "stretched between h and the lid)" },
     { 1, "b", "volume fraction", "bound copper (gel cells only)" },
     { 1, "beta", "volume fraction", "bound acid, COOH (gel cells only)" },
     { 1, "c", "volume fraction", "free copper" },
@@ -33,12 +36,12 @@ static const profile_column table[] = {
 };
 
 /* How each column's value is found, in the order of the table. */
-typedef enum { V_T, V_X, V_Z, V_H, V_INTEGRAL, V_SPECIES, V_UZ, V_P, V_VX_TOP, V_VZ_TOP } value_kind;
+typedef enum { V_T, V_X, V_Z, V_ZC, V_H, V_INTEGRAL, V_SPECIES, V_UZ, V_P, V_VX_TOP, V_VZ_TOP } value_kind;
 static const struct {
     value_kind kind;
     const char *species;   /* V_INTEGRAL, V_SPECIES: the species' name (species.h) */
 } how[] = {
-    { V_T, NULL }, { V_Z, NULL }, { V_SPECIES, "b" }, { V_SPECIES, "beta" }, { V_SPECIES, "c" },
+    { V_T, NULL }, { V_Z, NULL }, { V_ZC, NULL }, { V_SPECIES, "b" }, { V_SPECIES, "beta" }, { V_SPECIES, "c" },
     { V_SPECIES, "a" }, { V_UZ, NULL }, { V_P, NULL },
     { V_T, NULL }, { V_X, NULL }, { V_H, NULL }, { V_INTEGRAL, "b" }, { V_INTEGRAL, "beta" },
     { V_VX_TOP, NULL }, { V_VZ_TOP, NULL },
@@ -113,6 +116,7 @@ static int value(const gel_fields *f, size_t c, int i, double *v)
     case V_T: *v = f->t; return 1;
     case V_X: *v = i * f->Lambda / nx; return 1;
     case V_Z: *v = z->center[i]; return 1;
+    case V_ZC: *v = gel_fields_current_z(f, i, 0); return 1;
     case V_H: *v = 1.0 + f->uz[(size_t)z->n_gel * (size_t)nx + (size_t)i]; return 1;
     case V_INTEGRAL: *v = integral_over_gel(f, how[c].species, i); return 1;
     case V_SPECIES: return species_at(f, how[c].species, i, 0, v);
@@ -128,6 +132,17 @@ static int value(const gel_fields *f, size_t c, int i, double *v)
     return 0;
 }
 
+/* Layout 3, the finite-strain column, is the column's with its extra rows. */
+static int shown(const profiles *p, size_t c)
+{
+    return table[c].dimension == p->dimension || (p->dimension == 3 && table[c].dimension == 1);
+}
+
+int profiles_layout(const gel_config *cfg)
+{
+    return cfg->dimension == 1 && cfg->model.mechanics == GEL_MECH_FINITE ? 3 : cfg->dimension;
+}
+
 static int format_output(profiles *p, const gel_fields *f)
 {
     int points = p->dimension == 2 ? f->nx : f->z.n;
@@ -137,7 +152,7 @@ static int format_output(profiles *p, const gel_fields *f)
         const char *sep = "";
         for (size_t c = 0; c < n; c++) {
             double v;
-            if (table[c].dimension != p->dimension)
+            if (!shown(p, c))
                 continue;
             if (append(p, "%s", sep) || (value(f, c, i, &v) && append(p, "%.12g", v)))
                 return -1;
@@ -154,7 +169,7 @@ static int format_header(profiles *p)
     const char *sep = "";
     p->len = 0;
     for (size_t c = 0; c < sizeof table / sizeof table[0]; c++) {
-        if (table[c].dimension != p->dimension)
+        if (!shown(p, c))
             continue;
         if (append(p, "%s%s", sep, table[c].name))
             return -1;

@@ -13,11 +13,13 @@
 
 #include <stddef.h>
 
+#include "gel_config.h"
 #include "gel_fields.h"
 #include "io_error.h"
 
 typedef struct {
-    int dimension;         /* 1: a column of the 1D profiles, 2: of the 2D film's */
+    int dimension;         /* 1: a column of the 1D profiles, 2: of the 2D film's, 3: of the
+                              finite-strain column's only (which has the 1D ones too) */
     const char *name;      /* CSV column */
     const char *unit;
     const char *meaning;   /* one line: what it is and how it is computed */
@@ -34,6 +36,8 @@ typedef struct profiles profiles;
  * does not exist is started with the header. IO_EFAIL on a write error. */
 io_status profiles_open(const char *path, int dimension, double keep_until, profiles **out,
                         io_error *err);
+/* The layout profiles_open takes for cfg: its dimension, or 3 for the finite-strain column. */
+int profiles_layout(const gel_config *cfg);
 
 /* One output: every point of the snapshot f (of the dimension opened with). */
 io_status profiles_write(profiles *p, const gel_fields *f, io_error *err);

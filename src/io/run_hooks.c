@@ -200,7 +200,7 @@ static io_status open_profiles(run_hooks *h, const run_hooks_opts *o, const gel_
                                io_error *err)
 {
     io_error perr;
-    io_status rc = profiles_open(o->profiles, gel_sim_dimension(s),
+    io_status rc = profiles_open(o->profiles, profiles_layout(gel_sim_config(s)),
                                  o->resume ? gel_sim_time(s) : -1, &h->prof, &perr);
     return rc ? io_fail(err, rc, "--profiles %s: %s", o->profiles, perr.msg) : IO_OK;
 }

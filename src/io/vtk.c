@@ -196,6 +196,12 @@ static int gel_cell(const gel_fields *f, int r)
     return r == 0 ? 0 : r > f->z.n_gel ? f->z.n_gel - 1 : r - 1;
 }
 
+/* The supernatant's lowest row: the interface z = 1, or the finite column's gel top h. */
+static double sup_bottom(const gel_fields *f)
+{
+    return f->finite ? 1.0 + f->uz[(size_t)f->z.n_gel * (size_t)f->nx] : 1.0;
+}
+
 static void gel_displacement(const gel_fields *f, int r, int ix, double *ux, double *uz)
 {
     const gel_grid1d *z = &f->z;
@@ -300,7 +306,8 @@ static io_status gather(const gel_fields *f, piece *pc, int gel, io_error *err)
             pc->coord_x[i] = (float)(i * f->Lambda / f->nx);
         pc->coord_y[0] = 0;
         for (int r = 0; r < pc->nz; r++)
-            pc->coord_z[r] = (float)(r == 0 ? 1.0 : f->z.center[f->z.n_gel + r - 1]);
+            pc->coord_z[r] = (float)(r == 0 ? sup_bottom(f)
+                                            : gel_fields_current_z(f, f->z.n_gel + r - 1, 0));
     }
     return IO_OK;
 }

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "geometry.h"
 #include "support.h"
 
 static gel_config finite_config(void)
@@ -254,8 +255,32 @@ static void test_retry(void)
     check(gel_config_check(&cfg, NULL, NULL) != GEL_OK, "finite on a film is refused", 0, "an error");
 }
 
+/* The snapshot draws the current geometry: the supernatant's cells start at h, the lid stays. */
+static void test_current_geometry(void)
+{
+    gel_config cfg = finite_config();
+    void *disc = NULL;
+    gel_error err;
+    gel_fields f;
+    if (gel_geometry_column.create(&cfg, gel_chemistry_default(), &disc, &err) != GEL_OK ||
+        gel_geometry_column.fields(disc, &f, &err) != GEL_OK) {
+        check(0, "current geometry: the column's fields", 0, err.msg);
+        return;
+    }
+    const gel_grid1d *z = &f.z;
+    double h = 1.0 + f.uz[z->n_gel], lam_s = (z->face[z->n] - h) / (z->face[z->n] - 1.0);
+    double z_sup = gel_fields_current_z(&f, z->n_gel, 0), want = h + (z->center[z->n_gel] - 1) * lam_s;
+    check(f.finite == 1, "current geometry: the snapshot is marked finite", f.finite, "1");
+    check_near("current geometry: first supernatant centre at h + (Z - 1) lambda_s", z_sup, want, 1e-14);
+    check_near("current geometry: top gel centre at lambda0 Z", gel_fields_current_z(&f, z->n_gel - 1, 0),
+               h * z->center[z->n_gel - 1], 1e-14);
+    gel_fields_free(&f);
+    gel_geometry_column.free(&disc);
+}
+
 int main(void)
 {
+    test_current_geometry();
     test_retry();
     test_strong();
     test_jacobian_large();
