@@ -175,7 +175,7 @@ install_data(files('shaders/solid.vert', 'shaders/solid.frag', 'shaders/field.ve
   'shaders/grid.frag'),
   install_dir : data_dir / 'shaders')
 install_data(files('presets/strong_acid', 'presets/strong_acid_1d', 'presets/weak_acid',
-  'presets/weak_acid_1d'),
+  'presets/weak_acid_1d', 'presets/strong_acid_finite_1d', 'presets/strong_burst_finite_1d'),
   install_dir : data_dir / 'presets')
 install_data(files('README.md', 'LICENSE'), install_dir : doc_dir)
 render_deps = [core_dep, paths_dep, found['osmesa'], found['freetype2'], found['fontconfig'],

@@ -45,6 +45,13 @@ check "bad --set: exit 2" status_is 2
 check "bad --set: one line naming it" one_line_matching "^gelview: --set model.xi_a=-1: .*out of range"
 check "bad --set: no CSV created" absent "$work/set.csv"
 
+sed 's/^mechanics = linear/mechanics = finite/' "$presets/strong_acid" > "$work/film_finite.ini"
+line=$(grep -n '^mechanics = finite' "$work/film_finite.ini" | cut -d: -f1)
+run --headless "$work/film_finite.ini" --csv "$work/film_finite.csv"
+check "finite strain on a film: exit 2" status_is 2
+check "finite strain on a film: FILE:LINE" one_line_matching "^$work/film_finite.ini:$line: model.mechanics = finite is the column's only"
+check "finite strain on a film: no CSV created" absent "$work/film_finite.csv"
+
 run --headless "$presets/weak_acid_1d" --until 5 --csv "$work/until.csv"
 check "--until before the event: exit 2" status_is 2
 check "--until before the event: blamed" one_line_matching "^gelview: --until 5: event.time = 8.4"

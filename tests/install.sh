@@ -27,8 +27,8 @@ check "installed: no build-tree marker" eval '[ -z "$(find "$work/stage" -name g
 check "LICENSE: MIT" grep -q "MIT License" "$root/share/doc/gelview/LICENSE"
 
 run --list-presets
-check "--list-presets: the four shipped presets" eval '[ "$status" -eq 0 ] &&
-    [ "$(cut -d" " -f1 "$work/out" | tr "\n" " ")" = "strong_acid strong_acid_1d weak_acid weak_acid_1d " ]'
+check "--list-presets: the six shipped presets" eval '[ "$status" -eq 0 ] &&
+    [ "$(cut -d" " -f1 "$work/out" | tr "\n" " ")" = "strong_acid strong_acid_1d strong_acid_finite_1d strong_burst_finite_1d weak_acid weak_acid_1d " ]'
 
 # The Python module: installed under the prefix, and (with pandas) run from elsewhere it runs
 # the staged gelview beside it (python_with LABEL ROOT).

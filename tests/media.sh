@@ -55,12 +55,13 @@ expect "$work/paper" paper fig2_height fig2_bound s2_displacement s3_bound s4_fr
     s6_timescales s8_hysteresis
 
 # the regime maps and the Fig. 3 charts: they write beside their CSVs, so on copies
-for d in regime:maps.gp fig3:fig3.gp; do
+for d in regime:maps.gp fig3:fig3.gp finite:finite.gp; do
     sub=${d%%:*} gp=${d#*:}
     mkdir "$work/$sub" && cp "$media/$sub"/*.csv "$work/$sub/"
     quiet "$sub/$gp" gnuplot -e "dir='$work/$sub'" "$media/$sub/$gp"
 done
 expect "$work/regime" regime regime_phi_r regime_phi_nu
+expect "$work/finite" finite h_strong_acid_1d h_strong_burst_1d
 expect "$work/fig3" fig3 fig3_dip fig3_params fig3_coupling
 
 # every committed chart is one of those
