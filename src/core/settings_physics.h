@@ -29,6 +29,6 @@ extern const gel_param_name gel_mechanics_names[];
     GEL_PARAM("model.advection", "-", "2D: on (1): copper and acid advected by the flow, off (0) not, auto (-1): as the outputs need", INT, model.advection, -1, 1, 0, LIVE, 0, gel_advection_names) \
     GEL_PARAM("model.lateral_mechanics", "-", "2D: full (1) Biot mechanics, reduced (0) film of uniaxial columns, auto (-1): as the outputs need", INT, model.lateral_mechanics, -1, 1, 0, RESTART, 0, gel_lateral_names) \
     GEL_PARAM("model.interface_pressure", "-", "pore pressure at the gel surface: 0 p' = -nu c (the paper's jump), 1 p' = 0", INT, model.interface_pressure, 0, 1, 0, RESTART, 0, NULL) \
-    GEL_PARAM("model.mechanics", "-", "1D: linear (0) small strain, finite (1) finite strain (neo-Hookean, current geometry)", INT, model.mechanics, 0, 1, 0, RESTART, 0, gel_mechanics_names)
+    GEL_PARAM("model.mechanics", "-", "1D: linear (0) small strain, finite (1) finite strain (neo-Hookean, current geometry)", INT, model.mechanics, 0, 1, 0, RESTART, 1, gel_mechanics_names)
 
 #endif
