@@ -21,7 +21,10 @@
  * The top dual cell is half a cell with the flux S(1) = -nu c(1) from the traction-free top,
  * p(1) = -nu c(1) - K phi_p^2/2. h = 1 + u at the top node, with no extrapolation.
  *
- * 1D has q = 0 and V = 0, so there is no advection and no supernatant flow (model.md). */
+ * 1D has q = 0 and V = 0, so there is no advection and no supernatant flow (model.md).
+ *
+ * model.mechanics = finite swaps in the finite-strain column (gel1d_finite.c) behind the same
+ * callbacks: the same grid and layout, read as amounts on a Lagrangian grid. */
 #include "gel1d.h"
 #include "gel1d_internal.h"
 

@@ -41,10 +41,11 @@ gel_status gel1d_create(const gel_config *cfg, gel1d **out, gel_error *err);
  * ch must outlive the solver. docs/adding_a_species.md has an example. */
 gel_status gel1d_create_chem(const gel_config *cfg, const gel_chemistry *ch, gel1d **out,
                              gel_error *err);
-/* The same with another material (material.h; the others take linear Biot), which must
- * outlive the solver: a law that is not linear has its mechanics Jacobian evaluated again at
- * every Jacobian, and its p_avg output is NaN (S is no longer linear in the state, which
- * the dense outputs assume; finite_strain.md defines the finite-strain column's). */
+/* The same with another material (material.h; the others take linear Biot, or the
+ * neo-Hookean law for model.mechanics = finite), which must outlive the solver: a law that is
+ * not linear has its mechanics Jacobian evaluated again at every Jacobian; with
+ * model.mechanics = linear its p_avg output is NaN (S is no longer linear in the state, which
+ * the dense outputs assume), with finite it is the current gel's (finite_strain.md). */
 gel_status gel1d_create_material(const gel_config *cfg, const gel_chemistry *ch,
                                  const gel_material *mat, gel1d **out, gel_error *err);
 void gel1d_free(gel1d **s);
