@@ -242,6 +242,72 @@ static void test_jacobian_large(void)
     gel1d_free(&s);
 }
 
+/* The neo-Hookean law counting the evaluations it refuses (lambda <= 0). */
+static gel_status counting_stress(const gel_material *m, const gel_elastic *el, double e,
+                                  double *s, double *ds, gel_error *err)
+{
+    gel_status st = gel_material_neo_hookean()->stress(NULL, el, e, s, ds, err);
+    if (st == GEL_RETRY)
+        ++*(long *)m->data;
+    return st;
+}
+
+static gel_status unit_k(const gel_material *m, const gel_elastic *el, double e, double *k,
+                         double *dk, gel_error *err)
+{
+    (void)m;
+    return gel_material_neo_hookean()->permeability(NULL, el, e, k, dk, err);
+}
+
+/* A column with bound copper b0 suddenly loaded on it (chemistry off), to t_end with cfg's
+ * method; the run's status, its error and the smallest stretch at the end. */
+static gel_status loaded(double b0, int method, double fixed_dt, gel_error *err, double *lam_min,
+                         long *refused)
+{
+    *refused = 0;
+    const gel_material counting = { .name = "counting neo-Hookean", .stress = counting_stress,
+                                    .permeability = unit_k, .data = refused };
+    gel_config cfg = finite_config();
+    cfg.grid.gel_cells = 16;
+    cfg.model.r = 0, cfg.model.nu = 0, cfg.model.chi = 0, cfg.front.phi_i = 0;
+    cfg.solver.method = method, cfg.solver.fixed_dt = fixed_dt;
+    gel1d *s = create(&cfg, &counting);
+    const gel_grid1d *g = gel1d_grid(s);
+    double *v = malloc(sizeof(double) * (size_t)g->n_gel);
+    for (int j = 0; j < g->n_gel; j++)
+        v[j] = 0.0; /* unstrained */
+    gel1d_field_set(s, GEL_FIELD_U, v, err);
+    for (int j = 0; j < g->n_gel; j++)
+        v[j] = b0;
+    gel1d_field_set(s, GEL_FIELD_B, v, err);
+    gel_status r = gel1d_advance(s, 0.05, err);
+    gel1d_field_get(s, GEL_FIELD_U, v);
+    *lam_min = INFINITY;
+    for (int j = 0, lo = 0; j < g->n_gel; j++, lo = 1)
+        *lam_min = fmin(*lam_min, 1.0 + (v[j] - (lo ? v[j - 1] : 0.0)) / g->width[j]);
+    free(v);
+    gel1d_free(&s);
+    return r;
+}
+
+/* gamma b0 = 1.05 pbar on an unstrained column: the top cells compress to lambda 0.1 within
+ * 0.05 tau, and stages that overshoot ask for lambda <= 0. */
+static void test_collapse(void)
+{
+    gel_error err = { 0 };
+    double lam;
+    long refused;
+    gel_status r = loaded(0.2, 0, 0.0, &err, &lam, &refused);
+    printf("loaded column, esdirk32: status %d, min stretch %.3g, %ld evaluations at lambda <= 0 "
+           "refused\n", r, lam, refused);
+    check(r == GEL_OK && lam > 0, "a stretch <= 0 is retried: the adaptive run goes on", r, "GEL_OK");
+    check(refused > 0, "... after the law refused stretches <= 0", (double)refused, "> 0");
+    r = loaded(0.4, 6, 1e-3, &err, &lam, &refused);
+    printf("loaded column, euler at 1e-3: status %d at t = %g: %s\n", r, err.t, err.msg);
+    check(r != GEL_OK && err.t >= 0 && strstr(err.msg, "stretch"),
+          "a fixed step that asks for lambda <= 0 stops with the time and the reason", r, err.msg);
+}
+
 static void test_retry(void)
 {
     gel_elastic el = { 1.0 / 3, 1.0 / 3 };
@@ -282,6 +348,7 @@ int main(void)
 {
     test_current_geometry();
     test_retry();
+    test_collapse();
     test_strong();
     test_jacobian_large();
     test_uniform_stays_uniform();
