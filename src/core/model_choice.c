@@ -179,7 +179,7 @@ void gel_model_resolve(gel_config *cfg, const gel_shown *shown, int n, gel_model
 const char *gel_model_name(const gel_config *cfg)
 {
     if (cfg->dimension != 2)
-        return "column";
+        return cfg->model.mechanics == GEL_MECH_FINITE ? "finite-strain column" : "column";
     if (gel_model_has_auto(cfg))
         return "film, model chosen by the outputs (auto)";
     return row_of(&cfg->model)->name;
@@ -188,7 +188,7 @@ const char *gel_model_name(const gel_config *cfg)
 const char *gel_model_short(const gel_config *cfg)
 {
     if (cfg->dimension != 2)
-        return "column";
+        return cfg->model.mechanics == GEL_MECH_FINITE ? "finite column" : "column";
     return gel_model_has_auto(cfg) ? "film (auto)" : row_of(&cfg->model)->short_name;
 }
 
