@@ -90,7 +90,8 @@ tmux = find_program('tmux', required : false)
 if tmux.found()
   tui_cases = {
     'strong_acid_1d' : ['advance', 'pause', 'nudge', 'invalid', 'restart', 'write', 'resize',
-                        'ctrl_c', 'p', 'failed', 'fail_start', 'sigterm', 'mouse_params'],
+                        'ctrl_c', 'p', 'failed', 'fail_start', 'sigterm', 'mouse_params',
+                        'mechanics'],
     'weak_acid_1d' : ['advance', 'pause', 'nudge'],
     'strong_acid' : ['advance', 'pause', 'live', 'restart', 'p', 'mouse_params'],
   }

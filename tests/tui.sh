@@ -219,6 +219,24 @@ check_restart() {
     quit_clean
 }
 
+# model.mechanics is a restart row: finite, pending until r, then the column starts at the
+# finite-strain law's h(0) = 0.912739.
+check_mechanics() {
+    start
+    local i
+    for i in $(seq 14); do keys j; done
+    expect '▸ mechanic'  # the panel's name column is 8 wide
+    keys +
+    expect 'model.mechanics = finite.*needs a restart'
+    screen | grep -q 'mechanic .* pending' || fail "mechanics not marked pending"
+    keys r
+    expect 'restarted from t = 0 with model.mechanics = finite'
+    keys Space
+    expect 'paused'
+    screen | grep -q 'h(0) 0.9127\|h0 0.9127\|0\.9127' || fail "no h(0) = 0.9127 on the screen"
+    quit_clean
+}
+
 # w writes a new preset under a fresh name that the headless run reads back.
 check_write() {
     start
@@ -589,7 +607,7 @@ check_csv() {
 case $case in
 advance | pause | nudge | live | invalid | restart | write | resize | quit | ctrl_c | p | failed | \
     fail_start | sigterm | film_bump | film_fronts | cursor | mouse | mouse_params | fit80 | small | colours | \
-    profiles | event | compare | csv)
+    profiles | event | compare | csv | mechanics)
     "check_$case" ;;
 *) echo "unknown case $case"; exit 2 ;;
 esac
