@@ -83,7 +83,6 @@ static void rhs_reactions(const gel1d *s, const double *y, double *f)
     }
 }
 
-
 static double cell_strain(const gel1d *s, const double *y, int i)
 {
     double u_top = y[iu(s, i + 1)], u_bot = i > 0 ? y[iu(s, i)] : 0.0;
@@ -999,7 +998,7 @@ void gel1d_explicit_limits(const gel1d *s, gel_explicit_limits *lim)
     for (int i = 0; i < s->ng; i++) {
         double v[GEL_SPECIES_MAX];
         for (int k = 0; k < s->ch->n; k++)
-            v[k] = state_value(s, isp(s, i, k));
+            v[k] = state_value(s, isp(s, i, k)) / stretch_at(s, i);
         lim->reaction = fmin(lim->reaction, gel_reaction_time(s->ch, &s->cfg.model, v));
     }
 }
