@@ -73,6 +73,7 @@ core_lib = static_library('gelcore',
   'src/core/explicit_limits.c',
   'src/core/linsys_klu.c',
   'src/core/gel1d.c',
+  'src/core/gel1d_finite.c',
   'src/core/gmres.c',
   'src/core/thread_tuner.c',
   'src/core/gel2d.c',
@@ -181,7 +182,7 @@ install_data(files('shaders/solid.vert', 'shaders/solid.frag', 'shaders/field.ve
   'shaders/grid.frag'),
   install_dir : data_dir / 'shaders')
 install_data(files('presets/strong_acid', 'presets/strong_acid_1d', 'presets/weak_acid',
-  'presets/weak_acid_1d'),
+  'presets/weak_acid_1d', 'presets/strong_acid_finite_1d', 'presets/strong_burst_finite_1d'),
   install_dir : data_dir / 'presets')
 install_data(files('README.md', 'LICENSE', 'CITATION.cff'), install_dir : doc_dir)
 install_subdir('docs', install_dir : doc_dir)

@@ -109,7 +109,7 @@ if tmux.found()
   tui_cases = {
     'strong_acid_1d' : ['advance', 'pause', 'nudge', 'invalid', 'restart', 'write', 'resize',
                         'ctrl_c', 'p', 'failed', 'fail_start', 'sigterm', 'mouse_params',
-                        'method', 'minimum'],
+                        'method', 'minimum', 'mechanics'],
     'weak_acid_1d' : ['advance', 'pause', 'nudge'],
     'strong_acid' : ['advance', 'pause', 'live', 'restart', 'p', 'mouse_params', 'minimum'],
   }

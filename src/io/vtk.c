@@ -257,7 +257,8 @@ static void gel_point(const gel_fields *f, piece *pc, int r, int i, size_t q)
 
 /* The supernatant's rows: r = 0 the gel's deformed surface, r = 1 .. n_sup the cell
  * centres, n_sup + 1 the lid z = 1 + alpha. The surface's displacement fades linearly to
- * none at the lid, so that the rows stay in order and meet the gel's top row exactly. */
+ * none at the lid, so that the rows stay in order and meet the gel's top row exactly; for
+ * the finite column that is its cells' own stretch between h and the lid. */
 static void sup_position(const gel_fields *f, int r, int ix, double x, float pt[3])
 {
     const gel_grid1d *z = &f->z;
