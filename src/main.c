@@ -968,12 +968,11 @@ static int has_prefix(const char *msg)
 }
 
 /* libgomp reads its wait policy once, as it loads, and by default its idle threads spin.
- * With another process on the cores a spinning thread takes the core the solver needs: the
- * 2D film with its threads ran 5-6 % slower than on one thread beside a busy process, and
- * within -5 to +1 % of it with passive waits, which gain about as much on an idle machine
- * (26-44 % against 42-43 %; docs/benchmarks.md "Timings of the defaults"). So gelview restarts itself
- * once with OMP_WAIT_POLICY=passive, unless the user chose a policy; if the restart fails it
- * runs on. */
+ * With another process on the cores a spinning thread takes the core the solver needs, so
+ * that the film's threads ran slower than one thread; passive waits do not, and gain about
+ * as much on an idle machine (docs/benchmarks.md "Timings of the defaults"). So gelview
+ * restarts itself once with OMP_WAIT_POLICY=passive, unless the user chose a policy; if the
+ * restart fails it runs on. */
 static void prefer_passive_waits(char **argv)
 {
     if (getenv("OMP_WAIT_POLICY") || setenv("OMP_WAIT_POLICY", "passive", 1) != 0)

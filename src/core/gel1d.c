@@ -521,8 +521,8 @@ static gel_status create_integrator(gel1d *s, gel_error *err)
 {
     ode_opts o = ode_opts_from(&s->cfg.solver);
     /* Newton to the tolerance itself, and a fresh J after any stage needing a second
-     * iteration: 30 % fewer instructions than 0.1 and 2 (strong_acid_1d, callgrind), the
-     * accuracy test's errors unchanged within 10 %. */
+     * iteration: cheaper than the defaults 0.1 and 2 on the column, at the accuracy test's
+     * errors (docs/benchmarks.md "Measurements behind the code"). */
     ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .lin = linsys_klu_view(&s->lin),
                       .check = check_state, .output_error = output_error,
                       .newton_kappa = 1.0, .slow_iters = 1 };

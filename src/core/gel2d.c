@@ -56,7 +56,7 @@ static const double GMRES_RTOL = 1e-6;
  *
  * Every pass works cell by cell (a cell's lines: gather, transform, pointwise terms,
  * transform back, scatter), so the cells spread over the threads in one loop: run serially,
- * these passes were a quarter of a 2D run (callgrind) and capped what two threads gained. */
+ * these passes capped what two threads gained. */
 
 #define PHYS(ph, f, i) ((ph) + (size_t)((f) * s->ng + (i)) * s->nxp)
 
@@ -318,8 +318,8 @@ static void jacobian_apply(gel2d *s, const double *x, int advection, double *Jx)
 
 /* M - gdt L_k per mode in the preconditioner's pattern (duplicates merged), rebuilt when gdt
  * changes (once a step): the Newton product then needs one sparse product per Krylov
- * iteration instead of two list products and their scratch (measured: the list products were
- * 29 % of the instructions of a 2D run). */
+ * iteration instead of two list products and their scratch, which were a large share of a
+ * film run. */
 static void newton_linear_values(gel2d *s, double gdt)
 {
     if (gdt == s->nl_gdt)
@@ -362,8 +362,8 @@ static void linear_apply_mode(const gel2d *s, int m, const double *x, double *ou
 /* (M - gdt J) x, J at the state of the last reaction_jacobian() without the advection: the
  * linear part per mode, then the reactions in physical space. The Newton matrix need not be
  * exact (the residual has the advection): the flow is slow (cell Peclet numbers < 0.1), and
- * leaving its six transforms per product out saved 20 % of a run's CPU time at the same
- * Newton and Krylov iteration counts (strong_acid to t = 0.5; h within 1.3e-8). */
+ * leaving its six transforms per product out keeps the Newton and Krylov iteration counts
+ * and h, for a good share of the run's time. */
 static void newton_matrix_apply(void *ctx, const double *x, double *Ax)
 {
     gel2d *s = ctx;
@@ -583,8 +583,7 @@ static gel_status build_reaction_transforms(gel2d *s, gel_error *err)
 
 /* The fields' synthesis, planned on scratch lines and executed on gel2d_fields' own (FFTW's
  * new-array execute: fftw_malloc gives both the same alignment), so that gel2d_fields stays
- * const and reentrant. A transform per line replaced sums over the modes at every point,
- * 15 ms a snapshot at nx = 176. */
+ * const and reentrant. A transform per line replaced sums over the modes at every point. */
 static gel_status build_field_transform(gel2d *s, gel_error *err)
 {
     int n = s->nx;

@@ -322,8 +322,8 @@ gel_status gel2d_fields(const gel2d *s, gel_fields *f, gel_error *err)
  * (first order in that lag). It is small: the fluid speed stays below 0.02 U0, cell Peclet
  * numbers below 0.1, which is why central face values are stable and the preconditioner can
  * leave it out. Measured (docs/validation.md "The model each scene needs"): switching it off
- * (model.advection = 0) changes h by at most 1.7e-6 on the strong scene (t <= 3) and 8e-8 on
- * the weak one, and saves 9-20 % of the run time; a scene with faster flow would need it.
+ * (model.advection = 0) changes no output beyond its tolerance on the shipped scenes and
+ * saves a share of the run time; a scene with faster flow would need it.
  * Conservative: face fluxes telescope and d/dx has no mean mode. */
 
 /* Coefficients (2 nm parts of n values, times i if asked) to the padded physical grid. */

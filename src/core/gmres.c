@@ -153,11 +153,11 @@ static double subtract(const gmres_work *w, const gmres_operator *op, int j, dou
 
 /* Classical Gram-Schmidt of v = V_{j+1} (in place) against V_0..V_j: two sweeps over the
  * vectors, each one parallel loop, instead of modified Gram-Schmidt's j + 2 (PETSc's GMRES
- * does the same by default). Measured on strong_acid: the same Krylov iteration counts, h
- * within 1e-11 of modified Gram-Schmidt's (t <= 1), two threads 2.38 s against 2.52 s to
- * t = 12, one thread equal. A second pass when most of v cancelled (the Daniel-Gragg-
- * Kaufman-Stewart test) was tried: with this preconditioner nearly every step cancels, so
- * it cost 30 % more instructions for nothing. Returns |v|. */
+ * does the same by default): the same Krylov iteration counts and h as modified
+ * Gram-Schmidt's, fewer parallel loops (docs/benchmarks.md "Measurements behind the code").
+ * A second pass when most of v cancelled (the Daniel-Gragg-Kaufman-Stewart test) was tried:
+ * with this preconditioner nearly every step cancels, so it cost work for nothing. Returns
+ * |v|. */
 static double orthogonalize(gmres_work *w, const gmres_operator *op, int j, double *v)
 {
     double h[GMRES_MAX_RESTART + 1];

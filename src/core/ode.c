@@ -136,7 +136,8 @@ gel_status ode_callback_error(const ode_integrator *it, gel_status st, gel_statu
 
 /* Weighted RMS norm over one block of components, weights from the larger of two states.
  * The mask and the max are kept out of the libm call and the loop's branches: this norm
- * runs once per Newton iteration (9 % of a 1D run). A NaN in a state gives a NaN norm. */
+ * runs once per Newton iteration, a visible share of a column run. A NaN in a state gives a
+ * NaN norm. */
 static double block_wrms(const ode_integrator *it, int lo, int hi, const double *v,
                          const double *y1, const double *y2)
 {

@@ -123,7 +123,7 @@ gel_status gel_sim_advance(gel_sim *s, double t_out, gel_error *err)
         return st;
     /* Every accepted step has passed the solver's own state check (ode_problem.check);
      * here only the outputs the driver writes, since the whole-field check builds a field
-     * snapshot (measured: 6 s of a 2D run's 8 s at 301 rows). */
+     * snapshot, which at every row would cost most of a 2D run. */
     gel_outputs o;
     gel_sim_outputs(s, &o);
     return check_outputs(&o, err);

@@ -21,8 +21,8 @@ static void counting_sort(const entry *in, entry *out, int total, int n, int by_
         out[count[by_col ? in[j].col : in[j].row]++] = in[j];
 }
 
-/* e in (column, row, k) order: by row, then stably by column. A 1D column's few thousand
- * entries took qsort half of gel1d_create (callgrind). */
+/* e in (column, row, k) order: by row, then stably by column, in two counting passes: a
+ * comparison sort of a column's few thousand entries dominated gel1d_create. */
 static gel_status sort_entries(entry *e, int total, int n)
 {
     entry *tmp = malloc(sizeof(entry) * (size_t)(total > 0 ? total : 1));

@@ -42,8 +42,8 @@ static int clear_winner(const thread_tuner *t)
 }
 
 /* One threaded unit that costs CLEAR times one thread's mean settles it at once: under load
- * each such unit waits for a preempted thread (~10-40x the cost), so a probe that went on to
- * its second threaded unit doubled its price (measured: 40 threaded units, 10 % of a busy run). */
+ * each such unit waits for a preempted thread (many times the cost), so a probe that went on
+ * to its second threaded unit doubled its price. */
 static int threaded_lost(const thread_tuner *t, int slot, double cost)
 {
     return slot == 1 && t->work[0] > 0 && cost > CLEAR * t->sum[0] / t->work[0];

@@ -9,8 +9,8 @@ typedef struct {
     const char *key, *text;
 } gv_png_text;
 
-/* zlib level 1: about 25 ms for a 1280x512 frame here, against 90 ms at the default 6, for
- * files about 1.3 times larger. */
+/* zlib level 1: a fraction of the default level's time per frame for slightly larger files
+ * (docs/benchmarks.md "Measurements behind the code"). */
 enum { GV_PNG_LEVEL = 1 };
 
 gel_status gv_png_write(const char *path, const unsigned char *rgb, int w, int h,

@@ -1,7 +1,7 @@
-/* The renderer as a loadable module. OSMesa brings LLVM, whose start-up costs ~50 ms in
- * every process that links it; gelview therefore loads the renderer (libgelview-render.so,
- * render_job.h behind a table of functions) only when a run renders, and a CSV-only run
- * starts in a few milliseconds. */
+/* The renderer as a loadable module. OSMesa brings LLVM, whose start-up is many times a
+ * whole column run, in every process that links it; gelview therefore loads the renderer
+ * (libgelview-render.so, render_job.h behind a table of functions) only when a run renders,
+ * so that a CSV-only run starts at once. */
 #ifndef RENDER_API_H
 #define RENDER_API_H
 

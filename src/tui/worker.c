@@ -17,8 +17,9 @@
 /* Behind its pacing schedule by more than this (a slow step, a restart), the thread starts
  * the schedule afresh instead of rushing to catch up. */
 static const double MAX_LAG = 0.25;  /* wall seconds */
-/* The film (gel_sim_fields synthesises every field on the grid) costs about a third of a 2D
- * output step (18 ms for strong_acid), so while the run goes on it is taken only once this
+/* The film (gel_sim_fields synthesises every field on the grid) costs a good part of a 2D
+ * output step (docs/benchmarks.md "Measurements behind the code"), so while the run goes on
+ * it is taken only once this
  * many times its cost has passed since the last one; when the run stops (a pause, a step,
  * the end) the film catches up with the state shown. The panel redraws no faster anyway. */
 static const double FILM_BUDGET = 9;  /* at most a tenth of the solver thread's time */
