@@ -162,7 +162,7 @@ run "$one_d" --until 0.4 --csv "$work/v2.csv" --resume "$work/v2.ck"
 check "version 1: the CSV equals the tagged checkpoint's resume" same "$work/v1.csv" "$work/v2.csv"
 refused "another --set" "the checkpoint was made with model.gamma = 5.2389, but now model.gamma = 5 \(--set model.gamma=5\)" \
     "$work/h.ck" "$one_d" --until 0.4 --set model.gamma=5
-refused "another preset" "the checkpoint was made with scene.dimension = 1, but now scene.dimension = 2" \
+refused "another preset" "the checkpoint was made with scene.geometry = column, but now scene.geometry = film" \
     "$work/h.ck" "${two_d[@]}" --until 0.4
 refused "an end before the checkpoint" "the checkpoint is at t = 0.2, after the end of the run" \
     "$work/h.ck" "$one_d" --until 0.1

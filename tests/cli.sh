@@ -63,6 +63,12 @@ check "2D grid.nx not a multiple of 4: exit 2" status_is 2
 check "2D grid.nx: one line FILE:5: naming grid.nx" one_line_matching "^$work/2d.ini:5: .*grid.nx"
 check "2D grid.nx: no CSV created" absent "$work/2d.csv"
 
+# scene.geometry = column | film; the old scene.dimension (1, 2) is still read.
+run --headless "$presets/strong_acid_1d" --until 0.01 --set scene.geometry=film --set grid.nx=8 --csv "$work/g.csv" --quiet
+check "scene.geometry=film: a film" eval 'grep -q "geometry = film" "$work/g.csv.meta.json" && [ "$(head -1 "$work/g.csv" | tr -cd , | wc -c)" -gt 5 ]'
+run --headless "$presets/strong_acid" --until 0.01 --set scene.dimension=1 --csv "$work/g1.csv" --quiet
+check "scene.dimension=1: the column, written as scene.geometry" grep -q "geometry = column" "$work/g1.csv.meta.json"
+
 # "Did you mean": the nearest key, section, option or shipped preset by edit distance.
 run --headless "$presets/strong_acid_1d" --set model.gama=5 --csv "$work/dym.csv"
 check "did you mean: a --set key" one_line_matching "^gelview: --set model.gama=5: unknown key 'model.gama' \(did you mean 'model.gamma'\?\); gelview --help-keys lists them"

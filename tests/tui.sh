@@ -60,7 +60,7 @@ peak_h() { screen | grep -Eo 'peak [0-9.]+' | head -1 | cut -d' ' -f2; }
 keys() { tmx send-keys "$@"; }
 
 # The 2D film takes seconds per tau: its runs stop early (no case needs the end of one).
-is_2d() { grep -q '^dimension = 2' "$preset"; }
+is_2d() { grep -Eq '^(geometry = film|dimension = 2)' "$preset"; }
 
 # start [ARGS...]: a shell in the session, gelview PRESET ARGS in it, until the panel shows;
 # with the environment variables of $run_env (e.g. NO_COLOR=1).

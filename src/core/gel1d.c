@@ -606,7 +606,7 @@ static void resolve(gel1d *s)
 static gel_status check_args(const gel_config *cfg, const gel_chemistry *ch, int *role, gel_error *err)
 {
     if (cfg->dimension != 1)
-        return gel_fail(err, GEL_EINVAL, NAN, "gel1d: scene.dimension is %d, not 1", cfg->dimension);
+        return gel_fail(err, GEL_EINVAL, NAN, "gel1d: scene.geometry is %d, not the column (1)", cfg->dimension);
     gel_status st = gel_chemistry_check(ch, err);
     return st == GEL_OK ? gel_chemistry_roles(ch, role, err) : st;
 }

@@ -503,7 +503,7 @@ static double output_error(void *ctx, const double *e, const double *y1, const d
 static gel_status check_config(const gel_config *cfg, gel_error *err)
 {
     if (cfg->dimension != 2)
-        return gel_fail(err, GEL_EINVAL, NAN, "gel2d: scene.dimension is %d, not 2", cfg->dimension);
+        return gel_fail(err, GEL_EINVAL, NAN, "gel2d: scene.geometry is %d, not the film (2)", cfg->dimension);
     if (cfg->grid.nx % 4 != 0)
         return gel_fail(err, GEL_EINVAL, NAN, "grid.nx = %d must be a multiple of 4 (3/2-rule padding)",
                         cfg->grid.nx);

@@ -40,6 +40,9 @@ void gel_config_defaults(gel_config *cfg)
     };
 }
 
+const gel_param_name gel_geometry_names[] = {
+    { "column", 1 }, { "film", 2 }, { NULL, 0 }
+};
 const gel_param_name gel_advection_names[] = {
     { "auto", GEL_MODEL_AUTO }, { "off", 0 }, { "on", 1 }, { NULL, 0 }
 };
@@ -63,8 +66,14 @@ const gel_param_desc *gel_core_param_table(size_t *count)
     return table;
 }
 
+const char *gel_param_key_alias(const char *key)
+{
+    return strcmp(key, "scene.dimension") == 0 ? "scene.geometry" : key;
+}
+
 const gel_param_desc *gel_core_param_find(const char *key)
 {
+    key = gel_param_key_alias(key);
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++)
         if (strcmp(table[i].key, key) == 0)
             return &table[i];
@@ -163,7 +172,7 @@ gel_status gel_config_check(const gel_config *cfg, const char **bad_key, gel_err
     } else if (cfg->dimension != 1 && cfg->model.mechanics == GEL_MECH_FINITE) {
         key = "model.mechanics";
         st = gel_fail(err, GEL_EINVAL, NAN, "model.mechanics = finite is the column's only "
-                      "(scene.dimension = 1); the film is linear");
+                      "(scene.geometry = column); the film is linear");
     } else if (cfg->solver.dt_max > 0 && cfg->solver.dt_min >= cfg->solver.dt_max) {
         key = "solver.dt_min";
         st = gel_fail(err, GEL_EINVAL, NAN, "solver.dt_min = %g is not below solver.dt_max = %g",

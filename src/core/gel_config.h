@@ -160,6 +160,8 @@ typedef struct {
  * registry's order, and the one with this key (NULL: none). */
 const gel_param_desc *gel_core_param_table(size_t *count);
 const gel_param_desc *gel_core_param_find(const char *key);
+/* The key an old name stands for (scene.dimension: scene.geometry), else key itself. */
+const char *gel_param_key_alias(const char *key);
 
 double gel_param_get(const gel_config *cfg, const gel_param_desc *d);
 /* The name of value v of an enumerated key, or NULL (no names, or none for v). */

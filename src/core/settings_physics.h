@@ -5,13 +5,15 @@
 
 #include "gel_config.h"
 
-/* The named values of model.advection and model.lateral_mechanics. */
+/* The named values of scene.geometry (the old key scene.dimension is still read: its numbers
+ * are the geometries' dimensions), model.advection and model.lateral_mechanics. */
+extern const gel_param_name gel_geometry_names[];
 extern const gel_param_name gel_advection_names[];
 extern const gel_param_name gel_lateral_names[];
 extern const gel_param_name gel_mechanics_names[];
 
 #define GEL_SETTINGS_PHYSICS                                                                  \
-    GEL_PARAM("scene.dimension", "-", "1: uniaxial column, 2: periodic film", INT, dimension, 1, 2, 0, RESTART, 0, NULL) \
+    GEL_PARAM("scene.geometry", "-", "column (1): the uniaxial column, film (2): the periodic film", INT, dimension, 1, 2, 0, RESTART, 0, gel_geometry_names) \
     GEL_PARAM("model.gamma", "pbar", "bound-copper stress modulus", DOUBLE, model.gamma, 0, 1e3, 0, LIVE, 1, NULL) \
     GEL_PARAM("model.chi", "pbar", "bound-acid (COOH) stress modulus", DOUBLE, model.chi, 0, 1e3, 0, LIVE, 1, NULL) \
     GEL_PARAM("model.nu", "pbar", "diffusio-phoretic mobility K*eta_DP", DOUBLE, model.nu, 0, 1e6, 0, LIVE, 1, NULL) \

@@ -27,7 +27,7 @@ gel_status gel_sim_create_chem(const gel_config *cfg, const gel_chemistry *ch, g
 {
     const gel_geometry *geo = gel_geometry_for(cfg);
     if (!geo)
-        return gel_fail(err, GEL_EINVAL, NAN, "scene.dimension = %d names no geometry",
+        return gel_fail(err, GEL_EINVAL, NAN, "scene.geometry = %d names no geometry",
                         cfg->dimension);
     return gel_sim_create_with(geo, cfg, ch, out, err);
 }

@@ -108,6 +108,10 @@ static void format_value(const gel_config *cfg, const gel_param_desc *d, char *b
         snprintf(buf, n, "unset");
         return;
     }
+    if (gel_param_value_name(d, v)) {
+        snprintf(buf, n, "%s", gel_param_value_name(d, v));
+        return;
+    }
     for (int prec = 1; prec <= 17; prec++) {  /* the shortest text that reads back to v */
         snprintf(buf, n, "%.*g", prec, v);
         if (strtod(buf, NULL) == v)

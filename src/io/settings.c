@@ -22,6 +22,7 @@ const gel_param_desc *gel_param_table(size_t *count)
 
 const gel_param_desc *gel_param_find(const char *key)
 {
+    key = gel_param_key_alias(key);
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++)
         if (strcmp(table[i].key, key) == 0)
             return &table[i];

@@ -178,7 +178,7 @@ static int has_film(const sweep_plan *pl)
     if (pl->base.cfg.dimension == 2)
         return 1;
     for (int k = 0; k < pl->n_axes; k++)
-        if (strcmp(pl->axis[k].d->key, "scene.dimension") == 0)
+        if (strcmp(pl->axis[k].d->key, "scene.geometry") == 0)
             return 1;
     return 0;
 }
