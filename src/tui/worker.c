@@ -244,13 +244,23 @@ static void do_step(tui_worker *w)
 
 /* Only the live parameters of the request are taken, over the simulation's own values:
  * a request made before a restart still applies after it. */
+static void do_restart(tui_worker *w);
+
 static void do_reconfigure(tui_worker *w)
 {
     gel_config cfg = *gel_sim_config(w->sim), old = cfg;
     char what[200];
+    const char *key = NULL;
     tui_params_take_live(&cfg, &w->reconf_cfg);
     gel_model_resolve(&cfg, NULL, 0, NULL);  /* auto: the panel shows every kind of output */
     w->reconf_wanted = 0;
+    if (!gel_config_restart_equal(&old, &cfg, &key)) {  /* the change needs another model */
+        note(w, TUI_NOTE_WARN, "%s: the change needs another model (%s): restarting from t = 0",
+             key, gel_model_name(&cfg));
+        w->restart_cfg = cfg;
+        do_restart(w);
+        return;
+    }
     if (tui_params_diff(&old, &cfg, w->utf8, what, sizeof what) == 0)
         return;
     pthread_mutex_unlock(&w->mu);
