@@ -66,7 +66,7 @@ test('header_names', bash, args : [files('header_names.sh'), meson.project_sourc
 
 # --vtk (structure checked by vtk_check.py) and --checkpoint/--resume (byte-equal CSVs).
 python3 = find_program('python3', required : false)
-# The VTK test reads the files with VTK's own readers: a python3 that has them (python3-vtk9
+# The VTK test reads the files with VTK's own readers: a python3 that has them (python3-paraview or python3-vtk9
 # installs them for Debian's /usr/bin/python3, which may not be the first python3 on PATH).
 python3_vtk = ''
 foreach candidate : (python3.found() ? [python3.full_path()] : []) + ['/usr/bin/python3']
@@ -82,7 +82,7 @@ if python3_vtk != ''
   test('paraview', bash, args : [files('paraview.sh'), gelview, presets_dir, python3_vtk,
     meson.project_source_root() / 'paraview' / 'movie_s1.py'], suite : 'io', timeout : 120)
 else
-  warning('no python3 with VTK (apt-get install python3-vtk9): the vtk test is left out')
+  warning('no python3 with VTK (apt-get install python3-paraview): the vtk test is left out')
 endif
 if python3.found()
   test('checkpoint', bash, args : [files('checkpoint.sh'), gelview, presets_dir, python3.full_path()],
