@@ -181,6 +181,17 @@ static io_status set_key(preset *p, const gel_param_desc *d, const char *value,
     return IO_OK;
 }
 
+io_status preset_find_key(const char *key, const char *origin, const gel_param_desc **d,
+                          preset_error *err)
+{
+    char hint[160];
+    if ((*d = gel_param_find(key)) != NULL)
+        return IO_OK;
+    key_hint(key, NULL, hint, sizeof hint);
+    return io_fail(err, IO_EINPUT, "%s: unknown preset key '%s'%s (write section.name, e.g. "
+                   "model.gamma; gelview --help-keys lists them)", origin, show(key).s, hint);
+}
+
 io_status preset_set(preset *p, const char *key, const char *value, const char *origin,
                preset_error *err)
 {

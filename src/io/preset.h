@@ -68,6 +68,10 @@ io_status preset_read_ini(FILE *f, const char *name, preset_ini_fn fn, void *use
 
 /* Sets one table key from its text; origin ("FILE:LINE", "--until 5") prefixes any error
  * message and is remembered for blame. Returns 0 or -1. */
+/* The table's row of key (section.name) into *d, or IO_EINPUT with "ORIGIN: unknown preset
+ * key 'KEY' (did you mean ...)" (for files that name keys: sweeps, fits). */
+io_status preset_find_key(const char *key, const char *origin, const gel_param_desc **d,
+                          preset_error *err);
 io_status preset_set(preset *p, const char *key, const char *value, const char *origin,
                preset_error *err);
 

@@ -146,10 +146,8 @@ static int key_taken(const reading *r, const gel_param_desc *d)
 static io_status table_key(const reading *r, const char *name, const char *origin,
                            const gel_param_desc **d, io_error *err)
 {
-    *d = gel_param_find(name);
-    if (!*d)
-        return io_fail(err, IO_EINPUT, "%s: unknown preset key '%s' (write section.name, e.g. "
-                       "acid.phi_i; gelview --help lists them)", origin, name);
+    if (preset_find_key(name, origin, d, err) != IO_OK)
+        return IO_EINPUT;
     if (key_taken(r, *d))
         return io_fail(err, IO_EINPUT, "%s: %s is set twice", origin, name);
     return IO_OK;
