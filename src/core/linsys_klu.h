@@ -1,5 +1,7 @@
 /* The stage matrix I - gdt J of an ODE with an analytic sparse Jacobian, factored with KLU:
- * the pattern is analysed once; each setup refactors with the old pivots when it can. */
+ * the pattern is analysed once; each setup refactors with the old pivots when it can. The
+ * column's band is narrow but sparse inside: banded and block-tridiagonal solves, which
+ * store the whole band, were no faster (docs/benchmarks.md). */
 #ifndef LINSYS_KLU_H
 #define LINSYS_KLU_H
 
