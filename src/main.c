@@ -316,6 +316,7 @@ typedef struct {
     const options *o;
     gel_sim *s;
     FILE *csv;
+    csv_out *csv_rows;    /* csv's rows, written in blocks (csv.h) */
     FILE *report;         /* where the summary goes: stderr (NULL: --quiet) */
     progress progress;    /* the progress line on stderr (progress.h) */
     render_job *render;   /* --frames / --movie (NULL: none) */
@@ -349,8 +350,8 @@ static io_status write_row(job *j, io_error *e)
     gel_sim_outputs(j->s, &out);
     j->rows++;
     io_error werr;
-    io_status st = j->csv ? csv_write_row(j->csv, j->o->csv, &out, gel_sim_stats(j->s), &werr)
-                          : IO_OK;
+    io_status st = j->csv_rows ? csv_out_row(j->csv_rows, &out, gel_sim_stats(j->s), &werr)
+                               : IO_OK;
     return st == IO_OK ? IO_OK : adopt(e, st, &werr);
 }
 
@@ -433,7 +434,7 @@ static gel_status advance(job *j, double t, gel_error *err)
 static io_status hooks_row(job *j, long k, io_error *e)
 {
     io_error herr;
-    io_status st = run_hooks_row(j->hooks, j->s, k, j->csv, &herr);
+    io_status st = run_hooks_row(j->hooks, j->s, k, j->csv_rows, &herr);
     if (st == IO_OK)
         return IO_OK;
     end_progress(j);
@@ -458,7 +459,8 @@ static io_status run_loop(job *j, io_error *e)
         if (ast == GEL_EINTR) { /* a signal during a long row: checkpoint where it stopped */
             end_progress(j);
             io_error herr;
-            return adopt(e, run_hooks_interrupted(j->hooks, j->s, k - 1, j->csv, &herr), &herr);
+            return adopt(e, run_hooks_interrupted(j->hooks, j->s, k - 1, j->csv_rows, &herr),
+                         &herr);
         }
         if (ast != GEL_OK) {
             end_progress(j);
@@ -470,7 +472,12 @@ static io_status run_loop(job *j, io_error *e)
             return st;
         show_progress(j);
     }
+    io_error werr;
+    if ((st = csv_out_flush(j->csv_rows, &werr))) /* the rows out before the summary says so */
+        adopt(e, st, &werr);
     end_progress(j);
+    if (st != IO_OK)
+        return st;
     print_summary(j);
     return write_summary(j, e);
 }
@@ -764,6 +771,8 @@ static io_status open_outputs(const options *o, run_hooks_opts ho, const preset 
     j->csv = run_hooks_csv(j->hooks);  /* a resumed run's CSV, opened for appending */
     if (st == IO_OK && o->csv && !j->csv && !(j->csv = open_csv(o->csv, e)))
         st = IO_EINPUT;
+    if (st == IO_OK && j->csv && (st = csv_out_open(j->csv, o->csv, &j->csv_rows, &herr)))
+        adopt(e, st, &herr);
     if (st == IO_OK)
         st = lock_outputs(o, j, 1, e);
     if (st == IO_EINPUT)  /* bad input writes nothing: not even the files made to lock */
@@ -822,8 +831,12 @@ static io_status run_job(const options *o, preset *p, io_error *e)
         st = track(&j, e);
     if (st == IO_OK)
         st = run_loop(&j, e);
-    io_error later[2];  /* closing errors count only after a run that went well */
-    io_status cst = close_csv(o, j.csv, &later[0]);
+    io_error later[2], cerr;  /* closing errors count only after a run that went well */
+    io_status cst = csv_out_close(&j.csv_rows, &cerr); /* the rows of a failed run too */
+    if (cst)
+        adopt(&later[0], cst, &cerr);
+    io_status fst = close_csv(o, j.csv, cst ? &cerr : &later[0]);
+    cst = cst ? cst : fst;
     io_status rst = close_render(&j, &later[1]);
     run_hooks_close(&j.hooks);
     out_locks_release(&j.locks);
@@ -901,26 +914,23 @@ static io_status check_overrides(const options *o, io_error *e)
     return IO_OK;
 }
 
-/* The preset (a file, or a shipped preset's name), then the panel or the headless run. */
-static io_status run(const options *given, preset *p, io_error *e)
+/* The checks and the preset (a file, or a shipped preset's name) of a run, before it
+ * starts; o->preset becomes the file read (in path). */
+static io_status prepare(options *o, preset *p, char path[PATH_MAX], io_error *e)
 {
     io_error perr;
-    char path[PATH_MAX];
-    options o = *given;
-    io_status st = needs_headless(&o, e);
+    io_status st = needs_headless(o, e);
     if (st == IO_OK)
-        st = check_overrides(&o, e);
+        st = check_overrides(o, e);
     if (st != IO_OK)
         return st;
-    if (o.replay)
-        o.preset = o.replay;  /* the record is the input */
-    else if ((st = shipped_preset_path(given->preset, path, &perr)) == IO_OK)
-        o.preset = path;
+    if (o->replay)
+        o->preset = o->replay;  /* the record is the input */
+    else if ((st = shipped_preset_path(o->preset, path, &perr)) == IO_OK)
+        o->preset = path;
     if (st == IO_OK)
-        st = load_preset(&o, p, &perr);
-    if (st != IO_OK)
-        return adopt(e, st, &perr);
-    return o.headless ? run_job(&o, p, e) : run_panel(&o, p, e);
+        st = load_preset(o, p, &perr);
+    return st == IO_OK ? IO_OK : adopt(e, st, &perr);
 }
 
 /* What went to standard output reached it: a full disk or a closed pipe is a failure, not
@@ -967,12 +977,20 @@ static int has_prefix(const char *msg)
            (digits > 0 && strncmp(colon + 1 + digits, ": ", 2) == 0);
 }
 
+/* Whether the prepared run may start OpenMP threads: the headless column never does (its
+ * solver is serial); the panel may be switched to the film. */
+static int may_use_threads(const options *o, const preset *p)
+{
+    return !o->headless || p->cfg.dimension != 1;
+}
+
 /* libgomp reads its wait policy once, as it loads, and by default its idle threads spin.
  * With another process on the cores a spinning thread takes the core the solver needs, so
  * that the film's threads ran slower than one thread; passive waits do not, and gain about
  * as much on an idle machine (docs/benchmarks.md "Timings of the defaults"). So gelview
  * restarts itself once with OMP_WAIT_POLICY=passive, unless the user chose a policy; if the
- * restart fails it runs on. */
+ * restart fails it runs on. A run without threads (and a query) is spared the restart: it
+ * would double the process's start-up for nothing. */
 static void prefer_passive_waits(char **argv)
 {
     if (getenv("OMP_WAIT_POLICY") || setenv("OMP_WAIT_POLICY", "passive", 1) != 0)
@@ -982,22 +1000,34 @@ static void prefer_passive_waits(char **argv)
 
 int main(int argc, char **argv)
 {
-    prefer_passive_waits(argv);
+    int sub = argc > 1 && (strcmp(argv[1], "sweep") == 0 || strcmp(argv[1], "fit") == 0 ||
+                           strcmp(argv[1], "optimize") == 0);
+    if (sub)
+        prefer_passive_waits(argv);
     if (argc > 1 && strcmp(argv[1], "sweep") == 0)
         return sweep_main(argc - 1, argv + 1);
-    if (argc > 1 && (strcmp(argv[1], "fit") == 0 || strcmp(argv[1], "optimize") == 0))
+    if (sub)
         return fit_cli_main(argc - 1, argv + 1);
     options o = { .sets = calloc((size_t)argc, sizeof(const char *)), .argc = argc,
                   .argv = argv };
     preset *p = malloc(sizeof *p);
     io_error e = { "" };
-    io_status st = (!o.sets || !p) ? io_fail(&e, IO_EFAIL, "gelview: out of memory")
+    char path[PATH_MAX];
+    char **given = malloc(sizeof(char *) * ((size_t)argc + 1)); /* getopt permutes argv */
+    if (given)
+        memcpy(given, argv, sizeof(char *) * ((size_t)argc + 1));
+    io_status st = (!o.sets || !p || !given) ? io_fail(&e, IO_EFAIL, "gelview: out of memory")
                                    : parse_args(argc, argv, &o, &e);
+    int ask = st == IO_OK && is_query(&o);
+    if (st == IO_OK && !ask && (st = prepare(&o, p, path, &e)) == IO_OK &&
+        may_use_threads(&o, p))
+        prefer_passive_waits(given);  /* the new process prepares again: nothing has run yet */
     if (st == IO_OK)
-        st = is_query(&o) ? query(&o, &e) : run(&o, p, &e);
+        st = ask ? query(&o, &e) : o.headless ? run_job(&o, p, &e) : run_panel(&o, p, &e);
     if (st != IO_OK)
         fprintf(stderr, "%s%s\n", has_prefix(e.msg) ? "" : "gelview: ", e.msg);
     free(p);
     free(o.sets);
+    free(given);
     return exit_code(st);
 }

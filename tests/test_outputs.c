@@ -200,6 +200,39 @@ static void test_readme(const char *path)
     fclose(f);
 }
 
+/* csv_format_double against snprintf: the table's formats, values over every scale, the
+ * ties and decade edges where its fast path must give way, and a few specials. */
+static void test_format_double(void)
+{
+    const char *formats[] = { "%.12g", "%.12e", "%.6e", "%.9g", "%.1g", "%.0e", "%g", "%.3f" };
+    const double special[] = { 0.0, -0.0, 1.0, 0.5, 0.05, 0.25, 1e-5, 1e-4, 9.9999999999995e-5,
+                               999999999999.5, 99999.95, 120000000000.0, 100.0, 1e-4 * 3, 0.00012345678901250, 1e300, -1e-300,
+                               5e-324, INFINITY, -INFINITY, NAN, 0.905700751011, -0.8 };
+    unsigned long long seed = 12345;
+    char want[64], got[64];
+    for (size_t f = 0; f < sizeof formats / sizeof formats[0]; f++)
+        for (int i = 0; i < 40000; i++) {
+            double x;
+            if (i < (int)(sizeof special / sizeof special[0])) {
+                x = special[i];
+            } else {
+                seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+                double u = (double)(seed >> 11) / 9007199254740992.0;
+                x = (seed & 1 ? -1 : 1) * u * pow(10.0, (double)((int)(seed >> 3 & 63) - 32));
+                if (i % 4 == 0)  /* a short decimal: its digits end in a tie or in zeros */
+                    x = round(u * 1e6) / pow(10.0, (double)(seed >> 5 & 15));
+            }
+            int nw = snprintf(want, sizeof want, formats[f], x);
+            int ng = csv_format_double(got, sizeof got, formats[f], x);
+            check(nw == ng && strcmp(want, got) == 0, "csv_format_double(%s, %.17g): %s, not %s",
+                  formats[f], x, got, want);
+            nw = snprintf(want, 8, formats[f], x);  /* cut short like snprintf */
+            ng = csv_format_double(got, 8, formats[f], x);
+            check(nw == ng && strcmp(want, got) == 0, "csv_format_double(8 bytes, %s, %.17g): %s, "
+                  "not %s", formats[f], x, got, want);
+        }
+}
+
 int main(int argc, char **argv)
 {
     if (argc == 2 && strcmp(argv[1], "--readme-block") == 0) {
@@ -213,6 +246,7 @@ int main(int argc, char **argv)
         return 2;
     }
     test_coverage();
+    test_format_double();
     test_csv();
     test_profile_columns();
     test_profiles_file();

@@ -321,15 +321,16 @@ int run_hooks_resumed(const run_hooks *h) { return h && h->resumed; }
 
 FILE *run_hooks_csv(run_hooks *h) { return h ? h->resumed_csv : NULL; }
 
-static io_status write_checkpoint(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err)
+static io_status write_checkpoint(run_hooks *h, gel_sim *s, long k, csv_out *csv, io_error *err)
 {
     checkpoint ck = { .row = k, .t = gel_sim_time(s), .csv_rows = -1, .csv_bytes = -1,
                       .cfg = *gel_sim_config(s), .n_snap = h->n_snap, .snap = h->snap };
-    struct stat sb;
     if (csv && h->csv_path && is_regular(h->csv_path)) {
-        /* csv.h writes whole rows past stdio: the file's size is where the rows end */
-        off_t end = fflush(csv) == 0 && fstat(fileno(csv), &sb) == 0 ? sb.st_size : -1;
-        if (end < 0 || crc_csv_to(h, (long long)end))
+        io_status st = csv_out_flush(csv, err);  /* the rows the checkpoint counts, on disk */
+        long long end = csv_out_end(csv);
+        if (st)
+            return st;
+        if (end < 0 || crc_csv_to(h, end))
             return io_fail(err, IO_EFAIL, "cannot read back %s for the checkpoint: %s", h->csv_path,
                        strerror(errno));
         ck.csv_rows = h->csv_rows;
@@ -372,7 +373,7 @@ static io_status write_fields(run_hooks *h, const gel_sim *s, long k, int last, 
     return st;
 }
 
-io_status run_hooks_row(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err)
+io_status run_hooks_row(run_hooks *h, gel_sim *s, long k, csv_out *csv, io_error *err)
 {
     if (!h)
         return IO_OK;
@@ -396,7 +397,7 @@ const volatile sig_atomic_t *run_hooks_stop_flag(const run_hooks *h)
     return h && h->signals_installed ? &stop_signal : NULL;
 }
 
-io_status run_hooks_interrupted(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err)
+io_status run_hooks_interrupted(run_hooks *h, gel_sim *s, long k, csv_out *csv, io_error *err)
 {
     io_status rc = write_checkpoint(h, s, k, csv, err);
     return rc ? rc : stopped(h, s, k, stop_signal, err);

@@ -34,6 +34,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "csv.h"
 #include "io_error.h"
 #include "preset.h"
 #include "sim.h"
@@ -73,11 +74,12 @@ long run_hooks_first_row(const run_hooks *h);
 int run_hooks_resumed(const run_hooks *h);
 FILE *run_hooks_csv(run_hooks *h);
 
-/* After output row k (written to csv, which may be NULL or stdout). Returns IO_OK to go on,
+/* After output row k (gathered in csv, which may be NULL or stdout; flushed before a
+ * checkpoint). Returns IO_OK to go on,
  * IO_ESIGINT/IO_ESIGTERM after a signal (the checkpoint written) or IO_EFAIL on a write
  * error; err says what happened. The profiles and VTK files of row k come from one snapshot
  * (gel_sim_fields), whole or not at all. */
-io_status run_hooks_row(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err);
+io_status run_hooks_row(run_hooks *h, gel_sim *s, long k, csv_out *csv, io_error *err);
 
 /* The flag the signal handlers set (NULL without --checkpoint: no handlers), for
  * gel_sim_set_stop_flag, so that a long row stops between two steps. */
@@ -86,7 +88,7 @@ const volatile sig_atomic_t *run_hooks_stop_flag(const run_hooks *h);
 /* After an advance stopped on that flag (GEL_EINTR) past row k, the last row written: the
  * checkpoint of the state where the solver stopped, filed under row k (a resumed run
  * continues from there to row k + 1). Returns the signal's status with its message. */
-io_status run_hooks_interrupted(run_hooks *h, gel_sim *s, long k, FILE *csv, io_error *err);
+io_status run_hooks_interrupted(run_hooks *h, gel_sim *s, long k, csv_out *csv, io_error *err);
 
 /* Restores the signal handlers; closes nothing of the caller's (the CSV from run_hooks_csv
  * is the caller's to close). */
