@@ -215,13 +215,47 @@ static int format_value(char *buf, size_t size, const gel_output_desc *d, const 
     return csv_format_double(buf, size, d->format, *(const double *)v);
 }
 
+enum { CACHE_COLUMNS = 32, CACHE_TEXT = 40 };
+
+/* Each column's last value and its text: what stays the same from row to row (the column's
+ * conserved totals and zeros, dt between steps) is not formatted again. */
+typedef struct {
+    unsigned long long bits[CACHE_COLUMNS];
+    char text[CACHE_COLUMNS][CACHE_TEXT];
+    unsigned char len[CACHE_COLUMNS];  /* 0: nothing yet */
+} value_cache;
+
+/* Column i's value formatted at buf, from the cache when its bits are the last ones. */
+static int format_cached(char *buf, size_t size, size_t i, const gel_output_desc *d,
+                         const gel_outputs *o, const gel_stats *st, value_cache *cache)
+{
+    unsigned long long bits = 0;
+    const void *v = gel_output_value(d, o, st);
+    if (!cache || i >= CACHE_COLUMNS || size < CACHE_TEXT)
+        return format_value(buf, size, d, o, st);
+    memcpy(&bits, v, d->type == GEL_OUT_LONG ? sizeof(long) : sizeof(double));
+    if (cache->len[i] && cache->bits[i] == bits) {
+        memcpy(buf, cache->text[i], CACHE_TEXT);
+        return cache->len[i];
+    }
+    int k = format_value(buf, size, d, o, st);
+    cache->len[i] = 0;
+    if (k > 0 && k < CACHE_TEXT) {
+        memcpy(cache->text[i], buf, CACHE_TEXT);
+        cache->bits[i] = bits;
+        cache->len[i] = (unsigned char)k;
+    }
+    return k;
+}
+
 /* One row with its newline into line (LINE_MAX_BYTES); its length, or 0 if too long. */
-static size_t format_row(char *line, const gel_outputs *o, const gel_stats *st)
+static size_t format_row(char *line, const gel_outputs *o, const gel_stats *st,
+                         value_cache *cache)
 {
     size_t n, len = 0;
     const gel_output_desc *t = gel_output_table(&n);
     for (size_t i = 0; i < n && len + 1 < LINE_MAX_BYTES; i++) {
-        int k = format_value(line + len, LINE_MAX_BYTES - len, &t[i], o, st);
+        int k = format_cached(line + len, LINE_MAX_BYTES - len, i, &t[i], o, st, cache);
         if (k < 0)
             break;
         len += (size_t)k;
@@ -235,7 +269,7 @@ io_status csv_write_row(FILE *f, const char *name, const gel_outputs *o, const g
                         io_error *err)
 {
     char line[LINE_MAX_BYTES];
-    size_t len = format_row(line, o, st);
+    size_t len = format_row(line, o, st, NULL);
     if (len == 0)
         return io_fail(err, IO_EFAIL, "cannot write %s: row too long", name);
     return csv_write_whole(f, name, line, len, err);
@@ -265,6 +299,7 @@ struct csv_out {
     volatile size_t len;            /* whole rows in block: a row counts once copied in */
     int handlers;                   /* which of SIGINT, SIGTERM are ours (bits 1, 2) */
     struct sigaction old_int, old_term;
+    value_cache cache;
     char block[BLOCK_BYTES];
 };
 
@@ -283,8 +318,8 @@ static void on_stop_signal(int sig)
     if (c && c->len) {
         int saved = errno;
         size_t done = write_all(c->fd, c->block, c->len);
-        if (done < c->len && c->end >= 0 && ftruncate(c->fd, c->end) != 0)
-            done = 0;  /* nothing more to do in a handler: the default action follows */
+        if (done < c->len && c->end >= 0)  /* whole rows only, as csv_out_flush leaves them */
+            (void)!ftruncate(c->fd, c->end);
         errno = saved;
     }
     signal(sig, SIG_DFL);
@@ -351,7 +386,7 @@ io_status csv_out_flush(csv_out *c, io_error *err)
 io_status csv_out_row(csv_out *c, const gel_outputs *o, const gel_stats *st, io_error *err)
 {
     char line[LINE_MAX_BYTES];
-    size_t len = format_row(line, o, st);
+    size_t len = format_row(line, o, st, &c->cache);
     io_status rc = IO_OK;
     if (len == 0)
         return io_fail(err, IO_EFAIL, "cannot write %s: row too long", c->name);
