@@ -14,8 +14,9 @@ unset OMP_WAIT_POLICY
 
 # calls SYSCALL: how many times the last traced run made it
 calls() { grep -c "^[0-9]* *$1(" trace; }
-traced() {
-    strace -f -o trace -e trace=write,newfstatat,fstat,stat,execve "$gelview" "$@" 2>err
+traced() {  # LeakSanitizer cannot run under ptrace: off for the traced runs of sanitizer builds
+    ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+        strace -f -o trace -e trace=write,newfstatat,fstat,stat,execve "$gelview" "$@" 2>err
     status=$?
 }
 

@@ -13,9 +13,9 @@ if python3.found()
     test('faults_' + c, bash,
       args : [files('faults.sh'), gelview, presets_dir, python3.full_path(), c],
       suite : 'faults', timeout : 120,
-      # cases that render (collide, resume_render, small_ones): OSMesa's own leaks aside
-      env : ['LSAN_OPTIONS=print_suppressions=0:suppressions=' +
-                       meson.current_source_dir() / '..' / 'render' / 'lsan.supp'])
+      # cases that render (collide, resume_render, small_ones): OSMesa's own leaks aside, and
+      # LeakSanitizer's tracer without thread-local ranges, as the render tests run it
+      env : [render_lsan])
   endforeach
 endif
 
