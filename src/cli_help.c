@@ -261,21 +261,6 @@ void cli_print_keys(FILE *f)
     }
 }
 
-/* The module a key belongs to, by its section (the settings headers, src/core/settings_*.h
- * and src/io/settings_render.h, hold the rows by module). */
-static const char *key_layer(const char *key)
-{
-    static const char *const map[][2] = {
-        { "scene.", "physics" }, { "model.", "physics" }, { "acid.", "chemistry" },
-        { "event.", "chemistry" }, { "grid.", "geometry" }, { "solver.", "solver" },
-        { "run.", "run" }, { "render.", "render" },
-    };
-    for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
-        if (strncmp(key, map[i][0], strlen(map[i][0])) == 0)
-            return map[i][1];
-    return "";
-}
-
 static json_t *key_json(const gel_config *def, const gel_param_desc *p)
 {
     double v = gel_param_get(def, p);
@@ -286,7 +271,7 @@ static json_t *key_json(const gel_config *def, const gel_param_desc *p)
                           p->key, "unit", p->unit, "type",
                           p->type == GEL_PARAM_INT ? "integer" : "number", "range", "min",
                           p->min, "max", p->max, "min_exclusive", p->min_exclusive, "default",
-                          dflt, "meaning", p->help, "layer", key_layer(p->key), "applies",
+                          dflt, "meaning", p->help, "layer", gel_param_layer(p), "applies",
                           p->apply == GEL_APPLY_LIVE ? "live" : "restart");
     if (o && p->names) {
         json_t *names = json_array();

@@ -155,18 +155,20 @@ void gel_model_resolve(gel_config *cfg, const gel_shown *shown, int n, gel_model
         kinds |= shown[i].kinds;
     c->was_auto[0] = cfg->model.lateral_mechanics == GEL_MODEL_AUTO;
     c->was_auto[1] = cfg->model.advection == GEL_MODEL_AUTO;
-    /* in order of cost: the first that misses the fewest kinds shown (none, if any can) */
+    /* the allowed model that misses the fewest kinds shown (none, if any can), the cheapest
+     * of those */
     const model_row *cheapest = NULL, *pick = NULL;
     int fewest = N_KINDS + 1;
     for (int i = 0; i < N_MODELS; i++) {
-        if (!allowed(&MODELS[i], &cfg->model))
+        const model_row *m = &MODELS[i];
+        if (!allowed(m, &cfg->model))
             continue;
-        if (!cheapest)
-            cheapest = &MODELS[i];
-        int misses = __builtin_popcount(missed(&MODELS[i], kinds));
-        if (misses < fewest) {
+        if (!cheapest || m->cost < cheapest->cost)
+            cheapest = m;
+        int misses = __builtin_popcount(missed(m, kinds));
+        if (misses < fewest || (misses == fewest && m->cost < pick->cost)) {
             fewest = misses;
-            pick = &MODELS[i];
+            pick = m;
         }
     }
     if (pick != cheapest && (c->was_auto[0] || c->was_auto[1]))

@@ -11,6 +11,9 @@
 const gel_param_desc *gel_param_table(size_t *count);
 /* The row with this key, or NULL. */
 const gel_param_desc *gel_param_find(const char *key);
+/* The module that registers row d of the table ("physics", "chemistry", "geometry",
+ * "solver", "run", "render"). */
+const char *gel_param_layer(const gel_param_desc *d);
 
 /* The core modules' checks (gel_config_check), then the render layer's; on error *bad_key
  * (if non-NULL) names the key to blame. */
