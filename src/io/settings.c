@@ -14,17 +14,19 @@ static const gel_param_desc table[] = {
     GEL_SETTINGS_RUN GEL_SETTINGS_RENDER
 };
 
-/* Each module's rows on their own, for their counts: the layers follow in the table's order. */
-static const gel_param_desc physics[] = { GEL_SETTINGS_PHYSICS }, chemistry[] = { GEL_SETTINGS_CHEMISTRY },
-                            geometry[] = { GEL_SETTINGS_GEOMETRY }, solver[] = { GEL_SETTINGS_SOLVER },
-                            run[] = { GEL_SETTINGS_RUN }, render[] = { GEL_SETTINGS_RENDER };
-#define LAYER(rows) { #rows, sizeof rows / sizeof rows[0] }
+/* Each module's row count (its rows as a compound literal, only measured): the layers follow
+ * in the table's order. */
+#define ROWS(module) (sizeof((gel_param_desc[]){ module }) / sizeof(gel_param_desc))
 static const struct {
     const char *name;
     size_t rows;
-} LAYERS[] = { LAYER(physics), LAYER(chemistry), LAYER(geometry), LAYER(solver), LAYER(run),
-               LAYER(render) };
-#undef LAYER
+} LAYERS[] = { { "physics", ROWS(GEL_SETTINGS_PHYSICS) },
+               { "chemistry", ROWS(GEL_SETTINGS_CHEMISTRY) },
+               { "geometry", ROWS(GEL_SETTINGS_GEOMETRY) },
+               { "solver", ROWS(GEL_SETTINGS_SOLVER) },
+               { "run", ROWS(GEL_SETTINGS_RUN) },
+               { "render", ROWS(GEL_SETTINGS_RENDER) } };
+#undef ROWS
 
 const char *gel_param_layer(const gel_param_desc *d)
 {
