@@ -91,6 +91,12 @@ core_lib = static_library('gelcore',
   dependencies : [m_dep, suitesparse_dep, fftw_dep, omp_dep])
 core_dep = declare_dependency(link_with : core_lib, include_directories : inc_core,
   dependencies : [m_dep, suitesparse_dep, fftw_dep, omp_dep])
+# What the renderer takes from the core besides its headers' types: gel_error's helpers, no
+# solver (render_api.h: snapshots cross, the simulation does not).
+core_data_lib = static_library('gelcoredata', 'src/core/gel_error.c',
+  include_directories : inc_core, dependencies : [m_dep])
+core_data_dep = declare_dependency(link_with : core_data_lib, include_directories : inc_core,
+  dependencies : [m_dep])
 
 # zlib (CRC-32 of checkpoints, compressed VTK files) comes with libpng-dev.
 zlib_dep = dependency('zlib', required : false)
@@ -147,6 +153,9 @@ io_lib = static_library('gelio', commit_h,
   'src/io/sweep_rows.c',
   'src/io/progress.c',
   'src/io/provenance.c',
+  'src/io/out_schedule.c',
+  'src/io/out_sink.c',
+  'src/io/out_run.c',
   include_directories : [inc_io],
   dependencies : [core_dep, inih_dep, zlib_dep, found['jansson']])
 io_dep = declare_dependency(link_with : io_lib, include_directories : inc_io,
@@ -208,7 +217,7 @@ if egl_dep.found()
   fb_args += '-DGV_HAVE_EGL'
 endif
 # EGL's headers only: fb_egl.c opens libEGL when it is used.
-render_deps = [core_dep, paths_dep, osmesa_dep, egl_dep.partial_dependency(compile_args : true),
+render_deps = [core_data_dep, paths_dep, osmesa_dep, egl_dep.partial_dependency(compile_args : true),
                found['freetype2'], found['fontconfig'], found['libpng'], dependency('threads'),
                cc.find_library('dl', required : false)]
 inc_render = include_directories('src/render')
@@ -276,7 +285,7 @@ fit_dep = declare_dependency(link_with : fit_lib, include_directories : inc_fit,
 build_date = run_command('sh', '-c', 'date -u -d "@${SOURCE_DATE_EPOCH:-$(date +%s)}" +%Y-%m-%d',
   check : true).stdout().strip()
 gelview = executable('gelview', 'src/main.c', commit_h, 'src/cli_help.c',
-  'src/render_load.c',
+  'src/render_load.c', 'src/render_sink.c',
   'src/sweep/sweep_cli.c', 'src/sweep/sweep_local.c', 'src/sweep/sweep_jobs.c',
   'src/sweep/sweep_meta.c',
   'src/fit/fit_cli.c', 'src/fit/fit_out.c',

@@ -37,6 +37,8 @@
 #include "provenance.h"
 #include "render_load.h"
 #include "gelview_commit.h"
+#include "out_run.h"
+#include "render_sink.h"
 #include "run_hooks.h"
 #include "run_model.h"
 #include "shipped_presets.h"
@@ -321,6 +323,8 @@ typedef struct {
     progress progress;    /* the progress line on stderr (progress.h) */
     render_job *render;   /* --frames / --movie (NULL: none) */
     const gv_render_api *rapi; /* the loaded renderer module, when rendering */
+    render_sink rsink;    /* render as a sink of the run loop */
+    out_sinks sinks;      /* every output the run loop hands snapshots to (out_sink.h) */
     run_hooks *hooks;     /* --vtk, --checkpoint, --resume */
     gel_derived *derived; /* the derived quantities, tracked unless resumed */
     char *record;         /* the provenance record of every output (provenance.h) */
@@ -330,30 +334,6 @@ typedef struct {
     long rows;
     double wall0;
 } job;
-
-/* Output time k: k * output_dt (no accumulated drift), the last one exactly t_end.
- * Returns 0 when there are no more. */
-static int output_time(const gel_run_opts *r, long k, double *t)
-{
-    const double slack = 1e-9;  /* relative to output_dt: a multiple this close is t_end */
-    long n = (long)floor(r->t_end / r->output_dt + slack);  /* whole intervals */
-    long last = fabs(n * r->output_dt - r->t_end) <= slack * r->output_dt ? n : n + 1;
-    if (k > last)
-        return 0;
-    *t = k == last ? r->t_end : k * r->output_dt;
-    return 1;
-}
-
-static io_status write_row(job *j, io_error *e)
-{
-    gel_outputs out;
-    gel_sim_outputs(j->s, &out);
-    j->rows++;
-    io_error werr;
-    io_status st = j->csv_rows ? csv_out_row(j->csv_rows, &out, gel_sim_stats(j->s), &werr)
-                               : IO_OK;
-    return st == IO_OK ? IO_OK : adopt(e, st, &werr);
-}
 
 /* Where the run is, for the progress line. */
 static progress_state progress_now(const job *j)
@@ -411,75 +391,113 @@ static io_status write_summary(job *j, io_error *e)
     int to_stdout = strcmp(j->o->summary, "-") == 0;
     FILE *f = to_stdout ? stdout : fopen(j->o->summary, "w");
     if (!f)
-        return io_fail(e, IO_EFAIL, "gelview: cannot create %s: %s", j->o->summary, strerror(errno));
-    io_error werr;
+        return io_fail(e, IO_EFAIL, "cannot create %s: %s", j->o->summary, strerror(errno));
     const summary_info info = { .preset = j->o->preset, .model = j->model,
                                 .provenance = j->record };
     io_status st = summary_write_json(f, to_stdout ? "standard output" : j->o->summary, &info,
-                                      &r, &werr);
+                                      &r, e);
     if (!to_stdout && fclose(f) != 0 && st == IO_OK)
-        return io_fail(e, IO_EFAIL, "gelview: cannot write %s: %s", j->o->summary, strerror(errno));
-    return st == IO_OK ? IO_OK : adopt(e, st, &werr);
+        return io_fail(e, IO_EFAIL, "cannot write %s: %s", j->o->summary, strerror(errno));
+    return st;
 }
 
-/* To the next output time; the render job stops at frame times on the way. */
-static gel_status advance(job *j, double t, gel_error *err)
+/* ---- the summaries as sinks (out_sink.h): written when the run has reached its end, after
+ * the CSV's last rows ---- */
+
+static double at_the_end(void *self, const out_clock *c)
 {
-    if (j->render)
-        return j->rapi->job_advance(j->render, j->s, t, err);
-    return gel_sim_advance(j->s, t, err);
+    (void)self;
+    (void)c;
+    return INFINITY;
 }
 
-/* After row k: VTK, checkpoints, a pending signal (run_hooks.h). */
-static io_status hooks_row(job *j, long k, io_error *e)
+static io_status no_write(void *self, const out_snapshot *snap, io_error *err)
+{
+    (void)self;
+    (void)snap;
+    (void)err;
+    return IO_OK;
+}
+
+/* The progress line ended, then the summary on stderr. */
+static io_status report_finish(void *self, const out_snapshot *end, io_error *e)
+{
+    (void)end;
+    (void)e;
+    end_progress(self);
+    print_summary(self);
+    return IO_OK;
+}
+
+static io_status summary_finish(void *self, const out_snapshot *end, io_error *e)
+{
+    (void)end;
+    return write_summary(self, e);
+}
+
+static const out_sink_ops REPORT_SINK = { .name = "the summary on stderr", .next = at_the_end,
+                                          .write = no_write, .finish = report_finish };
+static const out_sink_ops SUMMARY_SINK = { .name = "--summary", .next = at_the_end,
+                                           .write = no_write, .finish = summary_finish };
+
+/* Every output of the run as a sink, in the order each stop hands them its snapshot. */
+static io_status add_sinks(job *j, io_error *e)
+{
+    io_error serr;
+    io_status st = j->csv_rows ? out_sinks_add(&j->sinks, &CSV_SINK, j->csv_rows, &serr) : IO_OK;
+    if (!st)
+        st = run_hooks_add_sinks(j->hooks, &j->sinks, j->csv_rows, &serr);
+    j->rsink = (render_sink){ .api = j->rapi, .job = j->render };
+    if (!st && j->render)
+        st = render_sink_add(&j->sinks, &j->rsink, &serr);
+    if (!st)
+        st = out_sinks_add(&j->sinks, &REPORT_SINK, j, &serr);
+    if (!st && j->o->summary)
+        st = out_sinks_add(&j->sinks, &SUMMARY_SINK, j, &serr);
+    return st ? adopt(e, st, &serr) : IO_OK;
+}
+
+/* Why the run loop stopped before the end, as gelview says it. */
+static io_status run_stopped(job *j, const out_run *run, out_run_result res, io_error *e)
 {
     io_error herr;
-    io_status st = run_hooks_row(j->hooks, j->s, k, j->csv_rows, &herr);
-    if (st == IO_OK)
-        return IO_OK;
     end_progress(j);
-    return adopt(e, st, &herr);
+    if (res == OUT_RUN_SINK)
+        return adopt(e, run->status, &run->err);
+    if (run->gerr.code == GEL_EINTR)  /* a signal during a long row: checkpoint where it stopped */
+        return adopt(e, run_hooks_interrupted(j->hooks, j->s, run->last_done, j->csv_rows,
+                                              &herr), &herr);
+    double when = isnan(run->gerr.t) ? gel_sim_time(j->s) : run->gerr.t;
+    return io_fail(e, IO_EFAIL, "gelview: run failed at t = %.9g: %s", when,
+                   run->gerr.msg[0] ? run->gerr.msg : gel_status_name(run->gerr.code));
 }
 
-/* Rows at every output time; on failure e says what went wrong. */
+/* The run loop (out_run.h) over every output, from row 0 or after the resumed row; on
+ * failure e says what went wrong. */
 static io_status run_loop(job *j, io_error *e)
 {
-    const gel_run_opts *r = &gel_sim_config(j->s)->run;
-    double t;
-    long k0 = run_hooks_first_row(j->hooks);
-    int resumed = run_hooks_resumed(j->hooks);  /* row k0 is in the CSV already, or not wanted */
-    io_status st = resumed ? IO_OK : write_row(j, e);
-    if (st == IO_OK && !resumed)
-        st = hooks_row(j, 0, e);
+    out_run run;
+    io_status st = add_sinks(j, e);
     if (st != IO_OK)
         return st;
-    for (long k = k0 + 1; output_time(r, k, &t); k++) {
-        gel_error gerr;
-        gel_status ast = advance(j, t, &gerr);
-        if (ast == GEL_EINTR) { /* a signal during a long row: checkpoint where it stopped */
-            end_progress(j);
-            io_error herr;
-            return adopt(e, run_hooks_interrupted(j->hooks, j->s, k - 1, j->csv_rows, &herr),
-                         &herr);
-        }
-        if (ast != GEL_OK) {
-            end_progress(j);
-            double when = isnan(gerr.t) ? gel_sim_time(j->s) : gerr.t;
-            return io_fail(e, IO_EFAIL, "gelview: run failed at t = %.9g: %s", when,
-                           gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
-        }
-        if ((st = write_row(j, e)) || (st = hooks_row(j, k, e)))
-            return st;
-        show_progress(j);
+    long first = run_hooks_resumed(j->hooks) ? run_hooks_first_row(j->hooks) + 1 : 0;
+    out_run_init(&run, j->s, &j->sinks, first);
+    out_run_result res;
+    while ((res = out_run_step(&run)) == OUT_RUN_STOP) {
+        j->rows = run.rows;
+        if (run.stop.row > 0)
+            show_progress(j);
     }
-    io_error werr;
-    if ((st = csv_out_flush(j->csv_rows, &werr))) /* the rows out before the summary says so */
-        adopt(e, st, &werr);
-    end_progress(j);
-    if (st != IO_OK)
-        return st;
-    print_summary(j);
-    return write_summary(j, e);
+    if (res != OUT_RUN_END)
+        return run_stopped(j, &run, res, e);
+    gel_outputs out;
+    out_snapshot end = out_run_snapshot(&run, &out);
+    io_error ferr;
+    if ((st = out_sinks_finish(&j->sinks, &end, &ferr))) {
+        end_progress(j);
+        return adopt(e, st, &ferr);
+    }
+    return IO_OK;
 }
 
 /* Opens the CSV ("-": standard output) and writes its header; a failure is bad input (the
@@ -530,7 +548,8 @@ static io_status open_render(const options *o, job *j, io_error *e)
         return IO_OK;
     if (!(j->rapi = render_load(&gerr)))  /* an installation problem, not bad input */
         return io_fail(e, IO_EFAIL, "gelview: cannot render: %s", gerr.msg);
-    if (j->rapi->job_open(&ro, j->s, &j->render, &gerr) == GEL_OK)
+    if (j->rapi->job_open(&ro, gel_sim_config(j->s), gel_sim_time(j->s), &j->render, &gerr) ==
+        GEL_OK)
         return IO_OK;
     /* before the first step, like every other output: nothing is written yet */
     return io_fail(e, IO_EINPUT, "gelview: cannot render: %s", gerr.msg);
@@ -838,6 +857,8 @@ static io_status run_job(const options *o, preset *p, io_error *e)
     io_status fst = close_csv(o, j.csv, cst ? &cerr : &later[0]);
     cst = cst ? cst : fst;
     io_status rst = close_render(&j, &later[1]);
+    io_error ignored;  /* no sink of the headless run owns what it writes: closed above */
+    out_sinks_close(&j.sinks, &ignored);
     run_hooks_close(&j.hooks);
     out_locks_release(&j.locks);
     gel_sim_free(&j.s);
@@ -857,7 +878,18 @@ static int panel_render(void *ctx, const gel_sim *sim, const char *path, char *m
     const options *o = ctx;
     gel_error err;
     const gv_render_api *api = render_load(&err);
-    if (api && api->snapshot(sim, path, o->preset, "gelview " GELVIEW_VERSION, &err) == GEL_OK)
+    gel_outputs out;
+    gel_fields f;
+    gel_sim_outputs(sim, &out);
+    if (!api || gel_sim_fields(sim, &f, &err) != GEL_OK) {
+        snprintf(msg, size, "%s", err.msg);
+        return -1;
+    }
+    render_snap snap = { .out = &out, .fields = &f };
+    gel_status st = api->snapshot(gel_sim_config(sim), &snap, path, o->preset,
+                                  "gelview " GELVIEW_VERSION, &err);
+    gel_fields_free(&f);
+    if (st == GEL_OK)
         return 0;
     snprintf(msg, size, "%s", err.msg);
     return -1;

@@ -28,6 +28,14 @@ test('model_choice', test_model_choice, suite : 'io')
 test_progress = executable('test_progress', 'test_progress.c', dependencies : [io_dep])
 test('progress', test_progress, suite : 'io')
 
+# The output schedule (out_schedule.h): row times, stops, ties, no drift.
+test_schedule = executable('test_schedule', 'test_schedule.c', dependencies : [io_dep])
+test('schedule', test_schedule, suite : 'io')
+
+# A toy output registered from the test and run through the one run loop (out_run.h).
+test_sinks = executable('test_sinks', 'test_sinks.c', dependencies : [io_dep])
+test('sinks', test_sinks, suite : 'io')
+
 # The fit's Jacobian through replayed steps against differences at a tight tolerance.
 test_fit = executable('test_fit', 'test_fit.c', dependencies : [fit_dep],
   c_args : ['-DPRESET_DIR="' + presets_dir + '"'])

@@ -11,6 +11,7 @@
 #include <stdio.h>
 
 #include "gel_outputs.h"
+#include "out_sink.h"
 #include "io_error.h"
 
 /* Write the header line / one row to f, then fflush. IO_OK, or IO_EFAIL with "cannot write
@@ -51,5 +52,9 @@ io_status csv_out_flush(csv_out *c, io_error *err);
 long long csv_out_end(const csv_out *c);
 /* Flushes, restores the signal actions and frees c (not f). */
 io_status csv_out_close(csv_out **c, io_error *err);
+
+/* A csv_out as a sink of the run loop (out_sink.h; self: the csv_out, the caller's to
+ * close): a row at every row of the run, flushed when the run ends. */
+extern const out_sink_ops CSV_SINK;
 
 #endif

@@ -44,6 +44,7 @@ struct run_hooks {
     long csv_rows;
     long long csv_bytes;   /* bytes covered by csv_crc */
     unsigned long csv_crc;
+    csv_out *csv;          /* the CSV's rows (NULL: no CSV), flushed before a checkpoint */
     int signals_installed;
     struct sigaction old_int, old_term;
 };
@@ -353,43 +354,86 @@ static io_status stopped(const run_hooks *h, const gel_sim *s, long k, int sig, 
                    h->ck_path);
 }
 
-/* Row k's profiles and VTK file, from one snapshot of the fields. */
-static io_status write_fields(run_hooks *h, const gel_sim *s, long k, int last, io_error *err)
+/* ---- the sinks (out_sink.h): profiles and VTK files from the stop's fields, then the
+ * checkpoint, after the CSV's row ---- */
+
+static double every_row(void *self, const out_clock *c)
 {
-    int vtk = h->vtk && (k % h->vtk_every == 0 || last);
-    if (!vtk && !h->prof)
-        return IO_OK;
-    gel_fields f;
-    gel_error gerr;
-    io_error werr;
-    if (gel_sim_fields(s, &f, &gerr) != GEL_OK)
-        return io_fail(err, IO_EFAIL, "fields at t = %.9g: %s", gel_sim_time(s), gerr.msg);
-    io_status st = IO_OK;
-    if (h->prof && (st = profiles_write(h->prof, &f, &werr)))
-        io_fail(err, st, "--profiles: %s", werr.msg);
-    if (!st && vtk && (st = vtk_series_write(h->vtk, &f, &werr)))
-        io_fail(err, st, "--vtk: %s", werr.msg);
-    gel_fields_free(&f);
-    return st;
+    (void)self;
+    return c->t_row;
 }
 
-io_status run_hooks_row(run_hooks *h, gel_sim *s, long k, csv_out *csv, io_error *err)
+static int always(void *self, const out_stop *at)
 {
-    if (!h)
-        return IO_OK;
-    if (csv)
+    (void)self;
+    (void)at;
+    return 1;
+}
+
+static io_status profiles_sink_write(void *self, const out_snapshot *snap, io_error *err)
+{
+    run_hooks *h = self;
+    io_error werr;
+    io_status st = profiles_write(h->prof, snap->fields, &werr);
+    return st ? io_fail(err, st, "--profiles: %s", werr.msg) : IO_OK;
+}
+
+static const out_sink_ops PROFILES_SINK = { .name = "--profiles", .next = every_row,
+                                            .needs_fields = always,
+                                            .write = profiles_sink_write };
+
+/* Every vtk_every rows, and the last. */
+static double vtk_sink_next(void *self, const out_clock *c)
+{
+    const run_hooks *h = self;
+    return c->row % h->vtk_every == 0 || c->row == c->last_row ? c->t_row : INFINITY;
+}
+
+static io_status vtk_sink_write(void *self, const out_snapshot *snap, io_error *err)
+{
+    run_hooks *h = self;
+    io_error werr;
+    io_status st = vtk_series_write(h->vtk, snap->fields, &werr);
+    return st ? io_fail(err, st, "--vtk: %s", werr.msg) : IO_OK;
+}
+
+static const out_sink_ops VTK_SINK = { .name = "--vtk", .next = vtk_sink_next,
+                                       .needs_fields = always, .write = vtk_sink_write };
+
+/* After every row: the rows the CSV holds, a checkpoint every ck_every rows, at the last and
+ * after a signal (then the stop). */
+static io_status checkpoint_sink_write(void *self, const out_snapshot *snap, io_error *err)
+{
+    run_hooks *h = self;
+    long k = snap->at.row;
+    gel_sim *s = snap->sim;
+    if (h->csv)
         h->csv_rows++;
-    int last = gel_sim_time(s) >= gel_sim_config(s)->run.t_end;
-    io_status rc = write_fields(h, s, k, last, err);
-    if (rc)
-        return rc;
     int sig = stop_signal;
-    if (!h->ck_path || !(k % h->ck_every == 0 || last || sig))
+    if (!(k % h->ck_every == 0 || snap->at.last || sig))
         return IO_OK;
-    rc = write_checkpoint(h, s, k, csv, err);
+    io_status rc = write_checkpoint(h, s, k, h->csv, err);
     if (rc || !sig)
         return rc;
     return stopped(h, s, k, sig, err);
+}
+
+static const out_sink_ops CHECKPOINT_SINK = { .name = "--checkpoint", .next = every_row,
+                                              .write = checkpoint_sink_write };
+
+io_status run_hooks_add_sinks(run_hooks *h, out_sinks *set, csv_out *csv, io_error *err)
+{
+    io_status st = IO_OK;
+    if (!h)
+        return IO_OK;
+    h->csv = csv;
+    if (h->prof)
+        st = out_sinks_add(set, &PROFILES_SINK, h, err);
+    if (!st && h->vtk)
+        st = out_sinks_add(set, &VTK_SINK, h, err);
+    if (!st && h->ck_path)
+        st = out_sinks_add(set, &CHECKPOINT_SINK, h, err);
+    return st;
 }
 
 const volatile sig_atomic_t *run_hooks_stop_flag(const run_hooks *h)

@@ -7,7 +7,7 @@
  *                            row 0, is in the CSV already or belongs to no new CSV)
  *     run_hooks_first_row()  the row to continue after (0 for a new run: write row 0)
  *     run_hooks_csv()        a resumed run's CSV, opened for appending (NULL: open as usual)
- *     run_hooks_row()        after every CSV row written, including row 0 of a new run
+ *     run_hooks_add_sinks()  its outputs as sinks of the run loop (out_run.h)
  *     run_hooks_close()
  *
  * Like every io function these never print and never exit: they return an io_status with
@@ -36,6 +36,7 @@
 
 #include "csv.h"
 #include "io_error.h"
+#include "out_sink.h"
 #include "preset.h"
 #include "sim.h"
 
@@ -74,12 +75,13 @@ long run_hooks_first_row(const run_hooks *h);
 int run_hooks_resumed(const run_hooks *h);
 FILE *run_hooks_csv(run_hooks *h);
 
-/* After output row k (gathered in csv, which may be NULL or stdout; flushed before a
- * checkpoint). Returns IO_OK to go on,
- * IO_ESIGINT/IO_ESIGTERM after a signal (the checkpoint written) or IO_EFAIL on a write
- * error; err says what happened. The profiles and VTK files of row k come from one snapshot
- * (gel_sim_fields), whole or not at all. */
-io_status run_hooks_row(run_hooks *h, gel_sim *s, long k, csv_out *csv, io_error *err);
+/* The outputs of h as sinks of the run loop (out_run.h), after the CSV's (csv: its rows,
+ * NULL without a CSV; flushed before a checkpoint): --profiles at every row, --vtk every
+ * vtk_every rows and at the last (both from the stop's one snapshot of the fields), and the
+ * checkpoint after every row: written every N rows, at the last, and after a signal, when
+ * its write returns IO_ESIGINT/IO_ESIGTERM (the run loop then stops). h (NULL: nothing) is
+ * the caller's to close, after the run. */
+io_status run_hooks_add_sinks(run_hooks *h, out_sinks *set, csv_out *csv, io_error *err);
 
 /* The flag the signal handlers set (NULL without --checkpoint: no handlers), for
  * gel_sim_set_stop_flag, so that a long row stops between two steps. */

@@ -11,7 +11,7 @@ test_streamline = executable('test_streamline', 'test_streamline.c',
 test('streamline', test_streamline, suite : 'render')
 
 test_render = executable('test_render', 'test_render.c', synth,
-  c_args : fb_args, dependencies : [render_dep])
+  c_args : fb_args, dependencies : [render_dep, core_dep])
 test('render', test_render, suite : 'render', timeout : 240, env : render_env)
 
 # The module's exports and stamp (module.sh); its mismatched twin is a test-only build.
@@ -29,5 +29,5 @@ test('render_cli', bash, args : [files('render_cli.sh'), gelview, presets_dir],
 
 bench_render = executable('bench_render', 'bench_render.c', synth, bench_util,
   include_directories : inc_tests,
-  dependencies : [render_dep])
+  dependencies : [render_dep, core_dep])
 benchmark('render_1280x512', bench_render, timeout : 120, env : render_env)
