@@ -5,22 +5,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "out_run.h"
 #include "run_hooks.h"
 #include "run_model.h"
 #include "sim.h"
-
-/* Output time k as the headless run has it: k * output_dt, the last one exactly t_end
- * (main.c output_time: the same steps, so the same derived quantities). */
-static int output_time(const gel_run_opts *r, long k, double *t)
-{
-    const double slack = 1e-9;
-    long n = (long)floor(r->t_end / r->output_dt + slack);
-    long last = fabs(n * r->output_dt - r->t_end) <= slack * r->output_dt ? n : n + 1;
-    if (k > last)
-        return 0;
-    *t = k == last ? r->t_end : k * r->output_dt;
-    return 1;
-}
 
 static void fail(sweep_outcome *o, const char *msg)
 {
@@ -28,28 +16,28 @@ static void fail(sweep_outcome *o, const char *msg)
     snprintf(o->reason, sizeof o->reason, "%.*s", (int)sizeof o->reason - 1, msg);
 }
 
-/* Advances s with d tracking it; IO_ESIGINT when stopped, else IO_OK (o->failed on failure). */
+/* Advances s with d tracking it, through the headless run's loop (out_run.h: the same
+ * stops, so the same derived quantities); IO_ESIGINT when stopped, else IO_OK (o->failed on
+ * failure). */
 static io_status run_to_end(gel_sim *s, gel_derived *d, sweep_outcome *o)
 {
     gel_error gerr;
-    const gel_run_opts *r = &gel_sim_config(s)->run;
-    double t;
     if (gel_sim_track(s, d, &gerr) != GEL_OK) {
         fail(o, gerr.msg);
         return IO_OK;
     }
-    for (long k = 1; output_time(r, k, &t); k++) {
-        gel_status st = gel_sim_advance(s, t, &gerr);
-        if (st == GEL_EINTR)
+    out_sinks none = { .n = 0 };
+    out_run run;
+    out_run_init(&run, s, &none, 1);
+    if (out_run_all(&run) != OUT_RUN_END) {
+        if (run.gerr.code == GEL_EINTR)
             return IO_ESIGINT;
-        if (st != GEL_OK) {
-            char msg[IO_MSG_MAX];
-            double when = isnan(gerr.t) ? gel_sim_time(s) : gerr.t;
-            snprintf(msg, sizeof msg, "run failed at t = %.9g: %.700s", when,
-                     gerr.msg[0] ? gerr.msg : gel_status_name(gerr.code));
-            fail(o, msg);
-            return IO_OK;
-        }
+        char msg[IO_MSG_MAX];
+        double when = isnan(run.gerr.t) ? gel_sim_time(s) : run.gerr.t;
+        snprintf(msg, sizeof msg, "run failed at t = %.9g: %.700s", when,
+                 run.gerr.msg[0] ? run.gerr.msg : gel_status_name(run.gerr.code));
+        fail(o, msg);
+        return IO_OK;
     }
     gel_derived_result(d, &o->r);
     return IO_OK;
