@@ -71,28 +71,45 @@ static int failed(const io_error *e, char *msg, size_t size)
     return -1;
 }
 
-static int profiles_row(tui_record *r, const gel_sim *s, char *msg, size_t size)
+/* ---- the rows as sinks of the run loop (out_sink.h) ---- */
+
+static double every_row(void *self, const out_clock *c)
 {
-    gel_fields f;
-    gel_error gerr;
-    io_error e;
-    if (gel_sim_fields(s, &f, &gerr) != GEL_OK) {
-        snprintf(msg, size, "--profiles: %s", gerr.msg);
-        return -1;
-    }
-    io_status st = profiles_write(r->prof, &f, &e);
-    gel_fields_free(&f);
-    return st == IO_OK ? 0 : failed(&e, msg, size);
+    (void)self;
+    return c->t_row;
 }
 
-int tui_record_row(tui_record *r, const gel_sim *s, char *msg, size_t size)
+static int fields_wanted(void *self, const out_stop *at)
 {
-    gel_outputs out;
-    io_error e;
-    gel_sim_outputs(s, &out);
-    if (r->f && csv_write_row(r->f, r->name, &out, gel_sim_stats(s), &e))
-        return failed(&e, msg, size);
-    return r->prof ? profiles_row(r, s, msg, size) : 0;
+    (void)self;
+    (void)at;
+    return 1;
+}
+
+static io_status csv_row(void *self, const out_snapshot *snap, io_error *err)
+{
+    tui_record *r = self;
+    return csv_write_row(r->f, r->name, snap->out, snap->stats, err);
+}
+
+static io_status profiles_row(void *self, const out_snapshot *snap, io_error *err)
+{
+    tui_record *r = self;
+    return profiles_write(r->prof, snap->fields, err);
+}
+
+static const out_sink_ops RECORD_CSV = { .name = "--csv", .next = every_row,
+                                         .write = csv_row };
+static const out_sink_ops RECORD_PROFILES = { .name = "--profiles", .next = every_row,
+                                              .needs_fields = fields_wanted,
+                                              .write = profiles_row };
+
+io_status tui_record_add_sinks(tui_record *r, out_sinks *set, io_error *err)
+{
+    io_status st = r && r->f ? out_sinks_add(set, &RECORD_CSV, r, err) : IO_OK;
+    if (st == IO_OK && r && r->prof)
+        st = out_sinks_add(set, &RECORD_PROFILES, r, err);
+    return st;
 }
 
 int tui_record_comment(tui_record *r, const char *text, char *msg, size_t size)

@@ -12,6 +12,7 @@
 #include <stddef.h>
 
 #include "io_error.h"
+#include "out_sink.h"
 #include "sim.h"
 
 typedef struct tui_record tui_record;
@@ -21,8 +22,9 @@ typedef struct tui_record tui_record;
  * created. "-" is refused: standard output is the panel's terminal. */
 io_status tui_record_open(const char *csv, const char *profiles, int dimension,
                           tui_record **out, io_error *err);
-/* One row of s's current outputs (and its profiles). Returns 0, or -1 with the reason in msg. */
-int tui_record_row(tui_record *r, const gel_sim *s, char *msg, size_t size);
+/* Its files as sinks of the panel's run loop (out_run.h): a CSV row, then the profiles, at
+ * every row; r (NULL: nothing) stays the caller's. */
+io_status tui_record_add_sinks(tui_record *r, out_sinks *set, io_error *err);
 /* A comment line; returns 0 or -1 with the reason in msg. */
 int tui_record_comment(tui_record *r, const char *text, char *msg, size_t size);
 /* The comment that starts the next run (2, 3, ...): the keys whose values differ from the

@@ -12,6 +12,7 @@
 #include <time.h>
 
 #include "model_choice.h"
+#include "out_run.h"
 #include "params.h"
 
 /* Behind its pacing schedule by more than this (a slow step, a restart), the thread starts
@@ -39,6 +40,8 @@ struct tui_worker {
     gel_config reconf_cfg, restart_cfg;
     char render_path[TUI_PATH_MAX];
     tui_record *rec;        /* --csv (NULL: none, or stopped after a failed write) */
+    out_sinks sinks;        /* rec's files as sinks of the run loop (none once stopped) */
+    out_run run;            /* the one run loop (out_run.h), stepped at the panel's pace */
     gel_config first_cfg;   /* the first run's (the preset's), which restarts are told from */
     tui_film scratch;       /* the fields being taken, outside the lock */
     double film_for;        /* view.out.t of the last film taken or tried (NaN: none yet) */
@@ -109,9 +112,16 @@ static void swap_film(tui_worker *w, int took, const gel_error *err)
     w->view.film_seq++;
 }
 
-/* What --csv gets (record.h); a failed write stops the CSV with a note, and the run goes
- * on. Under mu. */
-typedef enum { RECORD_ROW, RECORD_COMMENT, RECORD_RESTART } record_what;
+/* What --csv gets besides its rows (record.h); a failed write stops the CSV with a note, and
+ * the run goes on. Under mu. */
+typedef enum { RECORD_COMMENT, RECORD_RESTART } record_what;
+
+static void record_stopped(tui_worker *w, const char *msg)
+{
+    note(w, TUI_NOTE_ERROR, "--csv stopped: %.*s", TUI_NOTE_MAX - 64, msg);
+    w->rec = NULL;
+    w->sinks.n = 0;
+}
 
 static void record(tui_worker *w, record_what what, const char *comment)
 {
@@ -119,13 +129,19 @@ static void record(tui_worker *w, record_what what, const char *comment)
     if (!w->rec)
         return;
     int rc = what == RECORD_COMMENT ? tui_record_comment(w->rec, comment, msg, sizeof msg)
-           : what == RECORD_RESTART ? tui_record_restart(w->rec, &w->first_cfg,
-                                                         gel_sim_config(w->sim), msg, sizeof msg)
-                                    : tui_record_row(w->rec, w->sim, msg, sizeof msg);
-    if (rc) {
-        note(w, TUI_NOTE_ERROR, "--csv stopped: %s", msg);
-        w->rec = NULL;
-    }
+                                    : tui_record_restart(w->rec, &w->first_cfg,
+                                                         gel_sim_config(w->sim), msg, sizeof msg);
+    if (rc)
+        record_stopped(w, msg);
+}
+
+/* A stop of the run loop at the current time (row 0 of a run: nothing to advance): the
+ * record's row. Under mu. */
+static void record_first_row(tui_worker *w)
+{
+    out_run_init(&w->run, w->sim, &w->sinks, 0);
+    if (out_run_step(&w->run) == OUT_RUN_SINK)
+        record_stopped(w, w->run.err.msg);
 }
 
 /* Copies the simulation's state into the view and queues a sample; under mu. */
@@ -138,20 +154,6 @@ static void publish(tui_worker *w)
     tui_sample x = { w->view.out.t, w->view.out.h, w->view.out.bound_cu, 0 };  /* push sets columns */
     if (tui_samples_push(&w->queue, &x, w->film.t == x.t ? &w->film : NULL))
         note(w, TUI_NOTE_WARN, "out of memory: the plots miss a sample at t = %g", x.t);
-}
-
-/* The output time after t: the next multiple of output_dt (no accumulated drift, as in the
- * headless run), the last one exactly t_end. Returns 0 at the end of the run. */
-static int next_output(const gel_run_opts *r, double t, double *next)
-{
-    const double slack = 1e-9;  /* relative to output_dt: a multiple this close is reached */
-    if (t >= r->t_end * (1 - 1e-15))
-        return 0;
-    double k = floor(t / r->output_dt + slack) + 1;
-    *next = fmin(k * r->output_dt, r->t_end);
-    if (r->t_end - *next <= slack * r->output_dt)
-        *next = r->t_end;
-    return 1;
 }
 
 static int can_step(const tui_worker *w)
@@ -205,18 +207,19 @@ static void failed_step(tui_worker *w, const gel_error *err)
          err->msg[0] ? err->msg : gel_status_name(err->code));
 }
 
-/* One output step, or a wait until it is due; under mu, released while computing. */
+/* One stop of the run loop (out_run.h: a row and the record's snapshots), or a wait until
+ * it is due; under mu, released while computing. */
 static void do_step(tui_worker *w)
 {
-    double t_next;
-    if (!next_output(&gel_sim_config(w->sim)->run, w->view.out.t, &t_next)) {
+    out_stop next;
+    if (!out_run_next(&w->run, &next)) {
         w->view.state = TUI_DONE;
         w->steps_wanted = 0;
         note(w, TUI_NOTE_OK, "reached the end of the run, t = %g %s (r restarts)",
              w->view.out.t, tau(w));
         return;
     }
-    double due = due_time(w, t_next);
+    double due = due_time(w, next.t);
     if (due > 0) {
         wait_until(w, due);
         return;
@@ -226,20 +229,21 @@ static void do_step(tui_worker *w)
     w->view.busy = 1;
     int want = film_due(w);
     pthread_mutex_unlock(&w->mu);
-    gel_error err, ferr;
-    gel_status st = gel_sim_advance(w->sim, t_next, &err);
-    want = want && st == GEL_OK;
+    gel_error ferr;
+    out_run_result res = out_run_step(&w->run);
+    want = want && res != OUT_RUN_SOLVER;
     int took = want && take_film(w, &ferr) == 0;
     pthread_mutex_lock(&w->mu);
     w->view.busy = 0;
-    if (st != GEL_OK) {
-        failed_step(w, &err);
+    if (res == OUT_RUN_SOLVER) {
+        failed_step(w, &w->run.gerr);
         return;
     }
     if (want)
         swap_film(w, took, &ferr);
     publish(w);
-    record(w, RECORD_ROW, NULL);
+    if (res == OUT_RUN_SINK)
+        record_stopped(w, w->run.err.msg);
 }
 
 /* Only the live parameters of the request are taken, over the simulation's own values:
@@ -274,6 +278,7 @@ static void do_reconfigure(tui_worker *w)
         note(w, TUI_NOTE_ERROR, "%s not applied: %s", what, err.msg);
         return;
     }
+    out_run_resync(&w->run);  /* output_dt may have changed */
     if (w->view.state == TUI_FAILED)  /* the last good state is kept: it may go on from it */
         w->view.state = TUI_PAUSED;
     set_state(w);
@@ -316,7 +321,7 @@ static void do_restart(tui_worker *w)
     publish(w);
     restart_pacing(w);
     record(w, RECORD_RESTART, NULL);
-    record(w, RECORD_ROW, NULL);
+    record_first_row(w);
     char what[200];
     if (tui_params_diff(&old, &cfg, w->utf8, what, sizeof what) > 0)
         note(w, TUI_NOTE_OK, "restarted from t = 0 with %s", what);
@@ -422,13 +427,15 @@ int tui_worker_start(gel_sim *sim, const tui_opts *opts, tui_record *rec, double
     w->rate = rate;
     w->paused = paused;
     w->rec = rec;
+    io_error rerr;  /* two sinks in an empty set: it cannot be full */
+    tui_record_add_sinks(rec, &w->sinks, &rerr);
     w->film_for = NAN;
     set_state(w);
     gel_error ferr;
     swap_film(w, take_film(w, &ferr) == 0, &ferr);
     publish(w);
     w->first_cfg = *gel_sim_config(sim);
-    record(w, RECORD_ROW, NULL);
+    record_first_row(w);
     restart_pacing(w);
     if (spawn(w)) {
         pthread_mutex_destroy(&w->mu);
