@@ -74,7 +74,7 @@ out_run_result out_run_step(out_run *r)
     }
     int any = 0;
     for (int i = 0; i < r->sinks->n; i++)
-        any |= due[i] = (unsigned char)out_schedule_due(want[i], &r->stop);
+        any |= due[i] = want[i] <= r->stop.t;  /* out_schedule_due, inlined: every stop */
     return hand_out(r, due, any);
 }
 

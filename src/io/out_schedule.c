@@ -11,12 +11,18 @@ long out_grid_last(const gel_run_opts *r)
     return fabs(n * r->output_dt - r->t_end) <= GRID_SLACK * r->output_dt ? n : n + 1;
 }
 
+/* Row k's time given the last row's index. */
+static double row_time(const gel_run_opts *r, long k, long last)
+{
+    return k == last ? r->t_end : k * r->output_dt;
+}
+
 int out_grid_time(const gel_run_opts *r, long k, double *t)
 {
     long last = out_grid_last(r);
     if (k > last)
         return 0;
-    *t = k == last ? r->t_end : k * r->output_dt;
+    *t = row_time(r, k, last);
     return 1;
 }
 
@@ -31,9 +37,9 @@ long out_grid_row_after(const gel_run_opts *r, double t)
 
 out_clock out_schedule_clock(const gel_run_opts *r, long row, double now)
 {
-    out_clock c = { .now = now, .t_row = INFINITY, .row = row, .last_row = out_grid_last(r) };
-    out_grid_time(r, row, &c.t_row);
-    return c;
+    long last = out_grid_last(r);
+    return (out_clock){ .now = now, .t_row = row > last ? INFINITY : row_time(r, row, last),
+                        .row = row, .last_row = last };
 }
 
 int out_schedule_next(const out_clock *c, const double *want, int n, out_stop *stop)
