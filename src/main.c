@@ -570,15 +570,127 @@ static io_status close_render(job *j, io_error *e)
     return IO_OK;
 }
 
-/* ---- before the run: every path and the output volume ---- */
+/* ---- before the run: every output's paths, locks and bytes, one row each ---- */
 
-/* Every file the run reads or writes (the CSV's provenance record too), before anything is
- * created (out_paths.h), and ffmpeg with its encoder for --movie. */
-static io_status check_paths(const options *o, io_error *e)
+/* What the outputs' sizes are estimated from. */
+typedef struct {
+    const gel_config *c;
+    const gel_sim *s;
+    double rows, rendered, pixels;
+    long vtk_every;
+} volume;
+
+/* The points of one snapshot of the fields, its chemistry's species and its lines in the
+ * profiles (2D: x points; 1D: z cells); 0 if it cannot be taken. */
+static int snapshot_shape(const gel_sim *s, double *points, double *species, double *lines)
 {
-    const char *ck = o->checkpoint ? o->checkpoint : o->resume;
-    const char *ck_option = o->checkpoint ? "--checkpoint" : "--resume"; /* as the user named it */
-    const char *csv = o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL;
+    gel_fields f;
+    gel_error gerr;
+    if (gel_sim_fields(s, &f, &gerr) != GEL_OK)
+        return 0;
+    *points = (f.nx + 1.0) * (f.z.n + 3);
+    *species = f.chem->n;
+    *lines = f.nx > 1 ? f.nx : f.z.n;
+    gel_fields_free(&f);
+    return 1;
+}
+
+static double rows_count(const volume *v) { return v->rows; }
+static double rendered_count(const volume *v) { return v->rendered; }
+static double vtk_count(const volume *v) { return v->rows / (double)v->vtk_every + 1; }
+
+static double csv_bytes(const volume *v, double n)
+{
+    (void)v;
+    return n * 150;
+}
+
+static double profiles_bytes(const volume *v, double n)  /* ~110 bytes a line */
+{
+    double points, species, lines;
+    return snapshot_shape(v->s, &points, &species, &lines) ? n * 110 * lines : 0;
+}
+
+static double frames_bytes(const volume *v, double n)  /* PNG: ~1 byte a pixel */
+{
+    return n * v->pixels;
+}
+
+/* H.264/VP9 of these smooth fields: ~0.1 byte a pixel a frame, far smaller than PNG. */
+static double movie_bytes(const volume *v, double n)
+{
+    return 0.1 * n * v->pixels;
+}
+
+/* Float32, compressed: counted uncompressed, an upper bound; and the gel.pvd rewritten
+ * after each (~80 bytes an entry). */
+static double vtk_bytes(const volume *v, double n)
+{
+    double points, species, lines;
+    if (!snapshot_shape(v->s, &points, &species, &lines))
+        return 0;
+    return n * (points * (species + 10) * 4 + 4000) + 40 * n * n;
+}
+
+/* An output of the headless run before it runs: where it writes, how that is locked, what
+ * it writes. The sinks that write them are registered in add_sinks. */
+typedef struct {
+    const char *option;   /* "--csv" */
+    const char *record;   /* its name among the provenance record's outputs (NULL: none) */
+    size_t field;         /* its option's value in options */
+    out_kind kind;
+    const char *owns;     /* OUT_DIR: the names its writer makes there */
+    int group;            /* out_path's group: the checkpoint may be the --resume file */
+    int made;             /* created empty to be locked (unless a resumed run makes it) */
+    int dash;             /* "-" is standard output: no path */
+    int sidecar;          /* its provenance record beside it, FILE.meta.json */
+    const char *label;    /* in the output volume as "N label" (NULL: not counted) */
+    double (*count)(const volume *v);
+    double (*bytes)(const volume *v, double count);
+} output_row;
+
+#define FIELD(f) offsetof(options, f)
+static const output_row OUTPUTS[] = {
+    { "--csv", "csv", FIELD(csv), OUT_FILE, NULL, 0, 1, 1, 1, "CSV rows", rows_count,
+      csv_bytes },
+    { "--profiles", "profiles", FIELD(profiles), OUT_FILE, NULL, 0, 1, 0, 1,
+      "profile outputs", rows_count, profiles_bytes },
+    { "--frames", "frames", FIELD(frames), OUT_DIR, "frame_#.png", 0, 0, 0, 0, "frames",
+      rendered_count, frames_bytes },
+    { "--movie", "movie", FIELD(movie), OUT_FILE, NULL, 0, 0, 0, 0, "movie frames",
+      rendered_count, movie_bytes },
+    { "--vtk", "vtk", FIELD(vtk_dir), OUT_DIR,
+      "gel.pvd gel_#.vtm gel_#_gel.vts gel_#_supernatant.vtr", 0, 0, 0, 0, "VTK files",
+      vtk_count, vtk_bytes },
+    { "--checkpoint", "checkpoint", FIELD(checkpoint), OUT_REPLACED, NULL, 1, 0, 0, 0, NULL,
+      NULL, NULL },
+    { "--summary", NULL, FIELD(summary), OUT_FILE, NULL, 0, 0, 1, 0, NULL, NULL, NULL },
+};
+#undef FIELD
+enum { N_OUTPUTS = sizeof OUTPUTS / sizeof OUTPUTS[0] };
+
+/* The option's value as given (NULL: not given). */
+static const char *row_value(const output_row *r, const options *o)
+{
+    return *(const char *const *)((const char *)o + r->field);
+}
+
+/* Where row r writes (NULL: nowhere, or standard output), under the option named: the
+ * checkpoint is the --resume file unless --checkpoint names another. */
+static const char *row_path(const output_row *r, const options *o, const char **option)
+{
+    const char *v = row_value(r, o);
+    *option = r->option;
+    if (!v && r->group) {
+        v = o->resume;
+        *option = "--resume";
+    }
+    return v && r->dash && strcmp(v, "-") == 0 ? NULL : v;
+}
+
+/* The usage checks of the outputs' options among themselves. */
+static io_status check_combinations(const options *o, io_error *e)
+{
     double fps;
     if ((o->fps || o->keep_partial) && !o->movie)
         return usage_error(e, "--fps and --keep-partial need --movie");
@@ -592,32 +704,45 @@ static io_status check_paths(const options *o, io_error *e)
         return usage_error(e, "--profiles -: want a file name (standard output is --csv's)");
     if (o->summary && o->csv && strcmp(o->summary, "-") == 0 && strcmp(o->csv, "-") == 0)
         return usage_error(e, "--csv - and --summary - both want standard output");
-    char *sidecar = csv ? provenance_path(csv) : NULL;
-    char *prof_sidecar = o->profiles ? provenance_path(o->profiles) : NULL;
-    if ((csv && !sidecar) || (o->profiles && !prof_sidecar)) {
-        free(sidecar);
-        return io_fail(e, IO_EFAIL, "gelview: out of memory");
+    return IO_OK;
+}
+
+/* The inputs, then every output's paths (and sidecars, made in sidecars[]); returns the
+ * count, or -1 out of memory. */
+static int output_paths(const options *o, out_path *paths, char **sidecars)
+{
+    int n = 0;
+    paths[n++] = (out_path){ "preset", o->preset, OUT_INPUT, 0, NULL };
+    paths[n++] = (out_path){ "--resume", o->resume, OUT_INPUT, 1, NULL };
+    for (int i = 0; i < N_OUTPUTS; i++) {
+        const output_row *r = &OUTPUTS[i];
+        const char *option, *path = row_path(r, o, &option);
+        paths[n++] = (out_path){ option, path, r->kind, r->group, r->owns };
+        sidecars[i] = r->sidecar && path ? provenance_path(path) : NULL;
+        if (r->sidecar && path && !sidecars[i])
+            return -1;
+        if (sidecars[i])
+            paths[n++] = (out_path){ option, sidecars[i], OUT_REPLACED, 0, NULL };
     }
-    const out_path paths[] = {
-        { "preset", o->preset, OUT_INPUT, 0, NULL },
-        { "--resume", o->resume, OUT_INPUT, 1, NULL },
-        { "--csv", csv, OUT_FILE, 0, NULL },
-        { "--csv", sidecar, OUT_REPLACED, 0, NULL },
-        { "--profiles", o->profiles, OUT_FILE, 0, NULL },
-        { "--profiles", prof_sidecar, OUT_REPLACED, 0, NULL },
-        { ck_option, ck, OUT_REPLACED, 1, NULL },
-        { "--movie", o->movie, OUT_FILE, 0, NULL },
-        { "--summary", o->summary && strcmp(o->summary, "-") != 0 ? o->summary : NULL, OUT_FILE, 0,
-          NULL },
-        { "--frames", o->frames, OUT_DIR, 0, "frame_#.png" },
-        { "--vtk", o->vtk_dir, OUT_DIR, 0,
-          "gel.pvd gel_#.vtm gel_#_gel.vts gel_#_supernatant.vtr" },
-    };
+    return n;
+}
+
+/* Every file the run reads or writes (the CSV's provenance record too), before anything is
+ * created (out_paths.h), and ffmpeg with its encoder for --movie. */
+static io_status check_paths(const options *o, io_error *e)
+{
+    io_status st = check_combinations(o, e);
+    if (st != IO_OK)
+        return st;
+    out_path paths[2 + 2 * N_OUTPUTS];
+    char *sidecars[N_OUTPUTS] = { NULL };
+    int n = output_paths(o, paths, sidecars);
     io_error perr;
     gel_error gerr;
-    io_status st = out_paths_check(paths, sizeof paths / sizeof paths[0], &perr);
-    free(sidecar);
-    free(prof_sidecar);
+    st = n < 0 ? io_fail(&perr, IO_EFAIL, "gelview: out of memory")
+               : out_paths_check(paths, (size_t)n, &perr);
+    for (int i = 0; i < N_OUTPUTS; i++)
+        free(sidecars[i]);
     if (st != IO_OK)  /* "--csv PATH: why", like a preset's "FILE:LINE: why" */
         return io_fail(e, st, "%s", perr.msg);
     const gv_render_api *api = o->movie ? render_load(&gerr) : NULL;
@@ -644,33 +769,29 @@ static int parse_bytes(const char *text, double *v)
     return errno == 0 && end != text && isfinite(x) && x > 0;
 }
 
-/* Bytes the run would write: CSV rows, profiles, PNG frames (~1 byte a pixel), the movie
- * (~0.1 byte a pixel a frame: H.264/VP9 of these smooth fields is far smaller than PNG),
- * VTK files (Float32, compressed: counted uncompressed, an upper bound) and the gel.pvd
- * rewritten after each (~80 bytes an entry). */
+/* Bytes the run would write, output by output (OUTPUTS' sizes); what says how many of
+ * each counted output ("0 CSV rows, ..."). */
 static double output_bytes(const options *o, const run_hooks_opts *ho, const gel_sim *s,
                            char *what, size_t size)
 {
     const gel_config *c = gel_sim_config(s);
-    double rows = floor(c->run.t_end / c->run.output_dt) + 2, bytes = 0;
-    double rendered = floor(c->run.t_end / c->render.frame_every) + 2;
-    double frames = o->frames ? rendered : 0, movie = o->movie ? rendered : 0;
-    double pixels = (double)c->render.width * c->render.height;
-    double vtk = o->vtk_dir ? rows / (double)run_hooks_vtk_every(ho, c) + 1 : 0;
-    gel_fields f;
-    gel_error gerr;
-    if (vtk > 0 && gel_sim_fields(s, &f, &gerr) == GEL_OK) {
-        double points = (f.nx + 1.0) * (f.z.n + 3);
-        bytes += vtk * (points * (f.chem->n + 10) * 4 + 4000) + 40 * vtk * vtk;
-        gel_fields_free(&f);
+    volume v = { .c = c, .s = s, .rows = floor(c->run.t_end / c->run.output_dt) + 2,
+                 .rendered = floor(c->run.t_end / c->render.frame_every) + 2,
+                 .pixels = (double)c->render.width * c->render.height,
+                 .vtk_every = run_hooks_vtk_every(ho, c) };
+    double bytes = 0;
+    size_t len = 0;
+    what[0] = '\0';
+    for (int i = 0; i < N_OUTPUTS; i++) {
+        const output_row *r = &OUTPUTS[i];
+        if (!r->label)
+            continue;
+        double n = row_value(r, o) ? r->count(&v) : 0;
+        bytes += n > 0 ? r->bytes(&v, n) : 0;
+        if (len < size)
+            len += (size_t)snprintf(what + len, size - len, "%s%.3g %s", len ? ", " : "", n,
+                                    r->label);
     }
-    if (o->profiles && gel_sim_fields(s, &f, &gerr) == GEL_OK) {  /* ~110 bytes a line */
-        bytes += rows * 110 * (f.nx > 1 ? f.nx : f.z.n);
-        gel_fields_free(&f);
-    }
-    bytes += (o->csv ? rows * 150 : 0) + frames * pixels + 0.1 * movie * pixels;
-    snprintf(what, size, "%.3g CSV rows, %.3g profile outputs, %.3g frames, %.3g movie frames, "
-             "%.3g VTK files", o->csv ? rows : 0, o->profiles ? rows : 0, frames, movie, vtk);
     return bytes;
 }
 
@@ -693,15 +814,12 @@ static io_status check_volume(const options *o, const run_hooks_opts *ho, const 
 /* The provenance record of this run (provenance.h), for every output it writes. */
 static io_status make_record(const options *o, const preset *p, job *j, io_error *e)
 {
-    const char *outs[][2] = { { "csv", o->csv }, { "profiles", o->profiles },
-                              { "frames", o->frames }, { "movie", o->movie },
-                              { "vtk", o->vtk_dir }, { "checkpoint", o->checkpoint } };
-    const char *given[sizeof outs / sizeof outs[0]][2];
+    const char *given[N_OUTPUTS][2];
     int n = 0;
-    for (size_t k = 0; k < sizeof outs / sizeof outs[0]; k++)
-        if (outs[k][1]) {
-            given[n][0] = outs[k][0];
-            given[n++][1] = outs[k][1];
+    for (int k = 0; k < N_OUTPUTS; k++)
+        if (OUTPUTS[k].record && row_value(&OUTPUTS[k], o)) {
+            given[n][0] = OUTPUTS[k].record;
+            given[n++][1] = row_value(&OUTPUTS[k], o);
         }
     prov_info info = { .version = GELVIEW_VERSION, .argc = o->argc, .argv = o->argv,
                        .preset_file = o->preset, .sets = o->sets, .n_sets = o->n_sets,
@@ -749,22 +867,13 @@ static io_status write_profiles_sidecar(const options *o, const preset *p, io_er
  * opening created. */
 static io_status lock_outputs(const options *o, job *j, int opened, io_error *e)
 {
-    const char *csv = o->csv && strcmp(o->csv, "-") != 0 ? o->csv : NULL;
     out_lock_mode made = o->resume || opened ? OUT_LOCK_EXISTING : OUT_LOCK_CREATE;
-    const struct {
-        const char *option, *path;
-        out_lock_mode mode;
-    } outs[] = {
-        { "--csv", csv, made },  { "--profiles", o->profiles, made },
-        { "--summary", o->summary && strcmp(o->summary, "-") != 0 ? o->summary : NULL,
-          OUT_LOCK_EXISTING },
-        { "--movie", o->movie, OUT_LOCK_EXISTING },
-        { "--checkpoint", o->checkpoint ? o->checkpoint : o->resume, OUT_LOCK_EXISTING },
-        { "--frames", o->frames, OUT_LOCK_EXISTING }, { "--vtk", o->vtk_dir, OUT_LOCK_EXISTING },
-    };
     io_status st = IO_OK;
-    for (size_t k = 0; st == IO_OK && k < sizeof outs / sizeof outs[0]; k++)
-        st = out_lock(&j->locks, outs[k].option, outs[k].path, outs[k].mode, e);
+    for (int k = 0; st == IO_OK && k < N_OUTPUTS; k++) {
+        const char *named, *path = row_path(&OUTPUTS[k], o, &named);
+        st = out_lock(&j->locks, OUTPUTS[k].option, path,  /* blamed on its own option */
+                      OUTPUTS[k].made ? made : OUT_LOCK_EXISTING, e);
+    }
     return st;
 }
 

@@ -15,31 +15,6 @@ io_status out_sinks_add(out_sinks *set, const out_sink_ops *ops, void *self, io_
     return IO_OK;
 }
 
-double out_sinks_size(const out_sinks *set, const gel_sim *s, char *what, size_t what_size)
-{
-    double bytes = 0;
-    size_t len = 0;
-    what[0] = '\0';
-    for (int i = 0; i < set->n; i++) {
-        char one[96] = "";
-        if (!set->ops[i]->size)
-            continue;
-        bytes += set->ops[i]->size(set->self[i], s, one, sizeof one);
-        if (one[0] && len < what_size)
-            len += (size_t)snprintf(what + len, what_size - len, "%s%s", len ? ", " : "", one);
-    }
-    return bytes;
-}
-
-int out_sinks_paths(const out_sinks *set, out_sink_path *p, int max)
-{
-    int n = 0;
-    for (int i = 0; i < set->n; i++)
-        if (set->ops[i]->paths)
-            n += set->ops[i]->paths(set->self[i], p + n, max - n);
-    return n;
-}
-
 io_status out_sinks_finish(out_sinks *set, const out_snapshot *end, io_error *err)
 {
     io_status st;

@@ -3,10 +3,10 @@
  * wants its next snapshot (out_schedule.h), whether it needs the fields then, and is handed
  * the snapshot when due; finish() ends a run that reached its end, close() ends every run.
  * The run loop (out_run.h) forms the fields once per stop, only if a due sink needs them.
+ * Only next() and write() are required; a NULL entry does nothing.
  *
- * Before the run, size() and paths() let the driver check the disk space and the paths of
- * every output at once (main.c check_volume, check_paths, lock_outputs). Only next() and
- * write() are required; a NULL entry does nothing (size 0, no paths). */
+ * What an output is before the run (the paths it writes, how they are locked, the bytes it
+ * will write) is the driver's: a row of main.c's OUTPUTS, checked before any sink exists. */
 #ifndef OUT_SINK_H
 #define OUT_SINK_H
 
@@ -16,8 +16,6 @@
 #include "gel_outputs.h"
 #include "gel_stats.h"
 #include "io_error.h"
-#include "out_lock.h"
-#include "out_paths.h"
 #include "out_schedule.h"
 #include "sim.h"
 
@@ -32,12 +30,6 @@ typedef struct {
     gel_sim *sim;
 } out_snapshot;
 
-/* A path an output writes, for out_paths_check and out_lock. */
-typedef struct {
-    out_path path;
-    out_lock_mode lock;
-} out_sink_path;
-
 typedef struct {
     const char *name;  /* the option, for messages: "--csv" */
     /* The time it wants next at clock c (out_schedule.h: at or before c->t_row, or later). */
@@ -49,13 +41,9 @@ typedef struct {
     io_status (*finish)(void *self, const out_snapshot *end, io_error *err);
     /* Ends the output and frees self, after any run (NULL: nothing to free). */
     io_status (*close)(void *self, io_error *err);
-    /* The bytes it will write over the run of s, and what they are ("%.3g CSV rows"). */
-    double (*size)(void *self, const gel_sim *s, char *what, size_t what_size);
-    /* Its paths, at most max; returns their count. */
-    int (*paths)(void *self, out_sink_path *p, int max);
 } out_sink_ops;
 
-enum { OUT_SINKS_MAX = 16, OUT_SINK_PATHS_MAX = 4 };
+enum { OUT_SINKS_MAX = 16 };
 
 typedef struct {
     const out_sink_ops *ops[OUT_SINKS_MAX];
@@ -66,11 +54,6 @@ typedef struct {
 /* Registers a sink; at a stop they are handed their snapshots in the order registered.
  * Returns IO_OK, or IO_EFAIL when full (self is then closed). */
 io_status out_sinks_add(out_sinks *set, const out_sink_ops *ops, void *self, io_error *err);
-
-/* Sums size() over the set; what gets each sink's text, joined by ", ". */
-double out_sinks_size(const out_sinks *set, const gel_sim *s, char *what, size_t what_size);
-/* Every sink's paths, at most max; returns their count. */
-int out_sinks_paths(const out_sinks *set, out_sink_path *p, int max);
 
 /* finish() on every sink in order, up to the first error (returned). */
 io_status out_sinks_finish(out_sinks *set, const out_snapshot *end, io_error *err);
