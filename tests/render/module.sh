@@ -17,6 +17,14 @@ frames=(--headless "$presets/strong_acid_1d" --size 64x32 --until 0.05 --quiet)
 exports=$("$nm" -D --defined-only "$module" | awk '{print $3}')
 [ "$exports" = "gelview_render_api" ] || fail "exports: want only gelview_render_api, got:" $exports
 
+# It holds no solver (render_api.h: snapshots cross, the simulation does not): none of the
+# simulation's, the column's, the film's or the integrator's functions, no KLU, no FFTW; of
+# the core only gel_error.c's helpers.
+solver=$("$nm" "$module" | awk '$2 ~ /^[tTU]$/ {print $3}' |
+         grep -E '^(gel_sim_|gel1d_|gel2d_|ode_|klu_|fftw_|gel_derived_|gel_fields_)' | head -5)
+[ -z "$solver" ] || fail "the module holds solver code:" $solver
+"$nm" "$module" | grep -q ' [tT] gel_fail$' || fail "the module lacks gel_fail (is nm reading it?)"
+
 # The module named by GELVIEW_RENDER_MODULE is the one used.
 run env GELVIEW_RENDER_MODULE="$module" "$gelview" "${frames[@]}" --frames "$work/f"
 [ "$status" -eq 0 ] && [ -e "$work/f/frame_00001.png" ] ||
