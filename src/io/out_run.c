@@ -5,14 +5,15 @@
 void out_run_init(out_run *r, gel_sim *s, out_sinks *sinks, long first_row)
 {
     *r = (out_run){ .sim = s, .sinks = sinks, .next_row = first_row,
+                    .last_row = out_grid_last(&gel_sim_config(s)->run),
                     .last_done = first_row - 1 };
 }
 
 /* Each sink's wanted time at the current clock; returns the clock. */
 static out_clock ask(const out_run *r, double *want)
 {
-    out_clock c = out_schedule_clock(&gel_sim_config(r->sim)->run, r->next_row,
-                                     gel_sim_time(r->sim));
+    out_clock c = out_schedule_clock_last(&gel_sim_config(r->sim)->run, r->next_row,
+                                          r->last_row, gel_sim_time(r->sim));
     for (int i = 0; i < r->sinks->n; i++)
         want[i] = r->sinks->ops[i]->next(r->sinks->self[i], &c);
     return c;
@@ -87,7 +88,9 @@ int out_run_next(out_run *r, out_stop *stop)
 
 void out_run_resync(out_run *r)
 {
-    r->next_row = out_grid_row_after(&gel_sim_config(r->sim)->run, gel_sim_time(r->sim));
+    const gel_run_opts *run = &gel_sim_config(r->sim)->run;
+    r->next_row = out_grid_row_after(run, gel_sim_time(r->sim));
+    r->last_row = out_grid_last(run);
 }
 
 out_run_result out_run_all(out_run *r)

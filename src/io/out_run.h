@@ -18,6 +18,7 @@ typedef struct {
     gel_sim *sim;
     out_sinks *sinks;
     long next_row;   /* the row the next stops lead to */
+    long last_row;   /* the run's last row (its configuration's, at init and resync) */
     long last_done;  /* the last row reached (first_row - 1 before any) */
     long rows;       /* rows handed out */
     out_stop stop;   /* the last stop made */
@@ -34,7 +35,7 @@ void out_run_init(out_run *r, gel_sim *s, out_sinks *sinks, long first_row);
 int out_run_next(out_run *r, out_stop *stop);
 
 /* After a live change of the configuration: the next row is the first after the current
- * time (run.output_dt may have changed). */
+ * time, the last row the new configuration's (run.output_dt, run.t_end may have changed). */
 void out_run_resync(out_run *r);
 
 /* One stop: the next time the schedule gives, the snapshots handed out. */

@@ -37,7 +37,11 @@ long out_grid_row_after(const gel_run_opts *r, double t)
 
 out_clock out_schedule_clock(const gel_run_opts *r, long row, double now)
 {
-    long last = out_grid_last(r);
+    return out_schedule_clock_last(r, row, out_grid_last(r), now);
+}
+
+out_clock out_schedule_clock_last(const gel_run_opts *r, long row, long last, double now)
+{
     return (out_clock){ .now = now, .t_row = row > last ? INFINITY : row_time(r, row, last),
                         .row = row, .last_row = last };
 }

@@ -37,6 +37,8 @@ long out_grid_row_after(const gel_run_opts *r, double t);
 
 /* The clock at time now before row `row` (row past the last: t_row is INFINITY). */
 out_clock out_schedule_clock(const gel_run_opts *r, long row, double now);
+/* The same with the last row's index given (out_grid_last of r, kept by the run loop). */
+out_clock out_schedule_clock_last(const gel_run_opts *r, long row, long last, double now);
 
 /* The next stop, given the sinks' wanted times (want[i], from their next() at clock c): the
  * earliest of the next row and every want at or before it; a want at or before now is a stop
