@@ -58,7 +58,7 @@ def moment_free(d):  # a summary holds a record: what names the moment of the ru
     if not isinstance(d, dict):
         return d
     d = {k: moment_free(x) for k, x in d.items()
-         if k not in ("date", "command", "outputs", "gelview_version")}
+         if k not in ("date", "command", "outputs", "gelview_version", "commit")}
     if isinstance(d.get("preset"), str) and "\n" in d["preset"]:
         d["preset"] = meaning(d["preset"])
     return d
