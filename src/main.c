@@ -647,24 +647,32 @@ typedef struct {
     const char *label;    /* in the output volume as "N label" (NULL: not counted) */
     double (*count)(const volume *v);
     double (*bytes)(const volume *v, double count);
+    unsigned (*shows)(const gel_config *c);  /* what it shows (run_model.h; NULL: nothing) */
 } output_row;
+
+static unsigned csv_shows(const gel_config *c) { (void)c; return run_shows_csv(); }
+static unsigned profiles_shows(const gel_config *c) { (void)c; return run_shows_profiles(); }
+static unsigned vtk_shows(const gel_config *c) { (void)c; return run_shows_vtk(); }
+static unsigned frames_shows(const gel_config *c) { return run_shows_frames(&c->render); }
+static unsigned summary_shows(const gel_config *c) { (void)c; return run_shows_summary(); }
 
 #define FIELD(f) offsetof(options, f)
 static const output_row OUTPUTS[] = {
     { "--csv", "csv", FIELD(csv), OUT_FILE, NULL, 0, 1, 1, 1, "CSV rows", rows_count,
-      csv_bytes },
+      csv_bytes, csv_shows },
     { "--profiles", "profiles", FIELD(profiles), OUT_FILE, NULL, 0, 1, 0, 1,
-      "profile outputs", rows_count, profiles_bytes },
+      "profile outputs", rows_count, profiles_bytes, profiles_shows },
     { "--frames", "frames", FIELD(frames), OUT_DIR, "frame_#.png", 0, 0, 0, 0, "frames",
-      rendered_count, frames_bytes },
+      rendered_count, frames_bytes, frames_shows },
     { "--movie", "movie", FIELD(movie), OUT_FILE, NULL, 0, 0, 0, 0, "movie frames",
-      rendered_count, movie_bytes },
+      rendered_count, movie_bytes, frames_shows },
     { "--vtk", "vtk", FIELD(vtk_dir), OUT_DIR,
       "gel.pvd gel_#.vtm gel_#_gel.vts gel_#_supernatant.vtr", 0, 0, 0, 0, "VTK files",
-      vtk_count, vtk_bytes },
+      vtk_count, vtk_bytes, vtk_shows },
     { "--checkpoint", "checkpoint", FIELD(checkpoint), OUT_REPLACED, NULL, 1, 0, 0, 0, NULL,
-      NULL, NULL },
-    { "--summary", NULL, FIELD(summary), OUT_FILE, NULL, 0, 0, 1, 0, NULL, NULL, NULL },
+      NULL, NULL, NULL },
+    { "--summary", NULL, FIELD(summary), OUT_FILE, NULL, 0, 0, 1, 0, NULL, NULL, NULL,
+      summary_shows },
 };
 #undef FIELD
 enum { N_OUTPUTS = sizeof OUTPUTS / sizeof OUTPUTS[0] };
@@ -912,18 +920,9 @@ static io_status open_outputs(const options *o, run_hooks_opts ho, const preset 
 static int shown_outputs(const options *o, const gel_config *c, gel_shown *out)
 {
     int n = 0;
-    if (o->csv)
-        out[n++] = (gel_shown){ "--csv", run_shows_csv() };
-    if (o->profiles)
-        out[n++] = (gel_shown){ "--profiles", run_shows_profiles() };
-    if (o->vtk_dir)
-        out[n++] = (gel_shown){ "--vtk", run_shows_vtk() };
-    if (o->frames)
-        out[n++] = (gel_shown){ "--frames", run_shows_frames(&c->render) };
-    if (o->movie)
-        out[n++] = (gel_shown){ "--movie", run_shows_frames(&c->render) };
-    if (o->summary)
-        out[n++] = (gel_shown){ "--summary", run_shows_summary() };
+    for (int i = 0; i < N_OUTPUTS; i++)
+        if (OUTPUTS[i].shows && row_value(&OUTPUTS[i], o))
+            out[n++] = (gel_shown){ OUTPUTS[i].option, OUTPUTS[i].shows(c) };
     if (!o->quiet)
         out[n++] = (gel_shown){ "the summary on stderr", run_shows_summary() };
     return n;
