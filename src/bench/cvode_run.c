@@ -97,6 +97,8 @@ static int problem_init(cv_problem *p, const gel_config *cfg)
         return -1;
     p->n = (int)gel1d_state_size(p->col);
     p->nnz = gel1d_jacobian_nnz(p->col);
+    if (p->nnz < 0)
+        return -1;
     p->colptr = malloc(sizeof(int) * (size_t)(p->n + 1));
     p->rowind = malloc(sizeof(int) * (size_t)p->nnz);
     if (!p->colptr || !p->rowind || map_fields(p, cfg) != 0)

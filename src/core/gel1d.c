@@ -530,6 +530,7 @@ static gel_status create_integrator(gel1d *s, gel_error *err)
         gel_status st = linsys_klu_init(&s->lin_transport, &s->pattern, s, jac_transport, err);
         if (st != GEL_OK)
             return st;
+        linsys_klu_eliminate(&s->lin_transport, s->n_elim, s->elim_k, s->elim_row, s->elim_col);
         p.rhs_part = rhs_part;
         p.lin_transport = linsys_klu_view(&s->lin_transport);
         p.react_advance = react_advance;
@@ -584,8 +585,15 @@ static gel_status alloc_arrays(gel1d *s, gel_error *err)
     s->law = malloc(sizeof(cell_law) * (size_t)s->ng);
     s->fin = malloc(sizeof(fin_cell) * (size_t)(s->ng + 1));
     s->fin_du = malloc(sizeof(double) * (size_t)(s->ng + 1));
-    s->fin_du_k = malloc(sizeof(int) * (size_t)(s->ng + 1));
-    if (st == GEL_OK && (!s->law || !s->fin || !s->fin_du || !s->fin_du_k))
+    size_t n_cells = (size_t)s->grid.n, n_mob = (size_t)s->ch->n_mobile;
+    s->inv_w = malloc(sizeof(double) * n_cells);
+    s->fin_a = malloc(sizeof(double) * n_cells * n_mob);
+    s->fin_ia = malloc(sizeof(double) * n_cells * n_mob);
+    s->fin_share = malloc(sizeof(double) * n_cells);
+    s->fin_inv = malloc(sizeof(double) * n_cells);
+    s->fin_speed = malloc(sizeof(double) * n_cells);
+    if (st == GEL_OK && (!s->law || !s->fin || !s->fin_du || !s->inv_w || !s->fin_a ||
+                         !s->fin_ia || !s->fin_share || !s->fin_inv || !s->fin_speed))
         st = gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
     return st == GEL_OK ? gel_column_alloc(&s->col, &s->grid, s->ch->n_mobile, err) : st;
 }
@@ -674,6 +682,7 @@ gel_status gel1d_create_material(const gel_config *cfg, const gel_chemistry *ch,
         st = build_pattern(s, err);
     if (st == GEL_OK) {
         st = linsys_klu_init(&s->lin, &s->pattern, s, jac, err);
+        linsys_klu_eliminate(&s->lin, s->n_elim, s->elim_k, s->elim_row, s->elim_col);
     }
     if (st == GEL_OK)
         st = create_integrator(s, err);
@@ -704,8 +713,15 @@ void gel1d_free(gel1d **ps)
     free(s->law);
     free(s->fin);
     free(s->fin_du);
-    free(s->fin_du_k);
-    free(s->fin_du_col);
+    free(s->inv_w);
+    free(s->fin_a);
+    free(s->fin_ia);
+    free(s->fin_share);
+    free(s->fin_inv);
+    free(s->fin_speed);
+    free(s->elim_k);
+    free(s->elim_row);
+    free(s->elim_col);
     free(s);
     *ps = NULL;
 }
@@ -1003,7 +1019,8 @@ void gel1d_explicit_limits(const gel1d *s, gel_explicit_limits *lim)
     }
 }
 
-int gel1d_jacobian_nnz(const gel1d *s) { return s->pattern.nnz; }
+/* The finite column's solver holds J as (I + A) J0 (linsys_klu.h), not on one pattern. */
+int gel1d_jacobian_nnz(const gel1d *s) { return s->finite ? -1 : s->pattern.nnz; }
 
 void gel1d_jacobian_pattern(const gel1d *s, int *colptr, int *rowind)
 {
@@ -1014,7 +1031,7 @@ void gel1d_jacobian_pattern(const gel1d *s, int *colptr, int *rowind)
 int gel1d_jacobian_values(const gel1d *s, const double *y, double *vals)
 {
     const sp_pattern *p = &s->pattern;
-    double *contrib = malloc(sizeof(double) * (size_t)p->n_emit);
+    double *contrib = s->finite ? NULL : malloc(sizeof(double) * (size_t)p->n_emit);
     if (!contrib)
         return -1;
     jac((void *)s, y, contrib, NULL);
@@ -1025,23 +1042,48 @@ int gel1d_jacobian_values(const gel1d *s, const double *y, double *vals)
     return 0;
 }
 
-static double column_mismatch(const gel1d *s, const double *Ax, const double *rowmax, double *y,
-                              int j, double *fp, double *fm)
+/* J at the contributions, dense by rows: J0's, then A J0's rows (J = (I + A) J0). */
+static void dense_jacobian(const gel1d *s, const double *contrib, double *J)
 {
     const sp_pattern *p = &s->pattern;
+    size_t n = (size_t)s->n;
+    int *col = malloc(sizeof(int) * (size_t)(p->nnz > 0 ? p->nnz : 1));
+    if (!col)
+        return;
+    for (int j = 0; j < s->n; j++)
+        for (int q = p->Ap[j]; q < p->Ap[j + 1]; q++)
+            col[q] = j;
+    for (int k = 0, e = 0; k < p->n_emit; k++) {
+        if (e < s->n_elim && s->elim_k[e] == k) {
+            e++; /* marks are in emission order */
+            continue;
+        }
+        J[(size_t)p->Ai[p->slot[k]] * n + (size_t)col[p->slot[k]]] += contrib[k];
+    }
+    for (int e = 0; e < s->n_elim; e++) {
+        double a = contrib[s->elim_k[e]];
+        double *Ji = J + (size_t)s->elim_row[e] * n, *Ju = J + (size_t)s->elim_col[e] * n;
+        for (size_t c = 0; c < n; c++)
+            Ji[c] += a * Ju[c];
+    }
+    free(col);
+}
+
+static double column_mismatch(const gel1d *s, const double *J, const double *rowmax, double *y,
+                              int j, double *fp, double *fm)
+{
+    size_t n = (size_t)s->n;
     double y0 = y[j], h = 1e-6 * fmax(fabs(y0), 1e-3);
     y[j] = y0 + h;
     rhs((void *)s, y, fp, NULL);
     y[j] = y0 - h;
     rhs((void *)s, y, fm, NULL);
     y[j] = y0;
-    for (int i = 0; i < s->n; i++)
-        fp[i] = (fp[i] - fm[i]) / (2 * h);
-    for (int q = p->Ap[j]; q < p->Ap[j + 1]; q++)
-        fp[p->Ai[q]] -= Ax[q];
     double worst = 0;
-    for (int i = 0; i < s->n; i++)
-        worst = fmax(worst, fabs(fp[i]) / fmax(rowmax[i], 1.0)); /* rows may be all zero */
+    for (size_t i = 0; i < n; i++) {
+        double d = (fp[i] - fm[i]) / (2 * h) - J[i * n + (size_t)j];
+        worst = fmax(worst, fabs(d) / fmax(rowmax[i], 1.0)); /* rows may be all zero */
+    }
     return worst;
 }
 
@@ -1049,24 +1091,22 @@ double gel1d_jacobian_check(const gel1d *s)
 {
     const sp_pattern *p = &s->pattern;
     size_t n = (size_t)s->n;
-    double *Ax = calloc((size_t)p->nnz, sizeof(double));
+    double *J = calloc(n * n, sizeof(double));
     double *contrib = calloc((size_t)p->n_emit, sizeof(double));
     double *rowmax = calloc(n, sizeof(double)), *y = malloc(sizeof(double) * n);
     double *fp = malloc(sizeof(double) * n), *fm = malloc(sizeof(double) * n);
     double worst = -1;
-    if (Ax && contrib && rowmax && y && fp && fm) {
+    if (J && contrib && rowmax && y && fp && fm) {
         gel1d_state_get(s, y);
         jac((void *)s, y, contrib, NULL);
-        for (int k = 0; k < p->n_emit; k++)
-            Ax[p->slot[k]] += contrib[k];
-        for (int j = 0; j < s->n; j++)
-            for (int q = p->Ap[j]; q < p->Ap[j + 1]; q++)
-                rowmax[p->Ai[q]] = fmax(rowmax[p->Ai[q]], fabs(Ax[q]));
+        dense_jacobian(s, contrib, J);
+        for (size_t i = 0; i < n * n; i++)
+            rowmax[i / n] = fmax(rowmax[i / n], fabs(J[i]));
         worst = 0;
         for (int j = 0; j < s->n; j++)
-            worst = fmax(worst, column_mismatch(s, Ax, rowmax, y, j, fp, fm));
+            worst = fmax(worst, column_mismatch(s, J, rowmax, y, j, fp, fm));
     }
-    free(Ax);
+    free(J);
     free(contrib);
     free(rowmax);
     free(y);

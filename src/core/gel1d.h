@@ -104,7 +104,8 @@ void gel1d_snapshot_load(gel1d *s, const double *buf);
 double gel1d_jacobian_check(const gel1d *s);
 
 /* The analytic Jacobian df/dy in compressed-column form (for outside integrators such as
- * CVODE with KLU): its pattern is fixed at creation; the values are those at y. */
+ * CVODE with KLU): its pattern is fixed at creation; the values are those at y. The linear
+ * column's only: for the finite column nnz is -1 and values fail. */
 int gel1d_jacobian_nnz(const gel1d *s);
 void gel1d_jacobian_pattern(const gel1d *s, int *colptr, int *rowind);
 /* vals[nnz] at y; returns 0, or -1 if memory ran out. */

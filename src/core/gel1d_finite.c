@@ -25,11 +25,6 @@ static double xi_of(const gel1d *s, int cell, int k)
     return cell < s->ng ? s->co.xi_gel[k] : s->co.xi_sup[k];
 }
 
-/* The stretch of any cell at the last evaluation (gel1d_fin_eval). */
-static double lam_of(const gel1d *s, int cell)
-{
-    return s->fin[cell < s->ng ? cell : s->ng].lam; /* fin[ng]: the supernatant */
-}
 
 /* The supernatant's uniform stretch: its cells span h..1 + alpha. */
 double gel1d_fin_sup_stretch(const gel1d *s, const double *y)
@@ -44,19 +39,20 @@ typedef struct {
     double c, D, dc[4], dD[4];
 } fin_face;
 
+/* The face's conductances gL = aL / lambdaL, gR in series (1 / P = gL gR / (gL + gR)), with
+ * the cells' inverse stretches: one division per face. */
 static void face_eval(const gel1d *s, const double *y, int j, int k, fin_face *f)
 {
-    const double *w = s->grid.width;
-    double VL = y[isp(s, j, k)], VR = y[isp(s, j + 1, k)];
-    double lL = lam_of(s, j), lR = lam_of(s, j + 1);
-    double aL = 2.0 * xi_of(s, j, k) / w[j], aR = 2.0 * xi_of(s, j + 1, k) / w[j + 1];
-    double cL = VL / lL, cR = VR / lR, P = lL / aL + lR / aR;
-    f->D = (cR - cL) / P;
-    f->dD[0] = -1.0 / (lL * P), f->dD[1] = 1.0 / (lR * P);
-    f->dD[2] = (cL / lL - f->D / aL) / P, f->dD[3] = (-cR / lR - f->D / aR) / P;
-    double gL = aL / lL, gR = aR / lR, den = gL + gR;
-    f->c = (gL * cL + gR * cR) / den;
-    f->dc[0] = gL / (lL * den), f->dc[1] = gR / (lR * den);
+    const double *a = s->fin_a + (size_t)k * (size_t)s->grid.n;
+    const double *ia = s->fin_ia + (size_t)k * (size_t)s->grid.n;
+    double iL = s->fin_inv[j], iR = s->fin_inv[j + 1];
+    double cL = y[isp(s, j, k)] * iL, cR = y[isp(s, j + 1, k)] * iR;
+    double gL = a[j] * iL, gR = a[j + 1] * iR, iden = 1.0 / (gL + gR), iP = gL * gR * iden;
+    f->D = (cR - cL) * iP;
+    f->dD[0] = -iL * iP, f->dD[1] = iR * iP;
+    f->dD[2] = (cL * iL - f->D * ia[j]) * iP, f->dD[3] = (-cR * iR - f->D * ia[j + 1]) * iP;
+    f->c = (gL * cL + gR * cR) * iden;
+    f->dc[0] = gL * iL * iden, f->dc[1] = gR * iR * iden;
     f->dc[2] = f->dc[0] * (f->c - 2.0 * cL), f->dc[3] = f->dc[1] * (f->c - 2.0 * cR);
 }
 
@@ -66,10 +62,6 @@ static int face_node(const gel1d *s, int j) { return j < s->ng ? j + 1 : s->ng; 
 static double face_share(const gel1d *s, int j)
 {
     return j < s->ng ? 1.0 : (1.0 + alpha_of(s) - s->grid.face[j + 1]) / alpha_of(s);
-}
-static double face_speed(const gel1d *s, int j)
-{
-    return face_share(s, j) * s->fin_du[face_node(s, j)];
 }
 
 static double top_S(const gel1d *s, const double *y)
@@ -101,7 +93,7 @@ static gel_status cell_eval(const gel1d *s, const double *y, int i, fin_cell *c,
         return st;
     double lam = 1.0 + e, inv = 1.0 / lam;
     double sc = gel_chem_stress(&s->co, 0.0, y + isp(s, i, 0)) * inv; /* on current fractions */
-    *c = (fin_cell){ .lam = lam, .S = sig + sc, .dS = dsig - sc * inv, .mob = k * inv,
+    *c = (fin_cell){ .lam = lam, .inv = inv, .S = sig + sc, .dS = dsig - sc * inv, .mob = k * inv,
                      .dmob = (dk - k * inv) * inv };
     return GEL_OK;
 }
@@ -135,39 +127,40 @@ gel_status gel1d_fin_eval(const gel1d *s, const double *y, gel_error *err)
     if (!(s->fin[s->ng].lam > 0))
         return gel_fail(err, GEL_RETRY, NAN, "the gel top h = %.4g reached the lid",
                         1.0 + y[iu(s, s->ng)]);
+    s->fin[s->ng].inv = 1.0 / s->fin[s->ng].lam;
+    for (int j = 0; j < s->grid.n; j++)
+        s->fin_inv[j] = s->fin[j < s->ng ? j : s->ng].inv;
     s->fin[s->ng].S = top_S(s, y); /* the top node's S(1), from which emit_du reads it */
     for (int j = 1; j <= s->ng; j++) {
         const fin_cell *lo = &s->fin[j - 1], *hi = &s->fin[j];
         s->fin_du[j] = node_mob(s, j) * (hi->S - lo->S) / s->col.W[j - 1];
     }
+    for (int j = 0; j + 1 < s->grid.n; j++)
+        s->fin_speed[j] = s->fin_share[j] * s->fin_du[face_node(s, j)];
     return GEL_OK;
 }
 
 /* ---- right-hand side */
 
-/* face_eval's value and flux without their derivatives, for the right-hand side. */
-static void face_flux(const gel1d *s, const double *y, int j, int k, double *c, double *D)
-{
-    const double *w = s->grid.width;
-    double lL = lam_of(s, j), lR = lam_of(s, j + 1);
-    double aL = 2.0 * xi_of(s, j, k) / w[j], aR = 2.0 * xi_of(s, j + 1, k) / w[j + 1];
-    double cL = y[isp(s, j, k)] / lL, cR = y[isp(s, j + 1, k)] / lR;
-    double gL = aL / lL, gR = aR / lR, den = gL + gR;
-    *D = (cR - cL) * gL * gR / den;
-    *c = (gL * cL + gR * cR) / den;
-}
-
+/* face_eval's flux without its derivatives, into both cells, for the right-hand side; the
+ * cells' unknowns of a species are a gel cell's or a supernatant cell's apart. */
 static void rhs_species(const gel1d *s, const double *y, double *f)
 {
-    const double *w = s->grid.width;
-    for (int k = 0; k < s->ch->n_mobile; k++)
-        for (int j = 0; j + 1 < s->grid.n; j++) {
-            double c, D;
-            face_flux(s, y, j, k, &c, &D);
-            double G = c * face_speed(s, j) + D;
-            f[isp(s, j, k)] += G / w[j];
-            f[isp(s, j + 1, k)] -= G / w[j + 1];
+    const double *iw = s->inv_w, *inv = s->fin_inv, *speed = s->fin_speed;
+    int n = s->grid.n;
+    for (int k = 0; k < s->ch->n_mobile; k++) {
+        const double *a = s->fin_a + (size_t)k * (size_t)n;
+        int l = isp(s, 0, k);
+        for (int j = 0; j + 1 < n; j++) {
+            int r = l + (j < s->ng ? s->nf : s->ch->n_mobile);
+            double cL = y[l] * inv[j], cR = y[r] * inv[j + 1];
+            double gL = a[j] * inv[j], gR = a[j + 1] * inv[j + 1];
+            double G = ((gL * cL + gR * cR) * speed[j] + (cR - cL) * gL * gR) / (gL + gR);
+            f[l] += G * iw[j];
+            f[r] -= G * iw[j + 1];
+            l = r;
         }
+    }
 }
 
 static void rhs_reactions(const gel1d *s, const double *y, double *f)
@@ -175,7 +168,7 @@ static void rhs_reactions(const gel1d *s, const double *y, double *f)
     double R[GEL_SPECIES_MAX];
     for (int i = 0; i < s->ng; i++) {
         s->ch->react(s->ch, &s->model_ref, y + isp(s, i, 0), R, NULL);
-        double inv = 1.0 / s->fin[i].lam;
+        double inv = s->fin[i].inv;
         for (int k = 0; k < s->ch->n; k++)
             f[isp(s, i, k)] += R[k] * inv;
     }
@@ -206,7 +199,7 @@ static void emit_dlam(const gel1d *s, sp_sink *sk, int row, int cell, double coe
         sp_emit(sk, row, iu(s, s->ng), -coef / alpha_of(s));
         return;
     }
-    double inv = coef / s->grid.width[cell];
+    double inv = coef * s->inv_w[cell];
     sp_emit(sk, row, iu(s, cell + 1), inv);
     if (cell > 0)
         sp_emit(sk, row, iu(s, cell), -inv);
@@ -215,7 +208,7 @@ static void emit_dlam(const gel1d *s, sp_sink *sk, int row, int cell, double coe
 static void emit_dS(const gel1d *s, sp_sink *sk, int row, int i, double coef)
 {
     emit_dlam(s, sk, row, i, coef * s->fin[i].dS);
-    double inv = coef / s->fin[i].lam;
+    double inv = coef * s->fin[i].inv;
     for (int q = 0; q < s->co.n_stress; q++)
         sp_emit(sk, row, isp(s, i, s->co.stress_sp[q]), inv * s->co.stress_coef[q]);
 }
@@ -262,29 +255,23 @@ static void emit_du(const gel1d *s, const double *y, sp_sink *sk, int j, int row
     }
 }
 
-/* scale times node j's row as emitted (the mechanics rows come first in every emission):
- * the species rows' advection replays it instead of deriving it again. */
-static void replay_du(const gel1d *s, sp_sink *sk, int j, int row, double scale)
-{
-    for (int k = s->fin_du_k[j - 1]; k < s->fin_du_k[j]; k++)
-        sp_emit(sk, row, sk->cols ? sk->cols[k] : s->fin_du_col ? s->fin_du_col[k] : 0,
-                sk->vals ? scale * sk->vals[k] : 0.0);
-}
-
-/* The flux G = c dz/dt + D through face j of species k, into both cells' rows. */
+/* The flux G = c dz/dt + D through face j of species k, into both cells' rows. Its share
+ * through the velocity, c share d(du/dt at the face's node), is A's entry c share from that
+ * node's row (J = (I + A) J0, linsys_klu.h): each supernatant row would otherwise hold a
+ * copy of the top node's row, and the factors its fill. */
 static void emit_face_flux(const gel1d *s, const double *y, sp_sink *sk, int j, int k)
 {
-    const double *w = s->grid.width;
     fin_face fc;
     face_eval(s, y, j, k, &fc);
-    double z = face_speed(s, j), dG[4];
+    double z = s->fin_speed[j], dG[4];
     for (int q = 0; q < 4; q++)
         dG[q] = z * fc.dc[q] + fc.dD[q];
     int rows[2] = { isp(s, j, k), isp(s, j + 1, k) };
-    double sc[2] = { 1.0 / w[j], -1.0 / w[j + 1] };
+    double sc[2] = { s->inv_w[j], -s->inv_w[j + 1] };
     for (int side = 0; side < 2; side++) {
         emit_dface(s, sk, rows[side], j, k, dG, sc[side]);
-        replay_du(s, sk, face_node(s, j), rows[side], sc[side] * fc.c * face_share(s, j));
+        sp_mark(sk);
+        sp_emit(sk, rows[side], iu(s, face_node(s, j)), sc[side] * fc.c * face_share(s, j));
     }
 }
 
@@ -295,12 +282,12 @@ static void emit_reactions(const gel1d *s, const double *y, sp_sink *sk, double 
     double R[GEL_SPECIES_MAX], dR[GEL_SPECIES_MAX * GEL_SPECIES_MAX] = { 0 };
     for (int i = 0; i < s->ng; i++) {
         s->ch->react(s->ch, &s->model_ref, y + isp(s, i, 0), R, dR);
-        double inv = scale / s->fin[i].lam;
+        double inv = scale * s->fin[i].inv;
         for (int r = 0; r < n; r++) {
             for (int c = 0; c < n; c++)
                 if (s->ch->sp[r].depends & GEL_SP_BIT(c))
                     sp_emit(sk, isp(s, i, r), isp(s, i, c), dR[r * n + c] * inv);
-            emit_dlam(s, sk, isp(s, i, r), i, -R[r] * inv / s->fin[i].lam);
+            emit_dlam(s, sk, isp(s, i, r), i, -R[r] * inv * s->fin[i].inv);
         }
     }
 }
@@ -308,11 +295,8 @@ static void emit_reactions(const gel1d *s, const double *y, sp_sink *sk, double 
 /* Everything at the state of the last gel1d_fin_eval; the reactions times react_scale. */
 static void assemble(const gel1d *s, const double *y, sp_sink *sk, double react_scale)
 {
-    s->fin_du_k[0] = sk->k;
-    for (int j = 1; j <= s->ng; j++) {
+    for (int j = 1; j <= s->ng; j++)
         emit_du(s, y, sk, j, iu(s, j), 1.0);
-        s->fin_du_k[j] = sk->k;
-    }
     for (int k = 0; k < s->ch->n_mobile; k++)
         for (int j = 0; j + 1 < s->grid.n; j++)
             emit_face_flux(s, y, sk, j, k);
@@ -330,7 +314,7 @@ gel_status gel1d_fin_jac(const gel1d *s, const double *y, double *contrib, int r
 }
 
 /* The pattern from an emission at the unstrained, empty state (every entry is emitted
- * whatever its value). */
+ * whatever its value), and where A's entries are. */
 gel_status gel1d_fin_pattern(gel1d *s, gel_error *err)
 {
     double *y0 = calloc((size_t)s->n, sizeof(double));
@@ -338,20 +322,23 @@ gel_status gel1d_fin_pattern(gel1d *s, gel_error *err)
     gel_status st = y0 ? gel1d_fin_eval(s, y0, err) : gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
     if (st == GEL_OK)
         assemble(s, y0, &count, 1.0);
-    int n_emit = count.k;
-    count = (sp_sink){ .rows = malloc(sizeof(int) * (size_t)n_emit),
-                       .cols = malloc(sizeof(int) * (size_t)n_emit) };
-    if (st == GEL_OK && (!count.rows || !count.cols))
+    size_t n_emit = (size_t)count.k, n_elim = (size_t)count.n_marks;
+    count = (sp_sink){ .rows = malloc(sizeof(int) * n_emit), .cols = malloc(sizeof(int) * n_emit),
+                       .marks = malloc(sizeof(int) * (n_elim + 1)) };
+    s->elim_k = count.marks;
+    s->elim_row = malloc(sizeof(int) * (n_elim + 1));
+    s->elim_col = malloc(sizeof(int) * (n_elim + 1));
+    if (st == GEL_OK && (!count.rows || !count.cols || !count.marks || !s->elim_row || !s->elim_col))
         st = gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
     if (st == GEL_OK) {
         assemble(s, y0, &count, 1.0);
         st = sp_pattern_build(&s->pattern, s->n, count.k, count.rows, count.cols, err);
     }
-    int n_du = s->fin_du_k[s->ng];
-    if (st == GEL_OK && !(s->fin_du_col = malloc(sizeof(int) * (size_t)n_du)))
-        st = gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
-    if (st == GEL_OK)
-        memcpy(s->fin_du_col, count.cols, sizeof(int) * (size_t)n_du);
+    if (st == GEL_OK) {
+        s->n_elim = count.n_marks;
+        for (int q = 0; q < s->n_elim; q++)
+            s->elim_row[q] = count.rows[s->elim_k[q]], s->elim_col[q] = count.cols[s->elim_k[q]];
+    }
     free(count.rows);
     free(count.cols);
     free(y0);
@@ -396,6 +383,15 @@ void gel1d_fin_resolve(gel1d *s)
 {
     s->model_ref = s->cfg.model;
     s->model_ref.phi_star = s->phi_star_ref;
+    int n = s->grid.n;
+    for (int j = 0; j < n; j++) {
+        s->inv_w[j] = 1.0 / s->grid.width[j];
+        s->fin_share[j] = face_share(s, j);
+        for (int k = 0; k < s->ch->n_mobile; k++) {
+            s->fin_a[k * n + j] = 2.0 * xi_of(s, j, k) * s->inv_w[j];
+            s->fin_ia[k * n + j] = 1.0 / s->fin_a[k * n + j];
+        }
+    }
 }
 
 /* Stretch of cell i (gel or supernatant) in state y. */

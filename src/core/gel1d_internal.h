@@ -21,7 +21,7 @@ typedef struct cell_law {
  * k/lambda and its derivative in e. The entry after the gel's holds the supernatant's
  * stretch and S(1). */
 typedef struct {
-    double lam, S, dS, mob, dmob;
+    double lam, inv, S, dS, mob, dmob; /* inv = 1 / lam */
 } fin_cell;
 
 /* Linear functionals of the state that make up the outputs. */
@@ -64,9 +64,17 @@ struct gel1d {
     /* the finite-strain column (model.mechanics = finite, gel1d_finite.c) */
     int finite;
     fin_cell *fin;        /* ng + 1 cells' laws at the last evaluation */
+    /* per cell j of the grid: 1 / w_j, and for mobile species k at [k n_cells + j] the face
+     * conductance 2 xi / w_j of the cell's half and its inverse (on the configuration) */
+    double *inv_w, *fin_a, *fin_ia;
+    double *fin_share;    /* face j's share of its node's velocity (1 in the gel) */
+    double *fin_inv;      /* every cell's inverse stretch at the last evaluation */
+    double *fin_speed;    /* every face's speed there */
     double *fin_du;       /* the nodes' velocities there (index 1..ng) */
-    int *fin_du_k;        /* node j's Jacobian row is emission fin_du_k[j - 1] .. fin_du_k[j] */
-    int *fin_du_col;      /* and those emissions' columns */
+    /* Its Jacobian as (I + A) J0 (linsys_klu_eliminate): the advection's share of a node's
+     * velocity is A's entry from the node's row, not a copy of that row */
+    int n_elim;
+    int *elim_k, *elim_row, *elim_col;
     double phi_star_ref;  /* Phi_star: sites per reference volume, fixed by the initial state */
     gel_model model_ref;  /* the model with phi_star = Phi_star, for reactions on stored amounts */
     /* the accepted steps' heights, for check_state's oscillation test */

@@ -19,6 +19,7 @@ gel_status linsys_klu_init(linsys_klu *ls, const sp_pattern *pattern, void *ctx,
     /* No row scaling: the column's matrices are I - gdt J with a unit diagonal, already
      * balanced; scaling cost time and left the accuracy test's errors as they were. */
     ls->lin.common.scale = -1;
+    ls->lin.flat = 1;
     return st;
 }
 
@@ -46,6 +47,8 @@ static gel_status setup(void *ctx, const double *y, int new_jac, double gdt, gel
     memset(Ax, 0, sizeof(double) * (size_t)p->nnz);
     for (int k = 0; k < p->n_emit; k++)
         Ax[p->slot[k]] -= gdt * ls->contrib[k];
+    for (int q = 0; q < ls->n_elim; q++) /* -A, not -gdt A */
+        Ax[p->slot[ls->elim_k[q]]] += (gdt - 1.0) * ls->contrib[ls->elim_k[q]];
     for (int i = 0; i < p->n; i++)
         Ax[p->diag[i]] += 1.0;
     int full = 0;
@@ -64,7 +67,15 @@ static gel_status solve(void *ctx, const double *Y, double gdt, double *b, gel_s
     (void)gdt;
     linsys_klu *ls = ctx;
     st->solves++;
+    for (int q = 0; q < ls->n_elim; q++) /* (I - A) b: A's columns are rows it leaves alone */
+        b[ls->elim_row[q]] -= ls->contrib[ls->elim_k[q]] * b[ls->elim_col[q]];
     return sp_solver_solve(&ls->lin, b, err);
+}
+
+void linsys_klu_eliminate(linsys_klu *ls, int n, const int *k, const int *row, const int *col)
+{
+    ls->n_elim = n;
+    ls->elim_k = k, ls->elim_row = row, ls->elim_col = col;
 }
 
 ode_linsys linsys_klu_view(linsys_klu *ls)

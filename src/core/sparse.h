@@ -24,12 +24,33 @@ gel_status sp_pattern_build(sp_pattern *p, int n, int n_emit, const int *rows, c
                             gel_error *err);
 void sp_pattern_free(sp_pattern *p);
 
+/* LU factors on the pivot order of KLU's last full factorization, in flat arrays of the
+ * permuted indices: its refactorizations and solves as plain loops (KLU's generic ones cost
+ * about 20 instructions a flop on the column's nearly tridiagonal blocks). Block k of KLU's
+ * block triangular form is the permuted indices R[k] .. R[k + 1]. */
+typedef struct {
+    int n, nblocks;
+    int *R, *P, *Q;           /* permuted k is original row P[k], original column Q[k] */
+    int *Ap, *Asrc, *Arow;    /* permuted column k's entries in its block: Ax index, row */
+    int *Fp, *Fsrc, *Fi;      /* its entries above its block (KLU's F), likewise */
+    int *Lp, *Li, *Up, *Ui;   /* strictly lower and upper factors by column, rows ascending */
+    double *Fx, *Lx, *Ux, *dinv;
+    /* The solve's updates X[to] -= val X[from] in one stream per factor and block: L's and
+     * F's in column order, U's by descending column with U_ik / U_kk (the division by the
+     * pivots comes after them); block b's are at Sp[3b] .. Sp[3b + 3]. */
+    int *Sp, *Sto, *Sfrom;
+    double *Sx;
+    double *X, *W;            /* work: X zero between refactorizations */
+} sp_lu;
+
 typedef struct {
     const sp_pattern *pat;
     klu_common common;
     klu_symbolic *symbolic;
     klu_numeric *numeric;
     double *Ax;   /* values of the matrix to factor, in the pattern's order */
+    int flat;     /* set by the caller before the first factorization: use sp_lu */
+    sp_lu lu;     /* n = 0 until built */
 } sp_solver;
 
 gel_status sp_solver_init(sp_solver *s, const sp_pattern *pat, gel_error *err);
@@ -45,7 +66,17 @@ typedef struct {
     int k;
     int *rows, *cols;
     double *vals;
+    int *marks;   /* where not NULL, sp_mark records the next emission's index here */
+    int n_marks;
 } sp_sink;
+
+/* Marks the next emission (the finite column's entries of A in J = (I + A) J0). */
+static inline void sp_mark(sp_sink *sk)
+{
+    if (sk->marks)
+        sk->marks[sk->n_marks] = sk->k;
+    sk->n_marks++;
+}
 
 /* Inline: the finite-strain column emits every entry at every Jacobian. */
 static inline void sp_emit(sp_sink *sk, int row, int col, double v)

@@ -2,11 +2,14 @@
  * own resolution. Prints the median wall time of 5 runs in-process and of 5 whole gelview
  * processes, the work counters, the error max |h - h_fine| against a run on a 4x refined grid
  * with 1000x tighter tolerances, and a work-precision table over tolerances and grids.
- * usage: bench_1d PRESET [GELVIEW] */
+ * --set KEY=VALUE changes the preset (model.mechanics=finite: the finite column on the same
+ * scene); --once makes one run and prints its counters, for callgrind.
+ * usage: bench_1d PRESET [GELVIEW] [--set KEY=VALUE]... [--once] */
 #include <math.h>
 #include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -108,44 +111,73 @@ static void work_precision(const gel_config *cfg, const double *h_fine, int rows
     free(h);
 }
 
-static void load_or_die(const char *path, gel_config *cfg)
+/* The preset with the --set overrides among argv[2..]; *gelview, *once from the others. */
+static void load_or_die(int argc, char **argv, gel_config *cfg, const char **gelview, int *once)
 {
     preset_error err;
-    if (preset_config_load(path, cfg, &err) != IO_OK) {
-        fprintf(stderr, "%s\n", err.msg);
+    preset *p = malloc(sizeof *p);
+    io_status st = p ? preset_init(p, &err) : IO_EFAIL;
+    if (st == IO_OK)
+        st = preset_load(p, argv[1], &err);
+    for (int a = 2; st == IO_OK && a < argc; a++) {
+        if (!strcmp(argv[a], "--set") && a + 1 < argc)
+            st = preset_apply_override(p, argv[++a], &err);
+        else if (!strcmp(argv[a], "--once"))
+            *once = 1;
+        else
+            *gelview = argv[a];
+    }
+    if (st == IO_OK)
+        st = preset_check(p, &err);
+    if (st != IO_OK) {
+        fprintf(stderr, "%s\n", p ? err.msg : "out of memory");
         exit(2);
     }
+    *cfg = p->cfg;
+    free(p);
+}
+
+static void print_counters(const gel_stats *st)
+{
+    printf("  steps %ld (rejected %ld), Newton iterations %ld (failed stage solves %ld)\n", st->steps,
+           st->rejected, st->newton_iters, st->newton_fails);
+    printf("  Jacobians %ld, factorizations %ld full + %ld refactor, solves %ld, f evals %ld\n",
+           st->jac_evals, st->factorizations, st->refactorizations, st->solves, st->rhs_evals);
 }
 
 int main(int argc, char **argv)
 {
     if (argc < 2) {
-        fprintf(stderr, "usage: bench_1d PRESET [GELVIEW]\n");
+        fprintf(stderr, "usage: bench_1d PRESET [GELVIEW] [--set KEY=VALUE]... [--once]\n");
         return 2;
     }
     gel_config cfg;
-    load_or_die(argv[1], &cfg);
+    const char *gelview = NULL;
+    int once = 0;
+    load_or_die(argc, argv, &cfg, &gelview, &once);
     cfg.run.t_end = 12.0;
     int rows = (int)llround(cfg.run.t_end / cfg.run.output_dt);
+    gel_stats st;
+    if (once) {
+        printf("one run: %.2f ms\n", 1e3 * run(&cfg, NULL, &st));
+        print_counters(&st);
+        return 0;
+    }
     double *h = malloc(sizeof *h * (size_t)(rows + 1)), *hf = malloc(sizeof *hf * (size_t)(rows + 1));
     if (!h || !hf)
         return 1;
     gel_config fine = converged_config(&cfg);
     run(&fine, hf, NULL);
     double w[RUNS];
-    gel_stats st;
     for (int r = 0; r < RUNS; r++)
         w[r] = run(&cfg, h, &st);
     printf("strong acid 1D, %d+%d cells, rtol %g, atol %g, to t = %g with %d output rows\n",
            cfg.grid.gel_cells, cfg.grid.sup_cells, cfg.solver.rtol, cfg.solver.atol, cfg.run.t_end, rows + 1);
     printf("  median wall time in-process : %.2f ms (%d runs)\n", 1e3 * bench_median(w, RUNS), RUNS);
-    if (argc > 2)
+    if (gelview)
         printf("  median whole gelview process: %.2f ms (%d runs, CSV to a file in /tmp)\n",
-               1e3 * process_median(argv[2], argv[1]), RUNS);
-    printf("  steps %ld (rejected %ld), Newton iterations %ld (failed stage solves %ld)\n", st.steps,
-           st.rejected, st.newton_iters, st.newton_fails);
-    printf("  Jacobians %ld, factorizations %ld full + %ld refactor, solves %ld, f evals %ld\n",
-           st.jac_evals, st.factorizations, st.refactorizations, st.solves, st.rhs_evals);
+               1e3 * process_median(gelview, argv[1]), RUNS);
+    print_counters(&st);
     printf("  max |h - h_fine| = %.2e (fine: %d+%d cells, rtol %g)\n", max_diff(h, hf, rows + 1),
            fine.grid.gel_cells, fine.grid.sup_cells, fine.solver.rtol);
     work_precision(&cfg, hf, rows);
