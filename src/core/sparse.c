@@ -141,9 +141,10 @@ static int pivots_still_good(sp_solver *s)
 
 static void lu_free(sp_lu *f)
 {
-    int **ints[] = { &f->R, &f->P, &f->Q, &f->Ap, &f->Asrc, &f->Arow, &f->Fp, &f->Fsrc,
-                     &f->Fi, &f->Lp, &f->Li, &f->Up, &f->Ui, &f->Sp, &f->Sto, &f->Sfrom };
-    double **reals[] = { &f->Fx, &f->Lx, &f->Ux, &f->dinv, &f->Sx, &f->X, &f->W };
+    int **ints[] = { &f->R, &f->P, &f->Q, &f->Lp, &f->Li, &f->Up, &f->Ui, &f->Asrc, &f->Apos,
+                     &f->Fp, &f->Fsrc, &f->Fi, &f->Op, &f->Odst, &f->Ol, &f->Ou, &f->Sp,
+                     &f->Sto, &f->Sfrom, &f->Zpos };
+    double **reals[] = { &f->V, &f->dinv, &f->Fx, &f->Sx, &f->W };
     for (size_t k = 0; k < sizeof ints / sizeof ints[0]; k++) {
         free(*ints[k]);
         *ints[k] = NULL;
@@ -160,7 +161,7 @@ static double *reals_of(size_t n) { return calloc(n > 0 ? n : 1, sizeof(double))
 
 /* Column j's off-diagonal entries of a factor in KLU's extraction (Xp, Xi) into (p, i),
  * rows ascending (insertion sort: a column holds a few). */
-static int strip_diagonal(int n, const int *Xp, const int *Xi, int *p, int *i)
+static void strip_diagonal(int n, const int *Xp, const int *Xi, int *p, int *i)
 {
     int q = 0;
     for (int j = 0; j < n; j++) {
@@ -175,31 +176,108 @@ static int strip_diagonal(int n, const int *Xp, const int *Xi, int *p, int *i)
         }
     }
     p[n] = q;
-    return q;
 }
 
-/* Each permuted column's entries of A, split into its block (A) and above it (F). */
-static void lu_split_columns(sp_lu *f, const sp_pattern *pat, const int *pinv, const int *blk)
+/* map[i] = the place in V of the factors' entry (i, j) for column j's rows, or -1 (set
+ * back to -1 by lu_unmap). */
+static void lu_map(const sp_lu *f, int j, int *map)
 {
-    int na = 0, nf = 0;
-    for (int k = 0; k < f->n; k++) {
-        f->Ap[k] = na, f->Fp[k] = nf;
+    int nU = f->Up[f->n];
+    for (int r = f->Up[j]; r < f->Up[j + 1]; r++)
+        map[f->Ui[r]] = r;
+    map[j] = nU + j;
+    for (int r = f->Lp[j]; r < f->Lp[j + 1]; r++)
+        map[f->Li[r]] = nU + f->n + r;
+}
+
+static void lu_unmap(const sp_lu *f, int j, int *map)
+{
+    for (int r = f->Up[j]; r < f->Up[j + 1]; r++)
+        map[f->Ui[r]] = -1;
+    map[j] = -1;
+    for (int r = f->Lp[j]; r < f->Lp[j + 1]; r++)
+        map[f->Li[r]] = -1;
+}
+
+/* Each permuted column's entries of A: their places in V (its block) or in F (above it). */
+static int lu_place_entries(sp_lu *f, const sp_pattern *pat, const int *pinv, const int *blk,
+                            int *map)
+{
+    int na = 0, nf = 0, ok = 1;
+    for (int k = 0; ok && k < f->n; k++) {
+        f->Fp[k] = nf;
+        lu_map(f, k, map);
         int j = f->Q[k];
         for (int q = pat->Ap[j]; q < pat->Ap[j + 1]; q++) {
             int row = pinv[pat->Ai[q]];
-            if (blk[row] == blk[k])
-                f->Asrc[na] = q, f->Arow[na++] = row;
-            else
+            if (blk[row] != blk[k]) {
                 f->Fsrc[nf] = q, f->Fi[nf++] = row;
+                continue;
+            }
+            f->Asrc[na] = q;
+            ok = ok && (f->Apos[na++] = map[row]) >= 0;
         }
+        lu_unmap(f, k, map);
     }
-    f->Ap[f->n] = na, f->Fp[f->n] = nf;
+    f->Fp[f->n] = nf, f->nA = na;
+    return ok;
+}
+
+/* The places in V that no entry of A sets (the fill): zeroed at each refactorization. */
+static int lu_fill(sp_lu *f)
+{
+    char *set = calloc((size_t)f->nv, 1);
+    f->Zpos = ints_of((size_t)f->nv);
+    if (!set || !f->Zpos) {
+        free(set);
+        return 0;
+    }
+    for (int p = 0; p < f->nA; p++)
+        set[f->Apos[p]] = 1;
+    f->nZ = 0;
+    for (int v = 0; v < f->nv; v++)
+        if (!set[v])
+            f->Zpos[f->nZ++] = v;
+    free(set);
+    return 1;
+}
+
+/* Column j's updates, left-looking: for each U(k, j), k ascending, every L(i, k) U(k, j)
+ * into (i, j). */
+static int lu_ops(sp_lu *f, int *map)
+{
+    int n = f->n, nU = f->Up[n], o = 0, total = 0, ok = 1;
+    for (int r = 0; r < nU; r++)
+        total += f->Lp[f->Ui[r] + 1] - f->Lp[f->Ui[r]];
+    f->Op = ints_of((size_t)n + 1), f->Odst = ints_of((size_t)total);
+    f->Ol = ints_of((size_t)total), f->Ou = ints_of((size_t)total);
+    ok = f->Op && f->Odst && f->Ol && f->Ou;
+    for (int j = 0; ok && j < n; j++) {
+        f->Op[j] = o;
+        lu_map(f, j, map);
+        for (int q = f->Up[j]; q < f->Up[j + 1]; q++) {
+            int k = f->Ui[q];
+            for (int r = f->Lp[k]; r < f->Lp[k + 1]; r++) {
+                f->Odst[o] = map[f->Li[r]];
+                f->Ol[o] = nU + n + r, f->Ou[o] = q;
+                ok = ok && f->Odst[o++] >= 0;
+            }
+        }
+        lu_unmap(f, j, map);
+    }
+    f->Op[n] = o;
+    return ok;
 }
 
 /* The solve's update streams (sp_lu's Sp ..): their order and sources; lu_refactor writes
  * the values. */
-static void lu_streams(sp_lu *f)
+static int lu_streams(sp_lu *f)
 {
+    size_t ns = (size_t)f->Lp[f->n] + (size_t)f->Up[f->n] + (size_t)f->Fp[f->n];
+    f->Sp = ints_of(3 * (size_t)f->nblocks + 1);
+    f->Sto = ints_of(ns), f->Sfrom = ints_of(ns), f->Sx = reals_of(ns);
+    if (!f->Sp || !f->Sto || !f->Sfrom || !f->Sx)
+        return 0;
     int q = 0;
     for (int b = 0; b < f->nblocks; b++) {
         int k1 = f->R[b], k2 = f->R[b + 1];
@@ -217,91 +295,92 @@ static void lu_streams(sp_lu *f)
                 f->Sto[q] = f->Fi[r], f->Sfrom[q++] = k;
     }
     f->Sp[3 * f->nblocks] = q;
+    return 1;
 }
 
 /* The stream's values from the factors. */
 static void lu_stream_values(sp_lu *f)
 {
+    const double *Ux = f->V, *Lx = f->V + f->Up[f->n] + f->n;
     for (int b = 0; b < f->nblocks; b++) {
         int k1 = f->R[b], k2 = f->R[b + 1], q = f->Sp[3 * b];
         for (int r = f->Lp[k1]; r < f->Lp[k2]; r++)
-            f->Sx[q++] = f->Lx[r];
+            f->Sx[q++] = Lx[r];
         for (int k = k2 - 1; k >= k1; k--)
             for (int r = f->Up[k]; r < f->Up[k + 1]; r++)
-                f->Sx[q++] = f->Ux[r] * f->dinv[k];
+                f->Sx[q++] = Ux[r] * f->dinv[k];
         for (int r = f->Fp[k1]; r < f->Fp[k2]; r++)
             f->Sx[q++] = f->Fx[r];
     }
 }
 
-/* The flat factors' structure from KLU's factorization (its values come with lu_refactor). */
-static int lu_build(sp_lu *f, const sp_pattern *pat, klu_symbolic *S, klu_numeric *N,
-                    klu_common *c)
+/* The factors' patterns, permutations and blocks from KLU's factorization. */
+static int lu_extract(sp_lu *f, const sp_pattern *pat, klu_symbolic *S, klu_numeric *N,
+                      klu_common *c)
 {
     size_t n = (size_t)pat->n, lnz = (size_t)N->lnz, unz = (size_t)N->unz;
     int *Lp = ints_of(n + 1), *Li = ints_of(lnz), *Up = ints_of(n + 1), *Ui = ints_of(unz);
-    int *pinv = ints_of(n), *blk = ints_of(n);
     double *Lx = reals_of(lnz), *Ux = reals_of(unz);
-    *f = (sp_lu){ .n = pat->n, .nblocks = S->nblocks, .R = ints_of((size_t)S->nblocks + 1),
-                  .P = ints_of(n), .Q = ints_of(n), .Ap = ints_of(n + 1),
-                  .Asrc = ints_of((size_t)pat->nnz), .Arow = ints_of((size_t)pat->nnz),
-                  .Fp = ints_of(n + 1), .Fsrc = ints_of((size_t)pat->nnz),
-                  .Fi = ints_of((size_t)pat->nnz), .Lp = ints_of(n + 1), .Li = ints_of(lnz),
-                  .Up = ints_of(n + 1), .Ui = ints_of(unz), .Fx = reals_of((size_t)pat->nnz),
-                  .Lx = reals_of(lnz), .Ux = reals_of(unz), .dinv = reals_of(n),
-                  .X = reals_of(n), .W = reals_of(n) };
-    int ok = Lp && Li && Up && Ui && pinv && blk && Lx && Ux && f->R && f->P && f->Q &&
-             f->Ap && f->Asrc && f->Arow && f->Fp && f->Fsrc && f->Fi && f->Lp && f->Li &&
-             f->Up && f->Ui && f->Fx && f->Lx && f->Ux && f->dinv && f->X && f->W &&
-             klu_extract(N, S, Lp, Li, Lx, Up, Ui, Ux, NULL, NULL, NULL, f->P, f->Q, NULL,
-                         f->R, c);
+    f->R = ints_of((size_t)S->nblocks + 1), f->P = ints_of(n), f->Q = ints_of(n);
+    f->Lp = ints_of(n + 1), f->Li = ints_of(lnz), f->Up = ints_of(n + 1), f->Ui = ints_of(unz);
+    int ok = Lp && Li && Up && Ui && Lx && Ux && f->R && f->P && f->Q && f->Lp && f->Li &&
+             f->Up && f->Ui &&
+             klu_extract(N, S, Lp, Li, Lx, Up, Ui, Ux, NULL, NULL, NULL, f->P, f->Q, NULL, f->R, c);
     if (ok) {
-        for (int k = 0; k < f->n; k++)
-            pinv[f->P[k]] = k;
-        for (int b = 0; b < f->nblocks; b++)
-            for (int k = f->R[b]; k < f->R[b + 1]; k++)
-                blk[k] = b;
         strip_diagonal(f->n, Lp, Li, f->Lp, f->Li);
         strip_diagonal(f->n, Up, Ui, f->Up, f->Ui);
-        lu_split_columns(f, pat, pinv, blk);
-        size_t ns = (size_t)f->Lp[f->n] + (size_t)f->Up[f->n] + (size_t)f->Fp[f->n];
-        f->Sp = ints_of(3 * (size_t)f->nblocks + 1);
-        f->Sto = ints_of(ns), f->Sfrom = ints_of(ns), f->Sx = reals_of(ns);
-        ok = f->Sp && f->Sto && f->Sfrom && f->Sx;
     }
-    if (ok) {
-        lu_streams(f);
-    } else {
-        lu_free(f);
-    }
-    free(Lp), free(Li), free(Up), free(Ui), free(pinv), free(blk), free(Lx), free(Ux);
+    free(Lp), free(Li), free(Up), free(Ui), free(Lx), free(Ux);
     return ok;
 }
 
-/* Left-looking LU of Ax on the fixed pattern, as klu_refactor; returns 0 when the pivots
- * went bad (KLU's estimate: the smallest over the largest |U_kk|). */
+/* The flat factors' structure (its values come with lu_refactor); 0 if it cannot be had
+ * (memory), and the caller keeps KLU's. */
+static int lu_build(sp_lu *f, const sp_pattern *pat, klu_symbolic *S, klu_numeric *N,
+                    klu_common *c)
+{
+    size_t n = (size_t)pat->n, nnz = (size_t)pat->nnz;
+    *f = (sp_lu){ .n = pat->n, .nblocks = S->nblocks };
+    int *pinv = ints_of(n), *blk = ints_of(n), *map = ints_of(n);
+    int ok = pinv && blk && map && lu_extract(f, pat, S, N, c);
+    if (ok) {
+        f->nv = f->Up[f->n] + f->n + f->Lp[f->n];
+        f->Asrc = ints_of(nnz), f->Apos = ints_of(nnz), f->Fp = ints_of(n + 1);
+        f->Fsrc = ints_of(nnz), f->Fi = ints_of(nnz), f->Fx = reals_of(nnz);
+        f->V = reals_of((size_t)f->nv), f->dinv = reals_of(n), f->W = reals_of(n);
+        ok = f->Asrc && f->Apos && f->Fp && f->Fsrc && f->Fi && f->Fx && f->V && f->dinv && f->W;
+    }
+    for (int k = 0; ok && k < f->n; k++)
+        pinv[f->P[k]] = k, map[k] = -1;
+    for (int b = 0; ok && b < f->nblocks; b++)
+        for (int k = f->R[b]; k < f->R[b + 1]; k++)
+            blk[k] = b;
+    ok = ok && lu_place_entries(f, pat, pinv, blk, map) && lu_fill(f) && lu_ops(f, map) &&
+         lu_streams(f);
+    if (!ok)
+        lu_free(f);
+    free(pinv), free(blk), free(map);
+    return ok;
+}
+
+/* LU of Ax on the fixed pattern, left-looking; returns 0 when the pivots went bad (KLU's
+ * estimate: the smallest over the largest |U_kk|). */
 static int lu_refactor(sp_lu *f, const double *Ax)
 {
-    double *X = f->X, dmin = INFINITY, dmax = 0;
-    for (int k = 0; k < f->n; k++) {
-        for (int p = f->Ap[k]; p < f->Ap[k + 1]; p++)
-            X[f->Arow[p]] = Ax[f->Asrc[p]];
-        for (int q = f->Up[k]; q < f->Up[k + 1]; q++) {
-            int j = f->Ui[q];
-            double u = X[j];
-            X[j] = 0.0;
-            f->Ux[q] = u;
-            for (int r = f->Lp[j]; r < f->Lp[j + 1]; r++)
-                X[f->Li[r]] -= f->Lx[r] * u;
-        }
-        double d = X[k], inv = 1.0 / d;
-        X[k] = 0.0;
+    double *V = f->V, *Lx = f->V + f->Up[f->n] + f->n, *diag = f->V + f->Up[f->n];
+    double dmin = INFINITY, dmax = 0;
+    for (int z = 0; z < f->nZ; z++)
+        V[f->Zpos[z]] = 0.0;
+    for (int p = 0; p < f->nA; p++)
+        V[f->Apos[p]] = Ax[f->Asrc[p]];
+    for (int j = 0; j < f->n; j++) {
+        for (int o = f->Op[j]; o < f->Op[j + 1]; o++)
+            V[f->Odst[o]] -= V[f->Ol[o]] * V[f->Ou[o]];
+        double d = diag[j], inv = 1.0 / d;
         dmin = fmin(dmin, fabs(d)), dmax = fmax(dmax, fabs(d));
-        f->dinv[k] = inv;
-        for (int r = f->Lp[k]; r < f->Lp[k + 1]; r++) {
-            f->Lx[r] = X[f->Li[r]] * inv;
-            X[f->Li[r]] = 0.0;
-        }
+        f->dinv[j] = inv;
+        for (int r = f->Lp[j]; r < f->Lp[j + 1]; r++)
+            Lx[r] *= inv;
     }
     for (int p = 0; p < f->Fp[f->n]; p++)
         f->Fx[p] = Ax[f->Fsrc[p]];
@@ -352,11 +431,10 @@ static gel_status factor_fresh(sp_solver *s, gel_error *err)
     s->numeric = klu_factor(p->Ap, p->Ai, s->Ax, s->symbolic, &s->common);
     if (!s->numeric || s->common.status == KLU_SINGULAR)
         return klu_failed(s, "klu_factor", err);
-    if (!s->flat)
-        return GEL_OK;
-    if (!lu_build(&s->lu, p, s->symbolic, s->numeric, &s->common))
-        return gel_fail(err, GEL_ENOMEM, NAN, "sparse solver: out of memory");
-    lu_refactor(&s->lu, s->Ax); /* KLU's own pivots: accepted as klu_factor's are */
+    /* Without the flat factors (memory) KLU's serve. KLU's own pivots are accepted as
+     * klu_factor's are. */
+    if (s->flat && lu_build(&s->lu, p, s->symbolic, s->numeric, &s->common))
+        lu_refactor(&s->lu, s->Ax);
     return GEL_OK;
 }
 

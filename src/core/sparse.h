@@ -29,18 +29,22 @@ void sp_pattern_free(sp_pattern *p);
  * about 20 instructions a flop on the column's nearly tridiagonal blocks). Block k of KLU's
  * block triangular form is the permuted indices R[k] .. R[k + 1]. */
 typedef struct {
-    int n, nblocks;
+    int n, nblocks, nv;
     int *R, *P, *Q;           /* permuted k is original row P[k], original column Q[k] */
-    int *Ap, *Asrc, *Arow;    /* permuted column k's entries in its block: Ax index, row */
-    int *Fp, *Fsrc, *Fi;      /* its entries above its block (KLU's F), likewise */
     int *Lp, *Li, *Up, *Ui;   /* strictly lower and upper factors by column, rows ascending */
-    double *Fx, *Lx, *Ux, *dinv;
+    int nA, *Asrc, *Apos;     /* A's entries in the diagonal blocks: Ax index, place in V */
+    int nZ, *Zpos;            /* the places of the fill, which A does not set */
+    int *Fp, *Fsrc, *Fi;      /* those above the blocks (KLU's F) by permuted column */
+    /* column j's updates V[dst] -= V[l] V[u] before its pivot, Op[j] .. Op[j + 1] */
+    int *Op, *Odst, *Ol, *Ou;
+    double *V;                /* U's values by column, then the diagonal, then L's */
+    double *dinv, *Fx;
     /* The solve's updates X[to] -= val X[from] in one stream per factor and block: L's and
      * F's in column order, U's by descending column with U_ik / U_kk (the division by the
      * pivots comes after them); block b's are at Sp[3b] .. Sp[3b + 3]. */
     int *Sp, *Sto, *Sfrom;
     double *Sx;
-    double *X, *W;            /* work: X zero between refactorizations */
+    double *W;                /* the solve's work */
 } sp_lu;
 
 typedef struct {
