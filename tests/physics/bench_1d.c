@@ -3,8 +3,9 @@
  * processes, the work counters, the error max |h - h_fine| against a run on a 4x refined grid
  * with 1000x tighter tolerances, and a work-precision table over tolerances and grids.
  * --set KEY=VALUE changes the preset (model.mechanics=finite: the finite column on the same
- * scene); --once makes one run and prints its counters, for callgrind.
- * usage: bench_1d PRESET [GELVIEW] [--set KEY=VALUE]... [--once] */
+ * scene); --runs N makes only N runs and prints their median and counters (--runs 1 for
+ * callgrind, more for paired timings by a script).
+ * usage: bench_1d PRESET [GELVIEW] [--set KEY=VALUE]... [--runs N] */
 #include <math.h>
 #include <spawn.h>
 #include <stdio.h>
@@ -111,8 +112,8 @@ static void work_precision(const gel_config *cfg, const double *h_fine, int rows
     free(h);
 }
 
-/* The preset with the --set overrides among argv[2..]; *gelview, *once from the others. */
-static void load_or_die(int argc, char **argv, gel_config *cfg, const char **gelview, int *once)
+/* The preset with the --set overrides among argv[2..]; *gelview, *runs from the others. */
+static void load_or_die(int argc, char **argv, gel_config *cfg, const char **gelview, int *runs)
 {
     preset_error err;
     preset *p = malloc(sizeof *p);
@@ -122,8 +123,8 @@ static void load_or_die(int argc, char **argv, gel_config *cfg, const char **gel
     for (int a = 2; st == IO_OK && a < argc; a++) {
         if (!strcmp(argv[a], "--set") && a + 1 < argc)
             st = preset_apply_override(p, argv[++a], &err);
-        else if (!strcmp(argv[a], "--once"))
-            *once = 1;
+        else if (!strcmp(argv[a], "--runs") && a + 1 < argc)
+            *runs = atoi(argv[++a]);
         else
             *gelview = argv[a];
     }
@@ -148,19 +149,23 @@ static void print_counters(const gel_stats *st)
 int main(int argc, char **argv)
 {
     if (argc < 2) {
-        fprintf(stderr, "usage: bench_1d PRESET [GELVIEW] [--set KEY=VALUE]... [--once]\n");
+        fprintf(stderr, "usage: bench_1d PRESET [GELVIEW] [--set KEY=VALUE]... [--runs N]\n");
         return 2;
     }
     gel_config cfg;
     const char *gelview = NULL;
-    int once = 0;
-    load_or_die(argc, argv, &cfg, &gelview, &once);
+    int runs = 0;
+    load_or_die(argc, argv, &cfg, &gelview, &runs);
     cfg.run.t_end = 12.0;
     int rows = (int)llround(cfg.run.t_end / cfg.run.output_dt);
     gel_stats st;
-    if (once) {
-        printf("one run: %.2f ms\n", 1e3 * run(&cfg, NULL, &st));
+    if (runs > 0) {
+        double *t = malloc(sizeof *t * (size_t)runs);
+        for (int r = 0; t && r < runs; r++)
+            t[r] = run(&cfg, NULL, &st);
+        printf("median of %d runs in-process: %.3f ms\n", runs, t ? 1e3 * bench_median(t, runs) : NAN);
         print_counters(&st);
+        free(t);
         return 0;
     }
     double *h = malloc(sizeof *h * (size_t)(rows + 1)), *hf = malloc(sizeof *hf * (size_t)(rows + 1));
