@@ -33,26 +33,31 @@ extern char **environ;
 static const bench_scene FULL[] = {
     { "strong_acid_1d", 12, 0.01, 0, L(1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7),
       L(0.04, 0.02, 0.01, 0.005, 0.0025, 0.00125), L(16, 32, 64, 128), NONE, 1e-7,
-      8, 1, 1e-9, 5, 180, 0, 200000, 2.56 },
+      8, 1, 1e-9, 5, 180, 0, 200000, 2.56, NULL, 0 },
+    /* the same column at finite strain, beside it on its chart */
+    { "strong_acid_1d_finite", 12, 0.01, 0, L(1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7), NONE,
+      L(16, 32, 64, 128), NONE, 1e-7, 8, 1, 1e-9, 5, 180, 0, 0, 0, "strong_acid_1d", 1 },
     { "weak_acid_1d", 24, 0.01, 0, L(1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7),
       L(0.04, 0.02, 0.01, 0.005, 0.0025, 0.00125), L(16, 32, 64, 128), NONE, 1e-7,
-      8, 1, 1e-9, 5, 180, 0, 200000, 2.56 },
+      8, 1, 1e-9, 5, 180, 0, 200000, 2.56, NULL, 0 },
     { "strong_acid", 1, 0.02, 176, L(1e-2, 1e-3, 1e-4, 1e-5), L(0.04, 0.02, 0.01), NONE,
-      L(16, 32, 88, 176), 1e-5, 2, 352, 1e-6, 3, 120, 32, 200, 0.512 },
+      L(16, 32, 88, 176), 1e-5, 2, 352, 1e-6, 3, 120, 32, 200, 0.512, NULL, 0 },
     { "weak_acid", 10, 0.1, 128, L(1e-2, 1e-3, 1e-4, 1e-5), L(0.2, 0.1), NONE,
-      L(16, 32, 64, 128), 1e-5, 2, 256, 1e-6, 3, 120, 32, 200, 2.048 },
+      L(16, 32, 64, 128), 1e-5, 2, 256, 1e-6, 3, 120, 32, 200, 2.048, NULL, 0 },
 };
 
 /* --quick (the meson test): every code path once, on small problems, in seconds. */
 static const bench_scene QUICK[] = {
     { "strong_acid_1d", 1, 0.01, 0, L(1e-3, 1e-4), L(0.02, 0.01), L(18, 36), NONE, 1e-6,
-      2, 1, 1e-7, 1, 20, 0, 2000, 0.016 },
+      2, 1, 1e-7, 1, 20, 0, 2000, 0.016, NULL, 0 },
+    { "strong_acid_1d_finite", 1, 0.01, 0, L(1e-3, 1e-4), NONE, L(18, 36), NONE, 1e-6,
+      2, 1, 1e-7, 1, 20, 0, 0, 0, "strong_acid_1d", 1 },
     { "weak_acid_1d", 9, 0.01, 0, L(1e-3), L(0.04), L(18), NONE, 1e-6,
-      2, 1, 1e-7, 1, 20, 0, 2000, 0.016 },
+      2, 1, 1e-7, 1, 20, 0, 2000, 0.016, NULL, 0 },
     { "strong_acid", 0.1, 0.02, 16, L(1e-3), L(0.02), NONE, L(8, 16), 1e-4,
-      2, 32, 1e-5, 1, 20, 16, 10, 0.004 },
+      2, 32, 1e-5, 1, 20, 16, 10, 0.004, NULL, 0 },
     { "weak_acid", 0.2, 0.1, 16, L(1e-3), L(0.1), NONE, L(8), 1e-4,
-      2, 16, 1e-5, 1, 20, 8, 4, 0.004 },
+      2, 16, 1e-5, 1, 20, 8, 4, 0.004, NULL, 0 },
 };
 enum { N_SCENES = sizeof FULL / sizeof FULL[0] };
 
@@ -60,11 +65,13 @@ static int load_scene(const bench_settings *set, const bench_scene *sc, gel_conf
 {
     char path[1024];
     preset_error err;
-    snprintf(path, sizeof path, "%s/%s", set->preset_dir, sc->name);
+    snprintf(path, sizeof path, "%s/%s", set->preset_dir, sc->preset ? sc->preset : sc->name);
     if (preset_config_load(path, cfg, &err) != IO_OK) {
         fprintf(stderr, "gelview-bench: %s\n", err.msg);
         return -1;
     }
+    if (sc->finite)
+        cfg->model.mechanics = GEL_MECH_FINITE;
     cfg->run.t_end = sc->t_end;
     if (sc->nx > 0)
         cfg->grid.nx = sc->nx;
@@ -82,7 +89,7 @@ static int run_scene(const bench_settings *set, const bench_scene *sc, FILE *ref
         return -1;
     int rc = bench_sweep_scene(set, sc, &base, &ref, orders);
     bench_trace_free(&ref);
-    if (rc == 0)
+    if (rc == 0 && !sc->finite)
         bench_stability(set, sc, &base, stab_csv);
     printf("%s: done in %.0f s\n\n", sc->name, bench_seconds() - t0);
     return rc;
@@ -172,7 +179,8 @@ static const char USAGE[] =
     "usage: gelview-bench [--out DIR] [--quick] [--scene NAME] [--fresh] [--charts-only]\n"
     "  --out DIR     where the CSVs, charts and cached references go (default media/bench)\n"
     "  --quick       tiny sweeps, one timed run each (a smoke test, not a measurement)\n"
-    "  --scene NAME  only this scene (strong_acid_1d, weak_acid_1d, strong_acid, weak_acid)\n"
+    "  --scene NAME  only this scene (strong_acid_1d, strong_acid_1d_finite, weak_acid_1d,\n"
+    "                strong_acid, weak_acid)\n"
     "  --fresh       recompute the cached converged references\n"
     "  --charts-only redraw the charts from the CSVs in DIR\n";
 

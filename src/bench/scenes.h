@@ -27,6 +27,8 @@ typedef struct {
     int stab_nx;            /* 2D: nx of the stability probes */
     int stab_steps;         /* a probe runs to min(t_end, stab_steps * dt) */
     double stab_dt_max;
+    const char *preset;     /* the preset's file name (NULL: name) */
+    int finite;             /* model.mechanics = finite, the default method only, no probes */
 } bench_scene;
 
 typedef struct {

@@ -440,7 +440,7 @@ int bench_sweep_scene(const bench_settings *set, const bench_scene *sc, const ge
     printf("%s: sweeps (median of %d runs per point, t <= %g)\n", sc->name, set->quick ? 1 : sc->runs,
            base->run.t_end);
     for (int i = 0; i < N_METHODS; i++)
-        if (bench_method_available(&METHODS[i], base->dimension))
+        if (bench_method_available(&METHODS[i], base->dimension) && (!sc->finite || i == 0))
             sweep_method(&x, base, &METHODS[i]);
     write_orders(&x, orders);
     if (set->summary)

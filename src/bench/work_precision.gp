@@ -53,9 +53,17 @@ do for [s in "strong_acid_1d weak_acid_1d strong_acid"] {
         set label "1200 el., dt 1e-3" at 373, 6.7e-5 right offset -0.8,0.6 font ",8" noenhanced
         set label "3000 el., dt 1e-3" at 766, 4.4e-5 center offset 0,-1.1 font ",8" noenhanced
         set label "1200 el., dt 2e-4" at 1658, 5.4e-5 left offset 0.8,0.6 font ",8" noenhanced
+        # the finite-strain column (scene strong_acid_1d_finite) against its own reference
+        ff = dir."/strong_acid_1d_finite.csv"
+        fin = system("test -s '".ff."' && echo 1") eq "1"
+        if (!fin) { ff = f }  # an older table: the lines below then draw nothing
+        fok(m) = fin && ok(m)
+        fgrid(m) = fin && grid(m)
         plot for [m in ms] f using (ok(m) ? $21 : NaN):17 with linespoints lc rgb mc(m) pt mp(m) ps 0.9 title t(m) noenhanced, \
              f using (grid("esdirk32") ? $21 : NaN):17 with linespoints pt 4 dashtype 2 lc rgb "gray30" title "esdirk32, 16-128 gel cells", \
-             $FENICS using 1:2 with points pt 5 ps 1.2 lc rgb "black" title "FEniCS 1D (authors)"
+             $FENICS using 1:2 with points pt 5 ps 1.2 lc rgb "black" title "FEniCS 1D (authors)", \
+             ff using (fok("esdirk32") ? $21 : NaN):17 with linespoints lc rgb "#1f77b4" pt 6 ps 1.1 lw 2 dashtype 3 title (fin ? "esdirk32, finite strain" : ""), \
+             ff using (fgrid("esdirk32") ? $21 : NaN):17 with linespoints pt 12 dashtype 3 lc rgb "gray50" title (fin ? "finite strain, 16-128 gel cells" : "")
     } else { if (s eq "weak_acid_1d") {
         plot for [m in ms] f using (ok(m) ? $21 : NaN):17 with linespoints lc rgb mc(m) pt mp(m) ps 0.9 title t(m) noenhanced, \
              f using (grid("esdirk32") ? $21 : NaN):17 with linespoints pt 4 dashtype 2 lc rgb "gray30" title "esdirk32, 16-128 gel cells"
