@@ -1,7 +1,9 @@
-/* The stage matrix I - gdt J of an ODE with an analytic sparse Jacobian, factored with KLU:
- * the pattern is analysed once; each setup refactors with the old pivots when it can. The
- * column's band is narrow but sparse inside: banded and block-tridiagonal solves, which
- * store the whole band, were no faster (docs/benchmarks.md). */
+/* The stage matrix I - gdt J of an ODE with an analytic sparse Jacobian: KLU analyses the
+ * pattern once and chooses the pivots; each setup refactors on them when it can, in the flat
+ * factors of sparse.h (KLU's own refactorization and solve cost about twice as much on the
+ * column's nearly tridiagonal blocks). The column's band is narrow but sparse inside: banded
+ * and block-tridiagonal solves, which store the whole band, were no faster
+ * (docs/benchmarks.md). */
 #ifndef LINSYS_KLU_H
 #define LINSYS_KLU_H
 
