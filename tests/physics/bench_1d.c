@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "bench_util.h"
@@ -23,13 +24,24 @@ extern char **environ;
 
 enum { RUNS = 5 };
 
+/* This process's CPU time: on a shared machine the wall time of a run also holds the time
+ * other processes had the core. */
+static double cpu_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static double last_cpu; /* the last run's CPU time */
+
 /* One run to t_end with outputs every output_dt; h per output row into h (may be NULL). */
 static double run(const gel_config *cfg, double *h, gel_stats *stats)
 {
     gel1d *s;
     gel_error err;
     int rows = (int)llround(cfg->run.t_end / cfg->run.output_dt);
-    double t0 = bench_seconds();
+    double t0 = bench_seconds(), c0 = cpu_seconds();
     if (gel1d_create(cfg, &s, &err) != GEL_OK) {
         fprintf(stderr, "bench: %s\n", err.msg);
         exit(1);
@@ -45,6 +57,7 @@ static double run(const gel_config *cfg, double *h, gel_stats *stats)
             h[k] = o.h;
     }
     double wall = bench_seconds() - t0;
+    last_cpu = cpu_seconds() - c0;
     if (stats)
         *stats = *gel1d_stats(s);
     gel1d_free(&s);
@@ -160,12 +173,15 @@ int main(int argc, char **argv)
     int rows = (int)llround(cfg.run.t_end / cfg.run.output_dt);
     gel_stats st;
     if (runs > 0) {
-        double *t = malloc(sizeof *t * (size_t)runs);
-        for (int r = 0; t && r < runs; r++)
-            t[r] = run(&cfg, NULL, &st);
-        printf("median of %d runs in-process: %.3f ms\n", runs, t ? 1e3 * bench_median(t, runs) : NAN);
+        double *t = malloc(sizeof *t * (size_t)runs), *c = malloc(sizeof *c * (size_t)runs);
+        for (int r = 0; t && c && r < runs; r++)
+            t[r] = run(&cfg, NULL, &st), c[r] = last_cpu;
+        if (t && c)
+            printf("median of %d runs in-process: %.3f ms wall, %.3f ms CPU\n", runs,
+                   1e3 * bench_median(t, runs), 1e3 * bench_median(c, runs));
         print_counters(&st);
         free(t);
+        free(c);
         return 0;
     }
     double *h = malloc(sizeof *h * (size_t)(rows + 1)), *hf = malloc(sizeof *hf * (size_t)(rows + 1));
