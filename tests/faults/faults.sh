@@ -381,7 +381,8 @@ locks)  # 4: a second writer of an output is refused, naming the holder
         "$python" -c 'import fcntl, os, sys, time
 fd = os.open(sys.argv[1], os.O_RDONLY); fcntl.flock(fd, fcntl.LOCK_EX)
 open("held.tmp", "w").write(str(os.getpid())); os.rename("held.tmp", "held.ok"); time.sleep(30)' "$1" &
-        for _ in $(seq 500); do [ -s held.ok ] && break; sleep 0.01; done
+        # a loaded machine can take seconds to start python: wait up to a minute
+        for _ in $(seq 6000); do [ -s held.ok ] && break; sleep 0.01; done
         holder=$(cat held.ok)
         rm -f held.ok
     }
