@@ -1,5 +1,5 @@
 #!/bin/bash
-# Every chart script in media/ (and src/bench/'s, through gelview-bench --charts-only) run on
+# Every chart script in media/ (and src/bench/'s: gelview-bench --charts-only, scaling.gp) run on
 # the committed CSVs and tables, each in a temporary copy of its directory: gnuplot must exit 0
 # with nothing on stderr (no warning such as "All points out of range", no missing column),
 # and make every PNG that media/ commits, each a real chart (a PNG of at least 480 x 300 px
@@ -47,6 +47,8 @@ expect() {  # expect DIR NAME...: each DIR/NAME.png made and a real chart
 mkdir "$work/bench" && cp "$media"/bench/*.csv "$work/bench/"
 quiet "gelview-bench --charts-only" "$bench" --charts-only --out "$work/bench"
 expect "$work/bench" bench wp_strong_acid_1d wp_weak_acid_1d wp_strong_acid convergence stability
+quiet "bench/scaling.gp" gnuplot -e "dir='$work/bench'" "$root/src/bench/scaling.gp"
+expect "$work/bench" bench scaling_film scaling_column
 
 # the paper's figures from media/paper/data/
 mkdir "$work/paper"

@@ -42,6 +42,13 @@ benchmark('sweep_map', bash, args : [files('sweep_bench.sh'), gelview, presets_d
   timeout : 300)
 benchmark('sweep_memory', bash, args : [files('sweep_memory.sh'), gelview, presets_dir],
   timeout : 300)
+# The scaling sweeps' smoke run (scaling.sh --quick: three grids a sweep, tiny runs, about 15 s
+# of callgrind; not in the test suite: valgrind cannot run the sanitizer builds). The real
+# measurement: src/bench/rerun_benchmarks.sh (docs/benchmarks.md, "Scaling").
+benchmark('scaling_quick', bash,
+  args : [files('scaling.sh'), '--quick', gelview, presets_dir,
+          meson.current_build_dir() / 'scaling_quick'],
+  timeout : 300)
 
 # Every chart in media/ redrawn from the committed CSVs into a temporary directory (the
 # benchmark charts through gelview-bench --charts-only, the others by their gnuplot scripts):
