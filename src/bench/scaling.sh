@@ -16,8 +16,8 @@
 # tuner's). Then every scene preset at its defaults, as a user runs it, for its max RSS.
 # Writes OUT_DIR/scaling.csv, OUT_DIR/memory.csv and, with gnuplot, scaling_film.png and
 # scaling_column.png (src/bench/scaling.gp). --quick: three points a sweep, tiny runs (the smoke
-# test). SCALING_T_RUN sets the film's T_CG (0.3: the burst; 12, the whole run, makes the
-# sweep about twice as dear). Needs GNU time (/usr/bin/time) and valgrind.
+# test). SCALING_T_RUN sets the film's T_CG (0.3: the burst, 4.6 minutes of CPU for the
+# whole script; 12, whole runs: an estimated 12). Needs GNU time (/usr/bin/time) and valgrind.
 set -eu
 quick=0
 [ "${1:-}" = --quick ] && { quick=1; shift; }
@@ -43,7 +43,9 @@ FILM=(--set model.lateral_mechanics=full --set model.advection=off)
 
 steps_of() { grep -o '[0-9]* steps' "$1" | tail -1 | cut -d' ' -f1; }  # the last report's
 
-median() { sort -g | awk '{ v[NR] = $1 } END { print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+median() {  # of the numbers on stdin, one a line
+    sort -g | awk '{ v[NR] = $1 } END { print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
+}
 
 instructions() {  # instructions PRESET T ARGS...: "INSTRUCTIONS STEPS" of one run to T
     local p=$1 t=$2
@@ -65,8 +67,8 @@ run() {  # run PRESET T ARGS...: one plain run; $work/t1 gets "CPU_S MAXRSS_KB W
     local p=$1 t=$2 t0 t1 cpu
     shift 2
     t0=$(date +%s%N)
-    "${perf[@]}" /usr/bin/time -f '%U %S %M' -o "$work/t1" "$gelview" --headless "$p" --until "$t" "$@" \
-        </dev/null >/dev/null 2>"$work/err" || { cat "$work/err" >&2; exit 1; }
+    "${perf[@]}" /usr/bin/time -f '%U %S %M' -o "$work/t1" "$gelview" --headless "$p" \
+        --until "$t" "$@" </dev/null >/dev/null 2>"$work/err" || { cat "$work/err" >&2; exit 1; }
     t1=$(date +%s%N)
     cpu=$(awk '{ print $1 + $2 }' "$work/t1")
     [ ${#perf[@]} -gt 0 ] && cpu=$(awk -F, '$3 == "task-clock" { print $1 / 1000 }' "$work/perf")
@@ -98,14 +100,16 @@ point() {
 }
 
 about() {  # the first line of a CSV: when, the load, which gelview
-    echo "# $(date -u '+%F %H:%M') UTC, $(uptime | sed 's/.*load/load/'); $("$gelview" --version | paste -sd ' ')"
+    echo "# $(date -u '+%F %H:%M') UTC, $(uptime | sed 's/.*load/load/');" \
+        "$("$gelview" --version | paste -sd ' ')"
 }
 {
     about
     echo "# instr_run, steps_run: to t = t_run under callgrind; instr_setup: to t = $T_SETUP;" \
         "cpu_s ($cpu_from), wall_s (medians of $REPS), steps," \
         "max_rss_kB (largest): to t = t_end; one thread"
-    echo "sweep,nx,gel_cells,sup_cells,sup_first,z_cells,instr_setup,instr_run,steps_run,cpu_s,wall_s,steps,max_rss_kB,t_run,t_end"
+    echo "sweep,nx,gel_cells,sup_cells,sup_first,z_cells,instr_setup,instr_run,steps_run,cpu_s,"\
+"wall_s,steps,max_rss_kB,t_run,t_end"
 } >"$out/scaling.csv"
 # the z grids refined as a whole: m times the cells, the first supernatant cell (0.2 H in the
 # presets) 1/m as high
@@ -123,7 +127,10 @@ done
 # Peak memory: every scene preset (a preset file with a [scene] section) at its defaults, as
 # `gelview --headless PRESET` runs it (threads and model as chosen automatically).
 unset OMP_NUM_THREADS OMP_WAIT_POLICY
-{ about; echo "preset,geometry,nx,gel_cells,sup_cells,t_end,wall_s,cpu_s,steps,max_rss_kB"; } >"$out/memory.csv"
+{
+    about
+    echo "preset,geometry,nx,gel_cells,sup_cells,t_end,wall_s,cpu_s,steps,max_rss_kB"
+} >"$out/memory.csv"
 key() { sed -n "s/^$1 *= *\([^ ;]*\).*/\1/p" "$f" | head -1; }  # key NAME: its value in $f
 for f in "$presets"/*; do
     [ -f "$f" ] && grep -q '^\[scene\]' "$f" || continue
