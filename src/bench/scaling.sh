@@ -7,7 +7,7 @@
 # Sweeps: the film (strong_acid) over nx at its 36 + 90 cells and over its z cells (gel and
 # supernatant scaled together) at nx = ZNX; the column (strong_acid_1d) over its cells (gel
 # and supernatant scaled together, 32 : 76 as in the preset). Each point is run
-#   - once under callgrind to T_CG (instructions: exact on a shared machine), and once to
+#   - once under callgrind to T_CG (instructions: within 0.2 % whatever the load), and to
 #     T_SETUP (one step: start, create, first output), so that the instructions per step
 #     leave the set-up out;
 #   - REPS times plainly to t = 12 (median CPU and wall time, steps, max RSS).
@@ -19,6 +19,7 @@
 # test). SCALING_T_RUN sets the film's T_CG (0.3: the burst, 4.6 minutes of CPU for the
 # whole script; 12, whole runs: an estimated 12). Needs GNU time (/usr/bin/time) and valgrind.
 set -eu
+shopt -s inherit_errexit  # a failure inside $(...) stops the script too
 quick=0
 [ "${1:-}" = --quick ] && { quick=1; shift; }
 [ $# -eq 3 ] || { echo "usage: scaling.sh [--quick] GELVIEW PRESETS_DIR OUT_DIR" >&2; exit 2; }
@@ -41,18 +42,26 @@ fi
 T_SETUP=1e-9
 FILM=(--set model.lateral_mechanics=full --set model.advection=off)
 
-steps_of() { grep -o '[0-9]* steps' "$1" | tail -1 | cut -d' ' -f1; }  # the last report's
+steps_of() {  # steps_of STDERR_FILE: the steps of gelview's last report ('..., N steps (...')
+    local n
+    n=$(grep -o '[0-9]* steps' "$1" | tail -1 | cut -d' ' -f1)
+    [ -n "$n" ] && echo "$n" && return
+    echo "scaling.sh: no 'N steps' in gelview's report:" >&2
+    cat "$1" >&2
+    return 1
+}
 
 median() {  # of the numbers on stdin, one a line
     sort -g | awk '{ v[NR] = $1 } END { print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
 }
 
 instructions() {  # instructions PRESET T ARGS...: "INSTRUCTIONS STEPS" of one run to T
-    local p=$1 t=$2
+    local p=$1 t=$2 n
     shift 2
     valgrind --tool=callgrind --callgrind-out-file=/dev/null "$gelview" --headless "$p" \
         --until "$t" "$@" </dev/null >/dev/null 2>"$work/cg" || { cat "$work/cg" >&2; exit 1; }
-    echo "$(sed -n 's/.*Collected : \([0-9]*\).*/\1/p' "$work/cg") $(steps_of "$work/cg")"
+    n=$(steps_of "$work/cg")
+    echo "$(sed -n 's/.*Collected : \([0-9]*\).*/\1/p' "$work/cg") $n"
 }
 
 # GNU time's CPU and wall times come in 10 ms steps, too coarse for the column: the CPU time
@@ -76,14 +85,15 @@ run() {  # run PRESET T ARGS...: one plain run; $work/t1 gets "CPU_S MAXRSS_KB W
 }
 
 timed() {  # timed PRESET T ARGS...: "CPU WALL STEPS MAXRSS_KB", medians of REPS runs to T
-    local i
+    local i n
     : >"$work/times"
     for ((i = 0; i < REPS; i++)); do
         run "$@"
         awk '{ printf "%.4f %.4f %d\n", $1, $3, $2 }' "$work/t1" >>"$work/times"
     done
+    n=$(steps_of "$work/err")
     echo "$(cut -d' ' -f1 "$work/times" | median) $(cut -d' ' -f2 "$work/times" | median)" \
-        "$(steps_of "$work/err") $(cut -d' ' -f3 "$work/times" | sort -g | tail -1)"
+        "$n $(cut -d' ' -f3 "$work/times" | sort -g | tail -1)"
 }
 
 # point SWEEP PRESET NX GEL SUP SUP_FIRST T_CG T: one row of scaling.csv
@@ -141,8 +151,9 @@ for f in "$presets"/*; do
     fi
     run "$f" "$t" "${args[@]}"
     read -r cpu rss wall <"$work/t1"
+    steps=$(steps_of "$work/err")
     awk -v id="$(basename "$f"),$(key geometry),$(key nx),$(key gel_cells),$(key sup_cells),$t" \
-        -v steps="$(steps_of "$work/err")" "BEGIN { printf \"%s,%.3f,%.3f,%s,%d\\n\", id, $wall,
+        -v steps="$steps" "BEGIN { printf \"%s,%.3f,%.3f,%s,%d\\n\", id, $wall,
         $cpu, steps, $rss }" >>"$out/memory.csv"
     tail -1 "$out/memory.csv" >&2
 done
