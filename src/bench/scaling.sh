@@ -16,7 +16,7 @@
 # tuner's). Then every scene preset at its defaults, as a user runs it, for its max RSS.
 # Writes OUT_DIR/scaling.csv, OUT_DIR/memory.csv and, with gnuplot, scaling_film.png and
 # scaling_column.png (src/bench/scaling.gp). --quick: three points a sweep, tiny runs (the smoke
-# test). SCALING_T_RUN sets the film's T_CG (0.3: the burst, 4.6 minutes of CPU for the
+# test). SCALING_T_RUN sets the film's T_CG (0.3: the burst, 4.5 minutes of CPU for the
 # whole script; 12, whole runs: an estimated 12). Needs GNU time (/usr/bin/time) and valgrind.
 set -eu
 shopt -s inherit_errexit  # a failure inside $(...) stops the script too
