@@ -30,6 +30,14 @@ check "summary 2D: what has not happened is absent, named with its reason" json_
     'exit("t_max_leaves_centre" in d["film"] or not d["not_reached"]["film.t_max_leaves_centre"].startswith("not reached by t_end = 0.02"))'
 check "summary 2D: the text block says not reached" grep -q "^gelview: film: fronts not reached H/tau" "$work/err"
 
+# A run whose peak is its start (the first steps rejected, h never above h(0)): no mean rate.
+run --headless "$presets/strong_acid" --until 0.001 --set grid.nx=16 --set run.output_dt=0.001 \
+    --set solver.dt_init=0.001 --summary "$work/p.json"
+check "summary, peak at t = 0: the mean strain rate not reached, not NaN" eval \
+    'status_is 0 && grep -q "^gelview: strain rate mean not reached, max" "$work/err" && ! grep -qi nan "$work/err"'
+check "summary, peak at t = 0: rate_mean_per_s under not_reached" json_value "$work/p.json" \
+    'exit("rate_mean_per_s" in d["strain"] or "strain.rate_mean_per_s" not in d["not_reached"])'
+
 # Units, the provenance, 17 digits, and standard output.
 run --headless "$presets/strong_acid_1d" --until 2 --summary - --quiet
 check "summary -: exit 0" status_is 0

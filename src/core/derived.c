@@ -387,7 +387,8 @@ void gel_derived_result(const gel_derived *d, derived_result *out)
     r.dW_uJ = r.dw * joules * 1e6;
     r.power_mW_per_kg = r.dw * joules / (SI_DRY_MASS_KG * SI_CYCLE_TAU * SI_TAU_S) * 1e3;
     r.strain_peak = (r.h_peak - r.h0) / r.h0;
-    r.strain_rate_mean = r.strain_peak / (r.t_peak * SI_TAU_S);
+    /* a peak at t = 0 is no swelling yet: its mean rate is not reached (0/0 otherwise) */
+    r.strain_rate_mean = r.t_peak > 0 ? r.strain_peak / (r.t_peak * SI_TAU_S) : NAN;
     r.strain_rate_max = r.strain_rate_max / r.h0 / SI_TAU_S;
     r.front_speed_left = lsq_slope(&d->front[0]);
     r.front_speed_right = lsq_slope(&d->front[1]);

@@ -294,9 +294,10 @@ void summary_print(FILE *f, const char *prefix, const derived_result *r)
                 value(r->fit[0].tau, a, sizeof a), r->fit[0].t_from, r->fit[0].t_to,
                 value(r->fit[1].tau, b, sizeof b), r->fit[1].t_from, r->fit[1].t_to);
     }
-    fprintf(f, "%sstrain rate mean %.3g, max %.3g 1/s   hysteresis work dw = %.4g (%.3g uJ, %.3g "
-            "mW/kg with the SI's sample)\n", prefix, r->strain_rate_mean, r->strain_rate_max,
-            r->dw, r->dW_uJ, r->power_mW_per_kg);
+    char mean[32];
+    fprintf(f, "%sstrain rate mean %s, max %.3g 1/s   hysteresis work dw = %.4g (%.3g uJ, %.3g "
+            "mW/kg with the SI's sample)\n", prefix, value(r->strain_rate_mean, mean, sizeof mean),
+            r->strain_rate_max, r->dw, r->dW_uJ, r->power_mW_per_kg);
     for (int s = 0; r->n_segments > 1 && s < r->n_segments; s++)
         fprintf(f, "%sacid step %d (t >= %g): swelling %.3g %% H\n", prefix, s + 1,
                 r->seg[s].t_start, 100 * r->seg[s].swelling);
