@@ -29,11 +29,14 @@
  *
  * Time: the ESDIRK integrator with the mass matrix; each Newton step is solved by GMRES on
  * the Jacobian (linear part per mode + reaction Jacobian in physical space; the slow
- * advection only in the residual), preconditioned per mode by KLU factors of M - gdt (L_k + R), R the x-averaged reaction
- * Jacobian: exact for a uniform front, close for the weakly perturbed one.
+ * advection only in the residual), preconditioned by the species' columns at every x point
+ * (the reactions where they are, the vertical transport: gel2d_prec.c) followed by KLU
+ * factors per mode of M - gdt (L_k + R), R the x-averaged reaction Jacobian, for the lateral
+ * transport and the mechanics.
  *
  * Files: this one (state, reactions, the Newton solves, time stepping, outputs, checkpoints),
- * gel2d_ops.c (the per-mode operators), gel2d_flow.c (flow, advection, physical fields). */
+ * gel2d_ops.c (the per-mode operators), gel2d_flow.c (flow, advection, physical fields),
+ * gel2d_prec.c (the species' columns of the preconditioner), gel2d_split.c (split methods). */
 #include "gel2d.h"
 #include "model_choice.h"
 
@@ -130,6 +133,7 @@ static void cell_jacobian(gel2d *s, int i)
         for (int q = 0; q < s->n_dr; q++) /* the lines' rows only */
             if (s->line_sign[s->dr_row[q]] > 0)
                 PHYS(s->dR, q, i)[x] = dR[s->rate_sp[s->dr_row[q]] * n + s->dr_col[q]];
+        memcpy(s->col_dR + ((size_t)x * s->ng + i) * n * n, dR, sizeof(double) * (size_t)(n * n));
     }
 }
 
@@ -271,6 +275,7 @@ static gel_status factor_modes(gel2d *s, double gdt, gel_stats *st, gel_error *e
         }
         fulls += full;
     }
+    s->fact_gdt = s->transport_only ? 0.0 : gdt; /* the split methods' factors have no R */
     st->factorizations += fulls;
     st->refactorizations += s->nm - fulls;
     s->timing.linear += gel_clock() - t0;
@@ -342,7 +347,7 @@ static void newton_linear_values(gel2d *s, double gdt)
 /* out = (M - nl_gdt L_k) x for both parts of mode m (compressed rows: each output is written
  * once, no zeroing and scattering; columns ascending, so the sums are those of the
  * column-wise product). */
-static void linear_apply_mode(const gel2d *s, int m, const double *x, double *out)
+void gel2d_linear_apply_mode(const gel2d *s, int m, const double *x, double *out)
 {
     const int *Rp = s->nl_rp, *Ci = s->nl_ci;
     const double *v = s->nlv + (size_t)m * s->pat.nnz;
@@ -370,13 +375,34 @@ static void newton_matrix_apply(void *ctx, const double *x, double *Ax)
     newton_linear_values(s, s->gdt_solve);
 #pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++)
-        linear_apply_mode(s, m, x, Ax);
+        gel2d_linear_apply_mode(s, m, x, Ax);
     if (!s->transport_only) /* IMEX, Strang: M - gdt L_k alone */
         reaction_jv(s, x, -s->gdt_solve, Ax);
 }
 
-/* z = P^-1 v and Az = (M - gdt J) z: each mode's solve and its linear product in one pass
- * (one parallel loop instead of two, the mode's data still in cache), then the reactions. */
+/* z = base + B^-1 v (base NULL: 0) and its linear part of Az = (M - gdt J) z: each mode's
+ * solve and its linear product in one pass (one parallel loop instead of two, the mode's data
+ * still in cache). B: the per-mode factors of M - gdt (L_k + R), R the x-mean reaction. */
+static int mode_solves(gel2d *s, const double *v, const double *base, double *z, double *Az)
+{
+    int failed = 0;
+#pragma omp parallel for schedule(dynamic, 2) reduction(| : failed) num_threads(thread_tuner_threads(&s->tuner))
+    for (int m = 0; m < s->nm; m++) {
+        size_t at = (size_t)(2 * m) * s->nb, len = 2 * (size_t)s->nb;
+        memcpy(z + at, v + at, sizeof(double) * len);
+        failed |= sp_solver_solve_many(&s->prec[m], z + at, 2, NULL) != GEL_OK;
+        for (size_t q = 0; base && q < len; q++)
+            z[at + q] += base[at + q];
+        gel2d_linear_apply_mode(s, m, z, Az);
+    }
+    return failed;
+}
+
+/* z = P^-1 v and Az = (M - gdt J) z. The species rows hold no mechanics, so P first solves
+ * the species by columns (gel2d_prec.c: the reactions where they are, the vertical
+ * transport), then the per-mode factors take the lateral transport the columns missed and
+ * the mechanics, which follow from the species. The split methods' transport (no R) is the
+ * per-mode factors alone. */
 static gel_status precondition_apply(void *ctx, const double *v, double *z, double *Az,
                                      gel_error *err)
 {
@@ -390,15 +416,16 @@ static gel_status precondition_apply(void *ctx, const double *v, double *z, doub
     if (s->tuner_mark > 0)
         thread_tuner_record(&s->tuner, t0 - s->tuner_mark, 1.0);
     newton_linear_values(s, s->gdt_solve);
-    int failed = 0;
-#pragma omp parallel for schedule(dynamic, 2) reduction(| : failed) num_threads(thread_tuner_threads(&s->tuner))
-    for (int m = 0; m < s->nm; m++) {
-        size_t at = (size_t)(2 * m) * s->nb;
-        memcpy(z + at, v + at, sizeof(double) * 2 * (size_t)s->nb);
-        failed |= sp_solver_solve_many(&s->prec[m], z + at, 2, NULL) != GEL_OK;
-        linear_apply_mode(s, m, z, Az);
+    const double *base = NULL;
+    if (!s->transport_only && s->n_rate > 0) {
+        gel2d_columns_solve(s, v, s->col_z);
+        gel2d_columns_lateral(s, v, s->col_z, s->col_r);
+        v = s->col_r;
+        base = s->col_z;
     }
-    s->timing.linear += gel_clock() - t0;
+    double t1 = gel_clock();
+    int failed = mode_solves(s, v, base, z, Az);
+    s->timing.linear += gel_clock() - t1;
     s->tuner_mark = t0;
     if (failed)
         return gel_fail(err, GEL_ESOLVE, NAN, "gel2d: a mode's preconditioner solve failed");
@@ -409,13 +436,33 @@ static gel_status precondition_apply(void *ctx, const double *v, double *z, doub
 
 static int tuner_threads(void *ctx) { return thread_tuner_threads(&((gel2d *)ctx)->tuner); }
 
+static gel_status setup(void *ctx, const double *y, int new_jac, double gdt, gel_stats *st,
+                        gel_error *err);
+
+/* dR at Y for the products and the columns, the columns' factors, and the modes' at this
+ * gdt: the modes' mechanics follow the columns' species, so a mode factored at another gdt
+ * (the integrator lets it lag by 30 %) would undo what the columns gain. Once a step: its
+ * stages share gdt. */
+static gel_status prepare_columns(gel2d *s, const double *Y, double gdt, gel_stats *st,
+                                  gel_error *err)
+{
+    gel_status r = gdt != s->fact_gdt ? setup(s, Y, 1, gdt, st, err) : GEL_OK;
+    if (r != GEL_OK)
+        return r;
+    reaction_jacobian(s, Y);
+    return s->n_rate > 0 ? gel2d_columns_factor(s, gdt, err) : GEL_OK;
+}
+
 static gel_status solve(void *ctx, const double *Y, double gdt, double *b, gel_stats *st,
                         gel_error *err)
 {
     gel2d *s = ctx;
-    if (!s->transport_only)
-        reaction_jacobian(s, Y);
     s->gdt_solve = gdt;
+    if (!s->transport_only) {
+        gel_status r = prepare_columns(s, Y, gdt, st, err);
+        if (r != GEL_OK)
+            return r;
+    }
     s->tuner_mark = 0;
     gmres_operator op = { .ctx = s, .apply = newton_matrix_apply,
                           .precondition_apply = precondition_apply, .threads = tuner_threads };
@@ -578,7 +625,7 @@ static gel_status build_reaction_transforms(gel2d *s, gel_error *err)
                                     NULL, 1, s->ng * half, FFTW_ESTIMATE);
     if (!s->c2r || !s->r2c)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: FFTW planning failed");
-    return GEL_OK;
+    return gel2d_columns_build(s, err);
 }
 
 /* The fields' synthesis, planned on scratch lines and executed on gel2d_fields' own (FFTW's
@@ -942,6 +989,7 @@ void gel2d_free(gel2d **ps)
     fftw_free(s->adv_c);
     fftw_free(s->adv_flux);
     gel2d_split_free(s);
+    gel2d_columns_free(s);
     free(s->Lr), free(s->Lc), free(s->Lv), free(s->Mr), free(s->Mc), free(s->Mv), free(s->Rv);
     gel_driver_free(&s->drv);
     free(s->nl_rp);
@@ -973,7 +1021,10 @@ gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err)
     gel_chemistry_resolve(s->ch, &s->cfg, &s->co);
     gel_column_build(&s->col, &s->grid, &s->co);
     gel2d_refill_operators(s);
+    if (s->n_rate > 0)
+        gel2d_columns_refill(s);
     s->nl_gdt = 0;
+    s->fact_gdt = 0;
     ode_opts o = ode_opts_from(&cfg->solver);
     ode_set_opts(s->drv.integ, &o);
     restart(s, s->drv.y_out, s->drv.t_out);

@@ -55,6 +55,8 @@ typedef struct {
                          * part of the Newton products */
     double reactions;   /* the reaction terms and their Jacobian products, cell by cell in
                          * physical space, with their FFTs */
+    double columns;     /* the preconditioner's species columns: factors, solves with their
+                         * FFTs, the remainder for the per-mode solves */
 } gel2d_timing;
 const gel2d_timing *gel2d_timing_get(const gel2d *s);
 

@@ -1,7 +1,8 @@
-/* The 2D film's internals, shared by its three files: gel2d.c (state, reactions, the Newton
+/* The 2D film's internals, shared by its files: gel2d.c (state, reactions, the Newton
  * solves, time stepping, outputs), gel2d_ops.c (the per-mode linear operators and mass
- * matrix) and gel2d_flow.c (the lab-frame flow, advection and the physical fields). Not for
- * use outside src/core/gel2d*.c. */
+ * matrix), gel2d_flow.c (the lab-frame flow, advection and the physical fields),
+ * gel2d_prec.c (the preconditioner's species columns) and gel2d_split.c. Not for use outside
+ * src/core/gel2d*.c. */
 #ifndef GEL2D_INTERNAL_H
 #define GEL2D_INTERNAL_H
 
@@ -65,6 +66,18 @@ struct gel2d {
     double *phys;        /* the species' lines, then the rates' */
     double *dR;          /* n_dr ng lines: dR at the Newton solve's state, per physical point */
     gmres_work gm;
+    /* the species columns of the preconditioner (gel2d_prec.c) */
+    double *col_m, *col_l;     /* per cell: mode 0's M and L on its species, n x n */
+    double *col_lo, *col_up;   /* per cell: L's link of each species to the cell below, above */
+    double *col_dR;            /* nxp x ng blocks n x n: dR at each padded gel point */
+    double *col_ginv, *col_sinv; /* the eliminated blocks' inverses: gel per point, supernatant */
+    double *col_rhs;           /* per mode part: the gel's top cell, the supernatant folded in */
+    double col_g;              /* gdt of the factors */
+    fftw_complex *col_spec;    /* the gel's species lines: spectra, values on the nxp points */
+    double *col_phys;
+    fftw_plan col_c2r, col_r2c;
+    double *col_z, *col_r;     /* the columns' solve and the remainder for the modes, n each */
+    double fact_gdt;           /* of the modes' factors */
     double gdt_solve;
     double *nlv;         /* nm x pat.nnz: M - nl_gdt L_k per mode, by rows (newton_linear_values) */
     int *nl_rp, *nl_ci, *nl_at; /* pat by rows: starts, columns, CSC index -> row-wise index */
@@ -138,6 +151,21 @@ void gel2d_split_free(gel2d *s);
 gel_status gel2d_react_advance(void *ctx, double *y, double dt, gel_error *err);
 /* ode_problem.check: non-finite values, h <= 0, negative volume fractions in the gel. */
 gel_status gel2d_check_state(void *ctx, double t, const double *y, gel_error *err);
+
+/* gel2d.c: out = (M - gdt L_m) x on both parts of mode m (nlv built for gdt). */
+void gel2d_linear_apply_mode(const gel2d *s, int m, const double *x, double *out);
+
+/* gel2d_prec.c */
+gel_status gel2d_columns_build(gel2d *s, gel_error *err);
+void gel2d_columns_free(gel2d *s);
+/* Mode 0's species blocks again, after parameters changed. */
+void gel2d_columns_refill(gel2d *s);
+gel_status gel2d_columns_factor(gel2d *s, double g, gel_error *err);
+/* o = the columns' solve of the species rows of r (zero on the mechanics rows). */
+void gel2d_columns_solve(gel2d *s, const double *r, double *o);
+/* r = the residual v - A z of z = the columns' solve of v, up to the truncation to the modes:
+ * the lateral diffusion z missed on the species rows, v - (M - gdt L_k) z on the rest. */
+void gel2d_columns_lateral(gel2d *s, const double *v, const double *z, double *r);
 
 /* gel2d_flow.c */
 /* Advection of the mobile species by the flow frozen at the last accepted step (adds to f). */

@@ -131,14 +131,16 @@ int main(int argc, char **argv)
     pid_t spinner = start_spinner();
     paired(&cfg, "busy", cores, &busy);
     stop_spinner(spinner);
-    double other = x.wall - x.timing.transforms - x.timing.linear - x.timing.reactions;
+    double other = x.wall - x.timing.transforms - x.timing.linear - x.timing.reactions -
+                   x.timing.columns;
     printf("  steps %ld (rejected %ld), Newton %ld, GMRES %ld, mode factorizations %ld + %ld refactor\n",
            x.stats.steps, x.stats.rejected, x.stats.newton_iters, x.stats.krylov_iters,
            x.stats.factorizations, x.stats.refactorizations);
     printf("  breakdown of the idle auto median run (%.2f s): advection transforms %.2f s, "
            "per-mode solves and products %.2f s, reactions with their transforms %.2f s, "
-           "other (Krylov vectors, integrator) %.2f s\n",
-           x.wall, x.timing.transforms, x.timing.linear, x.timing.reactions, other);
+           "species columns %.2f s, other (Krylov vectors, integrator) %.2f s\n",
+           x.wall, x.timing.transforms, x.timing.linear, x.timing.reactions, x.timing.columns,
+           other);
     printf("  centre-band peak h = %.5f at t = %.2f\n", x.h_peak, x.t_peak);
     return 0;
 }
