@@ -873,10 +873,12 @@ static void layout(gel2d *s)
 {
     const gel_chemistry *ch = s->ch;
     s->ng = s->grid.n_gel;
-    s->nf = ch->n + N_MECH;
+    /* the reduced film has no U: its columns do not move sideways */
+    int lateral = s->cfg.model.lateral_mechanics != 0;
+    s->nf = ch->n + N_MECH - !lateral;
     s->vp = ch->n + MECH_P;
-    s->vux = ch->n + MECH_UX;
-    s->vuz = ch->n + MECH_UZ;
+    s->vux = lateral ? ch->n + MECH_UX : -1;
+    s->vuz = ch->n + MECH_UZ - !lateral;
     s->nb = s->nf * s->ng + ch->n_mobile * s->grid.n_sup;
     for (int r = 0; r < ch->n; r++) {
         if (!ch->sp[r].depends)
@@ -1075,7 +1077,11 @@ int gel2d_block_index(const gel2d *s, gel2d_var v, int i)
 {
     if (v < GEL2D_P)
         return jsp(s, i, s->role[v]);
-    return jg(s, i, s->vp + (int)(v - GEL2D_P)); /* mechanics in the gel2d_var order */
+    if (v == GEL2D_P)
+        return jp(s, i);
+    if (v == GEL2D_UX)
+        return s->vux < 0 ? -1 : jg(s, i, s->vux);
+    return jg(s, i, s->vuz);
 }
 
 /* The kind of unknown idx of a mode part: its offset in a gel cell, or the species. */

@@ -61,7 +61,8 @@ typedef struct {
 const gel2d_timing *gel2d_timing_get(const gel2d *s);
 
 /* Diagnostics for tests of the per-mode operators: unknowns of one part of a mode, the
- * index of a variable (cell i; for GEL2D_UX/UZ the node i + 1), the wavenumber of mode m,
+ * index of a variable (cell i; for GEL2D_UX/UZ the node i + 1; -1 for GEL2D_UX in the
+ * reduced film, which has no U), the wavenumber of mode m,
  * and the linear operator L_m of M y' = L y + reactions applied to one part. The species
  * are the default chemistry's (found by name in another one); the order is the default
  * cell layout's. */

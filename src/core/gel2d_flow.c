@@ -112,12 +112,14 @@ static double node_pressure(const gel2d *s, const double *yp, int j)
 /* Lateral lab-frame flux at gel node j of one mode part (q_x = i qt): -d_x p' + du_x/dt. */
 static double node_qt(const gel2d *s, const double *yp, const double *dyp, double k, int j)
 {
-    return -k * node_pressure(s, yp, j) + (j > 0 ? dyp[jux(s, j)] : 0.0);
+    return -k * node_pressure(s, yp, j) + (j > 0 && s->vux >= 0 ? dyp[jux(s, j)] : 0.0);
 }
 
-/* Cell i's mean of U (u_x = i U) on its two nodes; u = 0 at the substrate. */
+/* Cell i's mean of U (u_x = i U) on its two nodes; u = 0 at the substrate and without U. */
 static double cell_mean_u(const gel2d *s, const double *yp, int i)
 {
+    if (s->vux < 0)
+        return 0.0;
     return 0.5 * (yp[jux(s, i + 1)] + (i > 0 ? yp[jux(s, i)] : 0.0));
 }
 
@@ -280,7 +282,10 @@ static void fill_gel(const gel2d *s, synth_buf *b, gel_fields *f)
     int nb = s->nb, nx = s->nx;
     double off = 0.5 * s->cfg.model.K * s->cfg.model.phi_p * s->cfg.model.phi_p;
     for (int j = 1; j <= s->ng; j++) {
-        synth_line(s, b, y, nb, jux(s, j), 1, f->ux + (size_t)j * nx);
+        if (s->vux >= 0)
+            synth_line(s, b, y, nb, jux(s, j), 1, f->ux + (size_t)j * nx);
+        else
+            memset(f->ux + (size_t)j * nx, 0, sizeof(double) * (size_t)nx);
         synth_line(s, b, y, nb, juz(s, j), 0, f->uz + (size_t)j * nx);
     }
     for (int i = 0; i < s->ng; i++) {

@@ -19,7 +19,8 @@
 #include "sparse.h"
 #include "thread_tuner.h"
 
-/* The mechanics unknowns of a gel cell, after its species: offsets from ch->n. */
+/* The mechanics unknowns of a gel cell, after its species: offsets from ch->n (the reduced
+ * film has no U: p', u_z). */
 enum { MECH_P, MECH_UX, MECH_UZ, N_MECH };
 _Static_assert(GEL2D_P == (int)GEL_SP_DEFAULT_COUNT && GEL2D_UX == GEL2D_P + MECH_UX &&
                    GEL2D_UZ == GEL2D_P + MECH_UZ,
@@ -40,7 +41,7 @@ struct gel2d {
     gel_grid1d grid;
     gel_column col;
     int ng, nb;          /* gel cells (copied from the grid), unknowns per mode part */
-    int nf, vp, vux, vuz; /* unknowns per gel cell; offsets of p', U, u_z in it */
+    int nf, vp, vux, vuz; /* unknowns per gel cell; offsets of p', U (-1: none), u_z in it */
     /* reactions: the species with a rate (n_rate, their indices), and the entries of dR
      * the chemistry declares (n_dr, as (row, col) species pairs; row as a rate index) */
     int n_rate, rate_sp[GEL_SPECIES_MAX];
@@ -119,7 +120,7 @@ static inline int jc(const gel2d *s, int cell) { return jsp(s, cell, s->role[GEL
 static inline int ja(const gel2d *s, int cell) { return jsp(s, cell, s->role[GEL_SP_A]); }
 static inline int jg(const gel2d *s, int cell, int v) { return s->nf * cell + v; }
 static inline int jp(const gel2d *s, int cell) { return s->nf * cell + s->vp; }
-static inline int jux(const gel2d *s, int node) { return s->nf * (node - 1) + s->vux; } /* node >= 1 */
+static inline int jux(const gel2d *s, int node) { return s->nf * (node - 1) + s->vux; } /* node >= 1, vux >= 0 */
 static inline int juz(const gel2d *s, int node) { return s->nf * (node - 1) + s->vuz; }
 /* Value at z = 1 of mobile species k in one mode part. */
 static inline double jinterface(const gel2d *s, const double *yp, int k)

@@ -53,11 +53,14 @@ static lform node_mean(const gel2d *s, int i, int v)
     return f;
 }
 
-/* Volumetric strain e = d_x u_x + d_z u_z = -k U + d_z u_z in cell i. */
+/* Volumetric strain e = d_x u_x + d_z u_z = -k U + d_z u_z in cell i (no U: d_z u_z). */
 static lform strain(const gel2d *s, int i, double k)
 {
-    lform e = node_diff(s, i, s->vuz), ub = node_mean(s, i, s->vux);
-    lf_axpy(&e, -k, &ub);
+    lform e = node_diff(s, i, s->vuz);
+    if (s->vux >= 0) {
+        lform ub = node_mean(s, i, s->vux);
+        lf_axpy(&e, -k, &ub);
+    }
     return e;
 }
 
@@ -130,11 +133,9 @@ static void emit_momentum(const gel2d *s, int j, double k, sp_sink *sk)
  * between them: lateral diffusion of copper and acid (-xi k^2, emit_diffusion), lateral
  * seepage of solvent (Darcy's -k^2 p', kept in emit_darcy: q = -grad p' stays the 2D flow)
  * and the advection by that flow. For k = 0 every term is the full model's, so a uniform
- * front gives the same film (and the 1D column). Same unknowns: U is pinned to 0 by an
- * identity row. */
+ * front gives the same film (and the 1D column). No U unknowns (u_x = 0). */
 static void emit_momentum_uniaxial(const gel2d *s, int j, sp_sink *sk)
 {
-    sp_emit(sk, jux(s, j), jux(s, j), 1.0);
     lform zz_b = sigma_zz(s, j - 1, 0.0);
     emit_form(sk, juz(s, j), -1.0, &zz_b);
     if (j < s->ng) {

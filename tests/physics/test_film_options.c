@@ -83,7 +83,8 @@ static void check_reduced_film(void)
 }
 
 /* A uniform front excites only the mean mode, where the reduced film's equations are the
- * full model's: the same film to round-off, and the 1D column to the integrator's error. */
+ * full model's: the same film, and the 1D column, to the integrator's error (the reduced
+ * film has no U, so its error norm averages over fewer unknowns and its steps differ). */
 static void check_reduced_uniform(void)
 {
     gel_config full = film_strong(8);
@@ -93,7 +94,7 @@ static void check_reduced_uniform(void)
     col.dimension = 1;
     double same = option_effect(full, reduced);
     printf("uniform front, nx = 8, t <= 0.5: reduced against full film max |dh| = %.3g\n", same);
-    check(same <= 1e-10, "uniform front: reduced against full film", same, "<= 1e-10 (round-off)");
+    check(same <= 1e-5, "uniform front: reduced against full film", same, "<= 1e-5");
     double *h2 = film_heights(&reduced), d = 0;
     gel1d *c;
     gel_error err;
@@ -110,6 +111,24 @@ static void check_reduced_uniform(void)
     check(d <= 1e-5, "uniform front: max |h_reduced - h_1D|", d, "<= 1e-5");
     gel1d_free(&c);
     free(h2);
+}
+
+/* The reduced film carries no U: one unknown fewer per gel cell than the full film. */
+static void check_reduced_unknowns(void)
+{
+    gel_config full = film_strong(8), reduced = full;
+    reduced.model.lateral_mechanics = 0;
+    gel2d *f, *r;
+    gel_error err;
+    if (gel2d_create(&full, &f, &err) != GEL_OK || gel2d_create(&reduced, &r, &err) != GEL_OK)
+        exit(1);
+    int fewer = gel2d_block_size(f) - gel2d_block_size(r);
+    check(fewer == full.grid.gel_cells, "reduced film: unknowns fewer per mode part", fewer,
+          "== grid.gel_cells (no U)");
+    check(gel2d_block_index(r, GEL2D_UX, 0) == -1 && gel2d_block_index(f, GEL2D_UX, 0) >= 0,
+          "reduced film: index of U", gel2d_block_index(r, GEL2D_UX, 0), "== -1 (full: >= 0)");
+    gel2d_free(&f);
+    gel2d_free(&r);
 }
 
 static void check_advection(void)
@@ -167,6 +186,7 @@ int main(void)
     check_keys();
     check_reduced_film();
     check_reduced_uniform();
+    check_reduced_unknowns();
     check_advection();
     check_fig3_options();
     return checks_result();
