@@ -216,13 +216,46 @@ static void apply_lists(const gel2d *s, int n, const int *rows, const int *cols,
     }
 }
 
+/* L_k by rows in the preconditioner's row pattern (duplicates merged), for every mode. */
+static void linear_rows(gel2d *s)
+{
+    int nnz = s->pat.nnz;
+    for (int m = 0; m < s->nm; m++) {
+        double *v = s->lrow + (size_t)m * nnz;
+        const double *Lv = s->Lv + (size_t)m * s->nL;
+        memset(v, 0, sizeof(double) * (size_t)nnz);
+        for (int q = 0; q < s->nL; q++)
+            v[s->nl_at[s->pat.slot[s->nM + q]]] += Lv[q];
+    }
+}
+
+/* f = L_k y for every mode (compressed rows: every entry written once; the list product it
+ * replaced scattered into a zeroed f). */
+static void linear_product(const gel2d *s, const double *y, double *f)
+{
+    const int *Rp = s->nl_rp, *Ci = s->nl_ci;
+#pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
+    for (int m = 0; m < s->nm; m++) {
+        const double *v = s->lrow + (size_t)m * s->pat.nnz;
+        for (int im = 0; im < 2; im++) {
+            const double *xp = y + (size_t)(2 * m + im) * s->nb;
+            double *op = f + (size_t)(2 * m + im) * s->nb;
+            for (int i = 0; i < s->nb; i++) {
+                double a = 0;
+                for (int p = Rp[i]; p < Rp[i + 1]; p++)
+                    a += v[p] * xp[Ci[p]];
+                op[i] = a;
+            }
+        }
+    }
+}
+
 /* The film's laws are defined for every state: its callbacks cannot fail. */
 static gel_status rhs(void *ctx, const double *y, double *f, gel_error *err)
 {
     (void)err;
     gel2d *s = ctx;
-    memset(f, 0, sizeof(double) * (size_t)s->n);
-    apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, y, f);
+    linear_product(s, y, f);
     reactions(s, y, f);
     gel2d_advection(s, y, f);
     return GEL_OK;
@@ -486,7 +519,7 @@ static gel_status rhs_part(void *ctx, ode_part part, const double *y, double *f,
         reactions(s, y, f);
         return GEL_OK;
     }
-    apply_lists(s, s->nL, s->Lr, s->Lc, s->Lv, y, f);
+    linear_product(s, y, f);
     gel2d_advection(s, y, f);
     return GEL_OK;
 }
@@ -599,6 +632,10 @@ static gel_status build_solvers(gel2d *s, gel_error *err)
     gel_status rs = build_row_pattern(s, err);
     if (rs != GEL_OK)
         return rs;
+    s->lrow = malloc(sizeof(double) * (size_t)s->nm * (size_t)s->pat.nnz);
+    if (!s->lrow)
+        return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
+    linear_rows(s);
     for (int m = 0; m < s->nm; m++) {
         gel_status st = sp_solver_init(&s->prec[m], &s->pat, err);
         if (st != GEL_OK)
@@ -970,6 +1007,7 @@ void gel2d_free(gel2d **ps)
         sp_solver_free(&s->prec[m]);
     free(s->prec);
     free(s->nlv);
+    free(s->lrow);
     sp_pattern_free(&s->pat);
     gmres_free(&s->gm);
     if (s->c2r)
@@ -1023,6 +1061,7 @@ gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err)
     gel_chemistry_resolve(s->ch, &s->cfg, &s->co);
     gel_column_build(&s->col, &s->grid, &s->co);
     gel2d_refill_operators(s);
+    linear_rows(s);
     if (s->n_rate > 0)
         gel2d_columns_refill(s);
     s->nl_gdt = 0;

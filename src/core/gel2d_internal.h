@@ -78,9 +78,11 @@ struct gel2d {
     double *col_phys;
     fftw_plan col_c2r, col_r2c;
     double *col_z, *col_r;     /* the columns' solve and the remainder for the modes, n each */
+    double *col_xi;            /* nb: each unknown's lateral diffusivity (0: none) */
     double fact_gdt;           /* of the modes' factors */
     double gdt_solve;
     double *nlv;         /* nm x pat.nnz: M - nl_gdt L_k per mode, by rows (newton_linear_values) */
+    double *lrow;        /* nm x pat.nnz: L_k per mode, by rows (the right-hand side's) */
     int *nl_rp, *nl_ci, *nl_at; /* pat by rows: starts, columns, CSC index -> row-wise index */
     double nl_gdt;       /* 0: nlv not built for the current operators */
     thread_tuner tuner;  /* threads of the per-mode loops, timed per Krylov iteration */

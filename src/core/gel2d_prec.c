@@ -17,8 +17,6 @@
 
 #include "gel2d_internal.h"
 
-static int n_sp(const gel2d *s, int cell) { return cell < s->ng ? s->ch->n : s->ch->n_mobile; }
-
 /* The cell and species of unknown idx of a mode part; -1 for a mechanics unknown. */
 static int species_at(const gel2d *s, int idx, int *cell)
 {
@@ -36,6 +34,11 @@ static int species_at(const gel2d *s, int idx, int *cell)
 void gel2d_columns_refill(gel2d *s)
 {
     int n = s->ch->n, N = s->grid.n;
+    for (int q = 0; q < s->nb; q++) { /* each unknown's lateral diffusivity (0: none) */
+        int cell, k = species_at(s, q, &cell);
+        int mobile = k >= 0 && k < s->ch->n_mobile;
+        s->col_xi[q] = !mobile ? 0.0 : cell < s->ng ? s->co.xi_gel[k] : s->co.xi_sup[k];
+    }
     memset(s->col_m, 0, sizeof(double) * (size_t)(N * n * n));
     memset(s->col_l, 0, sizeof(double) * (size_t)(N * n * n));
     memset(s->col_lo, 0, sizeof(double) * (size_t)(N * n));
@@ -58,9 +61,15 @@ void gel2d_columns_refill(gel2d *s)
     }
 }
 
+/* The block sweeps below are written for any block size n and called through
+ * with_size(), which gives the compiler the default chemistry's 4 (and the supernatant's 2)
+ * as constants: the factors were the largest share of the preconditioner's instructions with
+ * n a variable. */
+#define ALWAYS_INLINE static inline __attribute__((always_inline))
+
 /* inv = A^-1 (n x n, row-major; A destroyed) by Gauss-Jordan with partial pivoting; 0 if A
  * is singular. */
-static int invert(int n, double *A, double *inv)
+ALWAYS_INLINE int invert(int n, double *A, double *inv)
 {
     for (int r = 0; r < n; r++)
         for (int c = 0; c < n; c++)
@@ -72,60 +81,76 @@ static int invert(int n, double *A, double *inv)
                 p = r;
         if (A[p * n + c] == 0)
             return 0;
-        for (int j = 0; j < n && p != c; j++) {
-            double t = A[c * n + j];
-            A[c * n + j] = A[p * n + j], A[p * n + j] = t;
-            t = inv[c * n + j];
-            inv[c * n + j] = inv[p * n + j], inv[p * n + j] = t;
-        }
+        if (p != c)
+            for (int j = 0; j < n; j++) {
+                double t = A[c * n + j];
+                A[c * n + j] = A[p * n + j], A[p * n + j] = t;
+                t = inv[c * n + j];
+                inv[c * n + j] = inv[p * n + j], inv[p * n + j] = t;
+            }
         double d = 1.0 / A[c * n + c];
         for (int j = 0; j < n; j++)
             A[c * n + j] *= d, inv[c * n + j] *= d;
         for (int r = 0; r < n; r++) {
+            if (r == c)
+                continue;
             double f = A[r * n + c];
-            for (int j = 0; j < n && r != c; j++)
+            for (int j = 0; j < n; j++)
                 A[r * n + j] -= f * A[c * n + j], inv[r * n + j] -= f * inv[c * n + j];
         }
     }
     return 1;
 }
 
-/* The eliminated block of cell i: (M - g L)_ii - g dR (dR NULL: none) minus the link to the
- * cell above through that cell's inverse above_inv (NULL at the lid), inverted into inv. */
-static int eliminate(const gel2d *s, int i, double g, const double *dR, const double *above_inv,
-                     double *inv)
+/* The eliminated block of a cell with ns species: m - g l - g dR (n x n rows; dR NULL:
+ * none) minus the link to the cell above (na species, its inverse above_inv; NULL at the
+ * lid) through up and lo, inverted into inv. Transport links the nm mobile species only. */
+ALWAYS_INLINE int eliminate(int n, int nm, int ns, int na, const double *m, const double *l,
+                            const double *dR, double g, const double *up, const double *lo,
+                            const double *above_inv, double *inv)
 {
-    int n = s->ch->n, ns = n_sp(s, i), na = i + 1 < s->grid.n ? n_sp(s, i + 1) : 0;
     double A[GEL_SPECIES_MAX * GEL_SPECIES_MAX];
-    const double *m = s->col_m + (size_t)i * n * n, *l = s->col_l + (size_t)i * n * n;
     for (int r = 0; r < ns; r++)
         for (int c = 0; c < ns; c++)
             A[r * ns + c] = m[r * n + c] - g * l[r * n + c] - (dR ? g * dR[r * n + c] : 0.0);
-    const double *up = s->col_up + (size_t)i * n, *lo = s->col_lo + (size_t)(i + 1) * n;
-    for (int r = 0; above_inv && r < na; r++)
-        for (int c = 0; c < na; c++)
+    for (int r = 0; above_inv && r < nm; r++)
+        for (int c = 0; c < nm; c++)
             A[r * ns + c] -= g * g * up[r] * above_inv[r * na + c] * lo[c];
     return invert(ns, A, inv);
+}
+
+/* The gel's blocks at point x, from the top cell (whose cell above is the supernatant's
+ * lowest, eliminated already) down. */
+ALWAYS_INLINE int factor_point(const gel2d *s, int n, int nm, double g, int x)
+{
+    int nn = n * n, ng = s->ng, bad = 0, sup = s->grid.n > ng;
+    double *inv = s->col_ginv + (size_t)x * ng * nn;
+    const double *dR = s->col_dR + (size_t)x * ng * nn;
+    for (int i = ng - 1; i >= 0; i--) {
+        int top = i + 1 == ng;
+        const double *above = !top ? inv + (size_t)(i + 1) * nn : sup ? s->col_sinv : NULL;
+        bad |= !eliminate(n, nm, n, top ? nm : n, s->col_m + (size_t)i * nn,
+                          s->col_l + (size_t)i * nn,
+                          dR + (size_t)i * nn, g, s->col_up + (size_t)i * n,
+                          s->col_lo + (size_t)(i + 1) * n, above, inv + (size_t)i * nn);
+    }
+    return bad;
 }
 
 /* The columns' factors at the Jacobian's state (s->col_dR, cell_jacobian) for gdt g. */
 gel_status gel2d_columns_factor(gel2d *s, double g, gel_error *err)
 {
-    int n = s->ch->n, nn = n * n, N = s->grid.n, ng = s->ng, bad = 0;
+    int n = s->ch->n, nn = n * n, N = s->grid.n, ng = s->ng, nm = s->ch->n_mobile, bad = 0;
     double t0 = gel_clock();
-    for (int i = N - 1; i >= ng; i--)
-        bad |= !eliminate(s, i, g, NULL, i + 1 < N ? s->col_sinv + (size_t)(i + 1 - ng) * nn : NULL,
+    for (int i = N - 1; i >= ng; i--) /* the supernatant: no reaction, the same at every x */
+        bad |= !eliminate(n, nm, nm, nm, s->col_m + (size_t)i * nn,
+                          s->col_l + (size_t)i * nn, NULL, g, s->col_up + (size_t)i * n,
+                          s->col_lo + (size_t)(i + 1 < N ? i + 1 : i) * n,
+                          i + 1 < N ? s->col_sinv + (size_t)(i + 1 - ng) * nn : NULL,
                           s->col_sinv + (size_t)(i - ng) * nn);
 #pragma omp parallel for schedule(static) reduction(| : bad) num_threads(thread_tuner_threads(&s->tuner))
-    for (int x = 0; x < s->nxp; x++) {
-        double *inv = s->col_ginv + (size_t)x * ng * nn;
-        const double *dR = s->col_dR + (size_t)x * ng * nn;
-        for (int i = ng - 1; i >= 0; i--) {
-            const double *above = i + 1 < ng ? inv + (size_t)(i + 1) * nn
-                                  : N > ng   ? s->col_sinv : NULL;
-            bad |= !eliminate(s, i, g, dR + (size_t)i * nn, above, inv + (size_t)i * nn);
-        }
-    }
+    for (int x = 0; x < s->nxp; x++)
+        bad |= n == 4 && nm == 2 ? factor_point(s, 4, 2, g, x) : factor_point(s, n, nm, g, x);
     s->col_g = g;
     s->timing.columns += gel_clock() - t0;
     if (bad)
@@ -135,8 +160,8 @@ gel_status gel2d_columns_factor(gel2d *s, double g, gel_error *err)
 
 /* out = base + inv (r + g w o y) over the ns species of one cell, the link (w o y) on its
  * first nl (r, base: NULL for zero). */
-static void block_step(int ns, int nl, const double *inv, const double *r, double g,
-                       const double *w, const double *y, const double *base, double *out)
+ALWAYS_INLINE void block_step(int ns, int nl, const double *inv, const double *r, double g,
+                              const double *w, const double *y, const double *base, double *out)
 {
     double b[GEL_SPECIES_MAX];
     for (int k = 0; k < ns; k++)
@@ -149,31 +174,34 @@ static void block_step(int ns, int nl, const double *inv, const double *r, doubl
     }
 }
 
-/* One mode part's supernatant, from the lid down: y_i into o, then the gel's top cell's
- * right-hand side in rg (the cell's species). */
-static void supernatant_down(const gel2d *s, const double *r, double *o, double *rg)
+/* One mode part's supernatant (nm species a cell), from the lid down: y_i into o, then the
+ * gel's top cell's right-hand side in rg (the cell's species). */
+ALWAYS_INLINE void supernatant_down(const gel2d *s, int nm, const double *r, double *o,
+                                    double *rg)
 {
-    int n = s->ch->n, nm = s->ch->n_mobile, nn = n * n, ng = s->ng, N = s->grid.n;
+    int n = s->ch->n, nn = n * n, ng = s->ng, N = s->grid.n, at = s->nf * ng;
     double g = s->col_g, zero[GEL_SPECIES_MAX] = { 0 };
     for (int i = N - 1; i >= ng; i--) {
-        const double *above = i + 1 < N ? o + jsp(s, i + 1, 0) : zero;
-        block_step(nm, nm, s->col_sinv + (size_t)(i - ng) * nn, r + jsp(s, i, 0), g,
-                   s->col_up + (size_t)i * n, above, NULL, o + jsp(s, i, 0));
+        int q = at + nm * (i - ng);
+        block_step(nm, nm, s->col_sinv + (size_t)(i - ng) * nn, r + q, g,
+                   s->col_up + (size_t)i * n, i + 1 < N ? o + q + nm : zero, NULL, o + q);
     }
     for (int k = 0; k < n; k++)
         rg[k] = r[jsp(s, ng - 1, k)] +
-                (k < nm && N > ng ? g * s->col_up[(ng - 1) * n + k] * o[jsp(s, ng, k)] : 0.0);
+                (k < nm && N > ng ? g * s->col_up[(ng - 1) * n + k] * o[at + k] : 0.0);
 }
 
 /* One mode part's supernatant from the gel up: x_i = y_i + g inv (lo o x_{i-1}). */
-static void supernatant_up(const gel2d *s, double *o)
+ALWAYS_INLINE void supernatant_up(const gel2d *s, int nm, double *o)
 {
-    int n = s->ch->n, nm = s->ch->n_mobile, nn = n * n;
+    int n = s->ch->n, nn = n * n, at = s->nf * s->ng;
     for (int i = s->ng; i < s->grid.n; i++) {
+        int q = at + nm * (i - s->ng);
+        const double *below = i == s->ng ? o + jsp(s, i - 1, 0) : o + q - nm;
         double y[GEL_SPECIES_MAX];
-        memcpy(y, o + jsp(s, i, 0), sizeof(double) * (size_t)nm);
+        memcpy(y, o + q, sizeof(double) * (size_t)nm);
         block_step(nm, nm, s->col_sinv + (size_t)(i - s->ng) * nn, NULL, s->col_g,
-                   s->col_lo + (size_t)i * n, o + jsp(s, i - 1, 0), y, o + jsp(s, i, 0));
+                   s->col_lo + (size_t)i * n, below, y, o + q);
     }
 }
 
@@ -181,9 +209,9 @@ static void supernatant_up(const gel2d *s, double *o)
 #define PT(x, i) (s->col_phys + ((size_t)(x) * s->ng + (size_t)(i)) * (size_t)s->ch->n)
 
 /* The gel's column at point x, in place on its lines: down (y), then up (x). */
-static void gel_point_column(const gel2d *s, int x)
+ALWAYS_INLINE void gel_point_column(const gel2d *s, int n, int x)
 {
-    int n = s->ch->n, nn = n * n, ng = s->ng;
+    int nn = n * n, ng = s->ng;
     const double *inv = s->col_ginv + (size_t)x * ng * nn;
     double v[GEL_SPECIES_MAX], w[GEL_SPECIES_MAX], prev[GEL_SPECIES_MAX] = { 0 };
     (void)v;
@@ -200,8 +228,8 @@ static void gel_point_column(const gel2d *s, int x)
     }
 }
 
-/* Cell i's species of the mode parts r (the top cell's from top, n per part) to its lines (zero-padded spectra, FFTW's new-array
- * execute on the cell's lines as in gel2d.c). */
+/* Cell i's species of the mode parts r (the top cell's from top, n per part) to its lines:
+ * zero-padded spectra, then FFTW's new-array execute on the cell's lines (as in gel2d.c). */
 static void cell_out(gel2d *s, const double *r, const double *top, int i)
 {
     int half = nh(s), n = s->ch->n;
@@ -236,28 +264,38 @@ static void cell_back(gel2d *s, int i, double *o)
 
 void gel2d_columns_solve(gel2d *s, const double *r, double *o)
 {
-    int parts = 2 * s->nm, nt = thread_tuner_threads(&s->tuner);
+    int parts = 2 * s->nm, nt = thread_tuner_threads(&s->tuner), nm = s->ch->n_mobile;
     double *top = s->col_rhs; /* per part: the gel's top cell with the supernatant folded in */
     int n = s->ch->n;
     double t0 = gel_clock();
 #pragma omp parallel for schedule(static) num_threads(nt)
     for (int p = 0; p < parts; p++) {
         size_t at = (size_t)p * s->nb;
-        memset(o + at, 0, sizeof(double) * (size_t)s->nb);
-        supernatant_down(s, r + at, o + at, top + (size_t)p * n);
+        for (int i = 0; i < s->ng; i++) /* the mechanics rows (the species are all written) */
+            memset(o + at + jg(s, i, n), 0, sizeof(double) * (size_t)(s->nf - n));
+        if (nm == 2)
+            supernatant_down(s, 2, r + at, o + at, top + (size_t)p * n);
+        else
+            supernatant_down(s, nm, r + at, o + at, top + (size_t)p * n);
     }
 #pragma omp parallel for schedule(static) num_threads(nt)
     for (int i = 0; i < s->ng; i++)
         cell_out(s, r, top, i);
 #pragma omp parallel for schedule(static) num_threads(nt)
     for (int x = 0; x < s->nxp; x++)
-        gel_point_column(s, x);
+        if (n == 4)
+            gel_point_column(s, 4, x);
+        else
+            gel_point_column(s, n, x);
 #pragma omp parallel for schedule(static) num_threads(nt)
     for (int i = 0; i < s->ng; i++)
         cell_back(s, i, o);
 #pragma omp parallel for schedule(static) num_threads(nt)
     for (int p = 0; p < parts; p++)
-        supernatant_up(s, o + (size_t)p * s->nb);
+        if (nm == 2)
+            supernatant_up(s, 2, o + (size_t)p * s->nb);
+        else
+            supernatant_up(s, nm, o + (size_t)p * s->nb);
     s->timing.columns += gel_clock() - t0;
 }
 
@@ -273,11 +311,13 @@ gel_status gel2d_columns_build(gel2d *s, gel_error *err)
     s->col_ginv = malloc(sizeof(double) * (size_t)np * ng * nn);
     s->col_rhs = malloc(sizeof(double) * (size_t)(2 * s->nm * n));
     s->col_z = malloc(sizeof(double) * (size_t)s->n);
+    s->col_xi = malloc(sizeof(double) * (size_t)s->nb);
     s->col_r = malloc(sizeof(double) * (size_t)s->n);
     s->col_spec = fftw_malloc(sizeof(fftw_complex) * (size_t)(n * ng) * (size_t)half);
     s->col_phys = fftw_malloc(sizeof(double) * (size_t)(n * ng) * (size_t)np);
     if (!s->col_m || !s->col_l || !s->col_lo || !s->col_up || !s->col_sinv || !s->col_dR ||
-        !s->col_ginv || !s->col_rhs || !s->col_spec || !s->col_phys || !s->col_z || !s->col_r)
+        !s->col_ginv || !s->col_rhs || !s->col_spec || !s->col_phys || !s->col_z || !s->col_r ||
+        !s->col_xi)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
     /* a cell's n lines, executed on each cell's (which need not keep the plan's alignment) */
     unsigned flags = FFTW_ESTIMATE | FFTW_UNALIGNED;
@@ -301,6 +341,7 @@ void gel2d_columns_free(gel2d *s)
     fftw_free(s->col_phys);
     free(s->col_m), free(s->col_l), free(s->col_lo), free(s->col_up), free(s->col_sinv);
     free(s->col_dR), free(s->col_ginv), free(s->col_rhs), free(s->col_z), free(s->col_r);
+    free(s->col_xi);
 }
 
 /* r = v - A z for z = the columns' solve of v, up to its truncation to the modes: on the
@@ -308,14 +349,11 @@ void gel2d_columns_free(gel2d *s)
  * reactions' rows exact), on the mechanics rows v - (M - gdt L_k) z by the rows' products. */
 static void lateral_part(const gel2d *s, int m, const double *zp, const double *vp, double *rp)
 {
-    double g = s->col_g, k2 = kx(s, m) * kx(s, m);
-    const double *val = s->nlv + (size_t)m * s->pat.nnz;
+    double f = -s->col_g * kx(s, m) * kx(s, m);
+    const double *val = s->nlv + (size_t)m * s->pat.nnz, *xi = s->col_xi;
     int n = s->ch->n;
-    for (int i = 0; i < s->grid.n; i++)
-        for (int k = 0; k < n_sp(s, i); k++) {
-            double xi = k >= s->ch->n_mobile ? 0.0 : i < s->ng ? s->co.xi_gel[k] : s->co.xi_sup[k];
-            rp[jsp(s, i, k)] = -g * xi * k2 * zp[jsp(s, i, k)];
-        }
+    for (int q = 0; q < s->nb; q++) /* the mechanics rows' zeros are overwritten below */
+        rp[q] = f * xi[q] * zp[q];
     for (int i = 0; i < s->ng; i++)
         for (int row = jg(s, i, n); row < jg(s, i, s->nf); row++) {
             double a = 0;

@@ -2,7 +2,9 @@
  * nx = 16, a coarse column): the Jacobian-vector product GMRES uses against centred
  * differences of the right-hand side, and the preconditioner's x-averaged reaction block
  * against differences of the reaction function at the mean fields. Either check fails on a
- * wrong derivative, a missing pattern entry or a misplaced unknown. */
+ * wrong derivative, a missing pattern entry or a misplaced unknown. Then the preconditioner as
+ * a whole: on through the front (t = 0.4), at most 3 Krylov iterations per Newton step (the
+ * x-mean reaction alone took 5.1; a wrong column block or link takes more or fails). */
 #include <stdio.h>
 
 #include "film_support.h"
@@ -25,6 +27,12 @@ int main(void)
     double pr = gel2d_prec_reaction_check(s);
     check(pr >= 0 && pr < 1e-8, "preconditioner reaction block against differences", pr, "< 1e-8");
     printf("J v mismatch %.3g, reaction block mismatch %.3g\n", jv, pr);
+    film_advance_or_die(s, 0.4);
+    const gel_stats *st = gel2d_stats(s);
+    double per = (double)st->krylov_iters / (double)st->newton_iters;
+    printf("to t = 0.4: %ld Newton, %ld Krylov iterations\n", st->newton_iters, st->krylov_iters);
+    check(st->newton_iters > 0 && per <= 3.0, "Krylov iterations per Newton step to t = 0.4", per,
+          "<= 3");
     gel2d_free(&s);
     return checks_result();
 }
