@@ -79,6 +79,7 @@ struct gel2d {
     fftw_plan col_c2r, col_r2c;
     double *col_z, *col_r;     /* the columns' solve and the remainder for the modes, n each */
     double *col_xi;            /* nb: each unknown's lateral diffusivity (0: none) */
+    int *lat_rp, *lat_p;       /* per mechanics row: its entries (in nlv) in species columns */
     double fact_gdt;           /* of the modes' factors */
     double gdt_solve;
     double *nlv;         /* nm x pat.nnz: M - nl_gdt L_k per mode, by rows (newton_linear_values) */

@@ -299,6 +299,8 @@ void gel2d_columns_solve(gel2d *s, const double *r, double *o)
     s->timing.columns += gel_clock() - t0;
 }
 
+static gel_status species_links(gel2d *s, gel_error *err);
+
 gel_status gel2d_columns_build(gel2d *s, gel_error *err)
 {
     int n = s->ch->n, nn = n * n, N = s->grid.n, ng = s->ng, half = nh(s), np = s->nxp;
@@ -328,7 +330,7 @@ gel_status gel2d_columns_build(gel2d *s, gel_error *err)
     if (!s->col_c2r || !s->col_r2c)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: FFTW planning failed");
     gel2d_columns_refill(s);
-    return GEL_OK;
+    return species_links(s, err);
 }
 
 void gel2d_columns_free(gel2d *s)
@@ -341,7 +343,7 @@ void gel2d_columns_free(gel2d *s)
     fftw_free(s->col_phys);
     free(s->col_m), free(s->col_l), free(s->col_lo), free(s->col_up), free(s->col_sinv);
     free(s->col_dR), free(s->col_ginv), free(s->col_rhs), free(s->col_z), free(s->col_r);
-    free(s->col_xi);
+    free(s->col_xi), free(s->lat_rp), free(s->lat_p);
 }
 
 /* r = v - A z for z = the columns' solve of v, up to its truncation to the modes: on the
@@ -354,13 +356,34 @@ static void lateral_part(const gel2d *s, int m, const double *zp, const double *
     int n = s->ch->n;
     for (int q = 0; q < s->nb; q++) /* the mechanics rows' zeros are overwritten below */
         rp[q] = f * xi[q] * zp[q];
+    int per = s->nf - n; /* the mechanics rows of a gel cell */
     for (int i = 0; i < s->ng; i++)
-        for (int row = jg(s, i, n); row < jg(s, i, s->nf); row++) {
+        for (int k = 0; k < per; k++) {
+            int row = jg(s, i, n + k), at = i * per + k;
             double a = 0;
-            for (int p = s->nl_rp[row]; p < s->nl_rp[row + 1]; p++)
-                a += val[p] * zp[s->nl_ci[p]];
+            for (int q = s->lat_rp[at]; q < s->lat_rp[at + 1]; q++)
+                a += val[s->lat_p[q]] * zp[s->nl_ci[s->lat_p[q]]];
             rp[row] = vp[row] - a;
         }
+}
+
+/* The mechanics rows' entries in species columns (z of the columns has no mechanics). */
+static gel_status species_links(gel2d *s, gel_error *err)
+{
+    int n = s->ch->n, per = s->nf - n, rows = s->ng * per, count = 0, cell;
+    s->lat_rp = malloc(sizeof(int) * (size_t)(rows + 1));
+    s->lat_p = malloc(sizeof(int) * (size_t)s->pat.nnz);
+    if (!s->lat_rp || !s->lat_p)
+        return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
+    for (int at = 0; at < rows; at++) {
+        int row = jg(s, at / per, n + at % per);
+        s->lat_rp[at] = count;
+        for (int p = s->nl_rp[row]; p < s->nl_rp[row + 1]; p++)
+            if (species_at(s, s->nl_ci[p], &cell) >= 0)
+                s->lat_p[count++] = p;
+    }
+    s->lat_rp[rows] = count;
+    return GEL_OK;
 }
 
 void gel2d_columns_lateral(gel2d *s, const double *v, const double *z, double *r)
