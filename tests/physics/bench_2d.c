@@ -4,11 +4,13 @@
  * cores), first on the machine as it is ("idle") and then with a competing busy process (a
  * spinning child, killed afterwards): the median wall time of 5 pairs each, the work
  * counters, and where the time goes (transforms, linear solves, reactions, the rest).
- * usage: bench_2d PRESET */
+ * --once: one run with the threads as OMP_NUM_THREADS says, and its counters (for callgrind).
+ * usage: bench_2d PRESET [--once] */
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #ifdef _OPENMP
@@ -116,10 +118,16 @@ int main(int argc, char **argv)
     gel_config cfg;
     preset_error perr;
     if (argc < 2 || preset_config_load(argv[1], &cfg, &perr) != IO_OK) {
-        fprintf(stderr, "%s\n", argc < 2 ? "usage: bench_2d PRESET" : perr.msg);
+        fprintf(stderr, "%s\n", argc < 2 ? "usage: bench_2d PRESET [--once]" : perr.msg);
         return 2;
     }
     cfg.run.t_end = 12.0;
+    if (argc > 2 && strcmp(argv[2], "--once") == 0) {
+        result r = run(&cfg);
+        printf("%.2f s: steps %ld, Newton %ld, GMRES %ld\n", r.wall, r.stats.steps,
+               r.stats.newton_iters, r.stats.krylov_iters);
+        return 0;
+    }
     int cores = (int)sysconf(_SC_NPROCESSORS_ONLN);
     const char *policy = getenv("OMP_WAIT_POLICY"); /* gelview sets passive (src/main.c) */
     printf("2D film %s: nx = %d (%d modes), %d+%d cells, rtol %g, to t = 12; auto: up to %d "
