@@ -1,7 +1,8 @@
-/* The 2D film's internals, shared by its three files: gel2d.c (state, reactions, the Newton
+/* The 2D film's internals, shared by its files: gel2d.c (state, reactions, the Newton
  * solves, time stepping, outputs), gel2d_ops.c (the per-mode linear operators and mass
- * matrix) and gel2d_flow.c (the lab-frame flow, advection and the physical fields). Not for
- * use outside src/core/gel2d*.c. */
+ * matrix), gel2d_flow.c (the lab-frame flow, advection and the physical fields),
+ * gel2d_prec.c (the preconditioner's species columns) and gel2d_split.c. Not for use outside
+ * src/core/gel2d*.c. */
 #ifndef GEL2D_INTERNAL_H
 #define GEL2D_INTERNAL_H
 
@@ -18,7 +19,8 @@
 #include "sparse.h"
 #include "thread_tuner.h"
 
-/* The mechanics unknowns of a gel cell, after its species: offsets from ch->n. */
+/* The mechanics unknowns of a gel cell, after its species: offsets from ch->n (the reduced
+ * film has no U: p', u_z). */
 enum { MECH_P, MECH_UX, MECH_UZ, N_MECH };
 _Static_assert(GEL2D_P == (int)GEL_SP_DEFAULT_COUNT && GEL2D_UX == GEL2D_P + MECH_UX &&
                    GEL2D_UZ == GEL2D_P + MECH_UZ,
@@ -39,7 +41,7 @@ struct gel2d {
     gel_grid1d grid;
     gel_column col;
     int ng, nb;          /* gel cells (copied from the grid), unknowns per mode part */
-    int nf, vp, vux, vuz; /* unknowns per gel cell; offsets of p', U, u_z in it */
+    int nf, vp, vux, vuz; /* unknowns per gel cell; offsets of p', U (-1: none), u_z in it */
     /* reactions: the species with a rate (n_rate, their indices), and the entries of dR
      * the chemistry declares (n_dr, as (row, col) species pairs; row as a rate index) */
     int n_rate, rate_sp[GEL_SPECIES_MAX];
@@ -65,8 +67,23 @@ struct gel2d {
     double *phys;        /* the species' lines, then the rates' */
     double *dR;          /* n_dr ng lines: dR at the Newton solve's state, per physical point */
     gmres_work gm;
+    /* the species columns of the preconditioner (gel2d_prec.c) */
+    double *col_m, *col_l;     /* per cell: mode 0's M and L on its species, n x n */
+    double *col_lo, *col_up;   /* per cell: L's link of each species to the cell below, above */
+    double *col_dR;            /* nxp x ng blocks n x n: dR at each padded gel point */
+    double *col_ginv, *col_sinv; /* the eliminated blocks' inverses: gel per point, supernatant */
+    double *col_rhs;           /* per mode part: the gel's top cell, the supernatant folded in */
+    double col_g;              /* gdt of the factors */
+    fftw_complex *col_spec;    /* the gel's species lines: spectra, values on the nxp points */
+    double *col_phys;
+    fftw_plan col_c2r, col_r2c;
+    double *col_z, *col_r;     /* the columns' solve and the remainder for the modes, n each */
+    double *col_xi;            /* nb: each unknown's lateral diffusivity (0: none) */
+    int *lat_rp, *lat_p;       /* per mechanics row: its entries (in nlv) in species columns */
+    double fact_gdt;           /* of the modes' factors */
     double gdt_solve;
     double *nlv;         /* nm x pat.nnz: M - nl_gdt L_k per mode, by rows (newton_linear_values) */
+    double *lrow;        /* nm x pat.nnz: L_k per mode, by rows (the right-hand side's) */
     int *nl_rp, *nl_ci, *nl_at; /* pat by rows: starts, columns, CSC index -> row-wise index */
     double nl_gdt;       /* 0: nlv not built for the current operators */
     thread_tuner tuner;  /* threads of the per-mode loops, timed per Krylov iteration */
@@ -106,7 +123,7 @@ static inline int jc(const gel2d *s, int cell) { return jsp(s, cell, s->role[GEL
 static inline int ja(const gel2d *s, int cell) { return jsp(s, cell, s->role[GEL_SP_A]); }
 static inline int jg(const gel2d *s, int cell, int v) { return s->nf * cell + v; }
 static inline int jp(const gel2d *s, int cell) { return s->nf * cell + s->vp; }
-static inline int jux(const gel2d *s, int node) { return s->nf * (node - 1) + s->vux; } /* node >= 1 */
+static inline int jux(const gel2d *s, int node) { return s->nf * (node - 1) + s->vux; } /* node >= 1, vux >= 0 */
 static inline int juz(const gel2d *s, int node) { return s->nf * (node - 1) + s->vuz; }
 /* Value at z = 1 of mobile species k in one mode part. */
 static inline double jinterface(const gel2d *s, const double *yp, int k)
@@ -138,6 +155,21 @@ void gel2d_split_free(gel2d *s);
 gel_status gel2d_react_advance(void *ctx, double *y, double dt, gel_error *err);
 /* ode_problem.check: non-finite values, h <= 0, negative volume fractions in the gel. */
 gel_status gel2d_check_state(void *ctx, double t, const double *y, gel_error *err);
+
+/* gel2d.c: out = (M - gdt L_m) x on both parts of mode m (nlv built for gdt). */
+void gel2d_linear_apply_mode(const gel2d *s, int m, const double *x, double *out);
+
+/* gel2d_prec.c */
+gel_status gel2d_columns_build(gel2d *s, gel_error *err);
+void gel2d_columns_free(gel2d *s);
+/* Mode 0's species blocks again, after parameters changed. */
+void gel2d_columns_refill(gel2d *s);
+gel_status gel2d_columns_factor(gel2d *s, double g, gel_error *err);
+/* o = the columns' solve of the species rows of r (zero on the mechanics rows). */
+void gel2d_columns_solve(gel2d *s, const double *r, double *o);
+/* r = the residual v - A z of z = the columns' solve of v, up to the truncation to the modes:
+ * the lateral diffusion z missed on the species rows, v - (M - gdt L_k) z on the rest. */
+void gel2d_columns_lateral(gel2d *s, const double *v, const double *z, double *r);
 
 /* gel2d_flow.c */
 /* Advection of the mobile species by the flow frozen at the last accepted step (adds to f). */
