@@ -1124,16 +1124,19 @@ static int may_use_threads(const options *o, const preset *p)
     return !o->headless || p->cfg.dimension != 1;
 }
 
-/* libgomp reads its wait policy once, as it loads, and by default its idle threads spin.
- * With another process on the cores a spinning thread takes the core the solver needs, so
- * that the film's threads ran slower than one thread; passive waits do not, and gain about
- * as much on an idle machine (docs/benchmarks.md "Timings of the defaults"). So gelview
- * restarts itself once with OMP_WAIT_POLICY=passive, unless the user chose a policy; if the
- * restart fails it runs on. A run without threads (and a query) is spared the restart: it
- * would double the process's start-up for nothing. */
-static void prefer_passive_waits(char **argv)
+/* libgomp reads its wait policy once, as it loads. Its default idle threads spin long
+ * (300 000 rounds): with another process on the cores a spinning thread takes the core the
+ * solver needs, and the film's threads ran slower than one thread. Passive waits avoid that
+ * but pay a futex wake at every parallel loop, which the film's many short loops feel. A
+ * short spin (GOMP_SPINCOUNT=10000) keeps the wake-up cheap between loops and yields the
+ * core soon after (docs/benchmarks.md "Timings of the defaults"). So gelview restarts itself
+ * once with that spin count, unless the user chose a policy or a spin count; if the restart
+ * fails it runs on. A run without threads (and a query) is spared the restart: it would
+ * double the process's start-up for nothing. */
+static void prefer_short_spins(char **argv)
 {
-    if (getenv("OMP_WAIT_POLICY") || setenv("OMP_WAIT_POLICY", "passive", 1) != 0)
+    if (getenv("OMP_WAIT_POLICY") || getenv("GOMP_SPINCOUNT") ||
+        setenv("GOMP_SPINCOUNT", "10000", 1) != 0)
         return;
     execv("/proc/self/exe", argv);
 }
@@ -1143,7 +1146,7 @@ int main(int argc, char **argv)
     int sub = argc > 1 && (strcmp(argv[1], "sweep") == 0 || strcmp(argv[1], "fit") == 0 ||
                            strcmp(argv[1], "optimize") == 0);
     if (sub)
-        prefer_passive_waits(argv);
+        prefer_short_spins(argv);
     if (argc > 1 && strcmp(argv[1], "sweep") == 0)
         return sweep_main(argc - 1, argv + 1);
     if (sub)
@@ -1161,7 +1164,7 @@ int main(int argc, char **argv)
     int ask = st == IO_OK && is_query(&o);
     if (st == IO_OK && !ask && (st = prepare(&o, p, path, &e)) == IO_OK &&
         may_use_threads(&o, p))
-        prefer_passive_waits(given);  /* the new process prepares again: nothing has run yet */
+        prefer_short_spins(given);  /* the new process prepares again: nothing has run yet */
     if (st == IO_OK)
         st = ask ? query(&o, &e) : o.headless ? run_job(&o, p, &e) : run_panel(&o, p, &e);
     if (st != IO_OK)

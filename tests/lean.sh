@@ -10,7 +10,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$(cd "$(dirname "$0")" && pwd)/checks.sh"
 cd "$work" || exit 1
-unset OMP_WAIT_POLICY
+unset OMP_WAIT_POLICY GOMP_SPINCOUNT
 
 # calls SYSCALL: how many times the last traced run made it
 calls() { grep -c "^[0-9]* *$1(" trace; }

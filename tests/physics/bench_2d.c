@@ -129,11 +129,12 @@ int main(int argc, char **argv)
         return 0;
     }
     int cores = (int)sysconf(_SC_NPROCESSORS_ONLN);
-    const char *policy = getenv("OMP_WAIT_POLICY"); /* gelview sets passive (src/main.c) */
+    const char *policy = getenv("OMP_WAIT_POLICY");
+    const char *spins = getenv("GOMP_SPINCOUNT"); /* gelview sets 10000 (src/main.c) */
     printf("2D film %s: nx = %d (%d modes), %d+%d cells, rtol %g, to t = 12; auto: up to %d "
-           "threads, OMP_WAIT_POLICY %s\n", argv[1], cfg.grid.nx, cfg.grid.nx / 2,
-           cfg.grid.gel_cells, cfg.grid.sup_cells, cfg.solver.rtol, cores,
-           policy ? policy : "unset (libgomp spins)");
+           "threads, OMP_WAIT_POLICY %s, GOMP_SPINCOUNT %s\n", argv[1], cfg.grid.nx,
+           cfg.grid.nx / 2, cfg.grid.gel_cells, cfg.grid.sup_cells, cfg.solver.rtol, cores,
+           policy ? policy : "unset", spins ? spins : "unset (libgomp spins 300000 rounds)");
     result x = { 0 }, busy;
     paired(&cfg, "idle", cores, &x);
     pid_t spinner = start_spinner();

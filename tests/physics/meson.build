@@ -47,7 +47,7 @@ bench_2d = executable('bench_2d', 'bench_2d.c', bench_util, dependencies : [io_d
   include_directories : inc_tests)
 benchmark('bench_2d', bench_2d,
   args : [meson.project_source_root() / 'presets' / 'strong_acid'],
-  env : ['OMP_WAIT_POLICY=passive'], timeout : 1200) # what gelview runs with (src/main.c)
+  env : ['GOMP_SPINCOUNT=10000'], timeout : 1200) # what gelview runs with (src/main.c)
 
 # The model each scene needs (README, docs/model_effects.md): not a test, and slow (about 5 min
 # of CPU, 7 to 45 min on a busy 2-core machine).
