@@ -6,6 +6,11 @@ project('gelview', 'c',
 
 cc = meson.get_compiler('c')
 add_project_arguments('-D_POSIX_C_SOURCE=200809L', language : 'c')
+# Under the sanitizers clang cannot vectorize the `omp simd` loops (the instrumented loads) and
+# says so for each; the loops are correct either way, so that notice is not a warning here.
+if cc.get_id() == 'clang' and get_option('b_sanitize') != 'none'
+  add_project_arguments('-Wno-pass-failed', language : 'c')
+endif
 
 # Every dependency is looked up here, with a message naming the Debian package when missing.
 # SuiteSparse 5.12 on Debian ships no pkg-config files, so its libraries are found directly.

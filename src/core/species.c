@@ -42,9 +42,9 @@ static const gel_chemistry copper_acid_chemistry = {
     .n_mobile = 2,
     .sp = {
         [GEL_SP_C] = { "c", "free copper", "volume fraction", 1, "model.xi_c", "model.xi_c_sup",
-                       "model.nu", -1.0, ALL },
+                       "model.nu", -1.0, ALL, NULL },
         [GEL_SP_A] = { "a", "free acid", "volume fraction", 1, "model.xi_a", "model.xi_a_sup",
-                       NULL, 0.0, ACID_SITES },
+                       NULL, 0.0, ACID_SITES, NULL },
         [GEL_SP_B] = { "b", "bound copper", "volume fraction", 0, NULL, NULL, "model.gamma", 1.0,
                        ALL, "c" },
         [GEL_SP_BETA] = { "beta", "bound acid (COOH)", "volume fraction", 0, NULL, NULL,
