@@ -360,9 +360,12 @@ static void print_summary(const job *j)
     const gel_stats *st = gel_sim_stats(j->s);
     if (!j->report)
         return;
+    char krylov[48] = "";
+    if (st->krylov_iters > 0)
+        snprintf(krylov, sizeof krylov, ", %ld Krylov", st->krylov_iters);
     fprintf(j->report, "gelview: %s: t = %g reached, %ld output rows, %ld steps (%ld rejected), "
-            "%.2f s wall\n", j->o->preset, gel_sim_time(j->s), j->rows, st->steps, st->rejected,
-            gel_clock() - j->wall0);
+            "%ld Newton%s iterations, %.2f s wall\n", j->o->preset, gel_sim_time(j->s), j->rows,
+            st->steps, st->rejected, st->newton_iters, krylov, gel_clock() - j->wall0);
     if (!j->derived)
         return;
     derived_result r;

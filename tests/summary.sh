@@ -23,12 +23,16 @@ check "summary: peak h 0.98505 at t = 0.819" json_value "$work/s.json" \
 check "summary: the 1D run has no film block" json_value "$work/s.json" 'exit("film" in d)'
 check "summary: block on stderr" grep -Eq "^gelview: h\(0\) = .*peak h = 0\.9850[45][0-9]* at t = 0\.819" "$work/err"
 check "summary: the block's tau_r1" grep -q "^gelview: tau_r1 = " "$work/err"
+check "summary: the run's line counts its Newton iterations, no Krylov in the column" grep -Eq \
+    "^gelview: .*: t = 2 reached, 201 output rows, [0-9]+ steps \([0-9]+ rejected\), [1-9][0-9]* Newton iterations, " "$work/err"
 
 run --headless "$presets/strong_acid" --until 0.02 --set grid.nx=16 --summary "$work/f.json"
 check "summary 2D: exit 0" status_is 0
 check "summary 2D: what has not happened is absent, named with its reason" json_value "$work/f.json" \
     'exit("t_max_leaves_centre" in d["film"] or not d["not_reached"]["film.t_max_leaves_centre"].startswith("not reached by t_end = 0.02"))'
 check "summary 2D: the text block says not reached" grep -q "^gelview: film: fronts not reached H/tau" "$work/err"
+check "summary 2D: the run's line counts Newton and Krylov iterations" grep -Eq \
+    " steps \([0-9]+ rejected\), [1-9][0-9]* Newton, [1-9][0-9]* Krylov iterations, " "$work/err"
 
 # A run whose peak is its start (the first steps rejected, h never above h(0)): no mean rate.
 run --headless "$presets/strong_acid" --until 0.001 --set grid.nx=16 --set run.output_dt=0.001 \
