@@ -222,8 +222,10 @@ static io_status resume(run_hooks *h, const run_hooks_opts *o, const preset *p, 
         return io_fail(err, st, "--resume %s: %s", file, cerr.msg);
     io_status rc = same_config(file, &ck, p, err);
     if (!rc && ck.n_snap != gel_sim_snapshot_size(s))
-        rc = io_fail(err, IO_EINPUT, "--resume %s: corrupt checkpoint: a snapshot of %zu values, the "
-                 "solver's has %zu", file, ck.n_snap, gel_sim_snapshot_size(s));
+        /* the configuration matched and the checksum held: another build's state layout */
+        rc = io_fail(err, IO_EINPUT, "--resume %s: corrupt checkpoint: a snapshot of %zu "
+                     "values where this gelview's solver has %zu for the same configuration "
+                     "(written by another version of gelview?)", file, ck.n_snap, gel_sim_snapshot_size(s));
     if (!rc)
         rc = check_snapshot(file, &ck, err);
     if (!rc && ck.t > p->cfg.run.t_end)
