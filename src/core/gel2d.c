@@ -706,6 +706,7 @@ static gel_status build_transforms(gel2d *s, gel_error *err)
 }
 
 static void update_outputs(gel2d *s);
+static void band_weights(gel2d *s);
 static void outputs_changed(void *ctx) { update_outputs(ctx); }
 static void restarted(void *ctx);
 static void stepped(void *ctx, gel_status st);
@@ -728,8 +729,10 @@ static gel_status alloc_state(gel2d *s, gel_error *err)
     s->trig_sin = malloc(sizeof(double) * (size_t)s->nm * (size_t)s->nx);
     s->probe_fun = malloc(sizeof(double) * 4 * PF_N * 2 * (size_t)s->nm);
     s->probe_h = malloc(sizeof(double) * 2 * (size_t)s->nm);
-    if (!s->mask || !s->trig_cos || !s->trig_sin || !s->probe_fun || !s->probe_h)
+    s->band_w = malloc(sizeof(double) * (size_t)s->nm);
+    if (!s->mask || !s->trig_cos || !s->trig_sin || !s->probe_fun || !s->probe_h || !s->band_w)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
+    band_weights(s);
     for (int m = 0; m < s->nm; m++)
         for (int x = 0; x < s->nx; x++) {
             double arg = 2.0 * 3.14159265358979323846 * (double)((long)m * x % s->nx) / s->nx;
@@ -804,12 +807,21 @@ static gel_status initial_state(const gel2d *s, double *y)
 /* Average over the centre band x/Lambda = 0.5 +- BAND_HALF_WIDTH of the field with index idx. */
 static double band_value(const gel2d *s, const double *y, int idx)
 {
-    double v = 0, w = BAND_HALF_WIDTH * s->cfg.model.Lambda;
+    double v = 0;
+    for (int m = 0; m < s->nm; m++)
+        v += s->band_w[m] * part(s, (double *)y, m, 0)[idx];
+    return v;
+}
+
+/* Mode m's weight in band_value, made once: a sine each per mode and value cost a fifth of an
+ * output row. */
+static void band_weights(gel2d *s)
+{
+    double w = BAND_HALF_WIDTH * s->cfg.model.Lambda;
     for (int m = 0; m < s->nm; m++) {
         double k = kx(s, m), sinc = m ? sin(k * w) / (k * w) : 1.0;
-        v += (m ? 2.0 : 1.0) * sinc * ((m % 2) ? -1.0 : 1.0) * part(s, (double *)y, m, 0)[idx];
+        s->band_w[m] = (m ? 2.0 : 1.0) * sinc * ((m % 2) ? -1.0 : 1.0);
     }
-    return v;
 }
 
 static void update_outputs(gel2d *s)
@@ -1042,6 +1054,7 @@ void gel2d_free(gel2d **ps)
     free(s->nl_at);
     free(s->mask);
     free(s->trig_cos);
+    free(s->band_w);
     free(s->trig_sin);
     free(s->probe_fun);
     free(s->probe_h);

@@ -91,6 +91,7 @@ struct gel2d {
     unsigned char *mask;
     gel_stats stats;
     double *trig_cos, *trig_sin; /* cos, sin of k_m x_j, nm x nx: syntheses at a few points */
+    double *band_w;              /* mode m's weight in the centre band's average */
     fftw_plan fld_c2r;           /* one line of nx points (gel2d_fields, new-array execute) */
     gel_outputs out;
     gel2d_timing timing;
