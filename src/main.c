@@ -653,29 +653,23 @@ typedef struct {
     unsigned (*shows)(const gel_config *c);  /* what it shows (run_model.h; NULL: nothing) */
 } output_row;
 
-static unsigned csv_shows(const gel_config *c) { (void)c; return run_shows_csv(); }
-static unsigned profiles_shows(const gel_config *c) { (void)c; return run_shows_profiles(); }
-static unsigned vtk_shows(const gel_config *c) { (void)c; return run_shows_vtk(); }
-static unsigned frames_shows(const gel_config *c) { return run_shows_frames(&c->render); }
-static unsigned summary_shows(const gel_config *c) { (void)c; return run_shows_summary(); }
-
 #define FIELD(f) offsetof(options, f)
 static const output_row OUTPUTS[] = {
     { "--csv", "csv", FIELD(csv), OUT_FILE, NULL, 0, 1, 1, 1, "CSV rows", rows_count,
-      csv_bytes, csv_shows },
+      csv_bytes, run_shows_csv },
     { "--profiles", "profiles", FIELD(profiles), OUT_FILE, NULL, 0, 1, 0, 1,
-      "profile outputs", rows_count, profiles_bytes, profiles_shows },
+      "profile outputs", rows_count, profiles_bytes, run_shows_profiles },
     { "--frames", "frames", FIELD(frames), OUT_DIR, "frame_#.png", 0, 0, 0, 0, "frames",
-      rendered_count, frames_bytes, frames_shows },
+      rendered_count, frames_bytes, run_shows_frames },
     { "--movie", "movie", FIELD(movie), OUT_FILE, NULL, 0, 0, 0, 0, "movie frames",
-      rendered_count, movie_bytes, frames_shows },
+      rendered_count, movie_bytes, run_shows_frames },
     { "--vtk", "vtk", FIELD(vtk_dir), OUT_DIR,
       "gel.pvd gel_#.vtm gel_#_gel.vts gel_#_supernatant.vtr", 0, 0, 0, 0, "VTK files",
-      vtk_count, vtk_bytes, vtk_shows },
+      vtk_count, vtk_bytes, run_shows_vtk },
     { "--checkpoint", "checkpoint", FIELD(checkpoint), OUT_REPLACED, NULL, 1, 0, 0, 0, NULL,
       NULL, NULL, NULL },
     { "--summary", NULL, FIELD(summary), OUT_FILE, NULL, 0, 0, 1, 0, NULL, NULL, NULL,
-      summary_shows },
+      run_shows_summary },
 };
 #undef FIELD
 enum { N_OUTPUTS = sizeof OUTPUTS / sizeof OUTPUTS[0] };
@@ -927,7 +921,7 @@ static int shown_outputs(const options *o, const gel_config *c, gel_shown *out)
         if (OUTPUTS[i].shows && row_value(&OUTPUTS[i], o))
             out[n++] = (gel_shown){ OUTPUTS[i].option, OUTPUTS[i].shows(c) };
     if (!o->quiet)
-        out[n++] = (gel_shown){ "the summary on stderr", run_shows_summary() };
+        out[n++] = (gel_shown){ "the summary on stderr", run_shows_summary(c) };
     return n;
 }
 

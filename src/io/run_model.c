@@ -2,21 +2,28 @@
 
 #include <string.h>
 
-unsigned run_shows_csv(void)
+unsigned run_shows_csv(const gel_config *c)
 {
+    (void)c;
     /* h, bound_cu, bound_acid, c_interface, p_avg, h_max, x_h_max, qz_interface */
     return GEL_SHOWS_H | GEL_SHOWS_B | GEL_SHOWS_SPECIES | GEL_SHOWS_P | GEL_SHOWS_FLOW;
 }
 
-unsigned run_shows_profiles(void)
+unsigned run_shows_profiles(const gel_config *c)
 {
+    (void)c;
     return GEL_SHOWS_H | GEL_SHOWS_B | GEL_SHOWS_FLOW; /* h, the integrals, V at the surface */
 }
 
-unsigned run_shows_vtk(void) { return GEL_SHOWS_ALL; }
-
-unsigned run_shows_summary(void)
+unsigned run_shows_vtk(const gel_config *c)
 {
+    (void)c;
+    return GEL_SHOWS_ALL;
+}
+
+unsigned run_shows_summary(const gel_config *c)
+{
+    (void)c;
     /* peaks, release times, the hysteresis work (p_avg), the flow reversal, the fronts */
     return GEL_SHOWS_H | GEL_SHOWS_B | GEL_SHOWS_P | GEL_SHOWS_FLOW;
 }
@@ -32,8 +39,9 @@ static unsigned field_kind(int field)
     }
 }
 
-unsigned run_shows_frames(const gel_render_opts *r)
+unsigned run_shows_frames(const gel_config *c)
 {
+    const gel_render_opts *r = &c->render;
     /* the deformed mesh and the streamlines, whatever the colours show */
     return GEL_SHOWS_H | GEL_SHOWS_U | GEL_SHOWS_FLOW | field_kind(r->gel_field) |
            field_kind(r->sup_field);

@@ -9,12 +9,13 @@
 #include "model_choice.h"
 #include "preset.h"
 
-/* The kinds of quantity each output shows (the 2D film's; the column has nothing to choose). */
-unsigned run_shows_csv(void);      /* the CSV's columns (output_table.h) */
-unsigned run_shows_profiles(void); /* the 2D profile columns (profiles.h) */
-unsigned run_shows_vtk(void);      /* every field */
-unsigned run_shows_summary(void);  /* the derived quantities (--summary, the stderr block) */
-unsigned run_shows_frames(const gel_render_opts *r); /* the mesh, streamlines, colour maps */
+/* The kinds of quantity each output shows under the configuration c (the 2D film's; the
+ * column has nothing to choose); one signature, so that a table of outputs can hold them. */
+unsigned run_shows_csv(const gel_config *c);      /* the CSV's columns (output_table.h) */
+unsigned run_shows_profiles(const gel_config *c); /* the 2D profile columns (profiles.h) */
+unsigned run_shows_vtk(const gel_config *c);      /* every field */
+unsigned run_shows_summary(const gel_config *c);  /* the derived quantities (--summary, stderr) */
+unsigned run_shows_frames(const gel_config *c);   /* the mesh, streamlines, colour maps */
 
 /* Resolves p->cfg's auto options in place for the outputs shown[0..n) into choice; desc
  * gets the model in words (model_choice.h gel_model_describe). */
