@@ -758,28 +758,25 @@ static double front_z0(const gel_config *cfg, double x)
 }
 
 /* Supernatant acid of the front profile with phi_i: cell averages at each of the nx points,
- * then their Fourier coefficients (a direct transform: this runs once per event). */
+ * then their Fourier coefficients (a direct transform on the film's table of angles: this
+ * runs once per event). */
 static gel_status set_supernatant_acid(const gel2d *s, double phi_i, double *y)
 {
-    /* line, then cos and sin of 2 pi q / nx: mode m at point x has the angle of q = m x mod
-     * nx, so a table of nx angles replaces a sincos per mode, point and cell */
-    double *line = malloc(sizeof(double) * 3 * (size_t)s->nx), *cs = line + s->nx;
+    double *line = malloc(sizeof(double) * (size_t)s->nx);
     if (!line)
         return GEL_ENOMEM;
     double L = s->cfg.model.Lambda;
-    for (int q = 0; q < s->nx; q++) {
-        cs[2 * q] = cos(kx(s, 1) * L * q / s->nx);
-        cs[2 * q + 1] = sin(kx(s, 1) * L * q / s->nx);
-    }
     for (int j = s->ng; j < s->grid.n; j++) {
         for (int x = 0; x < s->nx; x++)
             line[x] = gel_front_average(&s->cfg, phi_i, front_z0(&s->cfg, L * x / s->nx),
                                         s->grid.face[j], s->grid.face[j + 1]);
         for (int m = 0; m < s->nm; m++) {
+            const double *cs = s->trig_cos + (size_t)m * s->nx;
+            const double *sn = s->trig_sin + (size_t)m * s->nx;
             double re = 0, im = 0;
-            for (int x = 0, q = 0; x < s->nx; x++, q = q + m >= s->nx ? q + m - s->nx : q + m) {
-                re += line[x] * cs[2 * q];
-                im -= line[x] * cs[2 * q + 1];
+            for (int x = 0; x < s->nx; x++) {
+                re += line[x] * cs[x];
+                im -= line[x] * sn[x];
             }
             part(s, y, m, 0)[ja(s, j)] = re / s->nx;
             part(s, y, m, 1)[ja(s, j)] = im / s->nx;
