@@ -142,6 +142,7 @@ commit_h = vcs_tag(input : 'src/gelview_commit.h.in', output : 'gelview_commit.h
 io_lib = static_library('gelio', commit_h,
   'src/io/io_error.c',
   'src/io/preset.c',
+  'src/io/preset_sets.c',
   'src/io/settings.c',
   'src/io/settings_render.c',
   'src/io/csv.c',

@@ -7,10 +7,11 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "preset_sets.h"
 #include "shipped_presets.h"
 #include "summary.h"
 
-enum { MAX_SETS = PRESET_MAX_KEYS, VALUE_MAX = 200 };
+enum { VALUE_MAX = 200 };
 
 /* What the reader collects before the base preset can be loaded. */
 typedef struct {
@@ -18,10 +19,7 @@ typedef struct {
     const char *head;                 /* "fit" or "optimize" */
     char preset_origin[PRESET_ORIGIN_MAX], data_origin[PRESET_ORIGIN_MAX];
     char preset_value[VALUE_MAX];
-    int n_sets;
-    const gel_param_desc *set_key[MAX_SETS];
-    char set_value[MAX_SETS][VALUE_MAX];
-    char set_origin[MAX_SETS][PRESET_ORIGIN_MAX];
+    preset_sets sets;
     char free_value[FIT_MAX_FREE][VALUE_MAX];
 } reading;
 
@@ -47,19 +45,10 @@ static io_status number(const char *text, double *v, const char *origin, const c
     return IO_OK;
 }
 
-/* path relative to the file's folder unless absolute, into out */
-static void beside(const fit_spec *s, const char *value, char *out, size_t size)
-{
-    const char *slash = strrchr(s->path, '/');
-    int dir = value[0] == '/' || !slash ? 0 : (int)(slash - s->path + 1);
-    snprintf(out, size, "%.*s%s", dir, s->path, value);
-}
-
 static int key_taken(const reading *r, const gel_param_desc *d)
 {
-    for (int i = 0; i < r->n_sets; i++)
-        if (r->set_key[i] == d)
-            return 1;
+    if (preset_sets_has(&r->sets, d))
+        return 1;
     for (int i = 0; i < r->s->n_free; i++)
         if (r->s->free[i].d == d)
             return 1;
@@ -82,10 +71,7 @@ static io_status on_set(reading *r, const char *name, const char *value, const c
     const gel_param_desc *d;
     if (table_key(r, name, origin, &d, err) != IO_OK)
         return IO_EINPUT;
-    int i = r->n_sets++;
-    r->set_key[i] = d;
-    snprintf(r->set_value[i], sizeof r->set_value[i], "%s", value);
-    snprintf(r->set_origin[i], sizeof r->set_origin[i], "%s", origin);
+    preset_sets_add(&r->sets, d, value, origin);  /* key_taken refuses repeats */
     return IO_OK;
 }
 
@@ -210,7 +196,7 @@ static io_status on_head(reading *r, const char *name, const char *value, const 
         return once(r->preset_origin, origin, name, value, err);
     }
     if (!s->optimize && strcmp(name, "data") == 0) {
-        beside(s, value, s->data_path, sizeof s->data_path);
+        preset_path_beside(s->path, value, s->data_path, sizeof s->data_path);
         return once(r->data_origin, origin, name, value, err);
     }
     if (s->optimize && strcmp(name, "objective") == 0) {
@@ -246,7 +232,7 @@ static io_status on_pair(void *user, const char *section, const char *name, cons
 /* The preset beside the file, else a shipped preset of that name. */
 static io_status find_preset(fit_spec *s, const reading *r, io_error *err)
 {
-    beside(s, r->preset_value, s->preset_path, sizeof s->preset_path);
+    preset_path_beside(s->path, r->preset_value, s->preset_path, sizeof s->preset_path);
     if (access(s->preset_path, F_OK) == 0 || strchr(r->preset_value, '/'))
         return IO_OK;
     if (shipped_preset_path(r->preset_value, s->preset_path, err) != IO_OK)
@@ -279,8 +265,8 @@ static io_status load_base(fit_spec *s, reading *r, io_error *err)
     if (st == IO_OK && (st = preset_init(&s->base, err)) == IO_OK &&
         (st = preset_load(&s->base, s->preset_path, err)) != IO_OK)
         return io_fail(err, st, "%s: preset: %.600s", r->preset_origin, err->msg);
-    for (int i = 0; st == IO_OK && i < r->n_sets; i++)
-        st = preset_set(&s->base, r->set_key[i]->key, r->set_value[i], r->set_origin[i], err);
+    if (st == IO_OK)
+        st = preset_sets_apply(&r->sets, &s->base, err);
     for (int i = 0; st == IO_OK && i < s->n_free; i++)
         st = parse_free(&s->base, &s->free[i], r->free_value[i], err);
     if (st == IO_OK && s->optimize)

@@ -8,18 +8,17 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "preset_sets.h"
+
 /* VALUE_MAX holds any value the reader can pass: its lines have at most 198 characters
  * (preset.h), and a longer value is refused, never cut (too_long). */
-enum { MAX_SETS = PRESET_MAX_KEYS, VALUE_MAX = 256 };
+enum { VALUE_MAX = PRESET_SET_VALUE_MAX };
 
 /* What the reader collects before the base preset can be loaded. */
 typedef struct {
     sweep_plan *pl;
     char preset_origin[PRESET_ORIGIN_MAX];
-    int n_sets;
-    const gel_param_desc *set_key[MAX_SETS];
-    char set_value[MAX_SETS][VALUE_MAX];
-    char set_origin[MAX_SETS][PRESET_ORIGIN_MAX];
+    preset_sets sets;
     sweep_shipped_fn shipped;
 } reading;
 
@@ -134,9 +133,8 @@ static io_status parse_list(sweep_axis *a, const char *spec, io_error *err)
 
 static int key_taken(const reading *r, const gel_param_desc *d)
 {
-    for (int i = 0; i < r->n_sets; i++)
-        if (r->set_key[i] == d)
-            return 1;
+    if (preset_sets_has(&r->sets, d))
+        return 1;
     for (int i = 0; i < r->pl->n_axes; i++)
         if (r->pl->axis[i].d == d)
             return 1;
@@ -184,10 +182,7 @@ static io_status on_set(reading *r, const char *name, const char *value, const c
     const gel_param_desc *d;
     if (too_long(value, origin, err) != IO_OK || table_key(r, name, origin, &d, err) != IO_OK)
         return IO_EINPUT;
-    int i = r->n_sets++;  /* fewer keys than the table has: key_taken refuses repeats */
-    r->set_key[i] = d;
-    snprintf(r->set_value[i], sizeof r->set_value[i], "%s", value);
-    snprintf(r->set_origin[i], sizeof r->set_origin[i], "%s", origin);
+    preset_sets_add(&r->sets, d, value, origin);  /* key_taken refuses repeats */
     return IO_OK;
 }
 
@@ -226,9 +221,7 @@ static io_status on_sweep(reading *r, const char *name, const char *value, const
         return io_fail(err, IO_EINPUT, "%s: preset is set twice", origin);
     if (value[0] == '\0')
         return io_fail(err, IO_EINPUT, "%s: preset: missing value", origin);
-    const char *slash = strrchr(pl->path, '/');
-    int dir = value[0] == '/' || !slash ? 0 : (int)(slash - pl->path + 1);
-    snprintf(pl->preset_path, sizeof pl->preset_path, "%.*s%s", dir, pl->path, value);
+    preset_path_beside(pl->path, value, pl->preset_path, sizeof pl->preset_path);
     snprintf(r->preset_origin, sizeof r->preset_origin, "%s", origin);
     if (r->shipped && !strchr(value, '/') && access(pl->preset_path, F_OK) != 0)
         r->shipped(value, pl->preset_path, sizeof pl->preset_path);  /* as on the command line */
@@ -277,9 +270,7 @@ static io_status load_base(sweep_plan *pl, const reading *r, io_error *err)
     io_status st = preset_init(&pl->base, err);
     if (st == IO_OK && (st = preset_load(&pl->base, pl->preset_path, &berr)) != IO_OK)
         return base_error(&berr, st, r->preset_origin, err);
-    for (int i = 0; st == IO_OK && i < r->n_sets; i++)
-        st = preset_set(&pl->base, r->set_key[i]->key, r->set_value[i], r->set_origin[i], err);
-    return st;
+    return st == IO_OK ? preset_sets_apply(&r->sets, &pl->base, err) : st;
 }
 
 io_status sweep_point_preset(const sweep_plan *pl, const double *v, preset *out, io_error *err)
