@@ -407,21 +407,6 @@ static io_status write_summary(job *j, io_error *e)
 /* ---- the summaries as sinks (out_sink.h): written when the run has reached its end, after
  * the CSV's last rows ---- */
 
-static double at_the_end(void *self, const out_clock *c)
-{
-    (void)self;
-    (void)c;
-    return INFINITY;
-}
-
-static io_status no_write(void *self, const out_snapshot *snap, io_error *err)
-{
-    (void)self;
-    (void)snap;
-    (void)err;
-    return IO_OK;
-}
-
 /* The progress line ended, then the summary on stderr. */
 static io_status report_finish(void *self, const out_snapshot *end, io_error *e)
 {
@@ -438,10 +423,10 @@ static io_status summary_finish(void *self, const out_snapshot *end, io_error *e
     return write_summary(self, e);
 }
 
-static const out_sink_ops REPORT_SINK = { .name = "the summary on stderr", .next = at_the_end,
-                                          .write = no_write, .finish = report_finish };
-static const out_sink_ops SUMMARY_SINK = { .name = "--summary", .next = at_the_end,
-                                           .write = no_write, .finish = summary_finish };
+static const out_sink_ops REPORT_SINK = { .name = "the summary on stderr",
+                                          .next = out_sink_at_the_end, .finish = report_finish };
+static const out_sink_ops SUMMARY_SINK = { .name = "--summary", .next = out_sink_at_the_end,
+                                           .finish = summary_finish };
 
 /* Every output of the run as a sink, in the order each stop hands them its snapshot. */
 static io_status add_sinks(job *j, io_error *e)

@@ -417,12 +417,6 @@ io_status csv_out_close(csv_out **pc, io_error *err)
     return st;
 }
 
-static double csv_sink_next(void *self, const out_clock *c)
-{
-    (void)self;
-    return c->t_row;
-}
-
 static io_status csv_sink_write(void *self, const out_snapshot *snap, io_error *err)
 {
     return csv_out_row(self, snap->out, snap->stats, err);
@@ -434,5 +428,5 @@ static io_status csv_sink_finish(void *self, const out_snapshot *end, io_error *
     return csv_out_flush(self, err);
 }
 
-const out_sink_ops CSV_SINK = { .name = "--csv", .next = csv_sink_next,
+const out_sink_ops CSV_SINK = { .name = "--csv", .next = out_sink_every_row,
                                 .write = csv_sink_write, .finish = csv_sink_finish };

@@ -52,7 +52,7 @@ static out_run_result hand_out(out_run *r, const unsigned char *due, int any)
     out_snapshot snap = { .at = r->stop, .out = &out, .stats = gel_sim_stats(r->sim),
                           .fields = have ? &f : NULL, .sim = r->sim };
     for (int i = 0; i < r->sinks->n && st == IO_OK; i++)
-        if (due[i])
+        if (due[i] && r->sinks->ops[i]->write)
             st = r->sinks->ops[i]->write(r->sinks->self[i], &snap, &r->err);
     if (have)
         gel_fields_free(&f);

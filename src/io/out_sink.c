@@ -1,6 +1,27 @@
 #include "out_sink.h"
 
+#include <math.h>
 #include <stdio.h>
+
+double out_sink_every_row(void *self, const out_clock *c)
+{
+    (void)self;
+    return c->t_row;
+}
+
+int out_sink_fields_always(void *self, const out_stop *at)
+{
+    (void)self;
+    (void)at;
+    return 1;
+}
+
+double out_sink_at_the_end(void *self, const out_clock *c)
+{
+    (void)self;
+    (void)c;
+    return INFINITY;
+}
 
 io_status out_sinks_add(out_sinks *set, const out_sink_ops *ops, void *self, io_error *err)
 {

@@ -3,7 +3,7 @@
  * wants its next snapshot (out_schedule.h), whether it needs the fields then, and is handed
  * the snapshot when due; finish() ends a run that reached its end, close() ends every run.
  * The run loop (out_run.h) forms the fields once per stop, only if a due sink needs them.
- * Only next() and write() are required; a NULL entry does nothing.
+ * Only next() is required; a NULL entry does nothing.
  *
  * What an output is before the run (the paths it writes, how they are locked, the bytes it
  * will write) is the driver's: a row of main.c's OUTPUTS, checked before any sink exists. */
@@ -50,6 +50,12 @@ typedef struct {
     void *self[OUT_SINKS_MAX];
     int n;
 } out_sinks;
+
+/* The entries most sinks share: a snapshot at every output row; the fields always; only
+ * at the end of the run (finish). */
+double out_sink_every_row(void *self, const out_clock *c);
+int out_sink_fields_always(void *self, const out_stop *at);
+double out_sink_at_the_end(void *self, const out_clock *c);
 
 /* Registers a sink; at a stop they are handed their snapshots in the order registered.
  * Returns IO_OK, or IO_EFAIL when full (self is then closed). */

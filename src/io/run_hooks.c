@@ -359,19 +359,6 @@ static io_status stopped(const run_hooks *h, const gel_sim *s, long k, int sig, 
 /* ---- the sinks (out_sink.h): profiles and VTK files from the stop's fields, then the
  * checkpoint, after the CSV's row ---- */
 
-static double every_row(void *self, const out_clock *c)
-{
-    (void)self;
-    return c->t_row;
-}
-
-static int always(void *self, const out_stop *at)
-{
-    (void)self;
-    (void)at;
-    return 1;
-}
-
 static io_status profiles_sink_write(void *self, const out_snapshot *snap, io_error *err)
 {
     run_hooks *h = self;
@@ -380,8 +367,8 @@ static io_status profiles_sink_write(void *self, const out_snapshot *snap, io_er
     return st ? io_fail(err, st, "--profiles: %s", werr.msg) : IO_OK;
 }
 
-static const out_sink_ops PROFILES_SINK = { .name = "--profiles", .next = every_row,
-                                            .needs_fields = always,
+static const out_sink_ops PROFILES_SINK = { .name = "--profiles", .next = out_sink_every_row,
+                                            .needs_fields = out_sink_fields_always,
                                             .write = profiles_sink_write };
 
 /* Every vtk_every rows, and the last. */
@@ -400,7 +387,8 @@ static io_status vtk_sink_write(void *self, const out_snapshot *snap, io_error *
 }
 
 static const out_sink_ops VTK_SINK = { .name = "--vtk", .next = vtk_sink_next,
-                                       .needs_fields = always, .write = vtk_sink_write };
+                                       .needs_fields = out_sink_fields_always,
+                                       .write = vtk_sink_write };
 
 /* After every row: the rows the CSV holds, a checkpoint every ck_every rows, at the last and
  * after a signal (then the stop). */
@@ -420,7 +408,7 @@ static io_status checkpoint_sink_write(void *self, const out_snapshot *snap, io_
     return stopped(h, s, k, sig, err);
 }
 
-static const out_sink_ops CHECKPOINT_SINK = { .name = "--checkpoint", .next = every_row,
+static const out_sink_ops CHECKPOINT_SINK = { .name = "--checkpoint", .next = out_sink_every_row,
                                               .write = checkpoint_sink_write };
 
 io_status run_hooks_add_sinks(run_hooks *h, out_sinks *set, csv_out *csv, io_error *err)

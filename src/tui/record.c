@@ -73,19 +73,6 @@ static int failed(const io_error *e, char *msg, size_t size)
 
 /* ---- the rows as sinks of the run loop (out_sink.h) ---- */
 
-static double every_row(void *self, const out_clock *c)
-{
-    (void)self;
-    return c->t_row;
-}
-
-static int fields_wanted(void *self, const out_stop *at)
-{
-    (void)self;
-    (void)at;
-    return 1;
-}
-
 static io_status csv_row(void *self, const out_snapshot *snap, io_error *err)
 {
     tui_record *r = self;
@@ -98,10 +85,10 @@ static io_status profiles_row(void *self, const out_snapshot *snap, io_error *er
     return profiles_write(r->prof, snap->fields, err);
 }
 
-static const out_sink_ops RECORD_CSV = { .name = "--csv", .next = every_row,
+static const out_sink_ops RECORD_CSV = { .name = "--csv", .next = out_sink_every_row,
                                          .write = csv_row };
-static const out_sink_ops RECORD_PROFILES = { .name = "--profiles", .next = every_row,
-                                              .needs_fields = fields_wanted,
+static const out_sink_ops RECORD_PROFILES = { .name = "--profiles", .next = out_sink_every_row,
+                                              .needs_fields = out_sink_fields_always,
                                               .write = profiles_row };
 
 io_status tui_record_add_sinks(tui_record *r, out_sinks *set, io_error *err)
