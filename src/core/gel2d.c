@@ -640,6 +640,7 @@ static gel_status build_solvers(gel2d *s, gel_error *err)
         gel_status st = sp_solver_init(&s->prec[m], &s->pat, err);
         if (st != GEL_OK)
             return st;
+        s->prec[m].flat = 1;
     }
     return gmres_alloc(&s->gm, s->n, GMRES_RESTART, err);
 }

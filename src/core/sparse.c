@@ -347,7 +347,7 @@ static int lu_build(sp_lu *f, const sp_pattern *pat, klu_symbolic *S, klu_numeri
         f->nv = f->Up[f->n] + f->n + f->Lp[f->n];
         f->Asrc = ints_of(nnz), f->Apos = ints_of(nnz), f->Fp = ints_of(n + 1);
         f->Fsrc = ints_of(nnz), f->Fi = ints_of(nnz), f->Fx = reals_of(nnz);
-        f->V = reals_of((size_t)f->nv), f->dinv = reals_of(n), f->W = reals_of(n);
+        f->V = reals_of((size_t)f->nv), f->dinv = reals_of(n), f->W = reals_of(2 * n);
         ok = f->Asrc && f->Apos && f->Fp && f->Fsrc && f->Fi && f->Fx && f->V && f->dinv && f->W;
     }
     for (int k = 0; ok && k < f->n; k++)
@@ -419,6 +419,37 @@ static void lu_solve(const sp_lu *f, double *b)
         b[f->Q[k]] = X[k];
 }
 
+/* Two right-hand sides at once, interleaved in W: each stream entry's indices and value
+ * are read once for both (the film solves a mode's real and imaginary parts together). */
+static void lu_updates2(const sp_lu *f, int q0, int q1, double *X)
+{
+    const int *to = f->Sto, *from = f->Sfrom;
+    const double *v = f->Sx;
+    for (int q = q0; q < q1; q++) {
+        double a = v[q], *xt = X + 2 * (size_t)to[q];
+        const double *xf = X + 2 * (size_t)from[q];
+        xt[0] -= a * xf[0];
+        xt[1] -= a * xf[1];
+    }
+}
+
+static void lu_solve2(const sp_lu *f, double *b0, double *b1)
+{
+    double *X = f->W;
+    for (int k = 0; k < f->n; k++)
+        X[2 * k] = b0[f->P[k]], X[2 * k + 1] = b1[f->P[k]];
+    for (int blk = f->nblocks - 1; blk >= 0; blk--) {
+        const int *S = f->Sp + 3 * blk;
+        lu_updates2(f, S[0], S[1], X);
+        lu_updates2(f, S[1], S[2], X);
+        for (int k = f->R[blk]; k < f->R[blk + 1]; k++)
+            X[2 * k] *= f->dinv[k], X[2 * k + 1] *= f->dinv[k];
+        lu_updates2(f, S[2], S[3], X);
+    }
+    for (int k = 0; k < f->n; k++)
+        b0[f->Q[k]] = X[2 * k], b1[f->Q[k]] = X[2 * k + 1];
+}
+
 /* ---- the solver */
 
 /* KLU's factorization with new pivots, and the flat factors on them when asked for. */
@@ -460,8 +491,12 @@ gel_status sp_solver_solve(sp_solver *s, double *b, gel_error *err)
 gel_status sp_solver_solve_many(sp_solver *s, double *b, int nrhs, gel_error *err)
 {
     if (s->lu.n) {
-        for (int r = 0; r < nrhs; r++)
-            lu_solve(&s->lu, b + (size_t)r * (size_t)s->lu.n);
+        size_t n = (size_t)s->lu.n;
+        int r = 0;
+        for (; r + 1 < nrhs; r += 2)
+            lu_solve2(&s->lu, b + r * n, b + (r + 1) * n);
+        if (r < nrhs)
+            lu_solve(&s->lu, b + r * n);
         return GEL_OK;
     }
     if (!klu_solve(s->symbolic, s->numeric, s->pat->n, nrhs, b, &s->common))
