@@ -127,13 +127,13 @@ static void cell_jacobian(gel2d *s, int i)
 {
     int n = s->ch->n;
     for (int x = 0; x < s->nxp; x++) {
-        double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX], dR[GEL_SPECIES_MAX * GEL_SPECIES_MAX];
+        double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX];
+        double *dR = s->col_dR + ((size_t)i * s->nxp + x) * n * n; /* the columns' block */
         point_values(s, i, x, v);
         s->ch->react(s->ch, &s->cfg.model, v, r, dR);
         for (int q = 0; q < s->n_dr; q++) /* the lines' rows only */
             if (s->line_sign[s->dr_row[q]] > 0)
                 PHYS(s->dR, q, i)[x] = dR[s->rate_sp[s->dr_row[q]] * n + s->dr_col[q]];
-        memcpy(s->col_dR + ((size_t)x * s->ng + i) * n * n, dR, sizeof(double) * (size_t)(n * n));
     }
 }
 

@@ -125,13 +125,13 @@ ALWAYS_INLINE int factor_point(const gel2d *s, int n, int nm, double g, int x)
 {
     int nn = n * n, ng = s->ng, bad = 0, sup = s->grid.n > ng;
     double *inv = s->col_ginv + (size_t)x * ng * nn;
-    const double *dR = s->col_dR + (size_t)x * ng * nn;
+    const double *dR = s->col_dR + (size_t)x * nn; /* cell i's at i nxp nn */
     for (int i = ng - 1; i >= 0; i--) {
         int top = i + 1 == ng;
         const double *above = !top ? inv + (size_t)(i + 1) * nn : sup ? s->col_sinv : NULL;
         bad |= !eliminate(n, nm, n, top ? nm : n, s->col_m + (size_t)i * nn,
                           s->col_l + (size_t)i * nn,
-                          dR + (size_t)i * nn, g, s->col_up + (size_t)i * n,
+                          dR + (size_t)i * s->nxp * nn, g, s->col_up + (size_t)i * n,
                           s->col_lo + (size_t)(i + 1) * n, above, inv + (size_t)i * nn);
     }
     return bad;

@@ -19,15 +19,17 @@ static void copper_acid(const gel_chemistry *ch, const gel_model *m, const doubl
     if (!dR)
         return;
     enum { N = GEL_SP_DEFAULT_COUNT };
-    /* dR_cu / d(c, a, b, beta) and dR_a / d(c, a, b, beta) */
-    double dcu[N] = { -r * (m->phi_star - 2 * b - be), r * b, r * (a + 2 * c), r * c };
-    double da[N] = { 0, r * (m->phi_star - be), 0, -r * a };
-    for (int j = 0; j < N; j++) {
-        dR[GEL_SP_C * N + j] = dcu[j];
-        dR[GEL_SP_B * N + j] = -dcu[j];
-        dR[GEL_SP_A * N + j] = -da[j];
-        dR[GEL_SP_BETA * N + j] = da[j];
-    }
+    /* dR_cu / d(c, a, b, beta) and dR_a / d(c, a, b, beta), stored directly: staging them
+     * in local arrays made the compiler build 16-byte pairs from 8-byte stack stores, a
+     * store-forwarding stall at every point of the film's Jacobian pass. */
+    double dcu_c = -r * (m->phi_star - 2 * b - be), dcu_a = r * b, dcu_b = r * (a + 2 * c),
+           dcu_be = r * c, da_a = r * (m->phi_star - be), da_be = -r * a;
+    double *cu = dR + GEL_SP_C * N, *nb = dR + GEL_SP_B * N, *na = dR + GEL_SP_A * N,
+           *nbe = dR + GEL_SP_BETA * N;
+    cu[GEL_SP_C] = dcu_c, cu[GEL_SP_A] = dcu_a, cu[GEL_SP_B] = dcu_b, cu[GEL_SP_BETA] = dcu_be;
+    nb[GEL_SP_C] = -dcu_c, nb[GEL_SP_A] = -dcu_a, nb[GEL_SP_B] = -dcu_b, nb[GEL_SP_BETA] = -dcu_be;
+    na[GEL_SP_C] = -0.0, na[GEL_SP_A] = -da_a, na[GEL_SP_B] = -0.0, na[GEL_SP_BETA] = -da_be;
+    nbe[GEL_SP_C] = 0.0, nbe[GEL_SP_A] = da_a, nbe[GEL_SP_B] = 0.0, nbe[GEL_SP_BETA] = da_be;
 }
 
 /* R_cu depends on every species, R_a on a and beta only. */
