@@ -720,6 +720,7 @@ static void snap_load(void *ctx, const double *head, const double *flow);
 static gel_status alloc_state(gel2d *s, gel_error *err)
 {
     const gel_driver_parts parts = { .ctx = s, .outputs_changed = outputs_changed,
+                                     .lazy_output = 1,
                                      .restarted = restarted, .event = event, .stepped = stepped,
                                      .snap_head = snap_head, .snap_tail = snap_tail,
                                      .snap_save = snap_save, .snap_load = snap_load };
@@ -802,17 +803,8 @@ static gel_status initial_state(const gel2d *s, double *y)
 
 /* ---- outputs */
 
-/* Average over the centre band x/Lambda = 0.5 +- BAND_HALF_WIDTH of the field with index idx. */
-static double band_value(const gel2d *s, const double *y, int idx)
-{
-    double v = 0;
-    for (int m = 0; m < s->nm; m++)
-        v += s->band_w[m] * part(s, (double *)y, m, 0)[idx];
-    return v;
-}
-
-/* Mode m's weight in band_value, made once: a sine each per mode and value cost a fifth of an
- * output row. */
+/* Mode m's weight in the average over the centre band x/Lambda = 0.5 +- BAND_HALF_WIDTH,
+ * made once: a sine each per mode and value cost a fifth of an output row. */
 static void band_weights(gel2d *s)
 {
     double w = BAND_HALF_WIDTH * s->cfg.model.Lambda;
@@ -822,35 +814,7 @@ static void band_weights(gel2d *s)
     }
 }
 
-static void update_outputs(gel2d *s)
-{
-    const double *y = s->drv.y_out, *w = s->grid.width, *y0 = y;
-    const gel_model *m = &s->cfg.model;
-    gel_outputs *o = &s->out;
-    int C = s->role[GEL_SP_C], B = s->role[GEL_SP_B], E = s->role[GEL_SP_BETA];
-    *o = (gel_outputs){ .t = s->drv.t_out, .h = 1.0 + band_value(s, y, juz(s, s->ng)) };
-    o->c_interface = s->col.wL[C] * band_value(s, y, jc(s, s->ng - 1)) +
-                     s->col.wR[C] * band_value(s, y, jc(s, s->ng));
-    double cu = 0, acid = 0; /* mode 0: totals per unit length, bound plus free */
-    for (int i = 0; i < s->ng; i++) {
-        o->bound_cu += w[i] * band_value(s, y, jg(s, i, B));
-        o->bound_acid += w[i] * band_value(s, y, jg(s, i, E));
-        o->p_avg += w[i] * band_value(s, y, jp(s, i));
-        cu += w[i] * y0[jg(s, i, B)];
-        acid += w[i] * y0[jg(s, i, E)];
-    }
-    o->p_avg -= 0.5 * m->K * m->phi_p * m->phi_p; /* p = p' - K phi_p^2 / 2, gel depth 1 */
-    for (int j = 0; j < s->grid.n; j++) {
-        cu += w[j] * y0[jc(s, j)];
-        acid += w[j] * y0[ja(s, j)];
-    }
-    o->cu_total = cu;
-    o->acid_total = acid;
-    gel2d_height_max(s, &o->h_max, &o->x_h_max);
-    gel_probe p;
-    gel2d_probe(s, s->drv.t_out, &p);
-    o->qz_interface = p.qz;
-}
+static void update_outputs(gel2d *s) { gel2d_probe_outputs(s, s->drv.t_out, &s->out); }
 
 void gel2d_outputs_get(const gel2d *s, gel_outputs *o) { *o = s->out; }
 
@@ -1084,7 +1048,7 @@ gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err)
     s->fact_gdt = 0;
     ode_opts o = ode_opts_from(&cfg->solver);
     ode_set_opts(s->drv.integ, &o);
-    restart(s, s->drv.y_out, s->drv.t_out);
+    restart(s, gel2d_output_state(s), s->drv.t_out);
     return GEL_OK;
 }
 
@@ -1198,14 +1162,15 @@ double gel2d_jacobian_check(gel2d *s)
     double *Jv = malloc(sizeof(double) * n), *fp = malloc(sizeof(double) * n);
     double *fm = malloc(sizeof(double) * n), worst = -1;
     if (y && v && Jv && fp && fm) {
-        check_direction(s, s->drv.y_out, v);
-        reaction_jacobian(s, s->drv.y_out);
+        const double *y0 = gel2d_output_state(s);
+        check_direction(s, y0, v);
+        reaction_jacobian(s, y0);
         jacobian_apply(s, v, 1, Jv);
         for (size_t i = 0; i < n; i++)
-            y[i] = s->drv.y_out[i] + v[i];
+            y[i] = y0[i] + v[i];
         rhs(s, y, fp, NULL);
         for (size_t i = 0; i < n; i++)
-            y[i] = s->drv.y_out[i] - v[i];
+            y[i] = y0[i] - v[i];
         rhs(s, y, fm, NULL);
         for (size_t i = 0; i < n; i++)
             fp[i] = 0.5 * (fp[i] - fm[i]);
@@ -1246,7 +1211,7 @@ double gel2d_prec_reaction_check(const gel2d *s)
     if (mean && vals && rows && cols && E && D) {
         for (int i = 0; i < s->ng; i++)
             for (int f = 0; f < n; f++)
-                mean[n * i + f] = s->drv.y_out[jg(s, i, f)];
+                mean[n * i + f] = gel2d_output_state(s)[jg(s, i, f)];
         sp_sink pat = { .rows = rows, .cols = cols }, val = { .vals = vals };
         gel2d_emit_reactions(s, NULL, &pat);
         gel2d_emit_reactions(s, mean, &val);

@@ -68,20 +68,33 @@ static void synth_line(const gel2d *s, synth_buf *b, const double *coef, int str
 
 void gel2d_height_profile(const gel2d *s, double *h)
 {
+    const double *y = gel2d_output_state(s);
     for (int x = 0; x < s->nx; x++)
-        h[x] = 1.0 + synth(s, s->drv.y_out, s->nb, juz(s, s->ng), x, 0);
+        h[x] = 1.0 + synth(s, y, s->nb, juz(s, s->ng), x, 0);
 }
 
-void gel2d_height_max(const gel2d *s, double *h_max, double *x_at)
+/* 1 + u_z(x, 1) at point x from the modes' real and imaginary parts. */
+static double height_at(const gel2d *s, const double *re, const double *im, int x)
+{
+    double v = 0;
+    for (int m = 0; m < s->nm; m++) {
+        size_t q = (size_t)m * s->nx + x;
+        v += (m ? 2.0 : 1.0) * (re[m] * s->trig_cos[q] - im[m] * s->trig_sin[q]);
+    }
+    return 1.0 + v;
+}
+
+void gel2d_height_max(const gel2d *s, const double *re, const double *im, double *h_max,
+                      double *x_at)
 {
     /* The mirror-symmetric film's two maxima differ by rounding that reaches 1e-11 (GMRES
      * stops at 1e-6): a tighter tie picked either of them by chance. */
     const double tie = 1e-9;
     double top = -INFINITY;
     for (int x = 0; x < s->nx; x++)
-        top = fmax(top, 1.0 + synth(s, s->drv.y_out, s->nb, juz(s, s->ng), x, 0));
+        top = fmax(top, height_at(s, re, im, x));
     for (int x = 0; x < s->nx; x++) { /* a second synthesis rather than a buffer: nm nx flops */
-        double h = 1.0 + synth(s, s->drv.y_out, s->nb, juz(s, s->ng), x, 0);
+        double h = height_at(s, re, im, x);
         if (h >= top - tie) {
             *h_max = h;
             *x_at = x * s->cfg.model.Lambda / s->nx;
@@ -176,13 +189,22 @@ static void flow_part(const gel2d *s, const double *yp, const double *dyp, int m
 static void part_functionals(const gel2d *s, const double *v, double *F)
 {
     const double *w = s->grid.width;
-    int B = s->role[GEL_SP_B];
+    int B = s->role[GEL_SP_B], E = s->role[GEL_SP_BETA];
     F[PF_UZ_TOP] = v[juz(s, s->ng)];
-    F[PF_BOUND_CU] = F[PF_P_INT] = F[PF_U_INT] = 0;
+    F[PF_C_IFACE] = jinterface(s, v, s->role[GEL_SP_C]);
+    F[PF_BOUND_CU] = F[PF_P_INT] = F[PF_U_INT] = F[PF_BOUND_ACID] = 0;
     for (int i = 0; i < s->ng; i++) {
         F[PF_BOUND_CU] += w[i] * v[jg(s, i, B)];
+        F[PF_BOUND_ACID] += w[i] * v[jg(s, i, E)];
         F[PF_P_INT] += w[i] * v[jp(s, i)];
         F[PF_U_INT] += w[i] * cell_mean_u(s, v, i);
+    }
+    /* totals, bound plus free (mode 0's are the film's per unit length) */
+    F[PF_CU_TOTAL] = F[PF_BOUND_CU];
+    F[PF_ACID_TOTAL] = F[PF_BOUND_ACID];
+    for (int j = 0; j < s->grid.n; j++) {
+        F[PF_CU_TOTAL] += w[j] * v[jc(s, j)];
+        F[PF_ACID_TOTAL] += w[j] * v[ja(s, j)];
     }
 }
 
@@ -215,7 +237,7 @@ static double hermite(const gel2d *s, const double w[4], int f, int mp)
 void gel2d_probe(gel2d *s, double t, gel_probe *p)
 {
     probe_functionals(s);
-    double w[4], dw[4], band = BAND_HALF_WIDTH * s->cfg.model.Lambda;
+    double w[4], dw[4];
     ode_hermite_weights(s->drv.integ, t, w);
     ode_hermite_derivative_weights(s->drv.integ, t, dw);
     *p = (gel_probe){ .t = t, .h = 1.0, .nm = s->nm, .Lambda = s->cfg.model.Lambda,
@@ -224,8 +246,7 @@ void gel2d_probe(gel2d *s, double t, gel_probe *p)
         s->probe_h[m] = hermite(s, w, PF_UZ_TOP, 2 * m);
         s->probe_h[s->nm + m] = hermite(s, w, PF_UZ_TOP, 2 * m + 1);
         /* the band average of the real parts (the imaginary ones are odd about the centre) */
-        double k = kx(s, m), sinc = m ? sin(k * band) / (k * band) : 1.0;
-        double bw = (m ? 2.0 : 1.0) * sinc * ((m % 2) ? -1.0 : 1.0);
+        double k = kx(s, m), bw = s->band_w[m];
         double pint = hermite(s, w, PF_P_INT, 2 * m);
         p->h += bw * s->probe_h[m];
         p->dhdt += bw * hermite(s, dw, PF_UZ_TOP, 2 * m);
@@ -237,12 +258,28 @@ void gel2d_probe(gel2d *s, double t, gel_probe *p)
     p->p_avg -= 0.5 * s->cfg.model.K * s->cfg.model.phi_p * s->cfg.model.phi_p;
 }
 
+void gel2d_probe_outputs(gel2d *s, double t, gel_outputs *o)
+{
+    gel_probe p;
+    gel2d_probe(s, t, &p);
+    double w[4];
+    ode_hermite_weights(s->drv.integ, t, w);
+    *o = (gel_outputs){ .t = t, .h = p.h, .bound_cu = p.bound_cu, .p_avg = p.p_avg,
+                        .qz_interface = p.qz, .cu_total = hermite(s, w, PF_CU_TOTAL, 0),
+                        .acid_total = hermite(s, w, PF_ACID_TOTAL, 0) };
+    for (int m = 0; m < s->nm; m++) {
+        o->c_interface += s->band_w[m] * hermite(s, w, PF_C_IFACE, 2 * m);
+        o->bound_acid += s->band_w[m] * hermite(s, w, PF_BOUND_ACID, 2 * m);
+    }
+    gel2d_height_max(s, p.h_re, p.h_im, &o->h_max, &o->x_h_max);
+}
+
 /* The lab-frame flux at the interface node, V = q there, of every mode part. */
 static void top_flow(const gel2d *s, synth_buf *b, const double *dy, gel_fields *f, double *qt,
                      double *qz)
 {
     for (int m = 0; m < 2 * s->nm; m++) {
-        const double *yp = s->drv.y_out + (size_t)m * s->nb, *dyp = dy + (size_t)m * s->nb;
+        const double *yp = gel2d_output_state(s) + (size_t)m * s->nb, *dyp = dy + (size_t)m * s->nb;
         double k = kx(s, m / 2);
         qt[m] = node_qt(s, yp, dyp, k, s->ng);
         qz[m] = 0;
@@ -265,7 +302,7 @@ static gel_status fill_flow(const gel2d *s, synth_buf *b, gel_fields *f, gel_err
     }
     ode_interpolate_derivative(s->drv.integ, s->drv.t_out, dy);
     for (int m = 0; m < 2 * s->nm; m++)
-        flow_part(s, s->drv.y_out + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / 2,
+        flow_part(s, gel2d_output_state(s) + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / 2,
                   vt + (size_t)m * n, vz + (size_t)m * n, NULL);
     for (int j = 0; j < n; j++) {
         synth_line(s, b, vt, n, j, 1, f->vx + (size_t)j * nx);
@@ -278,7 +315,7 @@ static gel_status fill_flow(const gel2d *s, synth_buf *b, gel_fields *f, gel_err
 
 static void fill_gel(const gel2d *s, synth_buf *b, gel_fields *f)
 {
-    const double *y = s->drv.y_out;
+    const double *y = gel2d_output_state(s);
     int nb = s->nb, nx = s->nx;
     double off = 0.5 * s->cfg.model.K * s->cfg.model.phi_p * s->cfg.model.phi_p;
     for (int j = 1; j <= s->ng; j++) {

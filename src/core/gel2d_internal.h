@@ -144,10 +144,20 @@ gel_status gel2d_build_operators(gel2d *s, gel_error *err);
 void gel2d_refill_operators(gel2d *s);
 
 /* gel2d_flow.c */
-/* The highest of the nx points of the output surface 1 + u_z(x, 1) and its x: the first
- * (smallest x) within 1e-9 of the maximum, so that a mirror-symmetric film's two equal
- * maxima, equal to round-off, always give the same one. */
-void gel2d_height_max(const gel2d *s, double *h_max, double *x_at);
+/* The highest of the nx points of the surface 1 + u_z(x, 1) whose modes' parts are re and
+ * im (nm each) and its x: the first (smallest x) within 1e-9 of the maximum, so that a
+ * mirror-symmetric film's two equal maxima, equal to round-off, always give the same one. */
+void gel2d_height_max(const gel2d *s, const double *re, const double *im, double *h_max,
+                      double *x_at);
+/* The outputs at t (within the last step) from the probe's functionals, without forming the
+ * state: an output row of the whole state's interpolation was 4 % of a film run. */
+void gel2d_probe_outputs(gel2d *s, double t, gel_outputs *o);
+/* The output state y_out at t_out, formed on first read (the film's outputs come from the
+ * probe's functionals; only fields, profiles and checks read the whole state). */
+static inline const double *gel2d_output_state(const gel2d *s)
+{
+    return gel_driver_state((gel_driver *)&s->drv); /* a cache: logically const */
+}
 
 /* gel2d_split.c */
 gel_status gel2d_split_build(gel2d *s, gel_error *err);
@@ -178,6 +188,7 @@ void gel2d_advection(gel2d *s, const double *y, double *f);
 /* Freezes the flow at the end of the step just accepted. */
 void gel2d_update_flow(gel2d *s);
 /* The column functionals of the probe (gel2d_probe), per mode part. */
-enum { PF_UZ_TOP, PF_BOUND_CU, PF_P_INT, PF_U_INT, PF_N };
+enum { PF_UZ_TOP, PF_BOUND_CU, PF_P_INT, PF_U_INT, PF_C_IFACE, PF_BOUND_ACID, PF_CU_TOTAL,
+       PF_ACID_TOTAL, PF_N };
 
 #endif

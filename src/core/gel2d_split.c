@@ -164,5 +164,5 @@ void gel2d_explicit_limits(const gel2d *s, gel_explicit_limits *lim)
     lim->reaction = INFINITY;
     for (int i = 0; i < s->ng; i++)
         lim->reaction = fmin(lim->reaction, gel_reaction_time(s->ch, &s->cfg.model,
-                                                              s->drv.y_out + jg(s, i, 0)));
+                                                              gel2d_output_state(s) + jg(s, i, 0)));
 }
