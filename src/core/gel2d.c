@@ -932,7 +932,7 @@ static gel_status build(gel2d *s, gel_error *err)
     ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .mass = mass, .norm_mask = s->mask,
                       .norm_blocks = 2 * s->nm, .output_error = output_error,
                       .lin = { .ctx = s, .setup = setup, .solve = solve },
-                      .check = gel2d_check_state };
+                      .check = gel2d_check_state, .threads = tuner_threads };
     ode_opts o = ode_opts_from(&s->cfg.solver);
     if (ode_method_needs_split(o.method))
         p = split_problem(s, p);

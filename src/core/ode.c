@@ -90,6 +90,7 @@ gel_status ode_create(const ode_problem *p, const ode_opts *o, gel_stats *stats,
             ok &= (*all[i].v = vec(p->n)) != NULL;
     for (int j = 0; j < it->method->history; j++)
         ok &= (it->hist[j] = vec(p->n)) != NULL;
+    ok &= (it->block_norm = vec(p->norm_blocks > 1 ? p->norm_blocks : 1)) != NULL;
     if (!ok) {
         ode_free(&it);
         return gel_fail(err, GEL_ENOMEM, NAN, "integrator: out of memory");
@@ -108,6 +109,7 @@ void ode_free(ode_integrator **pit)
         free(*all[i].v);
     for (int j = 0; j < ODE_HISTORY_MAX; j++)
         free(it->hist[j]);
+    free(it->block_norm);
     free(it);
     *pit = NULL;
 }
@@ -156,7 +158,15 @@ static double block_wrms(const ode_integrator *it, int lo, int hi, const double 
 double ode_wrms(const ode_integrator *it, const double *v, const double *y1, const double *y2)
 {
     int blocks = it->prob.norm_blocks > 1 ? it->prob.norm_blocks : 1, size = it->prob.n / blocks;
+    int nt = blocks > 1 ? ode_threads(it) : 1;
     double worst = 0;
+    if (nt > 1) { /* the blocks' norms in parallel, their largest in order as below */
+        double *norm = it->block_norm;
+        ODE_FOR(nt, b, blocks, norm[b] = block_wrms(it, b * size, (b + 1) * size, v, y1, y2));
+        for (int b = 0; b < blocks; b++)
+            worst = fmax(worst, norm[b]);
+        return worst;
+    }
     for (int b = 0; b < blocks; b++)
         worst = fmax(worst, block_wrms(it, b * size, (b + 1) * size, v, y1, y2));
     return worst;
@@ -223,19 +233,17 @@ static gel_status apply_mass(ode_integrator *it, const double *x, double *out)
 /* The Newton correction's right-hand side -(M (Y - z) - gdt f(Y) - ex), f(Y) in resid. */
 static gel_status newton_residual(ode_integrator *it, const ode_newton_sys *ns, double gdt)
 {
-    int n = it->prob.n;
-    for (int i = 0; i < n; i++)
-        it->delta[i] = it->Y[i] - it->z[i];
+    int n = it->prob.n, nt = ode_threads(it);
+    double *d = it->delta;
+    const double *Y = it->Y, *z = it->z, *mz = it->mz, *f = it->resid, *ex = ns->ex;
+    ODE_FOR(nt, i, n, d[i] = Y[i] - z[i]);
     gel_status st = apply_mass(it, it->delta, it->mz);
     if (st != GEL_OK)
         return st;
-    if (ns->ex) {
-        for (int i = 0; i < n; i++)
-            it->delta[i] = -(it->mz[i] - gdt * it->resid[i] - ns->ex[i]);
-    } else {
-        for (int i = 0; i < n; i++)
-            it->delta[i] = -(it->mz[i] - gdt * it->resid[i]);
-    }
+    if (ex)
+        ODE_FOR(nt, i, n, d[i] = -(mz[i] - gdt * f[i] - ex[i]));
+    else
+        ODE_FOR(nt, i, n, d[i] = -(mz[i] - gdt * f[i]));
     return GEL_OK;
 }
 
@@ -269,8 +277,9 @@ int ode_newton(ode_integrator *it, const ode_newton_sys *ns, double gdt, gel_err
         if (*st != GEL_OK)
             return 0;
         it->stats->newton_iters++;
-        for (int i = 0; i < n; i++)
-            it->Y[i] += it->delta[i];
+        double *Y = it->Y;
+        const double *d = it->delta;
+        ODE_FOR(ode_threads(it), i, n, Y[i] += d[i]);
         double dn = ode_wrms(it, it->delta, it->Y, it->y);
         if (!isfinite(dn))
             return 0;
@@ -424,8 +433,9 @@ void ode_interpolate(const ode_integrator *it, double t_out, double *y_out)
 {
     double w[4];
     ode_hermite_weights(it, t_out, w);
-    for (int i = 0; i < it->prob.n; i++)
-        y_out[i] = w[0] * it->y_old[i] + w[1] * it->f_old[i] + w[2] * it->y[i] + w[3] * it->k[0][i];
+    const double *y0 = it->y_old, *f0 = it->f_old, *y1 = it->y, *f1 = it->k[0];
+    ODE_FOR(ode_threads(it), i, it->prob.n,
+            y_out[i] = w[0] * y0[i] + w[1] * f0[i] + w[2] * y1[i] + w[3] * f1[i]);
 }
 
 double ode_interpolate_component(const ode_integrator *it, double t_out, int i)

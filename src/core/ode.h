@@ -111,6 +111,10 @@ typedef struct {
      * stage needing more than slow_iters iterations asks for a fresh Jacobian. */
     double newton_kappa;
     int slow_iters;
+    /* Optional: how many threads the integrator's own passes over the state may use now
+     * (NULL: one). The film's state is large enough for its vector passes to be a serial
+     * share of a threaded run; the column's is not. */
+    int (*threads)(void *ctx);
 } ode_problem;
 
 typedef struct {

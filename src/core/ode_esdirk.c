@@ -52,34 +52,41 @@ static int extrapolation_weights(const ode_integrator *it, double c, double dt, 
     return 1;
 }
 
-/* out = sum_{j < s} c[j] v[j], summed in j's order; one pass per term (the loops vectorize
- * and the sums round exactly as term by term per component). */
-static void combine(double *out, const double *c, double *const *v, int s, int n)
+/* out = sum_{j < s} c[j] v[j] over components lo .. hi, summed in j's order; one pass per
+ * term (the loops vectorize and the sums round exactly as term by term per component). */
+static void combine_range(double *out, const double *c, double *const *v, int s, int lo, int hi)
 {
-    for (int i = 0; i < n; i++)
+    for (int i = lo; i < hi; i++)
         out[i] = c[0] * v[0][i];
     for (int j = 1; j < s; j++)
-        for (int i = 0; i < n; i++)
+        for (int i = lo; i < hi; i++)
             out[i] += c[j] * v[j][i];
+}
+
+/* The same over all n components, each of nt threads a contiguous share. */
+static void combine(double *out, const double *c, double *const *v, int s, int n, int nt)
+{
+    if (nt > 1)
+        ODE_FOR(nt, b, nt, combine_range(out, c, v, s, (int)((long)n * b / nt),
+                                         (int)((long)n * (b + 1) / nt)));
+    else
+        combine_range(out, c, v, s, 0, n);
 }
 
 /* The stage's explicit part z = y + dt sum A[s][j] k[j] and the predictor of Y. */
 static void stage_start(ode_integrator *it, int s, double dt, double gdt)
 {
     const esdirk_table *tab = it->method->tableau;
-    int n = it->prob.n;
+    int n = it->prob.n, nt = ode_threads(it);
     double w[4], *z = it->z, *Y = it->Y;
-    combine(z, tab->A[s], it->k, s, n);
-    for (int i = 0; i < n; i++)
-        z[i] = it->y[i] + dt * z[i];
+    const double *y = it->y, *y_old = it->y_old, *f_old = it->f_old, *k0 = it->k[0];
+    combine(z, tab->A[s], it->k, s, n, nt);
+    ODE_FOR(nt, i, n, z[i] = y[i] + dt * z[i]);
     if (extrapolation_weights(it, tab->c[s], dt, w)) {
-        for (int i = 0; i < n; i++)
-            Y[i] = w[0] * it->y_old[i] + w[1] * it->f_old[i] + w[2] * it->y[i] +
-                   w[3] * it->k[0][i];
+        ODE_FOR(nt, i, n, Y[i] = w[0] * y_old[i] + w[1] * f_old[i] + w[2] * y[i] + w[3] * k0[i]);
     } else {
         const double *kp = it->k[s - 1];
-        for (int i = 0; i < n; i++)
-            Y[i] = z[i] + gdt * kp[i];
+        ODE_FOR(nt, i, n, Y[i] = z[i] + gdt * kp[i]);
     }
 }
 
@@ -98,8 +105,9 @@ static int run_stages(ode_integrator *it, double dt, gel_error *err, gel_status 
             return 0;
         /* The stage derivative from the converged Y, not f(Y): f would amplify the Newton
          * residual by the stiff eigenvalues (~1e7 here). */
-        for (int i = 0; i < n; i++)
-            it->k[s][i] = (it->Y[i] - it->z[i]) / gdt;
+        double *ks = it->k[s];
+        const double *Y = it->Y, *z = it->z;
+        ODE_FOR(ode_threads(it), i, n, ks[i] = (Y[i] - z[i]) / gdt);
     }
     return 1;
 }
@@ -111,9 +119,10 @@ static double error_norm(ode_integrator *it, double dt)
     double d[ESDIRK_STAGES];
     for (int j = 0; j < tab->stages; j++)
         d[j] = tab->b[j] - tab->bhat[j];
-    combine(it->err, d, it->k, tab->stages, n);
-    for (int i = 0; i < n; i++)
-        it->err[i] *= dt;
+    int nt = ode_threads(it);
+    double *e = it->err;
+    combine(e, d, it->k, tab->stages, n, nt);
+    ODE_FOR(nt, i, n, e[i] *= dt);
     return ode_error_norm(it, it->err, it->y, it->Y);
 }
 

@@ -35,6 +35,7 @@ struct ode_integrator {
     double *z, *Y, *delta, *resid, *err, *mz;
     double t_old, *y_old, *f_old; /* start of the last step, for dense output */
     double *hist[ODE_HISTORY_MAX]; /* the method's older history (its row's history) */
+    double *block_norm;   /* ode_wrms's per block, when threaded */
     int fsal;             /* k[0] holds dy/dt at y */
     int have_jac, jac_age;
     double gdt_factored;  /* gamma dt of the current factorization, 0: none */
@@ -44,6 +45,27 @@ struct ode_integrator {
     const double *frozen; /* ode_set_step_times: the step ends to land on, or NULL */
     size_t n_frozen, frozen_next;
 };
+
+/* Threads for a pass over the state: the problem's choice, one without it. */
+static inline int ode_threads(const ode_integrator *it)
+{
+    return it->prob.threads ? it->prob.threads(it->prob.ctx) : 1;
+}
+
+/* for (int i = 0; i < n; i++) body, over nt threads when nt > 1 (static chunks: each
+ * component is computed as the serial loop computes it, so the results do not depend on
+ * the threads); serial otherwise, without entering OpenMP (the column's passes are a few
+ * hundred components, shorter than a parallel region's start). */
+#define ODE_FOR(nt, i, n, ...)                                                               \
+    do {                                                                                     \
+        int ode_for_nt_ = (nt), ode_for_n_ = (n);                                            \
+        if (ode_for_nt_ > 1) {                                                               \
+            _Pragma("omp parallel for schedule(static) num_threads(ode_for_nt_)")            \
+            for (int i = 0; i < ode_for_n_; i++) { __VA_ARGS__; }                            \
+        } else {                                                                             \
+            for (int i = 0; i < ode_for_n_; i++) { __VA_ARGS__; }                            \
+        }                                                                                    \
+    } while (0)
 
 /* Which system a Newton iteration solves: M (Y - z) - gdt f_part(Y) - ex = 0. */
 enum { ODE_PART_ALL = -1 };
