@@ -348,22 +348,32 @@ void gel2d_columns_free(gel2d *s)
 
 /* r = v - A z for z = the columns' solve of v, up to its truncation to the modes: on the
  * species rows the lateral diffusion that the columns left out (-gdt xi k^2 z, with the
- * reactions' rows exact), on the mechanics rows v - (M - gdt L_k) z by the rows' products. */
-static void lateral_part(const gel2d *s, int m, const double *zp, const double *vp, double *rp)
+ * reactions' rows exact), on the mechanics rows v - (M - gdt L_k) z by the rows' products.
+ * Both parts of mode m at once: they share the rows' values and indices. */
+static void lateral_mode(const gel2d *s, int m, const double *z, const double *v, double *r)
 {
     double f = -s->col_g * kx(s, m) * kx(s, m);
     const double *val = s->nlv + (size_t)m * s->pat.nnz, *xi = s->col_xi;
+    size_t nb = (size_t)s->nb;
+    const double *z0 = z + 2 * m * nb, *z1 = z0 + nb, *v0 = v + 2 * m * nb, *v1 = v0 + nb;
+    double *r0 = r + 2 * m * nb, *r1 = r0 + nb;
     int n = s->ch->n;
-    for (int q = 0; q < s->nb; q++) /* the mechanics rows' zeros are overwritten below */
-        rp[q] = f * xi[q] * zp[q];
+    for (size_t q = 0; q < nb; q++) { /* the mechanics rows' zeros are overwritten below */
+        r0[q] = f * xi[q] * z0[q];
+        r1[q] = f * xi[q] * z1[q];
+    }
     int per = s->nf - n; /* the mechanics rows of a gel cell */
     for (int i = 0; i < s->ng; i++)
         for (int k = 0; k < per; k++) {
             int row = jg(s, i, n + k), at = i * per + k;
-            double a = 0;
-            for (int q = s->lat_rp[at]; q < s->lat_rp[at + 1]; q++)
-                a += val[s->lat_p[q]] * zp[s->nl_ci[s->lat_p[q]]];
-            rp[row] = vp[row] - a;
+            double a0 = 0, a1 = 0;
+            for (int q = s->lat_rp[at]; q < s->lat_rp[at + 1]; q++) {
+                int p = s->lat_p[q], c = s->nl_ci[p];
+                a0 += val[p] * z0[c];
+                a1 += val[p] * z1[c];
+            }
+            r0[row] = v0[row] - a0;
+            r1[row] = v1[row] - a1;
         }
 }
 
@@ -390,9 +400,7 @@ void gel2d_columns_lateral(gel2d *s, const double *v, const double *z, double *r
 {
     double t0 = gel_clock();
 #pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
-    for (int p = 0; p < 2 * s->nm; p++) {
-        size_t at = (size_t)p * s->nb;
-        lateral_part(s, p / 2, z + at, v + at, r + at);
-    }
+    for (int m = 0; m < s->nm; m++)
+        lateral_mode(s, m, z, v, r);
     s->timing.columns += gel_clock() - t0;
 }
