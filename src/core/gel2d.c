@@ -49,9 +49,10 @@
 #include "material.h"
 
 /* Inexact Newton could stop GMRES at 1e-3, but the early stop leaks rounding-level
- * asymmetry into the odd modes, which then grows to ~atol (measured: mirror asymmetry 5e-9
- * at 1e-3, 1e-12 at 1e-6, at the same run time: fewer Newton iterations make up for it). */
-static const double GMRES_RTOL = 1e-6;
+ * asymmetry into the odd modes, which then grows to ~atol (mirror asymmetry 5e-9 at 1e-3,
+ * 1e-12 at 1e-6); at 1e-5 the film's maximum stays on the same grid point in every row
+ * (the asymmetry below the 1e-9 tie) for fewer Krylov iterations (docs/benchmarks.md). */
+static const double GMRES_RTOL = 1e-5;
 
 /* ---- physical space: the species of the gel cells on the padded x grid. Line k ng + i
  * of s->phys is species k in cell i; after the n ng species lines come the n_line ng rate
