@@ -75,7 +75,7 @@ static void cell_to_physical(gel2d *s, const double *y, int i)
         fftw_complex *L = s->spec + (size_t)(f * s->ng + i) * nh(s);
         int idx = jg(s, i, f);
         for (int m = 0; m < s->nm; m++)
-            L[m] = y[(size_t)(2 * m) * s->nb + idx] + I * y[(size_t)(2 * m + 1) * s->nb + idx];
+            L[m] = mode_coef(s, y, (size_t)s->nb, m, idx);
         for (int m = s->nm; m < nh(s); m++)
             L[m] = 0;
     }
@@ -96,7 +96,8 @@ static void cell_rates_back(gel2d *s, int i, double factor, double *f)
         double sg = s->line_sign[q];
         for (int m = 0; m < s->nm; m++) {
             part(s, f, m, 0)[idx] += sg * (factor * (scale * creal(R[m])));
-            part(s, f, m, 1)[idx] += sg * (factor * (scale * cimag(R[m])));
+            if (s->np > 1)
+                part(s, f, m, 1)[idx] += sg * (factor * (scale * cimag(R[m])));
         }
     }
 }
@@ -208,9 +209,9 @@ static void apply_lists(const gel2d *s, int n, const int *rows, const int *cols,
 #pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++) {
         const double *v = vals + (size_t)m * n;
-        for (int im = 0; im < 2; im++) {
-            const double *xp = x + (size_t)(2 * m + im) * s->nb;
-            double *op = out + (size_t)(2 * m + im) * s->nb;
+        for (int im = 0; im < s->np; im++) {
+            const double *xp = part(s, (double *)x, m, im);
+            double *op = part(s, out, m, im);
             for (int q = 0; q < n; q++)
                 op[rows[q]] += v[q] * xp[cols[q]];
         }
@@ -238,9 +239,9 @@ static void linear_product(const gel2d *s, const double *y, double *f)
 #pragma omp parallel for schedule(static) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++) {
         const double *v = s->lrow + (size_t)m * s->pat.nnz;
-        for (int im = 0; im < 2; im++) {
-            const double *xp = y + (size_t)(2 * m + im) * s->nb;
-            double *op = f + (size_t)(2 * m + im) * s->nb;
+        for (int im = 0; im < s->np; im++) {
+            const double *xp = part(s, (double *)y, m, im);
+            double *op = part(s, f, m, im);
             for (int i = 0; i < s->nb; i++) {
                 double a = 0;
                 for (int p = Rp[i]; p < Rp[i + 1]; p++)
@@ -378,15 +379,24 @@ static void newton_linear_values(gel2d *s, double gdt)
     s->nl_gdt = gdt;
 }
 
-/* out = (M - nl_gdt L_k) x for both parts of mode m (compressed rows: each output is written
+/* out = (M - nl_gdt L_k) x for the parts of mode m (compressed rows: each output is written
  * once, no zeroing and scattering; columns ascending, so the sums are those of the
  * column-wise product). */
 void gel2d_linear_apply_mode(const gel2d *s, int m, const double *x, double *out)
 {
     const int *Rp = s->nl_rp, *Ci = s->nl_ci;
     const double *v = s->nlv + (size_t)m * s->pat.nnz;
-    const double *x0 = x + (size_t)(2 * m) * s->nb, *x1 = x0 + s->nb;
-    double *o0 = out + (size_t)(2 * m) * s->nb, *o1 = o0 + s->nb;
+    const double *x0 = part(s, (double *)x, m, 0), *x1 = x0 + s->nb;
+    double *o0 = part(s, out, m, 0), *o1 = o0 + s->nb;
+    if (s->np == 1) {
+        for (int i = 0; i < s->nb; i++) {
+            double s0 = 0;
+            for (int p = Rp[i]; p < Rp[i + 1]; p++)
+                s0 += v[p] * x0[Ci[p]];
+            o0[i] = s0;
+        }
+        return;
+    }
     for (int i = 0; i < s->nb; i++) {
         double s0 = 0, s1 = 0;
         for (int p = Rp[i]; p < Rp[i + 1]; p++) {
@@ -422,9 +432,9 @@ static int mode_solves(gel2d *s, const double *v, const double *base, double *z,
     int failed = 0;
 #pragma omp parallel for schedule(dynamic, 2) reduction(| : failed) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++) {
-        size_t at = (size_t)(2 * m) * s->nb, len = 2 * (size_t)s->nb;
+        size_t at = part_index(s, m, 0) * s->nb, len = (size_t)s->np * s->nb;
         memcpy(z + at, v + at, sizeof(double) * len);
-        failed |= sp_solver_solve_many(&s->prec[m], z + at, 2, NULL) != GEL_OK;
+        failed |= sp_solver_solve_many(&s->prec[m], z + at, s->np, NULL) != GEL_OK;
         for (size_t q = 0; base && q < len; q++)
             z[at + q] += base[at + q];
         gel2d_linear_apply_mode(s, m, z, Az);
@@ -571,8 +581,8 @@ static double output_error(void *ctx, const double *e, const double *y1, const d
         double v = 0;
         for (int m = 0; m < s->nm; m++) {
             size_t q = (size_t)m * s->nx + x;
-            double re = e[(size_t)(2 * m) * s->nb + top], im = e[(size_t)(2 * m + 1) * s->nb + top];
-            v += (m ? 2.0 : 1.0) * (re * s->trig_cos[q] - im * s->trig_sin[q]);
+            double complex c = mode_coef(s, e, (size_t)s->nb, m, top);
+            v += (m ? 2.0 : 1.0) * (creal(c) * s->trig_cos[q] - cimag(c) * s->trig_sin[q]);
         }
         worst = fmax(worst, fabs(v));
     }
@@ -730,7 +740,7 @@ static gel_status alloc_state(gel2d *s, gel_error *err)
     s->mask = malloc((size_t)s->n);
     s->trig_cos = malloc(sizeof(double) * (size_t)s->nm * (size_t)s->nx);
     s->trig_sin = malloc(sizeof(double) * (size_t)s->nm * (size_t)s->nx);
-    s->probe_fun = malloc(sizeof(double) * 4 * PF_N * 2 * (size_t)s->nm);
+    s->probe_fun = malloc(sizeof(double) * 4 * PF_N * (size_t)s->np * (size_t)s->nm);
     s->probe_h = malloc(sizeof(double) * 2 * (size_t)s->nm);
     s->band_w = malloc(sizeof(double) * (size_t)s->nm);
     if (!s->mask || !s->trig_cos || !s->trig_sin || !s->probe_fun || !s->probe_h || !s->band_w)
@@ -744,9 +754,9 @@ static gel_status alloc_state(gel2d *s, gel_error *err)
         }
     /* p' is algebraic: the method estimates no local error for it */
     memset(s->mask, 1, (size_t)s->n);
-    for (int m = 0; m < 2 * s->nm; m++)
+    for (int p = 0; p < s->np * s->nm; p++)
         for (int i = 0; i < s->ng; i++)
-            s->mask[(size_t)m * s->nb + jp(s, i)] = 0;
+            s->mask[(size_t)p * s->nb + jp(s, i)] = 0;
     return GEL_OK;
 }
 
@@ -782,7 +792,8 @@ static gel_status set_supernatant_acid(const gel2d *s, double phi_i, double *y)
                 im -= line[x] * sn[x];
             }
             part(s, y, m, 0)[ja(s, j)] = re / s->nx;
-            part(s, y, m, 1)[ja(s, j)] = im / s->nx;
+            if (s->np > 1) /* the dip is centred: zero to rounding */
+                part(s, y, m, 1)[ja(s, j)] = im / s->nx;
         }
     }
     free(line);
@@ -919,7 +930,8 @@ static gel_status build(gel2d *s, gel_error *err)
     s->nx = s->cfg.grid.nx;
     s->nm = s->nx / 2;
     s->nxp = 3 * s->nx / 2;
-    s->n = 2 * s->nm * s->nb;
+    s->np = s->cfg.solver.mirror ? 1 : 2;
+    s->n = s->np * s->nm * s->nb;
     elastic_moduli(s->cfg.model.poisson, &s->mu, &s->lam);
     if ((st = gel_column_alloc(&s->col, &s->grid, s->ch->n_mobile, err)) != GEL_OK)
         return st;
@@ -931,7 +943,7 @@ static gel_status build(gel2d *s, gel_error *err)
     if (st != GEL_OK)
         return st;
     ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .mass = mass, .norm_mask = s->mask,
-                      .norm_blocks = 2 * s->nm, .output_error = output_error,
+                      .norm_blocks = s->np * s->nm, .output_error = output_error,
                       .lin = { .ctx = s, .setup = setup, .solve = solve },
                       .check = gel2d_check_state, .threads = tuner_threads };
     ode_opts o = ode_opts_from(&s->cfg.solver);

@@ -10,14 +10,15 @@
 
 /* ---- fields on the physical grid */
 
-/* Value at x of entry idx of coefficient blocks laid out like the state (2 nm blocks of
+/* Value at x of entry idx of coefficient blocks laid out like the state (np nm blocks of
  * stride entries): sum over modes of (re + i im) e^{i k x} + c.c. With times_i the
  * coefficient is multiplied by i first (u_x = i U and the other x components). */
 static double synth(const gel2d *s, const double *coef, int stride, int idx, int x, int times_i)
 {
     double v = 0;
     for (int m = 0; m < s->nm; m++) {
-        double re = coef[(size_t)(2 * m) * stride + idx], im = coef[(size_t)(2 * m + 1) * stride + idx];
+        double complex c = mode_coef(s, coef, (size_t)stride, m, idx);
+        double re = creal(c), im = cimag(c);
         if (times_i) {
             double t = re;
             re = -im;
@@ -56,8 +57,8 @@ static void synth_line(const gel2d *s, synth_buf *b, const double *coef, int str
     for (int m = 0; m <= s->nx / 2; m++) {
         double re = 0, im = 0;
         if (m < s->nm) {
-            re = coef[(size_t)(2 * m) * stride + idx];
-            im = coef[(size_t)(2 * m + 1) * stride + idx];
+            double complex c = mode_coef(s, coef, (size_t)stride, m, idx);
+            re = creal(c), im = cimag(c);
         }
         double real = times_i ? -im : re, imag = m == 0 ? 0.0 : times_i ? re : im;
         b->spec[m] = real + imag * I;
@@ -208,7 +209,7 @@ static void part_functionals(const gel2d *s, const double *v, double *F)
     }
 }
 
-static double *probe_at(const gel2d *s, int point, int f) { return s->probe_fun + ((size_t)point * PF_N + f) * 2 * s->nm; }
+static double *probe_at(const gel2d *s, int point, int f) { return s->probe_fun + ((size_t)point * PF_N + f) * (size_t)(s->np * s->nm); }
 
 static void probe_functionals(gel2d *s)
 {
@@ -217,7 +218,7 @@ static void probe_functionals(gel2d *s)
     ode_step_points p = ode_get_last_step(s->drv.integ);
     const double *v[4] = { p.y_old, p.f_old, p.y, p.f };
     for (int q = 0; q < 4; q++)
-        for (int mp = 0; mp < 2 * s->nm; mp++) {
+        for (int mp = 0; mp < s->np * s->nm; mp++) {
             double F[PF_N];
             part_functionals(s, v[q] + (size_t)mp * s->nb, F);
             for (int f = 0; f < PF_N; f++)
@@ -243,17 +244,18 @@ void gel2d_probe(gel2d *s, double t, gel_probe *p)
     *p = (gel_probe){ .t = t, .h = 1.0, .nm = s->nm, .Lambda = s->cfg.model.Lambda,
                       .h_re = s->probe_h, .h_im = s->probe_h + s->nm };
     for (int m = 0; m < s->nm; m++) {
-        s->probe_h[m] = hermite(s, w, PF_UZ_TOP, 2 * m);
-        s->probe_h[s->nm + m] = hermite(s, w, PF_UZ_TOP, 2 * m + 1);
+        int re = (int)part_index(s, m, 0);
+        s->probe_h[m] = hermite(s, w, PF_UZ_TOP, re);
+        s->probe_h[s->nm + m] = s->np > 1 ? hermite(s, w, PF_UZ_TOP, re + 1) : 0.0;
         /* the band average of the real parts (the imaginary ones are odd about the centre) */
         double k = kx(s, m), bw = s->band_w[m];
-        double pint = hermite(s, w, PF_P_INT, 2 * m);
+        double pint = hermite(s, w, PF_P_INT, re);
         p->h += bw * s->probe_h[m];
-        p->dhdt += bw * hermite(s, dw, PF_UZ_TOP, 2 * m);
-        p->bound_cu += bw * hermite(s, w, PF_BOUND_CU, 2 * m);
+        p->dhdt += bw * hermite(s, dw, PF_UZ_TOP, re);
+        p->bound_cu += bw * hermite(s, w, PF_BOUND_CU, re);
         p->p_avg += bw * pint;
         p->qz += bw * (-k * k * pint +
-                       (s->cfg.model.lateral_mechanics ? k * hermite(s, dw, PF_U_INT, 2 * m) : 0.0));
+                       (s->cfg.model.lateral_mechanics ? k * hermite(s, dw, PF_U_INT, re) : 0.0));
     }
     p->p_avg -= 0.5 * s->cfg.model.K * s->cfg.model.phi_p * s->cfg.model.phi_p;
 }
@@ -268,8 +270,9 @@ void gel2d_probe_outputs(gel2d *s, double t, gel_outputs *o)
                         .qz_interface = p.qz, .cu_total = hermite(s, w, PF_CU_TOTAL, 0),
                         .acid_total = hermite(s, w, PF_ACID_TOTAL, 0) };
     for (int m = 0; m < s->nm; m++) {
-        o->c_interface += s->band_w[m] * hermite(s, w, PF_C_IFACE, 2 * m);
-        o->bound_acid += s->band_w[m] * hermite(s, w, PF_BOUND_ACID, 2 * m);
+        int re = (int)part_index(s, m, 0);
+        o->c_interface += s->band_w[m] * hermite(s, w, PF_C_IFACE, re);
+        o->bound_acid += s->band_w[m] * hermite(s, w, PF_BOUND_ACID, re);
     }
     gel2d_height_max(s, p.h_re, p.h_im, &o->h_max, &o->x_h_max);
 }
@@ -278,9 +281,9 @@ void gel2d_probe_outputs(gel2d *s, double t, gel_outputs *o)
 static void top_flow(const gel2d *s, synth_buf *b, const double *dy, gel_fields *f, double *qt,
                      double *qz)
 {
-    for (int m = 0; m < 2 * s->nm; m++) {
+    for (int m = 0; m < s->np * s->nm; m++) { /* m: a mode part */
         const double *yp = gel2d_output_state(s) + (size_t)m * s->nb, *dyp = dy + (size_t)m * s->nb;
-        double k = kx(s, m / 2);
+        double k = kx(s, m / s->np);
         qt[m] = node_qt(s, yp, dyp, k, s->ng);
         qz[m] = 0;
         for (int i = 0; i < s->ng; i++)
@@ -294,21 +297,21 @@ static gel_status fill_flow(const gel2d *s, synth_buf *b, gel_fields *f, gel_err
 {
     int n = s->grid.n, nx = s->nx;
     double *dy = malloc(sizeof(double) * (size_t)s->n);
-    double *vt = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
-    double *vz = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
+    double *vt = malloc(sizeof(double) * (size_t)(s->np * s->nm) * n);
+    double *vz = malloc(sizeof(double) * (size_t)(s->np * s->nm) * n);
     if (!dy || !vt || !vz) {
         free(dy), free(vt), free(vz);
         return gel_fail(err, GEL_ENOMEM, s->drv.t_out, "gel2d: out of memory");
     }
     ode_interpolate_derivative(s->drv.integ, s->drv.t_out, dy);
-    for (int m = 0; m < 2 * s->nm; m++)
-        flow_part(s, gel2d_output_state(s) + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / 2,
+    for (int m = 0; m < s->np * s->nm; m++) /* m: a mode part */
+        flow_part(s, gel2d_output_state(s) + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / s->np,
                   vt + (size_t)m * n, vz + (size_t)m * n, NULL);
     for (int j = 0; j < n; j++) {
         synth_line(s, b, vt, n, j, 1, f->vx + (size_t)j * nx);
         synth_line(s, b, vz, n, j, 0, f->vz + (size_t)j * nx);
     }
-    top_flow(s, b, dy, f, vt, vz); /* vt, vz are free again: 2 nm values each suffice */
+    top_flow(s, b, dy, f, vt, vz); /* vt, vz are free again: np nm values each suffice */
     free(dy), free(vt), free(vz);
     return GEL_OK;
 }
@@ -368,14 +371,15 @@ gel_status gel2d_fields(const gel2d *s, gel_fields *f, gel_error *err)
  * saves a share of the run time; a scene with faster flow would need it.
  * Conservative: face fluxes telescope and d/dx has no mean mode. */
 
-/* Coefficients (2 nm parts of n values, times i if asked) to the padded physical grid. */
+/* Coefficients (np nm parts of n values, times i if asked) to the padded physical grid. */
 static void synth_padded(const gel2d *s, const double *coef, int times_i, double *phys)
 {
     int n = s->grid.n;
     for (int j = 0; j < n; j++) {
         fftw_complex *L = s->adv_spec + (size_t)j * nh(s);
         for (int m = 0; m < s->nm; m++) {
-            double re = coef[(size_t)(2 * m) * n + j], im = coef[(size_t)(2 * m + 1) * n + j];
+            double complex c = mode_coef(s, coef, (size_t)n, m, j);
+            double re = creal(c), im = cimag(c);
             L[m] = times_i ? -im + I * re : re + I * im;
         }
         for (int m = s->nm; m < nh(s); m++)
@@ -394,14 +398,14 @@ void gel2d_update_flow(gel2d *s)
         return;
     }
     int n = s->grid.n;
-    double *vt = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
-    double *vz = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
-    double *vf = malloc(sizeof(double) * (size_t)(2 * s->nm) * n);
+    double *vt = malloc(sizeof(double) * (size_t)(s->np * s->nm) * n);
+    double *vz = malloc(sizeof(double) * (size_t)(s->np * s->nm) * n);
+    double *vf = malloc(sizeof(double) * (size_t)(s->np * s->nm) * n);
     if (vt && vz && vf) {
         const double *y = ode_get_state(s->drv.integ), *dy = ode_get_derivative(s->drv.integ);
-        for (int m = 0; m < 2 * s->nm; m++) {
+        for (int m = 0; m < s->np * s->nm; m++) { /* m: a mode part */
             vf[(size_t)m * n + n - 1] = 0; /* the lid: no flow through it */
-            flow_part(s, y + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / 2, vt + (size_t)m * n,
+            flow_part(s, y + (size_t)m * s->nb, dy + (size_t)m * s->nb, m / s->np, vt + (size_t)m * n,
                       vz + (size_t)m * n, vf + (size_t)m * n);
         }
         synth_padded(s, vt, 1, s->adv_vx);
@@ -419,7 +423,7 @@ static void advect_species(gel2d *s, const double *y, int k, double *f)
         fftw_complex *L = s->adv_spec + (size_t)j * nh(s);
         int idx = jsp(s, j, k);
         for (int m = 0; m < s->nm; m++)
-            L[m] = y[(size_t)(2 * m) * s->nb + idx] + I * y[(size_t)(2 * m + 1) * s->nb + idx];
+            L[m] = mode_coef(s, y, (size_t)s->nb, m, idx);
         for (int m = s->nm; m < nh(s); m++)
             L[m] = 0;
     }
@@ -443,7 +447,8 @@ static void advect_species(gel2d *s, const double *y, int k, double *f)
                 double k = kx(s, m);
                 fftw_complex d = pass ? (Fj[m] - (Fb ? Fb[m] : 0)) / w : I * k * Fj[m];
                 part(s, f, m, 0)[idx] -= scale * creal(d);
-                part(s, f, m, 1)[idx] -= scale * cimag(d);
+                if (s->np > 1)
+                    part(s, f, m, 1)[idx] -= scale * cimag(d);
             }
         }
     }

@@ -51,7 +51,10 @@ struct gel2d {
     int n_line, line_of[GEL_SPECIES_MAX];
     double line_sign[GEL_SPECIES_MAX];
     int nx, nm, nxp;     /* physical points, modes, padded points */
-    int n;               /* all unknowns: 2 nm nb (real and imaginary part of each mode) */
+    int np;              /* parts kept per mode: 2 (real and imaginary), or 1 (the real part:
+                            the film is mirror-symmetric about its centre, so the imaginary
+                            parts of its fields' modes vanish; solver.mirror) */
+    int n;               /* all unknowns: np nm nb */
     double mu, lam;      /* m and l of model.md from the Poisson ratio, 2m + l = 1 */
     /* per-mode linear operator L and mass M, as (row, col) lists shared by all modes and
      * values per mode */
@@ -132,7 +135,25 @@ static inline double jinterface(const gel2d *s, const double *yp, int k)
     return s->col.wL[k] * yp[jsp(s, s->ng - 1, k)] + s->col.wR[k] * yp[jsp(s, s->ng, k)];
 }
 static inline double kx(const gel2d *s, int m) { return 2.0 * 3.14159265358979323846 * m / s->cfg.model.Lambda; }
-static inline double *part(const gel2d *s, double *y, int m, int im) { return y + (size_t)(2 * m + im) * s->nb; }
+/* Part im of mode m among the np nm parts (im < np). */
+static inline size_t part_index(const gel2d *s, int m, int im) { return (size_t)(s->np * m + im); }
+static inline double *part(const gel2d *s, double *y, int m, int im) { return y + part_index(s, m, im) * s->nb; }
+/* Mode m's complex coefficient of entry idx of c, whose parts lie stride values apart (the
+ * imaginary part 0 where it is not kept). */
+static inline double complex mode_coef(const gel2d *s, const double *c, size_t stride, int m,
+                                       int idx)
+{
+    double re = c[part_index(s, m, 0) * stride + (size_t)idx];
+    return s->np > 1 ? re + I * c[part_index(s, m, 1) * stride + (size_t)idx] : re;
+}
+/* Entry idx of mode m of c = v (the parts kept). */
+static inline void mode_set(const gel2d *s, double *c, size_t stride, int m, int idx,
+                            double complex v)
+{
+    c[part_index(s, m, 0) * stride + (size_t)idx] = creal(v);
+    if (s->np > 1)
+        c[part_index(s, m, 1) * stride + (size_t)idx] = cimag(v);
+}
 static inline int nh(const gel2d *s) { return s->nxp / 2 + 1; }
 
 /* gel2d_ops.c */

@@ -237,9 +237,9 @@ static void cell_out(gel2d *s, const double *r, const double *top, int i)
         fftw_complex *L = s->col_spec + (size_t)(f * s->ng + i) * half;
         int idx = jg(s, i, f);
         for (int m = 0; m < s->nm && i + 1 < s->ng; m++)
-            L[m] = r[(size_t)(2 * m) * s->nb + idx] + I * r[(size_t)(2 * m + 1) * s->nb + idx];
+            L[m] = mode_coef(s, r, (size_t)s->nb, m, idx);
         for (int m = 0; m < s->nm && i + 1 == s->ng; m++)
-            L[m] = top[(size_t)(2 * m) * n + f] + I * top[(size_t)(2 * m + 1) * n + f];
+            L[m] = mode_coef(s, top, (size_t)n, m, f);
         for (int m = s->nm; m < half; m++)
             L[m] = 0;
     }
@@ -257,14 +257,15 @@ static void cell_back(gel2d *s, int i, double *o)
         int idx = jg(s, i, f);
         for (int m = 0; m < s->nm; m++) {
             part(s, o, m, 0)[idx] = scale * creal(L[m]);
-            part(s, o, m, 1)[idx] = scale * cimag(L[m]);
+            if (s->np > 1)
+                part(s, o, m, 1)[idx] = scale * cimag(L[m]);
         }
     }
 }
 
 void gel2d_columns_solve(gel2d *s, const double *r, double *o)
 {
-    int parts = 2 * s->nm, nt = thread_tuner_threads(&s->tuner), nm = s->ch->n_mobile;
+    int parts = s->np * s->nm, nt = thread_tuner_threads(&s->tuner), nm = s->ch->n_mobile;
     double *top = s->col_rhs; /* per part: the gel's top cell with the supernatant folded in */
     int n = s->ch->n;
     double t0 = gel_clock();
@@ -311,7 +312,7 @@ gel_status gel2d_columns_build(gel2d *s, gel_error *err)
     s->col_sinv = malloc(sizeof(double) * (size_t)((N - ng + 1) * nn));
     s->col_dR = malloc(sizeof(double) * (size_t)np * ng * nn);
     s->col_ginv = malloc(sizeof(double) * (size_t)np * ng * nn);
-    s->col_rhs = malloc(sizeof(double) * (size_t)(2 * s->nm * n));
+    s->col_rhs = malloc(sizeof(double) * (size_t)(s->np * s->nm * n));
     s->col_z = malloc(sizeof(double) * (size_t)s->n);
     s->col_xi = malloc(sizeof(double) * (size_t)s->nb);
     s->col_r = malloc(sizeof(double) * (size_t)s->n);
@@ -354,14 +355,14 @@ static void lateral_mode(const gel2d *s, int m, const double *z, const double *v
 {
     double f = -s->col_g * kx(s, m) * kx(s, m);
     const double *val = s->nlv + (size_t)m * s->pat.nnz, *xi = s->col_xi;
-    size_t nb = (size_t)s->nb;
-    const double *z0 = z + 2 * m * nb, *z1 = z0 + nb, *v0 = v + 2 * m * nb, *v1 = v0 + nb;
-    double *r0 = r + 2 * m * nb, *r1 = r0 + nb;
-    int n = s->ch->n;
-    for (size_t q = 0; q < nb; q++) { /* the mechanics rows' zeros are overwritten below */
+    size_t nb = (size_t)s->nb, at = part_index(s, m, 0) * nb;
+    const double *z0 = z + at, *z1 = z0 + nb, *v0 = v + at, *v1 = v0 + nb;
+    double *r0 = r + at, *r1 = r0 + nb;
+    int n = s->ch->n, two = s->np > 1;
+    for (size_t q = 0; q < nb; q++) /* the mechanics rows' zeros are overwritten below */
         r0[q] = f * xi[q] * z0[q];
+    for (size_t q = 0; two && q < nb; q++)
         r1[q] = f * xi[q] * z1[q];
-    }
     int per = s->nf - n; /* the mechanics rows of a gel cell */
     for (int i = 0; i < s->ng; i++)
         for (int k = 0; k < per; k++) {
@@ -370,10 +371,11 @@ static void lateral_mode(const gel2d *s, int m, const double *z, const double *v
             for (int q = s->lat_rp[at]; q < s->lat_rp[at + 1]; q++) {
                 int p = s->lat_p[q], c = s->nl_ci[p];
                 a0 += val[p] * z0[c];
-                a1 += val[p] * z1[c];
+                a1 += two ? val[p] * z1[c] : 0.0;
             }
             r0[row] = v0[row] - a0;
-            r1[row] = v1[row] - a1;
+            if (two)
+                r1[row] = v1[row] - a1;
         }
 }
 

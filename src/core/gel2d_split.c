@@ -55,7 +55,7 @@ static void to_points(gel2d *s, const double *y)
         fftw_complex *L = s->pt_spec + (size_t)l * half;
         int idx = line_index(s, l);
         for (int m = 0; m < s->nm; m++)
-            L[m] = y[(size_t)(2 * m) * s->nb + idx] + I * y[(size_t)(2 * m + 1) * s->nb + idx];
+            L[m] = mode_coef(s, y, (size_t)s->nb, m, idx);
         for (int m = s->nm; m < half; m++)
             L[m] = 0;
     }
@@ -72,8 +72,7 @@ static void species_from_points(gel2d *s, double *y)
         const fftw_complex *L = s->pt_spec + (size_t)l * half;
         int idx = line_index(s, l);
         for (int m = 0; m < s->nm; m++) {
-            y[(size_t)(2 * m) * s->nb + idx] = scale * creal(L[m]);
-            y[(size_t)(2 * m + 1) * s->nb + idx] = scale * cimag(L[m]);
+            mode_set(s, y, (size_t)s->nb, m, idx, scale * creal(L[m]) + I * (scale * cimag(L[m])));
         }
     }
 }

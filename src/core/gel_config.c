@@ -30,7 +30,7 @@ void gel_config_defaults(gel_config *cfg)
     };
     cfg->solver = (gel_solver_opts){
         .rtol = 1e-4, .atol = 1e-8, .dt_init = 0.0, .dt_max = 0.0, .dt_min = 1e-12,
-        .fixed_dt = 0.0, .method = 0, .flow_every_step = 0,
+        .fixed_dt = 0.0, .method = 0, .flow_every_step = 0, .mirror = 1,
     };
     cfg->run = (gel_run_opts){ .t_end = 12.0, .output_dt = 0.01 };
     cfg->render = (gel_render_opts){

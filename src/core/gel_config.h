@@ -79,6 +79,9 @@ typedef struct {
     int flow_every_step; /* 2D: 1 computes the flow after every step even if advection is
                             off; 0 only when advection uses it (fields take it from the
                             dense output) */
+    int mirror;          /* 2D: 1 keeps only the real part of each mode: the film's fields are
+                            mirror-symmetric about its centre (the acid front's dip is centred),
+                            so their imaginary parts vanish; 0 keeps both */
 } gel_solver_opts;
 
 typedef struct {

@@ -51,8 +51,8 @@ static double option_effect(gel_config a, gel_config b)
 static void check_keys(void)
 {
     const char *keys[] = { "model.advection", "model.lateral_mechanics", "solver.flow_every_step",
-                           "model.interface_pressure" };
-    for (int i = 0; i < 4; i++) {
+                           "model.interface_pressure", "solver.mirror" };
+    for (int i = 0; i < 5; i++) {
         const gel_param_desc *d = gel_core_param_find(keys[i]);
         gel_config c;
         gel_error err;
@@ -131,6 +131,37 @@ static void check_reduced_unknowns(void)
     gel2d_free(&r);
 }
 
+/* The mirror-symmetric film (solver.mirror = 1, the default) keeps the real part of each
+ * mode, half the unknowns, and is the film with both parts to rounding: with the full and
+ * the reduced mechanics, and with advection (an odd velocity carrying even fields). */
+static void check_mirror(void)
+{
+    const char *name[] = { "full", "reduced", "full, advection on" };
+    for (int v = 0; v < 3; v++) {
+        gel_config both = film_strong(16);
+        both.model.lateral_mechanics = v != 1;
+        both.model.advection = v == 2;
+        both.solver.mirror = 0;
+        gel_config half = both;
+        half.solver.mirror = 1;
+        double d = option_effect(both, half);
+        printf("mirror-symmetric film (%s) against both parts, nx = 16, t <= 0.5: max |dh| = %.3g\n",
+               name[v], d);
+        check(d <= 1e-10, "mirror-symmetric film: max |dh| against both parts", d, "<= 1e-10");
+    }
+    gel_config both = film_strong(8), half = both;
+    both.solver.mirror = 0;
+    half.solver.mirror = 1;
+    gel2d *b, *h;
+    gel_error err;
+    if (gel2d_create(&both, &b, &err) != GEL_OK || gel2d_create(&half, &h, &err) != GEL_OK)
+        exit(1);
+    int nb = gel2d_driver(b)->n, nh = gel2d_driver(h)->n;
+    check(2 * nh == nb, "mirror-symmetric film: unknowns, twice", 2 * nh, "== both parts'");
+    gel2d_free(&b);
+    gel2d_free(&h);
+}
+
 static void check_advection(void)
 {
     gel_config on = film_strong(16), off = on;
@@ -187,6 +218,7 @@ int main(void)
     check_reduced_film();
     check_reduced_uniform();
     check_reduced_unknowns();
+    check_mirror();
     check_advection();
     check_fig3_options();
     return checks_result();
