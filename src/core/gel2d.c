@@ -113,7 +113,7 @@ static void point_values(const gel2d *s, int i, int x, double *v)
 static void cell_rates(gel2d *s, int i)
 {
     double *R = rate_lines(s);
-    for (int x = 0; x < s->nxp; x++) {
+    for (int x = 0; x < distinct_points(s); x++) {
         double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX];
         point_values(s, i, x, v);
         s->ch->react(s->ch, &s->cfg.model, v, r, NULL);
@@ -121,6 +121,9 @@ static void cell_rates(gel2d *s, int i)
             if (s->line_sign[q] > 0)
                 PHYS(R, s->line_of[q], i)[x] = r[s->rate_sp[q]];
     }
+    for (int q = 0; q < s->n_rate; q++)
+        if (s->line_sign[q] > 0)
+            mirror_points(s, PHYS(R, s->line_of[q], i), 1, 1);
 }
 
 /* The declared entries of dR at every physical point of cell i into s->dR (line q ng + i),
@@ -128,7 +131,7 @@ static void cell_rates(gel2d *s, int i)
 static void cell_jacobian(gel2d *s, int i)
 {
     int n = s->ch->n;
-    for (int x = 0; x < s->nxp; x++) {
+    for (int x = 0; x < distinct_points(s); x++) {
         double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX];
         double *dR = s->col_dR + ((size_t)i * s->nxp + x) * n * n; /* the columns' block */
         point_values(s, i, x, v);
@@ -151,9 +154,12 @@ static void cell_jv_products(gel2d *s, int i)
         seen |= 1u << line;
         double *out = PHYS(R, line, i);
         const double *d = PHYS(s->dR, q, i), *dv = PHYS(s->phys, s->dr_col[q], i);
-        for (int x = 0; x < s->nxp; x++)
+        for (int x = 0; x < distinct_points(s); x++)
             out[x] = (first ? 0.0 : out[x]) + d[x] * dv[x];
     }
+    for (int l = 0; l < s->n_line; l++)
+        if (seen & 1u << l)
+            mirror_points(s, PHYS(R, l, i), 1, 1);
     for (int l = 0; l < s->n_line; l++)
         if (!(seen & 1u << l))
             memset(PHYS(R, l, i), 0, sizeof(double) * (size_t)s->nxp);

@@ -155,6 +155,17 @@ static inline void mode_set(const gel2d *s, double *c, size_t stride, int m, int
         c[part_index(s, m, 1) * stride + (size_t)idx] = cimag(v);
 }
 static inline int nh(const gel2d *s) { return s->nxp / 2 + 1; }
+/* The padded points whose values a point-wise pass computes: the mirror-symmetric film's
+ * point nxp - x holds point x's values, so 0 .. nxp/2 suffice (mirror_points copies them). */
+static inline int distinct_points(const gel2d *s) { return s->np == 1 ? s->nxp / 2 + 1 : s->nxp; }
+/* The other half of the mirror-symmetric film's points from the first: point nxp - x of
+ * count values each, at stride apart, takes point x's (nothing with both parts). */
+static inline void mirror_points(const gel2d *s, double *v, size_t stride, size_t count)
+{
+    for (int x = 1; s->np == 1 && x < s->nxp / 2; x++)
+        for (size_t c = 0; c < count; c++)
+            v[(size_t)(s->nxp - x) * stride + c] = v[(size_t)x * stride + c];
+}
 
 /* gel2d_ops.c */
 /* The x-averaged reaction Jacobian of the gel cells from mean fields (NULL: the pattern). */

@@ -149,7 +149,7 @@ gel_status gel2d_columns_factor(gel2d *s, double g, gel_error *err)
                           i + 1 < N ? s->col_sinv + (size_t)(i + 1 - ng) * nn : NULL,
                           s->col_sinv + (size_t)(i - ng) * nn);
 #pragma omp parallel for schedule(static) reduction(| : bad) num_threads(thread_tuner_threads(&s->tuner))
-    for (int x = 0; x < s->nxp; x++)
+    for (int x = 0; x < distinct_points(s); x++)
         bad |= n == 4 && nm == 2 ? factor_point(s, 4, 2, g, x) : factor_point(s, n, nm, g, x);
     s->col_g = g;
     s->timing.columns += gel_clock() - t0;
@@ -283,11 +283,12 @@ void gel2d_columns_solve(gel2d *s, const double *r, double *o)
     for (int i = 0; i < s->ng; i++)
         cell_out(s, r, top, i);
 #pragma omp parallel for schedule(static) num_threads(nt)
-    for (int x = 0; x < s->nxp; x++)
+    for (int x = 0; x < distinct_points(s); x++)
         if (n == 4)
             gel_point_column(s, 4, x);
         else
             gel_point_column(s, n, x);
+    mirror_points(s, s->col_phys, (size_t)(s->ng * n), (size_t)(s->ng * n));
 #pragma omp parallel for schedule(static) num_threads(nt)
     for (int i = 0; i < s->ng; i++)
         cell_back(s, i, o);
