@@ -749,7 +749,9 @@ static gel_status alloc_state(gel2d *s, gel_error *err)
     s->probe_fun = malloc(sizeof(double) * 4 * PF_N * (size_t)s->np * (size_t)s->nm);
     s->probe_h = malloc(sizeof(double) * 2 * (size_t)s->nm);
     s->band_w = malloc(sizeof(double) * (size_t)s->nm);
-    if (!s->mask || !s->trig_cos || !s->trig_sin || !s->probe_fun || !s->probe_h || !s->band_w)
+    s->height_line = malloc(sizeof(double) * (size_t)s->nx);
+    if (!s->mask || !s->trig_cos || !s->trig_sin || !s->probe_fun || !s->probe_h || !s->band_w ||
+        !s->height_line)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
     band_weights(s);
     for (int m = 0; m < s->nm; m++)
@@ -1036,6 +1038,7 @@ void gel2d_free(gel2d **ps)
     free(s->mask);
     free(s->trig_cos);
     free(s->band_w);
+    free(s->height_line);
     free(s->trig_sin);
     free(s->probe_fun);
     free(s->probe_h);

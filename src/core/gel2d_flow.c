@@ -89,15 +89,14 @@ void gel2d_height_max(const gel2d *s, const double *re, const double *im, double
                       double *x_at)
 {
     /* The mirror-symmetric film's two maxima differ by rounding that reaches 1e-11 (GMRES
-     * stops at 1e-6): a tighter tie picked either of them by chance. */
+     * stops at 1e-5): a tighter tie picked either of them by chance. */
     const double tie = 1e-9;
-    double top = -INFINITY;
+    double top = -INFINITY, *h = s->height_line;
     for (int x = 0; x < s->nx; x++)
-        top = fmax(top, height_at(s, re, im, x));
-    for (int x = 0; x < s->nx; x++) { /* a second synthesis rather than a buffer: nm nx flops */
-        double h = height_at(s, re, im, x);
-        if (h >= top - tie) {
-            *h_max = h;
+        top = fmax(top, h[x] = height_at(s, re, im, x));
+    for (int x = 0; x < s->nx; x++) {
+        if (h[x] >= top - tie) {
+            *h_max = h[x];
             *x_at = x * s->cfg.model.Lambda / s->nx;
             return;
         }

@@ -95,6 +95,7 @@ struct gel2d {
     gel_stats stats;
     double *trig_cos, *trig_sin; /* cos, sin of k_m x_j, nm x nx: syntheses at a few points */
     double *band_w;              /* mode m's weight in the centre band's average */
+    double *height_line;         /* nx: the surface's heights, for gel2d_height_max */
     fftw_plan fld_c2r;           /* one line of nx points (gel2d_fields, new-array execute) */
     gel_outputs out;
     gel2d_timing timing;
