@@ -280,17 +280,17 @@ static gel_status mass(void *ctx, const double *x, double *Mx, gel_error *err)
 
 /* ---- the Newton matrix M - gdt J: GMRES preconditioned per mode */
 
-/* Values of M - gdt (L_k + R) for mode m into its solver, then its factorization. */
+static void newton_linear_values(gel2d *s, double gdt);
+
+/* Values of M - gdt (L_k + R) for mode m into its solver, then its factorization: M - gdt L_k
+ * gathered from its rows (newton_linear_values at this gdt, the same sums), then R. */
 static gel_status factor_mode(gel2d *s, int m, double gdt, int *full, gel_error *err)
 {
-    const int *slot = s->pat.slot;
+    const int *slot = s->pat.slot, *at = s->nl_at;
     double *Ax = s->prec[m].Ax;
-    const double *Mv = s->Mv + (size_t)m * s->nM, *Lv = s->Lv + (size_t)m * s->nL;
-    memset(Ax, 0, sizeof(double) * (size_t)s->pat.nnz);
-    for (int q = 0; q < s->nM; q++)
-        Ax[slot[q]] += Mv[q];
-    for (int q = 0; q < s->nL; q++)
-        Ax[slot[s->nM + q]] -= gdt * Lv[q];
+    const double *v = s->nlv + (size_t)m * s->pat.nnz;
+    for (int k = 0; k < s->pat.nnz; k++)
+        Ax[k] = v[at[k]];
     for (int q = 0; q < s->nR && !s->transport_only; q++)
         Ax[slot[s->nM + s->nL + q]] -= gdt * s->Rv[q];
     return sp_solver_factor(&s->prec[m], full, err);
@@ -303,6 +303,7 @@ static gel_status factor_modes(gel2d *s, double gdt, gel_stats *st, gel_error *e
     long fulls = 0;
     int failed = -1;
     gel_error e_m = { 0 };
+    newton_linear_values(s, gdt);
 #pragma omp parallel for schedule(dynamic) reduction(+ : fulls) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++) {
         int full = 0;
