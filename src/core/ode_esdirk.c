@@ -73,21 +73,46 @@ static void combine(double *out, const double *c, double *const *v, int s, int n
         combine_range(out, c, v, s, 0, n);
 }
 
-/* The stage's explicit part z = y + dt sum A[s][j] k[j] and the predictor of Y. */
+/* The stage's explicit part z = y + dt sum A[s][j] k[j] and the predictor of Y over
+ * components lo .. hi. Every scalar by value: the threaded caller shares its variables with
+ * OpenMP, and stores through Y could then alias them, which kept the serial loops from
+ * vectorizing (the column's stage starts cost 37 % more instructions). */
+typedef struct {
+    const double *c;      /* A[s][j], j < s */
+    int s, extrapolate;   /* extrapolate: from the last step's cubic, else z + gdt k[s-1] */
+    double dt, gdt, w0, w1, w2, w3;
+} stage_terms;
+
+static void stage_range(ode_integrator *it, stage_terms t, int lo, int hi)
+{
+    double *restrict z = it->z, *restrict Y = it->Y;
+    const double *y = it->y, *y_old = it->y_old, *f_old = it->f_old, *k0 = it->k[0];
+    const double *kp = it->k[t.s - 1];
+    combine_range(z, t.c, it->k, t.s, lo, hi);
+    for (int i = lo; i < hi; i++)
+        z[i] = y[i] + t.dt * z[i];
+    if (t.extrapolate)
+        for (int i = lo; i < hi; i++)
+            Y[i] = t.w0 * y_old[i] + t.w1 * f_old[i] + t.w2 * y[i] + t.w3 * k0[i];
+    else
+        for (int i = lo; i < hi; i++)
+            Y[i] = z[i] + t.gdt * kp[i];
+}
+
 static void stage_start(ode_integrator *it, int s, double dt, double gdt)
 {
     const esdirk_table *tab = it->method->tableau;
     int n = it->prob.n, nt = ode_threads(it);
-    double w[4], *z = it->z, *Y = it->Y;
-    const double *y = it->y, *y_old = it->y_old, *f_old = it->f_old, *k0 = it->k[0];
-    combine(z, tab->A[s], it->k, s, n, nt);
-    ODE_FOR(nt, i, n, z[i] = y[i] + dt * z[i]);
-    if (extrapolation_weights(it, tab->c[s], dt, w)) {
-        ODE_FOR(nt, i, n, Y[i] = w[0] * y_old[i] + w[1] * f_old[i] + w[2] * y[i] + w[3] * k0[i]);
-    } else {
-        const double *kp = it->k[s - 1];
-        ODE_FOR(nt, i, n, Y[i] = z[i] + gdt * kp[i]);
-    }
+    double w[4];
+    int ex = extrapolation_weights(it, tab->c[s], dt, w);
+    stage_terms t = { .c = tab->A[s], .s = s, .extrapolate = ex, .dt = dt, .gdt = gdt,
+                      .w0 = ex ? w[0] : 0, .w1 = ex ? w[1] : 0, .w2 = ex ? w[2] : 0,
+                      .w3 = ex ? w[3] : 0 };
+    if (nt > 1)
+        ODE_FOR(nt, b, nt, stage_range(it, t, (int)((long)n * b / nt),
+                                       (int)((long)n * (b + 1) / nt)));
+    else
+        stage_range(it, t, 0, n);
 }
 
 /* Runs the implicit stages of a step of size dt. Returns 1 if every stage converged. The
