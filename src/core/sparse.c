@@ -142,9 +142,9 @@ static int pivots_still_good(sp_solver *s)
 static void lu_free(sp_lu *f)
 {
     int **ints[] = { &f->R, &f->P, &f->Q, &f->Lp, &f->Li, &f->Up, &f->Ui, &f->Asrc, &f->Apos,
-                     &f->Fp, &f->Fsrc, &f->Fi, &f->Op, &f->Odst, &f->Ol, &f->Ou, &f->Sp,
-                     &f->Sto, &f->Sfrom, &f->Zpos };
-    double **reals[] = { &f->V, &f->dinv, &f->Fx, &f->Sx, &f->W };
+                     &f->Fp, &f->Fsrc, &f->Fi, &f->Op, &f->Odst, &f->Ol, &f->Ou, &f->Zpos,
+                     &f->Xi, &f->Gp, &f->Gcol, &f->Gsrc, &f->Hp, &f->Hcol, &f->Hsrc, &f->Gnb_src, &f->Hnb_src };
+    double **reals[] = { &f->V, &f->dinv, &f->Gx, &f->Hx, &f->Gnb, &f->Hnb, &f->W };
     for (size_t k = 0; k < sizeof ints / sizeof ints[0]; k++) {
         free(*ints[k]);
         *ints[k] = NULL;
@@ -153,6 +153,7 @@ static void lu_free(sp_lu *f)
         free(*reals[k]);
         *reals[k] = NULL;
     }
+    f->Fx = NULL;
     f->n = 0;
 }
 
@@ -269,48 +270,109 @@ static int lu_ops(sp_lu *f, int *map)
     return ok;
 }
 
-/* The solve's update streams (sp_lu's Sp ..): their order and sources; lu_refactor writes
- * the values. */
-static int lu_streams(sp_lu *f)
+/* Row counts (count[1 + row]) to row pointers p[0 .. n], and count[row] to each row's next
+ * free place. */
+static void rows_start(int n, int *count, int *p)
 {
-    size_t ns = (size_t)f->Lp[f->n] + (size_t)f->Up[f->n] + (size_t)f->Fp[f->n];
-    f->Sp = ints_of(3 * (size_t)f->nblocks + 1);
-    f->Sto = ints_of(ns), f->Sfrom = ints_of(ns), f->Sx = reals_of(ns);
-    if (!f->Sp || !f->Sto || !f->Sfrom || !f->Sx)
+    for (int k = 0; k < n; k++)
+        count[k + 1] += count[k];
+    memcpy(p, count, sizeof(int) * ((size_t)n + 1));
+}
+
+/* The forward rows (sp_lu's Gp ..): each row's F entries, then its L entries but the one
+ * next to the diagonal, columns ascending. */
+static int lu_rows_forward(sp_lu *f, int *count)
+{
+    int n = f->n, nU = f->Up[n], ng = f->Lp[n] + f->Fp[n];
+    f->Gp = ints_of((size_t)n + 1), f->Gcol = ints_of((size_t)ng), f->Gsrc = ints_of((size_t)ng);
+    f->Gx = reals_of((size_t)ng), f->Gnb_src = ints_of((size_t)n), f->Gnb = reals_of((size_t)n);
+    if (!f->Gp || !f->Gcol || !f->Gsrc || !f->Gx || !f->Gnb_src || !f->Gnb)
         return 0;
-    int q = 0;
-    for (int b = 0; b < f->nblocks; b++) {
-        int k1 = f->R[b], k2 = f->R[b + 1];
-        f->Sp[3 * b] = q;
-        for (int k = k1; k < k2; k++)
-            for (int r = f->Lp[k]; r < f->Lp[k + 1]; r++)
-                f->Sto[q] = f->Li[r], f->Sfrom[q++] = k;
-        f->Sp[3 * b + 1] = q;
-        for (int k = k2 - 1; k >= k1; k--)
-            for (int r = f->Up[k]; r < f->Up[k + 1]; r++)
-                f->Sto[q] = f->Ui[r], f->Sfrom[q++] = k;
-        f->Sp[3 * b + 2] = q;
-        for (int k = k1; k < k2; k++)
-            for (int r = f->Fp[k]; r < f->Fp[k + 1]; r++)
-                f->Sto[q] = f->Fi[r], f->Sfrom[q++] = k;
-    }
-    f->Sp[3 * f->nblocks] = q;
+    memset(count, 0, sizeof(int) * ((size_t)n + 1));
+    for (int k = 0; k < n; k++)
+        f->Gnb_src[k] = -1;
+    for (int r = 0; r < f->Fp[n]; r++)
+        count[f->Fi[r] + 1]++;
+    for (int j = 0; j < n; j++)
+        for (int r = f->Lp[j]; r < f->Lp[j + 1]; r++)
+            if (f->Li[r] == j + 1)
+                f->Gnb_src[j + 1] = nU + n + r;
+            else
+                count[f->Li[r] + 1]++;
+    rows_start(n, count, f->Gp);
+    for (int j = 0; j < n; j++)
+        for (int r = f->Fp[j]; r < f->Fp[j + 1]; r++) {
+            int q = count[f->Fi[r]]++;
+            f->Gcol[q] = f->Xi[j], f->Gsrc[q] = f->nv + r;
+        }
+    for (int j = 0; j < n; j++)
+        for (int r = f->Lp[j]; r < f->Lp[j + 1]; r++) {
+            if (f->Li[r] == j + 1)
+                continue;
+            int q = count[f->Li[r]]++;
+            f->Gcol[q] = f->Xi[j], f->Gsrc[q] = nU + n + r;
+        }
     return 1;
 }
 
-/* The stream's values from the factors. */
-static void lu_stream_values(sp_lu *f)
+/* The backward rows (sp_lu's Hp ..): each row's U entries but the one next to the
+ * diagonal, columns descending. */
+static int lu_rows_backward(sp_lu *f, int *count)
 {
-    const double *Ux = f->V, *Lx = f->V + f->Up[f->n] + f->n;
-    for (int b = 0; b < f->nblocks; b++) {
-        int k1 = f->R[b], k2 = f->R[b + 1], q = f->Sp[3 * b];
-        for (int r = f->Lp[k1]; r < f->Lp[k2]; r++)
-            f->Sx[q++] = Lx[r];
-        for (int k = k2 - 1; k >= k1; k--)
-            for (int r = f->Up[k]; r < f->Up[k + 1]; r++)
-                f->Sx[q++] = Ux[r] * f->dinv[k];
-        for (int r = f->Fp[k1]; r < f->Fp[k2]; r++)
-            f->Sx[q++] = f->Fx[r];
+    int n = f->n, nU = f->Up[n];
+    f->Hp = ints_of((size_t)n + 1), f->Hcol = ints_of((size_t)nU), f->Hsrc = ints_of((size_t)nU);
+    f->Hx = reals_of((size_t)nU), f->Hnb_src = ints_of((size_t)n), f->Hnb = reals_of((size_t)n);
+    if (!f->Hp || !f->Hcol || !f->Hsrc || !f->Hx || !f->Hnb_src || !f->Hnb)
+        return 0;
+    memset(count, 0, sizeof(int) * ((size_t)n + 1));
+    for (int k = 0; k < n; k++)
+        f->Hnb_src[k] = -1;
+    for (int j = 0; j < n; j++)
+        for (int r = f->Up[j]; r < f->Up[j + 1]; r++)
+            if (f->Ui[r] == j - 1)
+                f->Hnb_src[j - 1] = r;
+            else
+                count[f->Ui[r] + 1]++;
+    rows_start(n, count, f->Hp);
+    for (int j = n - 1; j >= 0; j--)
+        for (int r = f->Up[j]; r < f->Up[j + 1]; r++) {
+            if (f->Ui[r] == j - 1)
+                continue;
+            int q = count[f->Ui[r]]++;
+            f->Hcol[q] = f->Xi[j], f->Hsrc[q] = r;
+        }
+    return 1;
+}
+
+/* The solve's rows and where they work: in b itself when the row and column permutations
+ * agree (no copies), else in W. */
+static int lu_rows(sp_lu *f)
+{
+    int n = f->n, same = 1;
+    for (int k = 0; k < n; k++)
+        same = same && f->P[k] == f->Q[k];
+    f->inplace = same;
+    f->Xi = ints_of((size_t)n);
+    int *count = ints_of((size_t)n + 1);
+    int ok = f->Xi && count;
+    for (int k = 0; ok && k < n; k++)
+        f->Xi[k] = same ? f->P[k] : k;
+    ok = ok && lu_rows_forward(f, count) && lu_rows_backward(f, count);
+    free(count);
+    return ok;
+}
+
+/* The rows' values from the factors. */
+static void lu_row_values(sp_lu *f)
+{
+    const double *V = f->V;
+    for (int q = 0; q < f->Gp[f->n]; q++)
+        f->Gx[q] = V[f->Gsrc[q]];
+    for (int k = 0; k < f->n; k++) {
+        f->Gnb[k] = f->Gnb_src[k] >= 0 ? V[f->Gnb_src[k]] : 0.0;
+        f->Hnb[k] = f->Hnb_src[k] >= 0 ? V[f->Hnb_src[k]] * f->dinv[k] : 0.0;
+        for (int q = f->Hp[k]; q < f->Hp[k + 1]; q++)
+            f->Hx[q] = V[f->Hsrc[q]] * f->dinv[k];
     }
 }
 
@@ -346,9 +408,10 @@ static int lu_build(sp_lu *f, const sp_pattern *pat, klu_symbolic *S, klu_numeri
     if (ok) {
         f->nv = f->Up[f->n] + f->n + f->Lp[f->n];
         f->Asrc = ints_of(nnz), f->Apos = ints_of(nnz), f->Fp = ints_of(n + 1);
-        f->Fsrc = ints_of(nnz), f->Fi = ints_of(nnz), f->Fx = reals_of(nnz);
-        f->V = reals_of((size_t)f->nv), f->dinv = reals_of(n), f->W = reals_of(n);
-        ok = f->Asrc && f->Apos && f->Fp && f->Fsrc && f->Fi && f->Fx && f->V && f->dinv && f->W;
+        f->Fsrc = ints_of(nnz), f->Fi = ints_of(nnz);
+        f->V = reals_of((size_t)f->nv + nnz), f->dinv = reals_of(n), f->W = reals_of(n);
+        ok = f->Asrc && f->Apos && f->Fp && f->Fsrc && f->Fi && f->V && f->dinv && f->W;
+        f->Fx = f->V ? f->V + f->nv : NULL;
     }
     for (int k = 0; ok && k < f->n; k++)
         pinv[f->P[k]] = k, map[k] = -1;
@@ -356,7 +419,7 @@ static int lu_build(sp_lu *f, const sp_pattern *pat, klu_symbolic *S, klu_numeri
         for (int k = f->R[b]; k < f->R[b + 1]; k++)
             blk[k] = b;
     ok = ok && lu_place_entries(f, pat, pinv, blk, map) && lu_fill(f) && lu_ops(f, map) &&
-         lu_streams(f);
+         lu_rows(f);
     if (!ok)
         lu_free(f);
     free(pinv), free(blk), free(map);
@@ -376,46 +439,53 @@ static int lu_refactor(sp_lu *f, const double *Ax)
     for (int j = 0; j < f->n; j++) {
         for (int o = f->Op[j]; o < f->Op[j + 1]; o++)
             V[f->Odst[o]] -= V[f->Ol[o]] * V[f->Ou[o]];
-        double d = diag[j], inv = 1.0 / d;
-        dmin = fmin(dmin, fabs(d)), dmax = fmax(dmax, fabs(d));
+        double d = diag[j], inv = 1.0 / d, a = fabs(d);
+        /* as fmin and fmax (a NaN is passed over), without their calls */
+        dmin = a < dmin ? a : dmin, dmax = a > dmax ? a : dmax;
         f->dinv[j] = inv;
         for (int r = f->Lp[j]; r < f->Lp[j + 1]; r++)
             Lx[r] *= inv;
     }
     for (int p = 0; p < f->Fp[f->n]; p++)
         f->Fx[p] = Ax[f->Fsrc[p]];
-    lu_stream_values(f);
+    lu_row_values(f);
     return dmax > 0 && dmin / dmax > RCOND_MIN; /* false for NaN too */
 }
 
-/* X[to] -= val X[from] over stream entries q0 .. q1. */
-static void lu_updates(const sp_lu *f, int q0, int q1, double *X)
+/* Block rows k1 .. k2: forward through their F and L entries, then backward through U's.
+ * A row's neighbour term comes last, so the chain from row to row is one multiply and one
+ * subtraction (a 0 * inf where a neighbour is absent only meets a solution already not
+ * finite). */
+static void lu_solve_block(const sp_lu *f, int k1, int k2, double *X)
 {
-    const int *to = f->Sto, *from = f->Sfrom;
-    const double *v = f->Sx;
-    for (int q = q0; q < q1; q++)
-        X[to[q]] -= v[q] * X[from[q]];
-}
-
-/* One block's solve in the permuted order, then its columns' share of the blocks above. */
-static void lu_solve_block(const sp_lu *f, int b, double *X)
-{
-    const int *S = f->Sp + 3 * b;
-    lu_updates(f, S[0], S[1], X);
-    lu_updates(f, S[1], S[2], X);
-    for (int k = f->R[b]; k < f->R[b + 1]; k++)
-        X[k] *= f->dinv[k];
-    lu_updates(f, S[2], S[3], X);
+    const int *Xi = f->Xi, *Gp = f->Gp, *Gcol = f->Gcol, *Hp = f->Hp, *Hcol = f->Hcol;
+    const double *Gx = f->Gx, *Hx = f->Hx, *Gnb = f->Gnb, *Hnb = f->Hnb, *dinv = f->dinv;
+    double nb = 0.0;
+    for (int k = k1; k < k2; k++) {
+        double x = X[Xi[k]];
+        for (int q = Gp[k]; q < Gp[k + 1]; q++)
+            x -= Gx[q] * X[Gcol[q]];
+        nb = x - Gnb[k] * nb;
+        X[Xi[k]] = nb;
+    }
+    nb = 0.0;
+    for (int k = k2 - 1; k >= k1; k--) {
+        double x = X[Xi[k]] * dinv[k];
+        for (int q = Hp[k]; q < Hp[k + 1]; q++)
+            x -= Hx[q] * X[Hcol[q]];
+        nb = x - Hnb[k] * nb;
+        X[Xi[k]] = nb;
+    }
 }
 
 static void lu_solve(const sp_lu *f, double *b)
 {
-    double *X = f->W;
-    for (int k = 0; k < f->n; k++)
+    double *X = f->inplace ? b : f->W;
+    for (int k = 0; !f->inplace && k < f->n; k++)
         X[k] = b[f->P[k]];
     for (int blk = f->nblocks - 1; blk >= 0; blk--)
-        lu_solve_block(f, blk, X);
-    for (int k = 0; k < f->n; k++)
+        lu_solve_block(f, f->R[blk], f->R[blk + 1], X);
+    for (int k = 0; !f->inplace && k < f->n; k++)
         b[f->Q[k]] = X[k];
 }
 

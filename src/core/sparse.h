@@ -37,14 +37,20 @@ typedef struct {
     int *Fp, *Fsrc, *Fi;      /* those above the blocks (KLU's F) by permuted column */
     /* column j's updates V[dst] -= V[l] V[u] before its pivot, Op[j] .. Op[j + 1] */
     int *Op, *Odst, *Ol, *Ou;
-    double *V;                /* U's values by column, then the diagonal, then L's */
+    double *V;                /* U's values by column, the diagonal, L's, then F's (Fx) */
     double *dinv, *Fx;
-    /* The solve's updates X[to] -= val X[from] in one stream per factor and block: L's and
-     * F's in column order, U's by descending column with U_ik / U_kk (the division by the
-     * pivots comes after them); block b's are at Sp[3b] .. Sp[3b + 3]. */
-    int *Sp, *Sto, *Sfrom;
-    double *Sx;
-    double *W;                /* the solve's work */
+    /* The solve by rows, block by block from the last. The column's factors are nearly
+     * bidiagonal, so a solve is one long chain of rows each waiting for the one before:
+     * that entry (L's (k, k - 1) forward, U's (k, k + 1) backward) is kept apart, Gnb and
+     * Hnb (0 where absent), and multiplies the row before's value in a register. Forward,
+     * row k's other F and L entries Gp[k] .. Gp[k + 1]; backward, its other U entries
+     * Hp[k] .. Hp[k + 1], those and Hnb divided by the pivot. An entry's column is its
+     * place in X, its value made from V[src] at each refactorization (-1: none). */
+    int inplace;              /* P == Q: X is b itself, indexed by the original rows */
+    int *Xi;                  /* permuted row k's place in X */
+    int *Gp, *Gcol, *Gsrc, *Hp, *Hcol, *Hsrc, *Gnb_src, *Hnb_src;
+    double *Gx, *Hx, *Gnb, *Hnb;
+    double *W;                /* the solve's work when not in place */
 } sp_lu;
 
 typedef struct {
