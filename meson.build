@@ -16,9 +16,26 @@ endif
 # SuiteSparse 5.12 on Debian ships no pkg-config files, so its libraries are found directly.
 m_dep = cc.find_library('m', required : true)
 
+# Where Debian ships an archive, it is linked in (option static_libs): a headless column run
+# lasts a few milliseconds, of which loading each shared object takes a share
+# (docs/benchmarks.md, "The whole column process"). archive_or_shared[name] is the archive,
+# else the shared library, else not found.
+archive_or_shared = {}
+foreach name : ['klu', 'amd', 'colamd', 'btf', 'suitesparseconfig', 'fftw3', 'fftw3_threads',
+                'inih', 'jansson', 'ncursesw', 'tinfo', 'z']
+  lib = dependency('', required : false)
+  if not get_option('static_libs').disabled()
+    lib = cc.find_library(name, static : true, required : get_option('static_libs'))
+  endif
+  if not lib.found()
+    lib = cc.find_library(name, required : false)
+  endif
+  archive_or_shared += {name : lib}
+endforeach
+
 suitesparse_libs = []
 foreach name : ['klu', 'amd', 'colamd', 'btf', 'suitesparseconfig']
-  lib = cc.find_library(name, required : false)
+  lib = archive_or_shared[name]
   if not lib.found()
     error('SuiteSparse library lib' + name + ' not found: apt-get install libsuitesparse-dev')
   endif
@@ -45,6 +62,18 @@ foreach name, package : deps_by_package
     error('dependency ' + name + ' not found: apt-get install ' + package)
   endif
   found += {name : d}
+endforeach
+# pkg-config's flags with the library archive_or_shared found (ncursesw's archive needs tinfo's)
+linked_as = {'inih' : ['inih'], 'fftw3' : ['fftw3'], 'jansson' : ['jansson'],
+             'ncursesw' : ['ncursesw', 'tinfo']}
+foreach name, libs : linked_as
+  if archive_or_shared[libs[0]].found()
+    d = [found[name].partial_dependency(compile_args : true, includes : true)]
+    foreach lib : libs
+      d += archive_or_shared[lib].found() ? [archive_or_shared[lib]] : []
+    endforeach
+    found += {name : declare_dependency(dependencies : d)}
+  endif
 endforeach
 inih_dep = found['inih']
 fftw_dep = found['fftw3']
@@ -108,6 +137,10 @@ core_data_dep = declare_dependency(link_with : core_data_lib, include_directorie
 zlib_dep = dependency('zlib', required : false)
 if not zlib_dep.found()
   error('dependency zlib not found: apt-get install zlib1g-dev')
+endif
+if archive_or_shared['z'].found()
+  zlib_dep = declare_dependency(dependencies : [
+    zlib_dep.partial_dependency(compile_args : true, includes : true), archive_or_shared['z']])
 endif
 # Where the installed files are (src/io/data_dirs.h): the configured directories, and the same
 # relative to bindir so that a staged or relocated copy finds its own (fs.relative_to needs
@@ -266,7 +299,7 @@ render_module = shared_module('gelview-render', module_c,
 
 # Sweeps run 2D solvers on several threads at once: FFTW's planner is made thread-safe
 # (fftw_make_planner_thread_safe, in libfftw3_threads).
-fftw_threads_dep = cc.find_library('fftw3_threads', required : false)
+fftw_threads_dep = archive_or_shared['fftw3_threads']
 if not fftw_threads_dep.found()
   error('libfftw3_threads not found: apt-get install libfftw3-dev')
 endif
