@@ -45,16 +45,16 @@
 /* ---- right-hand side */
 
 /* The fluxes through faces j0 <= j < j1 of a species whose values in neighbouring cells
- * are stride apart, l its index left of face j0; returns its index right of the last face. */
-static int diffuse_faces(const gel1d *s, const double *T, int j0, int j1, int l, int stride,
+ * are stride apart, l its index left of face j0, rate its face rates (gel1d's rate); returns
+ * its index right of the last face. */
+static int diffuse_faces(const double *rate, int j0, int j1, int l, int stride,
                          const double *y, double *f)
 {
-    const double *w = s->grid.width;
     for (int j = j0; j < j1; j++) {
         int r = l + stride;
-        double fl = T[j] * (y[r] - y[l]);
-        f[l] += fl / w[j];
-        f[r] -= fl / w[j + 1];
+        double d = y[r] - y[l];
+        f[l] += rate[2 * j] * d;
+        f[r] -= rate[2 * j + 1] * d;
         l = r;
     }
     return l;
@@ -66,9 +66,9 @@ static void rhs_diffusion(const gel1d *s, const double *y, double *f)
 {
     int n_faces = s->grid.n - 1, gel_faces = s->ng < n_faces ? s->ng : n_faces;
     for (int k = 0; k < s->ch->n_mobile; k++) { /* species-outer: one cell offset per face */
-        const double *T = s->col.T[k];
-        int l = diffuse_faces(s, T, 0, gel_faces, isp(s, 0, k), s->nf, y, f);
-        diffuse_faces(s, T, gel_faces, n_faces, l, s->ch->n_mobile, y, f);
+        const double *rate = s->rate + 2 * (size_t)k * (size_t)n_faces;
+        int l = diffuse_faces(rate, 0, gel_faces, isp(s, 0, k), s->nf, y, f);
+        diffuse_faces(rate, gel_faces, n_faces, l, s->ch->n_mobile, y, f);
     }
 }
 
@@ -592,10 +592,26 @@ static gel_status alloc_arrays(gel1d *s, gel_error *err)
     s->fin_share = malloc(sizeof(double) * n_cells);
     s->fin_inv = malloc(sizeof(double) * n_cells);
     s->fin_speed = malloc(sizeof(double) * n_cells);
+    s->rate = malloc(sizeof(double) * (2 * n_cells * n_mob + 1)); /* + 1: no species */
     if (st == GEL_OK && (!s->law || !s->fin || !s->fin_du || !s->inv_w || !s->fin_a ||
-                         !s->fin_ia || !s->fin_share || !s->fin_inv || !s->fin_speed))
+                         !s->fin_ia || !s->fin_share || !s->fin_inv || !s->fin_speed || !s->rate))
         st = gel_fail(err, GEL_ENOMEM, NAN, "gel1d: out of memory");
     return st == GEL_OK ? gel_column_alloc(&s->col, &s->grid, s->ch->n_mobile, err) : st;
+}
+
+/* Each mobile species' face rates from the transmissibilities: T / w of the cells left and
+ * right of each face (the right-hand side multiplies, divisions cost it a quarter of its
+ * time; the Jacobian's exchange entries divide the same T by the same w). */
+static void face_rates(gel1d *s)
+{
+    const double *w = s->grid.width;
+    int n_faces = s->grid.n - 1;
+    for (int k = 0; k < s->ch->n_mobile; k++)
+        for (int j = 0; j < n_faces; j++) {
+            double *rate = s->rate + 2 * ((size_t)k * (size_t)n_faces + (size_t)j);
+            rate[0] = s->col.T[k][j] / w[j];
+            rate[1] = s->col.T[k][j] / w[j + 1];
+        }
 }
 
 /* The chemistry, the material and their parameters on the configuration (again after it
@@ -604,6 +620,7 @@ static void resolve(gel1d *s)
 {
     gel_chemistry_resolve(s->ch, &s->cfg, &s->co);
     gel_column_build(&s->col, &s->grid, &s->co);
+    face_rates(s);
     gel_elastic_from(&s->cfg, &s->el);
     gel1d_fin_resolve(s);
     double dk;
@@ -719,6 +736,7 @@ void gel1d_free(gel1d **ps)
     free(s->fin_share);
     free(s->fin_inv);
     free(s->fin_speed);
+    free(s->rate);
     free(s->elim_k);
     free(s->elim_row);
     free(s->elim_col);

@@ -37,6 +37,9 @@ struct gel1d {
     int ng, n;            /* gel cells (copied from the grid: used everywhere), unknowns */
     int nf;               /* unknowns per gel cell: the species, then u */
     gel_column col;       /* transmissibilities, dual widths, interface weights */
+    /* per mobile species k and face j, at 2 (k (n_cells - 1) + j): T / w of the cell left
+     * of the face, then of the cell right of it (the linear column's diffusion) */
+    double *rate;
     const gel_material *mat; /* the stress law and the permeability */
     gel_elastic el;       /* its constants on cfg */
     double k_lin;         /* a linear material's permeability */
