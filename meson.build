@@ -20,14 +20,18 @@ m_dep = cc.find_library('m', required : true)
 # lasts a few milliseconds, of which loading each shared object takes a share
 # (docs/benchmarks.md, "The whole column process"). archive_or_shared[name] is the archive,
 # else the shared library, else not found.
+# linked_archives: the names linked so (tests/lean.sh checks their shared objects stay unloaded).
 archive_or_shared = {}
+linked_archives = []
 foreach name : ['klu', 'amd', 'colamd', 'btf', 'suitesparseconfig', 'fftw3', 'fftw3_threads',
                 'inih', 'jansson', 'ncursesw', 'tinfo', 'z']
   lib = dependency('', required : false)
   if not get_option('static_libs').disabled()
     lib = cc.find_library(name, static : true, required : get_option('static_libs'))
   endif
-  if not lib.found()
+  if lib.found()
+    linked_archives += name
+  else
     lib = cc.find_library(name, required : false)
   endif
   archive_or_shared += {name : lib}

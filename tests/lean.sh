@@ -1,9 +1,11 @@
 #!/bin/bash
 # A short run's process stays lean (issue 25 item 3): the 1D column's CSV is written in blocks
 # of whole rows, not a write(2) and a stat per row, and the process does not restart itself
-# for OpenMP's wait policy, which only the film's threads need. Usage: lean.sh GELVIEW PRESETS
+# for OpenMP's wait policy, which only the film's threads need; the libraries the build linked
+# as archives (ARCHIVES, names such as klu fftw3) are not also loaded as shared objects.
+# Usage: lean.sh GELVIEW PRESETS [ARCHIVES]
 set -u
-gelview=$(realpath "$1") presets=$(realpath "$2")
+gelview=$(realpath "$1") presets=$(realpath "$2") archives=${3:-}
 command -v strace >/dev/null || { echo "no strace: skipped"; exit 77; }
 strace -f -o /dev/null true 2>/dev/null || { echo "strace cannot trace here: skipped"; exit 77; }
 work=$(mktemp -d)
@@ -16,9 +18,11 @@ unset OMP_WAIT_POLICY GOMP_SPINCOUNT
 calls() { grep -c "^[0-9]* *$1(" trace; }
 traced() {  # LeakSanitizer cannot run under ptrace: off for the traced runs of sanitizer builds
     ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
-        strace -f -o trace -e trace=write,newfstatat,fstat,stat,execve "$gelview" "$@" 2>err
+        strace -f -o trace -e trace=write,newfstatat,fstat,stat,execve,openat "$gelview" "$@" 2>err
     status=$?
 }
+# loaded NAME: the last traced run opened libNAME.so (successfully)
+loaded() { grep -q "openat(.*/lib$1\.so[.0-9]*\", .*= [0-9]" trace; }
 
 traced --headless "$presets/strong_acid_1d" --csv a.csv
 rows=$(($(wc -l <a.csv) - 1))
@@ -28,6 +32,10 @@ check "1D: the rows in a few writes, not one each ($(calls write) in all)" \
 check "1D: the CSV looked at once, not per row ($(($(calls newfstatat) + $(calls fstat))) stats)" \
     eval '[ "$(($(calls newfstatat) + $(calls fstat)))" -lt 200 ]'
 check "1D: no restart ($(calls execve) execve)" eval '[ "$(calls execve)" -eq 1 ]'
+for name in $archives; do
+    check "1D: lib$name linked in, not loaded" eval '! loaded "$name"'
+done
+check "1D: the check sees a loaded library (libc)" loaded c
 
 traced --headless "$presets/strong_acid" --until 0.01 --csv b.csv
 check "2D: restarts once for the wait policy" eval \

@@ -44,8 +44,10 @@ test('fit_jacobian', test_fit, suite : 'io', timeout : 120)
 test('fit', bash, args : [files('fit.sh'), gelview, presets_dir], suite : 'cli', timeout : 180)
 
 test('cli', bash, args : [files('cli.sh'), gelview, presets_dir], suite : 'cli', timeout : 120)
-# A short run's process: its CSV in few writes, no self-restart for the column (issue 25.3).
-test('lean', bash, args : [files('lean.sh'), gelview, presets_dir], suite : 'cli', timeout : 60)
+# A short run's process: its CSV in few writes, no self-restart for the column, the libraries
+# linked as archives not loaded as shared objects (issue 25.3).
+test('lean', bash, args : [files('lean.sh'), gelview, presets_dir, ' '.join(linked_archives)],
+  suite : 'cli', timeout : 60)
 test('sweep', bash, args : [files('sweep.sh'), gelview, presets_dir], suite : 'cli',
   timeout : 120)
 # The same through a Slurm array job on a one-node cluster the test starts (root only, else
