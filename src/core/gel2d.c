@@ -127,13 +127,13 @@ static void cell_jacobian(gel2d *s, int i)
 {
     int n = s->ch->n;
     for (int x = 0; x < s->nxp; x++) {
-        double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX], dR[GEL_SPECIES_MAX * GEL_SPECIES_MAX];
+        double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX];
+        double *dR = s->col_dR + ((size_t)i * s->nxp + x) * n * n; /* the columns' block */
         point_values(s, i, x, v);
         s->ch->react(s->ch, &s->cfg.model, v, r, dR);
         for (int q = 0; q < s->n_dr; q++) /* the lines' rows only */
             if (s->line_sign[s->dr_row[q]] > 0)
                 PHYS(s->dR, q, i)[x] = dR[s->rate_sp[s->dr_row[q]] * n + s->dr_col[q]];
-        memcpy(s->col_dR + ((size_t)x * s->ng + i) * n * n, dR, sizeof(double) * (size_t)(n * n));
     }
 }
 
@@ -640,6 +640,7 @@ static gel_status build_solvers(gel2d *s, gel_error *err)
         gel_status st = sp_solver_init(&s->prec[m], &s->pat, err);
         if (st != GEL_OK)
             return st;
+        s->prec[m].flat = 1;
     }
     return gmres_alloc(&s->gm, s->n, GMRES_RESTART, err);
 }
@@ -719,6 +720,7 @@ static void snap_load(void *ctx, const double *head, const double *flow);
 static gel_status alloc_state(gel2d *s, gel_error *err)
 {
     const gel_driver_parts parts = { .ctx = s, .outputs_changed = outputs_changed,
+                                     .lazy_output = 1,
                                      .restarted = restarted, .event = event, .stepped = stepped,
                                      .snap_head = snap_head, .snap_tail = snap_tail,
                                      .snap_save = snap_save, .snap_load = snap_load };
@@ -801,17 +803,8 @@ static gel_status initial_state(const gel2d *s, double *y)
 
 /* ---- outputs */
 
-/* Average over the centre band x/Lambda = 0.5 +- BAND_HALF_WIDTH of the field with index idx. */
-static double band_value(const gel2d *s, const double *y, int idx)
-{
-    double v = 0;
-    for (int m = 0; m < s->nm; m++)
-        v += s->band_w[m] * part(s, (double *)y, m, 0)[idx];
-    return v;
-}
-
-/* Mode m's weight in band_value, made once: a sine each per mode and value cost a fifth of an
- * output row. */
+/* Mode m's weight in the average over the centre band x/Lambda = 0.5 +- BAND_HALF_WIDTH,
+ * made once: a sine each per mode and value cost a fifth of an output row. */
 static void band_weights(gel2d *s)
 {
     double w = BAND_HALF_WIDTH * s->cfg.model.Lambda;
@@ -821,35 +814,7 @@ static void band_weights(gel2d *s)
     }
 }
 
-static void update_outputs(gel2d *s)
-{
-    const double *y = s->drv.y_out, *w = s->grid.width, *y0 = y;
-    const gel_model *m = &s->cfg.model;
-    gel_outputs *o = &s->out;
-    int C = s->role[GEL_SP_C], B = s->role[GEL_SP_B], E = s->role[GEL_SP_BETA];
-    *o = (gel_outputs){ .t = s->drv.t_out, .h = 1.0 + band_value(s, y, juz(s, s->ng)) };
-    o->c_interface = s->col.wL[C] * band_value(s, y, jc(s, s->ng - 1)) +
-                     s->col.wR[C] * band_value(s, y, jc(s, s->ng));
-    double cu = 0, acid = 0; /* mode 0: totals per unit length, bound plus free */
-    for (int i = 0; i < s->ng; i++) {
-        o->bound_cu += w[i] * band_value(s, y, jg(s, i, B));
-        o->bound_acid += w[i] * band_value(s, y, jg(s, i, E));
-        o->p_avg += w[i] * band_value(s, y, jp(s, i));
-        cu += w[i] * y0[jg(s, i, B)];
-        acid += w[i] * y0[jg(s, i, E)];
-    }
-    o->p_avg -= 0.5 * m->K * m->phi_p * m->phi_p; /* p = p' - K phi_p^2 / 2, gel depth 1 */
-    for (int j = 0; j < s->grid.n; j++) {
-        cu += w[j] * y0[jc(s, j)];
-        acid += w[j] * y0[ja(s, j)];
-    }
-    o->cu_total = cu;
-    o->acid_total = acid;
-    gel2d_height_max(s, &o->h_max, &o->x_h_max);
-    gel_probe p;
-    gel2d_probe(s, s->drv.t_out, &p);
-    o->qz_interface = p.qz;
-}
+static void update_outputs(gel2d *s) { gel2d_probe_outputs(s, s->drv.t_out, &s->out); }
 
 void gel2d_outputs_get(const gel2d *s, gel_outputs *o) { *o = s->out; }
 
@@ -967,7 +932,7 @@ static gel_status build(gel2d *s, gel_error *err)
     ode_problem p = { .n = s->n, .ctx = s, .rhs = rhs, .mass = mass, .norm_mask = s->mask,
                       .norm_blocks = 2 * s->nm, .output_error = output_error,
                       .lin = { .ctx = s, .setup = setup, .solve = solve },
-                      .check = gel2d_check_state };
+                      .check = gel2d_check_state, .threads = tuner_threads };
     ode_opts o = ode_opts_from(&s->cfg.solver);
     if (ode_method_needs_split(o.method))
         p = split_problem(s, p);
@@ -1083,7 +1048,7 @@ gel_status gel2d_reconfigure(gel2d *s, const gel_config *cfg, gel_error *err)
     s->fact_gdt = 0;
     ode_opts o = ode_opts_from(&cfg->solver);
     ode_set_opts(s->drv.integ, &o);
-    restart(s, s->drv.y_out, s->drv.t_out);
+    restart(s, gel2d_output_state(s), s->drv.t_out);
     return GEL_OK;
 }
 
@@ -1197,14 +1162,15 @@ double gel2d_jacobian_check(gel2d *s)
     double *Jv = malloc(sizeof(double) * n), *fp = malloc(sizeof(double) * n);
     double *fm = malloc(sizeof(double) * n), worst = -1;
     if (y && v && Jv && fp && fm) {
-        check_direction(s, s->drv.y_out, v);
-        reaction_jacobian(s, s->drv.y_out);
+        const double *y0 = gel2d_output_state(s);
+        check_direction(s, y0, v);
+        reaction_jacobian(s, y0);
         jacobian_apply(s, v, 1, Jv);
         for (size_t i = 0; i < n; i++)
-            y[i] = s->drv.y_out[i] + v[i];
+            y[i] = y0[i] + v[i];
         rhs(s, y, fp, NULL);
         for (size_t i = 0; i < n; i++)
-            y[i] = s->drv.y_out[i] - v[i];
+            y[i] = y0[i] - v[i];
         rhs(s, y, fm, NULL);
         for (size_t i = 0; i < n; i++)
             fp[i] = 0.5 * (fp[i] - fm[i]);
@@ -1245,7 +1211,7 @@ double gel2d_prec_reaction_check(const gel2d *s)
     if (mean && vals && rows && cols && E && D) {
         for (int i = 0; i < s->ng; i++)
             for (int f = 0; f < n; f++)
-                mean[n * i + f] = s->drv.y_out[jg(s, i, f)];
+                mean[n * i + f] = gel2d_output_state(s)[jg(s, i, f)];
         sp_sink pat = { .rows = rows, .cols = cols }, val = { .vals = vals };
         gel2d_emit_reactions(s, NULL, &pat);
         gel2d_emit_reactions(s, mean, &val);

@@ -409,7 +409,7 @@ static int lu_build(sp_lu *f, const sp_pattern *pat, klu_symbolic *S, klu_numeri
         f->nv = f->Up[f->n] + f->n + f->Lp[f->n];
         f->Asrc = ints_of(nnz), f->Apos = ints_of(nnz), f->Fp = ints_of(n + 1);
         f->Fsrc = ints_of(nnz), f->Fi = ints_of(nnz);
-        f->V = reals_of((size_t)f->nv + nnz), f->dinv = reals_of(n), f->W = reals_of(n);
+        f->V = reals_of((size_t)f->nv + nnz), f->dinv = reals_of(n), f->W = reals_of(2 * n);
         ok = f->Asrc && f->Apos && f->Fp && f->Fsrc && f->Fi && f->V && f->dinv && f->W;
         f->Fx = f->V ? f->V + f->nv : NULL;
     }
@@ -489,6 +489,42 @@ static void lu_solve(const sp_lu *f, double *b)
         b[f->Q[k]] = X[k];
 }
 
+/* The same for two right-hand sides at once: each entry's index and value are read once for
+ * both (the film solves a mode's real and imaginary parts together). */
+static void lu_solve_block2(const sp_lu *f, int k1, int k2, double *X0, double *X1)
+{
+    const int *Xi = f->Xi, *Gp = f->Gp, *Gcol = f->Gcol, *Hp = f->Hp, *Hcol = f->Hcol;
+    const double *Gx = f->Gx, *Hx = f->Hx, *Gnb = f->Gnb, *Hnb = f->Hnb, *dinv = f->dinv;
+    double nb0 = 0.0, nb1 = 0.0;
+    for (int k = k1; k < k2; k++) {
+        double x0 = X0[Xi[k]], x1 = X1[Xi[k]];
+        for (int q = Gp[k]; q < Gp[k + 1]; q++)
+            x0 -= Gx[q] * X0[Gcol[q]], x1 -= Gx[q] * X1[Gcol[q]];
+        nb0 = x0 - Gnb[k] * nb0, nb1 = x1 - Gnb[k] * nb1;
+        X0[Xi[k]] = nb0, X1[Xi[k]] = nb1;
+    }
+    nb0 = nb1 = 0.0;
+    for (int k = k2 - 1; k >= k1; k--) {
+        double x0 = X0[Xi[k]] * dinv[k], x1 = X1[Xi[k]] * dinv[k];
+        for (int q = Hp[k]; q < Hp[k + 1]; q++)
+            x0 -= Hx[q] * X0[Hcol[q]], x1 -= Hx[q] * X1[Hcol[q]];
+        nb0 = x0 - Hnb[k] * nb0, nb1 = x1 - Hnb[k] * nb1;
+        X0[Xi[k]] = nb0, X1[Xi[k]] = nb1;
+    }
+}
+
+static void lu_solve2(const sp_lu *f, double *b0, double *b1)
+{
+    size_t n = (size_t)f->n;
+    double *X0 = f->inplace ? b0 : f->W, *X1 = f->inplace ? b1 : f->W + n;
+    for (size_t k = 0; !f->inplace && k < n; k++)
+        X0[k] = b0[f->P[k]], X1[k] = b1[f->P[k]];
+    for (int blk = f->nblocks - 1; blk >= 0; blk--)
+        lu_solve_block2(f, f->R[blk], f->R[blk + 1], X0, X1);
+    for (size_t k = 0; !f->inplace && k < n; k++)
+        b0[f->Q[k]] = X0[k], b1[f->Q[k]] = X1[k];
+}
+
 /* ---- the solver */
 
 /* KLU's factorization with new pivots, and the flat factors on them when asked for. */
@@ -530,8 +566,12 @@ gel_status sp_solver_solve(sp_solver *s, double *b, gel_error *err)
 gel_status sp_solver_solve_many(sp_solver *s, double *b, int nrhs, gel_error *err)
 {
     if (s->lu.n) {
-        for (int r = 0; r < nrhs; r++)
-            lu_solve(&s->lu, b + (size_t)r * (size_t)s->lu.n);
+        size_t n = (size_t)s->lu.n;
+        int r = 0;
+        for (; r + 1 < nrhs; r += 2)
+            lu_solve2(&s->lu, b + r * n, b + (r + 1) * n);
+        if (r < nrhs)
+            lu_solve(&s->lu, b + r * n);
         return GEL_OK;
     }
     if (!klu_solve(s->symbolic, s->numeric, s->pat->n, nrhs, b, &s->common))

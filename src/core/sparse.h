@@ -50,7 +50,7 @@ typedef struct {
     int *Xi;                  /* permuted row k's place in X */
     int *Gp, *Gcol, *Gsrc, *Hp, *Hcol, *Hsrc, *Gnb_src, *Hnb_src;
     double *Gx, *Hx, *Gnb, *Hnb;
-    double *W;                /* the solve's work when not in place */
+    double *W;                /* the solve's work when not in place (two right-hand sides) */
 } sp_lu;
 
 typedef struct {
