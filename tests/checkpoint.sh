@@ -83,11 +83,11 @@ for scene in weak_acid_1d weak_acid; do
 done
 
 # ---- 2D stopped by SIGTERM, resumed. Both runs checkpoint every row, so the row the signal
-# lands on is one the reference saved at too; the stopped run is headed for t = 5, so that
+# lands on is one the reference saved at too; the stopped run is headed for t = 500, so that
 # it is surely still running when the signal comes, and resumed only to the reference's end.
 run "${two_d[@]}" --until 0.5 --csv "$work/ref3.csv" --checkpoint "$work/ref3.ck" --checkpoint-every 1
 check "2D every-row reference: exit 0" status_is 0
-"$gelview" --headless --quiet "${two_d[@]}" --until 5 --csv "$work/c.csv" \
+"$gelview" --headless --quiet "${two_d[@]}" --until 500 --csv "$work/c.csv" \
     --checkpoint "$work/c.ck" --checkpoint-every 1 </dev/null >"$work/out" 2>"$work/err" &
 pid=$!
 for _ in $(seq 500); do  # until 5 rows are out (or 10 s)
@@ -108,7 +108,7 @@ check "SIGTERM resumed: exit 0" status_is 0
 check "SIGTERM resumed: the CSV equals the uninterrupted run's" same "$work/ref3.csv" "$work/c.csv"
 
 # SIGINT: the same, status 130
-"$gelview" --headless --quiet "${two_d[@]}" --until 5 --csv "$work/i.csv" --checkpoint "$work/i.ck" \
+"$gelview" --headless --quiet "${two_d[@]}" --until 500 --csv "$work/i.csv" --checkpoint "$work/i.ck" \
     </dev/null >"$work/out" 2>"$work/err" &
 pid=$!
 for _ in $(seq 500); do  # the handlers are in place before the CSV is opened

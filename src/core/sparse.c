@@ -143,7 +143,8 @@ static void lu_free(sp_lu *f)
 {
     int **ints[] = { &f->R, &f->P, &f->Q, &f->Lp, &f->Li, &f->Up, &f->Ui, &f->Asrc, &f->Apos,
                      &f->Fp, &f->Fsrc, &f->Fi, &f->Op, &f->Odst, &f->Ol, &f->Ou, &f->Zpos,
-                     &f->Xi, &f->Gp, &f->Gcol, &f->Gsrc, &f->Hp, &f->Hcol, &f->Hsrc, &f->Gnb_src, &f->Hnb_src };
+                     &f->Xi, &f->Gp, &f->Gcol, &f->Gsrc, &f->Hp, &f->Hcol, &f->Hsrc,
+                     &f->Gnb_src, &f->Hnb_src };
     double **reals[] = { &f->V, &f->dinv, &f->Gx, &f->Hx, &f->Gnb, &f->Hnb, &f->W };
     for (size_t k = 0; k < sizeof ints / sizeof ints[0]; k++) {
         free(*ints[k]);
