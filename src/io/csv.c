@@ -98,7 +98,9 @@ static int sig_digits(double a, int p, unsigned long long *n, int *e10)
         return 0;
     unsigned long long m = (bits & ((1ULL << 52) - 1)) | 1ULL << 52;  /* a = m 2^q */
     int q = biased - 1075;
-    int e = (int)floor((q + 52) * 0.30102999566398120);  /* log10 of 2^(q+52): e or e - 1 */
+    double e_est = (q + 52) * 0.30102999566398120;  /* log10 of 2^(q+52): e or e - 1 */
+    int e = (int)e_est;
+    e -= e_est < e;  /* floor, without the call */
     if (e >= -1 && e < 19 && a >= (double)pow10[e + 1])  /* spares a second try */
         e++;
     for (int tries = 0; tries < 4; tries++) {
@@ -130,7 +132,8 @@ static int sig_digits(double a, int p, unsigned long long *n, int *e10)
     return 0;
 }
 
-/* The p digits of n (p <= 13) at d, two a division. */
+/* The p digits of n (p <= 13) at d, two a division, in 32 bits: the last eight of more than
+ * eight first. */
 static void put_digits(char *d, unsigned long long n, int p)
 {
     static const char pairs[] = "00010203040506070809101112131415161718192021222324252627282930"
@@ -138,10 +141,18 @@ static void put_digits(char *d, unsigned long long n, int p)
                                 "62636465666768697071727374757677787980818283848586878889909192"
                                 "93949596979899";
     int i = p;
-    for (; i >= 2; i -= 2, n /= 100)
-        memcpy(d + i - 2, pairs + 2 * (n % 100), 2);
+    if (i > 8) {
+        unsigned lo = (unsigned)(n % 100000000u);
+        n /= 100000000u;
+        for (int j = 0; j < 4; j++, lo /= 100)
+            memcpy(d + i - 2 * j - 2, pairs + 2 * (lo % 100), 2);
+        i -= 8;
+    }
+    unsigned m = (unsigned)n;
+    for (; i >= 2; i -= 2, m /= 100)
+        memcpy(d + i - 2, pairs + 2 * (m % 100), 2);
     if (i == 1)
-        d[0] = (char)('0' + n % 10);
+        d[0] = (char)('0' + m % 10);
 }
 
 int csv_format_double(char *buf, size_t size, const char *format, double x)
