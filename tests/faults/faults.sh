@@ -148,13 +148,14 @@ numeric)  # 4: a failed numerical state is a failure, with the time and the reas
         'status_is 1 && one_line_matching "gel collapsed: height h = -[0-9.]+ <= 0"'
     run "${two_d[@]}" --set grid.sup_first=1e-20 --until 0.1 --csv c.csv
     check "2D sup_first=1e-20: exit 1 with a reason" eval 'status_is 1 && one_line_matching "non-finite"'
-    # Both halves of each mode: the imaginary ones, zero but for rounding, are what GMRES
-    # cannot solve on this grid (the mirror-symmetric film's cosine halves alone creep on at
-    # steps of 3e-5 by t = 0.005).
-    run "$presets/strong_acid" --set grid.sup_first=1e-15 --set solver.mirror=0 --until 0.1 --csv d.csv
-    check "2D sup_first=1e-15: exit 1, GMRES gives up with its residual" eval \
+    # Both halves of each mode. At 2.5e-16 GMRES gives up at t = 0 whichever halves it solves
+    # and however the mode factors' solve rounds (residuals about 1.6e12); from about 5e-16
+    # the run may instead creep on at tiny steps (at 1e-15 it did or not with the rounding of
+    # the factors' solve), and at 1e-16 the state is non-finite first.
+    run "$presets/strong_acid" --set grid.sup_first=2.5e-16 --set solver.mirror=0 --until 0.1 --csv d.csv
+    check "2D sup_first=2.5e-16: exit 1, GMRES gives up with its residual" eval \
         'status_is 1 && one_line_matching "gmres: no convergence in [0-9]+ iterations"'
-    check "2D sup_first=1e-15: row 0 kept" eval '[ "$(wc -l <d.csv)" -eq 2 ]'
+    check "2D sup_first=2.5e-16: row 0 kept" eval '[ "$(wc -l <d.csv)" -eq 2 ]'
     ;;
 resume_row0)  # 5: resume exact from a checkpoint written at row 0 (killed before row 100)
     # A slow run (a fine grid at a tight tolerance, ~0.4 s here) checkpointed only at row 0
