@@ -113,7 +113,7 @@ static void point_values(const gel2d *s, int i, int x, double *v)
 static void cell_rates(gel2d *s, int i)
 {
     double *R = rate_lines(s);
-    for (int x = 0; x < s->nxp; x++) {
+    for (int x = 0; x < distinct_points(s); x++) {
         double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX];
         point_values(s, i, x, v);
         s->ch->react(s->ch, &s->cfg.model, v, r, NULL);
@@ -121,6 +121,9 @@ static void cell_rates(gel2d *s, int i)
             if (s->line_sign[q] > 0)
                 PHYS(R, s->line_of[q], i)[x] = r[s->rate_sp[q]];
     }
+    for (int q = 0; q < s->n_rate; q++)
+        if (s->line_sign[q] > 0)
+            mirror_points(s, PHYS(R, s->line_of[q], i), 1, 1);
 }
 
 /* The declared entries of dR at every physical point of cell i into s->dR (line q ng + i),
@@ -128,7 +131,7 @@ static void cell_rates(gel2d *s, int i)
 static void cell_jacobian(gel2d *s, int i)
 {
     int n = s->ch->n;
-    for (int x = 0; x < s->nxp; x++) {
+    for (int x = 0; x < distinct_points(s); x++) {
         double v[GEL_SPECIES_MAX], r[GEL_SPECIES_MAX];
         double *dR = s->col_dR + ((size_t)i * s->nxp + x) * n * n; /* the columns' block */
         point_values(s, i, x, v);
@@ -151,9 +154,12 @@ static void cell_jv_products(gel2d *s, int i)
         seen |= 1u << line;
         double *out = PHYS(R, line, i);
         const double *d = PHYS(s->dR, q, i), *dv = PHYS(s->phys, s->dr_col[q], i);
-        for (int x = 0; x < s->nxp; x++)
+        for (int x = 0; x < distinct_points(s); x++)
             out[x] = (first ? 0.0 : out[x]) + d[x] * dv[x];
     }
+    for (int l = 0; l < s->n_line; l++)
+        if (seen & 1u << l)
+            mirror_points(s, PHYS(R, l, i), 1, 1);
     for (int l = 0; l < s->n_line; l++)
         if (!(seen & 1u << l))
             memset(PHYS(R, l, i), 0, sizeof(double) * (size_t)s->nxp);
@@ -274,17 +280,17 @@ static gel_status mass(void *ctx, const double *x, double *Mx, gel_error *err)
 
 /* ---- the Newton matrix M - gdt J: GMRES preconditioned per mode */
 
-/* Values of M - gdt (L_k + R) for mode m into its solver, then its factorization. */
+static void newton_linear_values(gel2d *s, double gdt);
+
+/* Values of M - gdt (L_k + R) for mode m into its solver, then its factorization: M - gdt L_k
+ * gathered from its rows (newton_linear_values at this gdt, the same sums), then R. */
 static gel_status factor_mode(gel2d *s, int m, double gdt, int *full, gel_error *err)
 {
-    const int *slot = s->pat.slot;
+    const int *slot = s->pat.slot, *at = s->nl_at;
     double *Ax = s->prec[m].Ax;
-    const double *Mv = s->Mv + (size_t)m * s->nM, *Lv = s->Lv + (size_t)m * s->nL;
-    memset(Ax, 0, sizeof(double) * (size_t)s->pat.nnz);
-    for (int q = 0; q < s->nM; q++)
-        Ax[slot[q]] += Mv[q];
-    for (int q = 0; q < s->nL; q++)
-        Ax[slot[s->nM + q]] -= gdt * Lv[q];
+    const double *v = s->nlv + (size_t)m * s->pat.nnz;
+    for (int k = 0; k < s->pat.nnz; k++)
+        Ax[k] = v[at[k]];
     for (int q = 0; q < s->nR && !s->transport_only; q++)
         Ax[slot[s->nM + s->nL + q]] -= gdt * s->Rv[q];
     return sp_solver_factor(&s->prec[m], full, err);
@@ -297,6 +303,7 @@ static gel_status factor_modes(gel2d *s, double gdt, gel_stats *st, gel_error *e
     long fulls = 0;
     int failed = -1;
     gel_error e_m = { 0 };
+    newton_linear_values(s, gdt);
 #pragma omp parallel for schedule(dynamic) reduction(+ : fulls) num_threads(thread_tuner_threads(&s->tuner))
     for (int m = 0; m < s->nm; m++) {
         int full = 0;
@@ -743,7 +750,9 @@ static gel_status alloc_state(gel2d *s, gel_error *err)
     s->probe_fun = malloc(sizeof(double) * 4 * PF_N * (size_t)s->np * (size_t)s->nm);
     s->probe_h = malloc(sizeof(double) * 2 * (size_t)s->nm);
     s->band_w = malloc(sizeof(double) * (size_t)s->nm);
-    if (!s->mask || !s->trig_cos || !s->trig_sin || !s->probe_fun || !s->probe_h || !s->band_w)
+    s->height_line = malloc(sizeof(double) * (size_t)s->nx);
+    if (!s->mask || !s->trig_cos || !s->trig_sin || !s->probe_fun || !s->probe_h || !s->band_w ||
+        !s->height_line)
         return gel_fail(err, GEL_ENOMEM, NAN, "gel2d: out of memory");
     band_weights(s);
     for (int m = 0; m < s->nm; m++)
@@ -1030,6 +1039,7 @@ void gel2d_free(gel2d **ps)
     free(s->mask);
     free(s->trig_cos);
     free(s->band_w);
+    free(s->height_line);
     free(s->trig_sin);
     free(s->probe_fun);
     free(s->probe_h);
