@@ -280,18 +280,29 @@ static void rows_start(int n, int *count, int *p)
     memcpy(p, count, sizeof(int) * ((size_t)n + 1));
 }
 
+/* One row form's arrays (n rows, nnz entries besides the neighbours), no neighbour yet
+ * (nb_src -1), and the row counts zeroed; 0 if out of memory (lu_free frees the rest). */
+static int rows_alloc(int n, int nnz, int **p, int **col, int **src, double **x, int **nb_src,
+                      double **nb, int *count)
+{
+    *p = ints_of((size_t)n + 1), *col = ints_of((size_t)nnz), *src = ints_of((size_t)nnz);
+    *x = reals_of((size_t)nnz), *nb_src = ints_of((size_t)n), *nb = reals_of((size_t)n);
+    if (!*p || !*col || !*src || !*x || !*nb_src || !*nb)
+        return 0;
+    memset(count, 0, sizeof(int) * ((size_t)n + 1));
+    for (int k = 0; k < n; k++)
+        (*nb_src)[k] = -1;
+    return 1;
+}
+
 /* The forward rows (sp_lu's Gp ..): each row's F entries, then its L entries but the one
  * next to the diagonal, columns ascending. */
 static int lu_rows_forward(sp_lu *f, int *count)
 {
-    int n = f->n, nU = f->Up[n], ng = f->Lp[n] + f->Fp[n];
-    f->Gp = ints_of((size_t)n + 1), f->Gcol = ints_of((size_t)ng), f->Gsrc = ints_of((size_t)ng);
-    f->Gx = reals_of((size_t)ng), f->Gnb_src = ints_of((size_t)n), f->Gnb = reals_of((size_t)n);
-    if (!f->Gp || !f->Gcol || !f->Gsrc || !f->Gx || !f->Gnb_src || !f->Gnb)
+    int n = f->n, nU = f->Up[n];
+    if (!rows_alloc(n, f->Lp[n] + f->Fp[n], &f->Gp, &f->Gcol, &f->Gsrc, &f->Gx, &f->Gnb_src,
+                    &f->Gnb, count))
         return 0;
-    memset(count, 0, sizeof(int) * ((size_t)n + 1));
-    for (int k = 0; k < n; k++)
-        f->Gnb_src[k] = -1;
     for (int r = 0; r < f->Fp[n]; r++)
         count[f->Fi[r] + 1]++;
     for (int j = 0; j < n; j++)
@@ -321,13 +332,8 @@ static int lu_rows_forward(sp_lu *f, int *count)
 static int lu_rows_backward(sp_lu *f, int *count)
 {
     int n = f->n, nU = f->Up[n];
-    f->Hp = ints_of((size_t)n + 1), f->Hcol = ints_of((size_t)nU), f->Hsrc = ints_of((size_t)nU);
-    f->Hx = reals_of((size_t)nU), f->Hnb_src = ints_of((size_t)n), f->Hnb = reals_of((size_t)n);
-    if (!f->Hp || !f->Hcol || !f->Hsrc || !f->Hx || !f->Hnb_src || !f->Hnb)
+    if (!rows_alloc(n, nU, &f->Hp, &f->Hcol, &f->Hsrc, &f->Hx, &f->Hnb_src, &f->Hnb, count))
         return 0;
-    memset(count, 0, sizeof(int) * ((size_t)n + 1));
-    for (int k = 0; k < n; k++)
-        f->Hnb_src[k] = -1;
     for (int j = 0; j < n; j++)
         for (int r = f->Up[j]; r < f->Up[j + 1]; r++)
             if (f->Ui[r] == j - 1)
