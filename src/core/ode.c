@@ -159,16 +159,11 @@ double ode_wrms(const ode_integrator *it, const double *v, const double *y1, con
 {
     int blocks = it->prob.norm_blocks > 1 ? it->prob.norm_blocks : 1, size = it->prob.n / blocks;
     int nt = blocks > 1 ? ode_threads(it) : 1;
-    double worst = 0;
-    if (nt > 1) { /* the blocks' norms in parallel, their largest in order as below */
-        double *norm = it->block_norm;
-        ODE_FOR(nt, b, blocks, norm[b] = block_wrms(it, b * size, (b + 1) * size, v, y1, y2));
-        for (int b = 0; b < blocks; b++)
-            worst = fmax(worst, norm[b]);
-        return worst;
-    }
+    double worst = 0, *norm = it->block_norm;
+    /* the blocks' norms (over the threads), then their largest in order */
+    ODE_FOR(nt, b, blocks, norm[b] = block_wrms(it, b * size, (b + 1) * size, v, y1, y2));
     for (int b = 0; b < blocks; b++)
-        worst = fmax(worst, block_wrms(it, b * size, (b + 1) * size, v, y1, y2));
+        worst = fmax(worst, norm[b]);
     return worst;
 }
 

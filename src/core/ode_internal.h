@@ -35,7 +35,7 @@ struct ode_integrator {
     double *z, *Y, *delta, *resid, *err, *mz;
     double t_old, *y_old, *f_old; /* start of the last step, for dense output */
     double *hist[ODE_HISTORY_MAX]; /* the method's older history (its row's history) */
-    double *block_norm;   /* ode_wrms's per block, when threaded */
+    double *block_norm;   /* ode_wrms's per block */
     int fsal;             /* k[0] holds dy/dt at y */
     int have_jac, jac_age;
     double gdt_factored;  /* gamma dt of the current factorization, 0: none */
