@@ -5,6 +5,8 @@ presets_dir = meson.project_source_root() / 'presets'
 bash = find_program('bash')
 # The benchmarks' clock and median (bench_util.h).
 bench_util = files('bench_util.c')
+# The io tests' check and tally (unit_check.h).
+unit_check = files('unit_check.c')
 inc_tests = include_directories('.')
 
 # ---- io and command line --------------------------------------------------------------
@@ -25,15 +27,15 @@ test_model_choice = executable('test_model_choice', 'test_model_choice.c',
 test('model_choice', test_model_choice, suite : 'io')
 
 # The progress report on stderr (progress.h), with a made-up clock.
-test_progress = executable('test_progress', 'test_progress.c', dependencies : [io_dep])
+test_progress = executable('test_progress', 'test_progress.c', unit_check, dependencies : [io_dep])
 test('progress', test_progress, suite : 'io')
 
 # The output schedule (out_schedule.h): row times, stops, ties, no drift.
-test_schedule = executable('test_schedule', 'test_schedule.c', dependencies : [io_dep])
+test_schedule = executable('test_schedule', 'test_schedule.c', unit_check, dependencies : [io_dep])
 test('schedule', test_schedule, suite : 'io')
 
 # A toy output registered from the test and run through the one run loop (out_run.h).
-test_sinks = executable('test_sinks', 'test_sinks.c', dependencies : [io_dep])
+test_sinks = executable('test_sinks', 'test_sinks.c', unit_check, dependencies : [io_dep])
 test('sinks', test_sinks, suite : 'io')
 
 # The fit's Jacobian through replayed steps against differences at a tight tolerance.

@@ -7,17 +7,7 @@
 #include <string.h>
 
 #include "progress.h"
-
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "unit_check.h"
 
 /* What was written to f so far (static buffer). */
 static const char *contents(FILE *f)
@@ -114,6 +104,5 @@ int main(void)
     terminal();
     quiet();
     resumed();
-    printf("%d of %d checks failed\n", failures, checks);
-    return failures != 0;
+    return checks_done();
 }

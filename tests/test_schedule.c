@@ -6,17 +6,7 @@
 #include <stdio.h>
 
 #include "out_schedule.h"
-
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "unit_check.h"
 
 static void grid(void)
 {
@@ -128,6 +118,5 @@ int main(void)
     no_drift();
     stops();
     whole_run();
-    printf("%d checks, %d failures\n", checks, failures);
-    return failures ? 1 : 0;
+    return checks_done();
 }

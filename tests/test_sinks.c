@@ -12,17 +12,7 @@
 
 #include "csv.h"
 #include "out_run.h"
-
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "unit_check.h"
 
 typedef struct {
     double extra;        /* a time of its own, between two rows */
@@ -159,6 +149,5 @@ int main(void)
 {
     toy_with_csv();
     toy_fails();
-    printf("%d checks, %d failures\n", checks, failures);
-    return failures ? 1 : 0;
+    return checks_done();
 }
